@@ -1,0 +1,27 @@
+#pragma once
+/// Platform pose q = (x, y, z, rx, ry, rz) and its rotation (geometry.md "Pose").
+#include "hexaglide/types.hpp"
+
+namespace hexaglide {
+
+/// q = (x, y, z, rx, ry, rz): position of the platform centre C in the world (mm, absolute)
+/// and roll-pitch-yaw angles (rad) with R_WP = Rx(rx) Ry(ry) Rz(rz) (thesis section 3.1).
+using Pose = Vector6;
+
+/// The reference pose (0, 0, 400, 0, 0, 0) of geometry.md.
+Pose reference_pose();
+
+/// R_WP = Rx(rx) Ry(ry) Rz(rz) for the angles of a pose.
+Matrix3 rotation_from_rpy(double rx, double ry, double rz);
+
+/// Rotation of the platform in the world for pose q.
+inline Matrix3 platform_rotation(const Pose& q) { return rotation_from_rpy(q[3], q[4], q[5]); }
+
+/// E(q) with omega_W = E(q) * (rx_dot, ry_dot, rz_dot): maps RPY rates to the world-frame
+/// angular velocity. Its columns are x, Rx(rx) y and Rx(rx) Ry(ry) z.
+Matrix3 angular_velocity_map(const Pose& q);
+
+/// Angle (rad) between the platform normal R_WP z and the world z axis.
+double tilt_angle(const Pose& q);
+
+}  // namespace hexaglide

@@ -1,0 +1,49 @@
+#include "hexaglide/inverse_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hexaglide {
+
+std::string_view describe(LegFault fault) {
+  switch (fault) {
+    case LegFault::none: return "reachable";
+    case LegFault::no_intersection: return "no real intersection of bar and rail (the joint is farther than the bar length from the rail)";
+    case LegFault::below_rail: return "slider below its rail";
+    case LegFault::above_rail: return "slider above its rail";
+  }
+  return "unknown fault";
+}
+
+bool IkResult::intersects() const {
+  return std::none_of(faults.begin(), faults.end(), [](LegFault f) { return f == LegFault::no_intersection; });
+}
+
+bool IkResult::reachable() const {
+  return std::all_of(faults.begin(), faults.end(), [](LegFault f) { return f == LegFault::none; });
+}
+
+IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
+  const Matrix3 R_WP = platform_rotation(q);
+  const double l2 = robot.bar_length() * robot.bar_length();
+  IkResult out;
+  out.p_WC = q.head<3>();
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3 p_WB = out.p_WC + R_WP * robot.joints_P()[i];
+    const Vector3& p_WG = robot.rail_feet_W()[i];
+    const double dx = p_WG.x() - p_WB.x();
+    const double dy = p_WG.y() - p_WB.y();
+    const double radicand = l2 - dx * dx - dy * dy;  // thesis eq. 4.4
+    const double z = p_WB.z() + std::sqrt(std::max(radicand, 0.0));
+    out.p_WB[i] = p_WB;
+    out.radicand[i] = radicand;
+    out.z[i] = z;
+    out.faults[i] = radicand < 0.0              ? LegFault::no_intersection
+                    : z < robot.rail_bottom()   ? LegFault::below_rail
+                    : z > robot.rail_top()      ? LegFault::above_rail
+                                                : LegFault::none;
+  }
+  return out;
+}
+
+}  // namespace hexaglide

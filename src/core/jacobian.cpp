@@ -1,0 +1,63 @@
+#include "hexaglide/jacobian.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+namespace hexaglide {
+
+namespace {
+
+/// Phi_q = rows [n_i^T, (n_i x B_iC)^T] and the diagonal n_i,z of Phi_Lambda, with n_i from
+/// slider S_i = (G_x, G_y, z_i) to joint B_i (geometry.md).
+void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q, Vector6& n_z) {
+  const double inv_l = 1.0 / robot.bar_length();
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3& p_WG = robot.rail_feet_W()[i];
+    const Vector3 p_WS(p_WG.x(), p_WG.y(), ik.z[i]);
+    const Vector3 n = (ik.p_WB[i] - p_WS) * inv_l;
+    const Vector3 p_BC = ik.p_WC - ik.p_WB[i];
+    phi_q.block<1, 3>(i, 0) = n.transpose();
+    phi_q.block<1, 3>(i, 3) = n.cross(p_BC).transpose();
+    n_z[i] = n.z();
+  }
+}
+
+}  // namespace
+
+std::optional<Matrix6> inverse_jacobian(const Robot& robot, const IkResult& ik) {
+  if (!ik.intersects() || (ik.radicand.array() <= 0.0).any()) return std::nullopt;
+  Matrix6 phi_q;
+  Vector6 n_z;
+  constraint_matrices(robot, ik, phi_q, n_z);
+  // a_i^T n_i = -n_z: the thesis' eq. 5.12 divides by it (its eq. 5.13 misprints a product).
+  return Matrix6((-n_z.cwiseInverse()).asDiagonal() * phi_q);
+}
+
+std::optional<Matrix6> inverse_jacobian(const Robot& robot, const Pose& q) {
+  return inverse_jacobian(robot, inverse_kinematics(robot, q));
+}
+
+std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const Pose& q) {
+  const IkResult ik = inverse_kinematics(robot, q);
+  const std::optional<Matrix6> jac = inverse_jacobian(robot, ik);
+  if (!jac) return std::nullopt;
+  JacobianAnalysis a;
+  a.jac = *jac;
+  constraint_matrices(robot, ik, a.phi_q, a.phi_lambda);
+  a.det_phi_q = a.phi_q.determinant();
+  Matrix6 scaled = a.jac;
+  scaled.rightCols<3>() /= robot.joint_radius();
+  const Vector6 sigma = Eigen::JacobiSVD<Matrix6>(scaled).singularValues();
+  a.condition_number = sigma[0] / sigma[5];
+  return a;
+}
+
+Matrix6 slider_height_derivative(const Matrix6& jac, const Pose& q) {
+  Matrix6 d;
+  d.leftCols<3>() = -jac.leftCols<3>();
+  d.rightCols<3>() = -jac.rightCols<3>() * angular_velocity_map(q);
+  return d;
+}
+
+}  // namespace hexaglide

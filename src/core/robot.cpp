@@ -1,0 +1,112 @@
+#include "hexaglide/robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <numbers>
+#include <stdexcept>
+
+namespace hexaglide {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::optional<ParameterError> require_positive(const char* key, double value) {
+  if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
+  if (value <= 0.0) return ParameterError{key, "must be positive"};
+  return std::nullopt;
+}
+
+Vector3 planar(double radius, double angle) {
+  return Vector3(radius * std::cos(angle), radius * std::sin(angle), 0.0);
+}
+
+/// Base vertices V_i and rail feet G_i (geometry.md "Base and rails").
+void base_points(const RobotParameters& p, std::array<Vector3, kLegs>& p_WV, std::array<Vector3, kLegs>& p_WG) {
+  // V_i = r_b (cos t_i, sin t_i, 0), t_i = 60 i - 90 deg (thesis eq. 3.7).
+  for (int i = 1; i <= kLegs; ++i) p_WV[i - 1] = planar(p.base_radius, (60.0 * i - 90.0) * kDeg);
+  // Rail i stands x_g from V_i towards V_(i-1) (odd i) or V_(i+1) (even i).
+  for (int i = 1; i <= kLegs; ++i) {
+    const Vector3& v = p_WV[i - 1];
+    const Vector3& towards = (i % 2 == 1) ? p_WV[(i + 4) % kLegs] : p_WV[i % kLegs];
+    p_WG[i - 1] = v + p.rail_offset * (towards - v).normalized();
+    p_WG[i - 1].z() = p.rail_bottom;
+  }
+}
+
+/// Triangle corners, short-bar roots and joints B'_i in the platform frame (geometry.md
+/// "Platform"). Legs (2j+1, 2j+2) share corner j; the odd one's short bar sits on the side
+/// towards corner j-1, the even one's towards corner j+1, and sticks out perpendicular to it.
+void platform_points(const PlatformParameters& pl, std::array<Vector3, 3>& p_PK, std::array<Vector3, kLegs>& p_PR,
+                     std::array<Vector3, kLegs>& p_PB) {
+  for (int j = 0; j < 3; ++j) p_PK[j] = planar(pl.circumradius, 120.0 * j * kDeg);
+  for (int i = 1; i <= kLegs; ++i) {
+    const int j = (i - 1) / 2;
+    const Vector3& corner = p_PK[j];
+    const Vector3& other = p_PK[(i % 2 == 1) ? (j + 2) % 3 : (j + 1) % 3];
+    const Vector3 along = (other - corner).normalized();
+    Vector3 outward(along.y(), -along.x(), 0.0);
+    if (outward.dot(corner) < 0.0) outward = -outward;
+    p_PR[i - 1] = corner + pl.short_bar_position * along;
+    p_PB[i - 1] = p_PR[i - 1] + pl.short_bar_length * outward;
+  }
+}
+
+}  // namespace
+
+std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
+  const PlatformParameters& pl = p.platform;
+  for (const auto& [key, value] :
+       {std::pair{"base_radius", p.base_radius}, {"rail_offset", p.rail_offset},
+        {"rail_length", p.rail_length}, {"bar_length", p.bar_length},
+        {"platform.circumradius", pl.circumradius}, {"platform.short_bar_position", pl.short_bar_position},
+        {"platform.mass", pl.mass}}) {
+    if (auto e = require_positive(key, value)) return e;
+  }
+  for (const auto& [key, value] : {std::pair{"rail_bottom", p.rail_bottom},
+                                   {"platform.short_bar_length", pl.short_bar_length},
+                                   {"gravity", p.gravity}}) {
+    if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
+    if (value < 0.0) return ParameterError{key, "must not be negative"};
+  }
+  // The hexagon's side equals its circumradius; the two rails of a pair stand on one side.
+  if (p.rail_offset >= p.base_radius / 2.0)
+    return ParameterError{"rail_offset", "must be less than half the hexagon side (base_radius / 2)"};
+  const double side = std::sqrt(3.0) * pl.circumradius;
+  if (pl.short_bar_position >= side / 2.0)
+    return ParameterError{"platform.short_bar_position",
+                          "must be less than half the triangle side (sqrt(3) circumradius / 2)"};
+  // Every platform point must fit inside the base hexagon's inscribed circle, and the bars
+  // must reach the rails from the centred, level platform.
+  std::array<Vector3, 3> corners;
+  std::array<Vector3, kLegs> roots, joints;
+  platform_points(pl, corners, roots, joints);
+  double reach = 0.0;
+  for (const Vector3& v : corners) reach = std::max(reach, v.norm());
+  for (const Vector3& v : joints) reach = std::max(reach, v.norm());
+  if (reach >= p.base_radius * std::sqrt(3.0) / 2.0)
+    return ParameterError{"platform.circumradius", "the platform is wider than the base"};
+  std::array<Vector3, kLegs> vertices, feet;
+  base_points(p, vertices, feet);
+  for (int i = 0; i < kLegs; ++i) {
+    const double gap = (feet[i] - joints[i]).head<2>().norm();
+    if (p.bar_length <= gap)
+      return ParameterError{"bar_length", "is too short to reach the rails from the centred platform (needs more than " +
+                                              std::to_string(gap) + " mm)"};
+  }
+  return std::nullopt;
+}
+
+Robot::Robot() : Robot(RobotParameters{}) {}
+
+Robot::Robot(const RobotParameters& p) : parameters_(p) {
+  if (auto e = find_parameter_error(p)) throw std::invalid_argument(e->key + ": " + e->message);
+
+  base_points(p, p_WV_, p_WG_);
+  platform_points(p.platform, p_PK_, p_PR_, p_PB_);
+  joint_radius_ = p_PB_[0].norm();
+}
+
+double Robot::platform_side() const { return std::sqrt(3.0) * parameters_.platform.circumradius; }
+
+}  // namespace hexaglide

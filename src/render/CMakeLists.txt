@@ -1,0 +1,1 @@
+# The renderer (issue 3): not built yet.

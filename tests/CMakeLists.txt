@@ -1,0 +1,8 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(core)
+add_subdirectory(app)
+add_subdirectory(render)
+if(HEXAGLIDE_BUILD_BENCHMARKS AND NOT HEXAGLIDE_SANITIZE)
+  add_subdirectory(bench)
+endif()

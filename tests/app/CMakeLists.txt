@@ -1,0 +1,1 @@
+# tests of src/app: see the files beside this one

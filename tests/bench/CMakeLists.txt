@@ -1,0 +1,1 @@
+# tests of src/bench: see the files beside this one

@@ -1,0 +1,110 @@
+// Forward kinematics: the thesis' example (Fig. 4.2), both methods, and seeded round trips.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/inverse_kinematics.hpp"
+#include "random_poses.hpp"
+
+namespace hexaglide {
+namespace {
+
+Vector6 thesis_example() {
+  Vector6 z;
+  z << 1410, 1540.9, 1510.3, 1019.1, 931, 1297.9;
+  return z;
+}
+
+TEST(ForwardKinematics, NewtonSolvesThesisExampleWithinSixSteps) {
+  const Robot robot;
+  const FkResult r = forward_kinematics(robot, thesis_example());
+  ASSERT_TRUE(r.converged()) << describe(r.status);
+  EXPECT_LE(r.iterations, 6);
+  ASSERT_EQ(r.errors.size(), static_cast<std::size_t>(r.iterations) + 1);
+  // The figures of geometry.md (an independent implementation): 652.05, 320.8, 34.1, 0.945, 6.6e-4.
+  EXPECT_NEAR(r.errors[0], 652.05, 0.01);
+  EXPECT_NEAR(r.errors[1], 320.8, 0.1);
+  EXPECT_NEAR(r.errors[2], 34.1, 0.1);
+  EXPECT_NEAR(r.errors[3], 0.945, 0.001);
+  EXPECT_LE(r.errors.back(), 1e-9);
+  EXPECT_LE((inverse_kinematics(robot, r.pose).z - thesis_example()).norm(), 1e-9);
+}
+
+TEST(ForwardKinematics, SeedMethodDividesTheErrorByThree) {
+  const Robot robot;
+  FkOptions options;
+  options.method = FkMethod::seed;
+  options.tolerance = 1e-6;
+  const FkResult r = forward_kinematics(robot, thesis_example(), options);
+  ASSERT_TRUE(r.converged()) << describe(r.status);
+  EXPECT_EQ(r.iterations, 19);  // geometry.md: 19 steps to 1e-6 mm
+  EXPECT_NEAR(r.errors[4], 10.1, 0.05);
+  EXPECT_NEAR(r.errors[5], 3.4, 0.05);
+  // Linear convergence with ratio 1 / (1 - 1/1.5) = 3 once near the solution.
+  for (std::size_t k = 4; k + 1 < r.errors.size(); ++k) EXPECT_NEAR(r.errors[k] / r.errors[k + 1], 3.0, 0.01) << k;
+}
+
+TEST(ForwardKinematics, BothMethodsAgree) {
+  const Robot robot;
+  FkOptions seed;
+  seed.method = FkMethod::seed;
+  seed.tolerance = 1e-9;
+  const FkResult a = forward_kinematics(robot, thesis_example());
+  const FkResult b = forward_kinematics(robot, thesis_example(), seed);
+  ASSERT_TRUE(a.converged());
+  ASSERT_TRUE(b.converged());
+  EXPECT_LE((a.pose - b.pose).head<3>().norm(), 1e-6);
+  EXPECT_LE((a.pose - b.pose).tail<3>().norm(), 1e-9);
+}
+
+TEST(ForwardKinematics, IterationLimitIsReported) {
+  const Robot robot;
+  FkOptions options;
+  options.max_iterations = 2;
+  const FkResult r = forward_kinematics(robot, thesis_example(), options);
+  EXPECT_EQ(r.status, FkStatus::max_iterations);
+  EXPECT_EQ(r.iterations, 2);
+  EXPECT_EQ(r.errors.size(), 3u);
+}
+
+TEST(ForwardKinematics, UnreachableStartIsReported) {
+  const Robot robot;
+  FkOptions options;
+  options.initial_pose[0] = 3000.0;
+  EXPECT_EQ(forward_kinematics(robot, thesis_example(), options).status, FkStatus::unreachable_start);
+}
+
+// IK then FK from the reference pose over 10,000 seeded random reachable poses with tilt up
+// to pi/6. Failures are classified: converged to another pose (another assembly mode) or not
+// converged at all.
+TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
+  const Robot robot;
+  std::mt19937_64 rng(20161);
+  constexpr int kPoses = 10000;
+  int recovered = 0, other_mode = 0, not_converged = 0;
+  FkResult r;
+  r.errors.reserve(101);
+  for (int k = 0; k < kPoses; ++k) {
+    const Pose q = random_reachable_pose(robot, rng, std::numbers::pi / 6);
+    const Vector6 z = inverse_kinematics(robot, q).z;
+    solve_forward_kinematics(robot, z, FkOptions{}, r);
+    const bool same = (r.pose - q).head<3>().norm() <= 1e-6 && (r.pose - q).tail<3>().norm() <= 1e-9;
+    if (r.converged() && same) ++recovered;
+    else if (r.converged()) ++other_mode;
+    else ++not_converged;
+  }
+  const double rate = static_cast<double>(recovered) / kPoses;
+  std::printf("round trip: %d/%d recovered (%.2f%%), %d converged to another assembly mode, %d did not converge\n",
+              recovered, kPoses, 100.0 * rate, other_mode, not_converged);
+  RecordProperty("recovered", recovered);
+  RecordProperty("other_assembly_mode", other_mode);
+  RecordProperty("not_converged", not_converged);
+  EXPECT_GE(rate, 0.99);
+}
+
+}  // namespace
+}  // namespace hexaglide

@@ -1,0 +1,1 @@
+# tests of src/render: see the files beside this one
