@@ -17,6 +17,13 @@ Matrix3 rotation_from_rpy(double rx, double ry, double rz);
 /// Rotation of the platform in the world for pose q.
 inline Matrix3 platform_rotation(const Pose& q) { return rotation_from_rpy(q[3], q[4], q[5]); }
 
+/// (rx, ry, rz) with R = Rx(rx) Ry(ry) Rz(rz), ry in [-pi/2, pi/2]; the inverse of
+/// rotation_from_rpy away from ry = +-pi/2 (gimbal lock, where rx + rz is what is defined).
+Vector3 rpy_from_rotation(const Matrix3& R);
+
+/// The pose with centre p_WC and orientation R_WP.
+Pose pose_from(const Vector3& p_WC, const Matrix3& R_WP);
+
 /// E(q) with omega_W = E(q) * (rx_dot, ry_dot, rz_dot): maps RPY rates to the world-frame
 /// angular velocity. Its columns are x, Rx(rx) y and Rx(rx) Ry(ry) z.
 Matrix3 angular_velocity_map(const Pose& q);

@@ -23,6 +23,19 @@ Matrix3 rotation_from_rpy(double rx, double ry, double rz) {
   return R;
 }
 
+Vector3 rpy_from_rotation(const Matrix3& R) {
+  // From the product of rotation_from_rpy: R02 = sin ry, R12 = -sin rx cos ry,
+  // R22 = cos rx cos ry, R01 = -cos ry sin rz, R00 = cos ry cos rz.
+  const double ry = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
+  return Vector3(std::atan2(-R(1, 2), R(2, 2)), ry, std::atan2(-R(0, 1), R(0, 0)));
+}
+
+Pose pose_from(const Vector3& p_WC, const Matrix3& R_WP) {
+  Pose q;
+  q << p_WC, rpy_from_rotation(R_WP);
+  return q;
+}
+
 Matrix3 angular_velocity_map(const Pose& q) {
   const double ca = std::cos(q[3]), sa = std::sin(q[3]);
   const double cb = std::cos(q[4]), sb = std::sin(q[4]);

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages hexaglide needs. Idempotent; silent when all are present.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev libcli11-dev libmuparser-dev nlohmann-json3-dev
+  libosmesa6-dev libpng-dev libfreetype-dev libstb-dev fonts-dejavu-core
+  libgtest-dev libbenchmark-dev
+  ffmpeg
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "hexaglide: missing packages: ${missing[*]}; run this as root or: sudo apt-get install ${missing[*]}" >&2
+  exit 1
+fi
+echo "hexaglide: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq >/dev/null
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

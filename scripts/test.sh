@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Runs every test: installs what is missing, builds and runs the suite, then builds it again
+# with -fsanitize=address,undefined and runs it there too.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bash "$root/scripts/setup.sh"
+jobs="$(nproc)"
+
+echo "== tests (Release) =="
+bash "$root/scripts/build.sh" "$root/build/test"
+ctest --test-dir "$root/build/test" --output-on-failure -j"$jobs"
+
+echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer) =="
+bash "$root/scripts/build.sh" "$root/build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXAGLIDE_SANITIZE=ON -DHEXAGLIDE_BUILD_BENCHMARKS=OFF
+# Mesa's llvmpipe keeps driver-global allocations until exit; leaks are checked in our code by
+# the Release run's allocation tests, not here.
+ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+  ctest --test-dir "$root/build/asan" --output-on-failure -j"$jobs"

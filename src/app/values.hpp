@@ -1,0 +1,60 @@
+#pragma once
+/// Values as users type them (interface.md "What a value may be"): MATLAB-like scalar
+/// expressions and vectors, and force profiles in t compiled once and evaluated many times.
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hexaglide/types.hpp"
+
+namespace hexaglide::app {
+
+/// A value the user typed is malformed. what() says what is wrong and where, e.g.
+/// "unknown name 'pj' at column 4" or "expected 6 values, got 5". Columns are 1-based and
+/// count from the start of the text the user typed (brackets included).
+class ValueError : public std::runtime_error {
+ public:
+  explicit ValueError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// A finite number from one expression without variables ("pi/6", "2^0.5", "-1e3").
+/// Throws ValueError (also for 1/0, nan, 1e400, an empty text, a vector).
+double parse_scalar(std::string_view text);
+
+/// The elements of a vector, with or without brackets: "[1410 1540.9 1510.3]", "200,100,400",
+/// "[pi/6 -pi/6 0]" (three elements: a +/- after a space and directly before its operand
+/// starts a new element; "[1 - 2]" is one). `expected` = number of values required (0: any).
+/// Throws ValueError.
+std::vector<double> parse_vector(std::string_view text, std::size_t expected);
+
+/// parse_vector with exactly 3 / 6 values, as an Eigen vector.
+Vector3 parse_vector3(std::string_view text);
+Vector6 parse_vector6(std::string_view text);
+
+/// Six (or `expected`) expressions in the variable t (s), parsed once; evaluate() is cheap
+/// (bytecode, no allocation) so it can be called in every integration stage.
+/// Not thread-safe: one instance per thread.
+class ForceProfile {
+ public:
+  /// Throws ValueError (unknown name, syntax, wrong count; a constant non-finite element).
+  static ForceProfile parse(std::string_view text, std::size_t expected = 6);
+  ForceProfile(ForceProfile&&) noexcept;
+  ForceProfile& operator=(ForceProfile&&) noexcept;
+  ~ForceProfile();
+
+  std::size_t size() const;
+  /// The values at time t. Throws ValueError naming the element and t when one is not finite.
+  Vector6 evaluate(double t) const;
+  /// The text of the profile as the user typed it.
+  const std::string& text() const;
+
+ private:
+  struct Impl;
+  explicit ForceProfile(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hexaglide::app

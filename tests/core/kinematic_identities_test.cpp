@@ -1,0 +1,133 @@
+// Analytic identities: Jac against finite differences, the RPY round trip, the robot's
+// three-fold and mirror symmetry.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "hexaglide/jacobian.hpp"
+#include "random_poses.hpp"
+
+namespace hexaglide {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// The pose reached from q by the twist (v_C, omega_W) applied for time h (rotation about
+/// the world axis omega through C).
+Pose moved(const Pose& q, const Vector6& twist, double h) {
+  const Vector3 w = twist.tail<3>();
+  const Matrix3 dR = Eigen::AngleAxisd(h * w.norm(), w.normalized()).toRotationMatrix();
+  return pose_from(q.head<3>() + h * twist.head<3>(), dR * platform_rotation(q));
+}
+
+// lambda_dot = Jac (v_C, omega_W) with lambda_i = -z_i (geometry.md): each column of Jac
+// against a central difference of -z along that twist direction, at 1,000 random poses.
+TEST(Jacobian, MatchesFiniteDifferencesOfSliderHeights) {
+  const Robot robot;
+  std::mt19937_64 rng(52);
+  constexpr double h = 1e-6;
+  double worst = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    const std::optional<Matrix6> jac = inverse_jacobian(robot, q);
+    ASSERT_TRUE(jac.has_value());
+    for (int j = 0; j < 6; ++j) {
+      const Vector6 e = Vector6::Unit(j);
+      const Vector6 fd = -(inverse_kinematics(robot, moved(q, e, h)).z - inverse_kinematics(robot, moved(q, e, -h)).z) / (2 * h);
+      for (int i = 0; i < 6; ++i) {
+        const double err = std::abs(fd[i] - (*jac)(i, j)) / (1.0 + std::abs((*jac)(i, j)));
+        worst = std::max(worst, err);
+        ASSERT_LE(err, 1e-4) << "pose " << q.transpose() << " Jac(" << i + 1 << "," << j + 1 << ")";
+      }
+    }
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+// The derivative FK uses, in pose coordinates (RPY rates), against central differences.
+TEST(Jacobian, SliderHeightDerivativeMatchesFiniteDifferences) {
+  const Robot robot;
+  std::mt19937_64 rng(7);
+  constexpr double h = 1e-6;
+  for (int k = 0; k < 200; ++k) {
+    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    const Matrix6 d = slider_height_derivative(*inverse_jacobian(robot, q), q);
+    for (int j = 0; j < 6; ++j) {
+      const Vector6 e = Vector6::Unit(j) * h;
+      const Vector6 fd = (inverse_kinematics(robot, q + e).z - inverse_kinematics(robot, q - e).z) / (2 * h);
+      for (int i = 0; i < 6; ++i) ASSERT_NEAR(fd[i], d(i, j), 1e-4 * (1.0 + std::abs(d(i, j))));
+    }
+  }
+}
+
+TEST(Pose, RpyRoundTrip) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> a(-kPi, kPi), b(-kPi / 2 + 1e-3, kPi / 2 - 1e-3);
+  for (int k = 0; k < 10000; ++k) {
+    const Vector3 rpy(a(rng), b(rng), a(rng));
+    const Matrix3 R = rotation_from_rpy(rpy[0], rpy[1], rpy[2]);
+    ASSERT_NEAR((R * R.transpose() - Matrix3::Identity()).norm(), 0.0, 1e-14);
+    ASSERT_NEAR(R.determinant(), 1.0, 1e-14);
+    ASSERT_LE((rpy_from_rotation(R) - rpy).norm(), 1e-9) << rpy.transpose();
+  }
+}
+
+TEST(Pose, RotationIsRxRyRz) {
+  const Matrix3 expected = (Eigen::AngleAxisd(0.3, Vector3::UnitX()) * Eigen::AngleAxisd(-0.2, Vector3::UnitY()) *
+                            Eigen::AngleAxisd(1.1, Vector3::UnitZ())).toRotationMatrix();
+  EXPECT_LE((rotation_from_rpy(0.3, -0.2, 1.1) - expected).norm(), 1e-15);
+}
+
+// Rotating the whole robot by 120 deg about the world z axis maps rail i and joint i onto
+// rail i+2 and joint i+2: the pose (Rz p, Rz R Rz^T) has leg i's height at leg i+2.
+TEST(Symmetry, ThreeFold) {
+  const Robot robot;
+  std::mt19937_64 rng(11);
+  const Matrix3 Rz = Eigen::AngleAxisd(2 * kPi / 3, Vector3::UnitZ()).toRotationMatrix();
+  for (int k = 0; k < 1000; ++k) {
+    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    const Pose turned = pose_from(Rz * q.head<3>(), Rz * platform_rotation(q) * Rz.transpose());
+    const Vector6 z = inverse_kinematics(robot, q).z, zt = inverse_kinematics(robot, turned).z;
+    for (int i = 0; i < 6; ++i) ASSERT_NEAR(zt[(i + 2) % 6], z[i], 1e-9);
+  }
+}
+
+// Mirroring in the xz plane swaps legs 1<->2, 3<->6, 4<->5; (x, y, z, rx, ry, rz) becomes
+// (x, -y, z, -rx, ry, -rz).
+TEST(Symmetry, Mirror) {
+  const Robot robot;
+  const int mirror[6] = {1, 0, 5, 4, 3, 2};
+  std::mt19937_64 rng(13);
+  for (int k = 0; k < 1000; ++k) {
+    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    Pose m = q;
+    m[1] = -q[1];
+    m[3] = -q[3];
+    m[5] = -q[5];
+    const Vector6 z = inverse_kinematics(robot, q).z, zm = inverse_kinematics(robot, m).z;
+    for (int i = 0; i < 6; ++i) ASSERT_NEAR(zm[mirror[i]], z[i], 1e-9);
+  }
+}
+
+// Phi_Lambda becomes singular exactly where the IK radicand reaches 0 (geometry.md).
+TEST(Singularity, InverseSingularityAtTheReachBoundary) {
+  const Robot robot;
+  Pose q = reference_pose();
+  // Move along +x until leg 4's bar is horizontal: bisect on the radicand's sign.
+  double lo = 0.0, hi = 1500.0;
+  for (int k = 0; k < 200; ++k) {
+    q[0] = 0.5 * (lo + hi);
+    (inverse_kinematics(robot, q).radicand.minCoeff() > 0.0 ? lo : hi) = q[0];
+  }
+  q[0] = lo;
+  const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);
+  ASSERT_TRUE(a.has_value());
+  EXPECT_LT(a->phi_lambda.cwiseAbs().minCoeff(), 1e-6);
+  EXPECT_GT(a->condition_number, 1e6);
+}
+
+}  // namespace
+}  // namespace hexaglide

@@ -1,0 +1,70 @@
+// The 1 kHz hot paths allocate nothing: IK, Jac, FK (with a reserved result) and their analysis.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/jacobian.hpp"
+
+namespace hexaglide {
+namespace {
+
+using testing::AllocationCounter;
+
+Pose thesis_jacobian_pose() {
+  Pose q;
+  q << 200, 100, 400, std::numbers::pi / 6, 0, 0;
+  return q;
+}
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  // Guards the guard: if interposing stopped working, every test below would pass vacuously.
+  const AllocationCounter counter;
+  std::vector<double>* v = new std::vector<double>(100);
+  std::string s(1000, 'x');
+  delete v;
+  EXPECT_GE(counter.count(), 2u);
+}
+
+TEST(NoAllocation, InverseKinematics) {
+  const Robot robot;
+  const Pose q = thesis_jacobian_pose();
+  const AllocationCounter counter;
+  const IkResult ik = inverse_kinematics(robot, q);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(ik.reachable());
+}
+
+TEST(NoAllocation, JacobianAndItsAnalysis) {
+  const Robot robot;
+  const Pose q = thesis_jacobian_pose();
+  const AllocationCounter counter;
+  const std::optional<Matrix6> jac = inverse_jacobian(robot, q);
+  const std::optional<JacobianAnalysis> analysis = analyse_jacobian(robot, q);
+  EXPECT_EQ(counter.count(), 0u);
+  ASSERT_TRUE(jac && analysis);
+  EXPECT_GT(analysis->condition_number, 1.0);
+}
+
+TEST(NoAllocation, ForwardKinematicsBothMethods) {
+  const Robot robot;
+  Vector6 z;
+  z << 1410, 1540.9, 1510.3, 1019.1, 931, 1297.9;
+  FkOptions newton, seed;
+  seed.method = FkMethod::seed;
+  FkResult result;
+  result.errors.reserve(static_cast<std::size_t>(newton.max_iterations) + 1);
+  const AllocationCounter counter;
+  solve_forward_kinematics(robot, z, newton, result);
+  const bool newton_converged = result.converged();
+  solve_forward_kinematics(robot, z, seed, result);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(newton_converged);
+  EXPECT_TRUE(result.converged());
+}
+
+}  // namespace
+}  // namespace hexaglide
