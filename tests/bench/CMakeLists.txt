@@ -1,1 +1,3 @@
-# tests of src/bench: see the files beside this one
+find_package(benchmark REQUIRED)
+add_executable(kinematics_bench kinematics_bench.cpp)
+target_link_libraries(kinematics_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)

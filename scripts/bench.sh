@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Measures the speed targets: Google Benchmark medians of the hot paths, then whole runs of
+# the program (CSV reading and writing included), best of 5.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bash "$root/scripts/setup.sh"
+bash "$root/scripts/build.sh" "$root/build/bench" -- hexaglide kinematics_bench
+bin="$root/build/bench"
+
+echo "== hot paths (medians of 5 repetitions) =="
+"$bin/tests/bench/kinematics_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_display_aggregates_only=true 2>/dev/null | grep -E "^(Benchmark|BM_.*_median)"
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+# A smooth 100 s motion sampled at 1 kHz: 100,000 poses.
+awk 'BEGIN {
+  print "t,x,y,z,rx,ry,rz"; pi = 3.141592653589793
+  for (k = 0; k < 100000; k++) { t = k / 1000.0; w = 2 * pi * t / 20
+    printf "%.3f,%.6f,%.6f,%.6f,%.8f,%.8f,%.8f\n", t, 150 * sin(w), 100 * sin(2 * w), 450 + 60 * sin(3 * w),
+      0.15 * sin(w), 0.1 * cos(2 * w) - 0.1, 0.2 * sin(w) }
+}' > "$tmp/poses.csv"
+
+best_of_5() {  # prints the best wall time in seconds of 5 runs of "$@"
+  local best="" start end s
+  for _ in 1 2 3 4 5; do
+    start=$(date +%s%N); "$@" > /dev/null; end=$(date +%s%N)
+    s=$(awk -v ns=$((end - start)) 'BEGIN { printf "%.3f", ns / 1e9 }')
+    if [ -z "$best" ] || awk -v a="$s" -v b="$best" 'BEGIN { exit !(a < b) }'; then best=$s; fi
+  done
+  echo "$best"
+}
+
+echo "== whole runs (best of 5) =="
+echo "ik --trajectory, 100,000 poses:        $(best_of_5 "$bin/hexaglide" ik --trajectory "$tmp/poses.csv" -o "$tmp/ik") s (target <= 0.3 s)"
+echo "fk --actuators-file, 100,000 samples:  $(best_of_5 "$bin/hexaglide" fk --actuators-file "$tmp/ik/ik_actuators.csv" -o "$tmp/fk") s (target <= 0.5 s)"

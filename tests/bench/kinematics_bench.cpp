@@ -1,0 +1,78 @@
+// The 1 kHz hot paths: IK of one pose, Jac of one pose, one FK solve of the thesis' example.
+// See README.md beside this file for what the figures mean.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/jacobian.hpp"
+
+namespace hexaglide {
+namespace {
+
+Pose jacobian_pose() {
+  Pose q;
+  q << 200, 100, 400, std::numbers::pi / 6, 0, 0;
+  return q;
+}
+
+void BM_InverseKinematics(benchmark::State& state) {
+  const Robot robot;
+  Pose q = jacobian_pose();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    IkResult ik = inverse_kinematics(robot, q);
+    benchmark::DoNotOptimize(ik);
+  }
+}
+BENCHMARK(BM_InverseKinematics);
+
+void BM_InverseJacobian(benchmark::State& state) {
+  const Robot robot;
+  Pose q = jacobian_pose();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    std::optional<Matrix6> jac = inverse_jacobian(robot, q);
+    benchmark::DoNotOptimize(jac);
+  }
+}
+BENCHMARK(BM_InverseJacobian);
+
+void BM_JacobianAnalysis(benchmark::State& state) {
+  const Robot robot;
+  Pose q = jacobian_pose();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);
+    benchmark::DoNotOptimize(a);
+  }
+}
+BENCHMARK(BM_JacobianAnalysis);
+
+void solve_thesis_example(benchmark::State& state, FkMethod method) {
+  const Robot robot;
+  Vector6 z;
+  z << 1410, 1540.9, 1510.3, 1019.1, 931, 1297.9;
+  FkOptions options;
+  options.method = method;
+  FkResult result;
+  result.errors.reserve(static_cast<std::size_t>(options.max_iterations) + 1);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(z);
+    solve_forward_kinematics(robot, z, options, result);
+    benchmark::DoNotOptimize(result.pose);
+  }
+  if (!result.converged()) state.SkipWithError("FK did not converge");
+  state.counters["iterations"] = result.iterations;
+}
+
+void BM_ForwardKinematicsNewton(benchmark::State& state) { solve_thesis_example(state, FkMethod::newton); }
+BENCHMARK(BM_ForwardKinematicsNewton);
+
+void BM_ForwardKinematicsSeed(benchmark::State& state) { solve_thesis_example(state, FkMethod::seed); }
+BENCHMARK(BM_ForwardKinematicsSeed);
+
+}  // namespace
+}  // namespace hexaglide
+
+BENCHMARK_MAIN();
