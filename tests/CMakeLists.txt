@@ -6,3 +6,8 @@ add_subdirectory(render)
 if(HEXAGLIDE_BUILD_BENCHMARKS AND NOT HEXAGLIDE_SANITIZE)
   add_subdirectory(bench)
 endif()
+if(NOT HEXAGLIDE_SANITIZE)
+  add_test(NAME core_package_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+endif()
