@@ -20,6 +20,7 @@ enum class FkStatus {
   no_descent,         ///< no step along the Newton direction lowers the residual inside the
                       ///< reachable region (backtracking exhausted)
   unreachable_start,  ///< the initial pose has a leg with no real intersection
+  non_finite_input,   ///< a target height or the initial pose is NaN or infinite
 };
 
 /// A short English phrase for a status, e.g. "did not converge within the iteration limit".
@@ -46,7 +47,8 @@ struct FkResult {
   bool converged() const { return status == FkStatus::converged; }
 };
 
-/// Solves IK(q) = z_target for q, writing into `out`. Allocates nothing when
+/// Solves IK(q) = z_target for q, writing into `out`. Preconditions: options.tolerance >= 0
+/// and options.max_iterations >= 0 (the app checks them at its boundary). Allocates nothing when
 /// out.errors.capacity() > options.max_iterations (reserve once and reuse `out` in a loop).
 void solve_forward_kinematics(const Robot& robot, const Vector6& z_target, const FkOptions& options,
                               FkResult& out);

@@ -13,6 +13,7 @@ std::string_view describe(FkStatus status) {
     case FkStatus::max_iterations: return "did not converge within the iteration limit";
     case FkStatus::singular: return "the Jacobian is singular (a direct singularity)";
     case FkStatus::no_descent: return "no step lowers the error inside the reachable region";
+    case FkStatus::non_finite_input: return "the slider heights or the initial pose are not finite";
     case FkStatus::unreachable_start: return "the initial pose is unreachable (a bar cannot reach its rail)";
   }
   return "unknown status";
@@ -45,6 +46,10 @@ void solve_forward_kinematics(const Robot& robot, const Vector6& z_target, const
   out.errors.clear();
   out.iterations = 0;
   out.pose = options.initial_pose;
+  if (!z_target.allFinite() || !options.initial_pose.allFinite()) {
+    out.status = FkStatus::non_finite_input;
+    return;
+  }
   IkResult ik = inverse_kinematics(robot, out.pose);
   if (!ik.intersects()) {
     out.status = FkStatus::unreachable_start;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -76,6 +77,15 @@ TEST(ForwardKinematics, UnreachableStartIsReported) {
   FkOptions options;
   options.initial_pose[0] = 3000.0;
   EXPECT_EQ(forward_kinematics(robot, thesis_example(), options).status, FkStatus::unreachable_start);
+}
+
+TEST(ForwardKinematics, NonFiniteInputIsReportedNotConverged) {
+  const Robot robot;
+  Vector6 z = thesis_example();
+  z[2] = std::numeric_limits<double>::quiet_NaN();
+  const FkResult r = forward_kinematics(robot, z);
+  EXPECT_EQ(r.status, FkStatus::non_finite_input);
+  EXPECT_FALSE(r.converged());
 }
 
 // IK then FK from the reference pose over 10,000 seeded random reachable poses with tilt up
