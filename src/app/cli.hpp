@@ -1,0 +1,13 @@
+#pragma once
+/// The command line (interface.md "Subcommands"): CLI11 set-up of every subcommand, each an
+/// options struct filled from its flags and handed to its run_x(); the menu by default.
+#include <iosfwd>
+
+namespace hexaglide::app {
+
+/// Runs hexaglide with `argv` and returns the process exit status (interface.md "Exit
+/// status"). `stdin_is_terminal` decides how the menu reads (re-ask or stop, echo or not).
+int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
+            bool stdin_is_terminal);
+
+}  // namespace hexaglide::app

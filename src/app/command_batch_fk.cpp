@@ -1,0 +1,92 @@
+#include "command_batch_fk.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <ostream>
+#include <string_view>
+
+#include "command_fk.hpp"
+#include "csv.hpp"
+#include "report_format.hpp"
+
+namespace hexaglide::app {
+
+namespace {
+constexpr std::array<std::string_view, 7> kActuatorColumns{"t", "z1", "z2", "z3", "z4", "z5", "z6"};
+/// Failures printed one by one at the most; the rest are counted.
+constexpr std::size_t kMaxFailuresShown = 10;
+}  // namespace
+
+ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
+  check_initial_pose(ctx.robot, options.solver);
+  CsvReader in(options.actuators_file, kActuatorColumns);
+  AtomicFile file = ctx.output.open("fk_poses.csv");
+  BufferedWriter out(file);
+  out.put("t,x,y,z,rx,ry,rz,iterations,error\n");
+
+  FkOptions solver = options.solver;
+  FkResult result;
+  // Reserved once: solve_forward_kinematics then allocates nothing per line.
+  result.errors.reserve(static_cast<std::size_t>(solver.max_iterations) + 1);
+  std::array<double, 7> row{};
+  std::size_t samples = 0, failed = 0, off_rail = 0, first_off_rail_line = 0;
+  int max_iterations = 0;
+  double max_error = 0.0;
+  while (in.next(row)) {
+    const Vector6 z = Eigen::Map<const Vector6>(row.data() + 1);
+    if (((z.array() < ctx.robot.rail_bottom()) || (z.array() > ctx.robot.rail_top())).any()) {
+      if (off_rail++ == 0) first_off_rail_line = in.line_number();
+    }
+    solve_forward_kinematics(ctx.robot, z, solver, result);
+    // The initial pose was checked, later starts are converged poses and the reader only
+    // passes finite heights, so `errors` is not empty; NaN marks the row if it ever were.
+    const double error = result.errors.empty() ? std::numeric_limits<double>::quiet_NaN() : result.errors.back();
+    ++samples;
+    max_iterations = std::max(max_iterations, result.iterations);
+    max_error = std::max(max_error, error);
+    if (result.converged()) {
+      solver.initial_pose = result.pose;
+    } else {
+      if (failed++ < kMaxFailuresShown)
+        ctx.err << in.where() << "forward kinematics: " << describe(result.status) << " (error "
+                << format_error(error) << " mm after " << result.iterations << " iterations)\n";
+    }
+    out.put(row[0]);
+    for (int i = 0; i < 6; ++i) {
+      out.put(',');
+      out.put(result.pose[i]);
+    }
+    out.put(',');
+    out.put(result.iterations);
+    out.put(',');
+    out.put(error);
+    out.put('\n');
+  }
+  out.flush();
+  file.commit();
+  if (failed > kMaxFailuresShown)
+    ctx.err << "... and " << failed - kMaxFailuresShown << " more samples that did not converge\n";
+  if (off_rail > 0)
+    ctx.err << "warning: " << off_rail << " samples have heights outside the rails (the first at line "
+            << first_off_rail_line << "); solved anyway\n";
+  if (ctx.common.json) {
+    ctx.out << nlohmann::json{{"samples", samples},
+                              {"max_iterations", max_iterations},
+                              {"max_error", max_error},
+                              {"failed", failed},
+                              {"files", ctx.output.written()}}
+                   .dump(2)
+            << '\n';
+  } else {
+    ctx.out << "Forward kinematics of " << samples << " samples: " << failed << " did not converge; at most "
+            << max_iterations << " iterations, largest error " << format_error(max_error) << " mm.\n";
+  }
+  if (failed > 0) {
+    ctx.err << failed << " of " << samples << " samples did not converge\n";
+    return ExitStatus::no_solution;
+  }
+  return ExitStatus::ok;
+}
+
+}  // namespace hexaglide::app

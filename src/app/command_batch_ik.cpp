@@ -1,0 +1,50 @@
+#include "command_batch_ik.hpp"
+
+#include <array>
+#include <ostream>
+#include <string_view>
+
+#include "csv.hpp"
+#include "hexaglide/inverse_kinematics.hpp"
+#include "report_format.hpp"
+
+namespace hexaglide::app {
+
+namespace {
+constexpr std::array<std::string_view, 7> kPoseColumns{"t", "x", "y", "z", "rx", "ry", "rz"};
+}  // namespace
+
+ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
+  CsvReader in(options.trajectory, kPoseColumns);
+  AtomicFile file = ctx.output.open("ik_actuators.csv");
+  BufferedWriter out(file);
+  out.put("t,z1,z2,z3,z4,z5,z6\n");
+  std::array<double, 7> row{};
+  std::size_t samples = 0;
+  while (in.next(row)) {
+    const Pose q = Eigen::Map<const Vector6>(row.data() + 1);
+    const IkResult ik = inverse_kinematics(ctx.robot, q);
+    if (!ik.reachable()) {
+      // `file` is discarded on return: no partial ik_actuators.csv is left behind.
+      ctx.err << in.where() << "pose unreachable: " << describe_faults(ik) << '\n';
+      return ExitStatus::no_solution;
+    }
+    out.put(row[0]);
+    for (int i = 0; i < kLegs; ++i) {
+      out.put(',');
+      out.put(ik.z[i]);
+    }
+    out.put('\n');
+    ++samples;
+  }
+  out.flush();
+  file.commit();
+  if (ctx.common.json) {
+    ctx.out << nlohmann::json{{"samples", samples}, {"files", ctx.output.written()}}.dump(2) << '\n';
+  } else {
+    ctx.out << "Inverse kinematics of " << samples << " poses.\n";
+  }
+  return ExitStatus::ok;
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,40 @@
+#pragma once
+/// What every run function gets: the robot, the options common to all subcommands
+/// (interface.md "Subcommands"), the output streams and the output directory.
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+#include "hexaglide/robot.hpp"
+#include "output_files.hpp"
+
+namespace hexaglide::app {
+
+/// Options for every subcommand (interface.md "Subcommands": `--robot`, `-o`, `--json`,
+/// `--width`, `--height`, `--no-images`).
+struct CommonOptions {
+  std::filesystem::path robot_file;  ///< empty: the thesis' robot
+  std::filesystem::path output_dir = "hexaglide_output";
+  bool json = false;                 ///< one JSON object on stdout instead of the report
+  int width = 1024;                  ///< image size in pixels
+  int height = 768;
+  bool no_images = false;            ///< compute and report, render nothing
+};
+
+/// The environment of one run: built once by the CLI (or the menu) and handed to run_x().
+struct Context {
+  Context(Robot robot_, CommonOptions common_, std::ostream& out_, std::ostream& err_)
+      : robot(std::move(robot_)),
+        common(std::move(common_)),
+        out(out_),
+        err(err_),
+        output(common.output_dir, common.json ? nullptr : &out_) {}
+
+  const Robot robot;
+  const CommonOptions common;
+  std::ostream& out;   ///< the report, or the JSON object with --json
+  std::ostream& err;   ///< errors, warnings
+  OutputDir output;    ///< every file goes through here (atomic, announced, listed)
+};
+
+}  // namespace hexaglide::app

@@ -1,0 +1,36 @@
+#include "exit_status.hpp"
+
+#include <new>
+#include <ostream>
+
+#include "values.hpp"
+
+namespace hexaglide::app {
+
+ExitStatus status_of_current_exception(std::ostream& err) {
+  try {
+    throw;
+  } catch (const ValueError& e) {
+    // A value that reached a run function without a flag name in front (should not happen:
+    // the CLI and the menu name it), still bad input.
+    err << "error: " << e.what() << '\n';
+    return ExitStatus::bad_input;
+  } catch (const InputError& e) {
+    err << "error: " << e.what() << '\n';
+    return ExitStatus::bad_input;
+  } catch (const OutputError& e) {
+    err << "error: " << e.what() << '\n';
+    return ExitStatus::write_failed;
+  } catch (const std::bad_alloc&) {
+    err << "error: out of memory\n";
+    return ExitStatus::internal;
+  } catch (const std::exception& e) {
+    err << "internal error: " << e.what() << '\n';
+    return ExitStatus::internal;
+  } catch (...) {
+    err << "internal error: unknown exception\n";
+    return ExitStatus::internal;
+  }
+}
+
+}  // namespace hexaglide::app

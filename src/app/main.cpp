@@ -1,0 +1,10 @@
+// hexaglide: wires the standard streams and the terminal test to the CLI (style.md: main only wires).
+#include <unistd.h>
+
+#include <iostream>
+
+#include "cli.hpp"
+
+int main(int argc, char** argv) {
+  return hexaglide::app::run_cli(argc, argv, std::cin, std::cout, std::cerr, ::isatty(STDIN_FILENO) == 1);
+}

@@ -1,0 +1,119 @@
+#include "menu.hpp"
+
+#include <ostream>
+#include <string>
+
+#include "command_fk.hpp"
+#include "command_jacobian.hpp"
+#include "commands_not_built.hpp"
+#include "values.hpp"
+
+namespace hexaglide::app {
+
+const std::string_view kMenuText =
+    "INDEX\n"
+    "1.Draw Hexaglide using inverse kinematics\n"
+    "2.Forward Kinematics: calculate the platform position knowing the position of the actuators\n"
+    "3.Video Hexaglide\n"
+    "4.Jacobian Kinematic Matrix\n"
+    "5.Workspace for a fixed orientation\n"
+    "6.Forward Dynamics: calculate the movement of the platform knowing the forces of the actuators\n"
+    "7.Forward Dynamics: path of a point of the platform\n"
+    "8.Inverse Dynamics: calculate forces of the actuators knowing the movement of the platform\n"
+    "0.Exit\n";
+
+Pose ask_pose(Prompter& prompter) {
+  // Every default stands in brackets at the end of its prompt; a vector default is written as
+  // it would be typed, so the displacement prompt ends "[[0, 0, 400]]: ".
+  const Vector3 displacement =
+      prompter.ask("Enter the platform displacement in mm as follows [dispx, dispy, dispz]", "[0, 0, 400]",
+                   [](std::string_view text) { return parse_vector3(text); });
+  Pose q;
+  q.head<3>() = displacement;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    q[3 + i] = prompter.ask("Enter the platform " + std::string(axes[i]) + " rotation in radians", "0",
+                            [](std::string_view text) { return parse_scalar(text); });
+  return q;
+}
+
+namespace {
+
+/// Runs menu entry `choice` (1..8) and returns its status; exceptions propagate to the guard.
+ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
+  switch (choice) {
+    case 1: return run_draw(DrawOptions{}, ctx);  // once built: ask_pose first
+    case 2: {
+      FkCommandOptions options;
+      options.actuators = prompter.ask(
+          "Enter the actuator positions in mm as follows [zb1, zb2, zb3, zb4, zb5, zb6]",
+          "[1410, 1540.9, 1510.3, 1019.1, 931, 1297.9]", [](std::string_view text) { return parse_vector6(text); });
+      return run_fk(options, ctx);
+    }
+    case 3: return run_video(VideoOptions{}, ctx);
+    case 4: {
+      JacobianOptions options;
+      options.pose = ask_pose(prompter);
+      return run_jacobian(options, ctx);
+    }
+    case 5: return run_workspace(WorkspaceOptions{}, ctx);
+    case 6: return run_fd(FdOptions{}, ctx);
+    case 7: return run_path(PathOptions{}, ctx);
+    case 8: return run_id(IdOptions{}, ctx);
+  }
+  return ExitStatus::internal;
+}
+
+std::string_view trimmed(std::string_view s) {
+  const std::size_t first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+}  // namespace
+
+ExitStatus run_menu(Context& ctx, Prompter& prompter) {
+  ExitStatus met = ExitStatus::ok;
+  // interface.md: leaving is status 0; piped, the highest status met.
+  auto leave = [&] { return prompter.interactive() ? ExitStatus::ok : met; };
+  for (;;) {
+    ctx.out << kMenuText;
+    int choice = -1;
+    while (choice < 0) {
+      bool too_long = false;
+      const std::optional<std::string> line = prompter.read_line(kMenuPrompt, &too_long);
+      if (!line) return leave();
+      const std::string_view answer = trimmed(*line);
+      if (answer.empty()) continue;  // an empty line at the menu asks again
+      if (answer == "0" || answer == "q" || answer == "exit") return leave();
+      if (!too_long && answer.size() == 1 && answer[0] >= '1' && answer[0] <= '8') {
+        choice = answer[0] - '0';
+        break;
+      }
+      const std::string message = "unknown option '" + std::string(answer.substr(0, 40)) +
+                                  (answer.size() > 40 ? "...'" : "'") + ": choose 1 to 8, or 0, q or exit to leave";
+      if (!prompter.interactive()) {
+        ctx.err << "error: " << message << '\n';
+        return ExitStatus::bad_input;
+      }
+      ctx.err << message << '\n';
+    }
+    bool end_of_input = false;
+    const ExitStatus status = run_guarded(ctx.err, [&] {
+      try {
+        return run_entry(choice, ctx, prompter);
+      } catch (const EndOfInput&) {
+        end_of_input = true;
+        throw;
+      }
+    });
+    met = worst(met, status);
+    if (end_of_input) return status;
+    // At a terminal the user sees the message and chooses again; piped, only a result without
+    // a solution lets the transcript go on (interface.md "Exit status").
+    if (!prompter.interactive() && static_cast<int>(status) > static_cast<int>(ExitStatus::no_solution)) return status;
+    ctx.out << '\n';
+  }
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,27 @@
+#pragma once
+/// The interactive menu of the thesis' MainHexaglide (interface.md "The menu").
+#include <string_view>
+
+#include "context.hpp"
+#include "exit_status.hpp"
+#include "hexaglide/pose.hpp"
+#include "prompt.hpp"
+
+namespace hexaglide::app {
+
+/// The menu's text, exactly as interface.md pins it, ending with the line before the prompt.
+extern const std::string_view kMenuText;
+/// The prompt after the menu.
+inline constexpr std::string_view kMenuPrompt = "Choose an option: ";
+
+/// Asks the pose prompts (interface.md: displacement, then the x, y, z rotations).
+Pose ask_pose(Prompter& prompter);
+
+/// Shows the menu, runs the chosen options (each through the same run_x as its subcommand),
+/// and shows the menu again, until `0`, `q`, `exit` or the end of input. Returns 0 at a
+/// terminal; piped, the highest status met (a status-1 result goes on; bad input or an
+/// unwritable output stops the run with its status). End of input inside an option stops
+/// with status 2 in both cases.
+ExitStatus run_menu(Context& ctx, Prompter& prompter);
+
+}  // namespace hexaglide::app

@@ -1,0 +1,60 @@
+#pragma once
+/// Reading the menu's answers (interface.md "The menu"): one line per prompt, the default
+/// shown at the end in brackets and taken for an empty line, each line echoed when piped.
+#include <cstddef>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "exit_status.hpp"
+#include "values.hpp"
+
+namespace hexaglide::app {
+
+class Prompter {
+ public:
+  /// Longest answer read (characters); a longer line is a bad value, and its rest is skipped.
+  static constexpr std::size_t kMaxLine = 64 * 1024;
+
+  /// `interactive`: standard input is a terminal. When it is not, every line read is echoed
+  /// after its prompt so that a transcript reads like a session.
+  Prompter(std::istream& in, std::ostream& out, std::ostream& err, bool interactive);
+
+  bool interactive() const { return interactive_; }
+
+  /// Prints `prompt` and reads one line (without its end of line), or nothing at end of input.
+  /// A line longer than kMaxLine is returned cut there, with `too_long` set.
+  std::optional<std::string> read_line(std::string_view prompt, bool* too_long = nullptr);
+
+  /// Asks "`question` [`default_text`]: " until `parse` (text -> T, throwing ValueError)
+  /// accepts the answer; an empty answer is `default_text`. At a terminal a bad value is
+  /// reported and the question asked again; when piped it throws InputError (status 2). End
+  /// of input throws EndOfInput.
+  template <class Parse>
+  auto ask(std::string_view question, std::string_view default_text, Parse&& parse) -> decltype(parse(std::string_view{})) {
+    const std::string prompt = std::string(question) + " [" + std::string(default_text) + "]: ";
+    for (;;) {
+      const std::string line = read_answer(prompt, question);
+      try {
+        return parse(is_blank(line) ? default_text : std::string_view(line));
+      } catch (const ValueError& e) {
+        bad_value(e.what());
+      }
+    }
+  }
+
+ private:
+  /// A line for `ask`: throws EndOfInput at the end of input; a too long line is a bad value.
+  std::string read_answer(const std::string& prompt, std::string_view question);
+  /// Reports a bad value: at a terminal on `err` (the caller asks again), else throws InputError.
+  void bad_value(const std::string& message);
+  static bool is_blank(std::string_view s);
+
+  std::istream& in_;
+  std::ostream& out_;
+  std::ostream& err_;
+  bool interactive_;
+};
+
+}  // namespace hexaglide::app

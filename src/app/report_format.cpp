@@ -1,0 +1,85 @@
+#include "report_format.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace hexaglide::app {
+
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  const int n = std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  if (n >= 0 && static_cast<std::size_t>(n) < sizeof buffer) return buffer;
+  // Only astronomically large values get here; %g keeps them short.
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+std::string format_error(double value) {
+  if (value == 0.0) return "0";
+  if (!std::isfinite(value) || std::abs(value) >= 1e-3) return fixed(value, 4);
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2e", value);
+  return buffer;
+}
+
+std::string format_vector(std::span<const double> values, int decimals) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) (s += i == 0 ? "" : ", ") += fixed(values[i], decimals);
+  return s + "]";
+}
+
+std::string format_vector(const Vector3& v, int decimals) { return format_vector(std::span(v.data(), 3), decimals); }
+
+std::string format_vector(const Vector6& v, int decimals) { return format_vector(std::span(v.data(), 6), decimals); }
+
+std::string format_matrix(const Matrix6& m) {
+  std::vector<std::string> cells;
+  std::size_t width = 10;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      // A value that rounds to -0.0000 prints as 0.0000, as MATLAB does.
+      const double v = std::abs(m(i, j)) < 5e-5 ? 0.0 : m(i, j);
+      cells.push_back(fixed(v, 4));
+      width = std::max(width, cells.back().size() + 1);
+    }
+  std::string s;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      const std::string& c = cells[static_cast<std::size_t>(i * 6 + j)];
+      s.append(width - c.size(), ' ');
+      s += c;
+    }
+    s += '\n';
+  }
+  return s;
+}
+
+std::string describe_faults(const IkResult& ik) {
+  // Legs with the same fault are named together: "legs 1, 2, 6: ...; leg 4: ...".
+  std::string s;
+  for (LegFault fault : {LegFault::no_intersection, LegFault::below_rail, LegFault::above_rail}) {
+    std::string legs;
+    int count = 0;
+    for (int i = 0; i < kLegs; ++i) {
+      if (ik.faults[i] != fault) continue;
+      (legs += count++ == 0 ? "" : ", ") += std::to_string(i + 1);
+    }
+    if (count == 0) continue;
+    (s += s.empty() ? "" : "; ") += (count == 1 ? "leg " : "legs ") + legs + ": " + std::string(describe(fault));
+  }
+  return s;
+}
+
+std::string describe_pose(const Pose& q) { return "[x, y, z, rx, ry, rz] = " + format_vector(q, 4) + " (mm, rad)"; }
+
+nlohmann::json to_json(const Vector6& v) { return nlohmann::json(std::vector<double>(v.data(), v.data() + 6)); }
+
+nlohmann::json to_json(const Matrix6& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 6; ++i) rows.push_back(to_json(Vector6(m.row(i).transpose())));
+  return rows;
+}
+
+}  // namespace hexaglide::app

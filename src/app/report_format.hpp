@@ -1,0 +1,39 @@
+#pragma once
+/// Text formatting of the reports (numbers, vectors, the `Jac` matrix) and JSON helpers.
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/types.hpp"
+
+namespace hexaglide::app {
+
+/// `value` with `decimals` digits after the point ("%.*f").
+std::string fixed(double value, int decimals);
+
+/// An error or residual in mm that stays readable from 652.05 down to 3e-10: four decimals
+/// at 0.001 and above ("652.0500"), three significant digits below ("3.02e-10"), "0" for 0.
+std::string format_error(double value);
+
+/// "[a, b, c]" with `decimals` decimals.
+std::string format_vector(std::span<const double> values, int decimals);
+std::string format_vector(const Vector3& v, int decimals);
+std::string format_vector(const Vector6& v, int decimals);
+
+/// A matrix as MATLAB prints it: 4 decimals, right-aligned columns of a common width of at
+/// least 10 characters, one row a line (geometry.md "Check values").
+std::string format_matrix(const Matrix6& m);
+
+/// The faulty legs of an IK result and why, e.g. "leg 4: slider above its rail; leg 5: ...".
+std::string describe_faults(const IkResult& ik);
+
+/// "[x, y, z, rx, ry, rz] = [...] (mm, rad)" with 4 decimals, for reports.
+std::string describe_pose(const Pose& q);
+
+/// JSON arrays of a vector and of a matrix (row by row).
+nlohmann::json to_json(const Vector6& v);
+nlohmann::json to_json(const Matrix6& m);
+
+}  // namespace hexaglide::app

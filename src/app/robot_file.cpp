@@ -1,0 +1,108 @@
+#include "robot_file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "exit_status.hpp"
+
+namespace hexaglide::app {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxRobotFileSize = std::size_t{1} << 20;
+
+/// Reads the number at `key` into `target`, or throws naming the dotted key.
+void read_number(const json& value, const std::string& key, std::string_view source, double& target) {
+  // JSON booleans are not numbers in nlohmann::json, so `true` fails here as it should.
+  if (!value.is_number())
+    throw InputError(std::string(source) + ": " + key + ": expected a number, got " + value.type_name());
+  target = value.get<double>();
+}
+
+using Fields = std::map<std::string, std::function<void(const json&)>, std::less<>>;
+
+/// Applies `fields` to the members of `object`, rejecting a non-object and unknown keys.
+void read_object(const json& object, const std::string& prefix, std::string_view source, const Fields& fields) {
+  const std::string where = prefix.empty() ? "the top level" : prefix;
+  if (!object.is_object())
+    throw InputError(std::string(source) + ": " + where + ": expected an object, got " + object.type_name());
+  for (const auto& [key, value] : object.items()) {
+    const auto field = fields.find(key);
+    if (field == fields.end()) {
+      std::string known;
+      for (const auto& [name, unused] : fields) known += (known.empty() ? "" : ", ") + name;
+      throw InputError(std::string(source) + ": unknown key '" + prefix + (prefix.empty() ? "" : ".") + key +
+                       "' (known keys" + (prefix.empty() ? "" : " of " + prefix) + ": " + known + ")");
+    }
+    field->second(value);
+  }
+}
+
+}  // namespace
+
+RobotParameters parse_robot_parameters(std::string_view json_text, std::string_view source) {
+  json root;
+  try {
+    root = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& e) {
+    // e.what() reads "[json.exception.parse_error.101] parse error at line 2, column 5: ...".
+    std::string message = e.what();
+    const std::size_t at = message.find("] ");
+    if (at != std::string::npos) message.erase(0, at + 2);
+    throw InputError(std::string(source) + ": not valid JSON: " + message);
+  }
+  RobotParameters p;
+  PlatformParameters& pl = p.platform;
+  auto number = [source](const char* key, double& target) {
+    return [source, key, &target](const json& v) { read_number(v, key, source, target); };
+  };
+  const Fields platform_fields{
+      {"circumradius", number("platform.circumradius", pl.circumradius)},
+      {"short_bar_position", number("platform.short_bar_position", pl.short_bar_position)},
+      {"short_bar_length", number("platform.short_bar_length", pl.short_bar_length)},
+      {"mass", number("platform.mass", pl.mass)},
+  };
+  const Fields fields{
+      {"base_radius", number("base_radius", p.base_radius)},
+      {"rail_offset", number("rail_offset", p.rail_offset)},
+      {"rail_bottom", number("rail_bottom", p.rail_bottom)},
+      {"rail_length", number("rail_length", p.rail_length)},
+      {"bar_length", number("bar_length", p.bar_length)},
+      {"gravity", number("gravity", p.gravity)},
+      {"platform", [&](const json& v) { read_object(v, "platform", source, platform_fields); }},
+  };
+  read_object(root, "", source, fields);
+  if (const auto error = find_parameter_error(p))
+    throw InputError(std::string(source) + ": " + error->key + ": " + error->message);
+  return p;
+}
+
+RobotParameters load_robot_parameters(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError("cannot read robot file '" + file.string() + "': it is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read robot file '" + file.string() + "': " + std::strerror(errno));
+  // A parameter file is a few hundred bytes; the cap keeps /dev/zero or a wrong file from
+  // filling the memory.
+  std::string text(kMaxRobotFileSize + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw InputError("cannot read robot file '" + file.string() + "': read error");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxRobotFileSize)
+    throw InputError("robot file '" + file.string() + "' is larger than 1 MiB: not a parameter file");
+  return parse_robot_parameters(text, file.string());
+}
+
+Robot load_robot(const std::filesystem::path& file) {
+  if (file.empty()) return Robot();
+  return Robot(load_robot_parameters(file));
+}
+
+}  // namespace hexaglide::app

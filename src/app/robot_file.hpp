@@ -1,0 +1,22 @@
+#pragma once
+/// Robot parameters from a JSON file (interface.md "Robot parameters (`--robot FILE`)").
+#include <filesystem>
+#include <string_view>
+
+#include "hexaglide/robot.hpp"
+
+namespace hexaglide::app {
+
+/// Parameters from JSON text: every key optional (default: the thesis' value); an unknown key,
+/// a value that is not a number (an integer is fine) or a value that makes no robot
+/// (find_parameter_error) throws InputError naming `source` and the key. Text that is not JSON
+/// throws InputError with the parse error's line and column.
+RobotParameters parse_robot_parameters(std::string_view json_text, std::string_view source);
+
+/// The same from a file; a missing or unreadable file is an InputError too.
+RobotParameters load_robot_parameters(const std::filesystem::path& file);
+
+/// The robot of `--robot FILE`, or the thesis' robot when `file` is empty.
+Robot load_robot(const std::filesystem::path& file);
+
+}  // namespace hexaglide::app
