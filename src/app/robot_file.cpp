@@ -50,8 +50,9 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
   json root;
   try {
     root = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    // e.what() reads "[json.exception.parse_error.101] parse error at line 2, column 5: ...".
+  } catch (const json::exception& e) {
+    // A parse_error reads "[json.exception.parse_error.101] parse error at line 2, column 5: ...";
+    // a number too large for a double ("1e400") is an out_of_range error while parsing.
     std::string message = e.what();
     const std::size_t at = message.find("] ");
     if (at != std::string::npos) message.erase(0, at + 2);

@@ -1,0 +1,14 @@
+# End-to-end tests: run the built `hexaglide` with transcripts piped in and flags given, and
+# check what it prints, the files it writes and its exit status (interface.md).
+if(TARGET hexaglide)
+  find_package(nlohmann_json 3 REQUIRED)
+  file(GLOB HEXAGLIDE_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp)
+  add_executable(app_e2e_tests ${HEXAGLIDE_E2E_TESTS})
+  target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(app_e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
+  target_compile_definitions(app_e2e_tests PRIVATE
+    HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
+    HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  add_dependencies(app_e2e_tests hexaglide)
+  gtest_discover_tests(app_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+endif()

@@ -1,0 +1,187 @@
+// The subcommands fk and jacobian, their JSON, the common flags and the exit statuses.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "run.hpp"
+
+namespace hexaglide::app::testing {
+namespace {
+
+using nlohmann::json;
+
+std::set<std::string> keys(const json& j) {
+  std::set<std::string> k;
+  for (const auto& [key, value] : j.items()) k.insert(key);
+  return k;
+}
+
+const char* kThesisActuators = "--actuators '[1410 1540.9 1510.3 1019.1 931 1297.9]'";
+
+TEST(JacobianE2e, JsonHasTheSpecsKeysAndTheThesisNumbers) {
+  TempDir dir;
+  const Outcome r = run(dir, "jacobian --json --pose 200,100,400,pi/6,0,0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(keys(j), (std::set<std::string>{"pose", "jacobian", "det_phi_q", "condition_number", "files"}));
+  ASSERT_EQ(j["jacobian"].size(), 6u);
+  ASSERT_EQ(j["jacobian"][0].size(), 6u);
+  EXPECT_NEAR(j["jacobian"][0][3].get<double>(), 90.5164, 5e-5);
+  EXPECT_NEAR(j["jacobian"][3][5].get<double>(), -303.8644, 5e-5);
+  EXPECT_NEAR(j["jacobian"][4][4].get<double>(), -325.7180, 5e-5);
+  EXPECT_EQ(j["jacobian"][2][2].get<double>(), -1.0);
+  EXPECT_NEAR(j["pose"][3].get<double>(), 0.5235987755982988, 1e-15);
+  EXPECT_GT(j["condition_number"].get<double>(), 1.0);
+  EXPECT_TRUE(j["files"].empty());
+}
+
+TEST(JacobianE2e, PoseWithCommasOrInBracketsIsTheSame) {
+  TempDir dir;
+  const Outcome commas = run(dir, "jacobian --pose 200,100,400,pi/6,0,0");
+  const Outcome brackets = run(dir, "jacobian --pose '[200 100 400 pi/6 0 0]'");
+  const Outcome equals = run(dir, "jacobian --pose=200,100,400,pi/6,0,0");
+  EXPECT_EQ(commas.status, 0);
+  EXPECT_EQ(commas.out, brackets.out);
+  EXPECT_EQ(commas.out, equals.out);
+  EXPECT_NE(commas.out.find("-303.8644"), std::string::npos);
+}
+
+TEST(JacobianE2e, UnreachablePoseIsOneWithNoJson) {
+  TempDir dir;
+  const Outcome r = run(dir, "jacobian --json --pose 0,0,1500,0,0,0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("Pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail"), std::string::npos);
+}
+
+TEST(FkE2e, JsonOfTheThesisExample) {
+  TempDir dir;
+  const Outcome r = run(dir, std::string("fk --json --no-images ") + kThesisActuators);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(keys(j), (std::set<std::string>{"pose", "actuators", "iterations", "errors", "converged", "files"}));
+  EXPECT_EQ(j["iterations"], 5);
+  ASSERT_EQ(j["errors"].size(), 6u);
+  EXPECT_NEAR(j["errors"][0].get<double>(), 652.05, 5e-3);
+  EXPECT_LE(j["errors"][5].get<double>(), 1e-9);
+  EXPECT_EQ(j["converged"], true);
+  EXPECT_EQ(j["actuators"][1].get<double>(), 1540.9);
+  EXPECT_NEAR(j["pose"][2].get<double>(), 599.9865, 1e-4);
+}
+
+TEST(FkE2e, SeedMethodNeedsMoreSteps) {
+  TempDir dir;
+  const Outcome r = run(dir, std::string("fk --json --no-images --method seed --tolerance 1e-6 ") + kThesisActuators);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // geometry.md: the thesis' damped method divides the error by 3 a step, 19 steps to 1e-6 mm.
+  EXPECT_EQ(json::parse(r.out)["iterations"], 19);
+}
+
+TEST(FkE2e, NotConvergedIsOneAndSaysWhy) {
+  TempDir dir;
+  const Outcome r = run(dir, std::string("fk --json --no-images --max-iterations 2 ") + kThesisActuators);
+  EXPECT_EQ(r.status, 1);
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["converged"], false);
+  EXPECT_EQ(j["errors"].size(), 3u);
+  EXPECT_NE(r.err.find("did not converge within the iteration limit"), std::string::npos) << r.err;
+}
+
+TEST(FkE2e, HeightsOffTheRailsWarnButSolve) {
+  TempDir dir;
+  const Outcome r = run(dir, "fk --no-images --actuators 1900,1157.646,1157.646,1157.646,1157.646,1157.646");
+  EXPECT_NE(r.err.find("warning: actuator 1 at 1900.0000 mm is outside its rail"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("iteration 0: error = "), std::string::npos);
+}
+
+TEST(FkE2e, BadSolverFlagsAreTwo) {
+  TempDir dir;
+  struct Case {
+    std::string flags;
+    std::string message;
+  };
+  for (const Case& c : {Case{"--tolerance -1", "--tolerance: must be positive, got -1"},
+                        Case{"--tolerance nan", "--tolerance: "},
+                        Case{"--max-iterations 0", "--max-iterations: must be from 1 to 100000, got 0"},
+                        Case{"--max-iterations 1e9", "--max-iterations: must be from 1 to 100000"},
+                        Case{"--max-iterations 2.5", "--max-iterations: must be a whole number, got 2.5"},
+                        Case{"--method fast", "--method"},
+                        Case{"--initial-pose 5000,0,400,0,0,0", "the initial pose"}}) {
+    const Outcome r = run(dir, "fk --no-images " + c.flags + " " + kThesisActuators);
+    EXPECT_EQ(r.status, 2) << c.flags;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.flags << " -> " << r.err;
+  }
+  EXPECT_EQ(run(dir, "fk").status, 2);
+  EXPECT_EQ(run(dir, "fk --actuators 1,2,3").status, 2);
+  EXPECT_EQ(run(dir, "fk --actuators 1,2,3,4,5,6 --actuators-file x.csv").status, 2);
+}
+
+TEST(CommonFlagsE2e, BadFlagsAndSubcommandsAreTwo) {
+  TempDir dir;
+  for (const char* args : {"bogus", "jacobian --bogus", "--width 0 jacobian", "jacobian --height 100000",
+                           "jacobian --width abc", "jacobian --pose 1,2", "jacobian --pose"}) {
+    const Outcome r = run(dir, args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+  }
+}
+
+TEST(CommonFlagsE2e, HelpAndVersionAreZero) {
+  TempDir dir;
+  const Outcome help = run(dir, "--help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("jacobian"), std::string::npos);
+  EXPECT_EQ(run(dir, "fk --help").status, 0);
+  const Outcome version = run(dir, "--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_NE(version.out.find("0."), std::string::npos);
+}
+
+TEST(CommonFlagsE2e, RobotFileErrorsNameFileAndKey) {
+  TempDir dir;
+  dir.write("unknown.json", R"({"rail_length": 1500, "colour": "red"})");
+  dir.write("typed.json", R"({"bar_length": "long"})");
+  dir.write("broken.json", "{\"bar_length\": 1000,\n}");
+  dir.write("good.json", R"({"rail_length": 2000})");
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {Case{"--robot unknown.json", "unknown.json: unknown key 'colour'"},
+                        Case{"--robot typed.json", "error: typed.json: bar_length: expected a number, got string"},
+                        Case{"--robot broken.json", "broken.json: not valid JSON: parse error at line 2, column 1"},
+                        Case{"--robot missing.json", "cannot read robot file 'missing.json': No such file"}}) {
+    const Outcome r = run(dir, "jacobian " + c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << " -> " << r.err;
+  }
+  // A longer rail reaches the pose that is above the default rails.
+  EXPECT_EQ(run(dir, "jacobian --pose 0,0,1500,0,0,0").status, 1);
+  EXPECT_EQ(run(dir, "jacobian --robot good.json --pose 0,0,1500,0,0,0").status, 0);
+  EXPECT_EQ(run(dir, "--robot good.json jacobian --pose 0,0,1500,0,0,0").status, 0);
+}
+
+TEST(NotBuiltE2e, SubcommandsSaySoWithStatusOne) {
+  TempDir dir;
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : {Case{"draw", "Option 1 (draw) is not built yet.\n"},
+                        Case{"video --frames 10", "Option 3 (video) is not built yet.\n"},
+                        Case{"workspace --step 20", "Option 5 (workspace) is not built yet.\n"},
+                        Case{"fd --forces '[-4.905 -4.905 -4.905 -4.905 -4.905 -4.905]'", "Option 6 (fd) is not built yet.\n"},
+                        Case{"path --forces-file f.csv --point 0,0,10", "Option 7 (path) is not built yet.\n"},
+                        Case{"id", "Option 8 (id) is not built yet.\n"}}) {
+    const Outcome r = run(dir, c.args);
+    EXPECT_EQ(r.status, 1) << c.args;
+    EXPECT_EQ(r.err, c.message) << c.args;
+  }
+  // Their flags are checked already.
+  EXPECT_EQ(run(dir, "workspace --step -1").status, 2);
+  EXPECT_EQ(run(dir, "fd").status, 2);
+  EXPECT_EQ(run(dir, "fd --forces '[sin(t) 0 0 0 0]'").status, 2);
+  EXPECT_EQ(run(dir, "video --frames 0").status, 2);
+}
+
+}  // namespace
+}  // namespace hexaglide::app::testing

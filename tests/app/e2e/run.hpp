@@ -1,0 +1,39 @@
+#pragma once
+// Runs the hexaglide binary as a user or a script would: input piped from a file (so stdin is
+// not a terminal), stdout and stderr captured separately, the exit status returned.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "temp_dir.hpp"
+
+namespace hexaglide::app::testing {
+
+struct Outcome {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `hexaglide ARGS < input` in `dir` (ARGS are shell words, quote them as in a shell).
+inline Outcome run(const TempDir& dir, const std::string& args, const std::string& input = "") {
+  dir.write(".stdin", input);
+  const std::string command = "cd '" + dir.path().string() + "' && '" HEXAGLIDE_BINARY "' " + args +
+                              " < .stdin > .stdout 2> .stderr";
+  const int raw = std::system(command.c_str());
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_file(dir / ".stdout");
+  r.err = read_file(dir / ".stderr");
+  return r;
+}
+
+/// How often `needle` occurs in `haystack`.
+inline int count(const std::string& haystack, const std::string& needle) {
+  int n = 0;
+  for (std::size_t at = haystack.find(needle); at != std::string::npos; at = haystack.find(needle, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace hexaglide::app::testing

@@ -1,0 +1,94 @@
+// Robot parameter files (interface.md "Robot parameters"): defaults, and every way to be wrong.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "exit_status.hpp"
+#include "robot_file.hpp"
+
+namespace hexaglide::app {
+namespace {
+
+/// The message of the InputError that parsing `json` throws, or "" when it does not throw.
+std::string error_of(const std::string& json) {
+  try {
+    parse_robot_parameters(json, "robot.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobotFile, EmptyObjectIsTheThesisRobot) {
+  const RobotParameters p = parse_robot_parameters("{}", "robot.json");
+  const RobotParameters d;
+  EXPECT_EQ(p.base_radius, d.base_radius);
+  EXPECT_EQ(p.rail_length, 1500.0);
+  EXPECT_EQ(p.platform.circumradius, d.platform.circumradius);
+  EXPECT_EQ(p.gravity, 9.81);
+}
+
+TEST(RobotFile, MissingKeysKeepTheirDefaults) {
+  const RobotParameters p = load_robot_parameters(HEXAGLIDE_TEST_DATA_DIR "/robot_custom.json");
+  EXPECT_EQ(p.base_radius, 1000.0);  // an integer is fine as a number
+  EXPECT_EQ(p.rail_length, 1600.0);
+  EXPECT_EQ(p.platform.mass, 5.0);
+  EXPECT_EQ(p.gravity, 9.0);
+  EXPECT_EQ(p.rail_offset, 354.7);
+  EXPECT_EQ(p.platform.short_bar_length, 42.33);
+}
+
+TEST(RobotFile, TheSpecsExampleIsTheDefaultRobot) {
+  const Robot robot = load_robot(HEXAGLIDE_TEST_DATA_DIR "/robot_thesis.json");
+  EXPECT_NEAR(robot.joint_radius(), Robot().joint_radius(), 1e-6);
+}
+
+TEST(RobotFile, UnknownKeysAreNamed) {
+  EXPECT_NE(error_of(R"({"bar_lenght": 1000})").find("unknown key 'bar_lenght'"), std::string::npos);
+  EXPECT_NE(error_of(R"({"platform": {"weight": 3}})").find("unknown key 'platform.weight'"), std::string::npos);
+}
+
+TEST(RobotFile, WrongTypesAreNamed) {
+  EXPECT_EQ(error_of(R"({"bar_length": "1000"})"), "robot.json: bar_length: expected a number, got string");
+  EXPECT_EQ(error_of(R"({"gravity": true})"), "robot.json: gravity: expected a number, got boolean");
+  EXPECT_EQ(error_of(R"({"gravity": null})"), "robot.json: gravity: expected a number, got null");
+  EXPECT_EQ(error_of(R"({"base_radius": [959]})"), "robot.json: base_radius: expected a number, got array");
+  EXPECT_EQ(error_of(R"({"platform": {"mass": {}}})"), "robot.json: platform.mass: expected a number, got object");
+  EXPECT_EQ(error_of(R"({"platform": 3})"), "robot.json: platform: expected an object, got number");
+  EXPECT_EQ(error_of("[1, 2]"), "robot.json: the top level: expected an object, got array");
+}
+
+TEST(RobotFile, ValuesThatMakeNoRobotAreNamed) {
+  EXPECT_EQ(error_of(R"({"bar_length": -1})"), "robot.json: bar_length: must be positive");
+  EXPECT_EQ(error_of(R"({"platform": {"mass": 0}})"), "robot.json: platform.mass: must be positive");
+  EXPECT_NE(error_of(R"({"platform": {"circumradius": 900}})").find("platform.circumradius: the platform is wider"),
+            std::string::npos);
+  // nlohmann refuses the number while parsing, before any key is looked at; the value is named.
+  EXPECT_NE(error_of(R"({"bar_length": 1e400})").find("robot.json: not valid JSON: number overflow parsing '1e400'"),
+            std::string::npos);
+}
+
+TEST(RobotFile, TextThatIsNotJsonGivesThePosition) {
+  const std::string e = error_of("{\n  \"bar_length\": 10x0\n}");
+  EXPECT_NE(e.find("robot.json: not valid JSON"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("column"), std::string::npos) << e;
+  EXPECT_NE(error_of("").find("not valid JSON"), std::string::npos);
+}
+
+TEST(RobotFile, MissingFileOrDirectoryIsBadInput) {
+  try {
+    load_robot_parameters("/nonexistent/robot.json");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'/nonexistent/robot.json': No such file"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_robot_parameters(HEXAGLIDE_TEST_DATA_DIR), InputError);
+}
+
+TEST(RobotFile, EmptyPathIsTheThesisRobot) {
+  EXPECT_EQ(load_robot("").parameters().bar_length, 1000.0);
+}
+
+}  // namespace
+}  // namespace hexaglide::app
