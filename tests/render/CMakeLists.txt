@@ -1,1 +1,12 @@
-# tests of src/render: see the files beside this one
+# Tests of the renderer, on the pictures themselves; plus two dev programs:
+# render_demo (writes the pictures to look at) and render_bench (the video pipeline's speed).
+find_package(PNG REQUIRED)
+add_executable(render_tests render_test.cpp)
+target_link_libraries(render_tests PRIVATE hexaglide::render GTest::gtest_main PNG::PNG hexaglide_warnings)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(render_demo render_demo.cpp)
+target_link_libraries(render_demo PRIVATE hexaglide::render hexaglide_warnings)
+
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE hexaglide::render hexaglide_warnings)

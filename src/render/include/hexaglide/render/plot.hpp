@@ -1,0 +1,55 @@
+#pragma once
+/// 2-D line plots (e.g. the forward-kinematics error against iteration, log scale).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hexaglide/render/image.hpp"
+
+namespace hexaglide::render {
+
+/// One curve: points (x[k], y[k]) joined by straight lines, each marked with a dot.
+struct Series {
+  std::string name;          ///< shown in the legend (no legend entry when empty)
+  std::vector<double> x;     ///< same length as y
+  std::vector<double> y;
+  std::optional<Rgb> colour; ///< default: the k-th colour of plot_colours()
+  bool markers = true;       ///< a dot on every data point
+};
+
+struct Plot {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  /// Logarithmic y axis (decades). Points with y <= 0 or not finite are left out (the curve
+  /// has a gap there), as are non-finite points on a linear axis.
+  bool log_y = false;
+  std::vector<Series> series;
+};
+
+/// The colours given to series 0, 1, ... in turn.
+const std::vector<Rgb>& plot_colours();
+
+/// The axes of a plot drawn at a size: data ranges, ticks and the data -> pixel mapping.
+struct PlotFrame {
+  int width = 0, height = 0;           ///< picture size, pixels
+  double left = 0, top = 0, right = 0, bottom = 0;  ///< the plot box, pixels from top-left
+  double x_min = 0, x_max = 1;         ///< data range on x
+  double y_min = 0, y_max = 1;         ///< data range on y (log10 of y when log_y)
+  bool log_y = false;
+  std::vector<double> x_ticks;         ///< data values of the x tick marks
+  std::vector<double> y_ticks;         ///< tick values (log10 of y when log_y: integers)
+  std::vector<double> y_minor_ticks;   ///< log_y only: log10 of 2..9 times each decade
+
+  /// The picture point (pixels, from the top-left corner) of data point (x, y) (y > 0 when
+  /// log_y).
+  Eigen::Vector2d to_pixel(double x, double y) const;
+};
+
+/// The frame of `plot` drawn at width x height. Throws std::invalid_argument when a series'
+/// x and y differ in length.
+PlotFrame make_plot_frame(const Plot& plot, int width, int height);
+
+}  // namespace hexaglide::render

@@ -1,0 +1,61 @@
+#pragma once
+/// The off-screen renderer: one OpenGL 4.5 core context (OSMesa, llvmpipe) and its buffers.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/pose.hpp"
+#include "hexaglide/render/image.hpp"
+#include "hexaglide/render/plot.hpp"
+#include "hexaglide/render/scene.hpp"
+#include "hexaglide/robot.hpp"
+
+namespace hexaglide::render {
+
+/// The renderer could not be set up or could not draw (no OpenGL 4.5 core context, a size
+/// out of range, a framebuffer the driver rejects); what() says which.
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Draws robot scenes and plots into width x height RGB8 images, anti-aliased with
+/// `samples`-fold MSAA. Reusable for any number of pictures (the frames of a video).
+/// Not thread-safe: use one Renderer from one thread at a time (any thread: the context is made
+/// current on each call). Several Renderers may live side by side.
+class Renderer {
+ public:
+  /// Largest width and height accepted.
+  static constexpr int kMaxSize = 8192;
+
+  /// Creates the context and buffers. Throws RenderError when width or height is outside
+  /// [16, kMaxSize], samples is not 1, 2, 4 or 8, or the context or framebuffer cannot be made.
+  Renderer(int width, int height, int samples = 4);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  int width() const;
+  int height() const;
+
+  /// The robot at pose q seen in `view`: base prism, rails, sliders at ik.z, bars to ik.p_WB,
+  /// the platform with its short bars and joints, plus the annotations of `options`.
+  /// Preconditions: ik == inverse_kinematics(robot, q) and ik.reachable() (the caller refuses
+  /// unreachable poses; a leg with a fault is still drawn where ik puts it). Throws RenderError
+  /// when the driver fails.
+  Image draw_robot(const Robot& robot, const Pose& q, const IkResult& ik, View view,
+                   const SceneOptions& options = {});
+
+  /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
+  Image draw_plot(const Plot& plot);
+
+  /// The camera draw_robot uses for `view` at this renderer's size (see Camera::project).
+  Camera camera(const Robot& robot, View view) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hexaglide::render

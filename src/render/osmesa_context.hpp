@@ -1,0 +1,28 @@
+#pragma once
+/// One OSMesa OpenGL 4.5 core context (internal; keeps <GL/osmesa.h> out of other files).
+#include <vector>
+
+namespace hexaglide::render::detail {
+
+class OsMesaContext {
+ public:
+  /// Throws RenderError when Mesa cannot make an OpenGL 4.5 core context.
+  OsMesaContext();
+  ~OsMesaContext();
+  OsMesaContext(const OsMesaContext&) = delete;
+  OsMesaContext& operator=(const OsMesaContext&) = delete;
+
+  /// Makes the context current on the calling thread. Throws RenderError on failure.
+  void make_current();
+  /// Releases it from the calling thread.
+  void release();
+  /// The address of a GL function, or null.
+  void* proc(const char* name) const;
+
+ private:
+  void* context_ = nullptr;
+  // The context's own framebuffer is never drawn to (pictures go to FBOs): a small one.
+  std::vector<unsigned char> buffer_;
+};
+
+}  // namespace hexaglide::render::detail

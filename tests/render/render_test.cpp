@@ -1,0 +1,337 @@
+// Tests of the renderer on the pictures themselves.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csetjmp>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include <png.h>
+
+#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/render/frame_pipeline.hpp"
+#include "hexaglide/render/renderer.hpp"
+
+namespace hr = hexaglide::render;
+using hexaglide::IkResult;
+using hexaglide::Pose;
+using hexaglide::Robot;
+
+namespace {
+
+/// One renderer for the whole test program (making a context costs about 0.1 s).
+hr::Renderer& renderer() {
+  static hr::Renderer r(640, 480);
+  return r;
+}
+
+const Robot& robot() {
+  static const Robot r;
+  return r;
+}
+
+Pose pose(double x, double y, double z, double rx, double ry, double rz) {
+  Pose q;
+  q << x, y, z, rx, ry, rz;
+  return q;
+}
+
+hr::Image draw(const Pose& q, hr::View view, const hr::SceneOptions& options = {}) {
+  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
+  EXPECT_TRUE(ik.reachable());
+  return renderer().draw_robot(robot(), q, ik, view, options);
+}
+
+/// The options of a picture with the robot alone (no text, axes, grid or leg tints).
+hr::SceneOptions bare() {
+  hr::SceneOptions o;
+  o.caption = o.leg_labels = o.leg_colours = o.axes = o.grid = o.legend = false;
+  o.title = " ";
+  return o;
+}
+
+/// Hue-like comparison of a shaded pixel with a base colour: both normalised to unit sum.
+double chroma_distance(hr::Rgb a, hr::Rgb b) {
+  const double sa = a.r + a.g + a.b + 1e-9, sb = b.r + b.g + b.b + 1e-9;
+  return std::abs(a.r / sa - b.r / sb) + std::abs(a.g / sa - b.g / sb) + std::abs(a.b / sa - b.b / sb);
+}
+
+/// The palette colour (among the parts') a pixel looks most like.
+std::string closest_part(hr::Rgb c) {
+  const hr::Palette& p = hr::palette();
+  const std::pair<const char*, hr::Rgb> parts[] = {{"platform", p.platform}, {"slider", p.slider}, {"rail", p.rail},
+                                                   {"frame", p.frame}, {"background", p.background}};
+  std::string best;
+  double best_d = 1e9;
+  for (const auto& [name, colour] : parts) {
+    const double d = chroma_distance(c, colour);
+    if (d < best_d) {
+      best_d = d;
+      best = name;
+    }
+  }
+  return best;
+}
+
+hr::Rgb pixel_at(const hr::Image& image, const Eigen::Vector2d& p) {
+  return image.at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+}
+
+/// True when each channel of `c` lies within the range of that channel over the 3x3
+/// neighbourhood of (x, y), widened by `tolerance`: an anti-aliased edge shifted by a fraction of a
+/// pixel still matches, a wrong colour does not.
+bool matches_nearby(const hr::Image& image, int x, int y, hr::Rgb c, int tolerance) {
+  int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int u = x + dx, v = y + dy;
+      if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
+      const hr::Rgb p = image.at(u, v);
+      const int ch[3] = {p.r, p.g, p.b};
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], ch[k]);
+        hi[k] = std::max(hi[k], ch[k]);
+      }
+    }
+  const int want[3] = {c.r, c.g, c.b};
+  for (int k = 0; k < 3; ++k)
+    if (want[k] < lo[k] - tolerance || want[k] > hi[k] + tolerance) return false;
+  return true;
+}
+
+/// Pixels inside the disc of `radius` about c that find no match in the picture turned by
+/// 120 degrees about c, and the number of pixels compared.
+std::pair<int, int> count_asymmetric(const hr::Image& image, const Eigen::Vector2d& c, double radius) {
+  const double angle = 2.0 * std::numbers::pi / 3.0;
+  int compared = 0, different = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const Eigen::Vector2d d(x + 0.5 - c.x(), y + 0.5 - c.y());
+      if (d.norm() > radius) continue;
+      const Eigen::Vector2d r(std::cos(angle) * d.x() - std::sin(angle) * d.y() + c.x(),
+                              std::sin(angle) * d.x() + std::cos(angle) * d.y() + c.y());
+      ++compared;
+      if (!matches_nearby(image, static_cast<int>(r.x()), static_cast<int>(r.y()), image.at(x, y), 16)) ++different;
+    }
+  return {different, compared};
+}
+
+/// Whether any pixel within `reach` of p has (about) the hue of `c`.
+bool hue_nearby(const hr::Image& image, const Eigen::Vector2d& p, hr::Rgb c, int reach = 1) {
+  const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx)
+      if (chroma_distance(image.at(x + dx, y + dy), c) < 0.05) return true;
+  return false;
+}
+
+struct Decoded {
+  int width = 0, height = 0, bit_depth = 0, colour_type = 0;
+  std::vector<unsigned char> rgb;
+};
+
+/// Decodes PNG bytes with libpng's simplified API.
+Decoded decode_png(const std::vector<unsigned char>& bytes) {
+  Decoded d;
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) return d;
+  d.width = static_cast<int>(image.width);
+  d.height = static_cast<int>(image.height);
+  d.colour_type = static_cast<int>(image.format);
+  image.format = PNG_FORMAT_RGB;
+  d.rgb.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, d.rgb.data(), 0, nullptr)) d.rgb.clear();
+  png_image_free(&image);
+  return d;
+}
+
+}  // namespace
+
+TEST(Renderer, PicturesHaveTheRendererSize) {
+  const hr::Image a = draw(hexaglide::reference_pose(), hr::View::perspective);
+  EXPECT_EQ(a.width, 640);
+  EXPECT_EQ(a.height, 480);
+  EXPECT_EQ(a.pixels.size(), 640u * 480u * 3u);
+  const hr::Image b = renderer().draw_plot(hr::Plot{});
+  EXPECT_EQ(b.width, 640);
+  EXPECT_EQ(b.height, 480);
+}
+
+TEST(Renderer, RejectsBadSizesWithAMessage) {
+  try {
+    hr::Renderer r(100000, 480);
+    FAIL() << "no error";
+  } catch (const hr::RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("width 100000"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(hr::Renderer(640, 480, 3), hr::RenderError);
+}
+
+TEST(Renderer, PlatformCentreHasThePlatformColourInThePlanView) {
+  for (const Pose& q : {hexaglide::reference_pose(), pose(200, 100, 400, std::numbers::pi / 6, 0, 0),
+                        pose(0, 0, 500, 0.4, -0.35, 0.3)}) {
+    const hr::Image image = draw(q, hr::View::plan);
+    const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+    const hexaglide::Vector3 c = q.head<3>();
+    const hr::Rgb seen = pixel_at(image, camera.project(c));
+    EXPECT_EQ(closest_part(seen), "platform") << q.transpose() << ": " << int(seen.r) << " " << int(seen.g) << " "
+                                               << int(seen.b);
+  }
+}
+
+TEST(Renderer, SliderHasTheSliderColourInThePerspectiveView) {
+  const Pose q = pose(0, 0, 500, 0.4, -0.35, 0.3);
+  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
+  const hr::Image image = renderer().draw_robot(robot(), q, ik, hr::View::perspective, bare());
+  const hr::Camera camera = renderer().camera(robot(), hr::View::perspective);
+  // The slider nearest the camera, at its outer face (its bar leaves on the inner side).
+  int nearest = 0;
+  for (int i = 1; i < hexaglide::kLegs; ++i)
+    if ((robot().rail_feet_W()[i] - camera.eye_W).norm() < (robot().rail_feet_W()[nearest] - camera.eye_W).norm())
+      nearest = i;
+  const hexaglide::Vector3 g = robot().rail_feet_W()[nearest];
+  const hexaglide::Vector3 out = hexaglide::Vector3(g.x(), g.y(), 0).normalized();
+  const hexaglide::Vector3 face(g.x() + 30 * out.x(), g.y() + 30 * out.y(), ik.z[nearest] - 20);
+  const hr::Rgb seen = pixel_at(image, camera.project(face));
+  EXPECT_EQ(closest_part(seen), "slider") << int(seen.r) << " " << int(seen.g) << " " << int(seen.b);
+}
+
+TEST(Renderer, ProjectionPutsTheBaseCentreInThePlanViewCentre) {
+  const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+  const Eigen::Vector2d p = camera.project(hexaglide::Vector3(0, 0, 400));
+  EXPECT_NEAR(p.x(), camera.viewport_x + camera.viewport_width / 2.0, 1e-6);
+  EXPECT_NEAR(p.y(), camera.viewport_y + camera.viewport_height / 2.0, 1e-6);
+  // x to the right, y up.
+  EXPECT_GT(camera.project(hexaglide::Vector3(500, 0, 400)).x(), p.x());
+  EXPECT_LT(camera.project(hexaglide::Vector3(0, 500, 400)).y(), p.y());
+  // The whole base fits in the perspective viewport.
+  const hr::Camera persp = renderer().camera(robot(), hr::View::perspective);
+  for (const auto& v : robot().base_vertices_W())
+    for (double z : {0.0, robot().rail_top()}) {
+      const Eigen::Vector2d q = persp.project(hexaglide::Vector3(v.x(), v.y(), z));
+      EXPECT_GT(q.x(), persp.viewport_x);
+      EXPECT_LT(q.x(), persp.viewport_x + persp.viewport_width);
+      EXPECT_GT(q.y(), persp.viewport_y);
+      EXPECT_LT(q.y(), persp.viewport_y + persp.viewport_height);
+    }
+}
+
+TEST(Renderer, PlanViewOfTheReferencePoseHasThreeFoldSymmetry) {
+  const hr::Image image = draw(hexaglide::reference_pose(), hr::View::plan, bare());
+  const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+  const Eigen::Vector2d c = camera.project(hexaglide::Vector3(0, 0, 400));
+  const double radius = (camera.project(hexaglide::Vector3(robot().parameters().base_radius * 1.02, 0, 0)) - c).norm();
+  const auto [different, compared] = count_asymmetric(image, c, radius);
+  int robot_pixels = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.at(x, y) != hr::palette().background) ++robot_pixels;
+  ASSERT_GT(compared, 10000);
+  EXPECT_GT(robot_pixels, compared / 20);  // the comparison is not of an empty picture
+  EXPECT_LT(different, compared / 500) << different << " of " << compared << " pixels differ";
+
+  // A pose that breaks the symmetry is caught by the same measure.
+  const hr::Image moved = draw(pose(150, 0, 400, 0, 0, 0), hr::View::plan, bare());
+  const int moved_different = count_asymmetric(moved, c, radius).first;
+  EXPECT_GT(moved_different, 5 * different + compared / 100) << moved_different;
+}
+
+TEST(Renderer, SameInputGivesTheSameBytes) {
+  const Pose q = pose(200, 100, 400, std::numbers::pi / 6, 0, 0);
+  for (hr::View view : {hr::View::perspective, hr::View::plan}) {
+    const std::vector<unsigned char> a = hr::encode_png(draw(q, view));
+    const std::vector<unsigned char> b = hr::encode_png(draw(q, view));
+    EXPECT_EQ(a, b);
+  }
+  // A second renderer of the same size draws the same picture.
+  hr::Renderer other(640, 480);
+  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
+  EXPECT_EQ(other.draw_robot(robot(), q, ik, hr::View::perspective), draw(q, hr::View::perspective));
+}
+
+TEST(Plot, CurvePassesThroughItsDataPoints) {
+  hr::Plot plot;
+  plot.log_y = true;
+  plot.title = "error";
+  plot.x_label = "iteration";
+  plot.y_label = "error (mm)";
+  const hr::Rgb colour{200, 30, 30};
+  plot.series.push_back({"Newton", {0, 1, 2, 3, 4, 5}, {652.05, 320.8, 34.1, 0.945, 6.6e-4, 3.0e-10}, colour, false});
+  const hr::Image image = renderer().draw_plot(plot);
+  const hr::PlotFrame frame = hr::make_plot_frame(plot, image.width, image.height);
+  for (std::size_t k = 0; k < plot.series[0].x.size(); ++k)
+    EXPECT_TRUE(hue_nearby(image, frame.to_pixel(plot.series[0].x[k], plot.series[0].y[k]), colour)) << "point " << k;
+  // Halfway between two points, on the segment, and well off it.
+  const Eigen::Vector2d a = frame.to_pixel(2, 34.1), b = frame.to_pixel(3, 0.945);
+  EXPECT_TRUE(hue_nearby(image, 0.5 * (a + b), colour));
+  EXPECT_FALSE(hue_nearby(image, 0.5 * (a + b) + Eigen::Vector2d(40, 0), colour, 3));
+  // The log axis spans whole decades around the data.
+  EXPECT_DOUBLE_EQ(frame.y_min, -10);
+  EXPECT_DOUBLE_EQ(frame.y_max, 3);
+}
+
+TEST(Plot, MismatchedSeriesIsRejected) {
+  hr::Plot plot;
+  plot.series.push_back({"bad", {0, 1, 2}, {1, 2}, {}, true});
+  EXPECT_THROW(renderer().draw_plot(plot), std::invalid_argument);
+}
+
+TEST(Png, EncodesAndDecodesRoundTrip) {
+  const hr::Image image = draw(pose(0, 0, 500, 0.4, -0.35, 0.3), hr::View::perspective);
+  const std::vector<unsigned char> png = hr::encode_png(image);
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png[1], 'P');
+  EXPECT_EQ(png[2], 'N');
+  EXPECT_EQ(png[3], 'G');
+  const Decoded decoded = decode_png(png);
+  EXPECT_EQ(decoded.width, image.width);
+  EXPECT_EQ(decoded.height, image.height);
+  EXPECT_EQ(decoded.rgb, image.pixels);
+  EXPECT_THROW(hr::encode_png(hr::Image()), std::invalid_argument);
+}
+
+TEST(FramePipeline, DeliversEveryFrameInOrder) {
+  std::vector<int> order;
+  std::vector<std::vector<unsigned char>> pngs;
+  const Pose q0 = hexaglide::reference_pose(), q1 = pose(100, -50, 500, 0.2, -0.1, 0.25);
+  {
+    hr::FramePipeline pipeline(renderer(), [&](int frame, std::vector<unsigned char>&& png) {
+      order.push_back(frame);
+      pngs.push_back(std::move(png));
+    });
+    for (int k = 0; k < 6; ++k) {
+      const Pose q = q0 + (k / 5.0) * (q1 - q0);
+      pipeline.submit(robot(), q, hexaglide::inverse_kinematics(robot(), q), hr::View::perspective);
+    }
+    pipeline.finish();
+  }
+  ASSERT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  // Each delivered frame is the picture of its pose.
+  EXPECT_EQ(pngs[5], hr::encode_png(draw(q1, hr::View::perspective)));
+  EXPECT_NE(pngs[0], pngs[5]);
+}
+
+TEST(FramePipeline, ASinkErrorStopsThePipelineAndIsRethrown) {
+  int delivered = 0;
+  hr::FramePipeline pipeline(renderer(), [&](int frame, std::vector<unsigned char>&&) {
+    ++delivered;
+    if (frame == 1) throw std::runtime_error("disk full");
+  });
+  const Pose q = hexaglide::reference_pose();
+  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
+  bool thrown = false;
+  try {
+    for (int k = 0; k < 8; ++k) pipeline.submit(robot(), q, ik, hr::View::plan);
+    pipeline.finish();
+  } catch (const std::runtime_error& e) {
+    thrown = true;
+    EXPECT_STREQ(e.what(), "disk full");
+  }
+  EXPECT_TRUE(thrown);
+  EXPECT_THROW(pipeline.finish(), std::runtime_error);
+  EXPECT_LE(delivered, 8);
+  EXPECT_GE(delivered, 2);
+}
