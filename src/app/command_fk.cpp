@@ -22,13 +22,18 @@ void check_initial_pose(const Robot& robot, const FkOptions& solver) {
 
 namespace {
 
-/// Warns about heights outside the rails: the solve goes on, the user should know.
+/// Warns, in one line, about heights outside the rails: the solve goes on, the user should know.
 void warn_off_rail(const Robot& robot, const Vector6& z, std::ostream& err) {
+  std::string off;
+  int count = 0;
   for (int i = 0; i < kLegs; ++i) {
-    if (z[i] < robot.rail_bottom() || z[i] > robot.rail_top())
-      err << "warning: actuator " << i + 1 << " at " << fixed(z[i], 4) << " mm is outside its rail ("
-          << fixed(robot.rail_bottom(), 1) << " to " << fixed(robot.rail_top(), 1) << " mm); solving anyway\n";
+    if (z[i] >= robot.rail_bottom() && z[i] <= robot.rail_top()) continue;
+    (off += count++ == 0 ? "" : ", ") += std::to_string(i + 1) + " (" + fixed(z[i], 4) + " mm)";
   }
+  if (count > 0)
+    err << "warning: " << (count == 1 ? "actuator " : "actuators ") << off << (count == 1 ? " is" : " are")
+        << " outside the rails (" << fixed(robot.rail_bottom(), 1) << " to " << fixed(robot.rail_top(), 1)
+        << " mm); solving anyway\n";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -112,7 +113,9 @@ void OutputDir::committed(const fs::path& path) {
   if (announce_ != nullptr) *announce_ << "Wrote " << path.string() << '\n';
 }
 
-BufferedWriter::BufferedWriter(AtomicFile& file, std::size_t capacity) : file_(file), buffer_(capacity) {}
+// At least room for one number, so that put(double) and put(int) always fit after a flush.
+BufferedWriter::BufferedWriter(AtomicFile& file, std::size_t capacity)
+    : file_(file), buffer_(std::max<std::size_t>(capacity, 64)) {}
 
 void BufferedWriter::make_room(std::size_t n) {
   if (buffer_.size() - used_ < n) flush();

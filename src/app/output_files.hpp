@@ -79,6 +79,7 @@ class OutputDir {
 /// system call per `capacity` bytes. Call flush() before committing the file.
 class BufferedWriter {
  public:
+  /// `capacity` bytes of buffer (64 at the least).
   explicit BufferedWriter(AtomicFile& file, std::size_t capacity = std::size_t{1} << 20);
   void put(std::string_view text);
   void put(char c);

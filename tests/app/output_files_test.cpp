@@ -44,26 +44,31 @@ TEST(OutputFiles, NothingIsLeftWhenTheWriterFailsHalfway) {
   EXPECT_TRUE(out.written().empty());
 }
 
-TEST(OutputFiles, BufferedWriterKeepsFullPrecision) {
+TEST(OutputFiles, BufferedWriterKeepsFullPrecisionAcrossFlushes) {
   const double kAwkward = 1157.6460072134567 + 1e-13;
   TempDir dir;
   OutputDir out(dir.path(), nullptr);
   {
     AtomicFile f = out.open("n.csv");
-    BufferedWriter w(f, 8);  // smaller than one number: every put flushes
-    w.put(0.1);
-    w.put(',');
-    w.put(kAwkward);
-    w.put(',');
-    w.put(-42);
-    w.put('\n');
+    BufferedWriter w(f, 8);  // raised to the 64-byte minimum: many flushes below
+    for (int i = 0; i < 50; ++i) {
+      w.put(kAwkward * i);
+      w.put(',');
+      w.put(-i);
+      w.put('\n');
+    }
     w.flush();
     f.commit();
   }
-  const std::string text = read_file(dir / "n.csv");
-  EXPECT_EQ(text.substr(0, 4), "0.1,");
-  EXPECT_EQ(std::strtod(text.c_str() + 4, nullptr), kAwkward);  // reads back exactly
-  EXPECT_EQ(text.substr(text.size() - 5), ",-42\n");
+  std::istringstream in(read_file(dir / "n.csv"));
+  std::string line;
+  int i = 0;
+  for (; std::getline(in, line); ++i) {
+    char* end = nullptr;
+    EXPECT_EQ(std::strtod(line.c_str(), &end), kAwkward * i) << "reads back exactly: " << line;
+    EXPECT_EQ(std::string(end), "," + std::to_string(-i));
+  }
+  EXPECT_EQ(i, 50);
 }
 
 TEST(OutputFiles, OutputDirThatIsAFileIsAnOutputError) {

@@ -91,7 +91,7 @@ TEST(FkE2e, NotConvergedIsOneAndSaysWhy) {
 TEST(FkE2e, HeightsOffTheRailsWarnButSolve) {
   TempDir dir;
   const Outcome r = run(dir, "fk --no-images --actuators 1900,1157.646,1157.646,1157.646,1157.646,1157.646");
-  EXPECT_NE(r.err.find("warning: actuator 1 at 1900.0000 mm is outside its rail"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: actuator 1 (1900.0000 mm) is outside the rails (300.0 to 1800.0 mm)"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("iteration 0: error = "), std::string::npos);
 }
 
