@@ -3,7 +3,9 @@
 find_package(PNG REQUIRED)
 add_executable(render_tests render_test.cpp)
 target_link_libraries(render_tests PRIVATE hexaglide::render GTest::gtest_main PNG::PNG hexaglide_warnings)
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+# Under HEXAGLIDE_SANITIZE, LeakSanitizer ignores Mesa's own leaks (lsan.supp), nothing else.
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 
 add_executable(render_demo render_demo.cpp)
 target_link_libraries(render_demo PRIVATE hexaglide::render hexaglide_warnings)
