@@ -92,10 +92,7 @@ ExitStatus run_menu(Context& ctx, Prompter& prompter) {
       }
       const std::string message = "unknown option '" + std::string(answer.substr(0, 40)) +
                                   (answer.size() > 40 ? "...'" : "'") + ": choose 1 to 8, or 0, q or exit to leave";
-      if (!prompter.interactive()) {
-        ctx.err << "error: " << message << '\n';
-        return ExitStatus::bad_input;
-      }
+      if (!prompter.interactive()) throw InputError(message);  // the CLI's guard makes it status 2
       ctx.err << message << '\n';
     }
     bool end_of_input = false;

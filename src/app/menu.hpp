@@ -20,8 +20,8 @@ Pose ask_pose(Prompter& prompter);
 /// Shows the menu, runs the chosen options (each through the same run_x as its subcommand),
 /// and shows the menu again, until `0`, `q`, `exit` or the end of input. Returns 0 at a
 /// terminal; piped, the highest status met (a status-1 result goes on; bad input or an
-/// unwritable output stops the run with its status). End of input inside an option stops
-/// with status 2 in both cases.
+/// unwritable output stops the run with its status; an unknown choice throws InputError).
+/// End of input inside an option stops with status 2 in both cases.
 ExitStatus run_menu(Context& ctx, Prompter& prompter);
 
 }  // namespace hexaglide::app
