@@ -7,3 +7,10 @@ if(HEXAGLIDE_APP_TESTS)
 endif()
 # End-to-end tests (transcripts piped into the binary) are added by e2e.cmake when present.
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake OPTIONAL)
+# The batch commands' per-line allocation check interposes malloc, which the sanitizers' own
+# malloc forbids (as tests/core/CMakeLists.txt does for the core's check).
+if(NOT HEXAGLIDE_SANITIZE)
+  add_executable(app_allocation_tests batch_allocation_check.cpp ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
+  target_link_libraries(app_allocation_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
+  gtest_discover_tests(app_allocation_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,72 @@
+// The batch commands allocate nothing per line (interface.md: they stream files of millions
+// of lines): a run over 2000 lines makes exactly as many allocations as one over 10.
+// Built apart from app_tests because it interposes malloc (tests/core/allocation_counter).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "../core/allocation_counter.hpp"
+#include "command_batch_fk.hpp"
+#include "command_batch_ik.hpp"
+#include "temp_dir.hpp"
+
+namespace hexaglide::app {
+namespace {
+
+using testing::TempDir;
+
+/// A smooth pose trajectory of `n` lines.
+std::string trajectory(int n) {
+  std::ostringstream s;
+  s << "t,x,y,z,rx,ry,rz\n";
+  for (int k = 0; k < n; ++k) {
+    const double w = 0.01 * k;
+    s << 0.001 * k << ',' << 100 * std::cos(w) << ',' << 100 * std::sin(w) << ",450,0.05," << 0.02 * std::sin(w)
+      << ",0\n";
+  }
+  return s.str();
+}
+
+/// Allocations made by `run` on a trajectory of `n` lines (ik, then fk on its output).
+template <class Run>
+std::size_t allocations_for(int n, Run&& run) {
+  TempDir dir;
+  dir.write("traj.csv", trajectory(n));
+  std::ostringstream out, err;
+  CommonOptions common;
+  common.output_dir = dir / "out";
+  Context ctx(Robot(), common, out, err);
+  ExitStatus status = run_ik_batch(IkBatchOptions{dir / "traj.csv"}, ctx);  // makes the fk input
+  EXPECT_EQ(status, ExitStatus::ok) << err.str();
+  const std::filesystem::path z = dir / "out" / "ik_actuators.csv";
+  std::filesystem::rename(z, dir / "z.csv");
+  Context fresh(Robot(), common, out, err);
+  const hexaglide::testing::AllocationCounter counter;
+  status = run(dir, fresh);
+  const std::size_t count = counter.count();
+  EXPECT_EQ(status, ExitStatus::ok) << err.str();
+  return count;
+}
+
+TEST(BatchAllocations, IkAllocatesNothingPerLine) {
+  auto ik = [](const TempDir& dir, Context& ctx) { return run_ik_batch(IkBatchOptions{dir / "traj.csv"}, ctx); };
+  const std::size_t small = allocations_for(10, ik);
+  EXPECT_GT(small, 0u) << "the counter sees the file and its buffers";
+  EXPECT_EQ(small, allocations_for(2000, ik));
+}
+
+TEST(BatchAllocations, FkAllocatesNothingPerLine) {
+  auto fk = [](const TempDir& dir, Context& ctx) {
+    FkBatchOptions o;
+    o.actuators_file = dir / "z.csv";
+    return run_fk_batch(o, ctx);
+  };
+  const std::size_t small = allocations_for(10, fk);
+  EXPECT_GT(small, 0u) << "the counter sees the file and its buffers";
+  EXPECT_EQ(small, allocations_for(2000, fk));
+}
+
+}  // namespace
+}  // namespace hexaglide::app
