@@ -139,10 +139,16 @@ std::string column(std::size_t offset) { return std::to_string(offset + 1); }
 
 /// `text` in quotes, cut to kMaxQuoted bytes (at a character boundary) with "..." after.
 std::string quoted(std::string_view text) {
-  if (text.size() <= kMaxQuoted) return "'" + std::string(text) + "'";
-  std::size_t cut = kMaxQuoted;
-  while (cut > 0 && is_utf8_continuation(text[cut])) --cut;
-  return "'" + std::string(text.substr(0, cut)) + "...'";
+  std::size_t cut = text.size();
+  if (cut > kMaxQuoted) {
+    cut = kMaxQuoted;
+    while (cut > 0 && is_utf8_continuation(text[cut])) --cut;
+  }
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict, PR 105329) on "'" + std::string.
+  std::string out(1, '\'');
+  out.append(text.substr(0, cut));
+  out.append(cut < text.size() ? "...'" : "'");
+  return out;
 }
 
 /// The token that starts at `offset`, for a message: a name or number, or one character

@@ -66,7 +66,8 @@ TEST(OutputFiles, BufferedWriterKeepsFullPrecisionAcrossFlushes) {
   for (; std::getline(in, line); ++i) {
     char* end = nullptr;
     EXPECT_EQ(std::strtod(line.c_str(), &end), kAwkward * i) << "reads back exactly: " << line;
-    EXPECT_EQ(std::string(end), "," + std::to_string(-i));
+    ASSERT_EQ(*end, ',') << line;
+    EXPECT_EQ(std::string(end + 1), std::to_string(-i));
   }
   EXPECT_EQ(i, 50);
 }
