@@ -72,26 +72,42 @@ void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const
     }
   }
 
-  // Title and the key of part colours.
+  // Title and the key of part colours. A title too long for the room left of the key gets a
+  // smaller type, down to 15 px; longer still, the key gives way (the title says what the
+  // picture is, the key only repeats the palette).
   const double title_base = layout.title_height * 0.70;
   const std::string title = !options.title.empty() ? options.title
                             : camera.view == View::plan ? "Hexaglide: plan view"
                                                         : "Hexaglide: perspective view";
-  text.draw(image, 16 * s, title_base, title, TextStyle{px(21), Weight::bold, kInk});
-  if (options.legend) {
-    const Palette& pal = palette();
-    struct Entry {
-      const char* name;
-      Rgb colour;
-    };
-    const Entry entries[] = {{"platform", pal.platform}, {"sliders", pal.slider}, {"rails", pal.rail},
-                             {"frame", pal.frame}, {"joints", pal.joint}};
-    const TextStyle style{px(14), Weight::regular, kMuted};
+  const Palette& pal = palette();
+  struct Entry {
+    const char* name;
+    Rgb colour;
+  };
+  const Entry entries[] = {{"platform", pal.platform}, {"sliders", pal.slider}, {"rails", pal.rail},
+                           {"frame", pal.frame}, {"joints", pal.joint}};
+  const TextStyle entry_style{px(14), Weight::regular, kMuted};
+  const double box = 11 * s;
+  double legend_width = 0;
+  for (const Entry& e : entries) legend_width += text.width(e.name, entry_style) + 5 * s + box + 16 * s;
+  const double legend_left = image.width - legend_width;  // the last gap is the right margin
+  TextStyle title_style{px(21), Weight::bold, kInk};
+  bool legend = options.legend;
+  if (legend) {
+    const double room = legend_left - 16 * s - 12 * s;
+    while (title_style.size > px(15) && text.width(title, title_style) > room) --title_style.size;
+    if (text.width(title, title_style) > room) {
+      legend = false;
+      title_style.size = px(21);
+      while (title_style.size > px(12) && text.width(title, title_style) > image.width - 32 * s) --title_style.size;
+    }
+  }
+  text.draw(image, 16 * s, title_base, title, title_style);
+  if (legend) {
     double x = image.width - 16 * s;
-    const double box = 11 * s;
     for (int k = static_cast<int>(std::size(entries)) - 1; k >= 0; --k) {
-      const double w = text.width(entries[k].name, style);
-      text.draw(image, x - w, title_base, entries[k].name, style);
+      const double w = text.width(entries[k].name, entry_style);
+      text.draw(image, x - w, title_base, entries[k].name, entry_style);
       x -= w + 5 * s + box;
       fill_rect(image, static_cast<int>(std::lround(x)), static_cast<int>(std::lround(title_base - box)),
                 static_cast<int>(std::lround(x + box)), static_cast<int>(std::lround(title_base)), entries[k].colour);
