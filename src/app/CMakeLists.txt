@@ -15,10 +15,8 @@ target_include_directories(hexaglide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexaglide_app
   PUBLIC hexaglide::core CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::MUPARSER
   PRIVATE hexaglide_warnings)
-if(TARGET hexaglide::render)
-  target_link_libraries(hexaglide_app PUBLIC hexaglide::render)
-  target_compile_definitions(hexaglide_app PUBLIC HEXAGLIDE_HAVE_RENDER=1)
-endif()
+# The pictures of draw, fk and video.
+target_link_libraries(hexaglide_app PUBLIC hexaglide::render)
 target_compile_definitions(hexaglide_app PUBLIC
   HEXAGLIDE_VERSION="${PROJECT_VERSION}"
   HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -10,10 +10,13 @@
 
 #include "command_batch_fk.hpp"
 #include "command_batch_ik.hpp"
+#include "command_draw.hpp"
 #include "command_fk.hpp"
 #include "command_jacobian.hpp"
+#include "command_video.hpp"
 #include "commands_not_built.hpp"
 #include "menu.hpp"
+#include "pictures.hpp"
 #include "robot_file.hpp"
 #include "value_checks.hpp"
 #include "values.hpp"
@@ -72,8 +75,6 @@ int count_flag(const std::string& name, const TextFlag& flag, int fallback, int 
   return parsed(name, flag, [min, max](std::string_view t) { return parse_count(t, min, max); });
 }
 
-/// Largest image side accepted (pixels): 16384 x 16384 RGBA is already 1 GiB.
-constexpr int kMaxImageSide = 16384;
 /// Iteration limit of forward kinematics at the most (the error history is reserved up front).
 constexpr int kMaxIterations = 100000;
 
@@ -84,10 +85,10 @@ void add_common_options(CLI::App* app, CommonOptions& common) {
   app->add_option("-o,--output-dir", common.output_dir, "Where files go")->capture_default_str();
   app->add_flag("--json", common.json, "Print one JSON object on standard output instead of the report");
   app->add_option("--width", common.width, "Image width in pixels")
-      ->check(CLI::Range(1, kMaxImageSide))
+      ->check(CLI::Range(kMinImageSide, kMaxImageSide))
       ->capture_default_str();
   app->add_option("--height", common.height, "Image height in pixels")
-      ->check(CLI::Range(1, kMaxImageSide))
+      ->check(CLI::Range(kMinImageSide, kMaxImageSide))
       ->capture_default_str();
   app->add_flag("--no-images", common.no_images, "Compute and report, render nothing");
   app->set_version_flag("--version", std::string(HEXAGLIDE_VERSION));
@@ -119,11 +120,14 @@ Command setup_fk(CLI::App& app, CommonOptions& common) {
     TextFlag actuators;
     std::string actuators_file;
     SolverFlags solver;
+    bool compare = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = subcommand(app, common, "fk",
-                             "Option 2: the platform pose from the six actuator positions (--actuators), "
-                             "or poses for a log of them (--actuators-file)");
+                             "Option 2: the platform pose from the six actuator positions (--actuators): writes "
+                             "fk_error.png (error against iteration; also when it does not converge) and "
+                             "fk_3d.png (the robot at the solution, when it converged); or poses for a log "
+                             "of them (--actuators-file, no pictures)");
   add(sub, "--actuators", f->actuators, "Z6: the six slider heights zb1..zb6 (mm)");
   CLI::Option* file =
       sub->add_option("--actuators-file", f->actuators_file, "CSV t,z1,...,z6: writes fk_poses.csv");
@@ -134,6 +138,10 @@ Command setup_fk(CLI::App& app, CommonOptions& common) {
   add(sub, "--tolerance", f->solver.tolerance, "Stop when the residual norm is at most this (mm); default 1e-9");
   add(sub, "--max-iterations", f->solver.max_iterations, "Steps allowed at the most; default 100");
   add(sub, "--initial-pose", f->solver.initial_pose, "POSE where the iteration starts; default the reference pose");
+  CLI::Option* compare = sub->add_flag(
+      "--compare", f->compare,
+      "Also run the other method and draw both error curves in fk_error.png (the report is --method's)");
+  compare->excludes(file);
   return {sub, [f](Context& ctx) {
             if (!f->actuators_file.empty()) {
               FkBatchOptions o;
@@ -145,6 +153,7 @@ Command setup_fk(CLI::App& app, CommonOptions& common) {
             FkCommandOptions o;
             o.actuators = parsed("--actuators", f->actuators, [](std::string_view t) { return parse_vector6(t); });
             o.solver = solver_options(f->solver);
+            o.compare = f->compare;
             return run_fk(o, ctx);
           }};
 }
@@ -177,16 +186,22 @@ Command setup_video(CLI::App& app, CommonOptions& common) {
     bool mp4 = false;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub = subcommand(app, common, "video", "Option 3: frames of a motion (not built yet)");
-  add(sub, "--to", f->to, "POSE: the final pose");
-  add(sub, "--frames", f->frames, "Number of frames; default 60");
-  sub->add_option("--trajectory", f->trajectory, "A pose trajectory CSV to animate instead");
-  add(sub, "--fps", f->fps, "Frames per second");
-  sub->add_flag("--mp4", f->mp4, "Also write video.mp4 where ffmpeg is on PATH");
+  CLI::App* sub = subcommand(app, common, "video",
+                             "Option 3: frames video/frame_0001.png ... of the robot moving from the reference pose "
+                             "to --to and back (or along --trajectory); the frames of an earlier video in the "
+                             "output directory are removed first");
+  add(sub, "--to", f->to, "POSE: the final pose; default the reference pose");
+  add(sub, "--frames", f->frames, "Number of frames, 2 to " + std::to_string(kMaxFrames) + "; default 60");
+  CLI::Option* trajectory = sub->add_option(
+      "--trajectory", f->trajectory,
+      "A pose trajectory CSV (t,x,y,z,rx,ry,rz first) to animate instead: one frame per row");
+  trajectory->excludes(f->to.option)->excludes(f->frames.option);
+  add(sub, "--fps", f->fps, "Frames per second of video.mp4; default 30");
+  sub->add_flag("--mp4", f->mp4, "Also encode video.mp4 with ffmpeg from PATH (status 3 when it is missing)");
   return {sub, [f](Context& ctx) {
             VideoOptions o;
             o.to = pose_flag("--to", f->to, o.to);
-            o.frames = count_flag("--frames", f->frames, o.frames, 1, 100000);
+            o.frames = count_flag("--frames", f->frames, o.frames, 2, kMaxFrames);
             o.fps = positive_flag("--fps", f->fps, o.fps, 1000.0);
             o.trajectory = f->trajectory;
             o.mp4 = f->mp4;
@@ -275,7 +290,7 @@ Command setup_id(CLI::App& app, CommonOptions& common) {
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
-            bool stdin_is_terminal) {
+            bool stdin_is_terminal, bool stderr_is_terminal) {
   CLI::App app{"hexaglide: kinematic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
                "Without a subcommand: the interactive menu.",
                "hexaglide"};
@@ -291,7 +306,10 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   std::vector<Command> commands;
   commands.push_back({subcommand(app, common, "menu", "The interactive menu (the default)"), menu});
   commands.push_back(
-      setup_pose_command(app, common, "draw", "Option 1: draw the robot at a pose (not built yet)", &run_draw));
+      setup_pose_command(app, common, "draw",
+                         "Option 1: the slider heights at a pose, and draw_3d.png (perspective view) and "
+                         "draw_top.png (plan view) of the robot there",
+                         &run_draw));
   commands.push_back(setup_fk(app, common));
   commands.push_back(setup_video(app, common));
   commands.push_back(
@@ -314,6 +332,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     if (c.app->parsed()) run = &c.run;
   return static_cast<int>(run_guarded(err, [&] {
     Context ctx(load_robot(common.robot_file), common, out, err);
+    ctx.err_is_terminal = stderr_is_terminal;
     return (*run)(ctx);
   }));
 }

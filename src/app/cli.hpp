@@ -6,8 +6,9 @@
 namespace hexaglide::app {
 
 /// Runs hexaglide with `argv` and returns the process exit status (interface.md "Exit
-/// status"). `stdin_is_terminal` decides how the menu reads (re-ask or stop, echo or not).
+/// status"). `stdin_is_terminal` decides how the menu reads (re-ask or stop, echo or not);
+/// `stderr_is_terminal` whether long runs show a progress line on `err`.
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
-            bool stdin_is_terminal);
+            bool stdin_is_terminal, bool stderr_is_terminal = false);
 
 }  // namespace hexaglide::app

@@ -1,8 +1,15 @@
 #include "command_fk.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <ostream>
+#include <string_view>
+#include <utility>
+#include <vector>
 #include <string>
 
+#include "hexaglide/render/renderer.hpp"
+#include "pictures.hpp"
 #include "report_format.hpp"
 
 namespace hexaglide::app {
@@ -36,15 +43,84 @@ void warn_off_rail(const Robot& robot, const Vector6& z, std::ostream& err) {
         << " mm); solving anyway\n";
 }
 
+const char* method_name(FkMethod m) { return m == FkMethod::newton ? "Newton" : "seed (the thesis' method)"; }
+
+/// One curve of fk_error.png: the errors against the iteration number. An error of exactly 0
+/// cannot stand on a log axis: it is drawn at `floor`, and the legend says so.
+render::Series error_series(const FkResult& r, FkMethod method, double floor) {
+  render::Series s;
+  s.name = method_name(method);
+  bool clamped = false;
+  for (std::size_t k = 0; k < r.errors.size(); ++k) {
+    s.x.push_back(static_cast<double>(k));
+    clamped |= r.errors[k] <= 0.0;
+    s.y.push_back(r.errors[k] > 0.0 ? r.errors[k] : floor);
+  }
+  s.name += r.converged() ? ", converged in " + std::to_string(r.iterations)
+                          : std::string(", not converged after ") + std::to_string(r.iterations);
+  s.name += r.iterations == 1 ? " step" : " steps";
+  if (clamped) s.name += " (error 0 drawn at " + format_error(floor) + ")";
+  return s;
+}
+
+/// fk_error.png (thesis Fig. 4.2) and, when it converged, fk_3d.png.
+void write_fk_pictures(const FkCommandOptions& options, const FkResult& result, Context& ctx) {
+  std::vector<std::pair<FkMethod, FkResult>> runs{{options.solver.method, result}};
+  if (options.compare) {
+    FkOptions other = options.solver;
+    other.method = other.method == FkMethod::newton ? FkMethod::seed : FkMethod::newton;
+    runs.emplace_back(other.method, forward_kinematics(ctx.robot, options.actuators, other));
+  }
+  double smallest = options.solver.tolerance > 0 ? options.solver.tolerance : 1e-12;
+  for (const auto& [method, r] : runs)
+    for (double e : r.errors)
+      if (e > 0.0 && std::isfinite(e)) smallest = std::min(smallest, e);
+  const double floor = smallest / 10.0;
+
+  render::Plot plot;
+  plot.title = "fk: error against iteration for zb = " + format_vector(options.actuators, 1);
+  plot.x_label = "iteration";
+  plot.y_label = "error ||z(q) - zb|| (mm)";
+  plot.log_y = true;
+  for (const auto& [method, r] : runs) plot.series.push_back(error_series(r, method, floor));
+  if (options.solver.tolerance > 0) {
+    std::size_t longest = 0;
+    for (const auto& run : runs) longest = std::max(longest, run.second.errors.size());
+    render::Series tol;
+    tol.name = "tolerance " + format_error(options.solver.tolerance) + " mm";
+    tol.x = {0.0, static_cast<double>(longest > 1 ? longest - 1 : 1)};
+    tol.y = {options.solver.tolerance, options.solver.tolerance};
+    tol.colour = render::Rgb{150, 150, 150};
+    tol.markers = false;
+    plot.series.push_back(tol);
+  }
+  render::Renderer& r = renderer(ctx);
+  const std::vector<unsigned char> png = render::encode_png(r.draw_plot(plot));
+  ctx.output.write_file("fk_error.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+
+  if (!result.converged()) return;  // the last pose is no solution: no picture of it
+  const IkResult ik = inverse_kinematics(ctx.robot, result.pose);
+  if (!ik.reachable()) return;  // converged onto heights off the rails: nothing true to draw
+  write_robot_picture(ctx, "fk_3d.png", result.pose, ik, render::View::perspective,
+                      std::string("fk: the pose found by ") + method_name(options.solver.method) + " in " +
+                          std::to_string(result.iterations) + (result.iterations == 1 ? " step" : " steps"));
+}
+
 }  // namespace
 
 ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
   check_initial_pose(ctx.robot, options.solver);
   warn_off_rail(ctx.robot, options.actuators, ctx.err);
   const FkResult result = forward_kinematics(ctx.robot, options.actuators, options.solver);
-  // The pictures fk_error.png and fk_3d.png belong here, once the renderer exists (issue:
-  // renderer); until then say so rather than pretend.
-  if (!ctx.common.no_images) ctx.err << "note: the fk pictures (fk_error.png, fk_3d.png) are not built yet\n";
+  if (!ctx.common.json) {
+    for (std::size_t k = 0; k < result.errors.size(); ++k)
+      ctx.out << "iteration " << k << ": error = " << format_error(result.errors[k]) << " mm\n";
+    if (result.converged())
+      ctx.out << "Converged in " << result.iterations << (result.iterations == 1 ? " iteration" : " iterations")
+              << " (tolerance " << format_error(options.solver.tolerance) << " mm).\n"
+              << "Pose " << describe_pose(result.pose) << '\n';
+  }
+  if (!ctx.common.no_images) write_fk_pictures(options, result, ctx);
   if (ctx.common.json) {
     nlohmann::json j{{"pose", to_json(result.pose)},
                      {"actuators", to_json(options.actuators)},
@@ -53,13 +129,6 @@ ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
                      {"converged", result.converged()},
                      {"files", ctx.output.written()}};
     ctx.out << j.dump(2) << '\n';
-  } else {
-    for (std::size_t k = 0; k < result.errors.size(); ++k)
-      ctx.out << "iteration " << k << ": error = " << format_error(result.errors[k]) << " mm\n";
-    if (result.converged())
-      ctx.out << "Converged in " << result.iterations << (result.iterations == 1 ? " iteration" : " iterations")
-              << " (tolerance " << format_error(options.solver.tolerance) << " mm).\n"
-              << "Pose " << describe_pose(result.pose) << '\n';
   }
   if (result.converged()) return ExitStatus::ok;
   ctx.err << "Forward kinematics failed: " << describe(result.status) << " (error "

@@ -12,13 +12,18 @@ Vector6 thesis_example_actuators();
 struct FkCommandOptions {
   Vector6 actuators = thesis_example_actuators();  ///< z_b1..z_b6 (mm), `--actuators`
   FkOptions solver;  ///< `--method`, `--tolerance`, `--max-iterations`, `--initial-pose`
+  /// `--compare`: also run the other method and draw its curve in fk_error.png (the report and
+  /// the JSON stay those of `solver.method`). The menu always compares.
+  bool compare = false;
 };
 
 /// Throws InputError when the solver's start pose has a leg that cannot reach its rail: that is
 /// bad input (status 2), not a failure to converge. Shared with the batch command.
 void check_initial_pose(const Robot& robot, const FkOptions& solver);
 
-/// Prints each iteration's error and the pose found (or the JSON object of interface.md).
+/// Prints each iteration's error and the pose found (or the JSON object of interface.md), and
+/// writes fk_error.png (error against iteration, log scale; also when not converged, to show
+/// why) and fk_3d.png (the robot at the solution; only when converged), unless --no-images.
 /// Heights outside the rails give a warning and are solved all the same. Not converging is
 /// status 1 with describe(FkStatus) on `ctx.err`.
 ExitStatus run_fk(const FkCommandOptions& options, Context& ctx);

@@ -18,22 +18,6 @@ namespace hexaglide::app {
 /// produced, but the input was fine (2 would blame the user, 0 would claim a result).
 ExitStatus report_not_built(int option, std::string_view name, Context& ctx);
 
-/// Option 1 / `draw [--pose POSE]`.
-struct DrawOptions {
-  Pose pose = reference_pose();
-};
-ExitStatus run_draw(const DrawOptions& options, Context& ctx);
-
-/// Option 3 / `video [--to POSE] [--frames N] [--trajectory FILE] [--fps F] [--mp4]`.
-struct VideoOptions {
-  Pose to = reference_pose();
-  int frames = 60;
-  std::filesystem::path trajectory;  ///< empty: the default motion to `to` and back
-  double fps = 30.0;
-  bool mp4 = false;
-};
-ExitStatus run_video(const VideoOptions& options, Context& ctx);
-
 /// Option 5 / `workspace [--orientation R3] [--step MM]`.
 struct WorkspaceOptions {
   Vector3 orientation = Vector3::Zero();

@@ -3,10 +3,15 @@
 /// (interface.md "Subcommands"), the output streams and the output directory.
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <string>
 
 #include "hexaglide/robot.hpp"
 #include "output_files.hpp"
+
+namespace hexaglide::render {
+class Renderer;
+}
 
 namespace hexaglide::app {
 
@@ -35,6 +40,11 @@ struct Context {
   std::ostream& out;   ///< the report, or the JSON object with --json
   std::ostream& err;   ///< errors, warnings
   OutputDir output;    ///< every file goes through here (atomic, announced, listed)
+  /// Standard error is a terminal: long runs (the video) show a progress line there.
+  bool err_is_terminal = false;
+  /// The process' one renderer, made by the first picture (pictures.hpp: renderer()) and kept
+  /// for the next ones (creating it costs about 0.1 s).
+  std::shared_ptr<render::Renderer> renderer_slot;
 };
 
 }  // namespace hexaglide::app

@@ -3,6 +3,7 @@
 #include <new>
 #include <ostream>
 
+#include "hexaglide/render/renderer.hpp"
 #include "values.hpp"
 
 namespace hexaglide::app {
@@ -20,6 +21,11 @@ ExitStatus status_of_current_exception(std::ostream& err) {
     return ExitStatus::bad_input;
   } catch (const OutputError& e) {
     err << "error: " << e.what() << '\n';
+    return ExitStatus::write_failed;
+  } catch (const render::RenderError& e) {
+    // The pictures could not be made (no off-screen context, a driver failure): an output
+    // that could not be written.
+    err << "error: cannot make the pictures: " << e.what() << '\n';
     return ExitStatus::write_failed;
   } catch (const std::bad_alloc&) {
     err << "error: out of memory\n";

@@ -6,5 +6,6 @@
 #include "cli.hpp"
 
 int main(int argc, char** argv) {
-  return hexaglide::app::run_cli(argc, argv, std::cin, std::cout, std::cerr, ::isatty(STDIN_FILENO) == 1);
+  return hexaglide::app::run_cli(argc, argv, std::cin, std::cout, std::cerr, ::isatty(STDIN_FILENO) == 1,
+                                 ::isatty(STDERR_FILENO) == 1);
 }

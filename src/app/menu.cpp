@@ -3,9 +3,12 @@
 #include <ostream>
 #include <string>
 
+#include "command_draw.hpp"
 #include "command_fk.hpp"
 #include "command_jacobian.hpp"
+#include "command_video.hpp"
 #include "commands_not_built.hpp"
+#include "value_checks.hpp"
 #include "values.hpp"
 
 namespace hexaglide::app {
@@ -42,15 +45,26 @@ namespace {
 /// Runs menu entry `choice` (1..8) and returns its status; exceptions propagate to the guard.
 ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
   switch (choice) {
-    case 1: return run_draw(DrawOptions{}, ctx);  // once built: ask_pose first
+    case 1: {
+      DrawOptions options;
+      options.pose = ask_pose(prompter);
+      return run_draw(options, ctx);
+    }
     case 2: {
       FkCommandOptions options;
       options.actuators = prompter.ask(
           "Enter the actuator positions in mm as follows [zb1, zb2, zb3, zb4, zb5, zb6]",
           "[1410, 1540.9, 1510.3, 1019.1, 931, 1297.9]", [](std::string_view text) { return parse_vector6(text); });
+      options.compare = true;  // the thesis' method beside Newton in fk_error.png
       return run_fk(options, ctx);
     }
-    case 3: return run_video(VideoOptions{}, ctx);
+    case 3: {
+      VideoOptions options;
+      options.to = ask_pose(prompter);
+      options.frames = prompter.ask("Enter the number of frames", "60",
+                                    [](std::string_view text) { return parse_count(text, 2, kMaxFrames); });
+      return run_video(options, ctx);
+    }
     case 4: {
       JacobianOptions options;
       options.pose = ask_pose(prompter);

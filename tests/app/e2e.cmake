@@ -10,5 +10,8 @@ if(TARGET hexaglide)
     HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
     HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   add_dependencies(app_e2e_tests hexaglide)
-  gtest_discover_tests(app_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e)
+  # The binary renders (draw, fk, video): under HEXAGLIDE_SANITIZE LeakSanitizer ignores Mesa's
+  # own leaks as in the renderer's tests (tests/render/lsan.supp), nothing else.
+  gtest_discover_tests(app_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
 endif()

@@ -147,13 +147,12 @@ TEST(MenuE2e, EndOfInputInsideAnOptionIsTwo) {
 
 TEST(MenuE2e, EntriesNotBuiltSaySoInOneLineAndCountAsOne) {
   TempDir dir;
-  const Outcome r = run(dir, "", "1\n3\n5\n6\n7\n8\n0\n");
+  const Outcome r = run(dir, "", "5\n6\n7\n8\n0\n");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err,
-            "Option 1 (draw) is not built yet.\nOption 3 (video) is not built yet.\n"
             "Option 5 (workspace) is not built yet.\nOption 6 (fd) is not built yet.\n"
             "Option 7 (path) is not built yet.\nOption 8 (id) is not built yet.\n");
-  EXPECT_EQ(count(r.out, "INDEX\n"), 7);
+  EXPECT_EQ(count(r.out, "INDEX\n"), 5);
 }
 
 TEST(MenuE2e, EmptyLinesAtTheMenuAskAgain) {

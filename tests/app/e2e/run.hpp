@@ -17,9 +17,11 @@ struct Outcome {
 };
 
 /// Runs `hexaglide ARGS < input` in `dir` (ARGS are shell words, quote them as in a shell).
-inline Outcome run(const TempDir& dir, const std::string& args, const std::string& input = "") {
+/// `env`: variable assignments put before the command, e.g. "PATH=".
+inline Outcome run(const TempDir& dir, const std::string& args, const std::string& input = "",
+                   const std::string& env = "") {
   dir.write(".stdin", input);
-  const std::string command = "cd '" + dir.path().string() + "' && '" HEXAGLIDE_BINARY "' " + args +
+  const std::string command = "cd '" + dir.path().string() + "' && " + env + " '" HEXAGLIDE_BINARY "' " + args +
                               " < .stdin > .stdout 2> .stderr";
   const int raw = std::system(command.c_str());
   Outcome r;

@@ -1,0 +1,60 @@
+#include "pictures.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+#include "exit_status.hpp"
+#include "hexaglide/render/image.hpp"
+
+namespace hexaglide::app {
+
+render::Renderer& renderer(Context& ctx) {
+  if (!ctx.renderer_slot) {
+    try {
+      ctx.renderer_slot = std::make_shared<render::Renderer>(ctx.common.width, ctx.common.height);
+    } catch (const render::RenderError& e) {
+      throw OutputError(std::string("cannot make the pictures: ") + e.what() +
+                        " (--no-images computes without them)");
+    }
+  }
+  return *ctx.renderer_slot;
+}
+
+namespace {
+
+/// `value` with at most `decimals` decimals, trailing zeros (and a trailing point) dropped;
+/// -0 is 0.
+std::string trimmed_number(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string s = text;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+}  // namespace
+
+std::string short_pose(const Pose& q) {
+  std::string s = "(";
+  for (int k = 0; k < 6; ++k) {
+    s += trimmed_number(q[k], k < 3 ? 2 : 4);
+    s += k < 5 ? ", " : ")";
+  }
+  return s;
+}
+
+void write_robot_picture(Context& ctx, const std::string& name, const Pose& q, const IkResult& ik,
+                         render::View view, const std::string& title) {
+  render::SceneOptions options;
+  options.title = title;
+  render::Renderer& r = renderer(ctx);
+  const std::vector<unsigned char> png = render::encode_png(r.draw_robot(ctx.robot, q, ik, view, options));
+  ctx.output.write_file(name, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+}  // namespace hexaglide::app
