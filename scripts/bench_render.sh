@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The renderer's speed end to end (issue 3): 120 video frames at 1024x768 with 4x MSAA, each
 # rendered, encoded to PNG on the second thread and written to a file in a temporary folder;
-# then the time of one `draw` picture pair. Target: >= 20 frames/s; one draw <= 0.5 s.
+# then the time of one `draw` picture pair; then the real `hexaglide video` command, timed as a
+# whole process. Target: >= 20 frames/s; one draw <= 0.5 s (scripts/bench_draw.sh: the process).
 # Usage: scripts/bench_render.sh [BUILD_DIR [FRAMES]]   (default build-render, 120)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,3 +18,15 @@ trap 'rm -rf "$out"' EXIT
 written=$(find "$out" -name 'frame_*.png' | wc -l)
 echo "frames written: $written"
 [[ "$written" -eq "$frames" ]]
+
+# The real command: `hexaglide video --frames FRAMES` at 1024x768, the whole process
+# (start-up, IK check of every pose, render, encode, write, one `Wrote` line a frame).
+if [[ ! -x "$build/hexaglide" ]]; then
+  cmake --build "$build" --target hexaglide -j"$(nproc)" >/dev/null
+fi
+start=$(date +%s%N)
+"$build/hexaglide" video --frames "$frames" --to 200,100,400,pi/6,0,0 -o "$out/app" >/dev/null
+ms=$(( ($(date +%s%N) - start) / 1000000 ))
+written=$(find "$out/app/video" -name 'frame_*.png' | wc -l)
+[[ "$written" -eq "$frames" ]]
+echo "hexaglide video --frames $frames: $ms ms, $(( frames * 1000 / (ms > 0 ? ms : 1) )) frames/s end to end (target >= 20)"

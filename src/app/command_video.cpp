@@ -174,6 +174,8 @@ ExitStatus run_video(const VideoOptions& options, Context& ctx) {
   const bool from_file = !options.trajectory.empty();
   const Motion motion = from_file ? trajectory_motion(options.trajectory) : default_motion(options);
   const int n = static_cast<int>(motion.poses.size());
+  if (!from_file && options.to == reference_pose())
+    ctx.err << "note: the final pose is the reference pose, so every frame is the same picture\n";
 
   // Every pose is checked before anything is rendered or removed.
   for (int k = 0; k < n; ++k) {

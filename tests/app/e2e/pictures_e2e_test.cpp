@@ -179,12 +179,20 @@ TEST(VideoE2e, Mp4WithFfmpegIsWholeAndNamed) {
 
 TEST(VideoE2e, Mp4WithoutFfmpegSaysSoAndKeepsTheFrames) {
   TempDir dir;
-  const Outcome r = run(dir, "video --json --frames 3 --mp4 --width 160 --height 120 -o out", "", "PATH=");
+  const Outcome r = run(dir, "video --json --frames 3 --to 0,0,450,0,0,0 --mp4 --width 160 --height 120 -o out", "", "PATH=");
   EXPECT_EQ(r.status, 3);
   EXPECT_EQ(r.err, "ffmpeg not found on PATH: frames written, no video.mp4\n");
   EXPECT_EQ(json::parse(r.out)["files"].size(), 3u);
   EXPECT_FALSE(fs::exists(dir / "out/video.mp4"));
   EXPECT_EQ(run(dir, "video --no-images --mp4 -o out").status, 2);
+}
+
+TEST(VideoE2e, AMotionThatDoesNotMoveIsNoted) {
+  TempDir dir;
+  const Outcome r = run(dir, "video --frames 2 --width 160 --height 120 -o out");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "note: the final pose is the reference pose, so every frame is the same picture\n");
+  EXPECT_EQ(read_file(dir / "out/video/frame_0001.png"), read_file(dir / "out/video/frame_0002.png"));
 }
 
 TEST(VideoE2e, MenuOptionThreeAsksThePoseThenTheFrames) {
