@@ -78,7 +78,7 @@ void write_fk_pictures(const FkCommandOptions& options, const FkResult& result, 
   const double floor = smallest / 10.0;
 
   render::Plot plot;
-  plot.title = "fk: error against iteration for zb = " + format_vector(options.actuators, 1);
+  plot.title = "fk: error against iteration for zb = " + short_heights(options.actuators);
   plot.x_label = "iteration";
   plot.y_label = "error ||z(q) - zb|| (mm)";
   plot.log_y = true;

@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <ostream>
-#include <regex>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -68,17 +67,24 @@ Motion trajectory_motion(const fs::path& file) {
   return m;
 }
 
+/// True for "frame_<digits>.png", the names frame_name() gives.
+bool is_frame_file(std::string_view name) {
+  constexpr std::string_view prefix = "frame_", suffix = ".png";
+  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix)) return false;
+  const std::string_view digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  return digits.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
 /// Removes what an earlier video left in the output directory (video/frame_<digits>.png and
 /// video.mp4), so that the folder never mixes two videos. Says on `err` what it removed.
 void remove_earlier_video(const fs::path& dir, std::ostream& err) {
-  static const std::regex frame_file("frame_[0-9]+\\.png");
   int removed = 0;
   std::error_code ec;
   const fs::path video_dir = dir / "video";
   if (fs::is_directory(video_dir, ec)) {
     std::vector<fs::path> doomed;
     for (fs::directory_iterator it(video_dir, ec), end; !ec && it != end; it.increment(ec))
-      if (it->is_regular_file(ec) && std::regex_match(it->path().filename().string(), frame_file))
+      if (it->is_regular_file(ec) && is_frame_file(it->path().filename().string()))
         doomed.push_back(it->path());
     if (ec) throw OutputError("cannot list '" + video_dir.string() + "': " + ec.message());
     for (const fs::path& p : doomed) {

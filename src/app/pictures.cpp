@@ -1,5 +1,6 @@
 #include "pictures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
@@ -27,14 +28,14 @@ namespace {
 /// -0 is 0.
 std::string trimmed_number(double value, int decimals) {
   char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string s = text;
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
+  const int n = std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string_view v(text, n > 0 ? std::min<std::size_t>(static_cast<std::size_t>(n), sizeof text - 1) : 0);
+  if (v.find('.') != std::string_view::npos) {
+    while (v.ends_with('0')) v.remove_suffix(1);
+    if (v.ends_with('.')) v.remove_suffix(1);
   }
-  if (s == "-0") s = "0";
-  return s;
+  // Built from a view, never assigned a literal: GCC 12's false -Wrestrict (PR 105329).
+  return std::string(v == "-0" ? v.substr(1) : v);
 }
 
 }  // namespace
@@ -45,6 +46,12 @@ std::string short_pose(const Pose& q) {
     s += trimmed_number(q[k], k < 3 ? 2 : 4);
     s += k < 5 ? ", " : ")";
   }
+  return s;
+}
+
+std::string short_heights(const Vector6& z) {
+  std::string s = "(";
+  for (int k = 0; k < 6; ++k) (s += trimmed_number(z[k], 2)) += k < 5 ? ", " : ")";
   return s;
 }
 
