@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Measures the speed targets: Google Benchmark medians of the hot paths, then whole runs of
-# the program (CSV reading and writing included), best of 5.
+# Measures the speed targets: Google Benchmark medians of the hot paths, whole runs of the
+# batch kinematics (CSV reading and writing included), best of 5; then the pictures
+# (scripts/bench_draw.sh, scripts/bench_render.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -34,3 +35,7 @@ best_of_5() {  # prints the best wall time in seconds of 5 runs of "$@"
 echo "== whole runs (best of 5) =="
 echo "ik --trajectory, 100,000 poses:        $(best_of_5 "$bin/hexaglide" ik --trajectory "$tmp/poses.csv" -o "$tmp/ik") s (target <= 0.3 s)"
 echo "fk --actuators-file, 100,000 samples:  $(best_of_5 "$bin/hexaglide" fk --actuators-file "$tmp/ik/ik_actuators.csv" -o "$tmp/fk") s (target <= 0.5 s)"
+
+echo "== pictures =="
+bash "$root/scripts/bench_draw.sh" | tail -n 1
+bash "$root/scripts/bench_render.sh" | grep -E "frames/s|one draw"

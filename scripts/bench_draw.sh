@@ -2,14 +2,12 @@
 # The whole `hexaglide draw` process as a user waits for it (issue 3): start-up, the renderer's
 # context, both views at 1024x768 with 4x MSAA, PNG encoding and the two files written.
 # Best of 5 runs; target <= 0.5 s.
-# Usage: scripts/bench_draw.sh [BUILD_DIR]   (default build-wire; built if needed)
+# Usage: scripts/bench_draw.sh   (builds Release in build/bench)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${1:-$here/build-wire}"
-if [[ ! -x "$build/hexaglide" ]]; then
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$build" --target hexaglide -j"$(nproc)" >/dev/null
-fi
+build="$here/build/bench"
+bash "$here/scripts/setup.sh"
+bash "$here/scripts/build.sh" "$build" -- hexaglide
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 best=""

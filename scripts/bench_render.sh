@@ -3,15 +3,13 @@
 # rendered, encoded to PNG on the second thread and written to a file in a temporary folder;
 # then the time of one `draw` picture pair; then the real `hexaglide video` command, timed as a
 # whole process. Target: >= 20 frames/s; one draw <= 0.5 s (scripts/bench_draw.sh: the process).
-# Usage: scripts/bench_render.sh [BUILD_DIR [FRAMES]]   (default build-render, 120)
+# Usage: scripts/bench_render.sh [FRAMES]   (default 120; builds Release in build/bench)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${1:-$here/build-render}"
-frames="${2:-120}"
-if [[ ! -x "$build/tests/render/render_bench" ]]; then
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$build" --target render_bench -j"$(nproc)" >/dev/null
-fi
+build="$here/build/bench"
+frames="${1:-120}"
+bash "$here/scripts/setup.sh"
+bash "$here/scripts/build.sh" "$build" -- hexaglide render_bench
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 "$build/tests/render/render_bench" "$out" "$frames"
@@ -21,9 +19,6 @@ echo "frames written: $written"
 
 # The real command: `hexaglide video --frames FRAMES` at 1024x768, the whole process
 # (start-up, IK check of every pose, render, encode, write, one `Wrote` line a frame).
-if [[ ! -x "$build/hexaglide" ]]; then
-  cmake --build "$build" --target hexaglide -j"$(nproc)" >/dev/null
-fi
 start=$(date +%s%N)
 "$build/hexaglide" video --frames "$frames" --to 200,100,400,pi/6,0,0 -o "$out/app" >/dev/null
 ms=$(( ($(date +%s%N) - start) / 1000000 ))

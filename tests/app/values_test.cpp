@@ -333,7 +333,10 @@ class MegabyteLine : public ::testing::Test {
 };
 
 TEST_F(MegabyteLine, NumbersWithTheWrongCount) {
-  EXPECT_EQ(vector_error("[" + repeated("1 ") + "]", 6), "expected 6 values, got 524288");
+  std::string text = repeated("1 ");
+  text.insert(text.begin(), '[');  // piecewise: GCC 12's false -Wrestrict on "[" + std::string
+  text.push_back(']');
+  EXPECT_EQ(vector_error(text, 6), "expected 6 values, got 524288");
 }
 
 TEST_F(MegabyteLine, NumbersParsed) {
