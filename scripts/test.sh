@@ -12,7 +12,7 @@ ctest --test-dir "$root/build/test" --output-on-failure -j"$jobs"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer) =="
 bash "$root/scripts/build.sh" "$root/build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXAGLIDE_SANITIZE=ON -DHEXAGLIDE_BUILD_BENCHMARKS=OFF
-# Mesa's llvmpipe keeps driver-global allocations until exit; leaks are checked in our code by
-# the Release run's allocation tests, not here.
-ASAN_OPTIONS="detect_leaks=0:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+# Leaks are checked too; the tests that render suppress only libOSMesa's own driver-global
+# allocations (tests/render/lsan.supp, set on those tests in CMake).
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   ctest --test-dir "$root/build/asan" --output-on-failure -j"$jobs"
