@@ -9,6 +9,7 @@
 
 #include "hexaglide/forward_kinematics.hpp"
 #include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/jacobian.hpp"
 #include "random_poses.hpp"
 
 namespace hexaglide {
@@ -89,13 +90,14 @@ TEST(ForwardKinematics, NonFiniteInputIsReportedNotConverged) {
 }
 
 // IK then FK from the reference pose over 10,000 seeded random reachable poses with tilt up
-// to pi/6. Failures are classified: converged to another pose (another assembly mode) or not
-// converged at all.
+// to pi/6. Failures are classified: converged to another pose with the same slider heights
+// (another assembly mode: det(Phi_q) has the other sign, the solution lies across a direct
+// singularity from the start) or not converged at all.
 TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
   const Robot robot;
   std::mt19937_64 rng(20161);
   constexpr int kPoses = 10000;
-  int recovered = 0, other_mode = 0, not_converged = 0;
+  int recovered = 0, other_mode = 0, across_singularity = 0, not_converged = 0;
   FkResult r;
   r.errors.reserve(101);
   for (int k = 0; k < kPoses; ++k) {
@@ -104,16 +106,25 @@ TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
     solve_forward_kinematics(robot, z, FkOptions{}, r);
     const bool same = (r.pose - q).head<3>().norm() <= 1e-6 && (r.pose - q).tail<3>().norm() <= 1e-9;
     if (r.converged() && same) ++recovered;
-    else if (r.converged()) ++other_mode;
-    else ++not_converged;
+    else if (r.converged()) {
+      ++other_mode;
+      const double det_true = analyse_jacobian(robot, q)->det_phi_q;
+      const double det_found = analyse_jacobian(robot, r.pose)->det_phi_q;
+      if (det_true * det_found < 0.0) ++across_singularity;
+    } else {
+      ++not_converged;
+    }
   }
   const double rate = static_cast<double>(recovered) / kPoses;
-  std::printf("round trip: %d/%d recovered (%.2f%%), %d converged to another assembly mode, %d did not converge\n",
-              recovered, kPoses, 100.0 * rate, other_mode, not_converged);
+  std::printf("round trip: %d/%d recovered (%.2f%%), %d converged to another assembly mode (%d with det(Phi_q) "
+              "of the other sign), %d did not converge\n",
+              recovered, kPoses, 100.0 * rate, other_mode, across_singularity, not_converged);
   RecordProperty("recovered", recovered);
   RecordProperty("other_assembly_mode", other_mode);
   RecordProperty("not_converged", not_converged);
   EXPECT_GE(rate, 0.99);
+  EXPECT_EQ(not_converged, 0);
+  EXPECT_EQ(across_singularity, other_mode) << "a failure that is not another assembly mode";
 }
 
 }  // namespace
