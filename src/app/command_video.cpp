@@ -102,12 +102,6 @@ void remove_earlier_video(const fs::path& dir, std::ostream& err) {
   if (removed_mp4) err << "note: removed the earlier " << mp4.string() << '\n';
 }
 
-std::string shortest(double value) {
-  char text[32];
-  const auto r = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, r.ptr);
-}
-
 /// ffmpeg's image2 pattern for the frames: the directory with '%' doubled, then frame_%0Dd.png.
 std::string frame_pattern(const fs::path& video_dir, int n) {
   std::string dir;

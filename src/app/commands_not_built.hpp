@@ -42,6 +42,9 @@ struct PathOptions {
 };
 ExitStatus run_path(const PathOptions& options, Context& ctx);
 
+/// The sample pose trajectory shipped in assets/: option 8's default.
+inline const std::string kSampleTrajectory = HEXAGLIDE_ASSETS_DIR "/trajectories/circle.csv";
+
 /// Option 8 / `id [--trajectory FILE]`.
 struct IdOptions {
   std::filesystem::path trajectory;  ///< empty: the sample trajectory in assets/

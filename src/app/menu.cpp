@@ -8,6 +8,7 @@
 #include "command_jacobian.hpp"
 #include "command_video.hpp"
 #include "commands_not_built.hpp"
+#include "report_format.hpp"
 #include "value_checks.hpp"
 #include "values.hpp"
 
@@ -25,6 +26,20 @@ const std::string_view kMenuText =
     "8.Inverse Dynamics: calculate forces of the actuators knowing the movement of the platform\n"
     "0.Exit\n";
 
+namespace {
+
+/// The three rotation prompts of a pose (and of option 5's orientation).
+Vector3 ask_rotation(Prompter& prompter) {
+  Vector3 r;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    r[i] = prompter.ask("Enter the platform " + std::string(axes[i]) + " rotation in radians", "0",
+                        [](std::string_view text) { return parse_scalar(text); });
+  return r;
+}
+
+}  // namespace
+
 Pose ask_pose(Prompter& prompter) {
   // Every default stands in brackets at the end of its prompt; a vector default is written as
   // it would be typed, so the displacement prompt ends "[[0, 0, 400]]: ".
@@ -32,15 +47,33 @@ Pose ask_pose(Prompter& prompter) {
       prompter.ask("Enter the platform displacement in mm as follows [dispx, dispy, dispz]", "[0, 0, 400]",
                    [](std::string_view text) { return parse_vector3(text); });
   Pose q;
-  q.head<3>() = displacement;
-  const char* axes[3] = {"x", "y", "z"};
-  for (int i = 0; i < 3; ++i)
-    q[3 + i] = prompter.ask("Enter the platform " + std::string(axes[i]) + " rotation in radians", "0",
-                            [](std::string_view text) { return parse_scalar(text); });
+  q << displacement, ask_rotation(prompter);
   return q;
 }
 
 namespace {
+
+/// Options 6 and 7's prompts (interface.md): forces, simulation time, time step. The default
+/// forces hold the platform still at the reference pose: tau_i = -m g / 6 (geometry.md).
+FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
+  const RobotParameters& p = ctx.robot.parameters();
+  const std::string hold = shortest(-p.platform.mass * p.gravity / 6.0);
+  std::string default_forces = "[" + hold;
+  for (int i = 1; i < kLegs; ++i) (default_forces += ", ") += hold;
+  default_forces += "]";
+  FdOptions o;
+  o.forces = prompter.ask("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]",
+                          default_forces, [](std::string_view text) {
+                            ForceProfile::parse(text, 6);  // checked now, kept as typed
+                            return std::string(text);
+                          });
+  o.time = prompter.ask("Enter the simulation time in s", "1",
+                        [](std::string_view text) { return parse_positive(text, 1e6); });
+  const double max_dt = o.time;
+  o.dt = prompter.ask("Enter the time step in s", "0.001",
+                      [max_dt](std::string_view text) { return parse_positive(text, max_dt); });
+  return o;
+}
 
 /// Runs menu entry `choice` (1..8) and returns its status; exceptions propagate to the guard.
 ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
@@ -70,10 +103,29 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
       options.pose = ask_pose(prompter);
       return run_jacobian(options, ctx);
     }
-    case 5: return run_workspace(WorkspaceOptions{}, ctx);
-    case 6: return run_fd(FdOptions{}, ctx);
-    case 7: return run_path(PathOptions{}, ctx);
-    case 8: return run_id(IdOptions{}, ctx);
+    // Options 5 to 8 ask their pinned prompts before they say they are not built yet, so that
+    // a transcript written for them stays in step with the menu.
+    case 5: {
+      WorkspaceOptions options;
+      options.orientation = ask_rotation(prompter);
+      options.step = prompter.ask("Enter the grid step in mm", "10",
+                                  [](std::string_view text) { return parse_positive(text, 1000.0); });
+      return run_workspace(options, ctx);
+    }
+    case 6: return run_fd(ask_fd(ctx, prompter), ctx);
+    case 7: {
+      PathOptions options;
+      options.fd = ask_fd(ctx, prompter);
+      options.point = prompter.ask("Enter the point of the platform in mm, in platform coordinates, as follows [px, py, pz]",
+                                   "[0, 0, 0]", [](std::string_view text) { return parse_vector3(text); });
+      return run_path(options, ctx);
+    }
+    case 8: {
+      IdOptions options;
+      options.trajectory = prompter.ask("Enter the trajectory file", kSampleTrajectory,
+                                        [](std::string_view text) { return std::string(text); });
+      return run_id(options, ctx);
+    }
   }
   return ExitStatus::internal;
 }

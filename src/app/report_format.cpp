@@ -1,11 +1,18 @@
 #include "report_format.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 namespace hexaglide::app {
+
+std::string shortest(double value) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, r.ptr);
+}
 
 std::string fixed(double value, int decimals) {
   char buffer[64];

@@ -13,6 +13,9 @@ namespace hexaglide::app {
 /// `value` with `decimals` digits after the point ("%.*f").
 std::string fixed(double value, int decimals);
 
+/// The shortest text that reads back as exactly `value` ("30", "0.001", "-4.905").
+std::string shortest(double value);
+
 /// An error or residual in mm that stays readable from 652.05 down to 3e-10: four decimals
 /// at 0.001 and above ("652.0500"), three significant digits below ("3.02e-10"), "0" for 0.
 std::string format_error(double value);
