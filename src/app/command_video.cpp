@@ -15,6 +15,7 @@
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/motion.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
+#include "interrupt_cleanup.hpp"
 #include "pictures.hpp"
 #include "report_format.hpp"
 #include "subprocess.hpp"
@@ -135,6 +136,7 @@ bool encode_mp4(const VideoOptions& options, int frames, Context& ctx) {
   const fs::path out = fs::absolute(file.temp_path(), ec);
   const fs::path video_dir = fs::absolute(ctx.output.dir() / "video", ec);
   const fs::path log = file.temp_path().string() + ".log";
+  const ScopedTempPath watched_log(log);
   // Absolute paths: a name starting with '-' or containing ':' is never read as an option or
   // a protocol. pad: libx264's yuv420p needs even sides.
   const std::vector<std::string> argv{ffmpeg->string(), "-nostdin", "-hide_banner", "-loglevel", "error", "-y",

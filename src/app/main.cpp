@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "cli.hpp"
+#include "interrupt_cleanup.hpp"
 
 int main(int argc, char** argv) {
+  hexaglide::app::install_interrupt_cleanup();
   return hexaglide::app::run_cli(argc, argv, std::cin, std::cout, std::cerr, ::isatty(STDIN_FILENO) == 1,
                                  ::isatty(STDERR_FILENO) == 1);
 }

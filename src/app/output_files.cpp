@@ -27,12 +27,17 @@ std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 }  // namespace
 
 AtomicFile::AtomicFile(OutputDir& owner, fs::path final_path, fs::path temp_path, int fd)
-    : owner_(&owner), final_path_(std::move(final_path)), temp_path_(std::move(temp_path)), fd_(fd) {}
+    : owner_(&owner),
+      final_path_(std::move(final_path)),
+      temp_path_(std::move(temp_path)),
+      watched_(temp_path_),
+      fd_(fd) {}
 
 AtomicFile::AtomicFile(AtomicFile&& other) noexcept
     : owner_(other.owner_),
       final_path_(std::move(other.final_path_)),
       temp_path_(std::move(other.temp_path_)),
+      watched_(std::move(other.watched_)),
       fd_(std::exchange(other.fd_, -1)) {
   other.owner_ = nullptr;
 }
@@ -45,6 +50,7 @@ void AtomicFile::discard() noexcept {
   fd_ = -1;
   std::error_code ignored;
   fs::remove(temp_path_, ignored);
+  watched_.release();
   owner_ = nullptr;
 }
 
@@ -76,6 +82,7 @@ void AtomicFile::commit() {
     discard();
     throw_output_error("rename failed", final_path_, error);
   }
+  watched_.release();
   OutputDir& owner = *owner_;
   owner_ = nullptr;
   owner.committed(final_path_);

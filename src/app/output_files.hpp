@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "interrupt_cleanup.hpp"
+
 namespace hexaglide::app {
 
 class OutputDir;
@@ -44,6 +46,7 @@ class AtomicFile {
   OutputDir* owner_;
   std::filesystem::path final_path_;
   std::filesystem::path temp_path_;
+  ScopedTempPath watched_;  // removed if the run is interrupted before commit()
   int fd_;
 };
 
