@@ -10,10 +10,6 @@
 
 namespace hexaglide::app {
 
-namespace {
-constexpr std::array<std::string_view, 7> kPoseColumns{"t", "x", "y", "z", "rx", "ry", "rz"};
-}  // namespace
-
 ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
   CsvReader in(options.trajectory, kPoseColumns);
   AtomicFile file = ctx.output.open("ik_actuators.csv");

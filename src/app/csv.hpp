@@ -1,6 +1,7 @@
 #pragma once
 /// Streaming CSV input for the batch commands (interface.md "Files": one header line, lines
 /// starting with `#` are comments; long files are streamed in constant memory).
+#include <array>
 #include <cstddef>
 #include <cstdio>
 #include <filesystem>
@@ -44,6 +45,9 @@ std::size_t split_fields(std::string_view line, std::span<std::string_view> fiel
 /// Parses a finite decimal number (an optional sign, digits, '.', exponent: what a CSV writer
 /// prints). Returns false for anything else, including nan, inf and out-of-range values.
 bool parse_csv_number(std::string_view field, double& value);
+
+/// The leading columns of a pose trajectory (interface.md "Files"): s, mm, rad.
+inline constexpr std::array<std::string_view, 7> kPoseColumns{"t", "x", "y", "z", "rx", "ry", "rz"};
 
 /// A CSV file whose header starts with given column names, read row by row: the first
 /// `columns.size()` fields of each row as numbers; further columns are ignored. Blank lines and
