@@ -32,6 +32,9 @@ std::optional<Matrix6> inverse_jacobian(const Robot& robot, const IkResult& ik);
 /// conditions of inverse_jacobian.
 std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const Pose& q);
 
+/// The same from an inverse-kinematics result already computed.
+std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkResult& ik);
+
 /// d z / d q: derivative of the six slider heights with respect to the pose coordinates
 /// (x, y, z, rx, ry, rz), = -Jinv * blockdiag(I, E(q)) since z_i = -lambda_i + const.
 /// Precondition: the Jinv of the same pose.

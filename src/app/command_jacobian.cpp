@@ -14,7 +14,7 @@ ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
     ctx.err << "Pose unreachable: " << describe_faults(ik) << '\n';
     return ExitStatus::no_solution;
   }
-  const std::optional<JacobianAnalysis> a = analyse_jacobian(ctx.robot, options.pose);
+  const std::optional<JacobianAnalysis> a = analyse_jacobian(ctx.robot, ik);
   if (!a) {
     ctx.err << "Pose unreachable: a bar is horizontal (an inverse singularity), where Jac is undefined\n";
     return ExitStatus::no_solution;

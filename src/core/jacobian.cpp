@@ -23,15 +23,21 @@ void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q,
   }
 }
 
+/// Jinv is defined where every bar reaches its rail and none is horizontal (n_z != 0).
+bool jacobian_defined(const IkResult& ik) { return ik.intersects() && (ik.radicand.array() > 0.0).all(); }
+
+/// Jinv = rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i) with a_i^T n_i = -n_z: the thesis'
+/// eq. 5.12 divides by it (its eq. 5.13 misprints a product).
+Matrix6 jac_from(const Matrix6& phi_q, const Vector6& n_z) { return (-n_z.cwiseInverse()).asDiagonal() * phi_q; }
+
 }  // namespace
 
 std::optional<Matrix6> inverse_jacobian(const Robot& robot, const IkResult& ik) {
-  if (!ik.intersects() || (ik.radicand.array() <= 0.0).any()) return std::nullopt;
+  if (!jacobian_defined(ik)) return std::nullopt;
   Matrix6 phi_q;
   Vector6 n_z;
   constraint_matrices(robot, ik, phi_q, n_z);
-  // a_i^T n_i = -n_z: the thesis' eq. 5.12 divides by it (its eq. 5.13 misprints a product).
-  return Matrix6((-n_z.cwiseInverse()).asDiagonal() * phi_q);
+  return jac_from(phi_q, n_z);
 }
 
 std::optional<Matrix6> inverse_jacobian(const Robot& robot, const Pose& q) {
@@ -39,12 +45,14 @@ std::optional<Matrix6> inverse_jacobian(const Robot& robot, const Pose& q) {
 }
 
 std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const Pose& q) {
-  const IkResult ik = inverse_kinematics(robot, q);
-  const std::optional<Matrix6> jac = inverse_jacobian(robot, ik);
-  if (!jac) return std::nullopt;
+  return analyse_jacobian(robot, inverse_kinematics(robot, q));
+}
+
+std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkResult& ik) {
+  if (!jacobian_defined(ik)) return std::nullopt;
   JacobianAnalysis a;
-  a.jac = *jac;
   constraint_matrices(robot, ik, a.phi_q, a.phi_lambda);
+  a.jac = jac_from(a.phi_q, a.phi_lambda);
   a.det_phi_q = a.phi_q.determinant();
   Matrix6 scaled = a.jac;
   scaled.rightCols<3>() /= robot.joint_radius();
