@@ -91,7 +91,7 @@ void add_common_options(CLI::App* app, CommonOptions& common) {
       ->check(CLI::Range(kMinImageSide, kMaxImageSide))
       ->capture_default_str();
   app->add_flag("--no-images", common.no_images, "Compute and report, render nothing");
-  app->set_version_flag("--version", std::string(HEXAGLIDE_VERSION));
+  app->set_version_flag("--version", std::string("hexaglide ") + HEXAGLIDE_VERSION);
 }
 
 CLI::App* subcommand(CLI::App& app, CommonOptions& common, const std::string& name, const std::string& help) {

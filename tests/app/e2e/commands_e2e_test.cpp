@@ -135,7 +135,7 @@ TEST(CommonFlagsE2e, HelpAndVersionAreZero) {
   EXPECT_EQ(run(dir, "fk --help").status, 0);
   const Outcome version = run(dir, "--version");
   EXPECT_EQ(version.status, 0);
-  EXPECT_NE(version.out.find("0."), std::string::npos);
+  EXPECT_EQ(version.out.rfind("hexaglide 0.", 0), 0u) << version.out;
 }
 
 TEST(CommonFlagsE2e, RobotFileErrorsNameFileAndKey) {
