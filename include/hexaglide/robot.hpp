@@ -69,6 +69,9 @@ class Robot {
 
   double rail_bottom() const { return parameters_.rail_bottom; }
   double rail_top() const { return parameters_.rail_bottom + parameters_.rail_length; }
+  /// True when a slider height z (mm) lies on the rail: rail_bottom <= z <= rail_top
+  /// (geometry.md "Workspace", bound 2, inclusive).
+  bool on_rail(double z) const { return z >= rail_bottom() && z <= rail_top(); }
   double bar_length() const { return parameters_.bar_length; }
   /// Side b = sqrt(3) h_1 of the triangular plate.
   double platform_side() const;

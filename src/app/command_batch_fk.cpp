@@ -35,7 +35,7 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
   double max_error = 0.0;
   while (in.next(row)) {
     const Vector6 z = Eigen::Map<const Vector6>(row.data() + 1);
-    if (((z.array() < ctx.robot.rail_bottom()) || (z.array() > ctx.robot.rail_top())).any()) {
+    if (!std::all_of(z.begin(), z.end(), [&ctx](double zi) { return ctx.robot.on_rail(zi); })) {
       if (off_rail++ == 0) first_off_rail_line = in.line_number();
     }
     solve_forward_kinematics(ctx.robot, z, solver, result);

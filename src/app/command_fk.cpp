@@ -34,7 +34,7 @@ void warn_off_rail(const Robot& robot, const Vector6& z, std::ostream& err) {
   std::string off;
   int count = 0;
   for (int i = 0; i < kLegs; ++i) {
-    if (z[i] >= robot.rail_bottom() && z[i] <= robot.rail_top()) continue;
+    if (robot.on_rail(z[i])) continue;
     (off += count++ == 0 ? "" : ", ") += std::to_string(i + 1) + " (" + fixed(z[i], 4) + " mm)";
   }
   if (count > 0)

@@ -38,10 +38,10 @@ IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
     out.p_WB[i] = p_WB;
     out.radicand[i] = radicand;
     out.z[i] = z;
-    out.faults[i] = radicand < 0.0              ? LegFault::no_intersection
-                    : z < robot.rail_bottom()   ? LegFault::below_rail
-                    : z > robot.rail_top()      ? LegFault::above_rail
-                                                : LegFault::none;
+    out.faults[i] = radicand < 0.0          ? LegFault::no_intersection
+                    : robot.on_rail(z)      ? LegFault::none
+                    : z < robot.rail_bottom() ? LegFault::below_rail
+                                            : LegFault::above_rail;
   }
   return out;
 }
