@@ -25,7 +25,7 @@ ExitStatus status_of_current_exception(std::ostream& err) {
   } catch (const render::RenderError& e) {
     // The pictures could not be made (no off-screen context, a driver failure): an output
     // that could not be written.
-    err << "error: cannot make the pictures: " << e.what() << '\n';
+    err << "error: cannot make the pictures: " << e.what() << " (--no-images computes without them)\n";
     return ExitStatus::write_failed;
   } catch (const std::bad_alloc&) {
     err << "error: out of memory\n";

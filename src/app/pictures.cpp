@@ -11,14 +11,8 @@
 namespace hexaglide::app {
 
 render::Renderer& renderer(Context& ctx) {
-  if (!ctx.renderer_slot) {
-    try {
-      ctx.renderer_slot = std::make_shared<render::Renderer>(ctx.common.width, ctx.common.height);
-    } catch (const render::RenderError& e) {
-      throw OutputError(std::string("cannot make the pictures: ") + e.what() +
-                        " (--no-images computes without them)");
-    }
-  }
+  // A RenderError (no off-screen context) reaches the one guard in exit_status.cpp.
+  if (!ctx.renderer_slot) ctx.renderer_slot = std::make_shared<render::Renderer>(ctx.common.width, ctx.common.height);
   return *ctx.renderer_slot;
 }
 
