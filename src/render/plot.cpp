@@ -17,9 +17,7 @@ const std::vector<Rgb>& plot_colours() {
 }
 
 Eigen::Vector2d PlotFrame::to_pixel(double x, double y) const {
-  const double v = log_y ? std::log10(y) : y;
-  return {left + (x - x_min) / (x_max - x_min) * (right - left),
-          bottom - (v - y_min) / (y_max - y_min) * (bottom - top)};
+  return {x_pixel(x), y_pixel(log_y ? std::log10(y) : y)};
 }
 
 namespace {
@@ -129,24 +127,22 @@ V3 at(double x, double y) { return {x, y, 0.0}; }
 void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mesh& curves) {
   const double s = picture_layout(f.width, f.height).scale;
   const V3 n = V3::UnitZ();
-  const auto y_pixel = [&](double v) { return f.bottom - (v - f.y_min) / (f.y_max - f.y_min) * (f.bottom - f.top); };
-  const auto x_pixel = [&](double x) { return f.left + (x - f.x_min) / (f.x_max - f.x_min) * (f.right - f.left); };
 
   for (double v : f.y_minor_ticks) {
-    const double y = y_pixel(v);
+    const double y = f.y_pixel(v);
     frame_mesh.flat_line(at(f.left, y), at(f.right, y), 1.0 * s, n, kMinorGrid);
   }
   for (double v : f.y_ticks) {
-    const double y = y_pixel(v);
+    const double y = f.y_pixel(v);
     frame_mesh.flat_line(at(f.left, y), at(f.right, y), 1.2 * s, n, kGrid);
     frame_mesh.flat_line(at(f.left - 6 * s, y), at(f.left, y), 1.5 * s, n, kAxis);
   }
   for (double v : f.y_minor_ticks) {
-    const double y = y_pixel(v);
+    const double y = f.y_pixel(v);
     frame_mesh.flat_line(at(f.left - 3.5 * s, y), at(f.left, y), 1.2 * s, n, kAxis);
   }
   for (double x : f.x_ticks) {
-    const double px = x_pixel(x);
+    const double px = f.x_pixel(x);
     frame_mesh.flat_line(at(px, f.top), at(px, f.bottom), 1.2 * s, n, kGrid);
     frame_mesh.flat_line(at(px, f.bottom), at(px, f.bottom + 6 * s), 1.5 * s, n, kAxis);
   }
@@ -208,13 +204,13 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
 
   const double x_step = f.x_ticks.size() > 1 ? f.x_ticks[1] - f.x_ticks[0] : 0.0;
   for (double x : f.x_ticks)
-    text.draw(image, f.to_pixel(x, f.log_y ? 1.0 : 0.0).x(), f.bottom + 10 * s + cap, tick_label(x, x_step), tick,
+    text.draw(image, f.x_pixel(x), f.bottom + 10 * s + cap, tick_label(x, x_step), tick,
               Align::centre);
   const double y_step = f.y_ticks.size() > 1 ? f.y_ticks[1] - f.y_ticks[0] : 0.0;
   double widest = 0;
   for (double v : f.y_ticks) {
     const std::string label = f.log_y ? decade_label(static_cast<int>(std::lround(v))) : tick_label(v, y_step);
-    const double y = f.bottom - (v - f.y_min) / (f.y_max - f.y_min) * (f.bottom - f.top);
+    const double y = f.y_pixel(v);
     text.draw(image, f.left - 10 * s, y + cap / 2.0, label, tick, Align::right);
     widest = std::max(widest, text.width(label, tick));
   }

@@ -46,6 +46,10 @@ struct PlotFrame {
   /// The picture point (pixels, from the top-left corner) of data point (x, y) (y > 0 when
   /// log_y).
   Eigen::Vector2d to_pixel(double x, double y) const;
+  /// The picture column of x (data units).
+  double x_pixel(double x) const { return left + (x - x_min) / (x_max - x_min) * (right - left); }
+  /// The picture row of v in axis units (log10 of y when log_y), e.g. a tick value.
+  double y_pixel(double v) const { return bottom - (v - y_min) / (y_max - y_min) * (bottom - top); }
 };
 
 /// The frame of `plot` drawn at width x height. Throws std::invalid_argument when a series'
