@@ -23,6 +23,11 @@ enum class FkStatus {
   non_finite_input,   ///< a target height or the initial pose is NaN or infinite
 };
 
+/// The thesis' forward-kinematics example (its Fig. 4.2; geometry.md "Forward kinematics"):
+/// z_b = [1410 1540.9 1510.3 1019.1 931 1297.9] mm. Stated here once, for the menu's default,
+/// the tests and the benchmarks.
+SliderHeights thesis_example_heights();
+
 /// A short English phrase for a status, e.g. "did not converge within the iteration limit".
 std::string_view describe(FkStatus status);
 
@@ -50,10 +55,10 @@ struct FkResult {
 /// Solves IK(q) = z_target for q, writing into `out`. Preconditions: options.tolerance >= 0
 /// and options.max_iterations >= 0 (the app checks them at its boundary). Allocates nothing when
 /// out.errors.capacity() > options.max_iterations (reserve once and reuse `out` in a loop).
-void solve_forward_kinematics(const Robot& robot, const Vector6& z_target, const FkOptions& options,
+void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options,
                               FkResult& out);
 
 /// The same, returning a fresh result (allocates its error history).
-FkResult forward_kinematics(const Robot& robot, const Vector6& z_target, const FkOptions& options = {});
+FkResult forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options = {});
 
 }  // namespace hexaglide

@@ -24,7 +24,7 @@ std::string_view describe(LegFault fault);
 struct IkResult {
   /// Slider heights z_i (mm, world). For a leg with no_intersection the radicand is clamped to
   /// 0, so z_i is the height of B_i: finite, but not a solution (see `faults`).
-  Vector6 z;
+  SliderHeights z;
   /// Radicand l^2 - (G_x - B_x)^2 - (G_y - B_y)^2 per leg (mm^2): < 0 means no intersection,
   /// 0 a horizontal bar (an inverse singularity, geometry.md).
   Vector6 radicand;

@@ -6,7 +6,24 @@ namespace hexaglide {
 
 /// q = (x, y, z, rx, ry, rz): position of the platform centre C in the world (mm, absolute)
 /// and roll-pitch-yaw angles (rad) with R_WP = Rx(rx) Ry(ry) Rz(rz) (thesis section 3.1).
-using Pose = Vector6;
+/// A type of its own, so that a pose and six slider heights (SliderHeights) cannot be swapped:
+/// it is made from a bare 6-vector only explicitly, `Pose(v)`. It is still an Eigen vector
+/// (indexing, head<3>(), arithmetic that yields plain Eigen expressions).
+class Pose : public Vector6 {
+ public:
+  /// The zero pose (centre at the world origin, level): not the reference pose.
+  Pose() : Vector6(Vector6::Zero()) {}
+  Pose(double x, double y, double z, double rx, double ry, double rz) { *this << x, y, z, rx, ry, rz; }
+  Pose(const Vector3& p_WC, const Vector3& rpy) { *this << p_WC, rpy; }
+  /// From any 6-vector expression, e.g. `Pose(q + step)`.
+  template <class Derived>
+  explicit Pose(const Eigen::MatrixBase<Derived>& v) : Vector6(v) {}
+
+  /// Position of C in the world (mm).
+  Vector3 position() const { return head<3>(); }
+  /// The roll-pitch-yaw angles (rx, ry, rz), rad.
+  Vector3 rpy() const { return tail<3>(); }
+};
 
 /// The reference pose (0, 0, 400, 0, 0, 0) of geometry.md.
 Pose reference_pose();

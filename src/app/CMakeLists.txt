@@ -4,12 +4,30 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
-file(GLOB HEXAGLIDE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM HEXAGLIDE_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-if(NOT HEXAGLIDE_APP_SOURCES)
-  return()
-endif()
-add_library(hexaglide_app STATIC ${HEXAGLIDE_APP_SOURCES})
+# Listed one by one: a missing file stops the configuration instead of leaving it out.
+# Rooms: commands/ (one subcommand each), input/ (what users type and the files they give),
+# output/ (files, pictures, reports); the menu and the command line at the top.
+add_library(hexaglide_app STATIC
+  cli.cpp
+  exit_status.cpp
+  menu.cpp
+  commands/batch_fk.cpp
+  commands/batch_ik.cpp
+  commands/draw.cpp
+  commands/fk.cpp
+  commands/jacobian.cpp
+  commands/not_built.cpp
+  commands/video.cpp
+  input/csv.cpp
+  input/prompt.cpp
+  input/robot_file.cpp
+  input/value_checks.cpp
+  input/values.cpp
+  output/interrupt_cleanup.cpp
+  output/output_files.cpp
+  output/pictures.cpp
+  output/report_format.cpp
+  output/subprocess.cpp)
 add_library(hexaglide::app ALIAS hexaglide_app)
 target_include_directories(hexaglide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexaglide_app
@@ -21,8 +39,6 @@ target_compile_definitions(hexaglide_app PUBLIC
   HEXAGLIDE_VERSION="${PROJECT_VERSION}"
   HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-  add_executable(hexaglide main.cpp)
-  target_link_libraries(hexaglide PRIVATE hexaglide_app hexaglide_warnings)
-  set_target_properties(hexaglide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-endif()
+add_executable(hexaglide main.cpp)
+target_link_libraries(hexaglide PRIVATE hexaglide_app hexaglide_warnings)
+set_target_properties(hexaglide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

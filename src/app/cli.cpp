@@ -8,18 +8,18 @@
 #include <string>
 #include <vector>
 
-#include "command_batch_fk.hpp"
-#include "command_batch_ik.hpp"
-#include "command_draw.hpp"
-#include "command_fk.hpp"
-#include "command_jacobian.hpp"
-#include "command_video.hpp"
-#include "commands_not_built.hpp"
+#include "commands/batch_fk.hpp"
+#include "commands/batch_ik.hpp"
+#include "commands/draw.hpp"
+#include "commands/fk.hpp"
+#include "commands/jacobian.hpp"
+#include "commands/video.hpp"
+#include "commands/not_built.hpp"
 #include "menu.hpp"
-#include "pictures.hpp"
-#include "robot_file.hpp"
-#include "value_checks.hpp"
-#include "values.hpp"
+#include "output/pictures.hpp"
+#include "input/robot_file.hpp"
+#include "input/value_checks.hpp"
+#include "input/values.hpp"
 
 namespace hexaglide::app {
 namespace {
@@ -57,7 +57,7 @@ auto parsed(const std::string& flag_name, const TextFlag& flag, Parse&& parse) {
 
 Pose pose_flag(const std::string& name, const TextFlag& flag, const Pose& fallback) {
   if (!flag.given()) return fallback;
-  return parsed(name, flag, [](std::string_view t) { return parse_vector6(t); });
+  return parsed(name, flag, [](std::string_view t) { return parse_pose(t); });
 }
 
 Vector3 vector3_flag(const std::string& name, const TextFlag& flag, const Vector3& fallback) {
@@ -151,7 +151,7 @@ Command setup_fk(CLI::App& app, CommonOptions& common) {
             }
             if (!f->actuators.given()) throw InputError("fk needs --actuators Z6 or --actuators-file FILE");
             FkCommandOptions o;
-            o.actuators = parsed("--actuators", f->actuators, [](std::string_view t) { return parse_vector6(t); });
+            o.actuators = parsed("--actuators", f->actuators, [](std::string_view t) { return parse_heights(t); });
             o.solver = solver_options(f->solver);
             o.compare = f->compare;
             return run_fk(o, ctx);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "hexaglide/robot.hpp"
-#include "output_files.hpp"
+#include "output/output_files.hpp"
 
 namespace hexaglide::render {
 class Renderer;

@@ -4,7 +4,7 @@
 #include <ostream>
 
 #include "hexaglide/render/renderer.hpp"
-#include "values.hpp"
+#include "input/values.hpp"
 
 namespace hexaglide::app {
 

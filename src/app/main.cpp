@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "cli.hpp"
-#include "interrupt_cleanup.hpp"
+#include "output/interrupt_cleanup.hpp"
 
 int main(int argc, char** argv) {
   hexaglide::app::install_interrupt_cleanup();

@@ -1,16 +1,18 @@
 #include "menu.hpp"
 
+#include <array>
 #include <ostream>
+#include <span>
 #include <string>
 
-#include "command_draw.hpp"
-#include "command_fk.hpp"
-#include "command_jacobian.hpp"
-#include "command_video.hpp"
-#include "commands_not_built.hpp"
-#include "report_format.hpp"
-#include "value_checks.hpp"
-#include "values.hpp"
+#include "commands/draw.hpp"
+#include "commands/fk.hpp"
+#include "commands/jacobian.hpp"
+#include "commands/video.hpp"
+#include "commands/not_built.hpp"
+#include "output/report_format.hpp"
+#include "input/value_checks.hpp"
+#include "input/values.hpp"
 
 namespace hexaglide::app {
 
@@ -46,9 +48,7 @@ Pose ask_pose(Prompter& prompter) {
   const Vector3 displacement =
       prompter.ask("Enter the platform displacement in mm as follows [dispx, dispy, dispz]", "[0, 0, 400]",
                    [](std::string_view text) { return parse_vector3(text); });
-  Pose q;
-  q << displacement, ask_rotation(prompter);
-  return q;
+  return Pose(displacement, ask_rotation(prompter));
 }
 
 namespace {
@@ -57,10 +57,9 @@ namespace {
 /// forces hold the platform still at the reference pose: tau_i = -m g / 6 (geometry.md).
 FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
   const RobotParameters& p = ctx.robot.parameters();
-  const std::string hold = shortest(-p.platform.mass * p.gravity / 6.0);
-  std::string default_forces = "[" + hold;
-  for (int i = 1; i < kLegs; ++i) (default_forces += ", ") += hold;
-  default_forces += "]";
+  std::array<double, kLegs> hold;
+  hold.fill(-p.platform.mass * p.gravity / 6.0);
+  const std::string default_forces = typed(hold);
   FdOptions o;
   o.forces = prompter.ask("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]",
                           default_forces, [](std::string_view text) {
@@ -87,7 +86,7 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
       FkCommandOptions options;
       options.actuators = prompter.ask(
           "Enter the actuator positions in mm as follows [zb1, zb2, zb3, zb4, zb5, zb6]",
-          "[1410, 1540.9, 1510.3, 1019.1, 931, 1297.9]", [](std::string_view text) { return parse_vector6(text); });
+          typed(std::span(thesis_example_heights().data(), kLegs)), [](std::string_view text) { return parse_heights(text); });
       options.compare = true;  // the thesis' method beside Newton in fk_error.png
       return run_fk(options, ctx);
     }

@@ -5,7 +5,7 @@
 #include "context.hpp"
 #include "exit_status.hpp"
 #include "hexaglide/pose.hpp"
-#include "prompt.hpp"
+#include "input/prompt.hpp"
 
 namespace hexaglide::app {
 

@@ -1,6 +1,12 @@
 # The core: robot model, kinematics, dynamics. No I/O, no terminal, no pictures.
-file(GLOB HEXAGLIDE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(hexaglide_core STATIC ${HEXAGLIDE_CORE_SOURCES})
+# Listed one by one: a missing file stops the configuration instead of leaving it out.
+add_library(hexaglide_core STATIC
+  model/robot.cpp
+  kinematics/pose.cpp
+  kinematics/inverse_kinematics.cpp
+  kinematics/jacobian.cpp
+  kinematics/forward_kinematics.cpp
+  kinematics/motion.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 target_include_directories(hexaglide_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

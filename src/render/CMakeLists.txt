@@ -16,8 +16,18 @@ foreach(font DejaVuSans.ttf DejaVuSans-Bold.ttf)
   endif()
 endforeach()
 
-file(GLOB HEXAGLIDE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(hexaglide_render STATIC ${HEXAGLIDE_RENDER_SOURCES})
+# Listed one by one: a missing file stops the configuration instead of leaving it out.
+add_library(hexaglide_render STATIC
+  annotate.cpp
+  canvas.cpp
+  fonts.cpp
+  frame_pipeline.cpp
+  image.cpp
+  mesh.cpp
+  osmesa_context.cpp
+  plot.cpp
+  renderer.cpp
+  scene.cpp)
 add_library(hexaglide::render ALIAS hexaglide_render)
 target_include_directories(hexaglide_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexaglide_render

@@ -1,12 +1,15 @@
-file(GLOB HEXAGLIDE_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(HEXAGLIDE_APP_TESTS)
-  add_executable(app_tests ${HEXAGLIDE_APP_TESTS})
-  target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
-  target_compile_definitions(app_tests PRIVATE HEXAGLIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
-endif()
-# End-to-end tests (transcripts piped into the binary) are added by e2e.cmake when present.
-include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake OPTIONAL)
+# Listed one by one: a missing test file stops the configuration instead of leaving it out.
+add_executable(app_tests
+  csv_test.cpp
+  output_files_test.cpp
+  prompt_test.cpp
+  robot_file_test.cpp
+  values_test.cpp)
+target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
+target_compile_definitions(app_tests PRIVATE HEXAGLIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+# End-to-end tests: transcripts piped into the binary.
+include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)
 # The batch commands' per-line allocation check interposes malloc, which the sanitizers' own
 # malloc forbids (as tests/core/CMakeLists.txt does for the core's check).
 if(NOT HEXAGLIDE_SANITIZE)

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "../core/allocation_counter.hpp"
-#include "command_batch_fk.hpp"
-#include "command_batch_ik.hpp"
+#include "commands/batch_fk.hpp"
+#include "commands/batch_ik.hpp"
 #include "temp_dir.hpp"
 
 namespace hexaglide::app {

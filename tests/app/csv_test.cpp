@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "csv.hpp"
+#include "input/csv.hpp"
 #include "exit_status.hpp"
 #include "temp_dir.hpp"
 

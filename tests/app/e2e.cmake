@@ -1,17 +1,19 @@
 # End-to-end tests: run the built `hexaglide` with transcripts piped in and flags given, and
 # check what it prints, the files it writes and its exit status (interface.md).
-if(TARGET hexaglide)
-  find_package(nlohmann_json 3 REQUIRED)
-  file(GLOB HEXAGLIDE_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*_test.cpp)
-  add_executable(app_e2e_tests ${HEXAGLIDE_E2E_TESTS})
-  target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(app_e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
-  target_compile_definitions(app_e2e_tests PRIVATE
-    HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
-    HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-  add_dependencies(app_e2e_tests hexaglide)
-  # The binary renders (draw, fk, video): under HEXAGLIDE_SANITIZE LeakSanitizer ignores Mesa's
-  # own leaks as in the renderer's tests (tests/render/lsan.supp), nothing else.
-  gtest_discover_tests(app_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
-endif()
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(app_e2e_tests
+  e2e/batch_e2e_test.cpp
+  e2e/commands_e2e_test.cpp
+  e2e/interrupt_e2e_test.cpp
+  e2e/menu_e2e_test.cpp
+  e2e/pictures_e2e_test.cpp)
+target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(app_e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
+target_compile_definitions(app_e2e_tests PRIVATE
+  HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
+  HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(app_e2e_tests hexaglide)
+# The binary renders (draw, fk, video): under HEXAGLIDE_SANITIZE LeakSanitizer ignores Mesa's
+# own leaks as in the renderer's tests (tests/render/lsan.supp), nothing else.
+gtest_discover_tests(app_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")

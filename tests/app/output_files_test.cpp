@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "exit_status.hpp"
-#include "output_files.hpp"
+#include "output/output_files.hpp"
 #include "temp_dir.hpp"
 
 namespace hexaglide::app {

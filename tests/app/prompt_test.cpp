@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "menu.hpp"
-#include "values.hpp"
+#include "input/values.hpp"
 
 namespace hexaglide::app {
 namespace {

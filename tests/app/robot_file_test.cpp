@@ -4,7 +4,7 @@
 #include <string>
 
 #include "exit_status.hpp"
-#include "robot_file.hpp"
+#include "input/robot_file.hpp"
 
 namespace hexaglide::app {
 namespace {

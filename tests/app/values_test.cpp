@@ -1,6 +1,6 @@
 // Values as users type them (interface.md "What a value may be"): MATLAB's results and
 // spacing rules, and the exact messages (with columns) of bad values.
-#include "values.hpp"
+#include "input/values.hpp"
 
 #include <gtest/gtest.h>
 

@@ -51,8 +51,7 @@ BENCHMARK(BM_JacobianAnalysis);
 
 void solve_thesis_example(benchmark::State& state, FkMethod method) {
   const Robot robot;
-  Vector6 z;
-  z << 1410, 1540.9, 1510.3, 1019.1, 931, 1297.9;
+  const SliderHeights z = thesis_example_heights();
   FkOptions options;
   options.method = method;
   FkResult result;

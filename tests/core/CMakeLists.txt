@@ -1,6 +1,10 @@
-file(GLOB HEXAGLIDE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(REMOVE_ITEM HEXAGLIDE_CORE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/no_allocation_test.cpp)
-add_executable(core_tests ${HEXAGLIDE_CORE_TESTS})
+# Listed one by one: a missing test file stops the configuration instead of leaving it out.
+add_executable(core_tests
+  forward_kinematics_test.cpp
+  kinematic_identities_test.cpp
+  motion_test.cpp
+  reference_values_test.cpp
+  robot_parameters_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

@@ -15,11 +15,7 @@
 namespace hexaglide {
 namespace {
 
-Vector6 thesis_example() {
-  Vector6 z;
-  z << 1410, 1540.9, 1510.3, 1019.1, 931, 1297.9;
-  return z;
-}
+SliderHeights thesis_example() { return thesis_example_heights(); }
 
 TEST(ForwardKinematics, NewtonSolvesThesisExampleWithinSixSteps) {
   const Robot robot;
@@ -82,7 +78,7 @@ TEST(ForwardKinematics, UnreachableStartIsReported) {
 
 TEST(ForwardKinematics, NonFiniteInputIsReportedNotConverged) {
   const Robot robot;
-  Vector6 z = thesis_example();
+  SliderHeights z = thesis_example();
   z[2] = std::numeric_limits<double>::quiet_NaN();
   const FkResult r = forward_kinematics(robot, z);
   EXPECT_EQ(r.status, FkStatus::non_finite_input);
@@ -102,7 +98,7 @@ TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
   r.errors.reserve(101);
   for (int k = 0; k < kPoses; ++k) {
     const Pose q = random_reachable_pose(robot, rng, std::numbers::pi / 6);
-    const Vector6 z = inverse_kinematics(robot, q).z;
+    const SliderHeights z = inverse_kinematics(robot, q).z;
     solve_forward_kinematics(robot, z, FkOptions{}, r);
     const bool same = (r.pose - q).head<3>().norm() <= 1e-6 && (r.pose - q).tail<3>().norm() <= 1e-9;
     if (r.converged() && same) ++recovered;

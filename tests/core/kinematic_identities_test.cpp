@@ -57,7 +57,7 @@ TEST(Jacobian, SliderHeightDerivativeMatchesFiniteDifferences) {
     const Matrix6 d = slider_height_derivative(*inverse_jacobian(robot, q), q);
     for (int j = 0; j < 6; ++j) {
       const Vector6 e = Vector6::Unit(j) * h;
-      const Vector6 fd = (inverse_kinematics(robot, q + e).z - inverse_kinematics(robot, q - e).z) / (2 * h);
+      const Vector6 fd = (inverse_kinematics(robot, Pose(q + e)).z - inverse_kinematics(robot, Pose(q - e)).z) / (2 * h);
       for (int i = 0; i < 6; ++i) ASSERT_NEAR(fd[i], d(i, j), 1e-4 * (1.0 + std::abs(d(i, j))));
     }
   }

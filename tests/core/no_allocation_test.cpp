@@ -51,8 +51,7 @@ TEST(NoAllocation, JacobianAndItsAnalysis) {
 
 TEST(NoAllocation, ForwardKinematicsBothMethods) {
   const Robot robot;
-  Vector6 z;
-  z << 1410, 1540.9, 1510.3, 1019.1, 931, 1297.9;
+  const SliderHeights z = thesis_example_heights();
   FkOptions newton, seed;
   seed.method = FkMethod::seed;
   FkResult result;

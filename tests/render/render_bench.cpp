@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     for (int k = 0; k < frames; ++k) {
       const double phase = frames > 1 ? static_cast<double>(k) / (frames - 1) : 0.0;
       const double s = 0.5 - 0.5 * std::cos(2.0 * M_PI * phase);  // 0 -> 1 -> 0, smooth
-      const hexaglide::Pose q = q0 + s * (q1 - q0);
+      const hexaglide::Pose q(q0 + s * (q1 - q0));
       pipeline.submit(robot, q, hexaglide::inverse_kinematics(robot, q), hr::View::perspective);
     }
     pipeline.finish();

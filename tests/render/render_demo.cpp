@@ -36,9 +36,9 @@ int main(int argc, char** argv) {
     hexaglide::Pose q;
   };
   const double pi = std::numbers::pi;
-  Case cases[] = {{"reference", (hexaglide::Pose() << 0, 0, 400, 0, 0, 0).finished()},
-                  {"jacobian", (hexaglide::Pose() << 200, 100, 400, pi / 6, 0, 0).finished()},
-                  {"tilted", (hexaglide::Pose() << 0, 0, 500, 0.4, -0.35, 0.3).finished()}};
+  Case cases[] = {{"reference", hexaglide::Pose(0, 0, 400, 0, 0, 0)},
+                  {"jacobian", hexaglide::Pose(200, 100, 400, pi / 6, 0, 0)},
+                  {"tilted", hexaglide::Pose(0, 0, 500, 0.4, -0.35, 0.3)}};
   for (const Case& c : cases) {
     const hexaglide::IkResult ik = hexaglide::inverse_kinematics(robot, c.q);
     if (!ik.reachable()) {

@@ -303,7 +303,7 @@ TEST(FramePipeline, DeliversEveryFrameInOrder) {
       pngs.push_back(std::move(png));
     });
     for (int k = 0; k < 6; ++k) {
-      const Pose q = q0 + (k / 5.0) * (q1 - q0);
+      const Pose q(q0 + (k / 5.0) * (q1 - q0));
       pipeline.submit(robot(), q, hexaglide::inverse_kinematics(robot(), q), hr::View::perspective);
     }
     pipeline.finish();

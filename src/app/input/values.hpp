@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexaglide/pose.hpp"
 #include "hexaglide/types.hpp"
 
 namespace hexaglide::app {
@@ -33,6 +34,9 @@ std::vector<double> parse_vector(std::string_view text, std::size_t expected);
 /// parse_vector with exactly 3 / 6 values, as an Eigen vector.
 Vector3 parse_vector3(std::string_view text);
 Vector6 parse_vector6(std::string_view text);
+/// parse_vector6 read as a pose x, y, z, rx, ry, rz (mm, rad) / as six slider heights (mm).
+Pose parse_pose(std::string_view text);
+SliderHeights parse_heights(std::string_view text);
 
 /// Six (or `expected`) expressions in the variable t (s), parsed once; evaluate() is cheap
 /// (bytecode, no allocation; about 0.1 us for six expressions with sin/exp, constants are

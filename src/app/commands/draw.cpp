@@ -1,4 +1,4 @@
-#include "command_draw.hpp"
+#include "commands/draw.hpp"
 
 #include <ostream>
 #include <string>
@@ -6,8 +6,8 @@
 
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
-#include "pictures.hpp"
-#include "report_format.hpp"
+#include "output/pictures.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -1,4 +1,4 @@
-#include "commands_not_built.hpp"
+#include "commands/not_built.hpp"
 
 #include <ostream>
 

@@ -1,4 +1,4 @@
-#include "report_format.hpp"
+#include "output/report_format.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -12,6 +12,12 @@ std::string shortest(double value) {
   char text[32];
   const auto r = std::to_chars(text, text + sizeof text, value);
   return std::string(text, r.ptr);
+}
+
+std::string typed(std::span<const double> values) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) (s += i == 0 ? "" : ", ") += shortest(values[i]);
+  return s + "]";
 }
 
 std::string fixed(double value, int decimals) {

@@ -1,10 +1,10 @@
-#include "command_jacobian.hpp"
+#include "commands/jacobian.hpp"
 
 #include <cstdio>
 #include <ostream>
 
 #include "hexaglide/jacobian.hpp"
-#include "report_format.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -1,4 +1,4 @@
-#include "command_video.hpp"
+#include "commands/video.hpp"
 
 #include <unistd.h>
 
@@ -11,14 +11,14 @@
 #include <system_error>
 #include <vector>
 
-#include "csv.hpp"
+#include "input/csv.hpp"
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/motion.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
-#include "interrupt_cleanup.hpp"
-#include "pictures.hpp"
-#include "report_format.hpp"
-#include "subprocess.hpp"
+#include "output/interrupt_cleanup.hpp"
+#include "output/pictures.hpp"
+#include "output/report_format.hpp"
+#include "output/subprocess.hpp"
 
 namespace hexaglide::app {
 namespace fs = std::filesystem;
@@ -58,7 +58,7 @@ Motion trajectory_motion(const fs::path& file) {
     if (m.poses.size() == static_cast<std::size_t>(kMaxFrames))
       throw InputError(in.where() + "more than " + std::to_string(kMaxFrames) +
                        " poses: a video has at most that many frames (cut the file or take every k-th row)");
-    m.poses.push_back(Eigen::Map<const Vector6>(row.data() + 1));
+    m.poses.emplace_back(Eigen::Map<const Vector6>(row.data() + 1));
     m.lines.push_back(in.line_number());
   }
   if (m.poses.empty()) throw InputError(file.string() + ": no poses (only the header, comments or blank lines)");

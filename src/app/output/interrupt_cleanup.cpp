@@ -1,4 +1,4 @@
-#include "interrupt_cleanup.hpp"
+#include "output/interrupt_cleanup.hpp"
 
 #include <unistd.h>
 

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "exit_status.hpp"
-#include "values.hpp"
+#include "input/values.hpp"
 
 namespace hexaglide::app {
 

@@ -1,4 +1,4 @@
-#include "command_fk.hpp"
+#include "commands/fk.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,16 +9,10 @@
 #include <string>
 
 #include "hexaglide/render/renderer.hpp"
-#include "pictures.hpp"
-#include "report_format.hpp"
+#include "output/pictures.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
-
-Vector6 thesis_example_actuators() {
-  Vector6 z;
-  z << 1410.0, 1540.9, 1510.3, 1019.1, 931.0, 1297.9;
-  return z;
-}
 
 void check_initial_pose(const Robot& robot, const FkOptions& solver) {
   const IkResult ik = inverse_kinematics(robot, solver.initial_pose);
@@ -30,7 +24,7 @@ void check_initial_pose(const Robot& robot, const FkOptions& solver) {
 namespace {
 
 /// Warns, in one line, about heights outside the rails: the solve goes on, the user should know.
-void warn_off_rail(const Robot& robot, const Vector6& z, std::ostream& err) {
+void warn_off_rail(const Robot& robot, const SliderHeights& z, std::ostream& err) {
   std::string off;
   int count = 0;
   for (int i = 0; i < kLegs; ++i) {

@@ -1,4 +1,4 @@
-#include "values.hpp"
+#include "input/values.hpp"
 
 #include <muParser.h>
 
@@ -565,6 +565,10 @@ Vector6 parse_vector6(std::string_view text) {
   const std::vector<double> v = parse_vector(text, 6);
   return Eigen::Map<const Vector6>(v.data());
 }
+
+Pose parse_pose(std::string_view text) { return Pose(parse_vector6(text)); }
+
+SliderHeights parse_heights(std::string_view text) { return SliderHeights(parse_vector6(text)); }
 
 struct ForceProfile::Impl {
   struct Force {

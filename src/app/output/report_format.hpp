@@ -16,6 +16,10 @@ std::string fixed(double value, int decimals);
 /// The shortest text that reads back as exactly `value` ("30", "0.001", "-4.905").
 std::string shortest(double value);
 
+/// Values as a user would type them, for a prompt's default: "[1410, 1540.9, 931]" (each the
+/// shortest text that reads back exactly).
+std::string typed(std::span<const double> values);
+
 /// An error or residual in mm that stays readable from 652.05 down to 3e-10: four decimals
 /// at 0.001 and above ("652.0500"), three significant digits below ("3.02e-10"), "0" for 0.
 std::string format_error(double value);

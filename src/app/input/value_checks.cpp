@@ -1,10 +1,10 @@
-#include "value_checks.hpp"
+#include "input/value_checks.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "values.hpp"
+#include "input/values.hpp"
 
 namespace hexaglide::app {
 namespace {

@@ -1,4 +1,4 @@
-#include "prompt.hpp"
+#include "input/prompt.hpp"
 
 #include <istream>
 #include <ostream>

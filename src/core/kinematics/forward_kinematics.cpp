@@ -7,6 +7,8 @@
 
 namespace hexaglide {
 
+SliderHeights thesis_example_heights() { return {1410.0, 1540.9, 1510.3, 1019.1, 931.0, 1297.9}; }
+
 std::string_view describe(FkStatus status) {
   switch (status) {
     case FkStatus::converged: return "converged";
@@ -29,7 +31,7 @@ constexpr double kSeedScale = 1.5;
 constexpr double kSeedDifferenceStep = 1e-6;
 
 /// d z / d q by forward differences of IK (thesis eq. 4.8), one column per pose coordinate.
-Matrix6 slider_height_difference(const Robot& robot, const Pose& q, const Vector6& z) {
+Matrix6 slider_height_difference(const Robot& robot, const Pose& q, const SliderHeights& z) {
   Matrix6 d;
   for (int j = 0; j < 6; ++j) {
     Pose qj = q;
@@ -41,7 +43,7 @@ Matrix6 slider_height_difference(const Robot& robot, const Pose& q, const Vector
 
 }  // namespace
 
-void solve_forward_kinematics(const Robot& robot, const Vector6& z_target, const FkOptions& options,
+void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options,
                               FkResult& out) {
   out.errors.clear();
   out.iterations = 0;
@@ -102,7 +104,7 @@ void solve_forward_kinematics(const Robot& robot, const Vector6& z_target, const
           out.status = FkStatus::no_descent;
           return;
         }
-        const Pose trial = out.pose + step;
+        const Pose trial(out.pose + step);
         IkResult trial_ik = inverse_kinematics(robot, trial);
         if (trial_ik.intersects()) {
           const double trial_error = (trial_ik.z - z_target).norm();
@@ -122,7 +124,7 @@ void solve_forward_kinematics(const Robot& robot, const Vector6& z_target, const
   out.status = FkStatus::converged;
 }
 
-FkResult forward_kinematics(const Robot& robot, const Vector6& z_target, const FkOptions& options) {
+FkResult forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options) {
   FkResult out;
   out.errors.reserve(static_cast<std::size_t>(std::max(options.max_iterations, 0)) + 1);
   solve_forward_kinematics(robot, z_target, options, out);

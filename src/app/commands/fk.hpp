@@ -6,11 +6,8 @@
 
 namespace hexaglide::app {
 
-/// The thesis' example heights (Fig. 4.2), the menu's default for option 2.
-Vector6 thesis_example_actuators();
-
 struct FkCommandOptions {
-  Vector6 actuators = thesis_example_actuators();  ///< z_b1..z_b6 (mm), `--actuators`
+  SliderHeights actuators = thesis_example_heights();  ///< z_b1..z_b6 (mm), `--actuators`
   FkOptions solver;  ///< `--method`, `--tolerance`, `--max-iterations`, `--initial-pose`
   /// `--compare`: also run the other method and draw its curve in fk_error.png (the report and
   /// the JSON stay those of `solver.method`). The menu always compares.

@@ -1,4 +1,4 @@
-#include "command_batch_fk.hpp"
+#include "commands/batch_fk.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,9 +6,9 @@
 #include <ostream>
 #include <string_view>
 
-#include "command_fk.hpp"
-#include "csv.hpp"
-#include "report_format.hpp"
+#include "commands/fk.hpp"
+#include "input/csv.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 
@@ -34,7 +34,7 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
   int max_iterations = 0;
   double max_error = 0.0;
   while (in.next(row)) {
-    const Vector6 z = Eigen::Map<const Vector6>(row.data() + 1);
+    const SliderHeights z(Eigen::Map<const Vector6>(row.data() + 1));
     if (!std::all_of(z.begin(), z.end(), [&ctx](double zi) { return ctx.robot.on_rail(zi); })) {
       if (off_rail++ == 0) first_off_rail_line = in.line_number();
     }

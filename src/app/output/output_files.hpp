@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "interrupt_cleanup.hpp"
+#include "output/interrupt_cleanup.hpp"
 
 namespace hexaglide::app {
 

@@ -1,4 +1,4 @@
-#include "pictures.hpp"
+#include "output/pictures.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "command_batch_ik.hpp"
+#include "commands/batch_ik.hpp"
 
 #include <array>
 #include <ostream>
 #include <string_view>
 
-#include "csv.hpp"
+#include "input/csv.hpp"
 #include "hexaglide/inverse_kinematics.hpp"
-#include "report_format.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 
@@ -18,7 +18,7 @@ ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
   std::array<double, 7> row{};
   std::size_t samples = 0;
   while (in.next(row)) {
-    const Pose q = Eigen::Map<const Vector6>(row.data() + 1);
+    const Pose q(Eigen::Map<const Vector6>(row.data() + 1));
     const IkResult ik = inverse_kinematics(ctx.robot, q);
     if (!ik.reachable()) {
       // `file` is discarded on return: no partial ik_actuators.csv is left behind.

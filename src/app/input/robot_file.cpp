@@ -1,4 +1,4 @@
-#include "robot_file.hpp"
+#include "input/robot_file.hpp"
 
 #include <cerrno>
 #include <cstring>
