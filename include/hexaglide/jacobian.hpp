@@ -15,11 +15,30 @@ struct JacobianAnalysis {
   Matrix6 phi_q;
   /// Diagonal of Phi_Lambda = -diag(a_i^T n_i) = diag(n_i,z); zero when a bar is horizontal.
   Vector6 phi_lambda;
+  /// det(Phi_q), raw (mm^3): what option 4 prints.
   double det_phi_q = 0.0;
+  /// det(Phi_q) with its rotational columns divided by the joint radius s_2: unit-free
+  /// (geometry.md "Singularities": -2.204756 at the Fig. 5.2 pose).
+  double scaled_det_phi_q = 0.0;
   /// 2-norm condition number of Jac with its rotational columns divided by
-  /// Robot::joint_radius() (mm per rad), so that every column is unit-free.
+  /// Robot::joint_radius() (mm per rad), so that every column is unit-free (option 4's
+  /// figure: 4.509585 at the Fig. 5.2 pose). +infinity when that matrix is singular.
   double condition_number = 0.0;
+  /// 2-norm condition number of Phi_q scaled the same way: the closeness to a direct
+  /// singularity (geometry.md "Singularities"; unlike Jac's it stays bounded where a bar
+  /// turns horizontal). +infinity at a direct singularity.
+  double phi_q_condition_number = 0.0;
 };
+
+/// Above this 2-norm condition number of the scaled Phi_q a pose is close to a direct
+/// singularity (option 4 warns): a slider error of 1 mm can move the platform by that many
+/// times more than at a well-conditioned pose (the reference pose has 2.6; 99% of the
+/// workspace at tilts up to 0.8 rad stays below about 130).
+inline constexpr double kNearDirectSingularityCondition = 100.0;
+
+/// Below this reciprocal condition number of the scaled Phi_q a pose counts as a direct
+/// singularity: solving with it would lose more than 10 of double's 16 digits.
+inline constexpr double kDirectSingularityReciprocalCondition = 1e-10;
 
 /// Jinv (`Jac`) at pose q, or nothing when a leg has no intersection or a bar is horizontal
 /// (a_i^T n_i = 0: Jinv is undefined there). No allocation; 1 kHz safe.
@@ -34,6 +53,15 @@ std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const Pose&
 
 /// The same from an inverse-kinematics result already computed.
 std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkResult& ik);
+
+/// Phi_q = rows [n_i^T, (n_i x B_iC)^T] at the pose of `ik` with its three rotational columns
+/// divided by the joint radius s_2 (unit-free). Precondition: ik.intersects().
+Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik);
+
+/// An estimate (LU, 1-norm: cheap, no SVD) of the reciprocal condition number of
+/// scaled_phi_q, in [0, 1]; 0 at a direct singularity. Compare it with
+/// kDirectSingularityReciprocalCondition. Precondition: ik.intersects(). No allocation.
+double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik);
 
 /// d z / d q: derivative of the six slider heights with respect to the pose coordinates
 /// (x, y, z, rx, ry, rz), = -Jinv * blockdiag(I, E(q)) since z_i = -lambda_i + const.

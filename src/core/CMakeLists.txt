@@ -6,7 +6,8 @@ add_library(hexaglide_core STATIC
   kinematics/inverse_kinematics.cpp
   kinematics/jacobian.cpp
   kinematics/forward_kinematics.cpp
-  kinematics/motion.cpp)
+  kinematics/motion.cpp
+  workspace/pose_check.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 target_include_directories(hexaglide_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

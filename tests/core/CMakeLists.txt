@@ -3,6 +3,7 @@ add_executable(core_tests
   forward_kinematics_test.cpp
   kinematic_identities_test.cpp
   motion_test.cpp
+  pose_check_test.cpp
   reference_values_test.cpp
   robot_parameters_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)

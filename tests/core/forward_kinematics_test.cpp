@@ -125,3 +125,51 @@ TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
 
 }  // namespace
 }  // namespace hexaglide
+
+namespace hexaglide {
+namespace {
+
+// A tolerance below what double precision reaches on the thesis' example (geometry.md: the
+// error falls to about 3e-13 mm) ends as stagnation, with the error reached, in both methods.
+TEST(ForwardKinematics, ToleranceBelowThePrecisionFloorStagnates) {
+  const Robot robot;
+  const double floor = fk_precision_floor(robot, thesis_example_heights());
+  EXPECT_GT(floor, 1e-12);
+  EXPECT_LT(floor, 1e-10);
+  for (FkMethod method : {FkMethod::newton, FkMethod::seed}) {
+    FkOptions o;
+    o.method = method;
+    o.tolerance = 1e-14;
+    const FkResult r = forward_kinematics(robot, thesis_example_heights(), o);
+    EXPECT_EQ(r.status, FkStatus::stagnated) << describe(r.status);
+    EXPECT_LE(r.errors.back(), floor);
+    EXPECT_GT(r.errors.back(), o.tolerance);
+    EXPECT_LT(r.iterations, o.max_iterations);
+  }
+}
+
+TEST(ForwardKinematics, InvalidOptionsAreAStatus) {
+  const Robot robot;
+  for (double tolerance : {-1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    FkOptions o;
+    o.tolerance = tolerance;
+    EXPECT_EQ(forward_kinematics(robot, thesis_example_heights(), o).status, FkStatus::invalid_options);
+  }
+  FkOptions o;
+  o.max_iterations = -1;
+  EXPECT_EQ(forward_kinematics(robot, thesis_example_heights(), o).status, FkStatus::invalid_options);
+}
+
+TEST(ForwardKinematics, HeightsNoPoseHasAreFoundWithoutSolving) {
+  const Robot robot;
+  EXPECT_FALSE(find_slider_conflict(robot, thesis_example_heights()));
+  SliderHeights z = thesis_example_heights();
+  z[5] = 99999;
+  const std::optional<SliderConflict> c = find_slider_conflict(robot, z);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->leg_b, 5);
+  EXPECT_GT(c->distance, c->span);
+}
+
+}  // namespace
+}  // namespace hexaglide

@@ -8,17 +8,14 @@
 #include "allocation_counter.hpp"
 #include "hexaglide/forward_kinematics.hpp"
 #include "hexaglide/jacobian.hpp"
+#include "hexaglide/pose_check.hpp"
 
 namespace hexaglide {
 namespace {
 
 using testing::AllocationCounter;
 
-Pose thesis_jacobian_pose() {
-  Pose q;
-  q << 200, 100, 400, std::numbers::pi / 6, 0, 0;
-  return q;
-}
+Pose thesis_jacobian_pose() { return Pose(200, 100, 400, std::numbers::pi / 6, 0, 0); }
 
 TEST(NoAllocation, CounterSeesAllocations) {
   // Guards the guard: if interposing stopped working, every test below would pass vacuously.
@@ -36,6 +33,19 @@ TEST(NoAllocation, InverseKinematics) {
   const IkResult ik = inverse_kinematics(robot, q);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(ik.reachable());
+}
+
+TEST(NoAllocation, PoseCheckWithEveryOption) {
+  const Robot robot;
+  PoseCheckOptions all;
+  all.reject_singular = true;
+  all.min_bar_angle = 0.1;
+  const AllocationCounter counter;
+  const PoseCheck inside = check_pose(robot, thesis_jacobian_pose(), all);
+  const PoseCheck below = check_pose(robot, Pose(0, 0, 10, 0.3, 0, 0), all);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(inside.inside());
+  EXPECT_EQ(below.fault, PoseFault::below_floor);
 }
 
 TEST(NoAllocation, JacobianAndItsAnalysis) {

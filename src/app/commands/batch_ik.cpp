@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "input/csv.hpp"
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/pose_check.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -19,12 +19,13 @@ ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
   std::size_t samples = 0;
   while (in.next(row)) {
     const Pose q(Eigen::Map<const Vector6>(row.data() + 1));
-    const IkResult ik = inverse_kinematics(ctx.robot, q);
-    if (!ik.reachable()) {
+    const PoseCheck check = check_pose(ctx.robot, q);
+    if (!check.inside()) {
       // `file` is discarded on return: no partial ik_actuators.csv is left behind.
-      ctx.err << in.where() << "pose unreachable: " << describe_faults(ik) << '\n';
+      ctx.err << in.where() << "pose unreachable: " << unreachable_reason(check) << '\n';
       return ExitStatus::no_solution;
     }
+    const IkResult& ik = check.ik;
     out.put(row[0]);
     for (int i = 0; i < kLegs; ++i) {
       out.put(',');

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/pose_check.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
@@ -12,11 +12,12 @@
 namespace hexaglide::app {
 
 ExitStatus run_draw(const DrawOptions& options, Context& ctx) {
-  const IkResult ik = inverse_kinematics(ctx.robot, options.pose);
-  if (!ik.reachable()) {
-    ctx.err << "Pose unreachable: " << describe_faults(ik) << '\n';
+  const PoseCheck check = check_pose(ctx.robot, options.pose);
+  if (!check.inside()) {
+    ctx.err << "Pose unreachable: " << unreachable_reason(check) << '\n';
     return ExitStatus::no_solution;
   }
+  const IkResult& ik = check.ik;
   if (!ctx.common.json) {
     ctx.out << "Pose " << describe_pose(options.pose) << "\nSlider heights (mm):\n";
     for (int i = 0; i < kLegs; ++i) ctx.out << "  zb" << i + 1 << " = " << fixed(ik.z[i], 4) << '\n';

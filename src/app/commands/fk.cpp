@@ -8,6 +8,7 @@
 #include <vector>
 #include <string>
 
+#include "hexaglide/pose_check.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
@@ -92,12 +93,46 @@ void write_fk_pictures(const FkCommandOptions& options, const FkResult& result, 
   const std::vector<unsigned char> png = render::encode_png(r.draw_plot(plot));
   ctx.output.write_file("fk_error.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 
-  if (!result.converged()) return;  // the last pose is no solution: no picture of it
-  const IkResult ik = inverse_kinematics(ctx.robot, result.pose);
-  if (!ik.reachable()) return;  // converged onto heights off the rails: nothing true to draw
-  write_robot_picture(ctx, "fk_3d.png", result.pose, ik, render::View::perspective,
+  // The robot is drawn only where it can be: at a solution inside the workspace.
+  if (!result.converged()) {
+    ctx.err << "note: fk_3d.png not written: forward kinematics did not converge, so there is no pose to draw\n";
+    return;
+  }
+  const PoseCheck check = check_pose(ctx.robot, result.pose);
+  if (!check.inside()) {
+    ctx.err << "note: fk_3d.png not written: the pose found is outside the workspace\n";
+    return;
+  }
+  write_robot_picture(ctx, "fk_3d.png", result.pose, check.ik, render::View::perspective,
                       std::string("fk: the pose found by ") + method_name(options.solver.method) + " in " +
                           std::to_string(result.iterations) + (result.iterations == 1 ? " step" : " steps"));
+}
+
+/// "No pose has these heights" with the reason, when that is known: two sliders too far apart
+/// for any pose, or every slider off its rail; empty otherwise.
+std::string no_pose_reason(const Robot& robot, const SliderHeights& z) {
+  if (const std::optional<SliderConflict> c = find_slider_conflict(robot, z))
+    return "sliders " + std::to_string(c->leg_a + 1) + " and " + std::to_string(c->leg_b + 1) + " are " +
+           fixed(c->distance, 1) + " mm apart, more than the " + fixed(c->span, 1) +
+           " mm two bars and the platform between their joints can span";
+  if (std::none_of(z.begin(), z.end(), [&robot](double zi) { return robot.on_rail(zi); }))
+    return "every slider is outside its rail (" + fixed(robot.rail_bottom(), 1) + " to " + fixed(robot.rail_top(), 1) +
+           " mm)";
+  return {};
+}
+
+/// The one line that says why forward kinematics gave no pose.
+void report_failure(const Robot& robot, const FkCommandOptions& options, const FkResult& result, std::ostream& err) {
+  if (const std::string why = no_pose_reason(robot, options.actuators); !why.empty()) {
+    err << "No pose has these heights: " << why << '\n';
+    return;
+  }
+  err << "Forward kinematics failed: " << describe(result.status) << " (error "
+      << (result.errors.empty() ? std::string("unknown") : format_error(result.errors.back())) << " mm after "
+      << result.iterations << " iterations; last pose " << format_vector(result.pose, 4) << ")";
+  if (result.status == FkStatus::stagnated)
+    err << "; a tolerance of at least " << format_error(fk_precision_floor(robot, options.actuators)) << " mm can be met";
+  err << '\n';
 }
 
 }  // namespace
@@ -105,7 +140,15 @@ void write_fk_pictures(const FkCommandOptions& options, const FkResult& result, 
 ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
   check_initial_pose(ctx.robot, options.solver);
   warn_off_rail(ctx.robot, options.actuators, ctx.err);
-  const FkResult result = forward_kinematics(ctx.robot, options.actuators, options.solver);
+  // Heights that no pose has are said so at once, not after a hopeless iteration.
+  FkResult result;
+  if (find_slider_conflict(ctx.robot, options.actuators)) {
+    result.pose = options.solver.initial_pose;
+    result.status = FkStatus::no_descent;
+    result.errors = {(inverse_kinematics(ctx.robot, result.pose).z - options.actuators).norm()};
+  } else {
+    result = forward_kinematics(ctx.robot, options.actuators, options.solver);
+  }
   if (!ctx.common.json) {
     for (std::size_t k = 0; k < result.errors.size(); ++k)
       ctx.out << "iteration " << k << ": error = " << format_error(result.errors[k]) << " mm\n";
@@ -113,6 +156,10 @@ ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
       ctx.out << "Converged in " << result.iterations << (result.iterations == 1 ? " iteration" : " iterations")
               << " (tolerance " << format_error(options.solver.tolerance) << " mm).\n"
               << "Pose " << describe_pose(result.pose) << '\n';
+  }
+  if (result.converged()) {
+    if (const PoseCheck check = check_pose(ctx.robot, result.pose); !check.inside())
+      ctx.err << "warning: the pose found is outside the workspace: " << unreachable_reason(check) << '\n';
   }
   if (!ctx.common.no_images) write_fk_pictures(options, result, ctx);
   if (ctx.common.json) {
@@ -125,9 +172,7 @@ ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
     ctx.out << j.dump(2) << '\n';
   }
   if (result.converged()) return ExitStatus::ok;
-  ctx.err << "Forward kinematics failed: " << describe(result.status) << " (error "
-          << (result.errors.empty() ? std::string("unknown") : format_error(result.errors.back())) << " mm after "
-          << result.iterations << " iterations; last pose " << format_vector(result.pose, 4) << ")\n";
+  report_failure(ctx.robot, options, result, ctx.err);
   return ExitStatus::no_solution;
 }
 

@@ -14,6 +14,7 @@
 #include "input/csv.hpp"
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/motion.hpp"
+#include "hexaglide/pose_check.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "output/interrupt_cleanup.hpp"
 #include "output/pictures.hpp"
@@ -179,11 +180,11 @@ ExitStatus run_video(const VideoOptions& options, Context& ctx) {
 
   // Every pose is checked before anything is rendered or removed.
   for (int k = 0; k < n; ++k) {
-    const IkResult ik = inverse_kinematics(ctx.robot, motion.poses[k]);
-    if (ik.reachable()) continue;
+    const PoseCheck check = check_pose(ctx.robot, motion.poses[k]);
+    if (check.inside()) continue;
     if (from_file) ctx.err << options.trajectory.string() << ":" << motion.lines[k] << ": ";
     ctx.err << "frame " << k + 1 << " of " << n << ": pose " << format_vector(motion.poses[k], 4)
-            << " unreachable: " << describe_faults(ik) << "; no frames written\n";
+            << " unreachable: " << unreachable_reason(check) << "; no frames written\n";
     return ExitStatus::no_solution;
   }
 

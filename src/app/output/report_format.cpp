@@ -85,7 +85,39 @@ std::string describe_faults(const IkResult& ik) {
   return s;
 }
 
+namespace {
+
+std::string point_name(int k) {
+  const PlatformPoint p = platform_point(k);
+  switch (p.kind) {
+    case PlatformPointKind::corner: return "corner " + std::to_string(p.index + 1) + " of the platform";
+    case PlatformPointKind::short_bar_root: return "the root of the short bar of leg " + std::to_string(p.index + 1);
+    case PlatformPointKind::joint: return "the joint of leg " + std::to_string(p.index + 1);
+  }
+  return "a platform point";
+}
+
+}  // namespace
+
+std::string unreachable_reason(const PoseCheck& check) {
+  switch (check.fault) {
+    case PoseFault::leg: return describe_faults(check.ik);
+    case PoseFault::outside_base:
+      return std::string(describe(check.fault)) + " (" + point_name(check.point) + " at x, y = " +
+             fixed(check.p_W.x(), 4) + ", " + fixed(check.p_W.y(), 4) + " mm)";
+    case PoseFault::above_base:
+    case PoseFault::below_floor:
+      return std::string(describe(check.fault)) + " (" + point_name(check.point) + " at z = " + fixed(check.p_W.z(), 4) +
+             " mm)";
+    case PoseFault::bar_too_flat:
+      return std::string(describe(check.fault)) + " (the bar of leg " + std::to_string(check.leg + 1) + ")";
+    default: return std::string(describe(check.fault));
+  }
+}
+
 std::string describe_pose(const Pose& q) { return "[x, y, z, rx, ry, rz] = " + format_vector(q, 4) + " (mm, rad)"; }
+
+nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
 nlohmann::json to_json(const Vector6& v) { return nlohmann::json(std::vector<double>(v.data(), v.data() + 6)); }
 

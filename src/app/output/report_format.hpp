@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/pose_check.hpp"
 #include "hexaglide/types.hpp"
 
 namespace hexaglide::app {
@@ -36,8 +37,18 @@ std::string format_matrix(const Matrix6& m);
 /// The faulty legs of an IK result and why, e.g. "leg 4: slider above its rail; leg 5: ...".
 std::string describe_faults(const IkResult& ik);
 
+/// Why a pose is not in the workspace, for every message that says so (draw, jacobian, video,
+/// ik, fk, the dynamics): the legs and their faults, or the condition and the platform point,
+/// e.g. "a platform point is below the floor (the joint of leg 3 at z = -12.5000 mm)".
+/// Precondition: !check.inside().
+std::string unreachable_reason(const PoseCheck& check);
+
 /// "[x, y, z, rx, ry, rz] = [...] (mm, rad)" with 4 decimals, for reports.
 std::string describe_pose(const Pose& q);
+
+/// A number for JSON, or null when it is not finite (JSON has no infinity; a singular
+/// matrix's condition number is reported as null).
+nlohmann::json finite_or_null(double value);
 
 /// JSON arrays of a vector and of a matrix (row by row).
 nlohmann::json to_json(const Vector6& v);

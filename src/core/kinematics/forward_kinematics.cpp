@@ -1,5 +1,9 @@
 #include "hexaglide/forward_kinematics.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <Eigen/LU>
 
 #include "hexaglide/inverse_kinematics.hpp"
@@ -13,12 +17,38 @@ std::string_view describe(FkStatus status) {
   switch (status) {
     case FkStatus::converged: return "converged";
     case FkStatus::max_iterations: return "did not converge within the iteration limit";
-    case FkStatus::singular: return "the Jacobian is singular (a direct singularity)";
+    case FkStatus::direct_singularity: return "the iterate reached a direct singularity (Phi_q cannot be inverted)";
+    case FkStatus::inverse_singularity:
+      return "a bar turned horizontal at the iterate (an inverse singularity, where Jac is undefined)";
+    case FkStatus::angle_singularity:
+      return "the iterate reached ry = +-pi/2, where the roll-pitch-yaw angles are singular";
     case FkStatus::no_descent: return "no step lowers the error inside the reachable region";
+    case FkStatus::stagnated:
+      return "the error stopped falling at the precision of double arithmetic, above the tolerance";
+    case FkStatus::diverged: return "the error became infinite or NaN";
     case FkStatus::non_finite_input: return "the slider heights or the initial pose are not finite";
     case FkStatus::unreachable_start: return "the initial pose is unreachable (a bar cannot reach its rail)";
+    case FkStatus::invalid_options: return "the tolerance must be a number >= 0 and the iteration limit >= 0";
   }
   return "unknown status";
+}
+
+double fk_precision_floor(const Robot& robot, const SliderHeights& z_target) {
+  // Each height is a sum of terms of the size of the bar and the heights themselves; a few
+  // units in their last place per leg, and sqrt(6) legs in the norm.
+  const double scale = robot.bar_length() + z_target.cwiseAbs().maxCoeff();
+  return 16.0 * std::numeric_limits<double>::epsilon() * scale * std::sqrt(6.0);
+}
+
+std::optional<SliderConflict> find_slider_conflict(const Robot& robot, const SliderHeights& z) {
+  const auto slider = [&](int i) { return Vector3(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]); };
+  for (int a = 0; a < kLegs; ++a)
+    for (int b = a + 1; b < kLegs; ++b) {
+      const double distance = (slider(a) - slider(b)).norm();
+      const double span = 2.0 * robot.bar_length() + (robot.joints_P()[a] - robot.joints_P()[b]).norm();
+      if (!(distance <= span)) return SliderConflict{a, b, distance, span};
+    }
+  return std::nullopt;
 }
 
 namespace {
@@ -41,6 +71,26 @@ Matrix6 slider_height_difference(const Robot& robot, const Pose& q, const Slider
   return d;
 }
 
+/// Why the derivative at an iterate cannot be inverted, judged on the analytic matrices
+/// (geometry.md "Singularities") whatever the method; converged when it can.
+FkStatus singularity_at(const Robot& robot, const IkResult& ik, const Pose& q) {
+  if (!(ik.radicand.array() > 0.0).all()) return FkStatus::inverse_singularity;
+  if (!(std::abs(std::cos(q[4])) >= kAngleSingularityCosine)) return FkStatus::angle_singularity;
+  if (!(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition))
+    return FkStatus::direct_singularity;
+  return FkStatus::converged;
+}
+
+/// The Newton step -(dz/dq)^-1 r with dz/dq = -Jinv blockdiag(I, E) (jacobian.hpp), from a
+/// derivative whose rotational columns are scaled by s_2 so that its LU is unit-free.
+Vector6 newton_step(const Matrix6& derivative, const Vector6& residual, double s2) {
+  Matrix6 scaled = derivative;
+  scaled.rightCols<3>() /= s2;
+  Vector6 step = -Eigen::PartialPivLU<Matrix6>(scaled).solve(residual);
+  step.tail<3>() /= s2;
+  return step;
+}
+
 }  // namespace
 
 void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options,
@@ -48,6 +98,10 @@ void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target,
   out.errors.clear();
   out.iterations = 0;
   out.pose = options.initial_pose;
+  if (!(options.tolerance >= 0.0) || options.max_iterations < 0) {
+    out.status = FkStatus::invalid_options;
+    return;
+  }
   if (!z_target.allFinite() || !options.initial_pose.allFinite()) {
     out.status = FkStatus::non_finite_input;
     return;
@@ -57,66 +111,72 @@ void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target,
     out.status = FkStatus::unreachable_start;
     return;
   }
+  const double floor = fk_precision_floor(robot, z_target);
+  const double s2 = robot.joint_radius();
   double error = (ik.z - z_target).norm();
   out.errors.push_back(error);
-  while (error > options.tolerance) {
+  for (;;) {
+    if (!std::isfinite(error)) {
+      out.status = FkStatus::diverged;
+      return;
+    }
+    if (error <= options.tolerance) break;
     if (out.iterations >= options.max_iterations) {
       out.status = FkStatus::max_iterations;
       return;
     }
-    const Vector6 residual = ik.z - z_target;
-    Matrix6 derivative;
-    if (options.method == FkMethod::newton) {
-      const std::optional<Matrix6> jac = inverse_jacobian(robot, ik);
-      if (!jac) {
-        out.status = FkStatus::singular;
-        return;
-      }
-      derivative = slider_height_derivative(*jac, out.pose);
-    } else {
-      derivative = slider_height_difference(robot, out.pose, ik.z);
-    }
-    const Eigen::PartialPivLU<Matrix6> lu(derivative);
-    if (!(std::abs(lu.determinant()) > 0.0)) {
-      out.status = FkStatus::singular;
+    if (const FkStatus singular = singularity_at(robot, ik, out.pose); singular != FkStatus::converged) {
+      out.status = singular;
       return;
     }
-    Vector6 step = -lu.solve(residual);
+    const Vector6 residual = ik.z - z_target;
+    const Matrix6 derivative = options.method == FkMethod::newton
+                                   ? slider_height_derivative(*inverse_jacobian(robot, ik), out.pose)
+                                   : slider_height_difference(robot, out.pose, ik.z);
+    Vector6 step = newton_step(derivative, residual, s2);
     if (!step.allFinite()) {
-      out.status = FkStatus::singular;
+      out.status = FkStatus::direct_singularity;
       return;
     }
     if (options.method == FkMethod::seed) {
       // The thesis takes the damped step as it is (eq. 4.9), wherever it lands.
-      step /= kSeedScale;
-      out.pose += step;
+      out.pose += step / kSeedScale;
       ik = inverse_kinematics(robot, out.pose);
       if (!ik.intersects()) {
         out.status = FkStatus::no_descent;
         return;
       }
+      const double previous = error;
       error = (ik.z - z_target).norm();
-    } else {
-      // Newton step, halved until it stays where IK is real and lowers the error.
-      int halvings = 0;
-      for (;; ++halvings) {
-        if (halvings > kMaxHalvings) {
-          out.status = FkStatus::no_descent;
-          return;
-        }
-        const Pose trial(out.pose + step);
-        IkResult trial_ik = inverse_kinematics(robot, trial);
-        if (trial_ik.intersects()) {
-          const double trial_error = (trial_ik.z - z_target).norm();
-          if (trial_error < error) {
-            out.pose = trial;
-            ik = trial_ik;
-            error = trial_error;
-            break;
-          }
-        }
-        step *= 0.5;
+      ++out.iterations;
+      out.errors.push_back(error);
+      // Near the solution the error falls by 3 a step; once it stops falling at the floor,
+      // more steps only move it about in the last digits.
+      if (!(error < previous) && previous <= floor && error > options.tolerance) {
+        out.status = FkStatus::stagnated;
+        return;
       }
+      continue;
+    }
+    // Newton step, halved until it stays where IK is real and lowers the error.
+    int halvings = 0;
+    for (;; ++halvings) {
+      if (halvings > kMaxHalvings) {
+        out.status = error <= floor ? FkStatus::stagnated : FkStatus::no_descent;
+        return;
+      }
+      const Pose trial(out.pose + step);
+      const IkResult trial_ik = inverse_kinematics(robot, trial);
+      if (trial_ik.intersects()) {
+        const double trial_error = (trial_ik.z - z_target).norm();
+        if (trial_error < error) {
+          out.pose = trial;
+          ik = trial_ik;
+          error = trial_error;
+          break;
+        }
+      }
+      step *= 0.5;
     }
     ++out.iterations;
     out.errors.push_back(error);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hexaglide {
 
@@ -11,12 +12,14 @@ std::string_view describe(LegFault fault) {
     case LegFault::no_intersection: return "no real intersection of bar and rail (the joint is farther than the bar length from the rail)";
     case LegFault::below_rail: return "slider below its rail";
     case LegFault::above_rail: return "slider above its rail";
+    case LegFault::non_finite_pose: return "the pose is not finite (NaN or infinite)";
   }
   return "unknown fault";
 }
 
 bool IkResult::intersects() const {
-  return std::none_of(faults.begin(), faults.end(), [](LegFault f) { return f == LegFault::no_intersection; });
+  return std::none_of(faults.begin(), faults.end(),
+                      [](LegFault f) { return f == LegFault::no_intersection || f == LegFault::non_finite_pose; });
 }
 
 bool IkResult::reachable() const {
@@ -24,10 +27,18 @@ bool IkResult::reachable() const {
 }
 
 IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
-  const Matrix3 R_WP = platform_rotation(q);
-  const double l2 = robot.bar_length() * robot.bar_length();
   IkResult out;
   out.p_WC = q.head<3>();
+  if (!q.allFinite()) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    out.z.setConstant(nan);
+    out.radicand.setConstant(nan);
+    out.p_WB.fill(Vector3::Constant(nan));
+    out.faults.fill(LegFault::non_finite_pose);
+    return out;
+  }
+  const Matrix3 R_WP = platform_rotation(q);
+  const double l2 = robot.bar_length() * robot.bar_length();
   for (int i = 0; i < kLegs; ++i) {
     const Vector3 p_WB = out.p_WC + R_WP * robot.joints_P()[i];
     const Vector3& p_WG = robot.rail_feet_W()[i];
@@ -38,10 +49,11 @@ IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
     out.p_WB[i] = p_WB;
     out.radicand[i] = radicand;
     out.z[i] = z;
-    out.faults[i] = radicand < 0.0          ? LegFault::no_intersection
-                    : robot.on_rail(z)      ? LegFault::none
+    // Written so that a NaN (a coordinate near the largest double overflowing) fails.
+    out.faults[i] = !(radicand >= 0.0)       ? LegFault::no_intersection
+                    : robot.on_rail(z)       ? LegFault::none
                     : z < robot.rail_bottom() ? LegFault::below_rail
-                                            : LegFault::above_rail;
+                                             : LegFault::above_rail;
   }
   return out;
 }

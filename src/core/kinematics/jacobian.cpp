@@ -1,5 +1,8 @@
 #include "hexaglide/jacobian.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -21,6 +24,20 @@ void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q,
     phi_q.block<1, 3>(i, 3) = n.cross(p_BC).transpose();
     n_z[i] = n.z();
   }
+}
+
+/// The matrix with its rotational columns divided by the joint radius s_2 (geometry.md
+/// "Singularities"): a rotation of 1 rad moves a joint by about s_2 mm.
+Matrix6 unit_free(Matrix6 m, double s2) {
+  m.rightCols<3>() /= s2;
+  return m;
+}
+
+/// 2-norm condition number, +infinity for a singular matrix (never NaN).
+double condition_number(const Matrix6& m) {
+  const Vector6 sigma = Eigen::JacobiSVD<Matrix6>(m).singularValues();
+  if (!(sigma[5] > 0.0)) return std::numeric_limits<double>::infinity();
+  return sigma[0] / sigma[5];
 }
 
 /// Jinv is defined where every bar reaches its rail and none is horizontal (n_z != 0).
@@ -54,11 +71,23 @@ std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkRes
   constraint_matrices(robot, ik, a.phi_q, a.phi_lambda);
   a.jac = jac_from(a.phi_q, a.phi_lambda);
   a.det_phi_q = a.phi_q.determinant();
-  Matrix6 scaled = a.jac;
-  scaled.rightCols<3>() /= robot.joint_radius();
-  const Vector6 sigma = Eigen::JacobiSVD<Matrix6>(scaled).singularValues();
-  a.condition_number = sigma[0] / sigma[5];
+  const double s2 = robot.joint_radius();
+  a.scaled_det_phi_q = a.det_phi_q / (s2 * s2 * s2);
+  a.condition_number = condition_number(unit_free(a.jac, s2));
+  a.phi_q_condition_number = condition_number(unit_free(a.phi_q, s2));
   return a;
+}
+
+Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik) {
+  Matrix6 phi_q;
+  Vector6 n_z;
+  constraint_matrices(robot, ik, phi_q, n_z);
+  return unit_free(phi_q, robot.joint_radius());
+}
+
+double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik) {
+  const double r = Eigen::PartialPivLU<Matrix6>(scaled_phi_q(robot, ik)).rcond();
+  return std::isfinite(r) ? r : 0.0;  // a NaN estimate comes from a singular factor
 }
 
 Matrix6 slider_height_derivative(const Matrix6& jac, const Pose& q) {

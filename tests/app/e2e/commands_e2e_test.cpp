@@ -55,6 +55,67 @@ TEST(JacobianE2e, UnreachablePoseIsOneWithNoJson) {
   EXPECT_NE(r.err.find("Pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail"), std::string::npos);
 }
 
+// The one pose check (issue 6 item 5): the floor and the base prism bound every command.
+TEST(WorkspaceChecksE2e, APoseBelowTheFloorIsUnreachableEverywhere) {
+  TempDir dir;
+  const std::string reason = "a platform point is at or below the floor (the joint of leg ";
+  for (const char* command : {"jacobian", "draw --no-images"}) {
+    const Outcome r = run(dir, std::string(command) + " --pose 0,0,10,0.3,0,0");
+    EXPECT_EQ(r.status, 1) << command;
+    EXPECT_NE(r.err.find("Pose unreachable: " + reason), std::string::npos) << r.err;
+  }
+  dir.write("low.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,10,0.3,0,0\n");
+  const Outcome ik = run(dir, "ik --trajectory low.csv");
+  EXPECT_EQ(ik.status, 1);
+  EXPECT_NE(ik.err.find("low.csv:3: pose unreachable: " + reason), std::string::npos) << ik.err;
+  const Outcome video = run(dir, "video --no-images --trajectory low.csv");
+  EXPECT_EQ(video.status, 1);
+  EXPECT_NE(video.err.find("frame 2 of 2: pose [0.0000, 0.0000, 10.0000, 0.3000, 0.0000, 0.0000] unreachable: " + reason),
+            std::string::npos)
+      << video.err;
+}
+
+TEST(WorkspaceChecksE2e, FkSaysWhenItsPoseIsOutsideTheWorkspace) {
+  TempDir dir;
+  const Outcome r = run(dir, "fk --actuators 1,2,3,4,5,6");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: the pose found is outside the workspace: legs 1, 2, 3, 4, 5, 6: slider below its rail"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("note: fk_3d.png not written: the pose found is outside the workspace"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "hexaglide_output/fk_error.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "hexaglide_output/fk_3d.png"));
+}
+
+TEST(WorkspaceChecksE2e, JacobianWarnsCloseToADirectSingularityOnly) {
+  TempDir dir;
+  EXPECT_EQ(run(dir, "jacobian --pose 200,100,400,pi/6,0,0").err, "");
+  // A pose found by a search of the workspace, where the scaled Phi_q has condition 850.
+  const Outcome near = run(dir, "jacobian --pose 6,152,466,-0.59,0.8,-0.05");
+  EXPECT_EQ(near.status, 0);
+  EXPECT_EQ(near.err,
+            "warning: the pose is close to a direct singularity: the scaled Phi_q has condition number 850.3 "
+            "(above 100)\n");
+}
+
+TEST(FkE2e, HeightsNoPoseHasAreSaidSoAtOnce) {
+  TempDir dir;
+  const Outcome r = run(dir, "fk --no-images --actuators 1410,1540.9,1510.3,1019.1,931,99999");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "iteration 0: error = 98843.4052 mm\n");
+  EXPECT_NE(r.err.find("No pose has these heights: sliders 1 and 6 are 98589.3 mm apart, more than the 2357.2 mm"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(FkE2e, ATooSmallToleranceStagnatesAndSaysWhatCanBeMet) {
+  TempDir dir;
+  const Outcome r = run(dir, std::string("fk --no-images --tolerance 1e-14 ") + kThesisActuators);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("the error stopped falling at the precision of double arithmetic"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a tolerance of at least "), std::string::npos) << r.err;
+}
+
 TEST(FkE2e, JsonOfTheThesisExample) {
   TempDir dir;
   const Outcome r = run(dir, std::string("fk --json --no-images ") + kThesisActuators);
