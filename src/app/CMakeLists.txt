@@ -23,6 +23,7 @@ add_library(hexaglide_app STATIC
   input/robot_file.cpp
   input/value_checks.cpp
   input/values.cpp
+  output/frame_sequence.cpp
   output/interrupt_cleanup.cpp
   output/output_files.cpp
   output/pictures.cpp

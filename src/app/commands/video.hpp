@@ -5,6 +5,7 @@
 #include <string>
 
 #include "context.hpp"
+#include "output/frame_sequence.hpp"
 #include "exit_status.hpp"
 #include "hexaglide/pose.hpp"
 
@@ -22,8 +23,8 @@ struct VideoOptions {
   bool mp4 = false;                  ///< `--mp4`: encode video.mp4 with ffmpeg from PATH
 };
 
-/// The name of frame `k` (1-based) of `n`: "video/frame_0001.png", with more digits when n > 9999.
-std::string frame_name(int k, int n);
+/// video/frame_0001.png ... and video.mp4.
+inline const FrameSequenceNames kVideoFrames{"video", "video.mp4"};
 
 /// Checks every pose of the motion with inverse kinematics first (an unreachable one: status 1
 /// naming the frame, the file's line, the legs and the reason; nothing written), then removes

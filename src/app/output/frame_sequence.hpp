@@ -1,0 +1,37 @@
+#pragma once
+/// The frames of one animation (interface.md "Files": `video/frame_0001.png` ... and
+/// `video.mp4`; the same for `fd_frames/` and `fd.mp4`, `ball_frames/` and `ball.mp4`): their
+/// names, rendering them on one thread while another encodes and writes, and the mp4.
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "context.hpp"
+#include "hexaglide/render/image.hpp"
+
+namespace hexaglide::app {
+
+/// Where the frames of one kind of animation go, inside the output directory.
+struct FrameSequenceNames {
+  std::string folder;  ///< "video": frames are folder/frame_0001.png ...
+  std::string mp4;     ///< "video.mp4", beside the folder
+};
+
+/// The name of frame `k` (1-based) of `n`: "FOLDER/frame_0001.png", with more digits when n > 9999.
+std::string frame_name(const FrameSequenceNames& names, int k, int n);
+
+/// Renders and writes `n` frames: `draw(k)` (k = 0 .. n-1, called in order on this thread)
+/// makes frame k's picture, which is encoded to PNG and written on a second thread while the
+/// next one is drawn. The frames and the mp4 of an earlier animation of the same names are
+/// removed first (said on ctx.err), so that a folder never mixes two. A progress line goes to
+/// ctx.err when it is a terminal. Throws OutputError (or the renderer's error) on failure.
+void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const std::function<render::Image(int)>& draw);
+
+/// Encodes the `n` frames written by write_frames into names.mp4 at `fps` frames per second
+/// with ffmpeg from PATH (written to a temporary name, renamed when ffmpeg succeeded). Returns
+/// false, with the reason on ctx.err, when it could not (no ffmpeg, ffmpeg failing: status 3,
+/// the frames stay).
+bool encode_mp4(Context& ctx, const FrameSequenceNames& names, int n, double fps);
+
+}  // namespace hexaglide::app
