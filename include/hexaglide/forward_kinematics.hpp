@@ -28,10 +28,12 @@ enum class FkStatus {
                         ///< reachable region (backtracking exhausted), above the precision floor
   stagnated,            ///< the residual stopped falling at the precision double arithmetic
                         ///< reaches (fk_precision_floor), above the tolerance: ask for less
-  diverged,             ///< the residual became infinite or NaN (an iterate far out of range)
+  diverged,             ///< the residual norm is not finite: its square overflows for heights
+                        ///< (target or iterate) beyond about 1e154 mm
   unreachable_start,    ///< the initial pose has a leg with no real intersection
   non_finite_input,     ///< a target height or the initial pose is NaN or infinite
-  invalid_options,      ///< the tolerance is negative or NaN, or the iteration limit negative
+  invalid_options,      ///< the tolerance is not a finite number >= 0, or the iteration limit
+                        ///< is negative
 };
 
 /// |cos ry| below this is an angle singularity of the roll-pitch-yaw coordinates.
@@ -64,8 +66,8 @@ std::optional<SliderConflict> find_slider_conflict(const Robot& robot, const Sli
 
 struct FkOptions {
   FkMethod method = FkMethod::newton;
-  /// Stop when || z(q) - z_target ||_2 <= tolerance (mm). Must be >= 0 (else invalid_options);
-  /// below fk_precision_floor the solve can only stagnate.
+  /// Stop when || z(q) - z_target ||_2 <= tolerance (mm). Must be finite and >= 0 (else
+  /// invalid_options); below fk_precision_floor the solve can only stagnate.
   double tolerance = 1e-9;
   /// Steps allowed at the most (>= 0, else invalid_options).
   int max_iterations = 100;
@@ -74,11 +76,15 @@ struct FkOptions {
 };
 
 struct FkResult {
+  /// The solution when converged; otherwise the last iterate (the initial pose, as given, for
+  /// invalid_options, non_finite_input and unreachable_start).
   Pose pose = reference_pose();
   FkStatus status = FkStatus::max_iterations;
   /// Steps taken.
   int iterations = 0;
-  /// Residual norm (mm) at the start pose, then after each step: iterations + 1 values.
+  /// Residual norm (mm) at the start pose, then after each step: iterations + 1 values, never
+  /// NaN (+infinity only as the last value of a `diverged` solve); empty for invalid_options,
+  /// non_finite_input and unreachable_start.
   std::vector<double> errors;
 
   bool converged() const { return status == FkStatus::converged; }
@@ -90,7 +96,8 @@ struct FkResult {
 void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options,
                               FkResult& out);
 
-/// The same, returning a fresh result (allocates its error history).
+/// The same, returning a fresh result (allocates its error history: room for at most a
+/// thousand steps at first, more only as they are taken).
 FkResult forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options = {});
 
 }  // namespace hexaglide

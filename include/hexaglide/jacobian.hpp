@@ -9,8 +9,9 @@ namespace hexaglide {
 /// The matrices of geometry.md "The actuator coordinate and the Jacobian" at one pose.
 /// n_i is the unit vector from slider i to joint B_i; a_i = (0, 0, -1) points down the rail.
 struct JacobianAnalysis {
-  /// Jinv, printed as `Jac`: lambda_dot = Jinv (v_C, omega_W); rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i).
-  Matrix6 jac;
+  /// The inverse Jacobian Jinv, printed as `Jac` (and the JSON key `jacobian`, interface.md):
+  /// lambda_dot = Jinv (v_C, omega_W); rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i).
+  Matrix6 jinv;
   /// Phi_q = rows [n_i^T, (n_i x B_iC)^T]; singular at direct singularities.
   Matrix6 phi_q;
   /// Diagonal of Phi_Lambda = -diag(a_i^T n_i) = diag(n_i,z); zero when a bar is horizontal.
@@ -40,15 +41,17 @@ inline constexpr double kNearDirectSingularityCondition = 100.0;
 /// singularity: solving with it would lose more than 10 of double's 16 digits.
 inline constexpr double kDirectSingularityReciprocalCondition = 1e-10;
 
-/// Jinv (`Jac`) at pose q, or nothing when a leg has no intersection or a bar is horizontal
-/// (a_i^T n_i = 0: Jinv is undefined there). No allocation; 1 kHz safe.
+/// Jinv (printed `Jac`) at pose q, or nothing when a leg has no intersection, a bar is
+/// horizontal (a_i^T n_i = 0: Jinv is undefined there) or q is not finite (NaN or infinite).
+/// A matrix returned is always finite. No allocation; 1 kHz safe.
 std::optional<Matrix6> inverse_jacobian(const Robot& robot, const Pose& q);
 
 /// The same from an inverse-kinematics result already computed (avoids a second IK).
 std::optional<Matrix6> inverse_jacobian(const Robot& robot, const IkResult& ik);
 
-/// Jac, Phi_q, Phi_Lambda, det(Phi_q) and the condition number at pose q, or nothing under the
-/// conditions of inverse_jacobian.
+/// Jinv, Phi_q, Phi_Lambda, det(Phi_q) and the condition numbers at pose q, or nothing under
+/// the conditions of inverse_jacobian. Every figure returned is finite except the condition
+/// numbers, which are +infinity (never NaN) for a singular matrix.
 std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const Pose& q);
 
 /// The same from an inverse-kinematics result already computed.
@@ -59,13 +62,14 @@ std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkRes
 Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik);
 
 /// An estimate (LU, 1-norm: cheap, no SVD) of the reciprocal condition number of
-/// scaled_phi_q, in [0, 1]; 0 at a direct singularity. Compare it with
-/// kDirectSingularityReciprocalCondition. Precondition: ik.intersects(). No allocation.
+/// scaled_phi_q, in [0, 1]; 0 at a direct singularity, and 0 (never NaN) for the result of a
+/// pose that is not finite. Compare it with kDirectSingularityReciprocalCondition.
+/// Precondition: ik.intersects() (else the figure means nothing). No allocation.
 double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik);
 
 /// d z / d q: derivative of the six slider heights with respect to the pose coordinates
 /// (x, y, z, rx, ry, rz), = -Jinv * blockdiag(I, E(q)) since z_i = -lambda_i + const.
-/// Precondition: the Jinv of the same pose.
-Matrix6 slider_height_derivative(const Matrix6& jac, const Pose& q);
+/// Precondition: `jinv` is inverse_jacobian at the same pose q.
+Matrix6 slider_height_derivative(const Matrix6& jinv, const Pose& q);
 
 }  // namespace hexaglide

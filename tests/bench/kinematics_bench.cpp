@@ -2,23 +2,16 @@
 // See README.md beside this file for what the figures mean.
 #include <benchmark/benchmark.h>
 
-#include <numbers>
-
 #include "hexaglide/forward_kinematics.hpp"
 #include "hexaglide/jacobian.hpp"
+#include "thesis_values.hpp"
 
 namespace hexaglide {
 namespace {
 
-Pose jacobian_pose() {
-  Pose q;
-  q << 200, 100, 400, std::numbers::pi / 6, 0, 0;
-  return q;
-}
-
 void BM_InverseKinematics(benchmark::State& state) {
   const Robot robot;
-  Pose q = jacobian_pose();
+  Pose q = thesis::fig_5_2_pose();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
     IkResult ik = inverse_kinematics(robot, q);
@@ -29,18 +22,18 @@ BENCHMARK(BM_InverseKinematics);
 
 void BM_InverseJacobian(benchmark::State& state) {
   const Robot robot;
-  Pose q = jacobian_pose();
+  Pose q = thesis::fig_5_2_pose();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
-    std::optional<Matrix6> jac = inverse_jacobian(robot, q);
-    benchmark::DoNotOptimize(jac);
+    std::optional<Matrix6> jinv = inverse_jacobian(robot, q);
+    benchmark::DoNotOptimize(jinv);
   }
 }
 BENCHMARK(BM_InverseJacobian);
 
 void BM_JacobianAnalysis(benchmark::State& state) {
   const Robot robot;
-  Pose q = jacobian_pose();
+  Pose q = thesis::fig_5_2_pose();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
     std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);

@@ -3,15 +3,19 @@ add_executable(core_tests
   forward_kinematics_test.cpp
   kinematic_identities_test.cpp
   motion_test.cpp
+  non_finite_input_test.cpp
   pose_check_test.cpp
   reference_values_test.cpp
   robot_parameters_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
+# tests/thesis_values.hpp: the thesis' figures, stated once for every test.
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # The allocation tests interpose malloc, which the sanitizers' own malloc forbids.
 if(NOT HEXAGLIDE_SANITIZE)
   add_executable(no_allocation_tests no_allocation_test.cpp allocation_counter.cpp)
   target_link_libraries(no_allocation_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
+  target_include_directories(no_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(no_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -6,20 +6,21 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <set>
+#include <string>
 
 #include "hexaglide/forward_kinematics.hpp"
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/jacobian.hpp"
 #include "random_poses.hpp"
+#include "singular_poses.hpp"
 
 namespace hexaglide {
 namespace {
 
-SliderHeights thesis_example() { return thesis_example_heights(); }
-
 TEST(ForwardKinematics, NewtonSolvesThesisExampleWithinSixSteps) {
   const Robot robot;
-  const FkResult r = forward_kinematics(robot, thesis_example());
+  const FkResult r = forward_kinematics(robot, thesis_example_heights());
   ASSERT_TRUE(r.converged()) << describe(r.status);
   EXPECT_LE(r.iterations, 6);
   ASSERT_EQ(r.errors.size(), static_cast<std::size_t>(r.iterations) + 1);
@@ -29,7 +30,7 @@ TEST(ForwardKinematics, NewtonSolvesThesisExampleWithinSixSteps) {
   EXPECT_NEAR(r.errors[2], 34.1, 0.1);
   EXPECT_NEAR(r.errors[3], 0.945, 0.001);
   EXPECT_LE(r.errors.back(), 1e-9);
-  EXPECT_LE((inverse_kinematics(robot, r.pose).z - thesis_example()).norm(), 1e-9);
+  EXPECT_LE((inverse_kinematics(robot, r.pose).z - thesis_example_heights()).norm(), 1e-9);
 }
 
 TEST(ForwardKinematics, SeedMethodDividesTheErrorByThree) {
@@ -37,7 +38,7 @@ TEST(ForwardKinematics, SeedMethodDividesTheErrorByThree) {
   FkOptions options;
   options.method = FkMethod::seed;
   options.tolerance = 1e-6;
-  const FkResult r = forward_kinematics(robot, thesis_example(), options);
+  const FkResult r = forward_kinematics(robot, thesis_example_heights(), options);
   ASSERT_TRUE(r.converged()) << describe(r.status);
   EXPECT_EQ(r.iterations, 19);  // geometry.md: 19 steps to 1e-6 mm
   EXPECT_NEAR(r.errors[4], 10.1, 0.05);
@@ -51,8 +52,8 @@ TEST(ForwardKinematics, BothMethodsAgree) {
   FkOptions seed;
   seed.method = FkMethod::seed;
   seed.tolerance = 1e-9;
-  const FkResult a = forward_kinematics(robot, thesis_example());
-  const FkResult b = forward_kinematics(robot, thesis_example(), seed);
+  const FkResult a = forward_kinematics(robot, thesis_example_heights());
+  const FkResult b = forward_kinematics(robot, thesis_example_heights(), seed);
   ASSERT_TRUE(a.converged());
   ASSERT_TRUE(b.converged());
   EXPECT_LE((a.pose - b.pose).head<3>().norm(), 1e-6);
@@ -63,7 +64,7 @@ TEST(ForwardKinematics, IterationLimitIsReported) {
   const Robot robot;
   FkOptions options;
   options.max_iterations = 2;
-  const FkResult r = forward_kinematics(robot, thesis_example(), options);
+  const FkResult r = forward_kinematics(robot, thesis_example_heights(), options);
   EXPECT_EQ(r.status, FkStatus::max_iterations);
   EXPECT_EQ(r.iterations, 2);
   EXPECT_EQ(r.errors.size(), 3u);
@@ -73,12 +74,12 @@ TEST(ForwardKinematics, UnreachableStartIsReported) {
   const Robot robot;
   FkOptions options;
   options.initial_pose[0] = 3000.0;
-  EXPECT_EQ(forward_kinematics(robot, thesis_example(), options).status, FkStatus::unreachable_start);
+  EXPECT_EQ(forward_kinematics(robot, thesis_example_heights(), options).status, FkStatus::unreachable_start);
 }
 
 TEST(ForwardKinematics, NonFiniteInputIsReportedNotConverged) {
   const Robot robot;
-  SliderHeights z = thesis_example();
+  SliderHeights z = thesis_example_heights();
   z[2] = std::numeric_limits<double>::quiet_NaN();
   const FkResult r = forward_kinematics(robot, z);
   EXPECT_EQ(r.status, FkStatus::non_finite_input);
@@ -169,6 +170,80 @@ TEST(ForwardKinematics, HeightsNoPoseHasAreFoundWithoutSolving) {
   ASSERT_TRUE(c);
   EXPECT_EQ(c->leg_b, 5);
   EXPECT_GT(c->distance, c->span);
+}
+
+}  // namespace
+}  // namespace hexaglide
+
+namespace hexaglide {
+namespace {
+
+// Every status of FkStatus is reached by one of the tests of this file or of
+// non_finite_input_test.cpp (non_finite_input, invalid_options, diverged); the singular ones
+// here from a start pose exactly at the singularity, where the first step cannot be taken.
+
+/// Both methods, started at `start` towards the thesis' example, stop there with `expected`.
+void expect_stop_at_start(const Pose& start, FkStatus expected) {
+  const Robot robot;
+  ASSERT_TRUE(inverse_kinematics(robot, start).intersects()) << start.transpose();
+  FkOptions o;
+  o.initial_pose = start;
+  for (FkMethod method : {FkMethod::newton, FkMethod::seed}) {
+    o.method = method;
+    const FkResult r = forward_kinematics(robot, thesis_example_heights(), o);
+    EXPECT_EQ(r.status, expected) << describe(r.status);
+    EXPECT_EQ(r.iterations, 0);
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_TRUE(std::isfinite(r.errors[0]));
+    EXPECT_EQ(r.pose, start);
+  }
+}
+
+TEST(ForwardKinematics, DirectSingularityAtTheStartIsItsOwnStatus) {
+  expect_stop_at_start(testing::direct_singular_pose(Robot()), FkStatus::direct_singularity);
+}
+
+TEST(ForwardKinematics, HorizontalBarAtTheStartIsAnInverseSingularity) {
+  const std::optional<Pose> flat = testing::horizontal_bar_pose(Robot());
+  ASSERT_TRUE(flat.has_value());
+  expect_stop_at_start(*flat, FkStatus::inverse_singularity);
+}
+
+// The bars still reach a vertical platform; its roll-pitch-yaw rates are undefined.
+TEST(ForwardKinematics, RyOfHalfPiAtTheStartIsAnAngleSingularity) {
+  expect_stop_at_start(Pose(0, 0, 400, 0, std::numbers::pi / 2, 0), FkStatus::angle_singularity);
+}
+
+// The reference pose's heights with slider 1 raised by 300 mm: Newton lowers the error for about
+// 20 steps, to 17.28 mm, then no step along its direction lowers it inside the reachable region
+// (the least error is on its edge).
+TEST(ForwardKinematics, NoStepThatLowersTheErrorIsNoDescent) {
+  const Robot robot;
+  SliderHeights z = inverse_kinematics(robot, reference_pose()).z;
+  z[0] += 300.0;
+  ASSERT_FALSE(find_slider_conflict(robot, z));
+  const FkResult r = forward_kinematics(robot, z);
+  EXPECT_EQ(r.status, FkStatus::no_descent) << describe(r.status);
+  EXPECT_GT(r.iterations, 10);
+  EXPECT_LT(r.iterations, 40);
+  EXPECT_NEAR(r.errors.back(), 17.2788, 1e-3);
+  EXPECT_GT(r.errors.back(), fk_precision_floor(robot, z));
+  for (std::size_t k = 0; k + 1 < r.errors.size(); ++k) EXPECT_LT(r.errors[k + 1], r.errors[k]) << k;
+  // The thesis' method takes its first damped step out of the reachable region.
+  FkOptions seed;
+  seed.method = FkMethod::seed;
+  const FkResult s = forward_kinematics(robot, SliderHeights(300, 1800, 300, 1800, 300, 1800), seed);
+  EXPECT_EQ(s.status, FkStatus::no_descent) << describe(s.status);
+  EXPECT_EQ(s.iterations, 0);
+}
+
+TEST(ForwardKinematics, EveryStatusHasItsOwnDescription) {
+  std::set<std::string> seen;
+  for (FkStatus s : {FkStatus::converged, FkStatus::max_iterations, FkStatus::direct_singularity,
+                     FkStatus::inverse_singularity, FkStatus::angle_singularity, FkStatus::no_descent,
+                     FkStatus::stagnated, FkStatus::diverged, FkStatus::unreachable_start,
+                     FkStatus::non_finite_input, FkStatus::invalid_options})
+    EXPECT_TRUE(seen.insert(std::string(describe(s))).second) << describe(s);
 }
 
 }  // namespace

@@ -32,13 +32,13 @@ TEST(Jacobian, MatchesFiniteDifferencesOfSliderHeights) {
   double worst = 0.0;
   for (int k = 0; k < 1000; ++k) {
     const Pose q = random_reachable_pose(robot, rng, kPi / 6);
-    const std::optional<Matrix6> jac = inverse_jacobian(robot, q);
-    ASSERT_TRUE(jac.has_value());
+    const std::optional<Matrix6> jinv = inverse_jacobian(robot, q);
+    ASSERT_TRUE(jinv.has_value());
     for (int j = 0; j < 6; ++j) {
       const Vector6 e = Vector6::Unit(j);
       const Vector6 fd = -(inverse_kinematics(robot, moved(q, e, h)).z - inverse_kinematics(robot, moved(q, e, -h)).z) / (2 * h);
       for (int i = 0; i < 6; ++i) {
-        const double err = std::abs(fd[i] - (*jac)(i, j)) / (1.0 + std::abs((*jac)(i, j)));
+        const double err = std::abs(fd[i] - (*jinv)(i, j)) / (1.0 + std::abs((*jinv)(i, j)));
         worst = std::max(worst, err);
         ASSERT_LE(err, 1e-4) << "pose " << q.transpose() << " Jac(" << i + 1 << "," << j + 1 << ")";
       }

@@ -1,7 +1,7 @@
 // The 1 kHz hot paths allocate nothing: IK, Jac, FK (with a reserved result) and their analysis.
 #include <gtest/gtest.h>
 
-#include <numbers>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,13 +9,12 @@
 #include "hexaglide/forward_kinematics.hpp"
 #include "hexaglide/jacobian.hpp"
 #include "hexaglide/pose_check.hpp"
+#include "thesis_values.hpp"
 
 namespace hexaglide {
 namespace {
 
 using testing::AllocationCounter;
-
-Pose thesis_jacobian_pose() { return Pose(200, 100, 400, std::numbers::pi / 6, 0, 0); }
 
 TEST(NoAllocation, CounterSeesAllocations) {
   // Guards the guard: if interposing stopped working, every test below would pass vacuously.
@@ -28,7 +27,7 @@ TEST(NoAllocation, CounterSeesAllocations) {
 
 TEST(NoAllocation, InverseKinematics) {
   const Robot robot;
-  const Pose q = thesis_jacobian_pose();
+  const Pose q = thesis::fig_5_2_pose();
   const AllocationCounter counter;
   const IkResult ik = inverse_kinematics(robot, q);
   EXPECT_EQ(counter.count(), 0u);
@@ -41,7 +40,7 @@ TEST(NoAllocation, PoseCheckWithEveryOption) {
   all.reject_singular = true;
   all.min_bar_angle = 0.1;
   const AllocationCounter counter;
-  const PoseCheck inside = check_pose(robot, thesis_jacobian_pose(), all);
+  const PoseCheck inside = check_pose(robot, thesis::fig_5_2_pose(), all);
   const PoseCheck below = check_pose(robot, Pose(0, 0, 10, 0.3, 0, 0), all);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(inside.inside());
@@ -50,12 +49,12 @@ TEST(NoAllocation, PoseCheckWithEveryOption) {
 
 TEST(NoAllocation, JacobianAndItsAnalysis) {
   const Robot robot;
-  const Pose q = thesis_jacobian_pose();
+  const Pose q = thesis::fig_5_2_pose();
   const AllocationCounter counter;
-  const std::optional<Matrix6> jac = inverse_jacobian(robot, q);
+  const std::optional<Matrix6> jinv = inverse_jacobian(robot, q);
   const std::optional<JacobianAnalysis> analysis = analyse_jacobian(robot, q);
   EXPECT_EQ(counter.count(), 0u);
-  ASSERT_TRUE(jac && analysis);
+  ASSERT_TRUE(jinv && analysis);
   EXPECT_GT(analysis->condition_number, 1.0);
 }
 
@@ -73,6 +72,28 @@ TEST(NoAllocation, ForwardKinematicsBothMethods) {
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(newton_converged);
   EXPECT_TRUE(result.converged());
+}
+
+// A controller's bad sample (NaN from a sensor) takes the same allocation-free paths.
+TEST(NoAllocation, NonFiniteInputs) {
+  const Robot robot;
+  const Pose bad(0, 0, std::numeric_limits<double>::quiet_NaN(), 0, 0, 0);
+  SliderHeights z = thesis_example_heights();
+  z[3] = std::numeric_limits<double>::infinity();
+  FkResult result;
+  result.errors.reserve(101);
+  const AllocationCounter counter;
+  const IkResult ik = inverse_kinematics(robot, bad);
+  const PoseCheck check = check_pose(robot, bad);
+  const bool no_jinv = !inverse_jacobian(robot, bad) && !analyse_jacobian(robot, ik);
+  const double rcond = phi_q_reciprocal_condition(robot, ik);
+  solve_forward_kinematics(robot, z, FkOptions{}, result);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_FALSE(ik.reachable());
+  EXPECT_EQ(check.fault, PoseFault::non_finite);
+  EXPECT_TRUE(no_jinv);
+  EXPECT_EQ(rcond, 0.0);
+  EXPECT_EQ(result.status, FkStatus::non_finite_input);
 }
 
 }  // namespace

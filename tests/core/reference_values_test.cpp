@@ -1,52 +1,25 @@
-// Known values of the thesis and geometry.md: derived points, IK, the Fig. 5.2 Jacobian.
+// Known values of the thesis and geometry.md: derived points, IK, the Fig. 5.2 Jacobian, and
+// det(Phi_q) and the scaled condition numbers from geometry.md's independent implementation.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include <Eigen/LU>
 
 #include "hexaglide/jacobian.hpp"
+#include "thesis_geometry_check.hpp"
+#include "thesis_values.hpp"
 
 namespace hexaglide {
 namespace {
 
-TEST(RobotGeometry, RailFeetMatchGeometryTable) {
-  const double expected[6][2] = {{523.3392, -656.8500}, {523.3392, 656.8500}, {307.1792, 781.6500},
-                                 {-830.5184, 124.8000}, {-830.5184, -124.8000}, {307.1792, -781.6500}};
-  const Robot robot;
-  for (int i = 0; i < kLegs; ++i) {
-    EXPECT_NEAR(robot.rail_feet_W()[i].x(), expected[i][0], 5e-5) << "rail " << i + 1;
-    EXPECT_NEAR(robot.rail_feet_W()[i].y(), expected[i][1], 5e-5) << "rail " << i + 1;
-    EXPECT_DOUBLE_EQ(robot.rail_feet_W()[i].z(), 300.0);
-  }
-}
-
-TEST(RobotGeometry, PlatformJointsMatchGeometryTable) {
-  const double expected[6][3] = {{244.6871, -66.6589, -15.2390}, {244.6871, 66.6589, 15.2390},
-                                 {-64.6153, 245.2346, 104.7610}, {-180.0718, 178.5758, 135.2390},
-                                 {-180.0718, -178.5758, 224.7610}, {-64.6153, -245.2346, 255.2390}};
-  const Robot robot;
-  for (int i = 0; i < kLegs; ++i) {
-    const Vector3& b = robot.joints_P()[i];
-    EXPECT_NEAR(b.x(), expected[i][0], 5e-5) << "leg " << i + 1;
-    EXPECT_NEAR(b.y(), expected[i][1], 5e-5) << "leg " << i + 1;
-    EXPECT_DOUBLE_EQ(b.z(), 0.0);
-    double phi = std::atan2(b.y(), b.x()) * 180.0 / std::numbers::pi;
-    if (phi < -90.0) phi += 360.0;
-    EXPECT_NEAR(phi, expected[i][2], 5e-5) << "leg " << i + 1;
-  }
-  EXPECT_NEAR(robot.joint_radius(), 253.6043, 5e-5);
-  EXPECT_NEAR(robot.short_bar_roots_P()[0].norm(), 225.5263, 5e-5);
-  EXPECT_NEAR(robot.platform_side(), 477.1515, 5e-5);
-  EXPECT_NEAR(robot.parameters().platform.circumradius, 275.483575, 1e-6);
-}
+TEST(RobotGeometry, EveryDerivedPointMatchesGeometryTables) { thesis::expect_thesis_geometry(Robot()); }
 
 TEST(InverseKinematics, ReferencePoseGivesThesisHeight) {
   const Robot robot;
   const IkResult ik = inverse_kinematics(robot, reference_pose());
   ASSERT_TRUE(ik.reachable());
-  for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(ik.z[i], 1157.6460, 5e-5) << "leg " << i + 1;
+  for (int i = 0; i < kLegs; ++i) EXPECT_NEAR(ik.z[i], thesis::kReferenceHeight, 5e-5) << "leg " << i + 1;
 }
 
 TEST(InverseKinematics, FarPoseNamesNoIntersection) {
@@ -71,34 +44,66 @@ TEST(InverseKinematics, RailLimitsAreFaults) {
 }
 
 TEST(Jacobian, ReproducesThesisFigure5_2) {
-  const double expected[6][6] = {
-      {-0.1107, 0.9838, -1.0000, 90.5164, 248.3758, 234.3241},
-      {-0.0911, -0.5784, -1.0000, -38.4510, 241.6493, -136.2622},
-      {-0.1983, -0.5418, -1.0000, -145.9492, -88.9346, 77.1289},
-      {1.6683, 0.2547, -1.0000, -177.3944, -31.1172, -303.8644},
-      {1.6312, 0.1345, -1.0000, 166.6647, -325.7180, 228.0381},
-      {-0.2377, 0.9258, -1.0000, 325.9025, -35.4751, -110.2951}};
-  const Robot robot;
-  Pose q;
-  q << 200, 100, 400, std::numbers::pi / 6, 0, 0;
-  const std::optional<Matrix6> jac = inverse_jacobian(robot, q);
-  ASSERT_TRUE(jac.has_value());
+  const std::optional<Matrix6> jinv = inverse_jacobian(Robot(), thesis::fig_5_2_pose());
+  ASSERT_TRUE(jinv.has_value());
   for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) EXPECT_NEAR((*jac)(r, c), expected[r][c], 1e-4) << "Jac(" << r + 1 << "," << c + 1 << ")";
+    for (int c = 0; c < 6; ++c)
+      EXPECT_NEAR((*jinv)(r, c), thesis::kFig5_2Jac[r][c], 1e-4) << "Jac(" << r + 1 << "," << c + 1 << ")";
 }
 
-TEST(Jacobian, AnalysisIsConsistentWithJac) {
+// geometry.md "Singularities": the figures of an independent implementation, to the digits it
+// prints (half a unit of the last one).
+TEST(Jacobian, DeterminantAndConditionNumbersAreGeometryMdsFigures) {
   const Robot robot;
-  Pose q;
-  q << 200, 100, 400, std::numbers::pi / 6, 0, 0;
-  const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);
+  const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, thesis::fig_5_2_pose());
   ASSERT_TRUE(a.has_value());
-  // Jac = -diag(1/n_z) Phi_q and Phi_Lambda = diag(n_z) (geometry.md).
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) EXPECT_NEAR(a->jac(r, c) * -a->phi_lambda[r], a->phi_q(r, c), 1e-9);
-  EXPECT_NEAR(a->det_phi_q, a->phi_q.determinant(), 1e-9 * std::abs(a->det_phi_q));
-  EXPECT_GE(a->condition_number, 1.0);
-  EXPECT_TRUE(std::isfinite(a->condition_number));
+  EXPECT_NEAR(a->det_phi_q, thesis::kFig5_2DetPhiQ, 5.0);
+  EXPECT_NEAR(a->scaled_det_phi_q, thesis::kFig5_2ScaledDetPhiQ, 5e-7);
+  EXPECT_NEAR(a->condition_number, thesis::kFig5_2Condition, 5e-7);
+  const std::optional<JacobianAnalysis> ref = analyse_jacobian(robot, reference_pose());
+  ASSERT_TRUE(ref.has_value());
+  EXPECT_NEAR(ref->condition_number, thesis::kReferenceCondition, 5e-7);
+  // At the reference pose every bar has the same n_z, so Jac and Phi_q differ by a scalar and
+  // have the same condition number.
+  EXPECT_NEAR(ref->phi_q_condition_number, thesis::kReferenceCondition, 5e-7);
+}
+
+// det(Phi_q) again, from central differences of IK alone (no Jacobian code): with
+// dz/dq = -Jinv blockdiag(I, E), det E = cos ry and Jinv = -diag(1/n_z) Phi_q (geometry.md),
+// det(Phi_q) = det(dz/dq) prod(n_z) / cos(ry), where n_z = -(z_i - B_i,z) / l comes from IK.
+TEST(Jacobian, DeterminantAgreesWithFiniteDifferencesOfIk) {
+  const Robot robot;
+  for (const Pose& q : {reference_pose(), thesis::fig_5_2_pose(), Pose(-60, 120, 700, -0.2, 0.3, 0.4)}) {
+    const IkResult ik = inverse_kinematics(robot, q);
+    ASSERT_TRUE(ik.reachable());
+    constexpr double h = 1e-5;
+    Matrix6 dz_dq;
+    for (int j = 0; j < 6; ++j) {
+      const Vector6 e = Vector6::Unit(j) * h;
+      dz_dq.col(j) = (inverse_kinematics(robot, Pose(q + e)).z - inverse_kinematics(robot, Pose(q - e)).z) / (2 * h);
+    }
+    double prod_n_z = 1.0;
+    for (int i = 0; i < kLegs; ++i) prod_n_z *= -(ik.z[i] - ik.p_WB[i].z()) / robot.bar_length();
+    const double det_fd = dz_dq.determinant() * prod_n_z / std::cos(q[4]);
+    const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, ik);
+    ASSERT_TRUE(a.has_value());
+    EXPECT_NEAR(a->det_phi_q, det_fd, 1e-6 * std::abs(det_fd)) << q.transpose();
+    const double s2 = robot.joint_radius();
+    EXPECT_NEAR(a->scaled_det_phi_q, det_fd / (s2 * s2 * s2), 1e-6 * std::abs(det_fd) / (s2 * s2 * s2));
+  }
+}
+
+TEST(Jacobian, PhiLambdaIsTheBarsVerticalComponent) {
+  const Robot robot;
+  const IkResult ik = inverse_kinematics(robot, thesis::fig_5_2_pose());
+  const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, ik);
+  ASSERT_TRUE(a.has_value());
+  for (int i = 0; i < kLegs; ++i) {
+    // n_i points from the slider down to its joint: n_z = (B_z - z_i) / l < 0.
+    EXPECT_NEAR(a->phi_lambda[i], (ik.p_WB[i].z() - ik.z[i]) / robot.bar_length(), 1e-12) << "leg " << i + 1;
+    // Each row of Jac is that of Phi_q divided by a_i^T n_i = -n_z (geometry.md).
+    EXPECT_LE((a->jinv.row(i) * -a->phi_lambda[i] - a->phi_q.row(i)).norm(), 1e-12 * a->phi_q.row(i).norm());
+  }
 }
 
 TEST(Jacobian, UndefinedWhereALegCannotReach) {

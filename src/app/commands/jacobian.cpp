@@ -27,7 +27,7 @@ ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
             << " (above " << fixed(kNearDirectSingularityCondition, 0) << ")\n";
   if (ctx.common.json) {
     nlohmann::json j{{"pose", to_json(options.pose)},
-                     {"jacobian", to_json(a->jac)},
+                     {"jacobian", to_json(a->jinv)},
                      {"det_phi_q", a->det_phi_q},
                      {"condition_number", finite_or_null(a->condition_number)},
                      {"files", ctx.output.written()}};
@@ -38,7 +38,7 @@ ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
   std::snprintf(det, sizeof det, "%.6g", a->det_phi_q);
   ctx.out << "Pose " << describe_pose(options.pose) << "\n"
           << "Jac =\n"
-          << format_matrix(a->jac) << "det(Phi_q) = " << det << "\n"
+          << format_matrix(a->jinv) << "det(Phi_q) = " << det << "\n"
           << "condition number = "
           << (std::isfinite(a->condition_number) ? fixed(a->condition_number, 4) : std::string("infinite (singular)"))
           << " (scaled: the rotational columns divided by the joint radius, " << fixed(ctx.robot.joint_radius(), 4)

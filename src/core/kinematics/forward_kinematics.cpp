@@ -25,10 +25,10 @@ std::string_view describe(FkStatus status) {
     case FkStatus::no_descent: return "no step lowers the error inside the reachable region";
     case FkStatus::stagnated:
       return "the error stopped falling at the precision of double arithmetic, above the tolerance";
-    case FkStatus::diverged: return "the error became infinite or NaN";
+    case FkStatus::diverged: return "the error is beyond the range of double arithmetic (heights beyond about 1e154 mm)";
     case FkStatus::non_finite_input: return "the slider heights or the initial pose are not finite";
     case FkStatus::unreachable_start: return "the initial pose is unreachable (a bar cannot reach its rail)";
-    case FkStatus::invalid_options: return "the tolerance must be a number >= 0 and the iteration limit >= 0";
+    case FkStatus::invalid_options: return "the tolerance must be a finite number >= 0 and the iteration limit >= 0";
   }
   return "unknown status";
 }
@@ -98,7 +98,7 @@ void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target,
   out.errors.clear();
   out.iterations = 0;
   out.pose = options.initial_pose;
-  if (!(options.tolerance >= 0.0) || options.max_iterations < 0) {
+  if (!(std::isfinite(options.tolerance) && options.tolerance >= 0.0) || options.max_iterations < 0) {
     out.status = FkStatus::invalid_options;
     return;
   }
@@ -186,7 +186,8 @@ void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target,
 
 FkResult forward_kinematics(const Robot& robot, const SliderHeights& z_target, const FkOptions& options) {
   FkResult out;
-  out.errors.reserve(static_cast<std::size_t>(std::max(options.max_iterations, 0)) + 1);
+  // A huge iteration limit must not reserve gigabytes up front: the history grows as steps are taken.
+  out.errors.reserve(static_cast<std::size_t>(std::clamp(options.max_iterations, 0, 1000)) + 1);
   solve_forward_kinematics(robot, z_target, options, out);
   return out;
 }

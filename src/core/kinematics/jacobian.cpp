@@ -1,5 +1,6 @@
 #include "hexaglide/jacobian.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,8 +18,12 @@ void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q,
   const double inv_l = 1.0 / robot.bar_length();
   for (int i = 0; i < kLegs; ++i) {
     const Vector3& p_WG = robot.rail_feet_W()[i];
-    const Vector3 p_WS(p_WG.x(), p_WG.y(), ik.z[i]);
-    const Vector3 n = (ik.p_WB[i] - p_WS) * inv_l;
+    // B_z - z_i = -sqrt(radicand) (eq. 4.4), taken from the radicand rather than by subtracting
+    // two heights: n_z is then nonzero whenever the radicand is positive, however small, and
+    // Jinv stays finite wherever it is defined.
+    const Vector3 n = Vector3(ik.p_WB[i].x() - p_WG.x(), ik.p_WB[i].y() - p_WG.y(),
+                              -std::sqrt(std::max(ik.radicand[i], 0.0))) *
+                      inv_l;
     const Vector3 p_BC = ik.p_WC - ik.p_WB[i];
     phi_q.block<1, 3>(i, 0) = n.transpose();
     phi_q.block<1, 3>(i, 3) = n.cross(p_BC).transpose();
@@ -33,11 +38,12 @@ Matrix6 unit_free(Matrix6 m, double s2) {
   return m;
 }
 
-/// 2-norm condition number, +infinity for a singular matrix (never NaN).
+/// 2-norm condition number, +infinity for a singular matrix or one whose singular values
+/// leave double's range (never NaN).
 double condition_number(const Matrix6& m) {
   const Vector6 sigma = Eigen::JacobiSVD<Matrix6>(m).singularValues();
-  if (!(sigma[5] > 0.0)) return std::numeric_limits<double>::infinity();
-  return sigma[0] / sigma[5];
+  const double c = sigma[0] / sigma[5];
+  return std::isfinite(c) ? c : std::numeric_limits<double>::infinity();
 }
 
 /// Jinv is defined where every bar reaches its rail and none is horizontal (n_z != 0).
@@ -45,7 +51,7 @@ bool jacobian_defined(const IkResult& ik) { return ik.intersects() && (ik.radica
 
 /// Jinv = rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i) with a_i^T n_i = -n_z: the thesis'
 /// eq. 5.12 divides by it (its eq. 5.13 misprints a product).
-Matrix6 jac_from(const Matrix6& phi_q, const Vector6& n_z) { return (-n_z.cwiseInverse()).asDiagonal() * phi_q; }
+Matrix6 jinv_from(const Matrix6& phi_q, const Vector6& n_z) { return (-n_z.cwiseInverse()).asDiagonal() * phi_q; }
 
 }  // namespace
 
@@ -54,7 +60,7 @@ std::optional<Matrix6> inverse_jacobian(const Robot& robot, const IkResult& ik) 
   Matrix6 phi_q;
   Vector6 n_z;
   constraint_matrices(robot, ik, phi_q, n_z);
-  return jac_from(phi_q, n_z);
+  return jinv_from(phi_q, n_z);
 }
 
 std::optional<Matrix6> inverse_jacobian(const Robot& robot, const Pose& q) {
@@ -69,11 +75,11 @@ std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkRes
   if (!jacobian_defined(ik)) return std::nullopt;
   JacobianAnalysis a;
   constraint_matrices(robot, ik, a.phi_q, a.phi_lambda);
-  a.jac = jac_from(a.phi_q, a.phi_lambda);
+  a.jinv = jinv_from(a.phi_q, a.phi_lambda);
   a.det_phi_q = a.phi_q.determinant();
   const double s2 = robot.joint_radius();
   a.scaled_det_phi_q = a.det_phi_q / (s2 * s2 * s2);
-  a.condition_number = condition_number(unit_free(a.jac, s2));
+  a.condition_number = condition_number(unit_free(a.jinv, s2));
   a.phi_q_condition_number = condition_number(unit_free(a.phi_q, s2));
   return a;
 }
@@ -90,10 +96,10 @@ double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik) {
   return std::isfinite(r) ? r : 0.0;  // a NaN estimate comes from a singular factor
 }
 
-Matrix6 slider_height_derivative(const Matrix6& jac, const Pose& q) {
+Matrix6 slider_height_derivative(const Matrix6& jinv, const Pose& q) {
   Matrix6 d;
-  d.leftCols<3>() = -jac.leftCols<3>();
-  d.rightCols<3>() = -jac.rightCols<3>() * angular_velocity_map(q);
+  d.leftCols<3>() = -jinv.leftCols<3>();
+  d.rightCols<3>() = -jinv.rightCols<3>() * angular_velocity_map(q);
   return d;
 }
 
