@@ -67,6 +67,12 @@ inline std::string typed(const Vector6& v, char separator = ',') {
 }
 
 /// The thesis' example heights (Fig. 4.2) as a MATLAB vector, "[1410 1540.9 1510.3 1019.1 931 1297.9]".
-inline std::string example_heights_text() { return "[" + typed(thesis_example_heights(), ' ') + "]"; }
+inline std::string example_heights_text() {
+  // Appended piece by piece: `"[" + std::string` trips GCC 12's false -Wrestrict (PR 105329).
+  std::string s(1, '[');
+  s += typed(thesis_example_heights(), ' ');
+  s += ']';
+  return s;
+}
 
 }  // namespace hexaglide::thesis

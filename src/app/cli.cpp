@@ -330,11 +330,12 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   const Runner* run = &menu;
   for (const Command& c : commands)
     if (c.app->parsed()) run = &c.run;
-  return static_cast<int>(run_guarded(err, [&] {
+  const ExitStatus status = run_guarded(err, [&] {
     Context ctx(load_robot(common.robot_file), common, out, err);
     ctx.err_is_terminal = stderr_is_terminal;
     return (*run)(ctx);
-  }));
+  });
+  return static_cast<int>(with_report_written(status, out, err));
 }
 
 }  // namespace hexaglide::app

@@ -27,16 +27,27 @@ ExitStatus status_of_current_exception(std::ostream& err) {
     // that could not be written.
     err << "error: cannot make the pictures: " << e.what() << " (--no-images computes without them)\n";
     return ExitStatus::write_failed;
+  } catch (const render::PngError& e) {
+    err << "error: cannot encode a picture as PNG: " << e.what() << " (--no-images computes without them)\n";
+    return ExitStatus::write_failed;
   } catch (const std::bad_alloc&) {
     err << "error: out of memory\n";
     return ExitStatus::internal;
   } catch (const std::exception& e) {
-    err << "internal error: " << e.what() << '\n';
+    // Not the user's input nor an output: a bug, said as such.
+    err << "internal error: " << e.what() << " (please report it)\n";
     return ExitStatus::internal;
   } catch (...) {
-    err << "internal error: unknown exception\n";
+    err << "internal error: unknown exception (please report it)\n";
     return ExitStatus::internal;
   }
+}
+
+ExitStatus with_report_written(ExitStatus status, std::ostream& out, std::ostream& err) {
+  out.flush();
+  if (out) return status;
+  err << "error: cannot write the report to standard output\n";
+  return worst(status, ExitStatus::write_failed);
 }
 
 }  // namespace hexaglide::app

@@ -14,8 +14,9 @@ enum class ExitStatus : int {
   ok = 0,            ///< done
   no_solution = 1,   ///< unreachable pose, no convergence, or an entry that is not built yet
   bad_input = 2,     ///< flags, values, files, robot parameters
-  write_failed = 3,  ///< an output could not be written
-  internal = 4,      ///< a bug: an exception nobody expected (not in the spec; never on purpose)
+  write_failed = 3,  ///< an output could not be written (a file, a picture, the report itself)
+  internal = 4,      ///< not the user's doing: an internal error (a bug) or no memory left;
+                     ///< the spec has no status for it, the README documents this one
 };
 
 /// The worse of two statuses.
@@ -46,6 +47,10 @@ class OutputError : public std::runtime_error {
 /// THE place where exceptions become exit statuses. Call only inside a catch block: prints the
 /// message of the exception being handled on `err` and returns its status.
 ExitStatus status_of_current_exception(std::ostream& err);
+
+/// `status`, or write_failed when the report could not be written to `out` (a full disk, a
+/// closed standard output): flushes `out` and then says so on `err`. The CLI's last word.
+ExitStatus with_report_written(ExitStatus status, std::ostream& out, std::ostream& err);
 
 /// Runs `body` (returning an ExitStatus) and turns any exception into its status.
 template <class Body>

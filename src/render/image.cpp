@@ -55,17 +55,17 @@ std::vector<unsigned char> encode_png(const Image& image) {
     rows[y] = const_cast<png_bytep>(&image.pixels[static_cast<std::size_t>(y) * image.width * 3]);
 
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
-  if (png == nullptr) throw std::runtime_error("encode_png: out of memory");
+  if (png == nullptr) throw PngError("libpng: out of memory");
   png_infop info = png_create_info_struct(png);
   if (info == nullptr) {
     png_destroy_write_struct(&png, nullptr);
-    throw std::runtime_error("encode_png: out of memory");
+    throw PngError("libpng: out of memory");
   }
   // Only `sink` (not modified between here and a longjmp except through libpng) and plain
   // pointers live across setjmp.
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("encode_png: libpng: " + sink.error);
+    throw PngError("libpng: " + sink.error);
   }
   png_set_write_fn(png, &sink, write_bytes, flush_bytes);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),

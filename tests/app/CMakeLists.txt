@@ -1,11 +1,14 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(app_tests
   csv_test.cpp
+  exit_status_test.cpp
+  interrupt_cleanup_test.cpp
   output_files_test.cpp
   prompt_test.cpp
   robot_file_test.cpp
   values_test.cpp)
 target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(app_tests PRIVATE HEXAGLIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
 # End-to-end tests: transcripts piped into the binary.

@@ -7,8 +7,10 @@ add_executable(app_e2e_tests
   e2e/interrupt_e2e_test.cpp
   e2e/menu_e2e_test.cpp
   e2e/pictures_e2e_test.cpp)
-target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(app_e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
+# The core computes, in the test, what the binary's files must hold (batch ik, fk's errors);
+# tests/thesis_values.hpp states the thesis' figures once.
+target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(app_e2e_tests PRIVATE hexaglide::core GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
 target_compile_definitions(app_e2e_tests PRIVATE
   HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
   HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

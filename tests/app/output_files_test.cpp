@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <set>
 #include <sstream>
+#include <string_view>
 #include <stdexcept>
 
 #include "exit_status.hpp"
@@ -13,6 +15,7 @@ namespace hexaglide::app {
 namespace {
 
 using testing::entries;
+using testing::names_in;
 using testing::read_file;
 using testing::TempDir;
 
@@ -98,6 +101,87 @@ TEST(OutputFiles, FinalNameTakenByADirectoryFailsAndLeavesNoTemporary) {
   }
   EXPECT_EQ(entries(dir.path()), 1);
   EXPECT_TRUE(std::filesystem::is_directory(dir / "a.csv"));
+}
+
+bool is_frame(std::string_view name) { return name.starts_with("frame_"); }
+
+TEST(OutputFolder, ANewFolderAppearsWholeAndIsAnnouncedInOneLine) {
+  TempDir dir;
+  std::ostringstream announce;
+  OutputDir out(dir / "out", &announce);
+  AtomicFolder folder = out.open_folder("video");
+  folder.write_file("frame_1.png", "one");
+  folder.write_file("frame_2.png", "two");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/video")) << "nothing in place before commit";
+  EXPECT_EQ(folder.commit(is_frame, "the frames"), 0);
+  EXPECT_EQ(announce.str(), "Wrote the frames\n");
+  EXPECT_EQ(out.written(), (std::vector<std::string>{(dir / "out/video/frame_1.png").string(),
+                                                     (dir / "out/video/frame_2.png").string()}));
+  EXPECT_EQ(names_in(dir / "out"), (std::set<std::string>{"video"}));
+  EXPECT_EQ(names_in(dir / "out/video"), (std::set<std::string>{"frame_1.png", "frame_2.png"}));
+  EXPECT_EQ(read_file(dir / "out/video/frame_2.png"), "two");
+}
+
+TEST(OutputFolder, ReplacingKeepsTheUsersFilesAndDropsTheEarlierFrames) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "video");
+  dir.write("video/frame_1.png", "old one");
+  dir.write("video/frame_7.png", "old seven");
+  dir.write("video/notes.txt", "mine");
+  std::filesystem::create_directory(dir / "video/sub");
+  dir.write("video/sub/more.txt", "also mine");
+  OutputDir out(dir.path(), nullptr);
+  AtomicFolder folder = out.open_folder("video");
+  folder.write_file("frame_1.png", "new one");
+  EXPECT_EQ(read_file(dir / "video/frame_1.png"), "old one") << "the old folder stays until commit";
+  EXPECT_EQ(folder.commit(is_frame, "x"), 2);
+  EXPECT_EQ(names_in(dir / "video"), (std::set<std::string>{"frame_1.png", "notes.txt", "sub"}));
+  EXPECT_EQ(read_file(dir / "video/frame_1.png"), "new one");
+  EXPECT_EQ(read_file(dir / "video/notes.txt"), "mine");
+  EXPECT_EQ(read_file(dir / "video/sub/more.txt"), "also mine");
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"video"})) << "no temporary or old folder left";
+}
+
+TEST(OutputFolder, AFailureBeforeCommitLeavesTheOldFolderAsItWas) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "video");
+  dir.write("video/frame_1.png", "old one");
+  dir.write("video/frame_2.png", "old two");
+  OutputDir out(dir.path(), nullptr);
+  {
+    AtomicFolder folder = out.open_folder("video");
+    folder.write_file("frame_1.png", "new one");
+    // A folder where frame 2 must go: its write fails, naming the final path.
+    std::filesystem::path temp;
+    for (const std::string& name : names_in(dir.path()))
+      if (name.starts_with(".video.tmp.")) temp = dir / name;
+    ASSERT_FALSE(temp.empty());
+    std::filesystem::create_directory(temp / "frame_2.png");
+    try {
+      folder.write_file("frame_2.png", "new two");
+      FAIL() << "no exception";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find((dir / "video/frame_2.png").string()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"video"}));
+  EXPECT_EQ(names_in(dir / "video"), (std::set<std::string>{"frame_1.png", "frame_2.png"}));
+  EXPECT_EQ(read_file(dir / "video/frame_1.png"), "old one");
+  EXPECT_EQ(read_file(dir / "video/frame_2.png"), "old two");
+  EXPECT_TRUE(out.written().empty());
+}
+
+TEST(OutputFolder, AFileInTheFoldersPlaceIsAnOutputError) {
+  TempDir dir;
+  dir.write("video", "a file, not a folder");
+  OutputDir out(dir.path(), nullptr);
+  {
+    AtomicFolder folder = out.open_folder("video");
+    folder.write_file("frame_1.png", "one");
+    EXPECT_THROW(folder.commit(is_frame, "x"), OutputError);
+  }
+  EXPECT_EQ(read_file(dir / "video"), "a file, not a folder");
+  EXPECT_EQ(names_in(dir.path()), (std::set<std::string>{"video"})) << "the temporary folder is gone";
 }
 
 }  // namespace

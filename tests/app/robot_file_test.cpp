@@ -5,6 +5,7 @@
 
 #include "exit_status.hpp"
 #include "input/robot_file.hpp"
+#include "thesis_geometry_check.hpp"
 
 namespace hexaglide::app {
 namespace {
@@ -38,9 +39,12 @@ TEST(RobotFile, MissingKeysKeepTheirDefaults) {
   EXPECT_EQ(p.platform.short_bar_length, 42.33);
 }
 
-TEST(RobotFile, TheSpecsExampleIsTheDefaultRobot) {
-  const Robot robot = load_robot(HEXAGLIDE_TEST_DATA_DIR "/robot_thesis.json");
-  EXPECT_NEAR(robot.joint_radius(), Robot().joint_radius(), 1e-6);
+// interface.md "Robot parameters": the example file gives the thesis' robot, checked on every
+// derived point against geometry.md's tables (not against the defaults, which it might share a
+// mistake with). The file leaves out `platform.thickness` and the `ball` object: no parameter
+// of the robot holds them yet.
+TEST(RobotFile, TheSpecsExampleIsTheThesisRobot) {
+  thesis::expect_thesis_geometry(load_robot(HEXAGLIDE_TEST_DATA_DIR "/robot_thesis.json"));
 }
 
 TEST(RobotFile, UnknownKeysAreNamed) {

@@ -3,6 +3,7 @@
 find_package(PNG REQUIRED)
 add_executable(render_tests render_test.cpp)
 target_link_libraries(render_tests PRIVATE hexaglide::render GTest::gtest_main PNG::PNG hexaglide_warnings)
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Under HEXAGLIDE_SANITIZE, LeakSanitizer ignores Mesa's own leaks (lsan.supp), nothing else.
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

@@ -6,6 +6,9 @@
 #include <csetjmp>
 #include <memory>
 #include <numbers>
+#include <condition_variable>
+#include <mutex>
+#include <stdexcept>
 #include <vector>
 
 #include <png.h>
@@ -13,6 +16,7 @@
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "hexaglide/render/renderer.hpp"
+#include "thesis_values.hpp"
 
 namespace hr = hexaglide::render;
 using hexaglide::IkResult;
@@ -171,7 +175,7 @@ TEST(Renderer, RejectsBadSizesWithAMessage) {
 }
 
 TEST(Renderer, PlatformCentreHasThePlatformColourInThePlanView) {
-  for (const Pose& q : {hexaglide::reference_pose(), pose(200, 100, 400, std::numbers::pi / 6, 0, 0),
+  for (const Pose& q : {hexaglide::reference_pose(), hexaglide::thesis::fig_5_2_pose(),
                         pose(0, 0, 500, 0.4, -0.35, 0.3)}) {
     const hr::Image image = draw(q, hr::View::plan);
     const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
@@ -240,7 +244,7 @@ TEST(Renderer, PlanViewOfTheReferencePoseHasThreeFoldSymmetry) {
 }
 
 TEST(Renderer, SameInputGivesTheSameBytes) {
-  const Pose q = pose(200, 100, 400, std::numbers::pi / 6, 0, 0);
+  const Pose q = hexaglide::thesis::fig_5_2_pose();
   for (hr::View view : {hr::View::perspective, hr::View::plan}) {
     const std::vector<unsigned char> a = hr::encode_png(draw(q, view));
     const std::vector<unsigned char> b = hr::encode_png(draw(q, view));
@@ -314,24 +318,37 @@ TEST(FramePipeline, DeliversEveryFrameInOrder) {
   EXPECT_NE(pngs[0], pngs[5]);
 }
 
-TEST(FramePipeline, ASinkErrorStopsThePipelineAndIsRethrown) {
-  int delivered = 0;
+// A sink that fails at frame 1 while frames 2 and 3 wait in the queue (max_pending = 2): the
+// sink sees frames 0 and 1 only (the waiting ones are dropped, never encoded nor delivered),
+// the next submit and every finish() rethrow the sink's error, and nothing is submitted after.
+TEST(FramePipeline, ASinkErrorDropsTheWaitingFramesExactly) {
+  std::vector<int> delivered;
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool queued = false;
   hr::FramePipeline pipeline(renderer(), [&](int frame, std::vector<unsigned char>&&) {
-    ++delivered;
-    if (frame == 1) throw std::runtime_error("disk full");
+    delivered.push_back(frame);
+    if (frame != 1) return;
+    // Fail only once frames 2 and 3 are queued behind this one.
+    std::unique_lock lock(mutex);
+    changed.wait(lock, [&] { return queued; });
+    throw std::runtime_error("disk full");
   });
-  const Pose q = hexaglide::reference_pose();
-  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
-  bool thrown = false;
+  const hr::Image small(16, 16);
+  for (int k = 0; k < 4; ++k) pipeline.submit(small);  // 0 and 1 to the sink, 2 and 3 queued
+  {
+    const std::lock_guard lock(mutex);
+    queued = true;
+  }
+  changed.notify_all();
   try {
-    for (int k = 0; k < 8; ++k) pipeline.submit(robot(), q, ik, hr::View::plan);
-    pipeline.finish();
+    pipeline.submit(small);  // waits for room, which the failure makes
+    FAIL() << "submit after the sink failed did not throw";
   } catch (const std::runtime_error& e) {
-    thrown = true;
     EXPECT_STREQ(e.what(), "disk full");
   }
-  EXPECT_TRUE(thrown);
+  EXPECT_EQ(pipeline.submitted(), 4);
   EXPECT_THROW(pipeline.finish(), std::runtime_error);
-  EXPECT_LE(delivered, 8);
-  EXPECT_GE(delivered, 2);
+  EXPECT_THROW(pipeline.finish(), std::runtime_error);
+  EXPECT_EQ(delivered, (std::vector<int>{0, 1}));
 }

@@ -36,31 +36,20 @@ bool is_frame_file(std::string_view name) {
   return digits.find_first_not_of("0123456789") == std::string_view::npos;
 }
 
-/// Removes what an earlier animation left in the output directory (FOLDER/frame_<digits>.png
-/// and the mp4), so that the folder never mixes two. Says on `err` what it removed.
-void remove_earlier_frames(const fs::path& dir, const FrameSequenceNames& names, std::ostream& err) {
-  int removed = 0;
+/// Removes the mp4 of an earlier animation, which the new frames no longer match.
+void remove_earlier_mp4(const fs::path& dir, const FrameSequenceNames& names, std::ostream& err) {
   std::error_code ec;
-  const fs::path video_dir = dir / names.folder;
-  if (fs::is_directory(video_dir, ec)) {
-    std::vector<fs::path> doomed;
-    for (fs::directory_iterator it(video_dir, ec), end; !ec && it != end; it.increment(ec))
-      if (it->is_regular_file(ec) && is_frame_file(it->path().filename().string()))
-        doomed.push_back(it->path());
-    if (ec) throw OutputError("cannot list '" + video_dir.string() + "': " + ec.message());
-    for (const fs::path& p : doomed) {
-      if (!fs::remove(p, ec) && ec)
-        throw OutputError("cannot remove the earlier frame '" + p.string() + "': " + ec.message());
-      ++removed;
-    }
-  }
   const fs::path mp4 = dir / names.mp4;
-  const bool removed_mp4 = fs::remove(mp4, ec);
-  if (!removed_mp4 && ec) throw OutputError("cannot remove the earlier '" + mp4.string() + "': " + ec.message());
-  if (removed > 0)
-    err << "note: removed the " << removed << (removed == 1 ? " frame" : " frames") << " of an earlier video from "
-        << video_dir.string() << '\n';
-  if (removed_mp4) err << "note: removed the earlier " << mp4.string() << '\n';
+  if (fs::remove(mp4, ec)) err << "note: removed the earlier " << mp4.string() << '\n';
+  if (ec) throw OutputError("cannot remove the earlier '" + mp4.string() + "': " + ec.message());
+}
+
+/// "DIR/video/frame_0001.png ... frame_0060.png (60 frames)": the frames in one line.
+std::string frames_summary(const AtomicFolder& folder, const FrameSequenceNames& names, int n) {
+  const auto file = [&](int k) { return fs::path(frame_name(names, k, n)).filename().string(); };
+  std::string s = folder.final_path(file(1)).string();
+  if (n > 1) s += " ... " + file(n);
+  return s + " (" + std::to_string(n) + (n == 1 ? " frame)" : " frames)");
 }
 
 /// ffmpeg's image2 pattern for the frames: the directory with '%' doubled, then frame_%0Dd.png.
@@ -93,25 +82,23 @@ std::string frame_name(const FrameSequenceNames& names, int k, int n) {
 }
 
 void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const std::function<render::Image(int)>& draw) {
-  render::Renderer& r = renderer(ctx);  // before removing anything: a renderer failure keeps the old frames
-  remove_earlier_frames(ctx.output.dir(), names, ctx.err);
+  render::Renderer& r = renderer(ctx);  // before anything is written: a renderer failure changes nothing
+  // The frames go to a temporary folder that replaces the old one only when all are written:
+  // a failure at frame k, or an interruption, leaves the earlier animation as it was.
+  AtomicFolder folder = ctx.output.open_folder(names.folder);
   const bool progress = ctx.err_is_terminal;
-  render::FramePipeline pipeline(r, [&ctx, &names, n, progress](int frame, std::vector<unsigned char>&& png) {
-    // Runs on the pipeline's thread; the calling thread touches neither ctx.output nor the
+  render::FramePipeline pipeline(r, [&ctx, &folder, &names, n, progress](int frame, std::vector<unsigned char>&& png) {
+    // Runs on the pipeline's thread; the calling thread touches neither `folder` nor the
     // streams until finish().
-    if (progress) ctx.err << "\r\033[K" << std::flush;
-    ctx.output.write_file(frame_name(names, frame + 1, n),
-                          std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-    if (progress) {
-      ctx.out << std::flush;
-      ctx.err << "\rframe " << frame + 1 << '/' << n << std::flush;
-    }
+    folder.write_file(fs::path(frame_name(names, frame + 1, n)).filename().string(),
+                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    if (progress) ctx.err << "\rframe " << frame + 1 << '/' << n << std::flush;
   });
   try {
     for (int k = 0; k < n; ++k) pipeline.submit(draw(k));
     pipeline.finish();
   } catch (...) {
-    // Let the pipeline's thread stop writing before this one writes; the first error wins.
+    // Let the pipeline's thread stop writing before this one goes on; the first error wins.
     try {
       pipeline.finish();
     } catch (...) {
@@ -119,7 +106,12 @@ void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const st
     if (progress) ctx.err << '\n';
     throw;
   }
-  if (progress) ctx.err << '\n';
+  if (progress) ctx.err << "\r\033[K" << std::flush;
+  remove_earlier_mp4(ctx.output.dir(), names, ctx.err);
+  const int replaced = folder.commit(is_frame_file, frames_summary(folder, names, n));
+  if (replaced > 0)
+    ctx.err << "note: removed the " << replaced << (replaced == 1 ? " frame" : " frames") << " of an earlier video from "
+            << (ctx.output.dir() / names.folder).string() << '\n';
 }
 
 bool encode_mp4(Context& ctx, const FrameSequenceNames& names, int n, double fps) {

@@ -23,15 +23,20 @@ std::string frame_name(const FrameSequenceNames& names, int k, int n);
 
 /// Renders and writes `n` frames: `draw(k)` (k = 0 .. n-1, called in order on this thread)
 /// makes frame k's picture, which is encoded to PNG and written on a second thread while the
-/// next one is drawn. The frames and the mp4 of an earlier animation of the same names are
-/// removed first (said on ctx.err), so that a folder never mixes two. A progress line goes to
-/// ctx.err when it is a terminal. Throws OutputError (or the renderer's error) on failure.
+/// next one is drawn. The frames go to a hidden temporary folder that takes the place of
+/// FOLDER only once all are written (output_files.hpp: AtomicFolder): a failure at any frame,
+/// or an interruption, leaves the frames of an earlier animation as they were. Then the
+/// earlier frames (frame_<digits>.png) and mp4 are gone (said on ctx.err), other files the
+/// user put in FOLDER stay, and the frames are announced in one line,
+/// `Wrote DIR/FOLDER/frame_0001.png ... frame_0060.png (60 frames)` (the JSON `files` lists
+/// each). A progress line goes to ctx.err when it is a terminal. Throws OutputError (or the
+/// renderer's error) on failure.
 void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const std::function<render::Image(int)>& draw);
 
 /// Encodes the `n` frames written by write_frames into names.mp4 at `fps` frames per second
-/// with ffmpeg from PATH (written to a temporary name, renamed when ffmpeg succeeded). Returns
-/// false, with the reason on ctx.err, when it could not (no ffmpeg, ffmpeg failing: status 3,
-/// the frames stay).
+/// with ffmpeg from PATH (written to a temporary name, renamed when ffmpeg succeeded; an
+/// interruption stops and reaps ffmpeg and removes the temporary). Returns false, with the
+/// reason on ctx.err, when it could not (no ffmpeg, ffmpeg failing: status 3, the frames stay).
 bool encode_mp4(Context& ctx, const FrameSequenceNames& names, int n, double fps);
 
 }  // namespace hexaglide::app

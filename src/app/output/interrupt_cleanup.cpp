@@ -1,62 +1,273 @@
 #include "output/interrupt_cleanup.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <pthread.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
-#include <array>
 #include <atomic>
-#include <csignal>
+#include <climits>
+#include <cerrno>
 #include <cstring>
+#include <mutex>
+#include <string>
 #include <utility>
 
 namespace hexaglide::app {
-namespace {
 
-// Process-wide by necessity: a signal handler sees no other state. At most a few temporary
-// files are open at once (one per output being written, plus ffmpeg's log).
-constexpr int kSlots = 16;
-constexpr std::size_t kMaxPath = 4096;
+namespace detail {
 
-enum SlotState : int { kFree = 0, kClaimed = 1, kActive = 2 };
+/// One registered temporary or child. Everything but `state` is written before the node is
+/// published and never changed after, so that a handler reading it concurrently sees it whole.
+struct CleanupNode {
+  enum Type { file, folder, child };
+  /// For a child: kSpawning until started(), then kRunning (or kNone when it did not start).
+  enum State : int { kNone = 0, kSpawning = 1, kRunning = 2 };
 
-struct Slot {
-  std::atomic<int> state{kFree};
-  char path[kMaxPath] = {};
+  Type type = file;
+  std::string path;                 ///< file or folder; its c_str() is what the handler uses
+  std::atomic<pid_t> pid{-1};       ///< child
+  std::atomic<int> state{kNone};    ///< child
+  std::atomic<CleanupNode*> next{nullptr};
 };
 
-std::array<Slot, kSlots> slots;
+}  // namespace detail
 
-extern "C" void remove_temporaries_and_end(int sig) {
-  for (Slot& s : slots)
-    if (s.state.load() == kActive) ::unlink(s.path);
-  std::signal(sig, SIG_DFL);
-  std::raise(sig);
+namespace {
+
+using detail::CleanupNode;
+
+// Process-wide by necessity: a signal handler sees no other state.
+std::atomic<CleanupNode*> registry_head{nullptr};
+// Held by normal code (never by the handler) while it links or unlinks a node.
+std::mutex registry_mutex;
+// Set by the first handler before it reads the registry; from then on no node is freed.
+std::atomic<bool> cleaning{false};
+
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+void publish(CleanupNode* node) {
+  const std::lock_guard lock(registry_mutex);
+  node->next.store(registry_head.load());
+  registry_head.store(node);
+}
+
+/// Unlinks `node` and frees it unless a handler may be reading it. Sequentially consistent
+/// atomics order the unlink before the test of `cleaning`, and a handler's store to `cleaning`
+/// before its reads of the list: either the handler cannot reach the node any more, or this
+/// sees `cleaning` and leaves the node alone (the process is ending anyway).
+void retire(CleanupNode* node) noexcept {
+  {
+    const std::lock_guard lock(registry_mutex);
+    std::atomic<CleanupNode*>* link = &registry_head;
+    while (link->load() != nullptr && link->load() != node) link = &link->load()->next;
+    if (link->load() == node) link->store(node->next.load());
+  }
+  if (!cleaning.load()) delete node;
+}
+
+// ---- In the signal handler: async-signal-safe calls only (kill, waitpid, nanosleep, open,
+// openat, unlinkat, close, sigaction, raise, and getdents64, a bare Linux system call), no
+// allocation, no lock.
+
+void sleep_ms(long ms) {
+  timespec t{0, ms * 1000000L};
+  while (::nanosleep(&t, &t) != 0 && errno == EINTR) {
+  }
+}
+
+/// True once `pid` has ended and been reaped (here or by the thread that started it).
+bool reaped(pid_t pid) {
+  int status = 0;
+  const pid_t r = ::waitpid(pid, &status, WNOHANG);
+  return r == pid || (r < 0 && errno != EINTR);
+}
+
+/// SIGTERM to every running child, then wait up to 2 s for each (ffmpeg closes its output on
+/// SIGTERM), then SIGKILL and reap what is left.
+void stop_children() {
+  for (CleanupNode* n = registry_head.load(); n != nullptr; n = n->next.load()) {
+    if (n->type != CleanupNode::child) continue;
+    // The thread starting it has the signals blocked: it is not this one, and soon done.
+    while (n->state.load() == CleanupNode::kSpawning) sleep_ms(1);
+    if (n->state.load() == CleanupNode::kRunning) ::kill(n->pid.load(), SIGTERM);
+  }
+  for (CleanupNode* n = registry_head.load(); n != nullptr; n = n->next.load()) {
+    if (n->type != CleanupNode::child || n->state.load() != CleanupNode::kRunning) continue;
+    const pid_t pid = n->pid.load();
+    bool done = false;
+    for (int waited = 0; !(done = reaped(pid)) && waited < 2000; waited += 10) sleep_ms(10);
+    if (!done) {
+      ::kill(pid, SIGKILL);
+      int status = 0;
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+  }
+}
+
+/// Copies the component [p, end) of a path into `name`; false when it does not fit a name.
+bool component(const char* p, const char* end, char (&name)[NAME_MAX + 1]) {
+  const auto length = static_cast<std::size_t>(end - p);
+  if (length == 0 || length > NAME_MAX) return false;
+  std::memcpy(name, p, length);
+  name[length] = '\0';
+  return true;
+}
+
+/// Opens (O_PATH) the folder that holds the last component of `path`, which goes to `name`,
+/// walking one component at a time with openat, so that a path of any length works (a
+/// single call refuses one longer than PATH_MAX). -1 on failure.
+int open_parent(const char* path, char (&name)[NAME_MAX + 1]) {
+  constexpr int kFlags = O_PATH | O_DIRECTORY | O_CLOEXEC;
+  int dir = *path == '/' ? ::open("/", kFlags) : ::openat(AT_FDCWD, ".", kFlags);
+  for (const char* p = path; dir >= 0;) {
+    while (*p == '/') ++p;
+    const char* end = p;
+    while (*end != '\0' && *end != '/') ++end;
+    const char* next = end;
+    while (*next == '/') ++next;
+    if (!component(p, end, name)) break;
+    if (*next == '\0') return dir;  // `name` is the last component
+    const int sub = ::openat(dir, name, kFlags);
+    ::close(dir);
+    dir = sub;
+    p = next;
+  }
+  if (dir >= 0) ::close(dir);
+  return -1;
+}
+
+/// Removes the file at `path`, of any length.
+void remove_file(const char* path) {
+  char name[NAME_MAX + 1];
+  const int parent = open_parent(path, name);
+  if (parent < 0) return;
+  ::unlinkat(parent, name, 0);
+  ::close(parent);
+}
+
+/// Removes the files of a folder this run filled (no subfolders), then the folder.
+void remove_folder(const char* path) {
+  char name[NAME_MAX + 1];
+  const int parent = open_parent(path, name);
+  if (parent < 0) return;
+  const int fd = ::openat(parent, name, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    alignas(8) char buffer[4096];
+    for (ssize_t n; (n = ::getdents64(fd, buffer, sizeof buffer)) > 0;) {
+      for (ssize_t at = 0; at < n;) {
+        const auto* entry = reinterpret_cast<const dirent64*>(buffer + at);
+        at += entry->d_reclen;
+        if (std::strcmp(entry->d_name, ".") != 0 && std::strcmp(entry->d_name, "..") != 0)
+          ::unlinkat(fd, entry->d_name, 0);
+      }
+    }
+    ::close(fd);
+  }
+  ::unlinkat(parent, name, AT_REMOVEDIR);
+  ::close(parent);
+}
+
+void remove_temporaries() {
+  for (CleanupNode* n = registry_head.load(); n != nullptr; n = n->next.load())
+    if (n->type == CleanupNode::file) remove_file(n->path.c_str());
+  for (CleanupNode* n = registry_head.load(); n != nullptr; n = n->next.load())
+    if (n->type == CleanupNode::folder) remove_folder(n->path.c_str());
+}
+
+extern "C" void clean_up_and_end(int sig) {
+  // One handler cleans; one that starts meanwhile on another thread waits for the end.
+  if (cleaning.exchange(true)) {
+    for (;;) ::pause();
+  }
+  const int saved_errno = errno;
+  stop_children();
+  remove_temporaries();
+  struct sigaction default_action{};
+  default_action.sa_handler = SIG_DFL;
+  sigemptyset(&default_action.sa_mask);
+  ::sigaction(sig, &default_action, nullptr);
+  errno = saved_errno;
+  // Delivered when this handler returns (the signal is blocked while it runs): the process
+  // ends as the signal asks, with the status a shell expects of it.
+  ::raise(sig);
 }
 
 }  // namespace
 
 void install_interrupt_cleanup() {
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, remove_temporaries_and_end);
-}
-
-ScopedTempPath::ScopedTempPath(const std::filesystem::path& path) {
-  const std::string& text = path.native();
-  if (text.size() >= kMaxPath) return;
-  for (int i = 0; i < kSlots; ++i) {
-    int expected = kFree;
-    if (slots[i].state.compare_exchange_strong(expected, kClaimed)) {
-      std::memcpy(slots[i].path, text.c_str(), text.size() + 1);
-      slots[i].state.store(kActive);
-      slot_ = i;
-      return;
-    }
+  struct sigaction action{};
+  action.sa_handler = clean_up_and_end;
+  sigemptyset(&action.sa_mask);
+  for (int sig : kSignals) sigaddset(&action.sa_mask, sig);  // no second handler on this thread
+  for (int sig : kSignals) {
+    struct sigaction old{};
+    if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    ::sigaction(sig, &action, nullptr);
   }
 }
 
-ScopedTempPath::ScopedTempPath(ScopedTempPath&& other) noexcept : slot_(std::exchange(other.slot_, -1)) {}
+ScopedTempPath::ScopedTempPath(const std::filesystem::path& path, Kind kind) {
+  auto* node = new CleanupNode;
+  try {
+    node->type = kind == Kind::folder ? CleanupNode::folder : CleanupNode::file;
+    node->path = path.native();
+  } catch (...) {
+    delete node;
+    throw;
+  }
+  publish(node);
+  node_ = node;
+}
+
+ScopedTempPath::ScopedTempPath(ScopedTempPath&& other) noexcept : node_(std::exchange(other.node_, nullptr)) {}
+
+ScopedTempPath& ScopedTempPath::operator=(ScopedTempPath&& other) noexcept {
+  if (this != &other) {
+    release();
+    node_ = std::exchange(other.node_, nullptr);
+  }
+  return *this;
+}
 
 void ScopedTempPath::release() noexcept {
-  if (slot_ >= 0) slots[slot_].state.store(kFree);
-  slot_ = -1;
+  if (node_ != nullptr) retire(std::exchange(node_, nullptr));
+}
+
+ScopedChildProcess::ScopedChildProcess() {
+  auto* node = new CleanupNode;
+  node->type = CleanupNode::child;
+  node->state.store(CleanupNode::kSpawning);
+  sigset_t block;
+  sigemptyset(&block);
+  for (int sig : kSignals) sigaddset(&block, sig);
+  signals_blocked_ = ::pthread_sigmask(SIG_BLOCK, &block, &previous_mask_) == 0;
+  publish(node);
+  node_ = node;
+}
+
+void ScopedChildProcess::started(pid_t pid) noexcept {
+  if (node_ != nullptr) {
+    node_->pid.store(pid);
+    node_->state.store(pid > 0 ? CleanupNode::kRunning : CleanupNode::kNone);
+  }
+  // A signal that came meanwhile is delivered now, to a handler that knows the child.
+  if (signals_blocked_) ::pthread_sigmask(SIG_SETMASK, &previous_mask_, nullptr);
+  signals_blocked_ = false;
+}
+
+void ScopedChildProcess::release() noexcept {
+  if (node_ == nullptr) return;
+  node_->state.store(CleanupNode::kNone);
+  retire(std::exchange(node_, nullptr));
+}
+
+ScopedChildProcess::~ScopedChildProcess() {
+  if (signals_blocked_) started(-1);
+  release();
 }
 
 }  // namespace hexaglide::app

@@ -1,6 +1,8 @@
 #include "output/output_files.hpp"
 
 #include <fcntl.h>
+#include <stdio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,7 +20,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const fs::path& p) {
+  // Appended piece by piece: `"'" + p.string()` trips GCC 12's false -Wrestrict (PR 105329).
+  std::string s(1, '\'');
+  s += p.string();
+  s += '\'';
+  return s;
+}
 
 [[noreturn]] void throw_output_error(const std::string& what, const fs::path& path, int error) {
   throw OutputError("cannot write " + quoted(path) + ": " + what + ": " + std::strerror(error));
@@ -26,11 +34,11 @@ std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 }  // namespace
 
-AtomicFile::AtomicFile(OutputDir& owner, fs::path final_path, fs::path temp_path, int fd)
+AtomicFile::AtomicFile(OutputDir& owner, fs::path final_path, fs::path temp_path, ScopedTempPath watched, int fd)
     : owner_(&owner),
       final_path_(std::move(final_path)),
       temp_path_(std::move(temp_path)),
-      watched_(temp_path_),
+      watched_(std::move(watched)),
       fd_(fd) {}
 
 AtomicFile::AtomicFile(AtomicFile&& other) noexcept
@@ -88,25 +96,163 @@ void AtomicFile::commit() {
   owner.committed(final_path_);
 }
 
+AtomicFolder::AtomicFolder(OutputDir& owner, fs::path final_path, fs::path temp_path, ScopedTempPath watched)
+    : owner_(&owner),
+      final_path_(std::move(final_path)),
+      temp_path_(std::move(temp_path)),
+      watched_(std::move(watched)) {}
+
+AtomicFolder::AtomicFolder(AtomicFolder&& other) noexcept
+    : owner_(std::exchange(other.owner_, nullptr)),
+      final_path_(std::move(other.final_path_)),
+      temp_path_(std::move(other.temp_path_)),
+      watched_(std::move(other.watched_)),
+      names_(std::move(other.names_)) {}
+
+AtomicFolder::~AtomicFolder() { discard(); }
+
+void AtomicFolder::discard() noexcept {
+  if (owner_ == nullptr) return;
+  std::error_code ignored;
+  fs::remove_all(temp_path_, ignored);
+  watched_.release();
+  owner_ = nullptr;
+}
+
+void AtomicFolder::write_file(const std::string& name, std::string_view bytes) {
+  const fs::path shown = final_path(name);
+  if (owner_ == nullptr) throw OutputError("cannot write " + quoted(shown) + ": the folder was already closed");
+  // Straight into the temporary folder: the whole folder is the unit that appears or not.
+  const fs::path path = temp_path_ / name;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) throw_output_error("cannot create a file in its directory", shown, errno);
+  names_.push_back(name);
+  for (const char* data = bytes.data(); !bytes.empty();) {
+    const ssize_t n = ::write(fd, data, bytes.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int error = errno;
+      ::close(fd);
+      throw_output_error("write failed", shown, error);
+    }
+    data += n;
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  if (::close(fd) != 0) throw_output_error("close failed", shown, errno);
+}
+
+int AtomicFolder::commit(const std::function<bool(std::string_view)>& replaced, std::string_view summary) {
+  if (owner_ == nullptr) throw OutputError("cannot write " + quoted(final_path_) + ": the folder was already closed");
+  std::error_code ec;
+  const bool had_folder = fs::is_directory(fs::symlink_status(final_path_, ec));
+  int replaced_count = 0;
+  // The user's own files of the old folder join the new one first as hard links, so that they
+  // are in both and no interruption can lose them; what cannot be linked (a folder, a file
+  // system without links) is moved over after the exchange.
+  std::vector<std::string> move_after;
+  if (had_folder) {
+    std::vector<std::string> ours(names_);
+    std::sort(ours.begin(), ours.end());
+    for (fs::directory_iterator it(final_path_, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (replaced(name) || std::binary_search(ours.begin(), ours.end(), name)) {
+        ++replaced_count;
+        continue;
+      }
+      if (::link(it->path().c_str(), (temp_path_ / name).c_str()) != 0) move_after.push_back(name);
+    }
+    if (ec) throw OutputError("cannot list " + quoted(final_path_) + ": " + ec.message());
+  }
+  // From the swap on, a failure leaves the old folder where it is (hidden), never removed.
+  OutputDir* owner = owner_;
+  fs::path old = temp_path_;
+  if (!had_folder) {
+    if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0)
+      throw_output_error("cannot rename the new folder into place", final_path_, errno);
+    owner_ = nullptr;
+    watched_.release();
+  } else if (::renameat2(AT_FDCWD, temp_path_.c_str(), AT_FDCWD, final_path_.c_str(), RENAME_EXCHANGE) == 0) {
+    // The temporary name now holds the old folder, still registered for removal: the earlier
+    // frames and links to files that are also in the new folder, unless some must be moved.
+    owner_ = nullptr;
+    if (!move_after.empty()) watched_.release();
+  } else {
+    // No exchange on this file system: the old folder steps aside, the new one takes its
+    // name (a moment without the folder), and the old one is then removed as below.
+    old = owner->temporary_name(final_path_, "old");
+    if (std::rename(final_path_.c_str(), old.c_str()) != 0)
+      throw_output_error("cannot move the old folder aside", final_path_, errno);
+    if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
+      const int error = errno;
+      std::rename(old.c_str(), final_path_.c_str());
+      throw_output_error("cannot rename the new folder into place", final_path_, error);
+    }
+    owner_ = nullptr;
+    watched_.release();
+  }
+  for (const std::string& name : move_after)
+    if (std::rename((old / name).c_str(), (final_path_ / name).c_str()) != 0)
+      throw_output_error("cannot keep " + quoted(old / name) + " in the new folder", final_path_ / name, errno);
+  if (had_folder) {
+    fs::remove_all(old, ec);
+    if (ec) throw OutputError("cannot remove the earlier folder " + quoted(old) + ": " + ec.message());
+  }
+  watched_.release();
+  std::vector<fs::path> files;
+  files.reserve(names_.size());
+  for (const std::string& name : names_) files.push_back(final_path_ / name);
+  owner->committed_together(files, summary);
+  return replaced_count;
+}
+
 OutputDir::OutputDir(fs::path dir, std::ostream* announce) : dir_(std::move(dir)), announce_(announce) {}
+
+fs::path OutputDir::temporary_name(const fs::path& final_path, const char* kind) {
+  std::string name(1, '.');
+  name += final_path.filename().string();
+  name += '.';
+  name += kind;
+  name += '.' + std::to_string(::getpid()) + '.' + std::to_string(serial_++);
+  return final_path.parent_path() / name;
+}
+
+namespace {
+
+/// Creates `dir` and its parents, or throws OutputError naming it.
+void create_output_directory(const fs::path& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError("cannot create the output directory " + quoted(dir) + ": " + ec.message());
+}
+
+}  // namespace
 
 AtomicFile OutputDir::open(const fs::path& name) {
   const fs::path final_path = dir_ / name;
-  const fs::path parent = final_path.parent_path();
-  std::error_code ec;
-  if (!parent.empty()) {
-    fs::create_directories(parent, ec);
-    if (ec) throw OutputError("cannot create the output directory " + quoted(parent) + ": " + ec.message());
+  create_output_directory(final_path.parent_path());
+  for (;;) {
+    // Hidden, unique, beside the final name (same file system, so rename() is atomic), and
+    // registered for removal on interruption before it exists.
+    const fs::path temp_path = temporary_name(final_path, "tmp");
+    ScopedTempPath watched(temp_path);
+    // 0666 minus the umask, like any file the user's tools write.
+    const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return AtomicFile(*this, final_path, temp_path, std::move(watched), fd);
+    // A temporary left by a killed run of the same process id: take the next name.
+    if (errno != EEXIST) throw_output_error("cannot create a file in its directory", final_path, errno);
   }
-  // Hidden, unique, beside the final name (same file system, so rename() is atomic).
-  std::string temp_name(1, '.');
-  temp_name += final_path.filename().string();
-  temp_name += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial_++);
-  const fs::path temp_path = parent / temp_name;
-  // 0666 minus the umask, like any file the user's tools write.
-  const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) throw_output_error("cannot create a file in its directory", final_path, errno);
-  return AtomicFile(*this, final_path, temp_path, fd);
+}
+
+AtomicFolder OutputDir::open_folder(const fs::path& name) {
+  const fs::path final_path = dir_ / name;
+  create_output_directory(final_path.parent_path());
+  for (;;) {
+    const fs::path temp_path = temporary_name(final_path, "tmp");
+    ScopedTempPath watched(temp_path, ScopedTempPath::Kind::folder);
+    if (::mkdir(temp_path.c_str(), 0777) == 0) return AtomicFolder(*this, final_path, temp_path, std::move(watched));
+    if (errno != EEXIST) throw_output_error("cannot create a folder beside it", final_path, errno);
+  }
 }
 
 void OutputDir::write_file(const fs::path& name, std::string_view bytes) {
@@ -118,6 +264,11 @@ void OutputDir::write_file(const fs::path& name, std::string_view bytes) {
 void OutputDir::committed(const fs::path& path) {
   written_.push_back(path.string());
   if (announce_ != nullptr) *announce_ << "Wrote " << path.string() << '\n';
+}
+
+void OutputDir::committed_together(const std::vector<fs::path>& paths, std::string_view summary) {
+  for (const fs::path& p : paths) written_.push_back(p.string());
+  if (announce_ != nullptr) *announce_ << "Wrote " << summary << '\n';
 }
 
 // At least room for one number, so that put(double) and put(int) always fit after a flush.

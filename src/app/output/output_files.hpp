@@ -1,9 +1,12 @@
 #pragma once
 /// Output files written whole or not at all (interface.md "Files"): each file is written to a
 /// temporary file in the same directory and renamed over its name when complete, so a failed
-/// run leaves no truncated file behind. Every committed file is announced as `Wrote PATH`.
+/// run leaves no truncated file behind; a folder of files (an animation's frames) is written
+/// to a temporary folder that replaces it when complete. Every committed file is announced as
+/// `Wrote PATH` (a folder's files in one line) and listed.
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -40,7 +43,8 @@ class AtomicFile {
 
  private:
   friend class OutputDir;
-  AtomicFile(OutputDir& owner, std::filesystem::path final_path, std::filesystem::path temp_path, int fd);
+  AtomicFile(OutputDir& owner, std::filesystem::path final_path, std::filesystem::path temp_path,
+             ScopedTempPath watched, int fd);
   void discard() noexcept;
 
   OutputDir* owner_;
@@ -48,6 +52,45 @@ class AtomicFile {
   std::filesystem::path temp_path_;
   ScopedTempPath watched_;  // removed if the run is interrupted before commit()
   int fd_;
+};
+
+/// A folder of files written whole or not at all (the frames of an animation): the files go
+/// into a hidden temporary folder beside it, which takes its place in one step on commit(), so
+/// that a failure or an interruption before then leaves the folder as it was. Move-only; the
+/// temporary folder is removed unless commit() succeeds.
+class AtomicFolder {
+ public:
+  AtomicFolder(AtomicFolder&& other) noexcept;
+  AtomicFolder& operator=(AtomicFolder&&) = delete;
+  AtomicFolder(const AtomicFolder&) = delete;
+  ~AtomicFolder();
+
+  /// Writes `bytes` as the file `name` (a plain name, no '/') of the new folder. Throws
+  /// OutputError naming the file's final path. From one thread at a time.
+  void write_file(const std::string& name, std::string_view bytes);
+
+  /// The path the file `name` has once the folder is committed (as announced: DIR/FOLDER/name).
+  std::filesystem::path final_path(const std::string& name) const { return final_path_ / name; }
+
+  /// Puts the new folder in place of the old one, if any, in one step (Linux renameat2
+  /// RENAME_EXCHANGE where the file system has it). Of the old folder's entries, those for
+  /// which `replaced(name)` is true (an earlier animation's frames) go; the others (the user's
+  /// own files) stay in the new folder, unless it has a file of the same name. Lists the files
+  /// written (JSON `files`) and announces them as the one line `Wrote <summary>`. Returns how
+  /// many entries of the old folder were replaced. Throws OutputError.
+  int commit(const std::function<bool(std::string_view name)>& replaced, std::string_view summary);
+
+ private:
+  friend class OutputDir;
+  AtomicFolder(OutputDir& owner, std::filesystem::path final_path, std::filesystem::path temp_path,
+               ScopedTempPath watched);
+  void discard() noexcept;
+
+  OutputDir* owner_;
+  std::filesystem::path final_path_;
+  std::filesystem::path temp_path_;
+  ScopedTempPath watched_;  // the temporary folder, removed if the run is interrupted
+  std::vector<std::string> names_;
 };
 
 /// The output directory of one run (`-o, --output-dir`, default `hexaglide_output`). Creates
@@ -64,13 +107,21 @@ class OutputDir {
   /// Writes `bytes` as the whole file `name` atomically.
   void write_file(const std::filesystem::path& name, std::string_view bytes);
 
+  /// Starts the folder `name` (relative to the directory, e.g. "video"): see AtomicFolder.
+  /// Throws OutputError naming the path when its temporary folder cannot be created.
+  AtomicFolder open_folder(const std::filesystem::path& name);
+
   const std::filesystem::path& dir() const { return dir_; }
   /// Paths written so far (as announced: the output directory joined with the name).
   const std::vector<std::string>& written() const { return written_; }
 
  private:
   friend class AtomicFile;
+  friend class AtomicFolder;
   void committed(const std::filesystem::path& path);
+  void committed_together(const std::vector<std::filesystem::path>& paths, std::string_view summary);
+  /// A hidden name beside `final_path`, unique within the run: ".NAME.tmp.PID.SERIAL".
+  std::filesystem::path temporary_name(const std::filesystem::path& final_path, const char* kind);
 
   std::filesystem::path dir_;
   std::ostream* announce_;

@@ -1,6 +1,7 @@
 #include "output/subprocess.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -8,6 +9,8 @@
 
 #include <cerrno>
 #include <string_view>
+
+#include "output/interrupt_cleanup.hpp"
 
 extern char** environ;
 
@@ -41,26 +44,46 @@ ProgramResult run_program(const std::filesystem::path& program, const std::vecto
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  // The child starts with no signal blocked (this thread blocks the interrupting ones while it
+  // starts it) and their default actions.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) sigaddset(&defaults, sig);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  // Registered before it starts: an interruption stops and reaps it (interrupt_cleanup.hpp).
+  ScopedChildProcess watched;
   pid_t pid = -1;
-  const int spawned = ::posix_spawn(&pid, program.c_str(), &actions, nullptr, args.data(), environ);
+  const int spawned = ::posix_spawn(&pid, program.c_str(), &actions, &attributes, args.data(), environ);
+  watched.started(spawned == 0 ? pid : -1);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   if (spawned != 0) {
     result.error = spawned;
     return result;
   }
   result.started = true;
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
+  // Waited for without reaping (WNOWAIT): while registered, its pid stays its own.
+  siginfo_t info{};
+  while (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0) {
     if (errno != EINTR) {
       result.error = errno;
       return result;
     }
   }
-  if (WIFEXITED(status)) {
+  watched.release();
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (info.si_code == CLD_EXITED) {
     result.exited = true;
-    result.status = WEXITSTATUS(status);
-  } else if (WIFSIGNALED(status)) {
-    result.signal = WTERMSIG(status);
+    result.status = info.si_status;
+  } else {
+    result.signal = info.si_status;
   }
   return result;
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "hexaglide/inverse_kinematics.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
@@ -64,16 +65,31 @@ TEST(BatchE2e, IkThenFkGivesTheTrajectoryBack) {
   }
 }
 
-TEST(BatchE2e, IkJsonAndTheShippedActuatorLogAgree) {
+// Each row of ik_actuators.csv is IK of its pose computed here, to the last bit (the file
+// holds the shortest text that reads back exactly); the shipped sample log agrees too.
+TEST(BatchE2e, IkWritesTheHeightsOfEachPose) {
   TempDir dir;
   const Outcome ik = run(dir, "ik --json --trajectory '" + kCircle + "'");
   ASSERT_EQ(ik.status, 0) << ik.err;
   EXPECT_EQ(json::parse(ik.out), (json{{"samples", 401}, {"files", {"hexaglide_output/ik_actuators.csv"}}}));
-  const auto shipped = rows_of(HEXAGLIDE_ASSETS_DIR "/trajectories/circle_actuators.csv");
+  const Robot robot;
+  const auto poses = rows_of(kCircle);
   const auto computed = rows_of(dir / "hexaglide_output/ik_actuators.csv");
-  ASSERT_EQ(shipped.size(), computed.size());
-  for (std::size_t k = 0; k < shipped.size(); ++k)
-    for (int c = 0; c < 7; ++c) EXPECT_NEAR(shipped[k][c], computed[k][c], 1e-9);
+  const auto shipped = rows_of(HEXAGLIDE_ASSETS_DIR "/trajectories/circle_actuators.csv");
+  ASSERT_EQ(poses.size(), 401u);
+  ASSERT_EQ(computed.size(), poses.size());
+  ASSERT_EQ(shipped.size(), poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    ASSERT_EQ(computed[k].size(), 7u) << "row " << k;
+    const Pose q(poses[k][1], poses[k][2], poses[k][3], poses[k][4], poses[k][5], poses[k][6]);
+    const IkResult expected = inverse_kinematics(robot, q);
+    ASSERT_TRUE(expected.reachable()) << "row " << k;
+    EXPECT_EQ(computed[k][0], poses[k][0]) << "t is kept exactly";
+    for (int i = 0; i < kLegs; ++i) {
+      EXPECT_EQ(computed[k][1 + i], expected.z[i]) << "row " << k << " z" << i + 1;
+      EXPECT_NEAR(shipped[k][1 + i], expected.z[i], 1e-9) << "row " << k << " z" << i + 1;
+    }
+  }
 }
 
 TEST(BatchE2e, UnreachablePoseStopsWithItsLineAndLeavesNoFile) {

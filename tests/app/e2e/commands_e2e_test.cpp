@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "hexaglide/inverse_kinematics.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
@@ -17,11 +18,12 @@ std::set<std::string> keys(const json& j) {
   return k;
 }
 
-const char* kThesisActuators = "--actuators '[1410 1540.9 1510.3 1019.1 931 1297.9]'";
+const std::string kThesisActuators = thesis_actuators_flag();
+const std::string kFig5_2Pose = std::string("--pose ") + thesis::kFig5_2PoseText;
 
 TEST(JacobianE2e, JsonHasTheSpecsKeysAndTheThesisNumbers) {
   TempDir dir;
-  const Outcome r = run(dir, "jacobian --json --pose 200,100,400,pi/6,0,0");
+  const Outcome r = run(dir, "jacobian --json " + kFig5_2Pose);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(keys(j), (std::set<std::string>{"pose", "jacobian", "det_phi_q", "condition_number", "files"}));
@@ -31,16 +33,18 @@ TEST(JacobianE2e, JsonHasTheSpecsKeysAndTheThesisNumbers) {
   EXPECT_NEAR(j["jacobian"][3][5].get<double>(), -303.8644, 5e-5);
   EXPECT_NEAR(j["jacobian"][4][4].get<double>(), -325.7180, 5e-5);
   EXPECT_EQ(j["jacobian"][2][2].get<double>(), -1.0);
-  EXPECT_NEAR(j["pose"][3].get<double>(), 0.5235987755982988, 1e-15);
-  EXPECT_GT(j["condition_number"].get<double>(), 1.0);
+  EXPECT_EQ(j["pose"][3].get<double>(), thesis::fig_5_2_pose()[3]);
+  // geometry.md "Singularities": -3.596089e7 mm^3 and 4.509585.
+  EXPECT_NEAR(j["det_phi_q"].get<double>(), thesis::kFig5_2DetPhiQ, 5.0);
+  EXPECT_NEAR(j["condition_number"].get<double>(), thesis::kFig5_2Condition, 5e-7);
   EXPECT_TRUE(j["files"].empty());
 }
 
 TEST(JacobianE2e, PoseWithCommasOrInBracketsIsTheSame) {
   TempDir dir;
-  const Outcome commas = run(dir, "jacobian --pose 200,100,400,pi/6,0,0");
+  const Outcome commas = run(dir, "jacobian " + kFig5_2Pose);
   const Outcome brackets = run(dir, "jacobian --pose '[200 100 400 pi/6 0 0]'");
-  const Outcome equals = run(dir, "jacobian --pose=200,100,400,pi/6,0,0");
+  const Outcome equals = run(dir, std::string("jacobian --pose=") + thesis::kFig5_2PoseText);
   EXPECT_EQ(commas.status, 0);
   EXPECT_EQ(commas.out, brackets.out);
   EXPECT_EQ(commas.out, equals.out);
@@ -89,7 +93,7 @@ TEST(WorkspaceChecksE2e, FkSaysWhenItsPoseIsOutsideTheWorkspace) {
 
 TEST(WorkspaceChecksE2e, JacobianWarnsCloseToADirectSingularityOnly) {
   TempDir dir;
-  EXPECT_EQ(run(dir, "jacobian --pose 200,100,400,pi/6,0,0").err, "");
+  EXPECT_EQ(run(dir, "jacobian " + kFig5_2Pose).err, "");
   // A pose found by a search of the workspace, where the scaled Phi_q has condition 850.
   const Outcome near = run(dir, "jacobian --pose 6,152,466,-0.59,0.8,-0.05");
   EXPECT_EQ(near.status, 0);
@@ -100,7 +104,9 @@ TEST(WorkspaceChecksE2e, JacobianWarnsCloseToADirectSingularityOnly) {
 
 TEST(FkE2e, HeightsNoPoseHasAreSaidSoAtOnce) {
   TempDir dir;
-  const Outcome r = run(dir, "fk --no-images --actuators 1410,1540.9,1510.3,1019.1,931,99999");
+  SliderHeights z = thesis_example_heights();
+  z[5] = 99999;
+  const Outcome r = run(dir, "fk --no-images --actuators " + thesis::typed(z));
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "iteration 0: error = 98843.4052 mm\n");
   EXPECT_NE(r.err.find("No pose has these heights: sliders 1 and 6 are 98589.3 mm apart, more than the 2357.2 mm"),
@@ -110,7 +116,7 @@ TEST(FkE2e, HeightsNoPoseHasAreSaidSoAtOnce) {
 
 TEST(FkE2e, ATooSmallToleranceStagnatesAndSaysWhatCanBeMet) {
   TempDir dir;
-  const Outcome r = run(dir, std::string("fk --no-images --tolerance 1e-14 ") + kThesisActuators);
+  const Outcome r = run(dir, "fk --no-images --tolerance 1e-14 " + kThesisActuators);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("the error stopped falling at the precision of double arithmetic"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("a tolerance of at least "), std::string::npos) << r.err;
@@ -118,7 +124,7 @@ TEST(FkE2e, ATooSmallToleranceStagnatesAndSaysWhatCanBeMet) {
 
 TEST(FkE2e, JsonOfTheThesisExample) {
   TempDir dir;
-  const Outcome r = run(dir, std::string("fk --json --no-images ") + kThesisActuators);
+  const Outcome r = run(dir, "fk --json --no-images " + kThesisActuators);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(keys(j), (std::set<std::string>{"pose", "actuators", "iterations", "errors", "converged", "files"}));
@@ -131,9 +137,26 @@ TEST(FkE2e, JsonOfTheThesisExample) {
   EXPECT_NEAR(j["pose"][2].get<double>(), 599.9865, 1e-4);
 }
 
+// From a start near the solution: the first error is that of the start, computed here, and
+// the solve ends at the same pose in fewer steps.
+TEST(FkE2e, InitialPoseStartsTheIterationThere) {
+  TempDir dir;
+  const Pose start(230, 80, 590, 0.2, -0.3, 0.05);
+  const Outcome from_start =
+      run(dir, "fk --json --no-images --initial-pose " + thesis::typed(start) + " " + kThesisActuators);
+  ASSERT_EQ(from_start.status, 0) << from_start.err;
+  const Outcome from_reference = run(dir, "fk --json --no-images " + kThesisActuators);
+  ASSERT_EQ(from_reference.status, 0) << from_reference.err;
+  const json a = json::parse(from_start.out), b = json::parse(from_reference.out);
+  EXPECT_EQ(a["converged"], true);
+  EXPECT_EQ(a["errors"][0].get<double>(), (inverse_kinematics(Robot(), start).z - thesis_example_heights()).norm());
+  EXPECT_LT(a["iterations"].get<int>(), b["iterations"].get<int>());
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(a["pose"][k].get<double>(), b["pose"][k].get<double>(), 1e-9) << k;
+}
+
 TEST(FkE2e, SeedMethodNeedsMoreSteps) {
   TempDir dir;
-  const Outcome r = run(dir, std::string("fk --json --no-images --method seed --tolerance 1e-6 ") + kThesisActuators);
+  const Outcome r = run(dir, "fk --json --no-images --method seed --tolerance 1e-6 " + kThesisActuators);
   ASSERT_EQ(r.status, 0) << r.err;
   // geometry.md: the thesis' damped method divides the error by 3 a step, 19 steps to 1e-6 mm.
   EXPECT_EQ(json::parse(r.out)["iterations"], 19);
@@ -141,7 +164,7 @@ TEST(FkE2e, SeedMethodNeedsMoreSteps) {
 
 TEST(FkE2e, NotConvergedIsOneAndSaysWhy) {
   TempDir dir;
-  const Outcome r = run(dir, std::string("fk --json --no-images --max-iterations 2 ") + kThesisActuators);
+  const Outcome r = run(dir, "fk --json --no-images --max-iterations 2 " + kThesisActuators);
   EXPECT_EQ(r.status, 1);
   const json j = json::parse(r.out);
   EXPECT_EQ(j["converged"], false);
@@ -185,6 +208,33 @@ TEST(CommonFlagsE2e, BadFlagsAndSubcommandsAreTwo) {
     const Outcome r = run(dir, args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_FALSE(r.err.empty()) << args;
+  }
+}
+
+// Outputs that cannot be written are status 3 (interface.md "Exit status"): the pictures
+// when no OpenGL 4.5 context can be made (Mesa told to offer 2.1 only), and the report itself
+// on a full standard output.
+TEST(OutputFailureE2e, PicturesThatCannotBeMadeAreThreeAndNothingIsWritten) {
+  TempDir dir;
+  for (const std::string& args : {std::string("draw"), "fk " + kThesisActuators, std::string("video --frames 2")}) {
+    const Outcome r = run(dir, args + " -o out", "", "MESA_GL_VERSION_OVERRIDE=2.1");
+    EXPECT_EQ(r.status, 3) << args;
+    EXPECT_NE(r.err.find("error: cannot make the pictures: "), std::string::npos) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("(--no-images computes without them)"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("Wrote"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << args;
+    EXPECT_EQ(run(dir, args + " --no-images -o out", "", "MESA_GL_VERSION_OVERRIDE=2.1").status, 0) << args;
+  }
+}
+
+TEST(OutputFailureE2e, AReportThatCannotBeWrittenIsThree) {
+  TempDir dir;
+  for (const char* args : {"jacobian", "jacobian --json", "draw --no-images"}) {
+    const std::string command = "cd '" + dir.path().string() + "' && '" HEXAGLIDE_BINARY "' " + args +
+                                " > /dev/full 2> .stderr";
+    const int raw = std::system(command.c_str());
+    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 3) << args;
+    EXPECT_EQ(read_file(dir / ".stderr"), "error: cannot write the report to standard output\n") << args;
   }
 }
 

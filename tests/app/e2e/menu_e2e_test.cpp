@@ -65,7 +65,7 @@ TEST(MenuE2e, OptionFourPrintsTheThesisJacobian) {
 
 TEST(MenuE2e, OptionTwoConvergesOnTheThesisExample) {
   TempDir dir;
-  const Outcome r = run(dir, "--no-images", "2\n[1410 1540.9 1510.3 1019.1 931 1297.9]\n0\n");
+  const Outcome r = run(dir, "--no-images", "2\n" + thesis::example_heights_text() + "\n0\n");
   EXPECT_EQ(r.status, 0) << r.err;
   // geometry.md: plain Newton's errors 652.05, 320.8, 34.1, 0.945, 6.6e-4, 3.0e-10.
   EXPECT_NE(r.out.find("iteration 0: error = 652.0473 mm\n"

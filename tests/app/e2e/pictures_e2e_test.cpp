@@ -32,15 +32,6 @@ std::pair<int, int> png_size(const fs::path& file) {
   return {be32(16), be32(20)};
 }
 
-/// The names of the files in a folder (hidden temporary files included).
-std::set<std::string> names_in(const fs::path& dir) {
-  std::set<std::string> names;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-    names.insert(it->path().filename().string());
-  return names;
-}
-
 bool ffmpeg_on_path() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
 
 TEST(DrawE2e, MenuOptionOnePrintsTheHeightsAndWritesBothViews) {
@@ -75,12 +66,12 @@ TEST(DrawE2e, UnreachablePoseIsOneWithTheLegsAndNoPicture) {
 
 TEST(DrawE2e, JsonListsTheFilesAndNoImagesWritesNone) {
   TempDir dir;
-  const Outcome r = run(dir, "draw --json --pose 200,100,400,pi/6,0,0 " + kSmall);
+  const Outcome r = run(dir, std::string("draw --json --pose ") + thesis::kFig5_2PoseText + " " + kSmall);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["files"], json({"out/draw_3d.png", "out/draw_top.png"}));
   ASSERT_EQ(j["actuators"].size(), 6u);
-  EXPECT_NEAR(j["pose"][3].get<double>(), 0.5235987755982988, 1e-15);
+  EXPECT_EQ(j["pose"][3].get<double>(), thesis::fig_5_2_pose()[3]);
   const Outcome none = run(dir, "draw --json --no-images -o none");
   ASSERT_EQ(none.status, 0) << none.err;
   const json k = json::parse(none.out);
@@ -103,7 +94,7 @@ TEST(DrawE2e, ImageSizesTheRendererCannotMakeAreBadFlags) {
 
 TEST(VideoE2e, FramesMoveAndTheFirstIsTheLast) {
   TempDir dir;
-  const Outcome r = run(dir, "video --json --frames 5 --to 200,100,400,pi/6,0,0 --width 160 --height 120 -o out");
+  const Outcome r = run(dir, std::string("video --json --frames 5 --to ") + thesis::kFig5_2PoseText + " --width 160 --height 120 -o out");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["frames"], 5);
@@ -202,17 +193,19 @@ TEST(VideoE2e, MenuOptionThreeAsksThePoseThenTheFrames) {
   EXPECT_NE(r.out.find("Enter the platform z rotation in radians [0]: \nEnter the number of frames [60]: 4\n"),
             std::string::npos)
       << r.out;
-  EXPECT_EQ(count(r.out, "Wrote out/video/frame_"), 4);
+  // The frames in one line (the JSON `files` lists each, see above).
+  EXPECT_EQ(count(r.out, "Wrote "), 1) << r.out;
+  EXPECT_NE(r.out.find("Wrote out/video/frame_0001.png ... frame_0004.png (4 frames)\n"), std::string::npos) << r.out;
   const Outcome bad = run(dir, "-o out", "3\n\n\n\n\n1\n");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("must be from 2 to 100000, got 1"), std::string::npos) << bad.err;
 }
 
-const char* kThesisActuators = "--actuators '[1410 1540.9 1510.3 1019.1 931 1297.9]'";
+const std::string kThesisActuators = thesis_actuators_flag();
 
 TEST(FkPicturesE2e, ErrorPlotAndTheRobotAtTheSolution) {
   TempDir dir;
-  const Outcome r = run(dir, std::string("fk --json --compare ") + kThesisActuators + " " + kSmall);
+  const Outcome r = run(dir, "fk --json --compare " + kThesisActuators + " " + kSmall);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["files"], json({"out/fk_error.png", "out/fk_3d.png"}));
@@ -220,7 +213,7 @@ TEST(FkPicturesE2e, ErrorPlotAndTheRobotAtTheSolution) {
   EXPECT_EQ(png_size(dir / "out/fk_error.png"), std::make_pair(320, 240));
   EXPECT_EQ(png_size(dir / "out/fk_3d.png"), std::make_pair(320, 240));
   // Comparing draws a second curve: a different plot.
-  const Outcome single = run(dir, std::string("fk ") + kThesisActuators + " --width 320 --height 240 -o single");
+  const Outcome single = run(dir, "fk " + kThesisActuators + " --width 320 --height 240 -o single");
   ASSERT_EQ(single.status, 0) << single.err;
   EXPECT_NE(single.out.find("Wrote single/fk_error.png\n"), std::string::npos);
   EXPECT_NE(read_file(dir / "single/fk_error.png"), read_file(dir / "out/fk_error.png"));
@@ -228,11 +221,11 @@ TEST(FkPicturesE2e, ErrorPlotAndTheRobotAtTheSolution) {
 
 TEST(FkPicturesE2e, NotConvergedStillPlotsTheErrorButDrawsNoRobot) {
   TempDir dir;
-  const Outcome r = run(dir, std::string("fk --max-iterations 2 ") + kThesisActuators + " " + kSmall);
+  const Outcome r = run(dir, "fk --max-iterations 2 " + kThesisActuators + " " + kSmall);
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(fs::exists(dir / "out/fk_error.png"));
   EXPECT_FALSE(fs::exists(dir / "out/fk_3d.png"));
-  const Outcome none = run(dir, std::string("fk --no-images ") + kThesisActuators + " -o none");
+  const Outcome none = run(dir, "fk --no-images " + kThesisActuators + " -o none");
   EXPECT_EQ(none.status, 0);
   EXPECT_FALSE(fs::exists(dir / "none"));
   EXPECT_EQ(none.out.find("Wrote"), std::string::npos);

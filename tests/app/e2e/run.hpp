@@ -7,6 +7,7 @@
 #include <string>
 
 #include "temp_dir.hpp"
+#include "thesis_values.hpp"
 
 namespace hexaglide::app::testing {
 
@@ -29,6 +30,14 @@ inline Outcome run(const TempDir& dir, const std::string& args, const std::strin
   r.out = read_file(dir / ".stdout");
   r.err = read_file(dir / ".stderr");
   return r;
+}
+
+/// `--actuators '[1410 1540.9 1510.3 1019.1 931 1297.9]'`: the thesis' example heights (Fig. 4.2).
+inline std::string thesis_actuators_flag() {
+  std::string s = "--actuators '";  // piece by piece: GCC 12's false -Wrestrict (PR 105329)
+  s += thesis::example_heights_text();
+  s += '\'';
+  return s;
 }
 
 /// How often `needle` occurs in `haystack`.

@@ -1,6 +1,7 @@
 #pragma once
 /// RGB8 images and their PNG encoding (in memory: the renderer writes no files).
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace hexaglide::render {
@@ -37,9 +38,16 @@ struct Image {
   friend bool operator==(const Image&, const Image&) = default;
 };
 
+/// libpng could not encode a picture (it ran out of memory): a picture that cannot be written,
+/// like any output failure (the app's status 3). what() gives libpng's reason.
+class PngError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The PNG file (8-bit RGB, no interlace, fast zlib level) of `image`, as bytes.
-/// Throws std::invalid_argument for an empty or inconsistent image, std::runtime_error when
-/// libpng fails. Deterministic: the same image gives the same bytes. Thread-safe.
+/// Throws std::invalid_argument for an empty or inconsistent image (a caller's bug), PngError
+/// when libpng fails. Deterministic: the same image gives the same bytes. Thread-safe.
 std::vector<unsigned char> encode_png(const Image& image);
 
 }  // namespace hexaglide::render
