@@ -10,6 +10,7 @@
 #include "commands/jacobian.hpp"
 #include "commands/video.hpp"
 #include "commands/not_built.hpp"
+#include "input/text.hpp"
 #include "output/report_format.hpp"
 #include "input/value_checks.hpp"
 #include "input/values.hpp"
@@ -129,12 +130,6 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
   return ExitStatus::internal;
 }
 
-std::string_view trimmed(std::string_view s) {
-  const std::size_t first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return {};
-  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
 }  // namespace
 
 ExitStatus run_menu(Context& ctx, Prompter& prompter) {
@@ -148,7 +143,7 @@ ExitStatus run_menu(Context& ctx, Prompter& prompter) {
       bool too_long = false;
       const std::optional<std::string> line = prompter.read_line(kMenuPrompt, &too_long);
       if (!line) return leave();
-      const std::string_view answer = trimmed(*line);
+      const std::string_view answer = trim_blanks(*line);
       if (answer.empty()) continue;  // an empty line at the menu asks again
       if (answer == "0" || answer == "q" || answer == "exit") return leave();
       if (!too_long && answer.size() == 1 && answer[0] >= '1' && answer[0] <= '8') {

@@ -5,6 +5,7 @@ add_executable(app_tests
   interrupt_cleanup_test.cpp
   output_files_test.cpp
   prompt_test.cpp
+  report_format_test.cpp
   robot_file_test.cpp
   values_test.cpp)
 target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)

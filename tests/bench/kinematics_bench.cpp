@@ -9,36 +9,31 @@
 namespace hexaglide {
 namespace {
 
-void BM_InverseKinematics(benchmark::State& state) {
+/// Times `f(robot, q)` at the Fig. 5.2 pose (q passed through DoNotOptimize so that it is
+/// not folded away).
+template <class F>
+void at_fig_5_2_pose(benchmark::State& state, F f) {
   const Robot robot;
   Pose q = thesis::fig_5_2_pose();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
-    IkResult ik = inverse_kinematics(robot, q);
-    benchmark::DoNotOptimize(ik);
+    auto result = f(robot, q);
+    benchmark::DoNotOptimize(result);
   }
+}
+
+void BM_InverseKinematics(benchmark::State& state) {
+  at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return inverse_kinematics(r, q); });
 }
 BENCHMARK(BM_InverseKinematics);
 
 void BM_InverseJacobian(benchmark::State& state) {
-  const Robot robot;
-  Pose q = thesis::fig_5_2_pose();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    std::optional<Matrix6> jinv = inverse_jacobian(robot, q);
-    benchmark::DoNotOptimize(jinv);
-  }
+  at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return inverse_jacobian(r, q); });
 }
 BENCHMARK(BM_InverseJacobian);
 
 void BM_JacobianAnalysis(benchmark::State& state) {
-  const Robot robot;
-  Pose q = thesis::fig_5_2_pose();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);
-    benchmark::DoNotOptimize(a);
-  }
+  at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return analyse_jacobian(r, q); });
 }
 BENCHMARK(BM_JacobianAnalysis);
 

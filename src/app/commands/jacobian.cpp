@@ -1,7 +1,6 @@
 #include "commands/jacobian.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <ostream>
 
 #include "hexaglide/jacobian.hpp"
@@ -34,11 +33,9 @@ ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
     ctx.out << j.dump(2) << '\n';
     return ExitStatus::ok;
   }
-  char det[64];
-  std::snprintf(det, sizeof det, "%.6g", a->det_phi_q);
   ctx.out << "Pose " << describe_pose(options.pose) << "\n"
           << "Jac =\n"
-          << format_matrix(a->jinv) << "det(Phi_q) = " << det << "\n"
+          << format_matrix(a->jinv) << "det(Phi_q) = " << significant(a->det_phi_q) << "\n"
           << "condition number = "
           << (std::isfinite(a->condition_number) ? fixed(a->condition_number, 4) : std::string("infinite (singular)"))
           << " (scaled: the rotational columns divided by the joint radius, " << fixed(ctx.robot.joint_radius(), 4)

@@ -6,16 +6,10 @@
 #include <cstring>
 
 #include "exit_status.hpp"
+#include "input/text.hpp"
 
 namespace hexaglide::app {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
-  return s;
-}
 
 /// A field quoted for a message, shortened so a 1 MB field does not flood the terminal.
 std::string shown(std::string_view field) {
@@ -91,7 +85,7 @@ std::size_t split_fields(std::string_view line, std::span<std::string_view> fiel
   std::size_t count = 0;
   for (;;) {
     const std::size_t comma = line.find(',');
-    if (count < fields.size()) fields[count] = trim(line.substr(0, comma));
+    if (count < fields.size()) fields[count] = trim_blanks(line.substr(0, comma));
     ++count;
     if (comma == std::string_view::npos) return count;
     line.remove_prefix(comma + 1);
@@ -123,7 +117,7 @@ CsvReader::CsvReader(const std::filesystem::path& file, std::span<const std::str
 
 bool CsvReader::next_content_line(std::string_view& line) {
   while (lines_.next(line)) {
-    const std::string_view content = trim(line);
+    const std::string_view content = trim_blanks(line);
     if (!content.empty() && content.front() != '#') return true;
   }
   return false;

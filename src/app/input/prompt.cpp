@@ -55,6 +55,4 @@ void Prompter::bad_value(const std::string& message) {
   err_ << "bad value: " << message << "; try again\n";
 }
 
-bool Prompter::is_blank(std::string_view s) { return s.find_first_not_of(" \t\r") == std::string_view::npos; }
-
 }  // namespace hexaglide::app

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "exit_status.hpp"
+#include "input/text.hpp"
 #include "input/values.hpp"
 
 namespace hexaglide::app {
@@ -37,7 +38,7 @@ class Prompter {
     for (;;) {
       const std::string line = read_answer(prompt, question);
       try {
-        return parse(is_blank(line) ? default_text : std::string_view(line));
+        return parse(trim_blanks(line).empty() ? default_text : std::string_view(line));
       } catch (const ValueError& e) {
         bad_value(e.what());
       }
@@ -49,7 +50,6 @@ class Prompter {
   std::string read_answer(const std::string& prompt, std::string_view question);
   /// Reports a bad value: at a terminal on `err` (the caller asks again), else throws InputError.
   void bad_value(const std::string& message);
-  static bool is_blank(std::string_view s);
 
   std::istream& in_;
   std::ostream& out_;

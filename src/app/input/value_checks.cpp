@@ -1,19 +1,16 @@
 #include "input/value_checks.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "input/values.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {
 
-std::string shown(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
+/// A rejected value as the message shows it.
+std::string shown(double v) { return significant(v); }
 
 }  // namespace
 

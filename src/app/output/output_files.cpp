@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "exit_status.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace fs = std::filesystem;
@@ -301,10 +302,8 @@ void BufferedWriter::put(char c) {
 }
 
 void BufferedWriter::put(double value) {
-  // 32 bytes hold any shortest round-trip double ("-2.2250738585072014e-308" is 24).
-  make_room(32);
-  const auto result = std::to_chars(buffer_.data() + used_, buffer_.data() + used_ + 32, value);
-  used_ = static_cast<std::size_t>(result.ptr - buffer_.data());
+  make_room(kShortestChars);
+  used_ = static_cast<std::size_t>(write_shortest(buffer_.data() + used_, value) - buffer_.data());
 }
 
 void BufferedWriter::put(int value) {

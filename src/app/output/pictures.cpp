@@ -1,12 +1,10 @@
 #include "output/pictures.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <string_view>
 
 #include "exit_status.hpp"
 #include "hexaglide/render/image.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 
@@ -16,28 +14,10 @@ render::Renderer& renderer(Context& ctx) {
   return *ctx.renderer_slot;
 }
 
-namespace {
-
-/// `value` with at most `decimals` decimals, trailing zeros (and a trailing point) dropped;
-/// -0 is 0.
-std::string trimmed_number(double value, int decimals) {
-  char text[64];
-  const int n = std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string_view v(text, n > 0 ? std::min<std::size_t>(static_cast<std::size_t>(n), sizeof text - 1) : 0);
-  if (v.find('.') != std::string_view::npos) {
-    while (v.ends_with('0')) v.remove_suffix(1);
-    if (v.ends_with('.')) v.remove_suffix(1);
-  }
-  // Built from a view, never assigned a literal: GCC 12's false -Wrestrict (PR 105329).
-  return std::string(v == "-0" ? v.substr(1) : v);
-}
-
-}  // namespace
-
 std::string short_pose(const Pose& q) {
   std::string s = "(";
   for (int k = 0; k < 6; ++k) {
-    s += trimmed_number(q[k], k < 3 ? 2 : 4);
+    s += rounded(q[k], k < 3 ? 2 : 4);
     s += k < 5 ? ", " : ")";
   }
   return s;
@@ -45,7 +25,7 @@ std::string short_pose(const Pose& q) {
 
 std::string short_heights(const Vector6& z) {
   std::string s = "(";
-  for (int k = 0; k < 6; ++k) (s += trimmed_number(z[k], 2)) += k < 5 ? ", " : ")";
+  for (int k = 0; k < 6; ++k) (s += rounded(z[k], 2)) += k < 5 ? ", " : ")";
   return s;
 }
 

@@ -4,14 +4,36 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 #include <vector>
 
 namespace hexaglide::app {
 
+char* write_shortest(char* out, double value) { return std::to_chars(out, out + kShortestChars, value).ptr; }
+
 std::string shortest(double value) {
-  char text[32];
-  const auto r = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, r.ptr);
+  char text[kShortestChars];
+  return std::string(text, write_shortest(text, value));
+}
+
+std::string significant(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
+}
+
+std::string rounded(double value, int decimals) {
+  char text[64];
+  const int n = std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  // Only astronomically large values do not fit; %g keeps them short, as in fixed().
+  if (n < 0 || static_cast<std::size_t>(n) >= sizeof text) return significant(value);
+  std::string_view v(text, static_cast<std::size_t>(n));
+  if (v.find('.') != std::string_view::npos) {
+    while (v.ends_with('0')) v.remove_suffix(1);
+    if (v.ends_with('.')) v.remove_suffix(1);
+  }
+  // Built from a view, never assigned a literal: GCC 12's false -Wrestrict (PR 105329).
+  return std::string(v == "-0" ? v.substr(1) : v);
 }
 
 std::string typed(std::span<const double> values) {
@@ -72,7 +94,8 @@ std::string format_matrix(const Matrix6& m) {
 std::string describe_faults(const IkResult& ik) {
   // Legs with the same fault are named together: "legs 1, 2, 6: ...; leg 4: ...".
   std::string s;
-  for (LegFault fault : {LegFault::no_intersection, LegFault::below_rail, LegFault::above_rail}) {
+  for (LegFault fault :
+       {LegFault::non_finite_pose, LegFault::no_intersection, LegFault::below_rail, LegFault::above_rail}) {
     std::string legs;
     int count = 0;
     for (int i = 0; i < kLegs; ++i) {

@@ -1,5 +1,7 @@
 #pragma once
-/// Text formatting of the reports (numbers, vectors, the `Jac` matrix) and JSON helpers.
+/// Text formatting of the reports (numbers, vectors, the `Jac` matrix) and JSON helpers: every
+/// way the app writes a number is here, one function a way.
+#include <cstddef>
 #include <span>
 #include <string>
 
@@ -14,7 +16,22 @@ namespace hexaglide::app {
 /// `value` with `decimals` digits after the point ("%.*f").
 std::string fixed(double value, int decimals);
 
-/// The shortest text that reads back as exactly `value` ("30", "0.001", "-4.905").
+/// `value` with at most `decimals` decimals, trailing zeros (and a trailing point) dropped, -0
+/// as 0: for picture titles, "(200, 100, 400, 0.5236, 0, 0)".
+std::string rounded(double value, int decimals);
+
+/// `value` to `digits` significant digits as C's "%g" writes it: "-3.59609e+07", "0.523599";
+/// for figures read by eye (option 4's det(Phi_q), a rejected value in a message).
+std::string significant(double value, int digits = 6);
+
+/// Room write_shortest needs: the longest shortest double, "-2.2250738585072014e-308", has 24.
+inline constexpr std::size_t kShortestChars = 32;
+
+/// Writes at `out` (room for kShortestChars) the shortest text that reads back as exactly
+/// `value` (std::to_chars) and returns its end. No allocation: for the streaming CSV writers.
+char* write_shortest(char* out, double value);
+
+/// The same as a string ("30", "0.001", "-4.905"): prompt defaults, ffmpeg's frame rate.
 std::string shortest(double value);
 
 /// Values as a user would type them, for a prompt's default: "[1410, 1540.9, 931]" (each the

@@ -1,0 +1,75 @@
+// The one way each kind of number and message is written (output/report_format.hpp,
+// input/text.hpp): shortest round-trip text, %g figures, rounded titles, trimming.
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "hexaglide/pose_check.hpp"
+#include "input/text.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+namespace {
+
+TEST(ReportFormat, ShortestReadsBackExactly) {
+  EXPECT_EQ(shortest(30.0), "30");
+  EXPECT_EQ(shortest(0.001), "0.001");
+  EXPECT_EQ(shortest(-4.905), "-4.905");
+  EXPECT_EQ(shortest(-std::numeric_limits<double>::denorm_min()), "-5e-324");
+  const double longest = -2.2250738585072014e-308;
+  EXPECT_EQ(shortest(longest).size(), 24u);
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<std::uint64_t> bits;
+  for (int k = 0; k < 10000; ++k) {
+    const std::uint64_t b = bits(rng);
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    if (!std::isfinite(v)) continue;
+    char text[kShortestChars];
+    char* end = write_shortest(text, v);
+    ASSERT_LE(static_cast<std::size_t>(end - text), kShortestChars);
+    double back = 0.0;
+    std::from_chars(text, end, back);
+    ASSERT_EQ(back, v) << std::string(text, end);
+    ASSERT_EQ(std::string(text, end), shortest(v));
+  }
+}
+
+TEST(ReportFormat, SignificantIsPercentG) {
+  EXPECT_EQ(significant(-35960893.6), "-3.59609e+07");  // option 4's det(Phi_q) at Fig. 5.2's pose
+  EXPECT_EQ(significant(0.5235987755982988), "0.523599");
+  EXPECT_EQ(significant(100000.0), "100000");
+  EXPECT_EQ(significant(1e9), "1e+09");
+  EXPECT_EQ(significant(2.5, 3), "2.5");
+}
+
+TEST(ReportFormat, RoundedDropsTrailingZerosAndMinusZero) {
+  EXPECT_EQ(rounded(1540.9, 2), "1540.9");
+  EXPECT_EQ(rounded(200.0, 2), "200");
+  EXPECT_EQ(rounded(0.5235987755982988, 4), "0.5236");
+  EXPECT_EQ(rounded(-0.00001, 2), "0");
+  EXPECT_EQ(rounded(-12.5, 0), "-12");  // %.0f rounds half to even
+  EXPECT_EQ(rounded(1e300, 2), "1e+300") << "not cut at the buffer's end";
+}
+
+TEST(ReportFormat, FaultsOfANonFinitePoseAreNamed) {
+  const PoseCheck c = check_pose(Robot(), Pose(0, 0, std::numeric_limits<double>::quiet_NaN(), 0, 0, 0));
+  EXPECT_EQ(describe_faults(c.ik), "legs 1, 2, 3, 4, 5, 6: the pose is not finite (NaN or infinite)");
+  EXPECT_FALSE(unreachable_reason(c).empty());
+}
+
+TEST(Text, TrimBlanks) {
+  EXPECT_EQ(trim_blanks("  q \r"), "q");
+  EXPECT_EQ(trim_blanks("\t1, 2\t"), "1, 2");
+  EXPECT_EQ(trim_blanks(" \t\r "), "");
+  EXPECT_EQ(trim_blanks(""), "");
+  EXPECT_EQ(trim_blanks("a b"), "a b");
+}
+
+}  // namespace
+}  // namespace hexaglide::app
