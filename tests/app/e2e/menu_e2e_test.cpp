@@ -56,10 +56,12 @@ TEST(MenuE2e, OptionFourPrintsTheThesisJacobian) {
                        "    1.6683    0.2547   -1.0000 -177.3944  -31.1172 -303.8644\n"
                        "    1.6312    0.1345   -1.0000  166.6647 -325.7180  228.0381\n"
                        "   -0.2377    0.9258   -1.0000  325.9025  -35.4751 -110.2951\n"
-                       "det(Phi_q) = "),
+                       // geometry.md "Singularities": -3.596089e7 and 4.509585.
+                       "det(Phi_q) = -3.59609e+07\n"
+                       "condition number = 4.5096 (scaled: the rotational columns divided by the joint radius, "
+                       "253.6043 mm)\n"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("condition number = "), std::string::npos);
   EXPECT_EQ(count(r.out, "INDEX\n"), 2) << "the menu is shown again after the option";
 }
 

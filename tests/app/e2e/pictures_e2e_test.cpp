@@ -225,6 +225,9 @@ TEST(FkPicturesE2e, NotConvergedStillPlotsTheErrorButDrawsNoRobot) {
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(fs::exists(dir / "out/fk_error.png"));
   EXPECT_FALSE(fs::exists(dir / "out/fk_3d.png"));
+  EXPECT_NE(r.err.find("note: fk_3d.png not written: forward kinematics did not converge, so there is no pose to draw\n"),
+            std::string::npos)
+      << r.err;
   const Outcome none = run(dir, "fk --no-images " + kThesisActuators + " -o none");
   EXPECT_EQ(none.status, 0);
   EXPECT_FALSE(fs::exists(dir / "none"));
