@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "thesis_values.hpp"
+
 #if defined(__SANITIZE_ADDRESS__)
 #define HEXAGLIDE_VALUES_TEST_SANITIZED 1
 #elif defined(__has_feature)
@@ -201,9 +203,8 @@ TEST(ParseVector, MatlabSpacingRules) {
 
 TEST(ParseVector, FixedSizes) {
   EXPECT_EQ(parse_vector3("[200, 100, 400]"), Vector3(200, 100, 400));
-  Vector6 pose;
-  pose << 200, 100, 400, kPi / 6, 0, 0;
-  EXPECT_EQ(parse_vector6("200,100,400,pi/6,0,0"), pose);
+  const Vector6 pose = thesis::fig_5_2_pose();
+  EXPECT_EQ(parse_vector6(thesis::kFig5_2PoseText), pose);
   EXPECT_EQ(parse_vector6("[200 100 400 pi/6 0 0]"), pose);
   EXPECT_EQ(parse_vector("[1 2 3]", 3), (std::vector<double>{1, 2, 3}));
 }

@@ -11,6 +11,7 @@
 #include <climits>
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <utility>
@@ -211,16 +212,11 @@ void install_interrupt_cleanup() {
 }
 
 ScopedTempPath::ScopedTempPath(const std::filesystem::path& path, Kind kind) {
-  auto* node = new CleanupNode;
-  try {
-    node->type = kind == Kind::folder ? CleanupNode::folder : CleanupNode::file;
-    node->path = path.native();
-  } catch (...) {
-    delete node;
-    throw;
-  }
-  publish(node);
-  node_ = node;
+  auto node = std::make_unique<CleanupNode>();
+  node->type = kind == Kind::folder ? CleanupNode::folder : CleanupNode::file;
+  node->path = path.native();
+  publish(node.get());
+  node_ = node.release();
 }
 
 ScopedTempPath::ScopedTempPath(ScopedTempPath&& other) noexcept : node_(std::exchange(other.node_, nullptr)) {}
@@ -238,15 +234,22 @@ void ScopedTempPath::release() noexcept {
 }
 
 ScopedChildProcess::ScopedChildProcess() {
-  auto* node = new CleanupNode;
+  auto node = std::make_unique<CleanupNode>();
   node->type = CleanupNode::child;
   node->state.store(CleanupNode::kSpawning);
+  // Blocked before the node is published: a handler on this thread would wait for started()
+  // for ever.
   sigset_t block;
   sigemptyset(&block);
   for (int sig : kSignals) sigaddset(&block, sig);
   signals_blocked_ = ::pthread_sigmask(SIG_BLOCK, &block, &previous_mask_) == 0;
-  publish(node);
-  node_ = node;
+  try {
+    publish(node.get());
+  } catch (...) {
+    started(-1);
+    throw;
+  }
+  node_ = node.release();
 }
 
 void ScopedChildProcess::started(pid_t pid) noexcept {
