@@ -84,6 +84,23 @@ int signal_and_wait(pid_t pid, int sig) {
   return raw;
 }
 
+/// Every file of a folder by name, with its bytes.
+std::map<std::string, std::string> contents_of(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const std::string& name : names_in(dir)) files[name] = read_file(dir / name);
+  return files;
+}
+
+/// Whether `dir` holds a hidden temporary folder of the video's frames with a file in it.
+bool frames_being_written(const fs::path& dir, fs::path* temp = nullptr) {
+  for (const std::string& name : names_in(dir))
+    if (name.starts_with(".video.tmp.") && has_any_file(dir / name)) {
+      if (temp != nullptr) *temp = dir / name;
+      return true;
+    }
+  return false;
+}
+
 /// True while a process `pid` exists (running or a zombie).
 bool process_exists(pid_t pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }
 
@@ -204,8 +221,7 @@ TEST(InterruptE2e, SigtermDuringARealFfmpegStopsIt) {
 TEST(VideoFailureE2e, AFailedWriteInTheMiddleLeavesTheEarlierVideo) {
   TempDir dir;
   ASSERT_EQ(run(dir, "video --frames 4 --to 0,0,450,0,0,0 --width 160 --height 120 -o out").status, 0);
-  std::map<std::string, std::string> earlier;
-  for (const std::string& name : names_in(dir / "out/video")) earlier[name] = read_file(dir / "out/video" / name);
+  const std::map<std::string, std::string> earlier = contents_of(dir / "out/video");
   ASSERT_EQ(earlier.size(), 4u);
 
   constexpr int kFrames = 400;
@@ -213,11 +229,7 @@ TEST(VideoFailureE2e, AFailedWriteInTheMiddleLeavesTheEarlierVideo) {
                                 "160", "--height", "120", "-o", "out"});
   ASSERT_GT(pid, 0);
   fs::path temp;
-  const bool seen = wait_for([&] {
-    for (const std::string& name : names_in(dir / "out"))
-      if (name.starts_with(".video.tmp.") && has_any_file(dir / "out" / name)) temp = dir / "out" / name;
-    return !temp.empty();
-  });
+  const bool seen = wait_for([&] { return frames_being_written(dir / "out", &temp); });
   ASSERT_TRUE(seen) << "the new frames' temporary folder never appeared";
   // Stopped, the run writes nothing; frames are written in order, so with m files there (the
   // last perhaps half-written), frame m + 3 is not begun.
@@ -234,9 +246,25 @@ TEST(VideoFailureE2e, AFailedWriteInTheMiddleLeavesTheEarlierVideo) {
   EXPECT_EQ(WEXITSTATUS(raw), 3);
 
   EXPECT_EQ(names_in(dir / "out"), (std::set<std::string>{"video"})) << "the temporary folder is gone";
-  std::map<std::string, std::string> after;
-  for (const std::string& name : names_in(dir / "out/video")) after[name] = read_file(dir / "out/video" / name);
-  EXPECT_EQ(after, earlier) << "the earlier video's frames changed";
+  EXPECT_EQ(contents_of(dir / "out/video"), earlier) << "the earlier video's frames changed";
+}
+
+// Interrupted while it writes its frames, a video leaves the earlier one's frames as they were
+// and its temporary folder goes.
+TEST(VideoFailureE2e, AnInterruptionInTheMiddleLeavesTheEarlierVideo) {
+  TempDir dir;
+  ASSERT_EQ(run(dir, "video --frames 3 --to 0,0,450,0,0,0 --width 160 --height 120 -o out").status, 0);
+  const std::map<std::string, std::string> earlier = contents_of(dir / "out/video");
+  const pid_t pid = start(dir, {"video", "--frames", "400", "--to", "100,0,500,0.2,0,0", "--width", "160", "--height",
+                                "120", "-o", "out"});
+  ASSERT_GT(pid, 0);
+  const bool writing = wait_for([&] { return frames_being_written(dir / "out"); });
+  const int raw = signal_and_wait(pid, SIGINT);
+  ASSERT_TRUE(writing) << "the new frames' temporary folder never appeared";
+  if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
+  EXPECT_TRUE(WIFSIGNALED(raw) && WTERMSIG(raw) == SIGINT) << raw;
+  EXPECT_EQ(names_in(dir / "out"), (std::set<std::string>{"video"}));
+  EXPECT_EQ(contents_of(dir / "out/video"), earlier);
 }
 
 // The error message names the frame that could not be written, and nothing is announced.
