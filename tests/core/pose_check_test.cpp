@@ -102,9 +102,15 @@ TEST(PoseCheck, VerdictsAgreeWithTheConditionsComputedIndependently) {
     }
     const bool legs_ok = c.ik.reachable();
     ASSERT_EQ(c.inside(), points_ok && legs_ok) << q.transpose();
-    if (c.fault == PoseFault::outside_base) ASSERT_FALSE(in_hexagon(c.p_W));
-    if (c.fault == PoseFault::above_base) ASSERT_GT(c.p_W.z(), robot.rail_top());
-    if (c.fault == PoseFault::below_floor) ASSERT_LE(c.p_W.z(), 0.0);
+    if (c.fault == PoseFault::outside_base) {
+      ASSERT_FALSE(in_hexagon(c.p_W));
+    }
+    if (c.fault == PoseFault::above_base) {
+      ASSERT_GT(c.p_W.z(), robot.rail_top());
+    }
+    if (c.fault == PoseFault::below_floor) {
+      ASSERT_LE(c.p_W.z(), 0.0);
+    }
   }
   // Each outcome that the box can produce was met.
   EXPECT_GT(counts[static_cast<int>(PoseFault::none)], 1000);
