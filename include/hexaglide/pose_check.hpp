@@ -30,6 +30,12 @@ std::array<Vector3, kPlatformPoints> platform_points_P(const Robot& robot);
 /// Which point entry k of platform_points_P is.
 PlatformPoint platform_point(int k);
 
+/// How far world point p_W lies outside the base hexagon, horizontally (mm): the largest
+/// distance past one of its six sides; <= 0 inside (the bound is inclusive: 0 is inside).
+/// What check_pose applies to each platform point (condition 3); the workspace's closed form
+/// applies the same function. No allocation.
+double outside_base_hexagon(const Robot& robot, const Vector3& p_W);
+
 /// The first condition a pose fails, in the order they are checked.
 enum class PoseFault : std::uint8_t {
   none,                ///< in the workspace

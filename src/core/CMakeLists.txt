@@ -7,7 +7,12 @@ add_library(hexaglide_core STATIC
   kinematics/jacobian.cpp
   kinematics/forward_kinematics.cpp
   kinematics/motion.cpp
-  workspace/pose_check.cpp)
+  workspace/pose_check.cpp
+  workspace/column_interval.cpp
+  workspace/workspace.cpp
+  workspace/planar_region.cpp
+  workspace/workspace_boundary.cpp
+  workspace/singularity_scan.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 target_include_directories(hexaglide_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

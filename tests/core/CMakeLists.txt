@@ -5,7 +5,9 @@ add_executable(core_tests
   motion_test.cpp
   pose_check_test.cpp
   reference_values_test.cpp
-  robot_parameters_test.cpp)
+  robot_parameters_test.cpp
+  singularity_scan_test.cpp
+  workspace_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

@@ -38,13 +38,9 @@ PlatformPoint platform_point(int k) {
   return {PlatformPointKind::joint, k - 3 - kLegs};
 }
 
-namespace {
-
-/// How far p_W lies outside the base hexagon (mm; <= 0 inside, the bound inclusive): the
-/// largest distance past one of its six sides. The vertices stand at 60 i - 90 deg
-/// (geometry.md), so the sides' outward normals point at 0, 60, ..., 300 deg, at the apothem
-/// r_b cos 30 deg from the centre.
-double outside_hexagon(const Robot& robot, const Vector3& p_W) {
+double outside_base_hexagon(const Robot& robot, const Vector3& p_W) {
+  // The vertices stand at 60 i - 90 deg (geometry.md), so the sides' outward normals point at
+  // 0, 60, ..., 300 deg, at the apothem r_b cos 30 deg from the centre.
   const double apothem = robot.parameters().base_radius * std::cos(std::numbers::pi / 6.0);
   double worst = -apothem;
   for (int k = 0; k < 6; ++k) {
@@ -53,8 +49,6 @@ double outside_hexagon(const Robot& robot, const Vector3& p_W) {
   }
   return worst;
 }
-
-}  // namespace
 
 PoseCheck check_pose(const Robot& robot, const Pose& q, const PoseCheckOptions& options) {
   PoseCheck c;
@@ -92,7 +86,7 @@ PoseCheck check_pose(const Robot& robot, const Pose& q, const PoseCheckOptions& 
     c.p_W = points_W[c.point];
     return true;
   };
-  if (fails(PoseFault::outside_base, false, [&](const Vector3& p) { return outside_hexagon(robot, p); })) return c;
+  if (fails(PoseFault::outside_base, false, [&](const Vector3& p) { return outside_base_hexagon(robot, p); })) return c;
   if (fails(PoseFault::above_base, false, [&](const Vector3& p) { return p.z() - robot.rail_top(); })) return c;
   if (fails(PoseFault::below_floor, true, [](const Vector3& p) { return -p.z(); })) return c;
   if (options.min_bar_angle > 0.0) {

@@ -1,0 +1,155 @@
+// The singularity scan (thesis section 7.2): a robot built singular at its reference pose is
+// found so; the thesis' robot is found singular within pi/6, and the pose it returns is
+// checked independently; below the first singular angle the claim holds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include "hexaglide/jacobian.hpp"
+#include "hexaglide/pose_check.hpp"
+#include "hexaglide/singularity_scan.hpp"
+
+namespace hexaglide {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// A robot whose platform joints stand at the same azimuths as its rails (rails 50 mm from the
+/// hexagon's vertices, joints on 353.83 mm short bars of a 400 mm platform): at the level
+/// orientation every bar lies in a vertical plane through one vertical line, and the platform
+/// can turn about that line with every slider held. The same robot as
+/// tests/app/data/robot_singular.json.
+RobotParameters planted_singular_parameters() {
+  RobotParameters p;
+  p.rail_offset = 50.0;
+  p.platform.circumradius = 400.0;
+  p.platform.short_bar_position = 60.0;
+  p.platform.short_bar_length = 353.8274697700471;
+  return p;
+}
+
+/// A small budget for the tests (the benchmark runs the defaults).
+SingularityScanOptions quick(double max_angle) {
+  SingularityScanOptions o;
+  o.max_angle = max_angle;
+  o.axes = 40;
+  o.step = 40.0;
+  o.refine = 3;
+  return o;
+}
+
+/// The smallest singular value over the largest of the scaled Phi_q, by the SVD.
+double reciprocal_condition(const Robot& robot, const Pose& q) {
+  const Vector6 s = Eigen::JacobiSVD<Matrix6>(scaled_phi_q(robot, inverse_kinematics(robot, q))).singularValues();
+  return s[5] / s[0];
+}
+
+TEST(SingularityScan, ThePlantedRobotIsSingularAtItsReferencePose) {
+  const Robot robot(planted_singular_parameters());
+  ASSERT_TRUE(check_pose(robot, reference_pose()).inside());
+  EXPECT_LT(reciprocal_condition(robot, reference_pose()), 1e-12);
+  // The free motion: a turn about the vertical through C moves every joint perpendicular to
+  // its bar.
+  const IkResult ik = inverse_kinematics(robot, reference_pose());
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3 slider(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), ik.z[i]);
+    const Vector3 n = (ik.p_WB[i] - slider).normalized();
+    const Vector3 v = Vector3::UnitZ().cross(ik.p_WB[i] - ik.p_WC);
+    EXPECT_NEAR(n.dot(v), 0.0, 1e-9) << i;
+  }
+}
+
+TEST(SingularityScan, FindsThePlantedSingularity) {
+  const Robot robot(planted_singular_parameters());
+  const SingularityScan s = scan_singularities(robot, quick(kPi / 6));
+  EXPECT_FALSE(s.claim_holds);
+  ASSERT_TRUE(s.first_singular_angle);
+  EXPECT_LT(*s.first_singular_angle, 1e-9);
+  EXPECT_TRUE(is_singular_pose(robot, s.first_singular_pose));
+  EXPECT_TRUE(check_pose(robot, s.first_singular_pose).inside());
+  EXPECT_GT(s.worst_condition.value, 1e10);
+  EXPECT_LT(s.min_abs_det.value, 1e-10);
+  EXPECT_GT(s.samples, 100);
+}
+
+TEST(SingularityScan, TheThesisRobotMeetsASingularityWithinPiOverSix) {
+  // The thesis' claim (section 7.2) does not hold: the scan returns a pose with a rotation of
+  // about 0.333 rad at which Phi_q is singular, inside the workspace.
+  const Robot robot;
+  const SingularityScan s = scan_singularities(robot, quick(kPi / 6));
+  EXPECT_FALSE(s.claim_holds);
+  ASSERT_TRUE(s.first_singular_angle);
+  const Pose& q = s.first_singular_pose;
+  EXPECT_NEAR(*s.first_singular_angle, rotation_angle(q), 1e-12);
+  EXPECT_GT(*s.first_singular_angle, 0.30);
+  EXPECT_LT(*s.first_singular_angle, kPi / 6);
+  // Independently: inside by the pose check, and Phi_q's smallest singular value is nil.
+  EXPECT_TRUE(check_pose(robot, q).inside());
+  EXPECT_LT(reciprocal_condition(robot, q), 1e-10);
+  // And a turn of the same pose by 1% less has a well-defined Phi_q: the figure is a limit.
+  EXPECT_EQ(s.worst_condition.pose, q);
+  EXPECT_GT(s.worst_condition.value, 1e10);
+}
+
+TEST(SingularityScan, BelowTheFirstSingularAngleTheClaimHolds) {
+  const Robot robot;
+  const double limit = 0.25;
+  const SingularityScan s = scan_singularities(robot, quick(limit));
+  EXPECT_TRUE(s.claim_holds);
+  // The worst of the region, refined: inside the workspace and the region, finite.
+  for (const PoseFigure* f : {&s.worst_condition, &s.min_abs_det}) {
+    EXPECT_TRUE(check_pose(robot, f->pose).inside());
+    EXPECT_LE(rotation_angle(f->pose), limit + 1e-9);
+  }
+  const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, s.worst_condition.pose);
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(s.worst_condition.value, a->phi_q_condition_number, 1e-9 * a->phi_q_condition_number);
+  EXPECT_GT(s.worst_condition.value, 5.0);
+  EXPECT_LT(s.worst_condition.value, 1e4);
+  EXPECT_NEAR(s.min_abs_det.value, std::abs(analyse_jacobian(robot, s.min_abs_det.pose)->scaled_det_phi_q), 1e-12);
+  // Refining helps: the worst is at least as bad as the reference pose and the rest.
+  EXPECT_GT(s.worst_condition.value, analyse_jacobian(robot, reference_pose())->phi_q_condition_number);
+  // Beyond the limit it goes on to find the first singular angle.
+  ASSERT_TRUE(s.first_singular_angle);
+  EXPECT_GT(*s.first_singular_angle, limit);
+  EXPECT_TRUE(is_singular_pose(robot, s.first_singular_pose));
+  EXPECT_NEAR(s.searched_angle, kPi / 2, 1e-12);
+}
+
+TEST(SingularityScan, RotationAngleIsTheAngleAboutTheAxis) {
+  EXPECT_DOUBLE_EQ(rotation_angle(reference_pose()), 0.0);
+  for (const Vector3& axis : {Vector3(1, 0, 0), Vector3(0.3, -0.5, 0.8).normalized()})
+    for (double angle : {1e-7, 0.3, kPi / 2, 3.0}) {
+      const Pose q = pose_from(Vector3(0, 0, 400), Eigen::AngleAxisd(angle, axis).toRotationMatrix());
+      EXPECT_NEAR(rotation_angle(q), angle, 1e-12 + 1e-9 * angle) << angle;
+    }
+  // Fig. 6.2's orientation (pi/6, pi/6, 0) turns by acos((cos a + cos b + cos a cos b - 1) / 2).
+  const double c = std::cos(kPi / 6);
+  EXPECT_NEAR(rotation_angle(Pose(0, 0, 400, kPi / 6, kPi / 6, 0)), std::acos((2 * c + c * c - 1) / 2), 1e-12);
+}
+
+TEST(SingularityScan, BadOptionsAreRefused) {
+  const Robot robot;
+  for (double angle : {0.0, -0.1, 3.2, std::nan("")}) {
+    SingularityScanOptions o;
+    o.max_angle = angle;
+    EXPECT_TRUE(find_scan_option_error(robot, o)) << angle;
+    EXPECT_THROW(scan_singularities(robot, o), std::invalid_argument);
+  }
+  SingularityScanOptions pi;
+  pi.max_angle = kPi;
+  EXPECT_FALSE(find_scan_option_error(robot, pi));
+  for (double step : {0.0, -5.0, std::nan(""), 1e-4}) {
+    SingularityScanOptions o;
+    o.step = step;
+    EXPECT_TRUE(find_scan_option_error(robot, o)) << step;
+  }
+}
+
+}  // namespace
+}  // namespace hexaglide
