@@ -17,7 +17,9 @@ add_library(hexaglide_app STATIC
   commands/fk.cpp
   commands/jacobian.cpp
   commands/not_built.cpp
+  commands/singularities.cpp
   commands/video.cpp
+  commands/workspace.cpp
   input/csv.cpp
   input/prompt.cpp
   input/robot_file.cpp
@@ -27,6 +29,7 @@ add_library(hexaglide_app STATIC
   output/interrupt_cleanup.cpp
   output/output_files.cpp
   output/pictures.cpp
+  output/ply_file.cpp
   output/report_format.cpp
   output/subprocess.cpp)
 add_library(hexaglide::app ALIAS hexaglide_app)

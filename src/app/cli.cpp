@@ -4,6 +4,7 @@
 #include <functional>
 #include <istream>
 #include <memory>
+#include <numbers>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@
 #include "commands/draw.hpp"
 #include "commands/fk.hpp"
 #include "commands/jacobian.hpp"
+#include "commands/singularities.hpp"
 #include "commands/video.hpp"
+#include "commands/workspace.hpp"
 #include "commands/not_built.hpp"
 #include "menu.hpp"
 #include "output/pictures.hpp"
@@ -212,16 +215,40 @@ Command setup_video(CLI::App& app, CommonOptions& common) {
 Command setup_workspace(CLI::App& app, CommonOptions& common) {
   struct Flags {
     TextFlag orientation, step;
+    bool points = false;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub = subcommand(app, common, "workspace", "Option 5: the workspace for a fixed orientation (not built yet)");
+  CLI::App* sub = subcommand(app, common, "workspace",
+                             "Option 5: the workspace for a fixed orientation: points, volume, bounds and worst "
+                             "conditioning; writes workspace.ply (its boundary) and workspace.png");
   add(sub, "--orientation", f->orientation, "R3: rx, ry, rz (rad); default 0,0,0");
-  add(sub, "--step", f->step, "Grid step (mm); default 10");
+  add(sub, "--step", f->step, "Grid step (mm), up to 1000; default 10");
+  sub->add_flag("--points", f->points, "Also write workspace_points.csv (x,y,z,condition of every grid point inside)");
   return {sub, [f](Context& ctx) {
             WorkspaceOptions o;
             o.orientation = vector3_flag("--orientation", f->orientation, o.orientation);
             o.step = positive_flag("--step", f->step, o.step, 1000.0);
+            o.points = f->points;
             return run_workspace(o, ctx);
+          }};
+}
+
+Command setup_singularities(CLI::App& app, CommonOptions& common) {
+  struct Flags {
+    TextFlag max_angle, step;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub = subcommand(
+      app, common, "singularities",
+      "The pose nearest to a direct singularity over the workspace and every orientation with a rotation up to "
+      "--max-angle about any axis (sampled, then refined): checks the thesis' claim that none is met within pi/6");
+  add(sub, "--max-angle", f->max_angle, "RAD: the largest rotation angle, in (0, pi]; default pi/6");
+  add(sub, "--step", f->step, "Grid step of the positions (mm), up to 1000; default 20");
+  return {sub, [f](Context& ctx) {
+            SingularitiesOptions o;
+            o.max_angle = positive_flag("--max-angle", f->max_angle, o.max_angle, std::numbers::pi);
+            o.step = positive_flag("--step", f->step, o.step, 1000.0);
+            return run_singularities(o, ctx);
           }};
 }
 
@@ -315,6 +342,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   commands.push_back(
       setup_pose_command(app, common, "jacobian", "Option 4: the Jacobian matrix Jac at a pose", &run_jacobian));
   commands.push_back(setup_workspace(app, common));
+  commands.push_back(setup_singularities(app, common));
   commands.push_back(setup_fd(app, common));
   commands.push_back(setup_path(app, common));
   commands.push_back(setup_id(app, common));

@@ -9,6 +9,7 @@
 #include "commands/fk.hpp"
 #include "commands/jacobian.hpp"
 #include "commands/video.hpp"
+#include "commands/workspace.hpp"
 #include "commands/not_built.hpp"
 #include "output/report_format.hpp"
 #include "input/value_checks.hpp"
@@ -102,8 +103,6 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
       options.pose = ask_pose(prompter);
       return run_jacobian(options, ctx);
     }
-    // Options 5 to 8 ask their pinned prompts before they say they are not built yet, so that
-    // a transcript written for them stays in step with the menu.
     case 5: {
       WorkspaceOptions options;
       options.orientation = ask_rotation(prompter);
@@ -111,6 +110,8 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
                                   [](std::string_view text) { return parse_positive(text, 1000.0); });
       return run_workspace(options, ctx);
     }
+    // Options 6 to 8 ask their pinned prompts before they say they are not built yet, so that
+    // a transcript written for them stays in step with the menu.
     case 6: return run_fd(ask_fd(ctx, prompter), ctx);
     case 7: {
       PathOptions options;

@@ -20,6 +20,7 @@ endforeach()
 add_library(hexaglide_render STATIC
   annotate.cpp
   canvas.cpp
+  colour_scale.cpp
   fonts.cpp
   frame_pipeline.cpp
   image.cpp
@@ -27,7 +28,8 @@ add_library(hexaglide_render STATIC
   osmesa_context.cpp
   plot.cpp
   renderer.cpp
-  scene.cpp)
+  scene.cpp
+  workspace_picture.cpp)
 add_library(hexaglide::render ALIAS hexaglide_render)
 target_include_directories(hexaglide_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexaglide_render

@@ -53,6 +53,14 @@ void Mesh::triangle(const V3& a, const V3& b, const V3& c, const V3& n, Rgb colo
   push(c, n, col);
 }
 
+void Mesh::triangle(const V3 (&p)[3], const V3 (&n)[3], const Rgb (&colour)[3]) {
+  for (int k = 0; k < 3; ++k) {
+    float col[3];
+    to_float(colour[k], col);
+    push(p[k], n[k], col);
+  }
+}
+
 void Mesh::cylinder(const V3& a, const V3& b, double radius, Rgb colour, int segments) {
   AxisFrame f;
   if (!axis_frame(a, b, f)) return;

@@ -25,6 +25,8 @@ class Mesh {
   std::size_t size() const { return vertices_.size(); }
 
   void triangle(const V3& a, const V3& b, const V3& c, const V3& n, Rgb colour);
+  /// A triangle with its own normal and colour at each corner (smooth shading, colour ramps).
+  void triangle(const V3 (&p)[3], const V3 (&n)[3], const Rgb (&colour)[3]);
   /// A smooth-shaded cylinder from a to b, closed with flat caps.
   void cylinder(const V3& a, const V3& b, double radius, Rgb colour, int segments = 24);
   /// A cone with its base disc at `base` and its apex at `tip`.

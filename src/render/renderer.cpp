@@ -7,6 +7,7 @@
 #include "osmesa_context.hpp"
 #include "plot_detail.hpp"
 #include "scene_detail.hpp"
+#include "workspace_picture_detail.hpp"
 
 namespace hexaglide::render {
 
@@ -326,18 +327,27 @@ Image Renderer::draw_robot(const Robot& robot, const Pose& q, const IkResult& ik
   return image;
 }
 
+namespace {
+
+/// Pixels (x right, y down, from the top-left corner) to clip space, for 2-D drawing.
+Eigen::Matrix4d pixels_to_clip(int width, int height) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m(0, 0) = 2.0 / width;
+  m(0, 3) = -1.0;
+  m(1, 1) = -2.0 / height;
+  m(1, 3) = 1.0;
+  return m;
+}
+
+}  // namespace
+
 Image Renderer::draw_plot(const Plot& plot) {
   Impl& r = *impl_;
   const PlotFrame frame = make_plot_frame(plot, r.width, r.height);
   r.mesh.clear();
   r.mesh2.clear();
   detail::build_plot_mesh(plot, frame, r.mesh, r.mesh2);
-  // Pixels (x right, y down) to clip space.
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m(0, 0) = 2.0 / r.width;
-  m(0, 3) = -1.0;
-  m(1, 1) = -2.0 / r.height;
-  m(1, 3) = 1.0;
+  const Eigen::Matrix4d m = pixels_to_clip(r.width, r.height);
   const detail::Lighting none;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   r.begin(Rgb{255, 255, 255});
@@ -346,6 +356,30 @@ Image Renderer::draw_plot(const Plot& plot) {
   r.draw(r.mesh2, m, none, true, zero, zero, 0, 0, r.width, r.height, false);
   Image image = r.finish();
   detail::annotate_plot(image, r.text, plot, frame);
+  return image;
+}
+
+Image Renderer::draw_workspace(const Robot& robot, const WorkspacePicture& picture) {
+  Impl& r = *impl_;
+  const detail::WorkspaceLayout layout = detail::workspace_layout(picture, r.width, r.height);
+  const Camera cam = detail::workspace_camera(robot, layout, r.height);
+  SceneOptions scene;  // the robot without its own captions: the picture has its own
+  scene.caption = false;
+  scene.leg_labels = false;
+  scene.legend = false;
+  r.mesh.clear();
+  r.mesh2.clear();
+  detail::build_robot_mesh(robot, picture.pose, picture.ik, scene, r.mesh);
+  detail::build_workspace_solid(picture, r.mesh);
+  detail::build_section_panels(picture, layout, r.mesh2);
+  r.begin(palette().background);
+  r.draw(r.mesh, cam.projection_matrix * cam.view_matrix, detail::lighting_for(cam), false, cam.eye_W,
+         cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height, true);
+  const detail::Lighting none;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  r.draw(r.mesh2, pixels_to_clip(r.width, r.height), none, true, zero, zero, 0, 0, r.width, r.height, false);
+  Image image = r.finish();
+  detail::annotate_workspace(image, r.text, robot, cam, picture, layout);
   return image;
 }
 

@@ -18,13 +18,6 @@ namespace hexaglide::app {
 /// produced, but the input was fine (2 would blame the user, 0 would claim a result).
 ExitStatus report_not_built(int option, std::string_view name, Context& ctx);
 
-/// Option 5 / `workspace [--orientation R3] [--step MM]`.
-struct WorkspaceOptions {
-  Vector3 orientation = Vector3::Zero();
-  double step = 10.0;
-};
-ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx);
-
 /// Option 6 / `fd (--forces F6 | --forces-file FILE) [--time T] [--dt DT] [--initial-pose POSE]`.
 struct FdOptions {
   std::string forces;  ///< six expressions in t (checked by ForceProfile::parse); empty with a file

@@ -4,18 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "json_keys.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
 namespace {
 
 using nlohmann::json;
-
-std::set<std::string> keys(const json& j) {
-  std::set<std::string> k;
-  for (const auto& [key, value] : j.items()) k.insert(key);
-  return k;
-}
 
 const char* kThesisActuators = "--actuators '[1410 1540.9 1510.3 1019.1 931 1297.9]'";
 
@@ -227,8 +222,7 @@ TEST(NotBuiltE2e, SubcommandsSaySoWithStatusOne) {
   struct Case {
     std::string args, message;
   };
-  for (const Case& c : {Case{"workspace --step 20", "Option 5 (workspace) is not built yet.\n"},
-                        Case{"fd --forces '[-4.905 -4.905 -4.905 -4.905 -4.905 -4.905]'", "Option 6 (fd) is not built yet.\n"},
+  for (const Case& c : {Case{"fd --forces '[-4.905 -4.905 -4.905 -4.905 -4.905 -4.905]'", "Option 6 (fd) is not built yet.\n"},
                         Case{"path --forces-file f.csv --point 0,0,10", "Option 7 (path) is not built yet.\n"},
                         Case{"id", "Option 8 (id) is not built yet.\n"}}) {
     const Outcome r = run(dir, c.args);

@@ -9,6 +9,7 @@
 #include "hexaglide/render/image.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "hexaglide/render/scene.hpp"
+#include "hexaglide/render/workspace_picture.hpp"
 #include "hexaglide/robot.hpp"
 
 namespace hexaglide::render {
@@ -49,6 +50,11 @@ class Renderer {
 
   /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
   Image draw_plot(const Plot& plot);
+
+  /// The workspace picture (workspace_picture.hpp): the solid inside the base frame with the
+  /// robot at picture.pose, the colour bar, and the three sections beside. Preconditions as
+  /// draw_robot's for picture.pose and picture.ik. Throws RenderError when the driver fails.
+  Image draw_workspace(const Robot& robot, const WorkspacePicture& picture);
 
   /// The camera draw_robot uses for `view` at this renderer's size (see Camera::project).
   Camera camera(const Robot& robot, View view) const;
