@@ -5,12 +5,14 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
-bash "$root/scripts/build.sh" "$root/build/bench" -- hexaglide kinematics_bench
+bash "$root/scripts/build.sh" "$root/build/bench" -- hexaglide kinematics_bench workspace_bench
 bin="$root/build/bench"
 
 echo "== hot paths (medians of 5 repetitions) =="
 "$bin/tests/bench/kinematics_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_display_aggregates_only=true 2>/dev/null | grep -E "^(Benchmark|BM_.*_median)"
+"$bin/tests/bench/workspace_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_display_aggregates_only=true 2>/dev/null | grep -E "^BM_.*_median"
 
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
@@ -39,3 +41,6 @@ echo "fk --actuators-file, 100,000 samples:  $(best_of_5 "$bin/hexaglide" fk --a
 echo "== pictures =="
 bash "$root/scripts/bench_draw.sh" | tail -n 1
 bash "$root/scripts/bench_render.sh" | grep -E "frames/s|one draw"
+
+echo "== workspace and singularities (issue 6) =="
+bash "$root/scripts/bench_workspace.sh" "$bin"

@@ -68,6 +68,13 @@ struct ColumnInterval {
   double z_high = -1.0;
   /// The lower end comes from the floor, so z_low itself is outside.
   bool low_open = false;
+  /// Which bound sets each end: leg 0..5's rail (its slider at the rail's bottom for z_low,
+  /// at its top for z_high), or kPlatformBound: the floor (z_low) or the top of the base
+  /// prism (z_high) under the platform's lowest or highest point. Where it changes, the
+  /// boundary surface has a crease.
+  static constexpr int kPlatformBound = kLegs;
+  int low_bound = kPlatformBound;
+  int high_bound = kPlatformBound;
 
   /// Some z of this line is in the workspace.
   bool reachable() const { return xy_margin >= 0.0 && (low_open ? z_high > z_low : z_high >= z_low); }

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 #include <utility>
+
+#include <Eigen/Geometry>
 
 #include "hexaglide/jacobian.hpp"
 #include "hexaglide/workspace.hpp"
@@ -262,6 +265,27 @@ TEST(WorkspaceBoundary, IsClosedOrientedAndEnclosesTheVolumeWithinTwoPercent) {
       EXPECT_LT(std::min(std::abs(v.z() - c.z_low), std::abs(v.z() - c.z_high)), 1e-6) << v.transpose();
     }
   }
+}
+
+TEST(WorkspaceBoundary, IsClosedAtSeededRandomOrientations) {
+  // Creases (where the bound setting a column's end changes) cut cells in many ways: every
+  // such cut must keep the mesh closed, oriented and free of flat triangles.
+  const Robot robot;
+  std::mt19937_64 rng(20160);
+  std::uniform_real_distribution<double> angle(-0.7, 0.7);
+  int meshes = 0;
+  for (int k = 0; k < 24; ++k) {
+    const Vector3 rpy(angle(rng), angle(rng), angle(rng));
+    const WorkspaceBoundary b = workspace_boundary(robot, rpy, default_boundary_cell(robot));
+    if (b.empty()) continue;
+    ++meshes;
+    SCOPED_TRACE(testing::Message() << "orientation " << rpy.transpose());
+    expect_closed_and_oriented(b);
+    for (const auto& t : b.triangles)
+      ASSERT_GT((b.vertices_W[t[1]] - b.vertices_W[t[0]]).cross(b.vertices_W[t[2]] - b.vertices_W[t[0]]).norm(), 0.0);
+    EXPECT_NEAR(b.enclosed_volume() / compute_workspace(robot, rpy, 10.0).volume, 1.0, 0.02);
+  }
+  EXPECT_GT(meshes, 15);
 }
 
 TEST(WorkspaceBoundary, IsEmptyWhereNothingIsReachable) {

@@ -1,6 +1,7 @@
 #include "commands/singularities.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <ostream>
 #include <string>
@@ -22,6 +23,15 @@ std::string typed_pose(const Pose& q) {
   std::string s;
   for (int k = 0; k < 6; ++k) (s += k == 0 ? "" : ",") += shortest(q[k]);
   return s;
+}
+
+/// A condition number: 4 decimals while it is moderate, 4 significant digits once it is huge.
+std::string condition_text(double value) {
+  if (!std::isfinite(value)) return "infinite";
+  if (value < 1e5) return fixed(value, 4);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
 }
 
 std::string figure_line(const std::string& name, const std::string& value, const Pose& q) {
@@ -56,8 +66,7 @@ ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx) 
             << '\n';
     return ExitStatus::ok;
   }
-  const std::string condition = std::isfinite(s.worst_condition.value) ? shortest(std::round(s.worst_condition.value * 1e4) / 1e4)
-                                                                       : std::string("infinite");
+  const std::string condition = condition_text(s.worst_condition.value);
   ctx.out << "Singularity scan: rotations up to " << fixed(options.max_angle, 4) << " rad (" << degrees(options.max_angle)
           << ") about any axis, positions of the workspace on a " << shortest(options.step) << " mm grid\n"
           << "  " << s.samples << " poses evaluated (" << s.orientations << " orientations: "

@@ -36,6 +36,7 @@ ColumnInterval column_interval(const FixedOrientation& o, double x, double y) {
   ColumnInterval c;
   double xy = std::numeric_limits<double>::infinity();
   double low = -xy, high = xy;
+  int low_leg = 0, high_leg = 0;
   for (int i = 0; i < kLegs; ++i) {
     // The same arithmetic as inverse_kinematics (thesis eq. 4.4): B_i = C + R B'_i and the
     // radicand of the upper intersection of bar and rail. Slider i is then at
@@ -48,20 +49,28 @@ ColumnInterval column_interval(const FixedOrientation& o, double x, double y) {
     const double radicand = l2 - dx * dx - dy * dy;
     xy = std::min(xy, radicand / (2.0 * l));  // condition 1
     const double slider_above_C = b.z() + std::sqrt(std::max(radicand, 0.0));
-    low = std::max(low, robot.rail_bottom() - slider_above_C);
-    high = std::min(high, robot.rail_top() - slider_above_C);
+    if (robot.rail_bottom() - slider_above_C > low) {
+      low = robot.rail_bottom() - slider_above_C;
+      low_leg = i;
+    }
+    if (robot.rail_top() - slider_above_C < high) {
+      high = robot.rail_top() - slider_above_C;
+      high_leg = i;
+    }
   }
   // Condition 3: every platform point inside the hexagon (horizontally, (x, y) only) and not
   // above the prism's top, z + p_z <= rail_top.
   for (const Vector3& p : o.point_offsets_W())
     xy = std::min(xy, -outside_base_hexagon(robot, Vector3(x + p.x(), y + p.y(), 0.0)));
-  high = std::min(high, robot.rail_top() - o.highest_point_z());
+  const double prism_high = robot.rail_top() - o.highest_point_z();
+  c.high_bound = prism_high < high ? ColumnInterval::kPlatformBound : high_leg;
   // Condition 4, strict: z + p_z > 0 for the lowest point.
   const double floor_low = -o.lowest_point_z();
   c.low_open = floor_low >= low;
+  c.low_bound = c.low_open ? ColumnInterval::kPlatformBound : low_leg;
   c.xy_margin = xy;
   c.z_low = std::max(low, floor_low);
-  c.z_high = high;
+  c.z_high = std::min(high, prism_high);
   return c;
 }
 

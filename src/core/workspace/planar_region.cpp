@@ -100,6 +100,8 @@ class Cutter {
 
   void emit_polygon(const std::vector<std::pair<int, bool>>& polygon) {
     const int n = static_cast<int>(polygon.size());
+    std::vector<int>& ids = region_.polygons.emplace_back();
+    for (const auto& p : polygon) ids.push_back(p.first);
     // Fan from a corner (never a crossing), so that no triangle has only boundary vertices.
     int first = 0;
     while (polygon[first].second) ++first;

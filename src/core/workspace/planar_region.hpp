@@ -16,7 +16,11 @@ struct PlanarRegion {
   /// The vertex lies on the boundary (found by bisection; f > 0 there, within 1e-9 of a cell
   /// of f = 0), else it is a grid node with f > 0.
   std::vector<bool> on_boundary;
-  /// Counter-clockwise triangles (u to the right, v up).
+  /// The part of each cell inside, as convex counter-clockwise polygons (u to the right, v
+  /// up): one per cell, two for a saddle cell whose corners inside are not joined.
+  std::vector<std::vector<int>> polygons;
+  /// The polygons fanned into counter-clockwise triangles, each fan from a grid node, so that
+  /// no triangle has only boundary vertices.
   std::vector<std::array<int, 3>> triangles;
   /// The boundary as directed edges with the region on their left: every one belongs to one
   /// triangle, every other edge of the triangles to two.

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -93,9 +95,76 @@ WorkspaceBoundary workspace_boundary(const Robot& robot, const Vector3& rpy, dou
   const auto add = [&mesh](int a, int b, int c) {
     if (a != b && b != c && c != a) mesh.triangles.push_back({a, b, c});
   };
-  for (const auto& t : footprint.triangles) {
-    add(top[t[0]], top[t[1]], top[t[2]]);           // seen from above: counter-clockwise
-    add(bottom[t[0]], bottom[t[2]], bottom[t[1]]);  // seen from below
+  // The top and bottom surfaces, cell by cell. Where the bound that sets a column's end
+  // changes (one slider reaching its rail's end instead of another, or the platform the
+  // floor or the prism's top), the surface has a crease: its point on each cell edge is
+  // found by bisection, and the cell is cut along it, so that the crease is an edge of the
+  // mesh instead of a zigzag across the cells.
+  for (const bool upper : {true, false}) {
+    const auto bound_at = [&](const Vector2& p) {
+      const ColumnInterval c = column_interval(o, p.x(), p.y());
+      return upper ? c.high_bound : c.low_bound;
+    };
+    std::vector<int> bound(n);
+    for (std::size_t k = 0; k < n; ++k) bound[k] = bound_at(footprint.vertices[k]);
+    std::map<std::pair<int, int>, int> creases;  // cell edge (lower id first) -> vertex, or -1
+    const auto crease = [&](int a, int b) {
+      if (bound[a] == bound[b] || (footprint.on_boundary[a] && footprint.on_boundary[b])) return -1;
+      const auto key = std::minmax(a, b);
+      const auto found = creases.find(key);
+      if (found != creases.end()) return found->second;
+      Vector2 same = footprint.vertices[a], other = footprint.vertices[b];
+      for (int k = 0; k < 40; ++k) {
+        const Vector2 mid = 0.5 * (same + other);
+        (bound_at(mid) == bound[a] ? same : other) = mid;
+      }
+      const Vector2 p = 0.5 * (same + other);
+      const ColumnInterval c = column_interval(o, p.x(), p.y());
+      const int id = static_cast<int>(mesh.vertices_W.size());
+      mesh.vertices_W.emplace_back(p.x(), p.y(), upper ? c.z_high : c.z_low);
+      mesh.condition.push_back(column_conditioning(o, p.x(), p.y()).condition);
+      creases.emplace(key, id);
+      return id;
+    };
+    for (const std::vector<int>& polygon : footprint.polygons) {
+      std::vector<int> ring;        // mesh vertices, counter-clockwise seen from above
+      std::vector<bool> fan_from;   // a vertex the fan may start from (not on the boundary)
+      std::vector<std::size_t> cut;  // where in the ring the crease points are
+      const std::size_t m = polygon.size();
+      for (std::size_t k = 0; k < m; ++k) {
+        const int a = polygon[k], b = polygon[(k + 1) % m];
+        ring.push_back(upper ? top[a] : bottom[a]);
+        fan_from.push_back(!footprint.on_boundary[a]);
+        const int c = crease(a, b);
+        if (c < 0) continue;
+        cut.push_back(ring.size());
+        ring.push_back(c);
+        fan_from.push_back(true);
+      }
+      // Fans, counter-clockwise seen from above; the bottom's triangles turn the other way.
+      const auto fan = [&](std::size_t first, std::size_t count) {
+        for (std::size_t k = 1; k + 1 < count; ++k) {
+          const int p = ring[first % ring.size()], q = ring[(first + k) % ring.size()],
+                    r = ring[(first + k + 1) % ring.size()];
+          if (upper) add(p, q, r);
+          else add(p, r, q);
+        }
+      };
+      // The cell's polygon is strictly convex; a crease point lies inside one of its sides.
+      if (cut.size() == 2) {
+        // The chord between the two crease points cuts it into two strictly convex ones.
+        fan(cut[0], cut[1] - cut[0] + 1);
+        fan(cut[1], ring.size() - (cut[1] - cut[0]) + 1);
+      } else if (!cut.empty()) {
+        // Fanned from a crease point, no triangle is flat: the only points on its side are
+        // its two neighbours, never a pair of the fan.
+        fan(cut[0], ring.size());
+      } else {
+        std::size_t first = 0;
+        while (!fan_from[first]) ++first;
+        fan(first, ring.size());
+      }
+    }
   }
   // Walls: the footprint's boundary edge p -> q has the region on its left, outside on its
   // right; the wall's quad (q top, p top, p bottom, q bottom) then faces outwards.

@@ -1,0 +1,59 @@
+// The workspace for a fixed orientation (closed form per column, against the thesis'
+// point-by-point way), its boundary mesh, and the singularity scan at its defaults.
+// See README.md beside this file for what the figures mean.
+#include <benchmark/benchmark.h>
+
+#include <numbers>
+
+#include "hexaglide/singularity_scan.hpp"
+#include "hexaglide/workspace.hpp"
+#include "hexaglide/workspace_boundary.hpp"
+
+namespace hexaglide {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// Argument 0: the level orientation; 1: the thesis' Fig. 6.2 (pi/6, pi/6, 0).
+Vector3 orientation(const benchmark::State& state) {
+  return state.range(0) == 0 ? Vector3::Zero() : Vector3(kPi / 6, kPi / 6, 0);
+}
+
+void BM_Workspace10mm(benchmark::State& state) {
+  const Robot robot;
+  const Vector3 rpy = orientation(state);
+  for (auto _ : state) benchmark::DoNotOptimize(compute_workspace(robot, rpy, 10.0).volume);
+}
+BENCHMARK(BM_Workspace10mm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_Workspace2mm(benchmark::State& state) {
+  const Robot robot;
+  const Vector3 rpy = orientation(state);
+  for (auto _ : state) benchmark::DoNotOptimize(compute_workspace(robot, rpy, 2.0).volume);
+}
+BENCHMARK(BM_Workspace2mm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_WorkspacePointByPoint10mm(benchmark::State& state) {
+  const Robot robot;
+  const Vector3 rpy = orientation(state);
+  for (auto _ : state) benchmark::DoNotOptimize(workspace_by_point_check(robot, rpy, 10.0).points);
+}
+BENCHMARK(BM_WorkspacePointByPoint10mm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_WorkspaceBoundary(benchmark::State& state) {
+  const Robot robot;
+  const Vector3 rpy = orientation(state);
+  for (auto _ : state) benchmark::DoNotOptimize(workspace_boundary(robot, rpy, default_boundary_cell(robot)).triangles);
+}
+BENCHMARK(BM_WorkspaceBoundary)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_SingularityScanDefaults(benchmark::State& state) {
+  const Robot robot;
+  for (auto _ : state) benchmark::DoNotOptimize(scan_singularities(robot).samples);
+}
+BENCHMARK(BM_SingularityScanDefaults)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace hexaglide
+
+BENCHMARK_MAIN();
