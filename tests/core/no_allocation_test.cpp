@@ -9,6 +9,7 @@
 #include "hexaglide/forward_kinematics.hpp"
 #include "hexaglide/jacobian.hpp"
 #include "hexaglide/pose_check.hpp"
+#include "hexaglide/workspace.hpp"
 
 namespace hexaglide {
 namespace {
@@ -46,6 +47,19 @@ TEST(NoAllocation, PoseCheckWithEveryOption) {
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(inside.inside());
   EXPECT_EQ(below.fault, PoseFault::below_floor);
+}
+
+TEST(NoAllocation, WorkspaceColumnAndConditioning) {
+  // What a controller may ask at every step: how far the platform is from the workspace's
+  // ends on its vertical line, and how close to a direct singularity.
+  const Robot robot;
+  const AllocationCounter counter;
+  const FixedOrientation o(robot, Vector3(0.2, -0.1, 0.3));
+  const ColumnInterval c = column_interval(o, 50.0, -30.0);
+  const PhiQConditioning k = column_conditioning(o, 50.0, -30.0);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(c.reachable());
+  EXPECT_GT(k.condition, 1.0);
 }
 
 TEST(NoAllocation, JacobianAndItsAnalysis) {

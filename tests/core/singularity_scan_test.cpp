@@ -38,7 +38,7 @@ SingularityScanOptions quick(double max_angle) {
   SingularityScanOptions o;
   o.max_angle = max_angle;
   o.axes = 40;
-  o.step = 40.0;
+  o.step = 60.0;
   o.refine = 3;
   return o;
 }

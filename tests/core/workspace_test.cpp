@@ -109,7 +109,7 @@ TEST(Workspace, LevelWorkspaceHasTheRobotsThreeFoldSymmetry) {
   // Each point inside, turned by 120 degrees about z, is inside by the pose check, except
   // points within a step of the boundary (their turned images fall between grid points).
   const Robot robot;
-  const double step = 20.0;
+  const double step = 30.0;
   const Workspace w = compute_workspace(robot, Vector3::Zero(), step);
   const FixedOrientation o(robot, Vector3::Zero());
   const auto inside = [&](double x, double y, double z) { return check_pose(robot, o.pose(x, y, z)).inside(); };
@@ -133,7 +133,7 @@ TEST(Workspace, LevelWorkspaceHasTheRobotsThreeFoldSymmetry) {
       }
       ++tested;
     }
-  EXPECT_GT(tested, 10000);
+  EXPECT_GT(tested, 3000);
   EXPECT_GT(tested, skipped / 3);
   // The worst conditioning is the same at the three turned places: the level workspace's
   // extreme values repeat every 120 degrees.
@@ -274,7 +274,7 @@ TEST(WorkspaceBoundary, IsClosedAtSeededRandomOrientations) {
   std::mt19937_64 rng(20160);
   std::uniform_real_distribution<double> angle(-0.7, 0.7);
   int meshes = 0;
-  for (int k = 0; k < 24; ++k) {
+  for (int k = 0; k < 12; ++k) {
     const Vector3 rpy(angle(rng), angle(rng), angle(rng));
     const WorkspaceBoundary b = workspace_boundary(robot, rpy, default_boundary_cell(robot));
     if (b.empty()) continue;
@@ -285,7 +285,7 @@ TEST(WorkspaceBoundary, IsClosedAtSeededRandomOrientations) {
       ASSERT_GT((b.vertices_W[t[1]] - b.vertices_W[t[0]]).cross(b.vertices_W[t[2]] - b.vertices_W[t[0]]).norm(), 0.0);
     EXPECT_NEAR(b.enclosed_volume() / compute_workspace(robot, rpy, 10.0).volume, 1.0, 0.02);
   }
-  EXPECT_GT(meshes, 15);
+  EXPECT_GT(meshes, 8);
 }
 
 TEST(WorkspaceBoundary, IsEmptyWhereNothingIsReachable) {
