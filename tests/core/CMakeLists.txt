@@ -6,7 +6,9 @@ add_executable(core_tests
   non_finite_input_test.cpp
   pose_check_test.cpp
   reference_values_test.cpp
-  robot_parameters_test.cpp)
+  robot_parameters_test.cpp
+  singularity_scan_test.cpp
+  workspace_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
 # tests/thesis_values.hpp: the thesis' figures, stated once for every test.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
