@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libcli11-dev libmuparser-dev nlohmann-json3-dev
   libosmesa6-dev libpng-dev libfreetype-dev libstb-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
+  libboost-dev
   ffmpeg
 )
 

@@ -7,8 +7,24 @@ add_library(hexaglide_core STATIC
   kinematics/jacobian.cpp
   kinematics/forward_kinematics.cpp
   kinematics/motion.cpp
-  workspace/pose_check.cpp)
+  workspace/pose_check.cpp
+  certify/box_model.cpp
+  certify/determinant.cpp
+  certify/examine.cpp
+  certify/find_limit.cpp
+  certify/search.cpp
+  certify/witness.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
+# The certifier (issue 11): Boost.Interval (headers only, not in the public headers) rounds
+# outward; -frounding-math keeps the compiler from folding or moving floating-point operations
+# across the changes of rounding mode. Worker threads: Threads.
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+set(HEXAGLIDE_CERTIFY_SOURCES certify/box_model.cpp certify/determinant.cpp certify/examine.cpp
+    certify/find_limit.cpp certify/search.cpp certify/witness.cpp)
+set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES COMPILE_OPTIONS -frounding-math)
+target_include_directories(hexaglide_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hexaglide_core PRIVATE $<BUILD_INTERFACE:Boost::headers> PUBLIC Threads::Threads)
 target_include_directories(hexaglide_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -22,7 +38,7 @@ install(TARGETS hexaglide_core EXPORT hexaglideTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hexaglide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT hexaglideTargets NAMESPACE hexaglide:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfig.cmake
-  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3 3.4 NO_MODULE)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hexaglideTargets.cmake)\n")
+  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3 3.4 NO_MODULE)\nfind_dependency(Threads)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hexaglideTargets.cmake)\n")
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide)

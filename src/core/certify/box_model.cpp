@@ -1,0 +1,181 @@
+#include "certify/box_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hexaglide/pose_check.hpp"
+
+namespace hexaglide {
+
+namespace cd = certify_detail;
+
+Matrix3 rotation_from_gibbs(const Vector3& g) {
+  const double s = g.squaredNorm();
+  Matrix3 cross;
+  cross << 0.0, -g.z(), g.y(), g.z(), 0.0, -g.x(), -g.y(), g.x(), 0.0;
+  return ((1.0 - s) * Matrix3::Identity() + 2.0 * g * g.transpose() + 2.0 * cross) / (1.0 + s);
+}
+
+Vector3 gibbs_from_rotation(const Matrix3& R) {
+  return Vector3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)) / (1.0 + R.trace());
+}
+
+double rotation_angle_of_gibbs(const Vector3& g) { return 2.0 * std::atan(g.norm()); }
+
+Pose pose_from_gibbs(double x, double y, double z, const Vector3& g) {
+  return pose_from(Vector3(x, y, z), rotation_from_gibbs(g));
+}
+
+namespace certify_detail {
+
+namespace {
+
+/// v moved `steps` ulps towards `to`: a bound that survives a libm result off by an ulp.
+double nudged(double v, double to, int steps) {
+  for (int k = 0; k < steps; ++k) v = std::nextafter(v, to);
+  return v;
+}
+
+BoxModel::Vec enclosed_difference(const Vector3& a, const Vector3& b) {
+  return {Interval(a.x()) - Interval(b.x()), Interval(a.y()) - Interval(b.y()), Interval(a.z()) - Interval(b.z())};
+}
+
+double largest_norm(const BoxModel::Vec& v) {
+  return std::sqrt(mag(v[0]) * mag(v[0]) + mag(v[1]) * mag(v[1]) + mag(v[2]) * mag(v[2]));
+}
+
+}  // namespace
+
+BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
+    : robot(&r), max_angle(max_angle_), min_bar_angle(min_bar_angle_) {
+  // Transcendental functions in round-to-nearest (before the guard), then widened by a few
+  // ulps: glibc's tan and sin are within an ulp.
+  const double inf = std::numeric_limits<double>::infinity();
+  const double t = std::tan(0.5 * max_angle);
+  const double t_up = nudged(t, inf, 4), t_lo = nudged(t, 0.0, 4);
+  const double s_lo = min_bar_angle > 0.0 ? std::max(0.0, nudged(std::sin(min_bar_angle), 0.0, 4)) : 0.0;
+  RoundingUpward guard;
+  for (int i = 0; i < kLegs; ++i) {
+    b_P[i] = r.joints_P()[i];
+    gx[i] = r.rail_feet_W()[i].x();
+    gy[i] = r.rail_feet_W()[i].y();
+  }
+  p_P = platform_points_P(r);
+  const Interval l(r.bar_length());
+  l2_i = square(l);
+  l2 = l2_i.upper();
+  min_bar_rise2 = Interval(square(Interval(s_lo) * l).lower());
+  gibbs_max2 = square(Interval(t_up)).upper();
+  gibbs_inner2 = square(Interval(t_lo)).lower();
+  sqrt3_2 = sqrt(Interval(3.0)) / Interval(2.0);
+  apothem = Interval(r.parameters().base_radius) * sqrt3_2;
+  rail_bottom = r.rail_bottom();
+  rail_length = r.parameters().rail_length;
+  rail_top = (Interval(rail_bottom) + Interval(rail_length)).upper();
+  double bb = 0.0, pb = 0.0, pp = 0.0;
+  for (int j = 0; j < kLegs; ++j)
+    for (int i = 0; i < kLegs; ++i) {
+      b_minus_b[j][i] = enclosed_difference(b_P[j], b_P[i]);
+      bb = std::max(bb, largest_norm(b_minus_b[j][i]));
+    }
+  for (int k = 0; k < 15; ++k) {
+    for (int i = 0; i < kLegs; ++i) {
+      p_minus_b[k][i] = enclosed_difference(p_P[k], b_P[i]);
+      pb = std::max(pb, largest_norm(p_minus_b[k][i]));
+    }
+    for (int k2 = 0; k2 < 15; ++k2) {
+      p_minus_p[k][k2] = enclosed_difference(p_P[k], p_P[k2]);
+      pp = std::max(pp, largest_norm(p_minus_p[k][k2]));
+    }
+  }
+  // |(R v)_z| <= |v| and 0 <= w <= l: a pair whose terms can never conflict is skipped.
+  const double z_top = rail_bottom + rail_length;
+  slider_vs_top = pb > 0.999 * rail_length;
+  floor_vs_slider = pb + r.bar_length() > 0.999 * z_top;
+  floor_vs_top = pp > 0.999 * z_top;
+}
+
+BoxIntervals intervals_of(const PoseBox& box) {
+  return {Interval(box.x.lower, box.x.upper), Interval(box.y.lower, box.y.upper),
+          Interval(box.g[0].lower, box.g[0].upper), Interval(box.g[1].lower, box.g[1].upper),
+          Interval(box.g[2].lower, box.g[2].upper)};
+}
+
+bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Interval>& R,
+                    const Legs<Interval>& legs) {
+  // The rotation angle: every g of the box has |g| > tan(max_angle / 2).
+  if ((square(b.g1) + square(b.g2) + square(b.g3)).lower() > m.gibbs_max2) return true;
+  // Condition 1: every bar reaches its rail (radicand >= 0); and the bar-angle limit.
+  for (int i = 0; i < kLegs; ++i) {
+    if (legs.rad[i].upper() < 0.0) return true;
+    if (m.min_bar_angle > 0.0 && legs.rad[i].upper() < m.min_bar_rise2.lower()) return true;
+  }
+  // Condition 3, horizontally: every platform point inside the base hexagon, whose sides'
+  // outward normals point at 0, 60, ..., 300 deg at the apothem from the centre.
+  const Interval half(0.5), zero(0.0), one(1.0);
+  const std::array<std::array<Interval, 2>, 6> normals{{{one, zero},
+                                                        {half, m.sqrt3_2},
+                                                        {-half, m.sqrt3_2},
+                                                        {-one, zero},
+                                                        {-half, -m.sqrt3_2},
+                                                        {half, -m.sqrt3_2}}};
+  for (int k = 0; k < 15; ++k) {
+    const Interval px = b.x + rotate_component(R, 0, m.p_P[k]);
+    const Interval py = b.y + rotate_component(R, 1, m.p_P[k]);
+    for (const auto& n : normals)
+      if ((px * n[0] + py * n[1]).lower() > m.apothem.upper()) return true;
+  }
+  // The conditions linear in the height z of C leave no z: some lower bound on z (a slider
+  // at the bottom of its rail, z_i = z + r_iz + w_i >= z_g; a platform point above the floor,
+  // z + (R p)_z > 0) exceeds some upper bound (a slider at the top, z_i <= z_g + h_g; a point
+  // below the prism's top, z + (R p)_z <= z_g + h_g) at every point of the box. Each pair is
+  // one expression, so that the rotation enters once.
+  const Interval h_g(m.rail_length), top(m.rail_top);
+  for (int i = 0; i < kLegs; ++i)
+    for (int j = 0; j < kLegs; ++j)
+      if (i != j && (rotate_component(R, 2, m.b_minus_b[j][i]) + legs.w[j] - legs.w[i] - h_g).lower() > 0.0) return true;
+  if (m.slider_vs_top)
+    for (int i = 0; i < kLegs; ++i)
+      for (int k = 0; k < 15; ++k)
+        if ((rotate_component(R, 2, m.p_minus_b[k][i]) - legs.w[i] - h_g).lower() > 0.0) return true;
+  if (m.floor_vs_slider)
+    for (int k = 0; k < 15; ++k)
+      for (int j = 0; j < kLegs; ++j)
+        if ((legs.w[j] - rotate_component(R, 2, m.p_minus_b[k][j]) - top).lower() > 0.0) return true;
+  if (m.floor_vs_top)
+    for (int k = 0; k < 15; ++k)
+      for (int k2 = 0; k2 < 15; ++k2)
+        if ((rotate_component(R, 2, m.p_minus_p[k2][k]) - top).lower() > 0.0) return true;
+  return false;
+}
+
+HeightRange height_range(const BoxModel& m, const Rotation<Interval>& R, const Legs<Interval>& legs) {
+  // The tightest bounds, each taken on its inner side.
+  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+  const Interval bottom(m.rail_bottom), top(m.rail_top);
+  for (int i = 0; i < kLegs; ++i) {
+    const Interval rise = legs.r[i][2] + legs.w[i];
+    lower = std::max(lower, (bottom - rise).upper());
+    upper = std::min(upper, (top - rise).lower());
+  }
+  for (int k = 0; k < 15; ++k) {
+    const Interval pz = rotate_component(R, 2, m.p_P[k]);
+    lower = std::max(lower, (-pz).upper());
+    upper = std::min(upper, (top - pz).lower());
+  }
+  return {lower, upper};
+}
+
+}  // namespace certify_detail
+
+bool box_may_hold_workspace_pose(const Robot& robot, const PoseBox& box, double max_angle, double min_bar_angle) {
+  const cd::BoxModel model(robot, max_angle, min_bar_angle);
+  cd::RoundingUpward guard;
+  const cd::BoxIntervals b = cd::intervals_of(box);
+  const cd::Rotation<cd::Interval> R = cd::rotation_from_gibbs(b.g1, b.g2, b.g3);
+  const cd::Legs<cd::Interval> legs = cd::evaluate_legs(model, b.x, b.y, R, false);
+  return !cd::surely_outside(model, b, R, legs);
+}
+
+}  // namespace hexaglide

@@ -1,0 +1,154 @@
+#pragma once
+/// Interval arithmetic that rounds outward (Boost.Interval), for the certifier only (internal:
+/// the public headers stay free of Boost). Every file that includes this must be compiled
+/// with -frounding-math (src/core/CMakeLists.txt), so that the compiler neither folds nor
+/// moves floating-point operations across a change of the rounding mode.
+///
+/// The intervals here are Boost's "unprotected" ones: they assume the FPU rounds upward (each
+/// lower bound is computed as -((-a) op b), rounded up) and do not switch the mode on every
+/// operation, which would cost two fesetround calls per operation. Any code that computes
+/// with them must therefore hold a RoundingUpward for as long as it does (one per thread; the
+/// rounding mode is per thread). Plain double arithmetic inside such a scope rounds upward
+/// too: it is only used where any approximation will do (midpoints, the preconditioner).
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <boost/numeric/interval.hpp>
+
+namespace hexaglide::certify_detail {
+
+namespace bi = boost::numeric::interval_lib;
+
+/// The protected interval type: each of its operations saves the rounding mode, rounds
+/// upward and restores the mode (what RoundingUpward does once for a whole computation).
+using ProtectedInterval =
+    boost::numeric::interval<double, bi::policies<bi::save_state<bi::rounded_arith_opp<double>>, bi::checking_base<double>>>;
+
+/// The interval used in all computations: valid only while a RoundingUpward is alive.
+using Interval = bi::unprotect<ProtectedInterval>::type;
+
+/// Sets the FPU to round upward for its lifetime and restores the previous mode after
+/// (RAII); required around every computation with Interval.
+using RoundingUpward = ProtectedInterval::traits_type::rounding;
+
+/// A point interval [v, v].
+inline Interval point(double v) { return Interval(v, v); }
+
+/// Largest absolute value of the interval (its magnitude).
+inline double mag(const Interval& a) { return std::max(-a.lower(), a.upper()); }
+
+/// True when every value of `a` is > 0, resp. < 0.
+inline bool positive(const Interval& a) { return a.lower() > 0.0; }
+inline bool negative(const Interval& a) { return a.upper() < 0.0; }
+
+/// The sign of every value of `a`: +1, -1, or 0 when `a` contains 0 (or is not a number).
+inline int certain_sign(const Interval& a) { return positive(a) ? 1 : negative(a) ? -1 : 0; }
+
+/// Number of coordinates of a box: x, y (mm) and the Gibbs vector g1, g2, g3.
+inline constexpr int kBoxDims = 5;
+
+/// An interval and enclosures of its partial derivatives with respect to the five box
+/// coordinates (forward-mode automatic differentiation over intervals). `bounded` is false
+/// when a derivative is unbounded over the box (the square root of an interval reaching 0:
+/// a bar that may be horizontal); the derivatives are then meaningless.
+struct Dual {
+  Interval v;
+  std::array<Interval, kBoxDims> d{};
+  bool bounded = true;
+
+  Dual() : v(0.0) { d.fill(Interval(0.0)); }
+  /// A constant.
+  explicit Dual(const Interval& value) : v(value) { d.fill(Interval(0.0)); }
+  /// Box coordinate k with value `value` (derivative 1 along k).
+  static Dual variable(const Interval& value, int k) {
+    Dual r(value);
+    r.d[k] = Interval(1.0);
+    return r;
+  }
+};
+
+inline Dual operator+(const Dual& a, const Dual& b) {
+  Dual r(a.v + b.v);
+  for (int k = 0; k < kBoxDims; ++k) r.d[k] = a.d[k] + b.d[k];
+  r.bounded = a.bounded && b.bounded;
+  return r;
+}
+inline Dual operator-(const Dual& a, const Dual& b) {
+  Dual r(a.v - b.v);
+  for (int k = 0; k < kBoxDims; ++k) r.d[k] = a.d[k] - b.d[k];
+  r.bounded = a.bounded && b.bounded;
+  return r;
+}
+inline Dual operator-(const Dual& a) {
+  Dual r(-a.v);
+  for (int k = 0; k < kBoxDims; ++k) r.d[k] = -a.d[k];
+  r.bounded = a.bounded;
+  return r;
+}
+inline Dual operator*(const Dual& a, const Dual& b) {
+  Dual r(a.v * b.v);
+  for (int k = 0; k < kBoxDims; ++k) r.d[k] = a.d[k] * b.v + a.v * b.d[k];
+  r.bounded = a.bounded && b.bounded;
+  return r;
+}
+inline Dual operator*(const Dual& a, const Interval& c) {
+  Dual r(a.v * c);
+  for (int k = 0; k < kBoxDims; ++k) r.d[k] = a.d[k] * c;
+  r.bounded = a.bounded;
+  return r;
+}
+inline Dual operator*(const Interval& c, const Dual& a) { return a * c; }
+inline Dual operator+(const Dual& a, const Interval& c) {
+  Dual r = a;
+  r.v += c;
+  return r;
+}
+inline Dual operator+(const Interval& c, const Dual& a) { return a + c; }
+inline Dual operator-(const Dual& a, const Interval& c) {
+  Dual r = a;
+  r.v -= c;
+  return r;
+}
+inline Dual operator-(const Interval& c, const Dual& a) { return Dual(c) - a; }
+/// a / b. Precondition: b excludes 0 (every denominator here is 1 + |g|^2 >= 1).
+inline Dual operator/(const Dual& a, const Dual& b) {
+  Dual r(a.v / b.v);
+  const Interval b2 = boost::numeric::square(b.v);
+  for (int k = 0; k < kBoxDims; ++k) r.d[k] = (a.d[k] * b.v - a.v * b.d[k]) / b2;
+  r.bounded = a.bounded && b.bounded;
+  return r;
+}
+inline Dual square(const Dual& a) {
+  Dual r(boost::numeric::square(a.v));
+  for (int k = 0; k < kBoxDims; ++k) r.d[k] = Interval(2.0) * a.v * a.d[k];
+  r.bounded = a.bounded;
+  return r;
+}
+/// sqrt(max(a, 0)): the square root of the radicand with a negative radicand taken as 0 (such
+/// points are outside the workspace; the clamp keeps the function continuous and finite).
+inline Interval sqrt_clamped(const Interval& a) {
+  if (!(a.upper() >= 0.0)) return Interval(0.0);
+  return boost::numeric::sqrt(a);  // Boost's sqrt already takes only the part >= 0
+}
+
+/// sqrt_clamped on a dual. Its derivative 1 / (2 sqrt(a)) is bounded only where a stays above 0.
+inline Dual sqrt(const Dual& a) {
+  Dual r(sqrt_clamped(a.v));
+  if (r.v.lower() > 0.0) {
+    const Interval twice = Interval(2.0) * r.v;
+    for (int k = 0; k < kBoxDims; ++k) r.d[k] = a.d[k] / twice;
+    r.bounded = a.bounded;
+  } else {
+    r.bounded = false;
+  }
+  return r;
+}
+
+/// The same operations on plain intervals, so that templates run on both.
+inline Interval square(const Interval& a) { return boost::numeric::square(a); }
+inline Interval sqrt(const Interval& a) { return sqrt_clamped(a); }
+inline const Interval& value(const Interval& a) { return a; }
+inline const Interval& value(const Dual& a) { return a.v; }
+
+}  // namespace hexaglide::certify_detail
