@@ -13,6 +13,7 @@ add_library(hexaglide_app STATIC
   menu.cpp
   commands/batch_fk.cpp
   commands/batch_ik.cpp
+  commands/certify.cpp
   commands/draw.cpp
   commands/fk.cpp
   commands/jacobian.cpp

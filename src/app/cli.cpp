@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <limits>
+#include <numbers>
 #include <istream>
 #include <memory>
 #include <ostream>
@@ -10,6 +12,7 @@
 
 #include "commands/batch_fk.hpp"
 #include "commands/batch_ik.hpp"
+#include "commands/certify.hpp"
 #include "commands/draw.hpp"
 #include "commands/fk.hpp"
 #include "commands/jacobian.hpp"
@@ -287,6 +290,65 @@ Command setup_id(CLI::App& app, CommonOptions& common) {
   return {sub, [trajectory](Context& ctx) { return run_id(IdOptions{*trajectory}, ctx); }};
 }
 
+/// A value of `flag` in [min, max) (min_open: (min, max)), e.g. an angle in rad.
+double ranged_flag(const std::string& name, const TextFlag& flag, double fallback, double min, double max,
+                   bool min_open, const std::string& range_text) {
+  if (!flag.given()) return fallback;
+  return parsed(name, flag, [&](std::string_view t) {
+    const double v = parse_scalar(t);
+    if (!((min_open ? v > min : v >= min) && v < max)) throw ValueError("must be in " + range_text + ", got " + std::string(t));
+    return v;
+  });
+}
+
+Command setup_certify(CLI::App& app, CommonOptions& common) {
+  struct Flags {
+    TextFlag max_angle, tolerance, region, min_bar_angle, max_boxes, time_limit, threads;
+    bool find_limit = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub = subcommand(app, common, "certify",
+                             "Proves that no direct singularity (det(Phi_q) = 0) exists in the workspace with the "
+                             "rotation angle within --max-angle, or finds a pose of the other sign (interval "
+                             "branch and bound); --find-limit bisects on the angle. Writes certify.png");
+  add(sub, "--max-angle", f->max_angle, "RAD: the rotation-angle limit (about any axis), in (0, pi); default pi/6");
+  CLI::Option* find = sub->add_flag("--find-limit", f->find_limit,
+                                    "Bisect on the limit: the largest angle certified and the smallest witness angle");
+  find->excludes(f->max_angle.option);
+  add(sub, "--tolerance", f->tolerance, "RAD: with --find-limit, the width of the interval wanted; default 0.01");
+  f->tolerance.option->needs(find);
+  add(sub, "--region", f->region,
+      "XMIN,XMAX,YMIN,YMAX: the positions of the platform centre examined (mm); default the base hexagon's box");
+  add(sub, "--min-bar-angle", f->min_bar_angle,
+      "RAD: only poses where every bar is at least this far from horizontal, in [0, pi/2); default 0");
+  add(sub, "--max-boxes", f->max_boxes, "Budget: boxes examined at most (over all steps of --find-limit)");
+  add(sub, "--time-limit", f->time_limit, "Budget: seconds at most (over all steps of --find-limit); default 600");
+  add(sub, "--threads", f->threads, "Worker threads, 0 for one per core; default 0");
+  return {sub, [f](Context& ctx) {
+            CertifyCommandOptions o;
+            constexpr double pi = std::numbers::pi;
+            o.find_limit = f->find_limit;
+            o.max_angle = ranged_flag("--max-angle", f->max_angle, o.max_angle, 0.0, pi, true, "(0, pi) rad");
+            o.tolerance = ranged_flag("--tolerance", f->tolerance, o.tolerance, 0.0, pi, true, "(0, pi) rad");
+            o.min_bar_angle =
+                ranged_flag("--min-bar-angle", f->min_bar_angle, o.min_bar_angle, 0.0, pi / 2.0, false, "[0, pi/2) rad");
+            if (f->region.given()) {
+              const std::vector<double> v =
+                  parsed("--region", f->region, [](std::string_view t) { return parse_vector(t, 4); });
+              o.region = CertifyRegion{{v[0], v[1]}, {v[2], v[3]}};
+              CertifyOptions check;
+              check.region = o.region;
+              if (std::optional<std::string> e = find_certify_option_error(check)) throw InputError("--region: " + *e);
+            }
+            o.max_boxes = count_flag("--max-boxes", f->max_boxes, static_cast<int>(std::min<std::int64_t>(
+                                                                      o.max_boxes, std::numeric_limits<int>::max())),
+                                     1, std::numeric_limits<int>::max());
+            o.time_limit = positive_flag("--time-limit", f->time_limit, o.time_limit, 1e6);
+            o.threads = count_flag("--threads", f->threads, o.threads, 0, 256);
+            return run_certify(o, ctx);
+          }};
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
@@ -319,6 +381,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   commands.push_back(setup_path(app, common));
   commands.push_back(setup_id(app, common));
   commands.push_back(setup_ik(app, common));
+  commands.push_back(setup_certify(app, common));
 
   try {
     app.parse(argc, argv);

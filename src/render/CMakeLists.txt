@@ -20,6 +20,7 @@ endforeach()
 add_library(hexaglide_render STATIC
   annotate.cpp
   canvas.cpp
+  certify_map.cpp
   fonts.cpp
   frame_pipeline.cpp
   image.cpp

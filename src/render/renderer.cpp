@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "certify_map_detail.hpp"
 #include "gl_api.hpp"
 #include "osmesa_context.hpp"
 #include "plot_detail.hpp"
@@ -254,6 +255,16 @@ struct Renderer::Impl {
     gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.size()));
   }
 
+  /// Pixels (x right, y down, from the top-left corner) to clip space, for 2-D pictures.
+  Eigen::Matrix4d pixel_matrix() const {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m(0, 0) = 2.0 / width;
+    m(0, 3) = -1.0;
+    m(1, 1) = -2.0 / height;
+    m(1, 3) = 1.0;
+    return m;
+  }
+
   /// Resolves the samples and reads the picture back, top row first.
   Image finish() {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
@@ -332,12 +343,7 @@ Image Renderer::draw_plot(const Plot& plot) {
   r.mesh.clear();
   r.mesh2.clear();
   detail::build_plot_mesh(plot, frame, r.mesh, r.mesh2);
-  // Pixels (x right, y down) to clip space.
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m(0, 0) = 2.0 / r.width;
-  m(0, 3) = -1.0;
-  m(1, 1) = -2.0 / r.height;
-  m(1, 3) = 1.0;
+  const Eigen::Matrix4d m = r.pixel_matrix();
   const detail::Lighting none;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   r.begin(Rgb{255, 255, 255});
@@ -346,6 +352,25 @@ Image Renderer::draw_plot(const Plot& plot) {
   r.draw(r.mesh2, m, none, true, zero, zero, 0, 0, r.width, r.height, false);
   Image image = r.finish();
   detail::annotate_plot(image, r.text, plot, frame);
+  return image;
+}
+
+Image Renderer::draw_certify_map(const Robot& robot, const CertifyMap& map) {
+  Impl& r = *impl_;
+  const detail::CertifyMapLayout layout = detail::certify_map_layout(robot, map, r.width, r.height);
+  r.mesh.clear();
+  r.mesh2.clear();
+  detail::build_plot_mesh(layout.plot, layout.frame, r.mesh, r.mesh2);  // the grid and the box
+  r.mesh2.clear();
+  detail::build_certify_mesh(robot, map, layout.frame, r.mesh2);
+  const detail::Lighting none;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  r.begin(Rgb{255, 255, 255});
+  r.draw(r.mesh, r.pixel_matrix(), none, true, zero, zero, 0, 0, r.width, r.height, false);
+  r.draw(r.mesh2, r.pixel_matrix(), none, true, zero, zero, 0, 0, r.width, r.height, false);
+  Image image = r.finish();
+  detail::annotate_plot(image, r.text, layout.plot, layout.frame);
+  detail::annotate_certify_map(image, r.text, robot, map, layout.frame);
   return image;
 }
 

@@ -3,6 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(app_e2e_tests
   e2e/batch_e2e_test.cpp
+  e2e/certify_e2e_test.cpp
   e2e/commands_e2e_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/menu_e2e_test.cpp
@@ -11,7 +12,8 @@ target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(app_e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
 target_compile_definitions(app_e2e_tests PRIVATE
   HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
-  HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  HEXAGLIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(app_e2e_tests hexaglide)
 # The binary renders (draw, fk, video): under HEXAGLIDE_SANITIZE LeakSanitizer ignores Mesa's
 # own leaks as in the renderer's tests (tests/render/lsan.supp), nothing else.

@@ -1,5 +1,7 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(core_tests
+  certify_interval_test.cpp
+  certify_test.cpp
   forward_kinematics_test.cpp
   kinematic_identities_test.cpp
   motion_test.cpp
@@ -7,6 +9,11 @@ add_executable(core_tests
   reference_values_test.cpp
   robot_parameters_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
+# The certifier's interval layer is internal (src/core/certify) and rounds with Boost.Interval.
+find_package(Boost 1.74 REQUIRED)
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
+target_link_libraries(core_tests PRIVATE Boost::headers)
+set_source_files_properties(certify_interval_test.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # The allocation tests interpose malloc, which the sanitizers' own malloc forbids.

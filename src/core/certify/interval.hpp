@@ -6,7 +6,9 @@
 ///
 /// The intervals here are Boost's "unprotected" ones: they assume the FPU rounds upward (each
 /// lower bound is computed as -((-a) op b), rounded up) and do not switch the mode on every
-/// operation, which would cost two fesetround calls per operation. Any code that computes
+/// operation, which would cost two fesetround calls per operation. Nothing here may switch
+/// the mode inside a computation (see sqrt_clamped): the compiler may move floating-point
+/// operations across such a switch. Any code that computes
 /// with them must therefore hold a RoundingUpward for as long as it does (one per thread; the
 /// rounding mode is per thread). Plain double arithmetic inside such a scope rounds upward
 /// too: it is only used where any approximation will do (midpoints, the preconditioner).
@@ -127,9 +129,15 @@ inline Dual square(const Dual& a) {
 }
 /// sqrt(max(a, 0)): the square root of the radicand with a negative radicand taken as 0 (such
 /// points are outside the workspace; the clamp keeps the function continuous and finite).
+/// Computed in the upward mode only: Boost's own sqrt switches to downward and back for the
+/// lower end, and GCC may move or merge sqrt across those switches (it does not model the
+/// rounding mode as state even with -frounding-math: the upper end of sqrt([2, 2]) came out
+/// rounded down). The upward root of the lower end minus one ulp is a lower bound.
 inline Interval sqrt_clamped(const Interval& a) {
   if (!(a.upper() >= 0.0)) return Interval(0.0);
-  return boost::numeric::sqrt(a);  // Boost's sqrt already takes only the part >= 0
+  const double upper = std::sqrt(a.upper());
+  const double lower = a.lower() > 0.0 ? std::nextafter(std::sqrt(a.lower()), 0.0) : 0.0;
+  return Interval(lower, upper);
 }
 
 /// sqrt_clamped on a dual. Its derivative 1 / (2 sqrt(a)) is bounded only where a stays above 0.

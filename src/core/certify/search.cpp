@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -114,6 +115,9 @@ struct Item {
   int depth = 0;
 };
 
+/// Boxes queued at the most before the search turns depth first (about 100 MB).
+constexpr std::size_t kBreadthFirstQueue = 1'000'000;
+
 /// What one worker gathers (merged at the end).
 struct Local {
   CertifyStatistics stats;
@@ -174,8 +178,16 @@ class Search {
         std::unique_lock lock(mu_);
         cv_.wait(lock, [&] { return stop_ || !stack_.empty() || busy_ == 0; });
         if (stop_ || stack_.empty()) break;
-        item = stack_.back();
-        stack_.pop_back();
+        // Breadth first (the largest boxes first), so that an open set of the other sign is
+        // found before the search sinks into one spot where undecided boxes only get smaller;
+        // depth first once the queue is long, so that memory stays bounded.
+        if (stack_.size() < kBreadthFirstQueue) {
+          item = stack_.front();
+          stack_.pop_front();
+        } else {
+          item = stack_.back();
+          stack_.pop_back();
+        }
         ++busy_;
       }
       if (boxes_.fetch_add(1) >= o_.max_boxes || Clock::now() > deadline_) {
@@ -311,7 +323,7 @@ class Search {
 
   std::mutex mu_;
   std::condition_variable cv_;
-  std::vector<Item> stack_;
+  std::deque<Item> stack_;
   int busy_ = 0;
   bool stop_ = false;
   bool out_of_budget_ = false;

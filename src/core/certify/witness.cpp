@@ -88,26 +88,27 @@ CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, co
     }
     return false;
   };
-  // First shrink the rotation along its own axis (bisection on the scale of g), then walk
-  // at random in all five coordinates, shrinking g a little with every step.
-  double lo = 0.0, hi = 1.0;
-  const Point p0 = point_of(best);
-  for (int k = 0; k < 30 && hi - lo > 1e-9; ++k) {
-    const double s = 0.5 * (lo + hi);
-    const Point p{p0[0], p0[1], p0[2] * s, p0[3] * s, p0[4] * s};
-    if (try_point(p)) hi = s;
-    else lo = s;
-  }
+  // Shrink the rotation along its own axis (bisection on the scale of g), then walk at
+  // random in all five coordinates, shrinking g a little with every step; twice.
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal;
-  double step = 1.0;
-  for (int it = 0; it < iterations && step > 1e-7; ++it) {
-    Point p = point_of(best);
-    p[0] += 10.0 * step * normal(rng);
-    p[1] += 10.0 * step * normal(rng);
-    const double shrink = 1.0 - 0.02 * step * std::abs(normal(rng));
-    for (int k = 2; k < 5; ++k) p[k] = (p[k] + 0.01 * step * normal(rng)) * shrink;
-    step = try_point(p) ? std::min(4.0, step * 1.5) : step * 0.97;
+  for (int round = 0; round < 2; ++round) {
+    double lo = 0.0, hi = 1.0;
+    const Point p0 = point_of(best);
+    for (int k = 0; k < 30 && hi - lo > 1e-9; ++k) {
+      const double s = 0.5 * (lo + hi);
+      if (try_point({p0[0], p0[1], p0[2] * s, p0[3] * s, p0[4] * s})) hi = s;
+      else lo = s;
+    }
+    double step = 1.0;
+    for (int it = 0; it < iterations && step > 1e-6; ++it) {
+      Point p = point_of(best);
+      p[0] += 10.0 * step * normal(rng);
+      p[1] += 10.0 * step * normal(rng);
+      const double shrink = 1.0 - 0.02 * step * std::abs(normal(rng));
+      for (int k = 2; k < 5; ++k) p[k] = (p[k] + 0.01 * step * normal(rng)) * shrink;
+      step = try_point(p) ? std::min(4.0, step * 1.5) : step * 0.98;
+    }
   }
   return best;
 }

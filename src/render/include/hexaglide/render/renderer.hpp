@@ -6,6 +6,7 @@
 
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/pose.hpp"
+#include "hexaglide/render/certify_map.hpp"
 #include "hexaglide/render/image.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "hexaglide/render/scene.hpp"
@@ -49,6 +50,10 @@ class Renderer {
 
   /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
   Image draw_plot(const Plot& plot);
+
+  /// The certification picture: `map`'s boxes projected on (x, y), coloured by verdict, over
+  /// the base hexagon and rails of `robot`, with a legend and axes in mm (same scale in x and y).
+  Image draw_certify_map(const Robot& robot, const CertifyMap& map);
 
   /// The camera draw_robot uses for `view` at this renderer's size (see Camera::project).
   Camera camera(const Robot& robot, View view) const;

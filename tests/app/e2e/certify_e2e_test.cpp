@@ -1,0 +1,131 @@
+// `hexaglide certify` (issue 11): answers, JSON keys, the picture, witnesses that the other
+// commands confirm, a planted singular robot, bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "run.hpp"
+
+namespace hexaglide::app::testing {
+namespace {
+
+using nlohmann::json;
+
+std::string pose_flag(const json& pose) {
+  std::string s;
+  for (int k = 0; k < 6; ++k) s += (k ? "," : "") + std::to_string(pose[k].get<double>());
+  return s;
+}
+
+TEST(CertifyE2e, CertifiedRegionReportJsonAndPicture) {
+  TempDir dir;
+  const Outcome text = run(dir, "certify --max-angle 0.3 --region 100,200,-50,50");
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("Answer: CERTIFIED: no direct singularity"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("Boxes: "), std::string::npos);
+  EXPECT_NE(text.out.find(" examined in "), std::string::npos);
+  EXPECT_NE(text.out.find("Wrote hexaglide_output/certify.png"), std::string::npos);
+  EXPECT_GT(std::filesystem::file_size(dir / "hexaglide_output/certify.png"), 10000u);
+
+  const Outcome r = run(dir, "certify --json --max-angle 0.3 --region '[100 200 -50 50]'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key : {"answer", "max_angle", "boxes", "witness_pose", "files"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.contains("certified_angle"));
+  EXPECT_EQ(j["answer"], "certified");
+  EXPECT_EQ(j["max_angle"].get<double>(), 0.3);
+  EXPECT_GT(j["boxes"].get<int>(), 0);
+  EXPECT_TRUE(j["witness_pose"].is_null());
+  EXPECT_EQ(j["files"], json::array({"hexaglide_output/certify.png"}));
+}
+
+TEST(CertifyE2e, SingularWitnessIsInTheWorkspaceWithTheOtherSign) {
+  TempDir dir;
+  const Outcome r = run(dir, "certify --json --max-angle 0.5 --no-images");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["answer"], "singular");
+  ASSERT_EQ(j["witness_pose"].size(), 6u);
+  EXPECT_TRUE(j["files"].empty());
+  // The jacobian command agrees: reachable, det(Phi_q) positive (the reference pose's is negative).
+  const Outcome jac = run(dir, "jacobian --json --pose " + pose_flag(j["witness_pose"]));
+  ASSERT_EQ(jac.status, 0) << jac.err;
+  EXPECT_GT(json::parse(jac.out)["det_phi_q"].get<double>(), 0.0);
+  const Outcome reference = run(dir, "jacobian --json");
+  EXPECT_LT(json::parse(reference.out)["det_phi_q"].get<double>(), 0.0);
+  // The text names the witness and says what it means.
+  const Outcome text = run(dir, "certify --max-angle 0.5 --no-images");
+  EXPECT_NE(text.out.find("Answer: SINGULAR"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("witness pose [x, y, z, rx, ry, rz] = "), std::string::npos);
+}
+
+TEST(CertifyE2e, PlantedSingularRobotIsSingularAtItsReferencePose) {
+  TempDir dir;
+  const std::string robot = "--robot '" HEXAGLIDE_TEST_DATA_DIR "/robot_singular_reference.json'";
+  const Outcome r = run(dir, "certify --json --no-images --max-angle 0.05 " + robot);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["answer"], "singular");
+  EXPECT_EQ(j["witness_pose"], json::array({0, 0, 400, 0, 0, 0}));
+  const Outcome jac = run(dir, "jacobian --json " + robot);
+  ASSERT_EQ(jac.status, 0);
+  EXPECT_LT(std::abs(json::parse(jac.out)["det_phi_q"].get<double>()), 1e-6);  // the thesis robot's: -4.7e7
+  EXPECT_NE(jac.err.find("close to a direct singularity"), std::string::npos);
+}
+
+TEST(CertifyE2e, FindLimitBracketsTheLimitOfARegion) {
+  TempDir dir;
+  const Outcome r = run(dir, "certify --json --find-limit --tolerance 0.08 --region -480,-460,30,50");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key : {"answer", "max_angle", "boxes", "witness_pose", "certified_angle", "witness_angle", "files"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const double certified = j["certified_angle"].get<double>(), witness = j["witness_angle"].get<double>();
+  EXPECT_LT(certified, witness);
+  EXPECT_LE(witness - certified, 0.08);
+  EXPECT_EQ(j["answer"], "certified");
+  EXPECT_EQ(j["max_angle"].get<double>(), certified);
+  EXPECT_EQ(j["witness_pose"].size(), 6u);
+  EXPECT_EQ(j["files"], json::array({"hexaglide_output/certify.png"}));
+}
+
+TEST(CertifyE2e, ABudgetTooSmallIsUnknown) {
+  TempDir dir;
+  const Outcome r = run(dir, "certify --no-images --max-angle 0.3 --max-boxes 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Answer: UNKNOWN: the budget ran out"), std::string::npos) << r.out;
+}
+
+TEST(CertifyE2e, BadInputIsTwoNamesTheFlagAndWritesNothing) {
+  TempDir dir;
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"--max-angle 0", "--max-angle: must be in (0, pi) rad, got 0"},
+      {"--max-angle -1", "--max-angle: must be in (0, pi) rad"},
+      {"--max-angle pi", "--max-angle: must be in (0, pi) rad, got pi"},
+      {"--max-angle 4", "--max-angle: must be in (0, pi) rad, got 4"},
+      {"--max-angle nan", "--max-angle"},
+      {"--region 10,-10,0,5", "--region: the region's x range is inverted"},
+      {"--region 0,5,3,3", "--region: the region's y range is empty"},
+      {"--region 1,2,3", "--region: expected 4 values, got 3"},
+      {"--max-boxes 0", "--max-boxes: must be from 1"},
+      {"--time-limit 0", "--time-limit: must be positive"},
+      {"--min-bar-angle 2", "--min-bar-angle: must be in [0, pi/2) rad"},
+      {"--find-limit --tolerance 0", "--tolerance: must be in (0, pi) rad"},
+      {"--find-limit --max-angle 0.3", "excludes"},
+      {"--tolerance 0.1", "requires"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = run(dir, std::string("certify ") + c.args);
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "hexaglide_output/certify.png")) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace hexaglide::app::testing
