@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -61,6 +62,7 @@ void print_counts(std::ostream& out, const CertifyResult& r) {
 
 void print_witness(std::ostream& out, const CertifyWitness& w, const char* indent) {
   out << indent << "witness pose " << describe_pose(w.pose) << "\n"
+      << indent << "every digit, for --pose: " << typed(std::span(w.pose.data(), 6)) << "\n"
       << indent << "rotation angle " << angle_text(w.angle) << "; det(Phi_q) in " << det_range_text(w.det_phi_q);
   if (w.is_reference) out << " (contains 0)\n";
   else out << " (" << sign_word(w.det_phi_q.lower) << "), scaled det " << w.scaled_det_phi_q << "\n";

@@ -115,6 +115,9 @@ struct Item {
   int depth = 0;
 };
 
+/// Witnesses collected from the random poses, each polished (the smallest angle is kept).
+constexpr std::size_t kSampledWitnesses = 8;
+
 /// Boxes queued at the most before the search turns depth first (about 100 MB).
 constexpr std::size_t kBreadthFirstQueue = 1'000'000;
 
@@ -388,11 +391,12 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
     return r;
   }
 
-  // Cheap first: random poses of the set.
-  r.stats.samples = options.samples;
-  std::optional<CertifyWitness> w = cd::sample_for_witness(model, r.region, -r.reference_sign, options.samples,
-                                                           options.seed);
-  if (!w) {
+  // Cheap first: random poses of the set (a few witnesses, each polished: the best is kept).
+  int tried = 0;
+  std::vector<CertifyWitness> found = cd::sample_for_witnesses(model, r.region, -r.reference_sign, options.samples,
+                                                               options.seed, kSampledWitnesses, tried);
+  r.stats.samples = tried;
+  if (found.empty()) {
     const double t = std::sqrt(model.gibbs_max2);
     const PoseBox root{r.region.x, r.region.y, {{{-t, t}, {-t, t}, {-t, t}}}};
     int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
@@ -400,13 +404,16 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
     Search search(model, options, r.region, r.reference_sign, deadline);
     search.run(root, threads);
     search.report(r);
-    w = r.witness;
+    if (r.witness) found.push_back(*r.witness);
   }
-  if (w) {
+  if (!found.empty()) {
     r.answer = CertifyAnswer::singular;
-    r.witness = options.polish_witness
-                    ? cd::polish_witness(model, r.region, *w, -r.reference_sign, options.seed)
-                    : *w;
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      const CertifyWitness w = options.polish_witness
+                                   ? cd::polish_witness(model, r.region, found[k], -r.reference_sign, options.seed + k)
+                                   : found[k];
+      if (k == 0 || w.angle < r.witness->angle) r.witness = w;
+    }
   } else if (r.stats.undecided > 0 || r.stats.unexamined > 0) {
     r.answer = CertifyAnswer::unknown;
     r.note = r.out_of_budget ? "the budget ran out before every box was decided"

@@ -14,6 +14,9 @@ namespace {
 
 Vector3 gibbs_of(const Point& p) { return Vector3(p[2], p[3], p[4]); }
 
+/// Rounds of the polish (each a shrink along the axis and a random walk); more gain little.
+constexpr int kPolishRounds = 4;
+
 /// The rigorous sign of det(Phi_q) at p (rounding switched here).
 int rigorous_sign_at(const BoxModel& m, const Point& p) {
   const RoundingUpward guard;
@@ -89,10 +92,10 @@ CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, co
     return false;
   };
   // Shrink the rotation along its own axis (bisection on the scale of g), then walk at
-  // random in all five coordinates, shrinking g a little with every step; twice.
+  // random in all five coordinates, shrinking g a little with every step; several rounds.
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal;
-  for (int round = 0; round < 2; ++round) {
+  for (int round = 0; round < kPolishRounds; ++round) {
     double lo = 0.0, hi = 1.0;
     const Point p0 = point_of(best);
     for (int k = 0; k < 30 && hi - lo > 1e-9; ++k) {
@@ -113,13 +116,16 @@ CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, co
   return best;
 }
 
-std::optional<CertifyWitness> sample_for_witness(const BoxModel& m, const CertifyRegion& region, int sign,
-                                                 int samples, std::uint64_t seed) {
+std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const CertifyRegion& region, int sign,
+                                                 int samples, std::uint64_t seed, std::size_t wanted, int& tried) {
+  std::vector<CertifyWitness> found;
+  tried = 0;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal;
   const double t = std::sqrt(m.gibbs_inner2);
-  for (int s = 0; s < samples; ++s) {
+  for (int s = 0; s < samples && found.size() < wanted; ++s) {
+    ++tried;
     Vector3 u(normal(rng), normal(rng), normal(rng));
     if (!(u.norm() > 0.0)) continue;
     u.normalize();
@@ -129,9 +135,9 @@ std::optional<CertifyWitness> sample_for_witness(const BoxModel& m, const Certif
     const Point p{region.x.lower + region.x.width() * unit(rng), region.y.lower + region.y.width() * unit(rng),
                   g.x(), g.y(), g.z()};
     if (!workspace_pose_at(m, p) || rigorous_sign_at(m, p) != sign) continue;
-    if (std::optional<CertifyWitness> w = confirm_witness(m, p, sign)) return w;
+    if (std::optional<CertifyWitness> w = confirm_witness(m, p, sign)) found.push_back(*w);
   }
-  return std::nullopt;
+  return found;
 }
 
 }  // namespace hexaglide::certify_detail

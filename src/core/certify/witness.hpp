@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "certify/box_model.hpp"
 #include "hexaglide/certify.hpp"
@@ -24,13 +25,17 @@ std::optional<Pose> workspace_pose_at(const BoxModel& m, const Point& p);
 std::optional<CertifyWitness> confirm_witness(const BoxModel& m, const Point& p, int sign);
 
 /// The witness moved, by a seeded random search, to a smaller rotation angle while staying a
-/// witness with C in the region (every accepted step confirmed as confirm_witness does).
+/// witness with C in the region (every accepted step confirmed as confirm_witness does): the
+/// rotation shrunk along its own axis, then a random walk in all five coordinates that shrinks
+/// it a little with every step (a walk, not a line search: the first singularities lie at the
+/// workspace's edge, where a bar is almost horizontal, and rays leave the workspace there).
 CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, const CertifyWitness& w, int sign,
                               std::uint64_t seed, int iterations = 1500);
 
-/// Tries `samples` seeded random points of the region and the ball of allowed Gibbs vectors
-/// (half of them near its surface, where singularities appear first) for a witness.
-std::optional<CertifyWitness> sample_for_witness(const BoxModel& m, const CertifyRegion& region, int sign,
-                                                 int samples, std::uint64_t seed);
+/// Up to `wanted` witnesses among `samples` seeded random points of the region and the ball of
+/// allowed Gibbs vectors (half of them near its surface, where singularities appear first);
+/// `tried`: how many points were tried.
+std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const CertifyRegion& region, int sign,
+                                                 int samples, std::uint64_t seed, std::size_t wanted, int& tried);
 
 }  // namespace hexaglide::certify_detail

@@ -15,7 +15,7 @@ using nlohmann::json;
 
 std::string pose_flag(const json& pose) {
   std::string s;
-  for (int k = 0; k < 6; ++k) s += (k ? "," : "") + std::to_string(pose[k].get<double>());
+  for (int k = 0; k < 6; ++k) s += (k ? "," : "") + pose[k].dump();  // every digit: the witness is close to 0
   return s;
 }
 
@@ -59,6 +59,7 @@ TEST(CertifyE2e, SingularWitnessIsInTheWorkspaceWithTheOtherSign) {
   const Outcome text = run(dir, "certify --max-angle 0.5 --no-images");
   EXPECT_NE(text.out.find("Answer: SINGULAR"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("witness pose [x, y, z, rx, ry, rz] = "), std::string::npos);
+  EXPECT_NE(text.out.find("every digit, for --pose: ["), std::string::npos);
 }
 
 TEST(CertifyE2e, PlantedSingularRobotIsSingularAtItsReferencePose) {
