@@ -144,11 +144,13 @@ void annotate_certify_map(Image& image, TextPainter& text, const Robot& robot, c
   const auto px = [s](double v) { return static_cast<int>(std::lround(v * s)); };
   const auto ix = [](double v) { return static_cast<int>(std::lround(v)); };
   const Rgb ink{25, 27, 32};
-  const double centre = 0.5 * (f.left + f.right);
-  if (!map.title.empty())
-    text.draw(image, centre, 30 * s, map.title, TextStyle{px(19), Weight::bold, ink}, Align::centre);
-  if (!map.subtitle.empty())
-    text.draw(image, centre, 54 * s, map.subtitle, TextStyle{px(14), Weight::regular, ink}, Align::centre);
+  // Title and subtitle centred on the picture, in smaller type when they would not fit.
+  const auto centred = [&](const std::string& line, double baseline, TextStyle style, int smallest) {
+    while (style.size > smallest && text.width(line, style) > image.width - 24 * s) --style.size;
+    text.draw(image, 0.5 * image.width, baseline, line, style, Align::centre);
+  };
+  if (!map.title.empty()) centred(map.title, 30 * s, TextStyle{px(19), Weight::bold, ink}, px(12));
+  if (!map.subtitle.empty()) centred(map.subtitle, 54 * s, TextStyle{px(14), Weight::regular, ink}, px(10));
   // Rail numbers, outside the hexagon beside each rail.
   const TextStyle rail{px(13), Weight::bold, Rgb{31, 90, 150}, 2};
   const double cap = text.cap_height(rail.size, rail.weight);

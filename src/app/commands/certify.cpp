@@ -186,7 +186,7 @@ ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
   }
   if (!ctx.common.no_images)
     write_picture(ctx, last, r.witness,
-                  "certify --find-limit: the last certification, boxes projected on (x, y), and the witness");
+                  "certify --find-limit: the last certification's boxes on (x, y) and the witness");
   if (ctx.common.json) {
     nlohmann::json j{{"answer", describe(r.certified_angle ? CertifyAnswer::certified : last.answer)},
                      {"max_angle", r.certified_angle.value_or(last.max_angle)},
