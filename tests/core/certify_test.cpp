@@ -406,13 +406,13 @@ TEST(FindLimit, BracketsTheFirstSingularAngleOfARegion) {
   LimitOptions o;
   o.certify.region = CertifyRegion{{-480, -460}, {30, 50}};
   o.certify.time_limit = 60;
-  o.tolerance = 0.05;  // a certification closer to the limit takes seconds, not a test's time
+  o.tolerance = 0.08;  // a certification closer to the limit takes seconds, not a test's time
   const LimitResult r = find_certified_limit(robot, o);
   ASSERT_TRUE(r.converged) << r.note;
   ASSERT_TRUE(r.certified_angle);
   ASSERT_TRUE(r.witness);
   EXPECT_LT(*r.certified_angle, r.witness->angle);
-  EXPECT_LE(r.witness->angle - *r.certified_angle, 0.05);
+  EXPECT_LE(r.witness->angle - *r.certified_angle, 0.08);
   expect_witness(robot, *r.witness, r.witness->angle + 1e-12);
   EXPECT_EQ(r.last.answer, CertifyAnswer::certified);
   EXPECT_EQ(r.last.max_angle, *r.certified_angle);

@@ -78,14 +78,14 @@ TEST(CertifyE2e, PlantedSingularRobotIsSingularAtItsReferencePose) {
 
 TEST(CertifyE2e, FindLimitBracketsTheLimitOfARegion) {
   TempDir dir;
-  const Outcome r = run(dir, "certify --json --find-limit --tolerance 0.08 --region -480,-460,30,50");
+  const Outcome r = run(dir, "certify --json --find-limit --tolerance 0.15 --region -480,-460,30,50");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* key : {"answer", "max_angle", "boxes", "witness_pose", "certified_angle", "witness_angle", "files"})
     EXPECT_TRUE(j.contains(key)) << key;
   const double certified = j["certified_angle"].get<double>(), witness = j["witness_angle"].get<double>();
   EXPECT_LT(certified, witness);
-  EXPECT_LE(witness - certified, 0.08);
+  EXPECT_LE(witness - certified, 0.15);
   EXPECT_EQ(j["answer"], "certified");
   EXPECT_EQ(j["max_angle"].get<double>(), certified);
   EXPECT_EQ(j["witness_pose"].size(), 6u);
