@@ -21,6 +21,7 @@ add_library(hexaglide_render STATIC
   annotate.cpp
   canvas.cpp
   colour_scale.cpp
+  certify_map.cpp
   fonts.cpp
   frame_pipeline.cpp
   image.cpp

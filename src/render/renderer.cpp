@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string>
 
+#include "certify_map_detail.hpp"
 #include "gl_api.hpp"
 #include "osmesa_context.hpp"
 #include "plot_detail.hpp"
@@ -380,6 +381,25 @@ Image Renderer::draw_workspace(const Robot& robot, const WorkspacePicture& pictu
   r.draw(r.mesh2, pixels_to_clip(r.width, r.height), none, true, zero, zero, 0, 0, r.width, r.height, false);
   Image image = r.finish();
   detail::annotate_workspace(image, r.text, robot, cam, picture, layout);
+  return image;
+}
+
+Image Renderer::draw_certify_map(const Robot& robot, const CertifyMap& map) {
+  Impl& r = *impl_;
+  const detail::CertifyMapLayout layout = detail::certify_map_layout(robot, map, r.width, r.height);
+  r.mesh.clear();
+  r.mesh2.clear();
+  detail::build_plot_mesh(layout.plot, layout.frame, r.mesh, r.mesh2);  // the grid and the box
+  r.mesh2.clear();
+  detail::build_certify_mesh(robot, map, layout.frame, r.mesh2);
+  const detail::Lighting none;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  r.begin(Rgb{255, 255, 255});
+  r.draw(r.mesh, pixels_to_clip(r.width, r.height), none, true, zero, zero, 0, 0, r.width, r.height, false);
+  r.draw(r.mesh2, pixels_to_clip(r.width, r.height), none, true, zero, zero, 0, 0, r.width, r.height, false);
+  Image image = r.finish();
+  detail::annotate_plot(image, r.text, layout.plot, layout.frame);
+  detail::annotate_certify_map(image, r.text, robot, map, layout.frame);
   return image;
 }
 

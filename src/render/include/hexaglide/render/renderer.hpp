@@ -6,6 +6,7 @@
 
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/pose.hpp"
+#include "hexaglide/render/certify_map.hpp"
 #include "hexaglide/render/image.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "hexaglide/render/scene.hpp"
@@ -55,6 +56,9 @@ class Renderer {
   /// robot at picture.pose, the colour bar, and the three sections beside. Preconditions as
   /// draw_robot's for picture.pose and picture.ik. Throws RenderError when the driver fails.
   Image draw_workspace(const Robot& robot, const WorkspacePicture& picture);
+  /// The certification picture: `map`'s boxes projected on (x, y), coloured by verdict, over
+  /// the base hexagon and rails of `robot`, with a legend and axes in mm (same scale in x and y).
+  Image draw_certify_map(const Robot& robot, const CertifyMap& map);
 
   /// The camera draw_robot uses for `view` at this renderer's size (see Camera::project).
   Camera camera(const Robot& robot, View view) const;
