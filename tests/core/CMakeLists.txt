@@ -1,8 +1,11 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(core_tests
+  forward_dynamics_test.cpp
   forward_kinematics_test.cpp
+  inverse_dynamics_test.cpp
   kinematic_identities_test.cpp
   motion_test.cpp
+  platform_dynamics_test.cpp
   pose_check_test.cpp
   reference_values_test.cpp
   robot_parameters_test.cpp)

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "hexaglide/forward_dynamics.hpp"
 #include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/inverse_dynamics.hpp"
 #include "hexaglide/jacobian.hpp"
 #include "hexaglide/pose_check.hpp"
 
@@ -73,6 +75,45 @@ TEST(NoAllocation, ForwardKinematicsBothMethods) {
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(newton_converged);
   EXPECT_TRUE(result.converged());
+}
+
+TEST(NoAllocation, DynamicsStepWrenchAndInverseDynamics) {
+  // What a 1 kHz controller calls: one RK4 step (four wrench evaluations), the wrench and its
+  // inverse, Newton-Euler both ways, and the loads of one instant.
+  const Robot robot;
+  ConstantForces holding(Vector6::Constant(-3.0 * 9.81 / 6.0));
+  PlatformState state = PlatformState::at_rest(thesis_jacobian_pose());
+  state.w_W = Vector3(0.1, -0.2, 0.3);
+  const IkResult ik = inverse_kinematics(robot, thesis_jacobian_pose());
+  const AllocationCounter counter;
+  const StepStatus status = rk4_step(robot, holding, 0.0, 1e-3, state);
+  const std::optional<Vector6> sigma = actuator_wrench(robot, ik, Vector6::Constant(-5.0));
+  const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, ik, *sigma);
+  const Vector6 a = platform_acceleration(robot, state.R_WP(), state.w_W, *sigma);
+  const Vector6 back = wrench_for_acceleration(robot, state.R_WP(), state.w_W, a);
+  const std::optional<ActuatorLoads> loads = actuator_loads(robot, state.pose(), state.twist(), a);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(status, StepStatus::ok);
+  ASSERT_TRUE(tau && loads);
+  EXPECT_LE((back - *sigma).norm(), 1e-9);
+}
+
+TEST(NoAllocation, SimulationLoopWithAnObserver) {
+  // The loop itself allocates nothing: a small observer fits std::function's own buffer.
+  const Robot robot;
+  ConstantForces holding(Vector6::Constant(-3.0 * 9.81 / 6.0));
+  ForwardDynamicsOptions options;
+  options.duration = 0.1;
+  double highest = 0.0;
+  const std::function<void(const DynamicsSample&)> observer = [&highest](const DynamicsSample& s) {
+    highest = std::max(highest, s.pose[2]);
+  };
+  const AllocationCounter counter;
+  const ForwardDynamicsSummary summary =
+      simulate_forward_dynamics(robot, holding, PlatformState::at_rest(reference_pose()), options, observer);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(summary.steps, 100);
+  EXPECT_NEAR(highest, 400.0, 1e-9);
 }
 
 }  // namespace

@@ -1,0 +1,118 @@
+#include "hexaglide/inverse_dynamics.hpp"
+
+#include <algorithm>
+
+#include "hexaglide/jacobian.hpp"
+
+namespace hexaglide {
+
+std::string_view describe(InverseDynamicsFault fault) {
+  switch (fault) {
+    case InverseDynamicsFault::none: return "none";
+    case InverseDynamicsFault::jacobian_undefined: return "a bar does not reach its rail or is horizontal";
+    case InverseDynamicsFault::singular: return "the pose is at a direct singularity: no forces hold the platform there";
+  }
+  return "unknown fault";
+}
+
+namespace {
+
+/// The weights of the d-th derivative (d = 1 or 2) at t[k] of the polynomial through samples
+/// first .. first + size - 1 (size <= 4): the derivatives of the Lagrange basis polynomials
+/// L_j(x) = prod_(i != j) (x - x_i) / (x_j - x_i), times measured from t[k].
+DerivativeStencil lagrange_stencil(std::span<const double> t, int k, int first, int size, int d) {
+  DerivativeStencil s;
+  s.first = first;
+  s.size = size;
+  double x[4];
+  for (int j = 0; j < size; ++j) x[j] = t[first + j] - t[k];
+  for (int j = 0; j < size; ++j) {
+    double denominator = 1.0;
+    for (int i = 0; i < size; ++i)
+      if (i != j) denominator *= x[j] - x[i];
+    // The d-th derivative at 0 of prod_(i != j) (x - x_i): sums over d factors left out.
+    double numerator = 0.0;
+    for (int a = 0; a < size; ++a) {
+      if (a == j) continue;
+      if (d == 1) {
+        double p = 1.0;
+        for (int i = 0; i < size; ++i)
+          if (i != j && i != a) p *= -x[i];
+        numerator += p;
+        continue;
+      }
+      for (int b = 0; b < size; ++b) {
+        if (b == j || b == a) continue;
+        double p = 1.0;
+        for (int i = 0; i < size; ++i)
+          if (i != j && i != a && i != b) p *= -x[i];
+        numerator += p;  // the ordered pairs (a, b) count each pair twice, as d^2/dx^2 does
+      }
+    }
+    s.w[j] = numerator / denominator;
+  }
+  return s;
+}
+
+}  // namespace
+
+DerivativeStencil first_derivative_stencil(std::span<const double> t, int k) {
+  const int n = static_cast<int>(t.size());
+  return lagrange_stencil(t, k, std::clamp(k - 1, 0, n - 3), 3, 1);
+}
+
+DerivativeStencil second_derivative_stencil(std::span<const double> t, int k) {
+  const int n = static_cast<int>(t.size());
+  if (n < 4) return lagrange_stencil(t, k, 0, n, 2);
+  return lagrange_stencil(t, k, std::clamp(k - 1, 0, n - 4), 4, 2);
+}
+
+namespace {
+
+/// The vector w of the skew-symmetric part of m: m ~ [w]x.
+Vector3 vee_of_skew_part(const Matrix3& m) {
+  return 0.5 * Vector3(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1));
+}
+
+/// sum_j w_j f(first + j), evaluated (an Eigen expression of the temporaries f returns would
+/// outlive them).
+template <class F>
+auto apply(const DerivativeStencil& s, F&& f) -> decltype(f(0)) {
+  decltype(f(0)) sum = s.w[0] * f(s.first);
+  for (int j = 1; j < s.size; ++j) sum += s.w[j] * f(s.first + j);
+  return sum;
+}
+
+}  // namespace
+
+void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q, std::span<Matrix3> R_WP,
+                              const TrajectoryMotion& out) {
+  const int n = static_cast<int>(t.size());
+  for (int k = 0; k < n; ++k) R_WP[k] = platform_rotation(q[k]);
+  const auto position = [&](int j) { return Vector3(q[j].head<3>()); };
+  const auto rotation = [&](int j) { return Matrix3(R_WP[j]); };
+  for (int k = 0; k < n; ++k) {
+    const DerivativeStencil d1 = first_derivative_stencil(t, k), d2 = second_derivative_stencil(t, k);
+    const Matrix3 R_T = R_WP[k].transpose();
+    out.twist[k] << apply(d1, position), vee_of_skew_part(apply(d1, rotation) * R_T);
+    out.acceleration[k] << apply(d2, position), vee_of_skew_part(apply(d2, rotation) * R_T);
+  }
+}
+
+std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
+                                            const Vector6& acceleration, InverseDynamicsFault* fault) {
+  const auto fail = [fault](InverseDynamicsFault f) {
+    if (fault != nullptr) *fault = f;
+    return std::nullopt;
+  };
+  const IkResult ik = inverse_kinematics(robot, q);
+  const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
+  if (!jinv) return fail(InverseDynamicsFault::jacobian_undefined);
+  const Vector6 sigma = wrench_for_acceleration(robot, platform_rotation(q), twist.tail<3>(), acceleration);
+  const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, ik, sigma);
+  if (!tau) return fail(InverseDynamicsFault::singular);
+  if (fault != nullptr) *fault = InverseDynamicsFault::none;
+  return ActuatorLoads{*tau, *jinv * twist};
+}
+
+}  // namespace hexaglide

@@ -1,0 +1,98 @@
+#include "hexaglide/platform_dynamics.hpp"
+
+#include <Eigen/LU>
+
+#include "hexaglide/jacobian.hpp"
+
+namespace hexaglide {
+
+PlatformState PlatformState::at_rest(const Pose& q) {
+  PlatformState s;
+  s.p_WC = q.position();
+  s.Q_WP = Eigen::Quaterniond(platform_rotation(q));
+  return s;
+}
+
+Matrix3 PlatformState::R_WP() const { return Q_WP.normalized().toRotationMatrix(); }
+
+Pose PlatformState::pose() const { return pose_from(p_WC, R_WP()); }
+
+Vector6 PlatformState::twist() const {
+  Vector6 t;
+  t << v_WC, w_W;
+  return t;
+}
+
+Vector3 platform_inertia_P(const Robot& robot) {
+  const double m = robot.parameters().platform.mass;
+  const double b = robot.platform_side();
+  const double in_plane = m * b * b / 24.0;
+  return Vector3(in_plane, in_plane, 2.0 * in_plane);
+}
+
+Vector3 gravity_W(const Robot& robot) { return Vector3(0.0, 0.0, -robot.parameters().gravity * kMmPerM); }
+
+std::optional<Vector6> actuator_wrench(const Robot& robot, const IkResult& ik, const Vector6& tau) {
+  const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
+  if (!jinv) return std::nullopt;
+  return actuator_wrench(*jinv, tau);
+}
+
+std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Vector6& sigma) {
+  const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
+  if (!jinv) return std::nullopt;
+  // Jinv = diag(1 / a_i^T n_i) Phi_q, and the diagonal is finite and non-zero where Jinv is
+  // defined, so Jinv is as singular as Phi_q: judge it there, unit-free (geometry.md).
+  if (!(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition)) return std::nullopt;
+  return Vector6(Eigen::PartialPivLU<Matrix6>(jinv->transpose()).solve(sigma));
+}
+
+Vector6 platform_acceleration(const Robot& robot, const Matrix3& R_WP, const Vector3& w_W, const Vector6& sigma) {
+  const double m = robot.parameters().platform.mass;
+  const Vector3 I = platform_inertia_P(robot);
+  // Forces in N, moments in N mm; in kg and mm they are kKgMmPerS2PerNewton times larger.
+  const Vector3 F = sigma.head<3>() * kKgMmPerS2PerNewton;
+  const Vector3 M_P = R_WP.transpose() * sigma.tail<3>() * kKgMmPerS2PerNewton;
+  const Vector3 w_P = R_WP.transpose() * w_W;
+  // Euler's equation in the principal axes (thesis eq. 8.8 with its sign corrected).
+  const Vector3 w_dot_P = (M_P - w_P.cross(I.cwiseProduct(w_P))).cwiseQuotient(I);
+  Vector6 a;
+  a << F / m + gravity_W(robot), R_WP * w_dot_P;
+  return a;
+}
+
+Vector6 wrench_for_acceleration(const Robot& robot, const Matrix3& R_WP, const Vector3& w_W,
+                                const Vector6& acceleration) {
+  const double m = robot.parameters().platform.mass;
+  const Vector3 I = platform_inertia_P(robot);
+  const Vector3 w_P = R_WP.transpose() * w_W;
+  const Vector3 alpha_P = R_WP.transpose() * acceleration.tail<3>();
+  // In the platform frame I_W alpha + w x I_W w is R (I alpha_P + w_P x I w_P).
+  const Vector3 M_P = I.cwiseProduct(alpha_P) + w_P.cross(I.cwiseProduct(w_P));
+  Vector6 sigma;
+  sigma << m * (acceleration.head<3>() - gravity_W(robot)), R_WP * M_P;
+  return sigma / kKgMmPerS2PerNewton;
+}
+
+double kinetic_energy(const Robot& robot, const PlatformState& s) {
+  const double m = robot.parameters().platform.mass;
+  const Vector3 w_P = s.w_P();
+  return 0.5 * (m * s.v_WC.squaredNorm() + w_P.dot(platform_inertia_P(robot).cwiseProduct(w_P))) *
+         kJoulesPerKgMm2PerS2;
+}
+
+double potential_energy(const Robot& robot, const PlatformState& s) {
+  return -robot.parameters().platform.mass * gravity_W(robot).dot(s.p_WC) * kJoulesPerKgMm2PerS2;
+}
+
+Vector3 angular_momentum_W(const Robot& robot, const PlatformState& s) {
+  const Matrix3 R = s.R_WP();
+  return R * platform_inertia_P(robot).cwiseProduct(R.transpose() * s.w_W);
+}
+
+std::optional<Vector6> holding_forces(const Robot& robot, const Pose& q) {
+  const Vector6 sigma = wrench_for_acceleration(robot, platform_rotation(q), Vector3::Zero(), Vector6::Zero());
+  return actuator_forces_for_wrench(robot, inverse_kinematics(robot, q), sigma);
+}
+
+}  // namespace hexaglide
