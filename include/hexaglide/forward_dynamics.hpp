@@ -116,6 +116,11 @@ struct ForwardDynamicsSummary {
 /// options are invalid. Steps end at min(k dt, T), k = 1..n.
 long long step_count(const ForwardDynamicsOptions& options);
 
+/// The end time (s) of step k of n (1 <= k <= n = step_count): k dt from the step number (not
+/// summed), computed as k / (1 / dt) when 1 / dt is whole so that it is the double nearest the
+/// decimal time; the last one exactly the duration.
+double step_time(const ForwardDynamicsOptions& options, long long k, long long n);
+
 /// Integrates from `initial` at t = 0 to T with rk4_step, and checks every step's end pose with
 /// check_pose(robot, q, options.workspace): it stops at the first one outside, keeping what came
 /// before. `on_sample` (may be empty) receives the initial state (when it is inside) and the

@@ -14,11 +14,15 @@ add_library(hexaglide_app STATIC
   commands/batch_fk.cpp
   commands/batch_ik.cpp
   commands/draw.cpp
+  commands/fd.cpp
   commands/fk.cpp
+  commands/id.cpp
   commands/jacobian.cpp
   commands/not_built.cpp
+  commands/path.cpp
   commands/video.cpp
   input/csv.cpp
+  input/force_table.cpp
   input/prompt.cpp
   input/robot_file.cpp
   input/value_checks.cpp

@@ -11,8 +11,11 @@
 #include "commands/batch_fk.hpp"
 #include "commands/batch_ik.hpp"
 #include "commands/draw.hpp"
+#include "commands/fd.hpp"
 #include "commands/fk.hpp"
+#include "commands/id.hpp"
 #include "commands/jacobian.hpp"
+#include "commands/path.hpp"
 #include "commands/video.hpp"
 #include "commands/not_built.hpp"
 #include "menu.hpp"
@@ -235,7 +238,7 @@ void add_fd_flags(CLI::App* sub, FdFlags& f) {
   add(sub, "--forces", f.forces, "F6: six force expressions in t (N)");
   sub->add_option("--forces-file", f.forces_file, "CSV t,f1,...,f6 (s, N), linearly interpolated")
       ->excludes(f.forces.option);
-  add(sub, "--time", f.time, "Simulation time (s); default 1");
+  add(sub, "--time", f.time, "Simulation time (s); default 1, or the whole --forces-file");
   add(sub, "--dt", f.dt, "Time step (s); default 0.001");
   add(sub, "--initial-pose", f.initial_pose, "POSE to start at rest at; default the reference pose");
 }
@@ -243,24 +246,39 @@ void add_fd_flags(CLI::App* sub, FdFlags& f) {
 FdOptions fd_options(const FdFlags& f) {
   FdOptions o;
   if (f.forces.given()) {
-    // Checked now so a typo is reported even while the simulation is not built.
+    // Checked here, so that a bad expression is reported naming the flag, before the run.
     parsed("--forces", f.forces, [](std::string_view t) { return ForceProfile::parse(t, 6); });
     o.forces = f.forces.text;
   } else if (f.forces_file.empty()) {
     throw InputError("--forces F6 or --forces-file FILE is required");
   }
   o.forces_file = f.forces_file;
-  o.time = positive_flag("--time", f.time, o.time, 1e6);
-  o.dt = positive_flag("--dt", f.dt, o.dt, o.time);
+  if (f.time.given()) o.time = positive_flag("--time", f.time, 1.0, 1e6);
+  // Without --time a forces file's length is known only once it is read: run_fd checks dt then.
+  o.dt = positive_flag("--dt", f.dt, o.dt, o.time.value_or(1e6));
   o.initial_pose = pose_flag("--initial-pose", f.initial_pose, o.initial_pose);
   return o;
 }
 
 Command setup_fd(CLI::App& app, CommonOptions& common) {
-  auto f = std::make_shared<FdFlags>();
-  CLI::App* sub = subcommand(app, common, "fd", "Option 6: forward dynamics from actuator forces (not built yet)");
-  add_fd_flags(sub, *f);
-  return {sub, [f](Context& ctx) { return run_fd(fd_options(*f), ctx); }};
+  struct Flags {
+    FdFlags fd;
+    TextFlag fps;
+    bool mp4 = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub = subcommand(app, common, "fd",
+                             "Option 6: forward dynamics from actuator forces: writes fd_trajectory.csv and "
+                             "fd_frames/frame_0001.png ... (--fps per second of simulated time)");
+  add_fd_flags(sub, f->fd);
+  add(sub, "--fps", f->fps, "Frames per second of simulated time (and of fd.mp4); default 30");
+  sub->add_flag("--mp4", f->mp4, "Also encode fd.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  return {sub, [f](Context& ctx) {
+            FdOptions o = fd_options(f->fd);
+            o.fps = positive_flag("--fps", f->fps, o.fps, 1000.0);
+            o.mp4 = f->mp4;
+            return run_fd(o, ctx);
+          }};
 }
 
 Command setup_path(CLI::App& app, CommonOptions& common) {
@@ -269,7 +287,7 @@ Command setup_path(CLI::App& app, CommonOptions& common) {
     TextFlag point;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub = subcommand(app, common, "path", "Option 7: the path of a platform point (not built yet)");
+  CLI::App* sub = subcommand(app, common, "path", "Option 7: the path of a platform point under forward dynamics: writes path.csv and path.png");
   add_fd_flags(sub, f->fd);
   add(sub, "--point", f->point, "P3: the point in platform coordinates (mm); default 0,0,0");
   return {sub, [f](Context& ctx) {
@@ -282,8 +300,9 @@ Command setup_path(CLI::App& app, CommonOptions& common) {
 
 Command setup_id(CLI::App& app, CommonOptions& common) {
   auto trajectory = std::make_shared<std::string>();
-  CLI::App* sub = subcommand(app, common, "id", "Option 8: actuator forces for a pose trajectory (not built yet)");
-  sub->add_option("--trajectory", *trajectory, "Pose trajectory CSV; default the sample in assets/");
+  CLI::App* sub = subcommand(app, common, "id", "Option 8: inverse dynamics: the actuator forces for a pose trajectory: writes id_forces.csv and id_forces.png");
+  sub->add_option("--trajectory", *trajectory,
+                  "Pose trajectory CSV (t,x,y,z,rx,ry,rz first); default the sample " + kSampleTrajectory);
   return {sub, [trajectory](Context& ctx) { return run_id(IdOptions{*trajectory}, ctx); }};
 }
 

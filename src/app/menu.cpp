@@ -6,8 +6,11 @@
 #include <string>
 
 #include "commands/draw.hpp"
+#include "commands/fd.hpp"
 #include "commands/fk.hpp"
+#include "commands/id.hpp"
 #include "commands/jacobian.hpp"
+#include "commands/path.hpp"
 #include "commands/video.hpp"
 #include "commands/not_built.hpp"
 #include "output/report_format.hpp"
@@ -68,7 +71,7 @@ FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
                           });
   o.time = prompter.ask("Enter the simulation time in s", "1",
                         [](std::string_view text) { return parse_positive(text, 1e6); });
-  const double max_dt = o.time;
+  const double max_dt = *o.time;
   o.dt = prompter.ask("Enter the time step in s", "0.001",
                       [max_dt](std::string_view text) { return parse_positive(text, max_dt); });
   return o;
@@ -102,8 +105,8 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
       options.pose = ask_pose(prompter);
       return run_jacobian(options, ctx);
     }
-    // Options 5 to 8 ask their pinned prompts before they say they are not built yet, so that
-    // a transcript written for them stays in step with the menu.
+    // Option 5 asks its pinned prompts before it says it is not built yet, so that a
+    // transcript written for it stays in step with the menu.
     case 5: {
       WorkspaceOptions options;
       options.orientation = ask_rotation(prompter);

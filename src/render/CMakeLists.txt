@@ -25,6 +25,7 @@ add_library(hexaglide_render STATIC
   image.cpp
   mesh.cpp
   osmesa_context.cpp
+  path_picture.cpp
   plot.cpp
   renderer.cpp
   scene.cpp)

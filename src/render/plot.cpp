@@ -26,8 +26,9 @@ bool usable(const Plot& plot, double x, double y) {
   return std::isfinite(x) && std::isfinite(y) && (!plot.log_y || y > 0.0);
 }
 
-/// "Nice" ticks (1, 2, 5 times a power of ten) covering [lo, hi], about `target` of them.
-std::vector<double> nice_ticks(double& lo, double& hi, int target) {
+}  // namespace
+
+std::vector<double> detail::nice_ticks(double& lo, double& hi, int target) {
   if (!(hi > lo)) {
     const double pad = lo == 0.0 ? 1.0 : std::abs(lo) * 0.1;
     lo -= pad;
@@ -47,8 +48,6 @@ std::vector<double> nice_ticks(double& lo, double& hi, int target) {
   for (double t = lo; t <= hi + step * 1e-6; t += step) ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
   return ticks;
 }
-
-}  // namespace
 
 PlotFrame make_plot_frame(const Plot& plot, int width, int height) {
   PlotFrame f;
@@ -81,7 +80,7 @@ PlotFrame make_plot_frame(const Plot& plot, int width, int height) {
     y0 = 0;
     y1 = 1;
   }
-  f.x_ticks = nice_ticks(x0, x1, 8);
+  f.x_ticks = detail::nice_ticks(x0, x1, 8);
   f.x_min = x0;
   f.x_max = x1;
   if (plot.log_y) {
@@ -100,7 +99,7 @@ PlotFrame make_plot_frame(const Plot& plot, int width, int height) {
       for (int d = static_cast<int>(lo); d < static_cast<int>(hi); ++d)
         for (int m = 2; m <= 9; ++m) f.y_minor_ticks.push_back(d + std::log10(m));
   } else {
-    f.y_ticks = nice_ticks(y0, y1, 6);
+    f.y_ticks = detail::nice_ticks(y0, y1, 6);
     f.y_min = y0;
     f.y_max = y1;
   }
@@ -177,14 +176,14 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
   }
 }
 
-namespace {
-
 std::string tick_label(double v, double step) {
   int decimals = 0;
   if (step > 0)
     decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 8);
   return format_fixed(v, decimals);
 }
+
+namespace {
 
 std::string decade_label(int d) {
   if (d == 0) return "1";

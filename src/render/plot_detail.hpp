@@ -1,10 +1,20 @@
 #pragma once
 /// How a plot is drawn (internal).
+#include <string>
+#include <vector>
+
 #include "canvas.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "mesh.hpp"
 
 namespace hexaglide::render::detail {
+
+/// "Nice" ticks (1, 2, 5 times a power of ten) covering [lo, hi], about `target` of them;
+/// widens [lo, hi] to the outer ticks (and pads an empty range).
+std::vector<double> nice_ticks(double& lo, double& hi, int target);
+
+/// A tick value with as many decimals as the tick step needs.
+std::string tick_label(double v, double step);
 
 /// Grid, box and ticks (`frame_mesh`) and the curves with their markers (`curves`, to be drawn
 /// clipped to the plot box), in pixel coordinates (x right, y down), unlit.

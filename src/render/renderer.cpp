@@ -5,6 +5,7 @@
 
 #include "gl_api.hpp"
 #include "osmesa_context.hpp"
+#include "path_picture_detail.hpp"
 #include "plot_detail.hpp"
 #include "scene_detail.hpp"
 
@@ -291,6 +292,16 @@ int checked_size(int v, const char* what) {
   return v;
 }
 
+/// Pixels (x right, y down from the top-left corner) to clip space, for 2-D drawing.
+Eigen::Matrix4d pixel_projection(int width, int height) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m(0, 0) = 2.0 / width;
+  m(0, 3) = -1.0;
+  m(1, 1) = -2.0 / height;
+  m(1, 3) = 1.0;
+  return m;
+}
+
 int checked_samples(int s) {
   if (s != 1 && s != 2 && s != 4 && s != 8)
     throw RenderError("samples must be 1, 2, 4 or 8, not " + std::to_string(s));
@@ -332,12 +343,7 @@ Image Renderer::draw_plot(const Plot& plot) {
   r.mesh.clear();
   r.mesh2.clear();
   detail::build_plot_mesh(plot, frame, r.mesh, r.mesh2);
-  // Pixels (x right, y down) to clip space.
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m(0, 0) = 2.0 / r.width;
-  m(0, 3) = -1.0;
-  m(1, 1) = -2.0 / r.height;
-  m(1, 3) = 1.0;
+  const Eigen::Matrix4d m = pixel_projection(r.width, r.height);
   const detail::Lighting none;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   r.begin(Rgb{255, 255, 255});
@@ -346,6 +352,40 @@ Image Renderer::draw_plot(const Plot& plot) {
   r.draw(r.mesh2, m, none, true, zero, zero, 0, 0, r.width, r.height, false);
   Image image = r.finish();
   detail::annotate_plot(image, r.text, plot, frame);
+  return image;
+}
+
+Image Renderer::draw_path(const Robot& robot, const Pose& q, const IkResult& ik, const PointPath& path) {
+  Impl& r = *impl_;
+  const detail::PathLayout layout = detail::make_path_layout(robot, path, r.width, r.height);
+  const Camera& cam = layout.camera;
+  SceneOptions scene;
+  scene.title = path.title;
+  scene.caption = false;
+  scene.legend = false;
+  r.mesh.clear();
+  detail::build_robot_mesh(robot, q, ik, scene, r.mesh);
+  r.begin(palette().background);
+  const Eigen::Matrix4d mvp = cam.projection_matrix * cam.view_matrix;
+  const detail::Lighting light = detail::lighting_for(cam);
+  const int viewport[4] = {cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height};
+  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y,
+         cam.viewport_width, cam.viewport_height, true, viewport);
+  // The path over the robot: hidden by nothing but itself.
+  r.gl.Clear(GL_DEPTH_BUFFER_BIT);
+  r.mesh.clear();
+  detail::build_path_tube(path, layout, r.mesh);
+  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y,
+         cam.viewport_width, cam.viewport_height, true, viewport);
+  // The projections, in pixels (x right, y down) as draw_plot's.
+  r.mesh.clear();
+  detail::build_path_panels(path, layout, r.mesh);
+  const Eigen::Matrix4d pixels = pixel_projection(r.width, r.height);
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  r.draw(r.mesh, pixels, detail::Lighting{}, true, zero, zero, 0, 0, r.width, r.height, false);
+  Image image = r.finish();
+  detail::annotate_robot(image, r.text, cam, robot, q, ik, scene);
+  detail::annotate_path(image, r.text, layout);
   return image;
 }
 

@@ -1,6 +1,7 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(app_tests
   csv_test.cpp
+  force_table_test.cpp
   output_files_test.cpp
   prompt_test.cpp
   robot_file_test.cpp
@@ -13,7 +14,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)
 # The batch commands' per-line allocation check interposes malloc, which the sanitizers' own
 # malloc forbids (as tests/core/CMakeLists.txt does for the core's check).
 if(NOT HEXAGLIDE_SANITIZE)
-  add_executable(app_allocation_tests batch_allocation_check.cpp ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
+  add_executable(app_allocation_tests batch_allocation_check.cpp force_profile_allocation_check.cpp
+    ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
   target_link_libraries(app_allocation_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
   gtest_discover_tests(app_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()

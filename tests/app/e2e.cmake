@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(app_e2e_tests
   e2e/batch_e2e_test.cpp
   e2e/commands_e2e_test.cpp
+  e2e/dynamics_e2e_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/menu_e2e_test.cpp
   e2e/pictures_e2e_test.cpp)

@@ -10,8 +10,5 @@ ExitStatus report_not_built(int option, std::string_view name, Context& ctx) {
 }
 
 ExitStatus run_workspace(const WorkspaceOptions&, Context& ctx) { return report_not_built(5, "workspace", ctx); }
-ExitStatus run_fd(const FdOptions&, Context& ctx) { return report_not_built(6, "fd", ctx); }
-ExitStatus run_path(const PathOptions&, Context& ctx) { return report_not_built(7, "path", ctx); }
-ExitStatus run_id(const IdOptions&, Context& ctx) { return report_not_built(8, "id", ctx); }
 
 }  // namespace hexaglide::app

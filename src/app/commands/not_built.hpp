@@ -3,9 +3,6 @@
 /// the menu and the CLI already agree on them) and run functions that say so honestly.
 /// Building one: move its struct into its own command_x.hpp, implement run_x there, delete it
 /// here; cli.cpp and menu.cpp already call run_x.
-#include <filesystem>
-#include <optional>
-#include <string>
 #include <string_view>
 
 #include "context.hpp"
@@ -24,31 +21,5 @@ struct WorkspaceOptions {
   double step = 10.0;
 };
 ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx);
-
-/// Option 6 / `fd (--forces F6 | --forces-file FILE) [--time T] [--dt DT] [--initial-pose POSE]`.
-struct FdOptions {
-  std::string forces;  ///< six expressions in t (checked by ForceProfile::parse); empty with a file
-  std::filesystem::path forces_file;
-  double time = 1.0;
-  double dt = 0.001;
-  Pose initial_pose = reference_pose();
-};
-ExitStatus run_fd(const FdOptions& options, Context& ctx);
-
-/// Option 7 / `path` (as fd) `[--point P3]`.
-struct PathOptions {
-  FdOptions fd;
-  Vector3 point = Vector3::Zero();
-};
-ExitStatus run_path(const PathOptions& options, Context& ctx);
-
-/// The sample pose trajectory shipped in assets/: option 8's default.
-inline const std::string kSampleTrajectory = HEXAGLIDE_ASSETS_DIR "/trajectories/circle.csv";
-
-/// Option 8 / `id [--trajectory FILE]`.
-struct IdOptions {
-  std::filesystem::path trajectory;  ///< empty: the sample trajectory in assets/
-};
-ExitStatus run_id(const IdOptions& options, Context& ctx);
 
 }  // namespace hexaglide::app

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexaglide/forward_dynamics.hpp"
 #include "hexaglide/pose.hpp"
 #include "hexaglide/types.hpp"
 
@@ -41,20 +42,23 @@ SliderHeights parse_heights(std::string_view text);
 /// Six (or `expected`) expressions in the variable t (s), parsed once; evaluate() is cheap
 /// (bytecode, no allocation; about 0.1 us for six expressions with sin/exp, constants are
 /// not re-evaluated) so it can be called in every integration stage.
-/// Not thread-safe: one instance per thread.
-class ForceProfile {
+/// Not thread-safe: one instance per thread. As the core's ActuatorForceProfile it is what
+/// `fd` and `path` simulate with (its forces() is evaluate(), errors included).
+class ForceProfile final : public ActuatorForceProfile {
  public:
   /// Throws ValueError (unknown name, syntax, wrong count; a constant non-finite element).
   /// `expected` must be 1 to 6 (std::invalid_argument otherwise: a programming error).
   static ForceProfile parse(std::string_view text, std::size_t expected = 6);
   ForceProfile(ForceProfile&&) noexcept;
   ForceProfile& operator=(ForceProfile&&) noexcept;
-  ~ForceProfile();
+  ~ForceProfile() override;
 
   std::size_t size() const;
   /// The values at time t (entries from size() on are 0). Throws ValueError naming the element
   /// and t when one is not finite: "force 3 is not finite at t = 0.5: '1/(t-0.5)'".
   Vector6 evaluate(double t) const;
+  /// evaluate(t), for forward dynamics.
+  Vector6 forces(double t) override { return evaluate(t); }
   /// The text of the profile as the user typed it.
   const std::string& text() const;
 

@@ -16,10 +16,6 @@ render::Renderer& renderer(Context& ctx) {
   return *ctx.renderer_slot;
 }
 
-namespace {
-
-/// `value` with at most `decimals` decimals, trailing zeros (and a trailing point) dropped;
-/// -0 is 0.
 std::string trimmed_number(double value, int decimals) {
   char text[64];
   const int n = std::snprintf(text, sizeof text, "%.*f", decimals, value);
@@ -31,8 +27,6 @@ std::string trimmed_number(double value, int decimals) {
   // Built from a view, never assigned a literal: GCC 12's false -Wrestrict (PR 105329).
   return std::string(v == "-0" ? v.substr(1) : v);
 }
-
-}  // namespace
 
 std::string short_pose(const Pose& q) {
   std::string s = "(";

@@ -18,6 +18,10 @@ render::Renderer& renderer(Context& ctx);
 inline constexpr int kMinImageSide = 16;
 inline constexpr int kMaxImageSide = render::Renderer::kMaxSize;
 
+/// `value` with at most `decimals` decimals, trailing zeros (and a trailing point) dropped;
+/// -0 is 0: "0.286", "1", "-2.5".
+std::string trimmed_number(double value, int decimals);
+
 /// A pose as a short title fragment, "(200, 100, 400, 0.5236, 0, 0)": mm without decimals
 /// where they are whole, angles to 4 decimals, trailing zeros dropped.
 std::string short_pose(const Pose& q);

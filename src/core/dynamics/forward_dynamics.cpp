@@ -88,6 +88,15 @@ long long step_count(const ForwardDynamicsOptions& o) {
   return static_cast<long long>(std::abs(n - whole) <= 1e-9 * whole ? whole : std::ceil(n));
 }
 
+double step_time(const ForwardDynamicsOptions& o, long long k, long long n) {
+  if (k >= n) return o.duration;
+  // k / (1 / dt) when 1 / dt is a whole number (1000 for 1 ms): then 286 steps of 1 ms end at
+  // the double nearest 0.286, which prints as 0.286, where 286 * 0.001 is 0.28600000000000003.
+  const double rate = 1.0 / o.dt, whole = std::round(rate);
+  if (whole >= 1.0 && std::abs(rate - whole) <= 1e-9 * whole) return static_cast<double>(k) / whole;
+  return static_cast<double>(k) * o.dt;
+}
+
 ForwardDynamicsSummary simulate_forward_dynamics(const Robot& robot, ActuatorForceProfile& profile,
                                                  const PlatformState& initial, const ForwardDynamicsOptions& options,
                                                  const std::function<void(const DynamicsSample&)>& on_sample) {
@@ -124,9 +133,8 @@ ForwardDynamicsSummary simulate_forward_dynamics(const Robot& robot, ActuatorFor
   }
   keep(check);
   for (long long k = 1; k <= n; ++k) {
-    // Times from the step number (not summed), the last one exactly T.
     const double t0 = sample.t;
-    const double t1 = k == n ? options.duration : static_cast<double>(k) * options.dt;
+    const double t1 = step_time(options, k, n);
     const StepStatus status = rk4_step(robot, profile, t0, t1 - t0, sample.state);
     if (status != StepStatus::ok) {
       summary.stop = status == StepStatus::wrench_undefined ? DynamicsStop::wrench_undefined

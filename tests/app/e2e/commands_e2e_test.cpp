@@ -227,18 +227,13 @@ TEST(NotBuiltE2e, SubcommandsSaySoWithStatusOne) {
   struct Case {
     std::string args, message;
   };
-  for (const Case& c : {Case{"workspace --step 20", "Option 5 (workspace) is not built yet.\n"},
-                        Case{"fd --forces '[-4.905 -4.905 -4.905 -4.905 -4.905 -4.905]'", "Option 6 (fd) is not built yet.\n"},
-                        Case{"path --forces-file f.csv --point 0,0,10", "Option 7 (path) is not built yet.\n"},
-                        Case{"id", "Option 8 (id) is not built yet.\n"}}) {
+  for (const Case& c : {Case{"workspace --step 20", "Option 5 (workspace) is not built yet.\n"}}) {
     const Outcome r = run(dir, c.args);
     EXPECT_EQ(r.status, 1) << c.args;
     EXPECT_EQ(r.err, c.message) << c.args;
   }
   // Their flags are checked already.
   EXPECT_EQ(run(dir, "workspace --step -1").status, 2);
-  EXPECT_EQ(run(dir, "fd").status, 2);
-  EXPECT_EQ(run(dir, "fd --forces '[sin(t) 0 0 0 0]'").status, 2);
   EXPECT_EQ(run(dir, "video --frames 0").status, 2);
   EXPECT_EQ(run(dir, "video --frames 1").status, 2);
 }

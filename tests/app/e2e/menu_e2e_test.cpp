@@ -145,20 +145,14 @@ TEST(MenuE2e, EndOfInputInsideAnOptionIsTwo) {
   EXPECT_NE(r.err.find("end of input in the middle of an option"), std::string::npos) << r.err;
 }
 
-// They ask their pinned prompts first (interface.md), so a transcript for them stays in step.
+// It asks its pinned prompts first (interface.md), so a transcript for it stays in step.
 TEST(MenuE2e, EntriesNotBuiltAskTheirPromptsThenSaySoInOneLineAndCountAsOne) {
   TempDir dir;
-  const Outcome r = run(dir, "", "5\n\n\n\n5\n6\n\n2\n\n7\n\n\n\n[1 0 0]\n8\n\n0\n");
+  const Outcome r = run(dir, "", "5\n\n\n\n5\n0\n");
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err,
-            "Option 5 (workspace) is not built yet.\nOption 6 (fd) is not built yet.\n"
-            "Option 7 (path) is not built yet.\nOption 8 (id) is not built yet.\n");
-  EXPECT_EQ(count(r.out, "INDEX\n"), 5);
+  EXPECT_EQ(r.err, "Option 5 (workspace) is not built yet.\n");
+  EXPECT_EQ(count(r.out, "INDEX\n"), 2);
   EXPECT_EQ(count(r.out, "Enter the grid step in mm [10]: 5\n"), 1);
-  EXPECT_EQ(count(r.out, "as follows [f1, f2, f3, f4, f5, f6] [[-4.905, -4.905, -4.905, -4.905, -4.905, -4.905]]: \n"), 2);
-  EXPECT_EQ(count(r.out, "Enter the simulation time in s [1]: 2\n"), 1);
-  EXPECT_EQ(count(r.out, "in platform coordinates, as follows [px, py, pz] [[0, 0, 0]]: [1 0 0]\n"), 1);
-  EXPECT_EQ(count(r.out, "Enter the trajectory file ["), 1);
 }
 
 TEST(MenuE2e, EntriesNotBuiltStillCheckTheirValues) {

@@ -7,6 +7,7 @@
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/pose.hpp"
 #include "hexaglide/render/image.hpp"
+#include "hexaglide/render/path_picture.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "hexaglide/render/scene.hpp"
 #include "hexaglide/robot.hpp"
@@ -49,6 +50,13 @@ class Renderer {
 
   /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
   Image draw_plot(const Plot& plot);
+
+  /// The path of a platform point (path.png): on the left the robot at pose q (preconditions
+  /// as draw_robot) in the perspective view with the path over it, coloured by time, its start
+  /// and end marked, above a colour bar of time; on the right its three projections (x-y, x-z,
+  /// y-z) with labelled axes in mm and an equal scale on both axes of each. Throws
+  /// std::invalid_argument when path.t and path.p_W differ in length.
+  Image draw_path(const Robot& robot, const Pose& q, const IkResult& ik, const PointPath& path);
 
   /// The camera draw_robot uses for `view` at this renderer's size (see Camera::project).
   Camera camera(const Robot& robot, View view) const;

@@ -1,0 +1,75 @@
+#pragma once
+/// Option 6 / `hexaglide fd (--forces F6 | --forces-file FILE) [--time T] [--dt DT]
+/// [--initial-pose POSE] [--fps F] [--mp4]`: forward dynamics (interface.md "option 6"), and the
+/// simulation `path` (option 7) shares.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "context.hpp"
+#include "exit_status.hpp"
+#include "hexaglide/forward_dynamics.hpp"
+#include "output/frame_sequence.hpp"
+
+namespace hexaglide::app {
+
+/// Most steps a simulation may take (`--time` / `--dt`): 1000 s at 1 ms, about 300 MB of
+/// fd_trajectory.csv and a few seconds of computing.
+inline constexpr long long kMaxSteps = 1'000'000;
+
+struct FdOptions {
+  std::string forces;                 ///< `--forces`: six expressions in t (ForceProfile::parse); empty with a file
+  std::filesystem::path forces_file;  ///< `--forces-file`: CSV t,f1,...,f6
+  /// `--time` (s). Nothing: 1 s with expressions, the whole file with --forces-file.
+  std::optional<double> time;
+  double dt = 0.001;                  ///< `--dt` (s), at most the time
+  Pose initial_pose = reference_pose();  ///< `--initial-pose`: where it starts, at rest
+  double fps = 30.0;                  ///< `--fps`: frames per second of simulated time
+  bool mp4 = false;                   ///< `--mp4`: encode fd.mp4 with ffmpeg from PATH
+};
+
+/// fd_frames/frame_0001.png ... and fd.mp4.
+inline const FrameSequenceNames kFdFrames{"fd_frames", "fd.mp4"};
+
+/// A simulation of options 6 and 7, set up and checked before it runs.
+struct Simulation {
+  std::unique_ptr<ActuatorForceProfile> profile;
+  ForwardDynamicsOptions options;
+  std::string forces_text;  ///< how the forces are named in reports: the expressions or the file
+};
+
+/// Checks the options (the forces, the file and the time it covers, dt, the number of steps) and
+/// sets the simulation up. Throws InputError naming the flag or the file.
+Simulation set_up_simulation(const FdOptions& options);
+
+/// Whether options.initial_pose is in the workspace (as the simulation judges it: a direct
+/// singularity counts as outside); when not, says why on ctx.err. Called before any file is
+/// opened, so that such a run (status 1) leaves nothing behind.
+bool initial_pose_inside(const Simulation& sim, const FdOptions& options, Context& ctx);
+
+/// Runs `sim` from rest at options.initial_pose (which must be inside), calling `on_sample` for
+/// every state kept, and returns the summary. A force that is not finite is bad input:
+/// InputError with its t (nothing written, since the callers commit their files after the run).
+ForwardDynamicsSummary run_simulation(Simulation& sim, const FdOptions& options, Context& ctx,
+                                      const std::function<void(const DynamicsSample&)>& on_sample);
+
+/// The report lines shared by fd and path: the run, the final pose, whether and when it left
+/// the workspace and why, the peak speeds.
+void report_simulation(const Simulation& sim, const FdOptions& options, const ForwardDynamicsSummary& summary,
+                       Context& ctx);
+
+/// The JSON keys shared by fd and path (interface.md): samples, final_pose, left_workspace,
+/// exit_time; `files` is added by the caller.
+nlohmann::json simulation_json(const ForwardDynamicsSummary& summary);
+
+/// Simulates, streams fd_trajectory.csv (t, pose, twist, slider heights: one row per step kept),
+/// renders fd_frames/ at options.fps frames per second of simulated time (not with
+/// --no-images) and with `mp4` fd.mp4, and reports. Status 0 also when the platform left the
+/// workspace (a result); 1 for an initial pose outside; 2 for bad input; 3 when ffmpeg fails.
+ExitStatus run_fd(const FdOptions& options, Context& ctx);
+
+}  // namespace hexaglide::app
