@@ -36,6 +36,9 @@ echo "== whole runs (best of 5) =="
 echo "ik --trajectory, 100,000 poses:        $(best_of_5 "$bin/hexaglide" ik --trajectory "$tmp/poses.csv" -o "$tmp/ik") s (target <= 0.3 s)"
 echo "fk --actuators-file, 100,000 samples:  $(best_of_5 "$bin/hexaglide" fk --actuators-file "$tmp/ik/ik_actuators.csv" -o "$tmp/fk") s (target <= 0.5 s)"
 
+echo "== dynamics =="
+bash "$root/scripts/bench_dynamics.sh" | grep -E "_median|frames/s"
+
 echo "== pictures =="
 bash "$root/scripts/bench_draw.sh" | tail -n 1
 bash "$root/scripts/bench_render.sh" | grep -E "frames/s|one draw"

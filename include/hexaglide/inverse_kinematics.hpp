@@ -47,4 +47,9 @@ struct IkResult {
 /// coordinate is the fault non_finite_pose, never a reachable pose. No allocation; 1 kHz safe.
 IkResult inverse_kinematics(const Robot& robot, const Pose& q);
 
+/// The same for the platform centre p_WC (mm) and orientation R_WP (a rotation matrix), for
+/// callers that hold the rotation rather than the angles (the dynamics' quaternion): no
+/// angles computed and no trigonometry. A NaN or infinite entry is the fault non_finite_pose.
+IkResult inverse_kinematics(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP);
+
 }  // namespace hexaglide

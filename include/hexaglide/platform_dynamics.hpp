@@ -78,6 +78,10 @@ inline Vector6 actuator_wrench(const Matrix6& jinv, const Vector6& tau) { return
 /// allocation.
 std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Vector6& sigma);
 
+/// The same with Jinv of the pose of `ik` already computed (inverse_jacobian(robot, ik)).
+std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Matrix6& jinv,
+                                                  const Vector6& sigma);
+
 /// Newton-Euler forward (thesis eqs. 8.7, 8.8 as corrected by geometry.md): the acceleration
 /// (a_WC, alpha_W) (mm/s^2, rad/s^2) of the platform with orientation R_WP and angular velocity
 /// w_W (rad/s) under the wrench sigma (N, N mm) and gravity:

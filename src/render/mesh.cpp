@@ -160,4 +160,16 @@ void Mesh::flat_disc(const V3& centre, double radius, const V3& n, Rgb colour, i
   }
 }
 
+void Mesh::flat_ring(const V3& centre, double inner, double outer, const V3& n, Rgb colour, int segments) {
+  V3 u, v;
+  basis(n.normalized(), u, v);
+  const V3 zero = V3::Zero();
+  for (int k = 0; k < segments; ++k) {
+    const double t0 = kTau * k / segments, t1 = kTau * (k + 1) / segments;
+    const V3 d0 = std::cos(t0) * u + std::sin(t0) * v, d1 = std::cos(t1) * u + std::sin(t1) * v;
+    triangle(centre + inner * d0, centre + outer * d0, centre + outer * d1, zero, colour);
+    triangle(centre + inner * d0, centre + outer * d1, centre + inner * d1, zero, colour);
+  }
+}
+
 }  // namespace hexaglide::render::detail

@@ -39,6 +39,8 @@ class Mesh {
   void flat_line(const V3& a, const V3& b, double width, const V3& plane_n, Rgb colour);
   /// An unlit filled disc in the plane with normal n (used for 2-D plot markers and joins).
   void flat_disc(const V3& centre, double radius, const V3& n, Rgb colour, int segments = 20);
+  /// An unlit flat ring between radii `inner` and `outer` in the plane with normal n.
+  void flat_ring(const V3& centre, double inner, double outer, const V3& n, Rgb colour, int segments = 32);
 
  private:
   void push(const V3& p, const V3& n, const float c[3]);

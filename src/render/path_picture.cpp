@@ -119,7 +119,7 @@ PathLayout make_path_layout(const Robot& robot, const PointPath& path, int width
   const int bar_band = static_cast<int>(std::lround(74 * s));
   l.camera = view_camera(robot, left_width, bands.title_height,
                          std::max(1, height - bands.title_height - bar_band));
-  l.bar_left = 40 * s;
+  l.bar_left = 58 * s;  // room for "t (s)" on its left
   l.bar_right = left_width - 40 * s;
   l.bar_top = height - bar_band + 16 * s;
   l.bar_bottom = l.bar_top + 14 * s;
@@ -173,8 +173,9 @@ void build_path_tube(const PointPath& path, const PathLayout& layout, Mesh& mesh
     mesh.cylinder(a, b, 1.8 * unit, c, 8);
     mesh.sphere(b, 1.8 * unit, c, 8, 4);  // round joins
   }
-  mesh.sphere(path.p_W.front(), 6.0 * unit, kStart, 20, 12);
-  mesh.sphere(path.p_W.back(), 6.0 * unit, kEnd, 20, 12);
+  // The start a ring, so that the end's dot shows inside it when the path ends where it began.
+  mesh.flat_ring(path.p_W.front(), 5.0 * unit, 8.0 * unit, layout.camera.view_direction_W, kStart);
+  mesh.sphere(path.p_W.back(), 4.5 * unit, kEnd, 20, 12);
 }
 
 void build_path_panels(const PointPath& path, const PathLayout& layout, Mesh& mesh) {
@@ -204,10 +205,9 @@ void build_path_panels(const PointPath& path, const PathLayout& layout, Mesh& me
       mesh.flat_disc(b, line / 2, n, c, 8);
     }
     if (!path.p_W.empty()) {
-      for (const auto& [v, colour] : {std::pair{path.p_W.front(), kStart}, {path.p_W.back(), kEnd}}) {
-        mesh.flat_disc(pixel(v), 6.5 * s, n, Rgb{255, 255, 255}, 24);
-        mesh.flat_disc(pixel(v), 5.0 * s, n, colour, 24);
-      }
+      mesh.flat_ring(pixel(path.p_W.front()), 4.6 * s, 7.6 * s, n, kStart);
+      mesh.flat_disc(pixel(path.p_W.back()), 5.6 * s, n, Rgb{255, 255, 255}, 24);
+      mesh.flat_disc(pixel(path.p_W.back()), 4.2 * s, n, kEnd, 24);
     }
   }
 }
@@ -261,10 +261,14 @@ void annotate_path(Image& image, TextPainter& text, const PathLayout& layout) {
   double x = bar_right + 22 * s;
   const double yc = 0.5 * (layout.bar_top + layout.bar_bottom);
   for (const auto& [word, colour] : {std::pair{"start", kStart}, {"end", kEnd}}) {
-    fill_disc(image, x, yc, 6.5 * s, Rgb{255, 255, 255});
-    fill_disc(image, x, yc, 5.0 * s, colour);
-    text.draw(image, x + 10 * s, yc + text.cap_height(key.size, key.weight) / 2, word, key);
-    x += 10 * s + text.width(word, key) + 18 * s;
+    if (colour == kStart) {  // a ring, as drawn on the path
+      fill_disc(image, x, yc, 7.6 * s, colour);
+      fill_disc(image, x, yc, 4.6 * s, Rgb{255, 255, 255});
+    } else {
+      fill_disc(image, x, yc, 4.2 * s, colour);
+    }
+    text.draw(image, x + 11 * s, yc + text.cap_height(key.size, key.weight) / 2, word, key);
+    x += 11 * s + text.width(word, key) + 18 * s;
   }
 }
 

@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(kinematics_bench kinematics_bench.cpp)
 target_link_libraries(kinematics_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)
+add_executable(dynamics_bench dynamics_bench.cpp)
+target_link_libraries(dynamics_bench PRIVATE hexaglide::app benchmark::benchmark hexaglide_warnings)

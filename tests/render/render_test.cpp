@@ -279,6 +279,57 @@ TEST(Plot, MismatchedSeriesIsRejected) {
   EXPECT_THROW(renderer().draw_plot(plot), std::invalid_argument);
 }
 
+/// Pixels of `image` in columns [x0, x1) whose hue is within `tolerance` of `colour` (and not
+/// washed out: far from white).
+int count_hue(const hr::Image& image, int x0, int x1, hr::Rgb colour, double tolerance = 0.06) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const hr::Rgb c = image.at(x, y);
+      if (c.r + c.g + c.b < 600 && chroma_distance(c, colour) < tolerance) ++n;
+    }
+  return n;
+}
+
+/// A 100 mm horizontal circle at z = 400 mm over 2 s, 400 samples.
+hr::PointPath circle_path() {
+  hr::PointPath path;
+  path.title = "path";
+  for (int k = 0; k < 400; ++k) {
+    const double t = 2.0 * k / 399, a = std::numbers::pi * t;
+    path.t.push_back(t);
+    path.p_W.emplace_back(100 * std::sin(a), 100 - 100 * std::cos(a), 400);
+  }
+  return path;
+}
+
+TEST(PathPicture, TheTimeColoursAndTheMarksAreInTheViewAndTheProjections) {
+  const Pose q = pose(0, 0, 400, 0, 0, 0);
+  const hr::Image image = renderer().draw_path(robot(), q, hexaglide::inverse_kinematics(robot(), q), circle_path());
+  ASSERT_EQ(image.width, 640);
+  const int split = static_cast<int>(0.56 * image.width);
+  // Late times (yellow) on the 3-D view's tube and in the projections (not the colour bar:
+  // it lies below the view, and is counted in the left part too).
+  EXPECT_GT(count_hue(image, split, image.width, hr::time_colour(0.97)), 30);
+  EXPECT_GT(count_hue(image, split, image.width, hr::time_colour(0.25)), 8);
+  EXPECT_GT(count_hue(image, 0, split, hr::time_colour(0.97)), 30);
+  // The start ring (green) and the end dot (red) in the projections, where no robot is drawn.
+  EXPECT_GT(count_hue(image, split, image.width, hr::Rgb{30, 170, 70}), 20);
+  EXPECT_GT(count_hue(image, split, image.width, hr::Rgb{215, 35, 35}), 20);
+}
+
+TEST(PathPicture, MismatchedPathIsRejectedAndTheColourScaleHasItsEnds) {
+  hr::PointPath path = circle_path();
+  path.t.pop_back();
+  const Pose q = pose(0, 0, 400, 0, 0, 0);
+  EXPECT_THROW(renderer().draw_path(robot(), q, hexaglide::inverse_kinematics(robot(), q), path),
+               std::invalid_argument);
+  EXPECT_EQ(hr::time_colour(0.0), (hr::Rgb{68, 1, 84}));
+  EXPECT_EQ(hr::time_colour(1.0), (hr::Rgb{253, 231, 37}));
+  EXPECT_EQ(hr::time_colour(7.0), hr::time_colour(1.0));
+  EXPECT_EQ(hr::time_colour(std::nan("")), hr::time_colour(0.0));
+}
+
 TEST(Png, EncodesAndDecodesRoundTrip) {
   const hr::Image image = draw(pose(0, 0, 500, 0.4, -0.35, 0.3), hr::View::perspective);
   const std::vector<unsigned char> png = hr::encode_png(image);

@@ -51,7 +51,7 @@ PlatformState unpack(const StateRate& x) {
 StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile, double t, const PlatformState& s,
                                StateRate& rate) {
   const Matrix3 R_WP = s.R_WP();
-  const IkResult ik = inverse_kinematics(robot, pose_from(s.p_WC, R_WP));
+  const IkResult ik = inverse_kinematics(robot, s.p_WC, R_WP);
   const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
   if (!jinv) return StepStatus::wrench_undefined;
   const Vector6 tau = profile.forces(t);

@@ -105,11 +105,12 @@ std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, c
     if (fault != nullptr) *fault = f;
     return std::nullopt;
   };
-  const IkResult ik = inverse_kinematics(robot, q);
+  const Matrix3 R_WP = platform_rotation(q);
+  const IkResult ik = inverse_kinematics(robot, q.position(), R_WP);
   const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
   if (!jinv) return fail(InverseDynamicsFault::jacobian_undefined);
-  const Vector6 sigma = wrench_for_acceleration(robot, platform_rotation(q), twist.tail<3>(), acceleration);
-  const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, ik, sigma);
+  const Vector6 sigma = wrench_for_acceleration(robot, R_WP, twist.tail<3>(), acceleration);
+  const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, ik, *jinv, sigma);
   if (!tau) return fail(InverseDynamicsFault::singular);
   if (fault != nullptr) *fault = InverseDynamicsFault::none;
   return ActuatorLoads{*tau, *jinv * twist};

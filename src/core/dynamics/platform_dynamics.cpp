@@ -41,10 +41,26 @@ std::optional<Vector6> actuator_wrench(const Robot& robot, const IkResult& ik, c
 std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Vector6& sigma) {
   const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
   if (!jinv) return std::nullopt;
-  // Jinv = diag(1 / a_i^T n_i) Phi_q, and the diagonal is finite and non-zero where Jinv is
-  // defined, so Jinv is as singular as Phi_q: judge it there, unit-free (geometry.md).
-  if (!(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition)) return std::nullopt;
-  return Vector6(Eigen::PartialPivLU<Matrix6>(jinv->transpose()).solve(sigma));
+  return actuator_forces_for_wrench(robot, ik, *jinv, sigma);
+}
+
+std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Matrix6& jinv,
+                                                  const Vector6& sigma) {
+  // Jinv = D Phi_q with D = diag(1 / a_i^T n_i), and Phi_q = Phi_s C with Phi_s the scaled
+  // Phi_q (rotational columns / s_2, geometry.md) and C = diag(1, 1, 1, s_2, s_2, s_2). So
+  // Jinv^T tau = sigma is Phi_s^T (D tau) = C^-1 sigma: one LU of Phi_s judges the singularity
+  // as check_pose does (its reciprocal condition) and solves.
+  const double s2 = robot.joint_radius();
+  Vector6 a_n;  // a_i^T n_i = -n_z,i
+  for (int i = 0; i < kLegs; ++i) a_n[i] = (ik.z[i] - ik.p_WB[i].z()) / robot.bar_length();
+  Matrix6 phi_s = a_n.asDiagonal() * jinv;
+  phi_s.rightCols<3>() /= s2;
+  const Eigen::PartialPivLU<Matrix6> lu(phi_s);
+  if (!(lu.rcond() >= kDirectSingularityReciprocalCondition)) return std::nullopt;
+  Vector6 rhs = sigma;
+  rhs.tail<3>() /= s2;
+  const Vector6 d_tau = lu.transpose().solve(rhs);
+  return Vector6(d_tau.cwiseProduct(a_n));
 }
 
 Vector6 platform_acceleration(const Robot& robot, const Matrix3& R_WP, const Vector3& w_W, const Vector6& sigma) {

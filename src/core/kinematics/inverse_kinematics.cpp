@@ -27,9 +27,15 @@ bool IkResult::reachable() const {
 }
 
 IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
+  // Angles that are not finite give no rotation: the other overload reports the fault.
+  if (!q.allFinite()) return inverse_kinematics(robot, q.position(), Matrix3::Constant(std::numeric_limits<double>::quiet_NaN()));
+  return inverse_kinematics(robot, q.position(), platform_rotation(q));
+}
+
+IkResult inverse_kinematics(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP) {
   IkResult out;
-  out.p_WC = q.head<3>();
-  if (!q.allFinite()) {
+  out.p_WC = p_WC;
+  if (!p_WC.allFinite() || !R_WP.allFinite()) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     out.z.setConstant(nan);
     out.radicand.setConstant(nan);
@@ -37,7 +43,6 @@ IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
     out.faults.fill(LegFault::non_finite_pose);
     return out;
   }
-  const Matrix3 R_WP = platform_rotation(q);
   const double l2 = robot.bar_length() * robot.bar_length();
   for (int i = 0; i < kLegs; ++i) {
     const Vector3 p_WB = out.p_WC + R_WP * robot.joints_P()[i];

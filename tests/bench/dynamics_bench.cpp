@@ -1,0 +1,152 @@
+// The dynamics' speed targets (issue 7): one RK4 step, 10 s of forward dynamics at 1 ms, the
+// inverse dynamics of 10,000 samples, in the core; and the fd and id commands run in-process
+// without images (CSV reading and writing included). See README.md beside this file.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "commands/fd.hpp"
+#include "commands/id.hpp"
+#include "hexaglide/forward_dynamics.hpp"
+#include "hexaglide/inverse_dynamics.hpp"
+
+namespace hexaglide {
+namespace {
+
+/// Holding forces plus sinusoids: the platform moves in all six coordinates and stays inside.
+class WobblingForces final : public ActuatorForceProfile {
+ public:
+  Vector6 forces(double t) override {
+    Vector6 tau;
+    for (int i = 0; i < kLegs; ++i) tau[i] = -4.905 + 0.3 * std::sin(5.0 * t + 1.1 * i);
+    return tau;
+  }
+};
+
+void BM_Rk4Step(benchmark::State& state) {
+  const Robot robot;
+  WobblingForces forces;
+  const PlatformState start = PlatformState::at_rest(Pose(20, -10, 420, 0.05, -0.03, 0.1));
+  PlatformState s = start;
+  double t = 0.0;
+  for (auto _ : state) {
+    if (rk4_step(robot, forces, t, 1e-3, s) != StepStatus::ok) s = start;
+    t += 1e-3;
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_Rk4Step);
+
+void BM_ForwardDynamics10s(benchmark::State& state) {
+  // 10,000 steps of 1 ms, each with the pose check (reject_singular), as fd runs them.
+  const Robot robot;
+  WobblingForces forces;
+  ForwardDynamicsOptions options;
+  options.duration = 10.0;
+  options.dt = 1e-3;
+  for (auto _ : state) {
+    const ForwardDynamicsSummary s =
+        simulate_forward_dynamics(robot, forces, PlatformState::at_rest(reference_pose()), options);
+    if (s.steps != 10000) state.SkipWithError("the motion left the workspace");
+    benchmark::DoNotOptimize(s);
+  }
+  state.SetLabel("10,000 steps");
+}
+BENCHMARK(BM_ForwardDynamics10s)->Unit(benchmark::kMillisecond);
+
+/// 10,000 poses of a smooth motion over 10 s.
+struct Samples {
+  std::vector<double> t;
+  std::vector<Pose> q;
+  Samples() {
+    for (int k = 0; k < 10000; ++k) {
+      const double x = k * 1e-3, w = 2 * std::numbers::pi * x / 10;
+      t.push_back(x);
+      q.emplace_back(80 * std::sin(w), 50 * std::sin(2 * w), 420 + 40 * std::sin(3 * w), 0.1 * std::sin(w),
+                     0.08 * std::cos(2 * w) - 0.08, 0.15 * std::sin(w));
+    }
+  }
+};
+
+void BM_InverseDynamics10k(benchmark::State& state) {
+  // Differentiation and the forces of every sample, the buffers allocated once outside.
+  const Robot robot;
+  const Samples samples;
+  const std::size_t n = samples.t.size();
+  std::vector<Vector6> twist(n), acceleration(n);
+  std::vector<Matrix3> R(n);
+  std::vector<ActuatorLoads> loads(n);
+  for (auto _ : state) {
+    differentiate_trajectory(samples.t, samples.q, R, TrajectoryMotion{twist, acceleration});
+    for (std::size_t k = 0; k < n; ++k) loads[k] = *actuator_loads(robot, samples.q[k], twist[k], acceleration[k]);
+    benchmark::DoNotOptimize(loads.data());
+  }
+  state.SetLabel("10,000 samples");
+}
+BENCHMARK(BM_InverseDynamics10k)->Unit(benchmark::kMillisecond);
+
+/// A temporary folder for the commands' files, removed at the end.
+struct Folder {
+  std::filesystem::path path = std::filesystem::temp_directory_path() / "hexaglide_dynamics_bench";
+  Folder() { std::filesystem::create_directories(path); }
+  ~Folder() { std::filesystem::remove_all(path); }
+};
+
+app::ExitStatus run_command(const std::filesystem::path& out, auto&& run) {
+  app::CommonOptions common;
+  common.output_dir = out;
+  common.no_images = true;
+  common.json = true;
+  std::ostringstream text, errors;
+  app::Context ctx(Robot(), common, text, errors);
+  return run(ctx);
+}
+
+void BM_FdCommand10s(benchmark::State& state) {
+  // `fd --forces ... --time 10 --dt 0.001 --no-images` in-process: the expressions parsed and
+  // evaluated by muParser, fd_trajectory.csv (10,001 rows) written.
+  const Folder folder;
+  app::FdOptions options;
+  options.forces = "[-4.905+0.3*sin(5*t) -4.905+0.3*sin(5*t+1.1) -4.905+0.3*sin(5*t+2.2) -4.905+0.3*sin(5*t+3.3) "
+                   "-4.905+0.3*sin(5*t+4.4) -4.905+0.3*sin(5*t+5.5)]";
+  options.time = 10.0;
+  for (auto _ : state) {
+    if (run_command(folder.path, [&](app::Context& ctx) { return app::run_fd(options, ctx); }) != app::ExitStatus::ok)
+      state.SkipWithError("fd failed");
+  }
+}
+BENCHMARK(BM_FdCommand10s)->Unit(benchmark::kMillisecond);
+
+void BM_IdCommand10k(benchmark::State& state) {
+  // `id --trajectory FILE --no-images` in-process on 10,000 poses: the CSV read and checked,
+  // every pose checked, differentiated, solved, id_forces.csv written.
+  const Folder folder;
+  const Samples samples;
+  {
+    std::ofstream f(folder.path / "poses.csv");
+    f.precision(17);
+    f << "t,x,y,z,rx,ry,rz\n";
+    for (std::size_t k = 0; k < samples.t.size(); ++k) {
+      f << samples.t[k];
+      for (int c = 0; c < 6; ++c) f << ',' << samples.q[k][c];
+      f << '\n';
+    }
+  }
+  const app::IdOptions options{folder.path / "poses.csv"};
+  for (auto _ : state) {
+    if (run_command(folder.path / "out", [&](app::Context& ctx) { return app::run_id(options, ctx); }) !=
+        app::ExitStatus::ok)
+      state.SkipWithError("id failed");
+  }
+}
+BENCHMARK(BM_IdCommand10k)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hexaglide
+
+BENCHMARK_MAIN();
