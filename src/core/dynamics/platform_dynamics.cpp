@@ -15,7 +15,10 @@ PlatformState PlatformState::at_rest(const Pose& q) {
 
 Matrix3 PlatformState::R_WP() const { return Q_WP.normalized().toRotationMatrix(); }
 
-Pose PlatformState::pose() const { return pose_from(p_WC, R_WP()); }
+Pose PlatformState::pose() const {
+  // + 0: the angles of a level platform are +0, not atan2's -0 (which prints as "-0").
+  return Pose(pose_from(p_WC, R_WP()) + Vector6::Zero());
+}
 
 Vector6 PlatformState::twist() const {
   Vector6 t;
