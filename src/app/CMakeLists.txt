@@ -15,13 +15,16 @@ add_library(hexaglide_app STATIC
   commands/batch_ik.cpp
   commands/certify.cpp
   commands/draw.cpp
+  commands/fd.cpp
   commands/fk.cpp
+  commands/id.cpp
   commands/jacobian.cpp
-  commands/not_built.cpp
   commands/singularities.cpp
+  commands/path.cpp
   commands/video.cpp
   commands/workspace.cpp
   input/csv.cpp
+  input/force_table.cpp
   input/prompt.cpp
   input/robot_file.cpp
   input/value_checks.cpp

@@ -6,11 +6,13 @@
 #include <string>
 
 #include "commands/draw.hpp"
+#include "commands/fd.hpp"
 #include "commands/fk.hpp"
+#include "commands/id.hpp"
 #include "commands/jacobian.hpp"
+#include "commands/path.hpp"
 #include "commands/video.hpp"
 #include "commands/workspace.hpp"
-#include "commands/not_built.hpp"
 #include "input/text.hpp"
 #include "output/report_format.hpp"
 #include "input/value_checks.hpp"
@@ -70,7 +72,7 @@ FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
                           });
   o.time = prompter.ask("Enter the simulation time in s", "1",
                         [](std::string_view text) { return parse_positive(text, 1e6); });
-  const double max_dt = o.time;
+  const double max_dt = *o.time;
   o.dt = prompter.ask("Enter the time step in s", "0.001",
                       [max_dt](std::string_view text) { return parse_positive(text, max_dt); });
   return o;

@@ -18,7 +18,10 @@ add_library(hexaglide_core STATIC
   certify/examine.cpp
   certify/find_limit.cpp
   certify/search.cpp
-  certify/witness.cpp)
+  certify/witness.cpp
+  dynamics/platform_dynamics.cpp
+  dynamics/forward_dynamics.cpp
+  dynamics/inverse_dynamics.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 # The certifier (issue 11): Boost.Interval (headers only, not in the public headers) rounds
 # outward; -frounding-math keeps the compiler from folding or moving floating-point operations

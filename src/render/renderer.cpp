@@ -6,6 +6,7 @@
 #include "certify_map_detail.hpp"
 #include "gl_api.hpp"
 #include "osmesa_context.hpp"
+#include "path_picture_detail.hpp"
 #include "plot_detail.hpp"
 #include "scene_detail.hpp"
 #include "workspace_picture_detail.hpp"
@@ -400,6 +401,40 @@ Image Renderer::draw_certify_map(const Robot& robot, const CertifyMap& map) {
   Image image = r.finish();
   detail::annotate_plot(image, r.text, layout.plot, layout.frame);
   detail::annotate_certify_map(image, r.text, robot, map, layout.frame);
+  return image;
+}
+
+Image Renderer::draw_path(const Robot& robot, const Pose& q, const IkResult& ik, const PointPath& path) {
+  Impl& r = *impl_;
+  const detail::PathLayout layout = detail::make_path_layout(robot, path, r.width, r.height);
+  const Camera& cam = layout.camera;
+  SceneOptions scene;
+  scene.title = path.title;
+  scene.caption = false;
+  scene.legend = false;
+  r.mesh.clear();
+  detail::build_robot_mesh(robot, q, ik, scene, r.mesh);
+  r.begin(palette().background);
+  const Eigen::Matrix4d mvp = cam.projection_matrix * cam.view_matrix;
+  const detail::Lighting light = detail::lighting_for(cam);
+  const int viewport[4] = {cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height};
+  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y,
+         cam.viewport_width, cam.viewport_height, true, viewport);
+  // The path over the robot: hidden by nothing but itself.
+  r.gl.Clear(GL_DEPTH_BUFFER_BIT);
+  r.mesh.clear();
+  detail::build_path_tube(path, layout, r.mesh);
+  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y,
+         cam.viewport_width, cam.viewport_height, true, viewport);
+  // The projections, in pixels (x right, y down) as draw_plot's.
+  r.mesh.clear();
+  detail::build_path_panels(path, layout, r.mesh);
+  const Eigen::Matrix4d pixels = pixels_to_clip(r.width, r.height);
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  r.draw(r.mesh, pixels, detail::Lighting{}, true, zero, zero, 0, 0, r.width, r.height, false);
+  Image image = r.finish();
+  detail::annotate_robot(image, r.text, cam, robot, q, ik, scene);
+  detail::annotate_path(image, r.text, layout);
   return image;
 }
 

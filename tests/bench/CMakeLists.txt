@@ -4,3 +4,5 @@ target_link_libraries(kinematics_bench PRIVATE hexaglide::core benchmark::benchm
 target_include_directories(kinematics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_executable(workspace_bench workspace_bench.cpp)
 target_link_libraries(workspace_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)
+add_executable(dynamics_bench dynamics_bench.cpp)
+target_link_libraries(dynamics_bench PRIVATE hexaglide::app benchmark::benchmark hexaglide_warnings)

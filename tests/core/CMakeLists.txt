@@ -2,10 +2,13 @@
 add_executable(core_tests
   certify_interval_test.cpp
   certify_test.cpp
+  forward_dynamics_test.cpp
   forward_kinematics_test.cpp
+  inverse_dynamics_test.cpp
   kinematic_identities_test.cpp
   motion_test.cpp
   non_finite_input_test.cpp
+  platform_dynamics_test.cpp
   pose_check_test.cpp
   reference_values_test.cpp
   robot_parameters_test.cpp

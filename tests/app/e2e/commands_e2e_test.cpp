@@ -267,22 +267,10 @@ TEST(CommonFlagsE2e, RobotFileErrorsNameFileAndKey) {
   EXPECT_EQ(run(dir, "--robot good.json jacobian --pose 0,0,1500,0,0,0").status, 0);
 }
 
-TEST(NotBuiltE2e, SubcommandsSaySoWithStatusOne) {
+// Flags are checked before any work.
+TEST(FlagsE2e, BadCountsAreTwo) {
   TempDir dir;
-  struct Case {
-    std::string args, message;
-  };
-  for (const Case& c : {Case{"fd --forces '[-4.905 -4.905 -4.905 -4.905 -4.905 -4.905]'", "Option 6 (fd) is not built yet.\n"},
-                        Case{"path --forces-file f.csv --point 0,0,10", "Option 7 (path) is not built yet.\n"},
-                        Case{"id", "Option 8 (id) is not built yet.\n"}}) {
-    const Outcome r = run(dir, c.args);
-    EXPECT_EQ(r.status, 1) << c.args;
-    EXPECT_EQ(r.err, c.message) << c.args;
-  }
-  // Their flags are checked already.
   EXPECT_EQ(run(dir, "workspace --step -1").status, 2);
-  EXPECT_EQ(run(dir, "fd").status, 2);
-  EXPECT_EQ(run(dir, "fd --forces '[sin(t) 0 0 0 0]'").status, 2);
   EXPECT_EQ(run(dir, "video --frames 0").status, 2);
   EXPECT_EQ(run(dir, "video --frames 1").status, 2);
 }
