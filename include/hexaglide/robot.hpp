@@ -19,6 +19,22 @@ struct PlatformParameters {
   double short_bar_length = 42.33;
   /// Mass of the plate (the thesis gives none).
   double mass = 3.0;
+  /// Height of the plate's top face (where a ball rolls) above the joints' plane, in which C
+  /// and the joints B'_i lie (interface.md "Robot parameters": `platform.thickness`).
+  double thickness = 0.0;
+};
+
+/// The ball that rolls on the platform's top face (docs/ball_model.md; interface.md "Robot
+/// parameters": `ball`). The default is a solid steel ball of 40 mm diameter.
+struct BallParameters {
+  double radius = 20.0;             ///< r, mm
+  double mass = 0.263;              ///< m, kg (steel, 7850 kg/m^3, 40 mm diameter)
+  double inertia_ratio = 0.4;       ///< k = I / (m r^2): 2/5 a solid ball, 2/3 a thin shell
+  double friction = 0.3;            ///< mu: the ball slips when |F_t| > mu N
+  /// c_rr: the plate resists rolling with a couple c_rr r N about the ball's centre (the
+  /// normal force's lever), so that a free ball on a level plate decelerates at
+  /// c_rr g / (1 + k). 0: no rolling resistance.
+  double rolling_resistance = 0.0;
 };
 
 /// Robot parameters with the thesis' defaults (interface.md "Robot parameters"), mm, kg, m/s^2.
@@ -29,6 +45,7 @@ struct RobotParameters {
   double rail_length = 1500.0;  ///< h_g: rail length (an assumption: the thesis gives none)
   double bar_length = 1000.0;   ///< l: length of the six long bars
   PlatformParameters platform;
+  BallParameters ball;
   double gravity = 9.81;        ///< magnitude of g, m/s^2, pointing down (-z)
 };
 
@@ -39,8 +56,9 @@ struct ParameterError {
 };
 
 /// The first reason why `p` makes no robot (a non-finite or non-positive length, rails off
-/// their hexagon side, short bars off the triangle, a platform wider than the base), or
-/// nothing when it makes one.
+/// their hexagon side, short bars off the triangle, a platform wider than the base; a ball
+/// with a non-positive radius or mass, an impossible inertia ratio, or larger than the plate:
+/// its radius must be less than the triangle's inradius), or nothing when it makes one.
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p);
 
 /// The robot: its parameters and the points derived from them, computed once.

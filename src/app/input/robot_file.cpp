@@ -68,6 +68,15 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
       {"short_bar_position", number("platform.short_bar_position", pl.short_bar_position)},
       {"short_bar_length", number("platform.short_bar_length", pl.short_bar_length)},
       {"mass", number("platform.mass", pl.mass)},
+      {"thickness", number("platform.thickness", pl.thickness)},
+  };
+  BallParameters& ball = p.ball;
+  const Fields ball_fields{
+      {"radius", number("ball.radius", ball.radius)},
+      {"mass", number("ball.mass", ball.mass)},
+      {"inertia_ratio", number("ball.inertia_ratio", ball.inertia_ratio)},
+      {"friction", number("ball.friction", ball.friction)},
+      {"rolling_resistance", number("ball.rolling_resistance", ball.rolling_resistance)},
   };
   const Fields fields{
       {"base_radius", number("base_radius", p.base_radius)},
@@ -77,6 +86,7 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
       {"bar_length", number("bar_length", p.bar_length)},
       {"gravity", number("gravity", p.gravity)},
       {"platform", [&](const json& v) { read_object(v, "platform", source, platform_fields); }},
+      {"ball", [&](const json& v) { read_object(v, "ball", source, ball_fields); }},
   };
   read_object(root, "", source, fields);
   if (const auto error = find_parameter_error(p))

@@ -52,6 +52,27 @@ void platform_points(const PlatformParameters& pl, std::array<Vector3, 3>& p_PK,
   }
 }
 
+/// The ball's keys (docs/ball_model.md "Parameters"). Precondition: the platform's are valid.
+std::optional<ParameterError> find_ball_error(const RobotParameters& p) {
+  const BallParameters& b = p.ball;
+  for (const auto& [key, value] : {std::pair{"ball.radius", b.radius}, {"ball.mass", b.mass},
+                                   {"ball.inertia_ratio", b.inertia_ratio}, {"ball.friction", b.friction}}) {
+    if (auto e = require_positive(key, value)) return e;
+  }
+  if (!std::isfinite(b.rolling_resistance)) return ParameterError{"ball.rolling_resistance", "must be a finite number"};
+  if (b.rolling_resistance < 0.0) return ParameterError{"ball.rolling_resistance", "must not be negative"};
+  // I = k m r^2 with all the mass within r: k = 2/3 (a thin shell) at the most.
+  if (b.inertia_ratio > 2.0 / 3.0 + 1e-12)
+    return ParameterError{"ball.inertia_ratio",
+                          "must be at most 2/3 (a thin shell; a solid ball has 2/5): no sphere has more"};
+  // The inscribed circle of the equilateral face has half its circumradius.
+  const double inradius = p.platform.circumradius / 2.0;
+  if (b.radius >= inradius)
+    return ParameterError{"ball.radius", "the ball is larger than the plate: its radius must be less than the "
+                                         "face's inradius (" + std::to_string(inradius) + " mm)"};
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
@@ -65,6 +86,7 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
   }
   for (const auto& [key, value] : {std::pair{"rail_bottom", p.rail_bottom},
                                    {"platform.short_bar_length", pl.short_bar_length},
+                                   {"platform.thickness", pl.thickness},
                                    {"gravity", p.gravity}}) {
     if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
     if (value < 0.0) return ParameterError{key, "must not be negative"};
@@ -86,6 +108,7 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
   for (const Vector3& v : joints) reach = std::max(reach, v.norm());
   if (reach >= p.base_radius * std::sqrt(3.0) / 2.0)
     return ParameterError{"platform.circumradius", "the platform is wider than the base"};
+  if (auto e = find_ball_error(p)) return e;
   std::array<Vector3, kLegs> vertices, feet;
   base_points(p, vertices, feet);
   for (int i = 0; i < kLegs; ++i) {
