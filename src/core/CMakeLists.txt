@@ -9,8 +9,13 @@ add_library(hexaglide_core STATIC
   kinematics/motion.cpp
   workspace/pose_check.cpp
   ball/ball.cpp
-  ball/platform_motion.cpp)
-
+  ball/controller.cpp
+  ball/estimator.cpp
+  ball/figures.cpp
+  ball/lqr.cpp
+  ball/path.cpp
+  ball/platform_motion.cpp
+  ball/simulation.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 target_include_directories(hexaglide_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

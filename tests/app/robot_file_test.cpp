@@ -43,6 +43,37 @@ TEST(RobotFile, TheSpecsExampleIsTheDefaultRobot) {
   EXPECT_NEAR(robot.joint_radius(), Robot().joint_radius(), 1e-6);
 }
 
+TEST(RobotFile, BallAndThicknessKeysAreRead) {
+  const RobotParameters p = parse_robot_parameters(
+      R"({"platform": {"thickness": 12}, "ball": {"radius": 20, "mass": 0.0027, "inertia_ratio": 0.6666666666666666,
+          "friction": 0.5, "rolling_resistance": 0.001}})",
+      "robot.json");
+  EXPECT_EQ(p.platform.thickness, 12.0);
+  EXPECT_EQ(p.ball.mass, 0.0027);
+  EXPECT_EQ(p.ball.inertia_ratio, 0.6666666666666666);
+  EXPECT_EQ(p.ball.friction, 0.5);
+  EXPECT_EQ(p.ball.rolling_resistance, 0.001);
+  EXPECT_EQ(p.ball.radius, 20.0);
+  // Missing ball keys keep the steel ball's defaults.
+  const RobotParameters q = parse_robot_parameters(R"({"ball": {"mass": 0.1}})", "robot.json");
+  EXPECT_EQ(q.ball.radius, 20.0);
+  EXPECT_EQ(q.ball.inertia_ratio, 0.4);
+  const RobotParameters thesis = load_robot_parameters(HEXAGLIDE_TEST_DATA_DIR "/robot_thesis.json");
+  EXPECT_EQ(thesis.ball.mass, 0.263);
+  EXPECT_EQ(thesis.platform.thickness, 0.0);
+}
+
+TEST(RobotFile, BadBallKeysAreNamed) {
+  EXPECT_EQ(error_of(R"({"ball": {"radius": 0}})"), "robot.json: ball.radius: must be positive");
+  EXPECT_EQ(error_of(R"({"ball": {"mass": -1}})"), "robot.json: ball.mass: must be positive");
+  EXPECT_EQ(error_of(R"({"ball": {"mass": "heavy"}})"), "robot.json: ball.mass: expected a number, got string");
+  EXPECT_EQ(error_of(R"({"ball": 3})"), "robot.json: ball: expected an object, got number");
+  EXPECT_NE(error_of(R"({"ball": {"radius": 200}})").find("robot.json: ball.radius: the ball is larger than the plate"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"ball": {"diameter": 40}})").find("unknown key 'ball.diameter'"), std::string::npos);
+  EXPECT_EQ(error_of(R"({"platform": {"thickness": -5}})"), "robot.json: platform.thickness: must not be negative");
+}
+
 TEST(RobotFile, UnknownKeysAreNamed) {
   EXPECT_NE(error_of(R"({"bar_lenght": 1000})").find("unknown key 'bar_lenght'"), std::string::npos);
   EXPECT_NE(error_of(R"({"platform": {"weight": 3}})").find("unknown key 'platform.weight'"), std::string::npos);

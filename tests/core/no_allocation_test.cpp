@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "hexaglide/ball_controller.hpp"
 #include "hexaglide/forward_kinematics.hpp"
 #include "hexaglide/jacobian.hpp"
 #include "hexaglide/pose_check.hpp"
@@ -73,6 +74,27 @@ TEST(NoAllocation, ForwardKinematicsBothMethods) {
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(newton_converged);
   EXPECT_TRUE(result.converged());
+}
+
+TEST(NoAllocation, BallStepAndControllerStep) {
+  const Robot robot;
+  const BallModel model(robot);
+  const CameraOptions camera_options;
+  BallCamera camera(camera_options, 0.001);
+  BallController controller(robot, BallControllerOptions{}, camera_options);
+  const BallPath circle = BallPath::circle(100, 4);
+  BallState ball;
+  std::size_t allocations = 0;
+  for (std::int64_t k = 0; k < 500; ++k) {  // past the first frames, the blend and the filter's start
+    const AllocationCounter counter;
+    const std::optional<BallMeasurement> m = camera.tick(k, ball.p_PQ);
+    const BallCommand c = controller.step(k, circle.at(k * 0.001), m);
+    const PlatformMotion start = platform_at_rest(c.pose);
+    const BallRates rates = step_ball(model, ball, start, start, start, 0.001);
+    allocations += counter.count();
+    ASSERT_EQ(ball_event(model, ball, rates.contact), BallEvent::none);
+  }
+  EXPECT_EQ(allocations, 0u);
 }
 
 }  // namespace

@@ -47,6 +47,52 @@ TEST(RobotParameters, EachAbsurdValueIsNamed) {
   EXPECT_EQ(key_of_error(p), "bar_length");
 }
 
+TEST(RobotParameters, TheBallsKeysAreNamed) {
+  const BallParameters d;
+  EXPECT_EQ(d.radius, 20.0);  // a solid steel ball of 40 mm diameter
+  EXPECT_EQ(d.mass, 0.263);
+  EXPECT_EQ(d.inertia_ratio, 0.4);
+  EXPECT_EQ(d.friction, 0.3);
+  EXPECT_EQ(d.rolling_resistance, 0.0);
+  EXPECT_EQ(PlatformParameters{}.thickness, 0.0);
+  RobotParameters p;
+  p.ball.radius = 0;
+  EXPECT_EQ(key_of_error(p), "ball.radius");
+  p = {};
+  p.ball.mass = -0.1;
+  EXPECT_EQ(key_of_error(p), "ball.mass");
+  p = {};
+  p.ball.mass = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(key_of_error(p), "ball.mass");
+  p = {};
+  p.ball.inertia_ratio = 0.7;  // more than a thin shell's 2/3
+  EXPECT_EQ(key_of_error(p), "ball.inertia_ratio");
+  p = {};
+  p.ball.inertia_ratio = 2.0 / 3.0;  // a ping-pong ball is fine
+  EXPECT_EQ(key_of_error(p), "");
+  p = {};
+  p.ball.friction = 0;
+  EXPECT_EQ(key_of_error(p), "ball.friction");
+  p = {};
+  p.ball.rolling_resistance = -0.01;
+  EXPECT_EQ(key_of_error(p), "ball.rolling_resistance");
+  p = {};
+  p.platform.thickness = -1;
+  EXPECT_EQ(key_of_error(p), "platform.thickness");
+  p = {};
+  p.platform.thickness = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(key_of_error(p), "platform.thickness");
+  // Larger than the plate: the face's inscribed circle has radius h_1 / 2 = 137.74 mm.
+  p = {};
+  p.ball.radius = 137.8;
+  const std::optional<ParameterError> e = find_parameter_error(p);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->key, "ball.radius");
+  EXPECT_NE(e->message.find("larger than the plate"), std::string::npos) << e->message;
+  p.ball.radius = 137.7;
+  EXPECT_EQ(key_of_error(p), "");
+}
+
 TEST(RobotParameters, ConstructorRefusesWithTheKey) {
   RobotParameters p;
   p.rail_length = 0;

@@ -1,0 +1,304 @@
+// The reference ball controller (issue 10 item 2 and "What it must show"): its design pieces
+// (Riccati, discretisation, blend, camera, filter), the figures, and closed-loop runs on the
+// thesis' robot with the default steel ball and camera.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+
+#include "hexaglide/ball_simulation.hpp"
+
+namespace hexaglide {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TEST(BallLqr, DoublingSolvesTheRiccatiEquationAsPlainIterationDoes) {
+  // A small system where the plain Riccati iteration converges in a few thousand steps.
+  Eigen::MatrixXd A(2, 2), B(2, 1), Q(2, 2), R(1, 1);
+  A << 1, 0.1, 0, 1;
+  B << 0.005, 0.1;
+  Q << 1, 0, 0, 0.5;
+  R << 0.2;
+  const DiscreteLqr lqr = design_discrete_lqr(A, B, Q, R);
+  Eigen::MatrixXd P = Q;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::MatrixXd K = (R + B.transpose() * P * B).inverse() * B.transpose() * P * A;
+    P = A.transpose() * P * A - A.transpose() * P * B * K + Q;
+  }
+  EXPECT_LT((lqr.P - P).cwiseAbs().maxCoeff(), 1e-9 * P.cwiseAbs().maxCoeff());
+  EXPECT_LT(lqr.residual, 1e-12);
+  EXPECT_LT(lqr.iterations, 30);
+}
+
+TEST(BallLqr, TheControllersAxisDesignIsStableAndSolved) {
+  const Robot robot;
+  const BallControllerOptions options;
+  const double b = 9810 / 1.4, l = 20.0;  // the steel ball on a face at the joints' plane
+  const AxisModel m = discrete_axis_model(b, l, options.tick);
+  const LqiWeights& w = options.weights;
+  const Eigen::MatrixXd Q = Eigen::VectorXd((Eigen::VectorXd(5) << w.integral, w.position, w.velocity, w.tilt,
+                                             w.tilt_rate).finished()).asDiagonal();
+  const DiscreteLqr lqr = design_discrete_lqr(m.A, m.B, Q, Eigen::MatrixXd::Constant(1, 1, w.tilt_acceleration));
+  EXPECT_LT(lqr.residual, 1e-9);
+  const Eigen::MatrixXd closed = m.A - m.B * lqr.K;
+  const Eigen::VectorXcd poles = closed.eigenvalues();
+  for (Eigen::Index i = 0; i < poles.size(); ++i) EXPECT_LT(std::abs(poles[i]), 1.0) << poles[i];
+  // And it is the controller's own gain.
+  const BallController controller(robot, options, CameraOptions{});
+  EXPECT_LT((controller.gain() - lqr.K).cwiseAbs().maxCoeff(), 1e-9 * lqr.K.cwiseAbs().maxCoeff());
+}
+
+TEST(BallLqr, AxisModelIsTheExactDiscretisationOfTheChain) {
+  const double b = 7000, l = 20, t = 0.01;
+  const AxisModel m = discrete_axis_model(b, l, t);
+  // x = (integral, p, v, theta, w): theta reaches v through b, p and the integral by integration.
+  EXPECT_NEAR(m.A(1, 2), t, 1e-15);
+  EXPECT_NEAR(m.A(2, 3), b * t, 1e-12);
+  EXPECT_NEAR(m.A(1, 3), b * t * t / 2, 1e-12);
+  EXPECT_NEAR(m.A(0, 4), b * std::pow(t, 4) / 24, 1e-12);
+  EXPECT_NEAR(m.B(4), t, 1e-15);
+  EXPECT_NEAR(m.B(3), t * t / 2, 1e-15);
+  EXPECT_NEAR(m.B(2), b * std::pow(t, 3) / 6 - l * t, 1e-12);
+  EXPECT_NEAR(m.B(0), b * std::pow(t, 5) / 120 - l * t * t * t / 6, 1e-12);
+}
+
+TEST(ReferenceBlend, SmoothStepsDerivativesAreItsDerivativesAndVanishAtTheEnds) {
+  for (double tau : {0.1, 0.37, 0.5, 0.81}) {
+    const double h = 1e-5;
+    const auto s = smooth_step(tau), up = smooth_step(tau + h), down = smooth_step(tau - h);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(s[k + 1], (up[k] - down[k]) / (2 * h), 1e-5 * (1 + std::abs(s[k + 1]))) << "k " << k;
+  }
+  const auto end = smooth_step(1.0 - 1e-12), start = smooth_step(1e-12);
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_NEAR(end[k], 0.0, 1e-6);
+    EXPECT_NEAR(start[k], 0.0, 1e-6);
+  }
+  EXPECT_NEAR(end[0], 1.0, 1e-9);
+}
+
+TEST(ReferenceBlend, StartsAtTheOffsetAndEndsOnTheRawReference) {
+  ReferenceBlend blend;
+  blend.start = 2.0;
+  blend.duration = 0.8;
+  blend.offset = Vector2(-100, 30);
+  blend.offset_rate = Vector2(50, -20);
+  BallReference raw;
+  raw.p = Vector2(10, 20);  // a point target
+  const BallReference at_start = blend.applied_to(raw, 2.0);
+  EXPECT_LT((at_start.p - Vector2(-90, 50)).norm(), 1e-12);
+  EXPECT_LT((at_start.v - Vector2(50, -20)).norm(), 1e-12);
+  EXPECT_LT(at_start.a.norm(), 1e-12);
+  EXPECT_LT(at_start.jerk.norm(), 1e-9);
+  const BallReference at_end = blend.applied_to(raw, 2.8);
+  EXPECT_EQ(at_end.p, raw.p);
+  // In between, v is the derivative of p.
+  const double h = 1e-6;
+  const BallReference mid = blend.applied_to(raw, 2.3);
+  const Vector2 dp = (blend.applied_to(raw, 2.3 + h).p - blend.applied_to(raw, 2.3 - h).p) / (2 * h);
+  EXPECT_LT((dp - mid.v).norm(), 1e-5);
+  const Vector2 da = (blend.applied_to(raw, 2.3 + h).jerk - blend.applied_to(raw, 2.3 - h).jerk) / (2 * h);
+  EXPECT_LT((da - mid.snap).norm(), 1e-2 * (1 + mid.snap.norm()));
+}
+
+TEST(BallCamera, SixtyFramesASecondArriveTwoFramesLateWithTheirNoise) {
+  CameraOptions options;
+  BallCamera camera(options, 0.001);
+  EXPECT_EQ(camera.latency_ticks(), 33);
+  int frames = 0;
+  double sum = 0, sum2 = 0;
+  std::int64_t first_delivery = -1;
+  for (std::int64_t k = 0; k < 10000; ++k) {
+    const std::optional<BallMeasurement> m = camera.tick(k, Vector2(5, -7));
+    if (!m) continue;
+    if (first_delivery < 0) first_delivery = k;
+    EXPECT_EQ(k - m->tick, 33);
+    ++frames;
+    sum += m->p_PQ.x() - 5;
+    sum2 += std::pow(m->p_PQ.x() - 5, 2);
+  }
+  EXPECT_EQ(first_delivery, 33);
+  EXPECT_NEAR(frames, 600 - 2, 1);  // 60 a second, the last two still in flight
+  EXPECT_NEAR(sum / frames, 0.0, 0.05);
+  EXPECT_NEAR(std::sqrt(sum2 / frames), 0.5, 0.05);
+}
+
+TEST(BallEstimator, PredictsOverTheLatencyWithTheTiltHistory) {
+  // The ball rolls on a still plate tilted by 0.02 rad about y: x_ddot = b sin(0.02) exactly
+  // (B10's b theta up to the sine). A noise-free camera 100 ms late; the estimate at tick k
+  // must be the ball at k, not where the camera saw it.
+  const Robot robot;
+  const BallModel model(robot);
+  CameraOptions options;
+  options.noise = 0;
+  options.latency_frames = 6;
+  BallCamera camera(options, 0.001);
+  BallEstimator estimator(model, EstimatorOptions{}, 0.0, 0.001, 200);
+  const double theta = 0.02;
+  const PlatformMotion plate = platform_at_rest(Pose(0, 0, 400, 0, theta, 0));
+  BallState ball;
+  ball.p_PQ = Vector2(-100, 0);
+  TiltMotion tilt;
+  tilt.angle = Vector2(theta, 0);
+  double error = 0, delay_error = 0;
+  for (std::int64_t k = 0; k < 1000; ++k) {
+    const std::optional<BallMeasurement> m = camera.tick(k, ball.p_PQ);
+    estimator.correct(k, m);
+    if (k >= 900) {
+      error = std::max(error, (estimator.estimate().p - ball.p_PQ).norm());
+      if (m) delay_error = std::max(delay_error, (m->p_PQ - ball.p_PQ).norm());
+    }
+    estimator.predict(tilt);
+    step_ball(model, ball, plate, plate, plate, 0.001);
+  }
+  EXPECT_GT(delay_error, 10.0);  // the camera's picture is 100 ms old: the ball was far from it
+  EXPECT_LT(error, 0.05);
+}
+
+TEST(BallFigures, StepHoldAndPathFiguresOfSyntheticRuns) {
+  // A first-order approach e^(-t / tau) to a 100 mm step: 2% at tau ln 50, no overshoot.
+  BallScenario scenario;
+  scenario.duration = 5.0;
+  scenario.target = BallPath::point(Vector2(100, 0));
+  BallRun run;
+  const double tau = 0.3;
+  for (int k = 0; k <= 5000; ++k) {
+    BallSample s;
+    s.t = k * 0.001;
+    s.target = Vector2(100, 0);
+    s.ball.p_PQ = Vector2(100 - 100 * std::exp(-s.t / tau), 0);
+    s.contact.normal_force = 2.5;
+    run.samples.push_back(s);
+  }
+  BallFigures f = ball_figures(run, scenario);
+  ASSERT_TRUE(f.settling_time && f.overshoot && f.rms_error);
+  EXPECT_NEAR(*f.settling_time, tau * std::log(50.0), 1e-3);
+  EXPECT_EQ(*f.overshoot, 0.0);
+  EXPECT_LE(*f.peak_error, 2.0);
+  EXPECT_FALSE(f.path_rms_error);
+  EXPECT_DOUBLE_EQ(f.min_normal_force, 2.5);
+  // 8% past the target, then back.
+  run.samples[2000].ball.p_PQ.x() = 108;
+  f = ball_figures(run, scenario);
+  EXPECT_NEAR(*f.overshoot, 8.0, 1e-9);
+  EXPECT_NEAR(*f.settling_time, 2.001, 1e-9);
+
+  // A ball 0.15 s behind a circle: that lag, and the RMS error of being behind.
+  BallScenario circle;
+  circle.duration = 8.0;
+  circle.target = BallPath::circle(100, 4);
+  BallRun behind;
+  for (int k = 0; k <= 8000; ++k) {
+    BallSample s;
+    s.t = k * 0.001;
+    s.target = circle.target.at(s.t).p;
+    s.ball.p_PQ = circle.target.at(s.t - 0.15).p;
+    behind.samples.push_back(s);
+  }
+  f = ball_figures(behind, circle);
+  ASSERT_TRUE(f.path_lag && f.path_rms_error);
+  EXPECT_NEAR(*f.path_lag, 0.15, 1e-4);
+  EXPECT_NEAR(*f.path_rms_error, 2 * 100 * std::sin(std::numbers::pi * 0.15 / 4), 1e-6);
+  EXPECT_FALSE(f.settling_time);
+}
+
+// The controller on the thesis' robot with the default steel ball and camera (issue 10,
+// "What it must show"). Each run is 10 s of simulated time at 1 kHz.
+
+/// No limit of the controller is exceeded in `run` (tilt, slider speed and acceleration), and
+/// the pose check never refused a pose.
+void expect_within_limits(const BallRun& run, const BallScenario& scenario) {
+  const BallFigures f = ball_figures(run, scenario);
+  const BallControllerOptions& o = scenario.controller;
+  EXPECT_LE(f.peak_tilt, o.max_tilt);
+  EXPECT_LE(f.peak_slider_speed, o.max_slider_speed);
+  EXPECT_LE(f.peak_slider_acceleration, o.max_slider_acceleration);
+  EXPECT_EQ(run.held_ticks, 0);
+  EXPECT_GT(f.min_normal_force, 0.0);
+  EXPECT_LT(f.max_friction_use, 1.0);
+}
+
+TEST(BallController, AHundredMillimetreStepSettlesWithin2PercentIn1Point5SWithLittleOvershoot) {
+  const Robot robot;
+  for (const Vector2& target : {Vector2(100, 0), Vector2(-60, 80)}) {
+    BallScenario scenario;
+    scenario.target = BallPath::point(target);
+    const BallRun run = run_ball_scenario(robot, scenario);
+    ASSERT_EQ(run.stop, BallEvent::none);
+    const BallFigures f = ball_figures(run, scenario);
+    ASSERT_TRUE(f.settling_time && f.overshoot && f.rms_error);
+    EXPECT_LE(*f.settling_time, 1.5);
+    EXPECT_LE(*f.overshoot, 10.0);
+    EXPECT_LT(*f.rms_error, 1.0);
+    expect_within_limits(run, scenario);
+  }
+}
+
+TEST(BallController, TracksACircleOfRadius100mmIn4sWithin5mmRms) {
+  const Robot robot;
+  BallScenario scenario;
+  scenario.target = BallPath::circle(100, 4);
+  const BallRun run = run_ball_scenario(robot, scenario);
+  ASSERT_EQ(run.stop, BallEvent::none);
+  const BallFigures f = ball_figures(run, scenario);
+  ASSERT_TRUE(f.path_rms_error && f.path_lag);
+  EXPECT_LE(*f.path_rms_error, 5.0);
+  EXPECT_LT(std::abs(*f.path_lag), 0.02);
+  expect_within_limits(run, scenario);
+}
+
+TEST(BallController, APlatformHalfADegreeOffLevelLeavesNoSteadyStateError) {
+  const Robot robot;
+  BallScenario scenario;
+  scenario.duration = 12;
+  scenario.level_error = Vector2(0.5 * kDeg * 0.6, 0.5 * kDeg * 0.8);  // 0.5 deg about a diagonal
+  scenario.target = BallPath::point(Vector2(40, -30));
+  scenario.start_position = Vector2(40, -30);
+  const BallRun run = run_ball_scenario(robot, scenario);
+  ASSERT_EQ(run.stop, BallEvent::none);
+  // The mean error over the last 4 s is what is left once the noise averages out.
+  Vector2 mean = Vector2::Zero();
+  const std::size_t from = run.samples.size() - 4000;
+  for (std::size_t k = from; k < run.samples.size(); ++k) mean += run.samples[k].ball.p_PQ - Vector2(40, -30);
+  mean /= 4000.0;
+  EXPECT_LT(mean.norm(), 0.1);
+  // Uncorrected, the slope would carry the ball away: the tilt it holds is the level error.
+  const Pose& q = run.samples.back().pose;
+  EXPECT_LT(tilt_angle(q), 0.1 * kDeg);
+  expect_within_limits(run, scenario);
+}
+
+TEST(BallController, RecoversFromAKick) {
+  const Robot robot;
+  BallScenario scenario;
+  scenario.kick = BallKick{3.0, Vector2(200, 100)};
+  const BallRun run = run_ball_scenario(robot, scenario);
+  ASSERT_EQ(run.stop, BallEvent::none);
+  const BallFigures f = ball_figures(run, scenario);
+  ASSERT_TRUE(f.recovery_time && f.peak_excursion && f.rms_error);
+  EXPECT_LT(*f.recovery_time, 3.0);
+  EXPECT_GT(*f.peak_excursion, 20.0);
+  EXPECT_LT(*f.rms_error, 1.0);  // the hold, the kick's disturbance left out
+  expect_within_limits(run, scenario);
+}
+
+TEST(BallController, TheTiltBoxIsCheckedAgainstTheWorkspaceAndSingularities) {
+  const Robot robot;
+  EXPECT_FALSE(find_tilt_box_fault(robot, BallControllerOptions{}));
+  BallControllerOptions low;
+  low.centre = Pose(0, 0, 20, 0, 0, 0);  // tilting there puts a corner below the floor
+  const std::optional<TiltBoxFault> fault = find_tilt_box_fault(robot, low);
+  ASSERT_TRUE(fault);
+  EXPECT_EQ(fault->check.fault, PoseFault::below_floor);
+  BallControllerOptions strict;
+  strict.singularity_margin = 100;  // condition number 1 is impossible
+  const std::optional<TiltBoxFault> conditioning = find_tilt_box_fault(robot, strict);
+  ASSERT_TRUE(conditioning);
+  EXPECT_TRUE(conditioning->check.inside());
+  EXPECT_GT(conditioning->condition, conditioning->condition_limit);
+}
+
+}  // namespace
+}  // namespace hexaglide
