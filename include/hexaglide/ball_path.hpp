@@ -33,8 +33,9 @@ class BallPath {
   /// The lemniscate of Gerono (radius sin(w t), radius sin(2 w t) / 2): from the centre along
   /// the diagonal, one lobe on either side of the y axis, 2 radius wide and radius tall.
   static BallPath figure_eight(double radius, double period);
-  /// Through the points p[i] at times t[i], by a cubic Hermite spline with Catmull-Rom tangents
-  /// (continuous velocity); before t[0] and after the last time it rests at the end points.
+  /// Through the points p[i] at times t[i], by a natural cubic spline (continuous velocity and
+  /// acceleration, so that the tilt feed-forward is continuous); before t[0] and after the
+  /// last time it rests at the end points.
   /// Preconditions: t.size() == p.size() >= 1 and t strictly increasing.
   static BallPath sampled(std::span<const double> t, std::span<const Vector2> p);
 
@@ -56,7 +57,7 @@ class BallPath {
   double period_ = 0.0;
   std::vector<double> t_;
   std::vector<Vector2> p_;
-  std::vector<Vector2> tangent_;  // Catmull-Rom velocities at the samples
+  std::vector<Vector2> second_;  // the spline's second derivatives at the samples
 };
 
 }  // namespace hexaglide

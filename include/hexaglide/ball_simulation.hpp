@@ -45,7 +45,7 @@ struct BallSample {
   SliderHeights z;                       ///< slider positions (the controller's set-points)
   double tilt = 0.0;                     ///< angle of the plate's normal from the vertical (rad)
   BallContact contact;
-  double step_time = 0.0;                ///< wall time of the controller's step (s); 0 uncontrolled
+  double step_time = 0.0;                ///< CPU time of the controller's step (s); 0 uncontrolled
 };
 
 /// The run: one sample per tick from t = 0, and how it ended.
@@ -83,6 +83,7 @@ struct BallFigures {
   double min_normal_force = 0.0;               ///< N
   double max_friction_use = 0.0;               ///< |F_t| / (mu N)
   double worst_step_time = 0.0;                ///< s
+  double median_step_time = 0.0;               ///< s
   double step_size = 0.0;                      ///< mm, |target(0) - start| for a point target
   double recovery_band = 0.0;                  ///< mm, the band recovery_time is measured against
 };

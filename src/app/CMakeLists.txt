@@ -11,6 +11,8 @@ add_library(hexaglide_app STATIC
   cli.cpp
   exit_status.cpp
   menu.cpp
+  commands/ball.cpp
+  commands/ball_output.cpp
   commands/batch_fk.cpp
   commands/batch_ik.cpp
   commands/draw.cpp

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/ball.hpp"
 #include "commands/batch_fk.hpp"
 #include "commands/batch_ik.hpp"
 #include "commands/draw.hpp"
@@ -17,6 +18,7 @@
 #include "commands/not_built.hpp"
 #include "menu.hpp"
 #include "output/pictures.hpp"
+#include "output/report_format.hpp"
 #include "input/robot_file.hpp"
 #include "input/value_checks.hpp"
 #include "input/values.hpp"
@@ -73,6 +75,25 @@ double positive_flag(const std::string& name, const TextFlag& flag, double fallb
 int count_flag(const std::string& name, const TextFlag& flag, int fallback, int min, int max) {
   if (!flag.given()) return fallback;
   return parsed(name, flag, [min, max](std::string_view t) { return parse_count(t, min, max); });
+}
+
+Vector2 vector2_flag(const std::string& name, const TextFlag& flag, const Vector2& fallback) {
+  if (!flag.given()) return fallback;
+  return parsed(name, flag, [](std::string_view t) {
+    const std::vector<double> v = parse_vector(t, 2);
+    return Vector2(v[0], v[1]);
+  });
+}
+
+/// A value in [0, max].
+double nonnegative_flag(const std::string& name, const TextFlag& flag, double fallback, double max) {
+  if (!flag.given()) return fallback;
+  return parsed(name, flag, [max](std::string_view t) {
+    const double v = parse_scalar(t);
+    if (v < 0.0) throw ValueError("must not be negative, got " + shortest(v));
+    if (v > max) throw ValueError("must be at most " + shortest(max) + ", got " + shortest(v));
+    return v;
+  });
 }
 
 /// Iteration limit of forward kinematics at the most (the error history is reserved up front).
@@ -287,6 +308,81 @@ Command setup_id(CLI::App& app, CommonOptions& common) {
   return {sub, [trajectory](Context& ctx) { return run_id(IdOptions{*trajectory}, ctx); }};
 }
 
+Command setup_ball(CLI::App& app, CommonOptions& common) {
+  struct Flags {
+    TextFlag start, start_velocity, target, path_radius, path_period, kick, kick_time, time, fps, camera_fps, latency,
+        noise, level_error;
+    std::string path, controller = "lqi", trajectory;
+    bool mp4 = false;
+  };
+  auto f = std::make_shared<Flags>();
+  CLI::App* sub = subcommand(app, common, "ball",
+                             "A ball on the platform balanced by the reference controller (LQI, through the camera and "
+                             "the robot's kinematics at 1 kHz), or on a platform that follows a trajectory or stays "
+                             "still: writes ball.csv, ball.png, ball_frames/ (and ball.mp4) and prints the figures");
+  add(sub, "--start", f->start, "XY: the ball's contact point at t = 0 (mm, platform coordinates); default 0,0");
+  add(sub, "--start-velocity", f->start_velocity, "VXY: its velocity over the plate at t = 0 (mm/s); default 0,0");
+  add(sub, "--target", f->target, "XY: the point to hold the ball at (mm, platform coordinates); default 0,0");
+  CLI::Option* path = sub->add_option(
+      "--path", f->path, "circle, figure8 (about the face's centre) or FILE (CSV t,x,y: s, mm) for the ball to follow");
+  path->excludes(f->target.option);
+  add(sub, "--path-radius", f->path_radius, "Radius of the circle or half width of the figure eight (mm); default 100");
+  add(sub, "--path-period", f->path_period, "Time of one round of the circle or figure eight (s); default 4");
+  add(sub, "--kick", f->kick, "VXY: a kick that changes the ball's velocity by this (mm/s) at --kick-time");
+  add(sub, "--kick-time", f->kick_time, "When the kick comes (s)");
+  f->kick.option->needs(f->kick_time.option);
+  f->kick_time.option->needs(f->kick.option);
+  sub->add_option("--controller", f->controller, "lqi (the reference controller) or off (no control)")
+      ->check(CLI::IsMember({"lqi", "off"}))
+      ->capture_default_str();
+  sub->add_option("--trajectory", f->trajectory,
+                  "With --controller off: a pose trajectory CSV (t,x,y,z,rx,ry,rz first) the platform follows; "
+                  "default: the platform stays at the reference pose");
+  add(sub, "--time", f->time, "Simulated time (s), at most " + shortest(kMaxBallTime) + "; default 10");
+  add(sub, "--fps", f->fps, "Frames per second of simulated time in ball_frames/ and ball.mp4; default 30");
+  sub->add_flag("--mp4", f->mp4, "Also encode ball.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  add(sub, "--camera-fps", f->camera_fps, "The camera's frame rate (frames/s); default 60");
+  add(sub, "--latency", f->latency, "The camera's latency, in frames; default 2");
+  add(sub, "--noise", f->noise, "The camera's noise, standard deviation per coordinate (mm); default 0.5");
+  add(sub, "--level-error", f->level_error,
+      "RX,RY: the platform's real orientation is off the commanded one by Rx(RX) Ry(RY) (rad), unknown to the "
+      "controller; default 0,0");
+  return {sub, [f](Context& ctx) {
+            BallOptions o;
+            o.start = vector2_flag("--start", f->start, o.start);
+            o.start_velocity = vector2_flag("--start-velocity", f->start_velocity, o.start_velocity);
+            if (f->target.given()) o.target = vector2_flag("--target", f->target, Vector2::Zero());
+            if (f->path == "circle") {
+              o.path = BallPathKind::circle;
+            } else if (f->path == "figure8") {
+              o.path = BallPathKind::figure_eight;
+            } else if (!f->path.empty()) {
+              o.path = BallPathKind::file;
+              o.path_file = f->path;
+            }
+            o.path_radius = positive_flag("--path-radius", f->path_radius, o.path_radius, 1e4);
+            o.path_period = positive_flag("--path-period", f->path_period, o.path_period, 1e6);
+            if (f->kick.given()) o.kick = vector2_flag("--kick", f->kick, Vector2::Zero());
+            o.kick_time = nonnegative_flag("--kick-time", f->kick_time, o.kick_time, kMaxBallTime);
+            o.controlled = f->controller == "lqi";
+            o.trajectory = f->trajectory;
+            o.time = positive_flag("--time", f->time, o.time, kMaxBallTime);
+            o.fps = positive_flag("--fps", f->fps, o.fps, 1000.0);
+            o.mp4 = f->mp4;
+            o.camera.frame_rate = positive_flag("--camera-fps", f->camera_fps, o.camera.frame_rate, 1000.0);
+            o.camera.latency_frames = nonnegative_flag("--latency", f->latency, o.camera.latency_frames, 1000.0);
+            if (o.camera.latency_frames / o.camera.frame_rate > 10.0)
+              throw InputError("--latency: " + shortest(o.camera.latency_frames) + " frames at " +
+                               shortest(o.camera.frame_rate) + " frames/s is more than 10 s");
+            o.camera.noise = nonnegative_flag("--noise", f->noise, o.camera.noise, 100.0);
+            o.level_error = vector2_flag("--level-error", f->level_error, o.level_error);
+            if (o.level_error.cwiseAbs().maxCoeff() > 0.1)
+              throw InputError("--level-error: each angle must be within 0.1 rad, got " +
+                               shortest(o.level_error.cwiseAbs().maxCoeff()));
+            return run_ball(o, ctx);
+          }};
+}
+
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
@@ -319,6 +415,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   commands.push_back(setup_path(app, common));
   commands.push_back(setup_id(app, common));
   commands.push_back(setup_ik(app, common));
+  commands.push_back(setup_ball(app, common));
 
   try {
     app.parse(argc, argv);

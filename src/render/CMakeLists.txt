@@ -19,6 +19,7 @@ endforeach()
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 add_library(hexaglide_render STATIC
   annotate.cpp
+  ball_pictures.cpp
   canvas.cpp
   fonts.cpp
   frame_pipeline.cpp

@@ -1,8 +1,10 @@
 #include "hexaglide/render/renderer.hpp"
 
 #include <cstring>
+#include <optional>
 #include <string>
 
+#include "ball_pictures_detail.hpp"
 #include "gl_api.hpp"
 #include "osmesa_context.hpp"
 #include "plot_detail.hpp"
@@ -280,6 +282,58 @@ struct Renderer::Impl {
     }
     return image;
   }
+
+  /// Clears colour and depth inside box = {x, y, width, height} (pixels, origin top-left).
+  void clear_region(const int box[4], Rgb colour) {
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(box[0], height - box[1] - box[3], box[2], box[3]);
+    gl.ClearColor(colour.r / 255.0f, colour.g / 255.0f, colour.b / 255.0f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.Disable(GL_SCISSOR_TEST);
+  }
+
+  /// The robot at pose q seen in `view`, with the ball of `ball` when it is given.
+  Image robot_picture(const Robot& robot, const Pose& q, const IkResult& ik, View view, const SceneOptions& options,
+                      const BallScene* ball) {
+    const Camera cam = make_camera(robot, view, width, height);
+    mesh.clear();
+    detail::build_robot_mesh(robot, q, ik, options, mesh);
+    if (ball != nullptr) detail::add_ball_mesh(robot, q, *ball, mesh);
+    begin(palette().background);
+    draw(mesh, cam.projection_matrix * cam.view_matrix, detail::lighting_for(cam), view == View::plan, cam.eye_W,
+         cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height, true);
+    std::optional<Camera> inset;
+    if (ball != nullptr) {
+      // The same scene again, close up, in a corner: the ball is small in the whole robot.
+      inset = detail::ball_inset_camera(robot, q, width, height);
+      const int box[4] = {inset->viewport_x, inset->viewport_y, inset->viewport_width, inset->viewport_height};
+      clear_region(box, detail::kInsetBackground);
+      draw(mesh, inset->projection_matrix * inset->view_matrix, detail::lighting_for(*inset), false, inset->eye_W,
+           inset->view_direction_W, box[0], box[1], box[2], box[3], true, box);
+      gl.Disable(GL_SCISSOR_TEST);  // the resolve blit in finish() obeys the scissor too
+    }
+    Image image = finish();
+    detail::annotate_robot(image, text, cam, robot, q, ik, options);
+    if (inset) detail::frame_ball_inset(image, text, *inset);
+    return image;
+  }
+
+  /// A 2-D picture: `mesh` (grids, boxes) under `mesh2` (curves), in pixel coordinates.
+  Image render_flat() {
+    // Pixels (x right, y down) to clip space.
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m(0, 0) = 2.0 / width;
+    m(0, 3) = -1.0;
+    m(1, 1) = -2.0 / height;
+    m(1, 3) = 1.0;
+    const detail::Lighting none;
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    begin(Rgb{255, 255, 255});
+    draw(mesh, m, none, true, zero, zero, 0, 0, width, height, false);
+    // Data ranges are taken from the data, so curves need no clipping to the box.
+    draw(mesh2, m, none, true, zero, zero, 0, 0, width, height, false);
+    return finish();
+  }
 };
 
 namespace {
@@ -314,16 +368,7 @@ Camera Renderer::camera(const Robot& robot, View view) const {
 
 Image Renderer::draw_robot(const Robot& robot, const Pose& q, const IkResult& ik, View view,
                            const SceneOptions& options) {
-  Impl& r = *impl_;
-  const Camera cam = camera(robot, view);
-  r.mesh.clear();
-  detail::build_robot_mesh(robot, q, ik, options, r.mesh);
-  r.begin(palette().background);
-  r.draw(r.mesh, cam.projection_matrix * cam.view_matrix, detail::lighting_for(cam), view == View::plan, cam.eye_W,
-         cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height, true);
-  Image image = r.finish();
-  detail::annotate_robot(image, r.text, cam, robot, q, ik, options);
-  return image;
+  return impl_->robot_picture(robot, q, ik, view, options, nullptr);
 }
 
 Image Renderer::draw_plot(const Plot& plot) {
@@ -332,20 +377,24 @@ Image Renderer::draw_plot(const Plot& plot) {
   r.mesh.clear();
   r.mesh2.clear();
   detail::build_plot_mesh(plot, frame, r.mesh, r.mesh2);
-  // Pixels (x right, y down) to clip space.
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m(0, 0) = 2.0 / r.width;
-  m(0, 3) = -1.0;
-  m(1, 1) = -2.0 / r.height;
-  m(1, 3) = 1.0;
-  const detail::Lighting none;
-  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  r.begin(Rgb{255, 255, 255});
-  r.draw(r.mesh, m, none, true, zero, zero, 0, 0, r.width, r.height, false);
-  // Data ranges are taken from the data, so curves need no clipping to the box.
-  r.draw(r.mesh2, m, none, true, zero, zero, 0, 0, r.width, r.height, false);
-  Image image = r.finish();
+  Image image = r.render_flat();
   detail::annotate_plot(image, r.text, plot, frame);
+  return image;
+}
+
+Image Renderer::draw_robot_with_ball(const Robot& robot, const Pose& q, const IkResult& ik, const BallScene& ball,
+                                     View view, const SceneOptions& options) {
+  return impl_->robot_picture(robot, q, ik, view, options, &ball);
+}
+
+Image Renderer::draw_ball_figure(const BallFigure& figure) {
+  Impl& r = *impl_;
+  const detail::BallFigureLayout layout = detail::layout_ball_figure(figure, r.width, r.height);
+  r.mesh.clear();
+  r.mesh2.clear();
+  detail::build_ball_figure_mesh(figure, layout, r.mesh, r.mesh2);
+  Image image = r.render_flat();
+  detail::annotate_ball_figure(image, r.text, figure, layout);
   return image;
 }
 

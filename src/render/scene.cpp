@@ -23,10 +23,10 @@ Eigen::Vector2d Camera::project(const Eigen::Vector3d& p_W) const {
           viewport_y + 0.5 * (1.0 - ndc.y()) * viewport_height};
 }
 
-namespace {
-
 using Eigen::Matrix4d;
 using Eigen::Vector3d;
+
+namespace detail {
 
 Matrix4d look_at(const Vector3d& eye, const Vector3d& target, const Vector3d& up) {
   const Vector3d f = (target - eye).normalized();
@@ -52,6 +52,13 @@ Matrix4d perspective(double fovy, double aspect, double near, double far) {
   m(3, 2) = -1.0;
   return m;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::look_at;
+using detail::perspective;
 
 Matrix4d orthographic(double half_w, double half_h, double near, double far) {
   Matrix4d m = Matrix4d::Identity();

@@ -7,6 +7,11 @@
 
 namespace hexaglide::render::detail {
 
+/// The view matrix (world -> eye) of a camera at `eye` looking at `target`, `up` up (gluLookAt).
+Eigen::Matrix4d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up);
+/// The perspective projection (eye -> clip) of vertical field of view `fovy` (rad) (gluPerspective).
+Eigen::Matrix4d perspective(double fovy, double aspect, double near, double far);
+
 /// Directional lights (unit vectors towards the light, world frame) for the shader.
 struct Lighting {
   Eigen::Vector3d key{0, 0, 1};

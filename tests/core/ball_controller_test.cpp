@@ -103,6 +103,39 @@ TEST(ReferenceBlend, StartsAtTheOffsetAndEndsOnTheRawReference) {
   EXPECT_LT((da - mid.snap).norm(), 1e-2 * (1 + mid.snap.norm()));
 }
 
+TEST(BallPath, ItsDerivativesAreThoseOfItsPosition) {
+  std::vector<double> t;
+  std::vector<Vector2> p;
+  for (int k = 0; k <= 40; ++k) {
+    t.push_back(0.25 * k);
+    p.emplace_back(60 * std::sin(0.7 * t.back()), 30 * std::cos(0.4 * t.back()));
+  }
+  const BallPath paths[] = {BallPath::circle(100, 4), BallPath::figure_eight(80, 6), BallPath::sampled(t, p)};
+  for (const BallPath& path : paths) {
+    for (double time : {0.3, 1.1, 2.71}) {
+      const double h = 1e-4;
+      const BallReference r = path.at(time), up = path.at(time + h), down = path.at(time - h);
+      const Vector2* value[4] = {&r.p, &r.v, &r.a, &r.jerk};
+      const Vector2* next[4] = {&r.v, &r.a, &r.jerk, &r.snap};
+      const Vector2* ups[4] = {&up.p, &up.v, &up.a, &up.jerk};
+      const Vector2* downs[4] = {&down.p, &down.v, &down.a, &down.jerk};
+      const int orders = path.kind() == BallPath::Kind::sampled ? 2 : 4;  // a cubic's jerk is piecewise constant
+      for (int k = 0; k < orders; ++k) {
+        const Vector2 numeric = (*ups[k] - *downs[k]) / (2 * h);
+        EXPECT_LT((numeric - *next[k]).norm(), 1e-5 * (1 + next[k]->norm())) << "order " << k + 1 << " t " << time;
+      }
+      EXPECT_LT((path.position(time) - *value[0]).norm(), 1e-12);
+    }
+  }
+  const BallPath& sampled = paths[2];
+  EXPECT_LT((sampled.at(t[17]).p - p[17]).norm(), 1e-12);
+  EXPECT_EQ(sampled.at(-1).p, p.front());
+  EXPECT_EQ(sampled.at(100).p, p.back());
+  EXPECT_LT((paths[0].at(0).p - Vector2(100, 0)).norm(), 1e-12);
+  EXPECT_LT(paths[1].at(1.5).p.y(), 1e-12);  // the figure eight crosses the x axis at its lobes' tips
+  EXPECT_NEAR(paths[1].at(1.5).p.x(), 80, 1e-12);
+}
+
 TEST(BallCamera, SixtyFramesASecondArriveTwoFramesLateWithTheirNoise) {
   CameraOptions options;
   BallCamera camera(options, 0.001);

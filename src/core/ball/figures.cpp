@@ -95,6 +95,10 @@ BallFigures ball_figures(const BallRun& run, const BallScenario& scenario) {
           f.peak_slider_acceleration, (s[k].z - 2.0 * s[k - 1].z + s[k - 2].z).cwiseAbs().maxCoeff() / (dt * dt));
   }
   if (!scenario.controlled) return f;
+  std::vector<double> times(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) times[k] = s[k].step_time;
+  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+  f.median_step_time = times[times.size() / 2];
 
   // After a kick: the largest error, and when the ball is back within the band for good.
   std::size_t kick_index = s.size();

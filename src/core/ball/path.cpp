@@ -1,5 +1,7 @@
 #include "hexaglide/ball_path.hpp"
 
+#include "natural_spline.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -31,13 +33,7 @@ BallPath BallPath::sampled(std::span<const double> t, std::span<const Vector2> p
   path.kind_ = Kind::sampled;
   path.t_.assign(t.begin(), t.end());
   path.p_.assign(p.begin(), p.end());
-  const std::size_t n = t.size();
-  path.tangent_.assign(n, Vector2::Zero());
-  // Catmull-Rom tangents (centred differences, one-sided at the ends); zero for one sample.
-  for (std::size_t i = 0; i < n && n > 1; ++i) {
-    const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? i : i + 1;
-    path.tangent_[i] = (p[b] - p[a]) / (t[b] - t[a]);
-  }
+  path.second_ = detail::natural_spline_second_derivatives<Vector2>(path.t_, path.p_);
   return path;
 }
 
@@ -70,16 +66,7 @@ BallReference BallPath::at(double t) const {
         r.p = p_.back();
         return r;
       }
-      const std::size_t j = static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
-      const double h = t_[j + 1] - t_[j], s = (t - t_[j]) / h;
-      const Vector2 &p0 = p_[j], &p1 = p_[j + 1];
-      const Vector2 m0 = tangent_[j] * h, m1 = tangent_[j + 1] * h;
-      // Cubic Hermite in s: p0 h00 + m0 h10 + p1 h01 + m1 h11, differentiated in t = s h.
-      const double s2 = s * s, s3 = s2 * s;
-      r.p = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
-      r.v = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * m1) / h;
-      r.a = ((12 * s - 6) * p0 + (6 * s - 4) * m0 + (-12 * s + 6) * p1 + (6 * s - 2) * m1) / (h * h);
-      r.jerk = (12 * p0 + 6 * m0 - 12 * p1 + 6 * m1) / (h * h * h);
+      detail::natural_spline_at<Vector2>(t_, p_, second_, t, r.p, r.v, r.a, r.jerk);
       return r;
     }
   }

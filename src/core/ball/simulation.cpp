@@ -1,6 +1,6 @@
 // A ball scenario at 1 kHz: ball_simulation.hpp.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +10,14 @@ namespace hexaglide {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// CPU time of this thread (s): the controller's own time, without what the OS gave to other
+/// processes meanwhile (a loaded machine would otherwise decide the worst step).
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 /// The platform's motion rotated about C by R_error (the level error the controller does not see).
 PlatformMotion with_error(PlatformMotion m, const Matrix3& R_error) {
@@ -87,10 +95,9 @@ BallRun run_ball_scenario(const Robot& robot, const BallScenario& scenario) {
       const BallReference reference = scenario.target.at(t);
       sample.target = reference.p;
       sample.z = controller->set_points();
-      const auto before = std::chrono::steady_clock::now();
+      const double before = thread_seconds();
       const BallCommand command = controller->step(k, reference, measurement);
-      const auto after = std::chrono::steady_clock::now();
-      sample.step_time = std::chrono::duration<double>(after - before).count();
+      sample.step_time = thread_seconds() - before;
       run.held_ticks += command.held ? 1 : 0;
       sample.estimate = command.estimate.valid ? command.estimate.p : Vector2(kNaN, kNaN);
       start = tilting_platform(options.centre, command.tilt, 0.0, R_error);

@@ -4,18 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "json_keys.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
 namespace {
 
 using nlohmann::json;
-
-std::set<std::string> keys(const json& j) {
-  std::set<std::string> k;
-  for (const auto& [key, value] : j.items()) k.insert(key);
-  return k;
-}
 
 const char* kThesisActuators = "--actuators '[1410 1540.9 1510.3 1019.1 931 1297.9]'";
 

@@ -6,6 +6,7 @@
 
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/pose.hpp"
+#include "hexaglide/render/ball_pictures.hpp"
 #include "hexaglide/render/image.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "hexaglide/render/scene.hpp"
@@ -49,6 +50,15 @@ class Renderer {
 
   /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
   Image draw_plot(const Plot& plot);
+
+  /// draw_robot with the ball of `ball` on the platform (a steel sphere; its target as a green
+  /// disc and its path as a line on the plate). Same preconditions and errors as draw_robot.
+  Image draw_robot_with_ball(const Robot& robot, const Pose& q, const IkResult& ik, const BallScene& ball, View view,
+                             const SceneOptions& options = {});
+
+  /// The figure of a ball run: its plan beside its panels (ball_pictures.hpp). Throws
+  /// std::invalid_argument for a series whose x and y differ in length.
+  Image draw_ball_figure(const BallFigure& figure);
 
   /// The camera draw_robot uses for `view` at this renderer's size (see Camera::project).
   Camera camera(const Robot& robot, View view) const;

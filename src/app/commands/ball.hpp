@@ -1,0 +1,50 @@
+#pragma once
+/// `hexaglide ball` (interface.md "Subcommands"): a ball on the platform, balanced by the
+/// reference controller (or on a platform that follows a pose trajectory or stays still);
+/// writes ball.csv, ball.png, ball_frames/ and ball.mp4, and prints the figures of the run.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "context.hpp"
+#include "exit_status.hpp"
+#include "hexaglide/ball_estimator.hpp"
+#include "output/frame_sequence.hpp"
+
+namespace hexaglide::app {
+
+/// Longest run (s): 10 minutes at 1 kHz is 600,000 samples kept in memory (about 150 MB).
+inline constexpr double kMaxBallTime = 600.0;
+
+/// What `--path` names.
+enum class BallPathKind { none, circle, figure_eight, file };
+
+struct BallOptions {
+  Vector2 start = Vector2::Zero();           ///< `--start XY`: contact point at t = 0 (mm, platform)
+  Vector2 start_velocity = Vector2::Zero();  ///< `--start-velocity VXY` (mm/s)
+  std::optional<Vector2> target;             ///< `--target XY`; default the face's centre
+  BallPathKind path = BallPathKind::none;    ///< `--path circle|figure8|FILE`
+  std::filesystem::path path_file;           ///< the FILE of `--path` (CSV t,x,y)
+  double path_radius = 100.0;                ///< `--path-radius` (mm)
+  double path_period = 4.0;                  ///< `--path-period` (s)
+  std::optional<Vector2> kick;               ///< `--kick VXY` (mm/s), at `kick_time`
+  double kick_time = 0.0;                    ///< `--kick-time` (s)
+  bool controlled = true;                    ///< `--controller lqi` (true) or `off`
+  std::filesystem::path trajectory;          ///< `--trajectory FILE` (with `--controller off`)
+  double time = 10.0;                        ///< `--time` (s)
+  double fps = 30.0;                         ///< `--fps`: frames per second of simulated time, and of ball.mp4
+  bool mp4 = false;                          ///< `--mp4`
+  CameraOptions camera;                      ///< `--camera-fps`, `--latency` (frames), `--noise` (mm)
+  Vector2 level_error = Vector2::Zero();     ///< `--level-error RX,RY` (rad): the plate's unknown tilt
+};
+
+/// ball_frames/frame_0001.png ... and ball.mp4.
+inline const FrameSequenceNames kBallFrames{"ball_frames", "ball.mp4"};
+
+/// Checks everything first (bad input: status 2, nothing written; a trajectory pose outside
+/// the workspace or a tilt box the robot cannot do: status 1), runs the scenario, writes
+/// ball.csv, ball.png (unless --no-images), the frames (and ball.mp4 with --mp4), and prints
+/// the figures (or the JSON object).
+ExitStatus run_ball(const BallOptions& options, Context& ctx);
+
+}  // namespace hexaglide::app
