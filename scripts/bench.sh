@@ -39,3 +39,6 @@ echo "fk --actuators-file, 100,000 samples:  $(best_of_5 "$bin/hexaglide" fk --a
 echo "== pictures =="
 bash "$root/scripts/bench_draw.sh" | tail -n 1
 bash "$root/scripts/bench_render.sh" | grep -E "frames/s|one draw"
+
+echo "== ball =="
+bash "$root/scripts/bench_ball.sh" | grep -E "BM_|whole process"

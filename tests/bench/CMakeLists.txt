@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(kinematics_bench kinematics_bench.cpp)
 target_link_libraries(kinematics_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)
+add_executable(ball_bench ball_bench.cpp)
+target_link_libraries(ball_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)

@@ -273,6 +273,56 @@ TEST(Plot, CurvePassesThroughItsDataPoints) {
   EXPECT_DOUBLE_EQ(frame.y_max, 3);
 }
 
+TEST(BallPictures, TheBallSitsOnThePlateWhereItIs) {
+  const Pose q = pose(0, 0, 450, 0.05, -0.04, 0.2);
+  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
+  hr::BallScene ball;
+  ball.ball_P = Eigen::Vector2d(60, -40);
+  ball.radius = 20;
+  hr::SceneOptions plain;  // the robot alone, as bare() but keeping the default title
+  plain.caption = plain.leg_labels = plain.leg_colours = plain.axes = plain.grid = plain.legend = false;
+  const hr::Image with = renderer().draw_robot_with_ball(robot(), q, ik, ball, hr::View::plan, plain);
+  const hr::Image without = renderer().draw_robot(robot(), q, ik, hr::View::plan, plain);
+  const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+  // On the drawn plate (its top 9 mm above the joints' plane), the centre r above the top.
+  const hexaglide::Vector3 centre = q.head<3>() + hexaglide::platform_rotation(q) * hexaglide::Vector3(60, -40, 9 + 20);
+  const hr::Rgb on_ball = pixel_at(with, camera.project(centre)), plate = pixel_at(without, camera.project(centre));
+  EXPECT_EQ(closest_part(plate), "platform");
+  // Steel grey: no hue, unlike the blue plate under it.
+  EXPECT_LT(std::max({on_ball.r, on_ball.g, on_ball.b}) - std::min({on_ball.r, on_ball.g, on_ball.b}), 30)
+      << int(on_ball.r) << " " << int(on_ball.g) << " " << int(on_ball.b);
+  // Away from the ball (and from the close-up in the lower left corner) nothing changed.
+  const Eigen::Vector2d far = camera.project(q.head<3>() + hexaglide::Vector3(-100, 100, 0));
+  EXPECT_EQ(pixel_at(with, far), pixel_at(without, far));
+  // The close-up in the lower left corner is new.
+  EXPECT_NE(pixel_at(with, Eigen::Vector2d(60, 330)), pixel_at(without, Eigen::Vector2d(60, 330)));
+}
+
+TEST(BallPictures, TheFigurePutsThePlanOnTheLeftAndThePanelsOnTheRight) {
+  hr::BallFigure figure;
+  const hr::Rgb red{220, 20, 20}, green{20, 170, 40};
+  figure.plan.series.push_back({"square", {-100, 100, 100, -100, -100}, {-100, -100, 100, 100, -100}, red, false});
+  hr::Plot panel;
+  panel.series.push_back({"", {0, 1, 2}, {0, 1, 0}, green, false});
+  figure.panels = {panel, panel};
+  const hr::Image image = renderer().draw_ball_figure(figure);
+  ASSERT_EQ(image.width, 640);
+  int red_left = 0, red_right = 0, green_left = 0, green_right = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const hr::Rgb c = image.at(x, y);
+      const bool left = x < image.width / 2;
+      if (chroma_distance(c, red) < 0.05 && c.r > 150) (left ? red_left : red_right)++;
+      if (chroma_distance(c, green) < 0.05 && c.g > 120) (left ? green_left : green_right)++;
+    }
+  EXPECT_GT(red_left, 200);
+  EXPECT_EQ(red_right, 0);
+  EXPECT_GT(green_right, 200);
+  EXPECT_EQ(green_left, 0);
+  figure.panels[1].series[0].y.pop_back();
+  EXPECT_THROW(renderer().draw_ball_figure(figure), std::invalid_argument);
+}
+
 TEST(Plot, MismatchedSeriesIsRejected) {
   hr::Plot plot;
   plot.series.push_back({"bad", {0, 1, 2}, {1, 2}, {}, true});
