@@ -2,9 +2,9 @@
 /// The platform's motion as the ball sees it: pose, twist and acceleration (docs/ball_model.md
 /// "Notation"), from pose rates or from a sampled pose trajectory.
 ///
-/// Conventions (the same as the dynamics', geometry.md "Rigid-body dynamics"): mm, s, rad;
-/// velocities and accelerations of C and the angular velocity and acceleration in the world
-/// frame W.
+/// Conventions (the same as the dynamics' twist (v_WC, w_W) and acceleration (a_WC, alpha_W),
+/// geometry.md "Rigid-body dynamics"): mm, s, rad; the velocity and acceleration of C and the
+/// angular velocity and acceleration in the world frame W.
 #include <span>
 #include <vector>
 
@@ -14,12 +14,12 @@ namespace hexaglide {
 
 /// Where the platform is and how it moves at one instant.
 struct PlatformMotion {
-  Vector3 p_WC = Vector3::Zero();         ///< centre C (mm)
-  Matrix3 R_WP = Matrix3::Identity();     ///< orientation
-  Vector3 v_WC = Vector3::Zero();         ///< velocity of C (mm/s)
-  Vector3 w_WP = Vector3::Zero();         ///< angular velocity, world frame (rad/s)
-  Vector3 a_WC = Vector3::Zero();         ///< acceleration of C (mm/s^2)
-  Vector3 alpha_WP = Vector3::Zero();     ///< angular acceleration d(w_WP)/dt, world frame (rad/s^2)
+  Vector3 p_WC = Vector3::Zero();      ///< centre C (mm)
+  Matrix3 R_WP = Matrix3::Identity();  ///< orientation
+  Vector3 v_WC = Vector3::Zero();      ///< velocity of C (mm/s)
+  Vector3 w_W = Vector3::Zero();       ///< angular velocity, world frame (rad/s)
+  Vector3 a_WC = Vector3::Zero();      ///< acceleration of C (mm/s^2)
+  Vector3 alpha_W = Vector3::Zero();   ///< angular acceleration d(w_W)/dt, world frame (rad/s^2)
 };
 
 /// The platform at rest at pose q.

@@ -106,7 +106,7 @@ PlatformMotion turntable(double Omega, double t, const Matrix3& tilt = Matrix3::
   PlatformMotion m;
   m.p_WC = Vector3(0, 0, 400);
   m.R_WP = tilt * rot(Vector3::UnitZ(), Omega * t);
-  m.w_WP = tilt * Vector3(0, 0, Omega);
+  m.w_W = tilt * Vector3(0, 0, Omega);
   return m;
 }
 
@@ -165,9 +165,9 @@ TEST(BallModel, TiltingAboutAnAxisThroughTheContactLeavesTheCentreStillAtThatIns
     BallState s;
     s.p_PQ = Vector2(60, -35);
     PlatformMotion plate = still(Matrix3::Identity());
-    plate.alpha_WP = Vector3(3.0, -1.5, 0.0);  // in the face's plane
+    plate.alpha_W = Vector3(3.0, -1.5, 0.0);  // in the face's plane
     const Vector3 p_CQ(s.p_PQ.x(), s.p_PQ.y(), h);
-    plate.a_WC = -plate.alpha_WP.cross(p_CQ);
+    plate.a_WC = -plate.alpha_W.cross(p_CQ);
     const BallRates rates = ball_rates(model, s, plate);
     EXPECT_LT(ball_acceleration_W(model, s, rates, plate).norm(), 1e-10);
     EXPECT_GT(rates.a_PQ.norm(), 1.0);  // while the contact point does move over the plate
@@ -228,12 +228,12 @@ PlatformMotion wobble(double t) {
 TEST(BallModel, PlatformMotionsAngularAccelerationIsTheDerivativeOfItsAngularVelocity) {
   for (double t : {0.0, 0.3, 1.7}) {
     const double h = 1e-5;
-    const Vector3 numeric = (wobble(t + h).w_WP - wobble(t - h).w_WP) / (2 * h);
-    EXPECT_LT((wobble(t).alpha_WP - numeric).norm(), 1e-7) << "t " << t;
+    const Vector3 numeric = (wobble(t + h).w_W - wobble(t - h).w_W) / (2 * h);
+    EXPECT_LT((wobble(t).alpha_W - numeric).norm(), 1e-7) << "t " << t;
     // And w is R_dot R^T.
     const Matrix3 R_dot = (wobble(t + h).R_WP - wobble(t - h).R_WP) / (2 * h);
     const Matrix3 W = R_dot * wobble(t).R_WP.transpose();
-    EXPECT_LT((Vector3(W(2, 1), W(0, 2), W(1, 0)) - wobble(t).w_WP).norm(), 1e-7);
+    EXPECT_LT((Vector3(W(2, 1), W(0, 2), W(1, 0)) - wobble(t).w_W).norm(), 1e-7);
   }
 }
 
@@ -326,10 +326,10 @@ WorldSolution solve_in_world(const BallModel& model, const BallState& s, const P
   const double m = model.mass(), r = model.radius(), I = model.inertia_ratio() * m * r * r;
   const Vector3 n = p.R_WP.col(2);
   const Vector3 rho = p.R_WP * Vector3(s.p_PQ.x(), s.p_PQ.y(), model.face_height());  // C to Q
-  const Vector3 rho_dot = p.w_WP.cross(rho) + p.R_WP * Vector3(s.v_PQ.x(), s.v_PQ.y(), 0);
-  const Vector3 v_B = p.v_WC + p.w_WP.cross(rho + r * n) + p.R_WP * Vector3(s.v_PQ.x(), s.v_PQ.y(), 0);
+  const Vector3 rho_dot = p.w_W.cross(rho) + p.R_WP * Vector3(s.v_PQ.x(), s.v_PQ.y(), 0);
+  const Vector3 v_B = p.v_WC + p.w_W.cross(rho + r * n) + p.R_WP * Vector3(s.v_PQ.x(), s.v_PQ.y(), 0);
   // The ball's angular velocity: tangential part from no slip, normal part the spin.
-  const Vector3 slip_free = v_B - (p.v_WC + p.w_WP.cross(rho));
+  const Vector3 slip_free = v_B - (p.v_WC + p.w_W.cross(rho));
   const Vector3 w_B = n.cross(slip_free) / r + s.spin * n;
   const auto cross = [](const Vector3& v) {
     Matrix3 c;
@@ -346,7 +346,7 @@ WorldSolution solve_in_world(const BallModel& model, const BallState& s, const P
   b.segment<3>(3).setZero();
   M.block<3, 3>(6, 0) = Matrix3::Identity();
   M.block<3, 3>(6, 3) = r * cross(n);
-  b.segment<3>(6) = p.a_WC + p.alpha_WP.cross(rho) + p.w_WP.cross(rho_dot) + r * w_B.cross(p.w_WP.cross(n));
+  b.segment<3>(6) = p.a_WC + p.alpha_W.cross(rho) + p.w_W.cross(rho_dot) + r * w_B.cross(p.w_W.cross(n));
   const Eigen::Matrix<double, 9, 1> x = M.fullPivLu().solve(b);
   return {x.segment<3>(0), x.segment<3>(3), x.segment<3>(6) / 1000.0};
 }
@@ -362,9 +362,9 @@ TEST(BallModel, AgreesWithNewtonEulerSolvedInTheWorldAtRandomStatesAndMotions) {
     p.p_WC = v3(200) + Vector3(0, 0, 500);
     p.R_WP = rot(v3(1), 0.6 * u(rng));
     p.v_WC = v3(300);
-    p.w_WP = v3(2);
+    p.w_W = v3(2);
     p.a_WC = v3(3000);
-    p.alpha_WP = v3(20);
+    p.alpha_W = v3(20);
     BallState s;
     s.p_PQ = Vector2(u(rng), u(rng)) * 150;
     s.v_PQ = Vector2(u(rng), u(rng)) * 400;
@@ -375,7 +375,7 @@ TEST(BallModel, AgreesWithNewtonEulerSolvedInTheWorldAtRandomStatesAndMotions) {
     ASSERT_LT((a_B - world.a_B).norm(), 1e-8 * (1 + world.a_B.norm())) << "trial " << trial;
     const Vector3 n = p.R_WP.col(2);
     const Vector3 w_B = ball_angular_velocity_W(model, s, p);
-    const double spin_rate = world.w_B_dot.dot(n) + w_B.dot(p.w_WP.cross(n));
+    const double spin_rate = world.w_B_dot.dot(n) + w_B.dot(p.w_W.cross(n));
     ASSERT_NEAR(rates.spin_rate, spin_rate, 1e-8 * (1 + std::abs(spin_rate))) << "trial " << trial;
     ASSERT_NEAR(rates.contact.normal_force, world.F.dot(n), 1e-10) << "trial " << trial;
     const Vector3 F_P = p.R_WP.transpose() * world.F;

@@ -56,8 +56,8 @@ BallRates ball_rates(const BallModel& model, const BallState& s, const PlatformM
   const BallParameters& ball = model.parameters();
   const Matrix3 R_PW = platform.R_WP.transpose();
   // Platform-frame quantities: Omega = R^T w, A = R^T alpha (= dOmega/dt), a_C and g in P.
-  const Vector3 Omega = R_PW * platform.w_WP;
-  const Vector3 A = R_PW * platform.alpha_WP;
+  const Vector3 Omega = R_PW * platform.w_W;
+  const Vector3 A = R_PW * platform.alpha_W;
   const Vector3 a_C = R_PW * platform.a_WC;
   const Vector3 g = R_PW * model.gravity_W();
   const Vector3 d(s.p_PQ.x(), s.p_PQ.y(), model.face_height() + r);  // p_PB
@@ -137,7 +137,7 @@ Vector3 ball_centre_W(const BallModel& model, const BallState& s, const Platform
 
 Vector3 ball_velocity_W(const BallModel& model, const BallState& s, const PlatformMotion& platform) {
   // B1: v_B = v_C + w x R d + R u_dot.
-  return platform.v_WC + platform.w_WP.cross(platform.R_WP * centre_P(model, s)) + platform.R_WP * planar(s.v_PQ);
+  return platform.v_WC + platform.w_W.cross(platform.R_WP * centre_P(model, s)) + platform.R_WP * planar(s.v_PQ);
 }
 
 Vector3 ball_acceleration_W(const BallModel& model, const BallState& s, const BallRates& rates,
@@ -145,16 +145,16 @@ Vector3 ball_acceleration_W(const BallModel& model, const BallState& s, const Ba
   // B2: a_B = a_C + alpha x R d + w x (w x R d) + 2 w x R u_dot + R u_ddot.
   const Vector3 Rd = platform.R_WP * centre_P(model, s);
   const Vector3 Ru_dot = platform.R_WP * planar(s.v_PQ);
-  return platform.a_WC + platform.alpha_WP.cross(Rd) + platform.w_WP.cross(platform.w_WP.cross(Rd)) +
-         2.0 * platform.w_WP.cross(Ru_dot) + platform.R_WP * planar(rates.a_PQ);
+  return platform.a_WC + platform.alpha_W.cross(Rd) + platform.w_W.cross(platform.w_W.cross(Rd)) +
+         2.0 * platform.w_W.cross(Ru_dot) + platform.R_WP * planar(rates.a_PQ);
 }
 
 Vector3 ball_angular_velocity_W(const BallModel& model, const BallState& s, const PlatformMotion& platform) {
   // B3: w_B = w + n x R u_dot / r + sigma_rel n, sigma_rel = spin - w . n.
   const Vector3 n = platform.R_WP.col(2);
   const Vector3 Ru_dot = platform.R_WP * planar(s.v_PQ);
-  const double sigma_rel = s.spin - platform.w_WP.dot(n);
-  return platform.w_WP + n.cross(Ru_dot) / model.radius() + sigma_rel * n;
+  const double sigma_rel = s.spin - platform.w_W.dot(n);
+  return platform.w_W + n.cross(Ru_dot) / model.radius() + sigma_rel * n;
 }
 
 double ball_energy(const BallModel& model, const BallState& s, const PlatformMotion& platform) {

@@ -27,10 +27,10 @@ PlatformMotion platform_motion(const Pose& q, const Vector6& q_dot, const Vector
   const Matrix3 E = angular_velocity_map(q);
   const Vector3 rate = q_dot.tail<3>();
   const Vector3 e1 = E.col(0), e2 = E.col(1), e3 = E.col(2);
-  m.w_WP = E * rate;
+  m.w_W = E * rate;
   const Vector3 w1 = rate[0] * e1;
   const Vector3 w12 = w1 + rate[1] * e2;
-  m.alpha_WP = E * q_ddot.tail<3>() + rate[1] * w1.cross(e2) + rate[2] * w12.cross(e3);
+  m.alpha_W = E * q_ddot.tail<3>() + rate[1] * w1.cross(e2) + rate[2] * w12.cross(e3);
   return m;
 }
 

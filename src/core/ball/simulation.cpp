@@ -22,8 +22,8 @@ double thread_seconds() {
 /// The platform's motion rotated about C by R_error (the level error the controller does not see).
 PlatformMotion with_error(PlatformMotion m, const Matrix3& R_error) {
   m.R_WP = R_error * m.R_WP;
-  m.w_WP = R_error * m.w_WP;
-  m.alpha_WP = R_error * m.alpha_WP;
+  m.w_W = R_error * m.w_W;
+  m.alpha_W = R_error * m.alpha_W;
   return m;
 }
 
