@@ -311,7 +311,7 @@ Command setup_id(CLI::App& app, CommonOptions& common) {
 Command setup_ball(CLI::App& app, CommonOptions& common) {
   struct Flags {
     TextFlag start, start_velocity, target, path_radius, path_period, kick, kick_time, time, fps, camera_fps, latency,
-        noise, level_error;
+        noise, level_error, max_tilt, max_slider_speed, max_slider_acceleration;
     std::string path, controller = "lqi", trajectory;
     bool mp4 = false;
   };
@@ -344,6 +344,10 @@ Command setup_ball(CLI::App& app, CommonOptions& common) {
   add(sub, "--camera-fps", f->camera_fps, "The camera's frame rate (frames/s); default 60");
   add(sub, "--latency", f->latency, "The camera's latency, in frames; default 2");
   add(sub, "--noise", f->noise, "The camera's noise, standard deviation per coordinate (mm); default 0.5");
+  add(sub, "--max-tilt", f->max_tilt, "The controller's largest tilt of the plate (rad); default 0.15");
+  add(sub, "--max-slider-speed", f->max_slider_speed, "The controller's largest slider speed (mm/s); default 400");
+  add(sub, "--max-slider-acceleration", f->max_slider_acceleration,
+      "The controller's largest slider acceleration (mm/s^2); default 5000");
   add(sub, "--level-error", f->level_error,
       "RX,RY: the platform's real orientation is off the commanded one by Rx(RX) Ry(RY) (rad), unknown to the "
       "controller; default 0,0");
@@ -376,6 +380,10 @@ Command setup_ball(CLI::App& app, CommonOptions& common) {
                                shortest(o.camera.frame_rate) + " frames/s is more than 10 s");
             o.camera.noise = nonnegative_flag("--noise", f->noise, o.camera.noise, 100.0);
             o.level_error = vector2_flag("--level-error", f->level_error, o.level_error);
+            o.max_tilt = positive_flag("--max-tilt", f->max_tilt, o.max_tilt, 1.0);
+            o.max_slider_speed = positive_flag("--max-slider-speed", f->max_slider_speed, o.max_slider_speed, 1e5);
+            o.max_slider_acceleration =
+                positive_flag("--max-slider-acceleration", f->max_slider_acceleration, o.max_slider_acceleration, 1e7);
             if (o.level_error.cwiseAbs().maxCoeff() > 0.1)
               throw InputError("--level-error: each angle must be within 0.1 rad, got " +
                                shortest(o.level_error.cwiseAbs().maxCoeff()));

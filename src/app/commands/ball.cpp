@@ -259,6 +259,9 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
   scenario.controlled = o.controlled;
   scenario.level_error = o.level_error;
   scenario.camera = o.camera;
+  scenario.controller.max_tilt = o.max_tilt;
+  scenario.controller.max_slider_speed = o.max_slider_speed;
+  scenario.controller.max_slider_acceleration = o.max_slider_acceleration;
   if (o.controlled) {
     scenario.target = target_path(o, model);
     if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(ctx.robot, scenario.controller)) {

@@ -8,7 +8,7 @@
 
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/ball_estimator.hpp"
+#include "hexaglide/ball_controller.hpp"
 #include "output/frame_sequence.hpp"
 
 namespace hexaglide::app {
@@ -36,6 +36,10 @@ struct BallOptions {
   bool mp4 = false;                          ///< `--mp4`
   CameraOptions camera;                      ///< `--camera-fps`, `--latency` (frames), `--noise` (mm)
   Vector2 level_error = Vector2::Zero();     ///< `--level-error RX,RY` (rad): the plate's unknown tilt
+  double max_tilt = BallControllerOptions{}.max_tilt;                  ///< `--max-tilt` (rad)
+  double max_slider_speed = BallControllerOptions{}.max_slider_speed;  ///< `--max-slider-speed` (mm/s)
+  /// `--max-slider-acceleration` (mm/s^2)
+  double max_slider_acceleration = BallControllerOptions{}.max_slider_acceleration;
 };
 
 /// ball_frames/frame_0001.png ... and ball.mp4.

@@ -182,6 +182,27 @@ TEST(BallE2e, BadInputIsNamedAndWritesNothing) {
   expect_bad_input("--level-error 0.5,0", "--level-error: each angle must be within 0.1 rad");
 }
 
+TEST(BallE2e, TheControllersLimitsAreFlagsAndAreKept) {
+  TempDir dir;
+  const Outcome r = run(dir, "ball --json --no-images --kick 200,100 --kick-time 1 --time 4 --max-tilt 0.1 "
+                             "--max-slider-speed 250 --max-slider-acceleration 3000");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_LE(j["peak_tilt"].get<double>(), 0.1);
+  EXPECT_GT(j["peak_tilt"].get<double>(), 0.09);  // the kick needs all of it
+  EXPECT_LE(j["peak_slider_speed"].get<double>(), 250.0);
+  EXPECT_LE(j["peak_slider_acceleration"].get<double>(), 3000.0);
+  // A tilt the robot cannot do at the reference pose (on rails 1000 mm long, the sliders at
+  // 1157.6 mm of 1300 when level): status 1, said why, nothing written.
+  dir.write("short.json", R"({"rail_length": 1000})");
+  const Outcome too_much = run(dir, "ball --robot short.json --max-tilt 1 -o steep");
+  EXPECT_EQ(too_much.status, 1);
+  EXPECT_NE(too_much.err.find("The controller cannot tilt the platform by up to 1 rad"), std::string::npos)
+      << too_much.err;
+  EXPECT_NE(too_much.err.find("slider above its rail"), std::string::npos) << too_much.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "steep"));
+}
+
 TEST(BallE2e, BadBallParametersAreNamed) {
   expect_bad_input("--robot big.json", "big.json: ball.radius: the ball is larger than the plate", "big.json",
                    R"({"ball": {"radius": 150}})");
