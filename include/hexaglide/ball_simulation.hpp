@@ -74,7 +74,9 @@ struct BallFigures {
   std::optional<double> rms_error;             ///< mm, holding a point (after settling, kick excluded)
   std::optional<double> peak_error;            ///< mm, the same
   std::optional<double> path_rms_error;        ///< mm, on a path (second half of the run)
-  std::optional<double> path_lag;              ///< s, the time shift that best matches ball and path
+  /// s, the time shift (within +-0.5 s) that best matches ball and path; none when the best
+  /// is at the edge of that range (the ball is not following the path)
+  std::optional<double> path_lag;
   std::optional<double> recovery_time;         ///< s, from the kick until back within the band
   std::optional<double> peak_excursion;        ///< mm, largest error after the kick
   double peak_tilt = 0.0;                      ///< rad

@@ -194,7 +194,7 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
           << figure(f.peak_error, 3, " mm", stopped) << (f.step_size > 1e-9 ? " (after settling)" : "") << ".\n";
     } else {
       out << "On the path (second half of the run): RMS error " << figure(f.path_rms_error, 3, " mm", stopped)
-          << ", lag " << figure(f.path_lag, 4, " s", stopped) << ".\n";
+          << ", lag " << figure(f.path_lag, 4, " s", f.path_rms_error ? "no lag within 0.5 s fits" : stopped) << ".\n";
     }
     if (o.kick) {
       out << "Kick of " << point_text(*o.kick) << " mm/s at " << shortest(o.kick_time) << " s: peak excursion "

@@ -164,7 +164,9 @@ BallFigures ball_figures(const BallRun& run, const BallScenario& scenario) {
       ++n;
     }
     if (n > 0) f.path_rms_error = std::sqrt(sum / static_cast<double>(n));
-    f.path_lag = best_lag(s, from, scenario.target);
+    // A best fit at the edge of the searched lags is no fit: the ball is not following the path.
+    const double lag = best_lag(s, from, scenario.target);
+    if (std::abs(lag) < kLagRange - 0.01) f.path_lag = lag;
   }
   return f;
 }
