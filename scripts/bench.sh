@@ -47,3 +47,5 @@ bash "$root/scripts/bench_render.sh" | grep -E "frames/s|one draw"
 
 echo "== workspace and singularities (issue 6) =="
 bash "$root/scripts/bench_workspace.sh" "$bin"
+echo "== ball =="
+bash "$root/scripts/bench_ball.sh" | grep -E "BM_|whole process"

@@ -21,7 +21,15 @@ add_library(hexaglide_core STATIC
   certify/witness.cpp
   dynamics/platform_dynamics.cpp
   dynamics/forward_dynamics.cpp
-  dynamics/inverse_dynamics.cpp)
+  dynamics/inverse_dynamics.cpp
+  ball/ball.cpp
+  ball/controller.cpp
+  ball/estimator.cpp
+  ball/figures.cpp
+  ball/lqr.cpp
+  ball/path.cpp
+  ball/platform_motion.cpp
+  ball/simulation.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 # The certifier (issue 11): Boost.Interval (headers only, not in the public headers) rounds
 # outward; -frounding-math keeps the compiler from folding or moving floating-point operations

@@ -3,6 +3,8 @@ add_executable(core_tests
   certify_interval_test.cpp
   certify_test.cpp
   forward_dynamics_test.cpp
+  ball_controller_test.cpp
+  ball_test.cpp
   forward_kinematics_test.cpp
   inverse_dynamics_test.cpp
   kinematic_identities_test.cpp

@@ -1,0 +1,100 @@
+#include "hexaglide/ball_path.hpp"
+
+#include "natural_spline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace hexaglide {
+
+BallPath BallPath::point(const Vector2& p) {
+  BallPath path;
+  path.point_ = p;
+  return path;
+}
+
+BallPath BallPath::circle(double radius, double period) {
+  BallPath path;
+  path.kind_ = Kind::circle;
+  path.radius_ = radius;
+  path.period_ = period;
+  return path;
+}
+
+BallPath BallPath::figure_eight(double radius, double period) {
+  BallPath path = circle(radius, period);
+  path.kind_ = Kind::figure_eight;
+  return path;
+}
+
+BallPath BallPath::sampled(std::span<const double> t, std::span<const Vector2> p) {
+  BallPath path;
+  path.kind_ = Kind::sampled;
+  path.t_.assign(t.begin(), t.end());
+  path.p_.assign(p.begin(), p.end());
+  path.second_ = detail::natural_spline_second_derivatives<Vector2>(path.t_, path.p_);
+  return path;
+}
+
+BallReference BallPath::at(double t) const {
+  BallReference r;
+  switch (kind_) {
+    case Kind::point:
+      r.p = point_;
+      return r;
+    case Kind::circle:
+    case Kind::figure_eight: {
+      const double w = 2.0 * std::numbers::pi / period_;
+      // Each coordinate is c sin(f t + phase): its k-th derivative is c f^k sin(f t + phase + k pi/2).
+      const auto harmonic = [t](double c, double f, double phase, int order) {
+        return c * std::pow(f, order) * std::sin(f * t + phase + order * std::numbers::pi / 2);
+      };
+      const bool eight = kind_ == Kind::figure_eight;
+      const double cx = radius_, fx = w, px = eight ? 0.0 : std::numbers::pi / 2;
+      const double cy = eight ? radius_ / 2 : radius_, fy = eight ? 2 * w : w;
+      Vector2* out[5] = {&r.p, &r.v, &r.a, &r.jerk, &r.snap};
+      for (int k = 0; k < 5; ++k) *out[k] = Vector2(harmonic(cx, fx, px, k), harmonic(cy, fy, 0.0, k));
+      return r;
+    }
+    case Kind::sampled: {
+      if (t <= t_.front() || t_.size() == 1) {
+        r.p = p_.front();
+        return r;
+      }
+      if (t >= t_.back()) {
+        r.p = p_.back();
+        return r;
+      }
+      detail::natural_spline_at<Vector2>(t_, p_, second_, t, r.p, r.v, r.a, r.jerk);
+      return r;
+    }
+  }
+  return r;
+}
+
+Vector2 BallPath::position(double t) const {
+  if (kind_ == Kind::circle || kind_ == Kind::figure_eight) {
+    const double phase = 2.0 * std::numbers::pi * t / period_;
+    if (kind_ == Kind::circle) return radius_ * Vector2(std::cos(phase), std::sin(phase));
+    return radius_ * Vector2(std::sin(phase), std::sin(2 * phase) / 2);
+  }
+  return at(t).p;
+}
+
+std::vector<Vector2> BallPath::outline(int n) const {
+  switch (kind_) {
+    case Kind::point: return {point_};
+    case Kind::sampled: return p_;
+    case Kind::circle:
+    case Kind::figure_eight: {
+      std::vector<Vector2> points;
+      points.reserve(static_cast<std::size_t>(n) + 1);
+      for (int i = 0; i <= n; ++i) points.push_back(position(period_ * i / n));
+      return points;
+    }
+  }
+  return {};
+}
+
+}  // namespace hexaglide
