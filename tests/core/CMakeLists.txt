@@ -1,5 +1,6 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(core_tests
+  certify_against_scan_test.cpp
   certify_interval_test.cpp
   certify_test.cpp
   forward_dynamics_test.cpp
