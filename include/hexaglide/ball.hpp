@@ -11,11 +11,9 @@
 
 #include "hexaglide/ball_platform_motion.hpp"
 #include "hexaglide/robot.hpp"
+#include "hexaglide/units.hpp"
 
 namespace hexaglide {
-
-/// Standard gravity is given in m/s^2 (RobotParameters::gravity); the model works in mm/s^2.
-inline constexpr double kMillimetresPerMetre = 1000.0;
 
 /// Below this speed (mm/s) of the contact point over the plate, rolling resistance fades out
 /// smoothly (its direction u_dot / sqrt(|u_dot|^2 + eps^2)), so that the equations stay smooth

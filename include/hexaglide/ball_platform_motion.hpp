@@ -57,11 +57,14 @@ class PoseTrajectorySpline {
   std::vector<Vector6> m_;  // second derivatives at the samples
 };
 
-/// THE differentiation of a sampled pose trajectory for the ball (`ball --controller off
+/// The interpolation of a sampled pose trajectory that drives the ball (`ball --controller off
 /// --trajectory FILE`): the spline through the samples `q` at times `t`. Preconditions:
 /// t.size() == q.size() >= 1 and t strictly increasing (the caller checks its file). One
-/// sample is a platform at rest there. (To be unified with the inverse dynamics' own
-/// differentiation of a pose trajectory, issue 7: one function for both.)
+/// sample is a platform at rest there. Not the same job as inverse dynamics'
+/// differentiate_trajectory (inverse_dynamics.hpp), which gives the motion at the samples
+/// only, by the finite differences issue 7 prescribes: the ball's RK4 needs the platform's
+/// pose, twist and acceleration between the samples too, at every millisecond and its middle,
+/// and a C2 spline gives them continuous.
 PoseTrajectorySpline differentiate_pose_trajectory(std::span<const double> t, std::span<const Pose> q);
 
 }  // namespace hexaglide

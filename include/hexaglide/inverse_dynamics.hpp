@@ -41,7 +41,9 @@ struct TrajectoryMotion {
 /// R_dot = [w]x R and R_ddot = ([alpha]x + [w]x^2) R (thesis eq. 8.26), so w and alpha are the
 /// skew-symmetric parts of R_dot R^T and R_ddot R^T ([w]x^2 is symmetric).
 /// Preconditions: q.size() == t.size() == out's sizes >= 3, t strictly increasing. No
-/// allocation; `R_WP` is scratch of the same size (the rotation of each pose).
+/// allocation; `R_WP` is scratch of the same size (the rotation of each pose). (For the
+/// motion between samples, e.g. to drive the ball, see differentiate_pose_trajectory in
+/// ball_platform_motion.hpp: a spline.)
 void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q, std::span<Matrix3> R_WP,
                               const TrajectoryMotion& out);
 

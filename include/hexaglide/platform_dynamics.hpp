@@ -19,21 +19,11 @@
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/pose.hpp"
 #include "hexaglide/robot.hpp"
+#include "hexaglide/units.hpp"
 
 namespace hexaglide {
 
-// Units. Lengths are in mm throughout, so the dynamics work in kg, mm and s: a force of 1 N
-// is 1 kg m/s^2 = 1000 kg mm/s^2, and a moment of 1 N mm is 1000 kg mm^2/s^2. These are the
-// only conversions; every function converts at its boundary and says which unit it takes.
-
-/// kg mm/s^2 per N (and kg mm^2/s^2 per N mm).
-inline constexpr double kKgMmPerS2PerNewton = 1000.0;
-/// mm per m: gravity is given in m/s^2 (RobotParameters::gravity).
-inline constexpr double kMmPerM = 1000.0;
-/// J per kg mm^2/s^2: what an energy computed in kg and mm is in joules.
-inline constexpr double kJoulesPerKgMm2PerS2 = 1e-6;
-/// W per N mm/s: the power of a force (N) on a slider moving at mm/s.
-inline constexpr double kWattsPerNewtonMmPerS = 1e-3;
+// Units: kg, mm and s, with the conversions of units.hpp.
 
 /// The platform's motion state: what forward dynamics integrates.
 struct PlatformState {

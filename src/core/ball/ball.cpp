@@ -26,7 +26,7 @@ BallModel::BallModel(const Robot& robot)
 
 BallModel::BallModel(const BallParameters& ball, double face_height, const std::array<Vector2, 3>& face,
                      double gravity)
-    : ball_(ball), face_height_(face_height), g_W_(0.0, 0.0, -gravity * kMillimetresPerMetre), face_(face) {
+    : ball_(ball), face_height_(face_height), g_W_(0.0, 0.0, -gravity * kMmPerM), face_(face) {
   for (int i = 0; i < 3; ++i) {
     const Vector2 edge = face_[(i + 1) % 3] - face_[i];
     edge_normals_[i] = Vector2(-edge.y(), edge.x()).normalized();  // left of a counter-clockwise edge
@@ -88,7 +88,7 @@ BallRates ball_rates(const BallModel& model, const BallState& s, const PlatformM
   // B7: the spin about the normal changes only as the normal turns under the rolling ball.
   rates.spin_rate = -(Omega.x() * s.v_PQ.x() + Omega.y() * s.v_PQ.y()) / r;
   // B8: F = m (a_B - g), split into the normal force and the friction force.
-  const double force_per_acceleration = model.mass() / kMillimetresPerMetre;  // N per mm/s^2
+  const double force_per_acceleration = model.mass() / kKgMmPerS2PerNewton;  // N per mm/s^2
   BallContact& c = rates.contact;
   c.normal_force = force_per_acceleration * normal_specific;
   c.tangential_force_P = force_per_acceleration * (f_carried.head<2>() + rates.a_PQ);
@@ -163,7 +163,7 @@ double ball_energy(const BallModel& model, const BallState& s, const PlatformMot
   const Vector3 w = ball_angular_velocity_W(model, s, platform);
   const double kinetic = 0.5 * m * (v.squaredNorm() + model.inertia_ratio() * r * r * w.squaredNorm());
   const double potential = -m * model.gravity_W().dot(ball_centre_W(model, s, platform));
-  return (kinetic + potential) * 1e-6;  // kg mm^2/s^2 -> J
+  return (kinetic + potential) * kJoulesPerKgMm2PerS2;
 }
 
 }  // namespace hexaglide
