@@ -2,7 +2,16 @@
 # OpenGL 4.5 core through OSMesa (llvmpipe), text with FreeType, PNG with libpng. No file I/O:
 # the DejaVu fonts are embedded in the library at build time.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+# libOSMesa is loaded with dlopen by the first picture (osmesa_context.cpp), not linked: it
+# brings all of LLVM, whose loading and relocation cost every run ~50 ms and ~50 MB. Only its
+# headers are used at build time; the soname to load is read from the development library.
+find_library(HEXAGLIDE_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+file(READ_ELF "${HEXAGLIDE_OSMESA_LIBRARY}" SONAME osmesa_soname CAPTURE_ERROR osmesa_elf_error)
+if(NOT osmesa_soname)
+  set(osmesa_soname "libOSMesa.so.8")
+endif()
+set(HEXAGLIDE_OSMESA_SONAME "${osmesa_soname}" CACHE STRING "The OSMesa library the renderer loads at run time")
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
@@ -32,7 +41,10 @@ add_library(hexaglide::render ALIAS hexaglide_render)
 target_include_directories(hexaglide_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hexaglide_render
   PUBLIC hexaglide::core
-  PRIVATE PkgConfig::OSMESA Freetype::Freetype PNG::PNG Threads::Threads hexaglide_warnings)
+  PRIVATE Freetype::Freetype PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} hexaglide_warnings)
+target_include_directories(hexaglide_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/osmesa_context.cpp PROPERTIES
+  COMPILE_DEFINITIONS "HEXAGLIDE_OSMESA_SONAME=\"${HEXAGLIDE_OSMESA_SONAME}\"")
 set_target_properties(hexaglide_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # fonts.cpp pulls the font files in with the assembler's .incbin.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fonts.cpp PROPERTIES

@@ -1,12 +1,15 @@
 #pragma once
 /// One OSMesa OpenGL 4.5 core context (internal; keeps <GL/osmesa.h> out of other files).
+/// libOSMesa is not linked: the first context loads it with dlopen (its soname, or the file
+/// named by $HEXAGLIDE_OSMESA), so that a run that draws nothing never loads Mesa and LLVM.
 #include <vector>
 
 namespace hexaglide::render::detail {
 
 class OsMesaContext {
  public:
-  /// Throws RenderError when Mesa cannot make an OpenGL 4.5 core context.
+  /// Throws RenderError when libOSMesa cannot be loaded (missing, or not an OSMesa library:
+  /// the message names the file) or cannot make an OpenGL 4.5 core context.
   OsMesaContext();
   ~OsMesaContext();
   OsMesaContext(const OsMesaContext&) = delete;

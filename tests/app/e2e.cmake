@@ -6,12 +6,15 @@ add_executable(app_e2e_tests
   e2e/commands_e2e_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/menu_e2e_test.cpp
-  e2e/pictures_e2e_test.cpp)
+  e2e/pictures_e2e_test.cpp
+  e2e/startup_e2e_test.cpp)
 target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(app_e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
 target_compile_definitions(app_e2e_tests PRIVATE
   HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
-  HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  HEXAGLIDE_VERSION="${PROJECT_VERSION}"
+  HEXAGLIDE_OSMESA_SONAME="${HEXAGLIDE_OSMESA_SONAME}")
 add_dependencies(app_e2e_tests hexaglide)
 # The binary renders (draw, fk, video): under HEXAGLIDE_SANITIZE LeakSanitizer ignores Mesa's
 # own leaks as in the renderer's tests (tests/render/lsan.supp), nothing else.
