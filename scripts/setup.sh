@@ -1,14 +1,24 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hexaglide needs. Idempotent; silent when all are present.
+#   bash scripts/setup.sh [fuzz] [package]
+# Without arguments: what building, running and testing need. `fuzz` adds clang and libFuzzer
+# (scripts/fuzz.sh); `package` adds dpkg-dev, whose dpkg-shlibdeps CPack uses (scripts/package.sh).
 set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libcli11-dev libmuparser-dev nlohmann-json3-dev
+  libeigen3-dev libcli11-dev libmuparser-dev nlohmann-json3-dev libedit-dev
   libosmesa6-dev libpng-dev libfreetype-dev libstb-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev
   ffmpeg
 )
+for extra in "$@"; do
+  case "$extra" in
+    fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    package) packages+=(dpkg-dev) ;;
+    *) echo "setup.sh: unknown group '$extra' (fuzz, package)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,6 +3,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+# Line editing of the menu at a terminal: libedit (BSD licence; never GNU readline, GPL).
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 # Rooms: commands/ (one subcommand each), input/ (what users type and the files they give),
@@ -19,6 +21,7 @@ add_library(hexaglide_app STATIC
   commands/not_built.cpp
   commands/video.cpp
   input/csv.cpp
+  input/line_editor.cpp
   input/prompt.cpp
   input/robot_file.cpp
   input/value_checks.cpp
@@ -33,7 +36,7 @@ add_library(hexaglide::app ALIAS hexaglide_app)
 target_include_directories(hexaglide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexaglide_app
   PUBLIC hexaglide::core CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::MUPARSER
-  PRIVATE hexaglide_warnings)
+  PRIVATE PkgConfig::LIBEDIT hexaglide_warnings)
 # The pictures of draw, fk and video.
 target_link_libraries(hexaglide_app PUBLIC hexaglide::render)
 target_compile_definitions(hexaglide_app PUBLIC

@@ -17,6 +17,7 @@
 #include "commands/not_built.hpp"
 #include "menu.hpp"
 #include "output/pictures.hpp"
+#include "input/line_editor.hpp"
 #include "input/robot_file.hpp"
 #include "input/value_checks.hpp"
 #include "input/values.hpp"
@@ -290,7 +291,7 @@ Command setup_id(CLI::App& app, CommonOptions& common) {
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
-            bool stdin_is_terminal, bool stderr_is_terminal) {
+            bool stdin_is_terminal, bool stderr_is_terminal, bool edit_lines) {
   CLI::App app{"hexaglide: kinematic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
                "Without a subcommand: the interactive menu.",
                "hexaglide"};
@@ -298,9 +299,12 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   add_common_options(&app, common);
   app.require_subcommand(0, 1);
 
-  const Runner menu = [&in, stdin_is_terminal](Context& ctx) {
+  const Runner menu = [&in, stdin_is_terminal, edit_lines](Context& ctx) {
     if (ctx.common.json) throw InputError("--json is for the subcommands; the menu prints its report");
-    Prompter prompter(in, ctx.out, ctx.err, stdin_is_terminal);
+    // Piped input never sets libedit up (nor writes a history): transcripts stay byte for byte.
+    std::unique_ptr<LineEditor> editor;
+    if (stdin_is_terminal && edit_lines) editor = std::make_unique<LineEditor>(history_directory());
+    Prompter prompter(in, ctx.out, ctx.err, stdin_is_terminal, editor.get());
     return run_menu(ctx, prompter);
   };
   std::vector<Command> commands;

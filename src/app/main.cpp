@@ -8,6 +8,8 @@
 
 int main(int argc, char** argv) {
   hexaglide::app::install_interrupt_cleanup();
-  return hexaglide::app::run_cli(argc, argv, std::cin, std::cout, std::cerr, ::isatty(STDIN_FILENO) == 1,
-                                 ::isatty(STDERR_FILENO) == 1);
+  const bool stdin_is_terminal = ::isatty(STDIN_FILENO) == 1;
+  return hexaglide::app::run_cli(argc, argv, std::cin, std::cout, std::cerr, stdin_is_terminal,
+                                 ::isatty(STDERR_FILENO) == 1,
+                                 /*edit_lines=*/stdin_is_terminal && ::isatty(STDOUT_FILENO) == 1);
 }

@@ -146,7 +146,12 @@ ExitStatus run_menu(Context& ctx, Prompter& prompter) {
     int choice = -1;
     while (choice < 0) {
       bool too_long = false;
-      const std::optional<std::string> line = prompter.read_line(kMenuPrompt, &too_long);
+      std::optional<std::string> line;
+      try {
+        line = prompter.read_line(kMenuPrompt, &too_long, "menu");
+      } catch (const PromptInterrupted&) {
+        return leave();  // Ctrl-C at the menu itself leaves, as Ctrl-D does
+      }
       if (!line) return leave();
       const std::string_view answer = trimmed(*line);
       if (answer.empty()) continue;  // an empty line at the menu asks again
@@ -160,17 +165,21 @@ ExitStatus run_menu(Context& ctx, Prompter& prompter) {
       if (!prompter.interactive()) throw InputError(message);  // the CLI's guard makes it status 2
       ctx.err << message << '\n';
     }
-    bool end_of_input = false;
+    bool end_of_input = false, interrupted = false;
     const ExitStatus status = run_guarded(ctx.err, [&] {
       try {
         return run_entry(choice, ctx, prompter);
       } catch (const EndOfInput&) {
         end_of_input = true;
         throw;
+      } catch (const PromptInterrupted&) {
+        interrupted = true;  // Ctrl-C at one of the option's prompts: back to the menu
+        return ExitStatus::ok;
       }
     });
     met = worst(met, status);
     if (end_of_input) return status;
+    if (interrupted) continue;
     // At a terminal the user sees the message and chooses again; piped, only a result without
     // a solution lets the transcript go on (interface.md "Exit status").
     if (!prompter.interactive() && static_cast<int>(status) > static_cast<int>(ExitStatus::no_solution)) return status;

@@ -7,7 +7,8 @@ add_executable(app_e2e_tests
   e2e/interrupt_e2e_test.cpp
   e2e/menu_e2e_test.cpp
   e2e/pictures_e2e_test.cpp
-  e2e/startup_e2e_test.cpp)
+  e2e/startup_e2e_test.cpp
+  e2e/terminal_e2e_test.cpp)
 target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(app_e2e_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
 target_compile_definitions(app_e2e_tests PRIVATE

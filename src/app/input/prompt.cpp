@@ -3,12 +3,27 @@
 #include <istream>
 #include <ostream>
 
+#include "input/line_editor.hpp"
+
 namespace hexaglide::app {
 
-Prompter::Prompter(std::istream& in, std::ostream& out, std::ostream& err, bool interactive)
-    : in_(in), out_(out), err_(err), interactive_(interactive) {}
+Prompter::Prompter(std::istream& in, std::ostream& out, std::ostream& err, bool interactive, LineEditor* editor)
+    : in_(in), out_(out), err_(err), interactive_(interactive), editor_(interactive ? editor : nullptr) {}
 
-std::optional<std::string> Prompter::read_line(std::string_view prompt, bool* too_long) {
+std::optional<std::string> Prompter::read_line(std::string_view prompt, bool* too_long, std::string_view history) {
+  if (editor_ != nullptr) {
+    out_ << std::flush;  // what the option printed comes before the prompt, which libedit writes
+    std::string line;
+    switch (editor_->read(prompt, history.empty() ? history_kind(prompt) : std::string(history), line)) {
+      case LineEditor::Outcome::interrupted: throw PromptInterrupted();
+      case LineEditor::Outcome::end_of_input: return std::nullopt;
+      case LineEditor::Outcome::line: break;
+    }
+    const bool cut = line.size() > kMaxLine;
+    if (cut) line.resize(kMaxLine);
+    if (too_long != nullptr) *too_long = cut;
+    return line;
+  }
   out_ << prompt << std::flush;
   // Read through the stream buffer so that a line of any length costs at most kMaxLine bytes.
   std::streambuf* buf = in_.rdbuf();
@@ -43,7 +58,7 @@ std::optional<std::string> Prompter::read_line(std::string_view prompt, bool* to
 std::string Prompter::read_answer(const std::string& prompt, std::string_view question) {
   for (;;) {
     bool too_long = false;
-    std::optional<std::string> line = read_line(prompt, &too_long);
+    std::optional<std::string> line = read_line(prompt, &too_long, editor_ != nullptr ? history_kind(question) : std::string());
     if (!line) throw EndOfInput("end of input in the middle of an option, at: " + std::string(question));
     if (!too_long) return *std::move(line);
     bad_value("the line is longer than " + std::to_string(kMaxLine) + " characters");

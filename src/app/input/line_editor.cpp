@@ -1,0 +1,237 @@
+#include "input/line_editor.hpp"
+
+#include <histedit.h>
+#include <poll.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <clocale>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cwchar>
+#include <map>
+#include <stdexcept>
+
+namespace hexaglide::app {
+namespace {
+
+/// Answers kept per kind; older ones are dropped when a history is saved.
+constexpr int kHistorySize = 500;
+
+// The signals a prompt handles while it waits (see SignalScope). They are blocked except
+// inside ppoll(), so one that comes is seen by read_char() before the next read().
+constexpr std::array kPromptSignals{SIGINT, SIGTERM, SIGHUP, SIGWINCH};
+
+volatile std::sig_atomic_t g_signal = 0;   // SIGINT, SIGTERM or SIGHUP, once one came
+volatile std::sig_atomic_t g_resized = 0;  // SIGWINCH came
+sigset_t g_wait_mask;                      // the mask inside ppoll(): the caller's
+
+extern "C" void on_prompt_signal(int signal) {
+  if (signal == SIGWINCH)
+    g_resized = 1;
+  else
+    g_signal = signal;
+}
+
+/// Our handlers for kPromptSignals for the duration of one read, the caller's dispositions and
+/// mask saved and put back (interrupt_cleanup's handlers are there outside prompts).
+class SignalScope {
+ public:
+  SignalScope() {
+    g_signal = 0;
+    g_resized = 0;
+    sigset_t block;
+    sigemptyset(&block);
+    for (const int s : kPromptSignals) sigaddset(&block, s);
+    sigprocmask(SIG_BLOCK, &block, &saved_mask_);
+    g_wait_mask = saved_mask_;
+    for (const int s : kPromptSignals) sigdelset(&g_wait_mask, s);
+    struct sigaction action = {};
+    action.sa_handler = on_prompt_signal;
+    action.sa_mask = block;
+    action.sa_flags = 0;  // no SA_RESTART: ppoll() returns EINTR
+    for (std::size_t i = 0; i < kPromptSignals.size(); ++i) sigaction(kPromptSignals[i], &action, &saved_[i]);
+  }
+  ~SignalScope() {
+    for (std::size_t i = 0; i < kPromptSignals.size(); ++i) sigaction(kPromptSignals[i], &saved_[i], nullptr);
+    sigprocmask(SIG_SETMASK, &saved_mask_, nullptr);
+  }
+  SignalScope(const SignalScope&) = delete;
+  SignalScope& operator=(const SignalScope&) = delete;
+
+ private:
+  sigset_t saved_mask_;
+  std::array<struct sigaction, kPromptSignals.size()> saved_{};
+};
+
+/// libedit's character reader (EL_GETCFN): waits in ppoll() with the prompt's signals
+/// unblocked, so a Ctrl-C ends the edit at once (returns -1: el_gets gives up), and decodes
+/// the bytes as the locale says (UTF-8 file names stay whole).
+int read_char(EditLine* el, wchar_t* wc) {
+  std::mbstate_t state{};
+  for (;;) {
+    if (g_signal != 0) {
+      errno = EINTR;
+      return -1;
+    }
+    pollfd input{STDIN_FILENO, POLLIN, 0};
+    if (::ppoll(&input, 1, nullptr, &g_wait_mask) < 0) {
+      if (errno != EINTR) return -1;
+      if (g_resized != 0) {
+        g_resized = 0;
+        el_resize(el);
+      }
+      continue;
+    }
+    char byte = 0;
+    const ssize_t n = ::read(STDIN_FILENO, &byte, 1);
+    if (n == 0) return 0;
+    if (n < 0) {
+      if (errno == EINTR || errno == EAGAIN) continue;
+      return -1;
+    }
+    const std::size_t used = std::mbrtowc(wc, &byte, 1, &state);
+    if (used == static_cast<std::size_t>(-2)) continue;  // more bytes of the same character
+    if (used == static_cast<std::size_t>(-1)) {          // not a character here: keep the byte
+      *wc = static_cast<wchar_t>(static_cast<unsigned char>(byte));
+    } else if (used == 0) {
+      *wc = L'\0';
+    }
+    return 1;
+  }
+}
+
+}  // namespace
+
+struct LineEditor::Impl {
+  EditLine* el = nullptr;
+  std::filesystem::path dir;
+  std::string prompt;
+  std::map<std::string, History*, std::less<>> histories;
+  bool dir_made = false;
+
+  std::filesystem::path file_of(std::string_view kind) const { return dir / (std::string(kind) + ".history"); }
+
+  /// The history of `kind`, loaded from its file the first time.
+  History* history_of(std::string_view kind) {
+    const auto found = histories.find(kind);
+    if (found != histories.end()) return found->second;
+    History* h = history_init();
+    HistEvent event;
+    history(h, &event, H_SETSIZE, kHistorySize);
+    history(h, &event, H_SETUNIQUE, 1);  // the same answer twice in a row is kept once
+    if (!dir.empty()) history(h, &event, H_LOAD, file_of(kind).c_str());  // none yet: fine
+    histories.emplace(std::string(kind), h);
+    return h;
+  }
+
+  /// Saves the history of `kind`, making the folder first (XDG: mode 0700). A folder that
+  /// cannot be made (a read-only home) keeps the history for this run only, silently.
+  void save(std::string_view kind, History* h) {
+    if (dir.empty()) return;
+    if (!dir_made) {
+      std::error_code ec;
+      std::filesystem::create_directories(dir.parent_path(), ec);
+      if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST) return;
+      dir_made = true;
+    }
+    HistEvent event;
+    history(h, &event, H_SAVE, file_of(kind).c_str());
+  }
+};
+
+LineEditor::LineEditor(std::filesystem::path history_dir) : impl_(std::make_unique<Impl>()) {
+  impl_->dir = std::move(history_dir);
+  std::setlocale(LC_CTYPE, "");  // libedit edits characters, not bytes
+  EditLine* el = el_init("hexaglide", stdin, stdout, stderr);
+  if (el == nullptr) throw std::runtime_error("libedit could not be set up on the terminal");
+  impl_->el = el;
+  el_set(el, EL_CLIENTDATA, impl_.get());
+  el_set(el, EL_EDITOR, "emacs");
+  char* (*prompt_of)(EditLine*) = [](EditLine* e) {
+    void* data = nullptr;
+    el_get(e, EL_CLIENTDATA, &data);
+    return static_cast<Impl*>(data)->prompt.data();
+  };
+  el_set(el, EL_PROMPT, prompt_of);
+  el_set(el, EL_GETCFN, &read_char);
+  el_source(el, nullptr);  // the user's ~/.editrc, as every libedit program reads it
+}
+
+LineEditor::~LineEditor() {
+  if (impl_->el != nullptr) el_end(impl_->el);
+  for (auto& [kind, h] : impl_->histories) history_end(h);
+}
+
+LineEditor::Outcome LineEditor::read(std::string_view prompt, std::string_view kind, std::string& line) {
+  Impl& m = *impl_;
+  m.prompt = std::string(prompt);
+  History* h = m.history_of(kind);
+  el_set(m.el, EL_HIST, history, h);
+  std::fflush(stdout);
+  int count = 0;
+  const char* text = nullptr;
+  int signal = 0;
+  {
+    const SignalScope scope;
+    text = el_gets(m.el, &count);
+    signal = g_signal;
+  }
+  if (signal != 0) {
+    std::fputs(signal == SIGINT ? "^C\n" : "\n", stdout);  // as a shell shows it; what follows starts below
+    std::fflush(stdout);
+    if (signal != SIGINT) {
+      std::raise(signal);  // to the handler that was there before: clean up, end the run
+      return Outcome::end_of_input;
+    }
+    return Outcome::interrupted;
+  }
+  if (text == nullptr || count <= 0) {
+    std::fputs("\n", stdout);  // the shell's prompt starts on a new line
+    return Outcome::end_of_input;
+  }
+  line.assign(text, static_cast<std::size_t>(count));
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  if (line.find_first_not_of(" \t\r") != std::string::npos) {
+    HistEvent event;
+    history(h, &event, H_ENTER, line.c_str());
+    m.save(kind, h);
+  }
+  return Outcome::line;
+}
+
+std::filesystem::path history_directory() {
+  const char* state = std::getenv("XDG_STATE_HOME");
+  if (state != nullptr && state[0] == '/') return std::filesystem::path(state) / "hexaglide";
+  const char* home = std::getenv("HOME");
+  if (home != nullptr && home[0] != '\0') return std::filesystem::path(home) / ".local/state/hexaglide";
+  return {};
+}
+
+std::string history_kind(std::string_view question) {
+  constexpr std::string_view kEnter = "Enter the ";
+  if (question.starts_with(kEnter)) question.remove_prefix(kEnter.size());
+  std::size_t cut = question.size();
+  for (const std::string_view stop : {" in ", " as ", ",", ":", "["}) cut = std::min(cut, question.find(stop));
+  question = question.substr(0, cut);
+  std::string kind;
+  for (const char c : question) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9');
+    if (keep) {
+      kind += c;
+    } else if (c >= 'A' && c <= 'Z') {
+      kind += static_cast<char>(c - 'A' + 'a');
+    } else if (!kind.empty() && kind.back() != '_') {
+      kind += '_';
+    }
+    if (kind.size() >= 48) break;
+  }
+  while (!kind.empty() && kind.back() == '_') kind.pop_back();
+  return kind.empty() ? "answers" : kind;
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,207 @@
+// The menu at a terminal (issue 8): hexaglide runs in a pseudo-terminal as in a user's
+// terminal emulator, keys are typed into it (arrows as the escape sequences a terminal sends),
+// and what the screen receives is read back. Line editing with libedit, the up arrow
+// recalling the answers of an earlier run (history files under $XDG_STATE_HOME/hexaglide),
+// Ctrl-C at a prompt back to the menu, Ctrl-C or Ctrl-D at the menu leaving; piped input
+// writes no history.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+#include "run.hpp"
+
+namespace hexaglide::app::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kUp = "\x1b[A";
+constexpr const char* kLeft = "\x1b[D";
+constexpr const char* kBackspace = "\x7f";
+constexpr const char* kCtrlC = "\x03";
+constexpr const char* kCtrlD = "\x04";
+constexpr std::string_view kMenuPrompt = "Choose an option: ";
+constexpr std::string_view kDisplacementPrompt =
+    "Enter the platform displacement in mm as follows [dispx, dispy, dispz] [[0, 0, 400]]: ";
+constexpr std::string_view kRotationXPrompt = "Enter the platform x rotation in radians [0]: ";
+
+/// hexaglide in a pseudo-terminal of 120 x 40, in `dir`, with the state folder `dir/state`.
+class Terminal {
+ public:
+  Terminal(const TempDir& dir, const std::string& args) {
+    winsize size{};
+    size.ws_row = 40;
+    size.ws_col = 120;
+    pid_ = ::forkpty(&master_, nullptr, nullptr, &size);
+    if (pid_ == 0) {
+      ::chdir(dir.path().c_str());
+      ::setenv("XDG_STATE_HOME", (dir.path() / "state").c_str(), 1);
+      ::setenv("HOME", dir.path().c_str(), 1);  // no ~/.editrc of the machine's user
+      ::setenv("TERM", "xterm", 1);
+      ::execl("/bin/sh", "sh", "-c", ("exec '" HEXAGLIDE_BINARY "' " + args).c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+  }
+  ~Terminal() {
+    if (pid_ > 0 && status_ < 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+    if (master_ >= 0) ::close(master_);
+  }
+  Terminal(const Terminal&) = delete;
+  Terminal& operator=(const Terminal&) = delete;
+
+  bool started() const { return pid_ > 0; }
+
+  /// Types `keys`.
+  void type(std::string_view keys) { ASSERT_EQ(::write(master_, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); }
+
+  /// Reads what the program writes until `text` has come (counting from what has not been
+  /// waited for yet) or 20 s have passed; true when it came.
+  bool wait_for(std::string_view text) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    for (;;) {
+      const std::size_t at = screen_.find(text, seen_);
+      if (at != std::string::npos) {
+        seen_ = at + text.size();
+        return true;
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0 || !read_some(static_cast<int>(left.count()))) return false;
+    }
+  }
+
+  /// Waits for the program to end (reading what it still writes) and returns its exit status.
+  int exit_status() {
+    while (read_some(20000)) {
+    }
+    int raw = 0;
+    ::waitpid(pid_, &raw, 0);
+    status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    return status_;
+  }
+
+  /// Everything written so far.
+  const std::string& screen() const { return screen_; }
+
+ private:
+  /// Appends what arrives within `timeout_ms`; false at the end (the program closed the terminal).
+  bool read_some(int timeout_ms) {
+    pollfd p{master_, POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) return false;
+    char buffer[4096];
+    const ssize_t n = ::read(master_, buffer, sizeof buffer);
+    if (n <= 0) return false;  // EIO once the program has ended
+    screen_.append(buffer, static_cast<std::size_t>(n));
+    return true;
+  }
+
+  pid_t pid_ = -1;
+  int master_ = -1;
+  int status_ = -1;
+  std::string screen_;
+  std::size_t seen_ = 0;
+};
+
+/// The rows of "Jac =" as the report prints them (six lines after "Jac =\r\n" or "Jac =\n").
+std::string jac_rows(const std::string& text) {
+  const std::size_t at = text.find("Jac =");
+  if (at == std::string::npos) return "";
+  std::string rows;
+  std::size_t line = text.find('\n', at) + 1;
+  for (int i = 0; i < 6 && line != 0; ++i) {
+    const std::size_t end = text.find('\n', line);
+    std::string row = text.substr(line, end - line);
+    if (!row.empty() && row.back() == '\r') row.pop_back();
+    rows += row + "\n";
+    line = end + 1;
+  }
+  return rows;
+}
+
+TEST(TerminalE2e, AnUpArrowRecallsAPoseOfAnEarlierRunToEdit) {
+  TempDir dir;
+  {
+    Terminal first(dir, "-o out");
+    ASSERT_TRUE(first.started());
+    ASSERT_TRUE(first.wait_for(kMenuPrompt)) << first.screen();
+    first.type("4\r");
+    ASSERT_TRUE(first.wait_for(kDisplacementPrompt)) << first.screen();
+    first.type("[200 100 400]\r");
+    ASSERT_TRUE(first.wait_for(kRotationXPrompt)) << first.screen();
+    first.type("pi/6\r\r\r");
+    ASSERT_TRUE(first.wait_for("det(Phi_q) = -3.59609e+07")) << first.screen();
+    ASSERT_TRUE(first.wait_for(kMenuPrompt)) << first.screen();
+    first.type("0\r");
+    EXPECT_EQ(first.exit_status(), 0) << first.screen();
+  }
+  EXPECT_TRUE(fs::exists(dir / "state/hexaglide/platform_displacement.history"));
+  EXPECT_EQ(fs::status(dir / "state/hexaglide").permissions() & fs::perms::all, fs::perms::owner_all)
+      << "the state folder is private (XDG)";
+
+  // A new run: the up arrow brings "[200 100 400]" back, the cursor goes left past ']', three
+  // backspaces and "500" make it "[200 100 500]"; the x rotation is recalled as it was.
+  Terminal second(dir, "-o out");
+  ASSERT_TRUE(second.wait_for(kMenuPrompt)) << second.screen();
+  second.type("4\r");
+  ASSERT_TRUE(second.wait_for(kDisplacementPrompt)) << second.screen();
+  second.type(kUp);
+  ASSERT_TRUE(second.wait_for("[200 100 400]")) << "recalled:\n" << second.screen();
+  second.type(std::string(kLeft) + kBackspace + kBackspace + kBackspace + "500\r");
+  ASSERT_TRUE(second.wait_for(kRotationXPrompt)) << second.screen();
+  second.type(kUp);
+  ASSERT_TRUE(second.wait_for("pi/6")) << second.screen();
+  second.type("\r\r\r");
+  ASSERT_TRUE(second.wait_for("Pose [x, y, z, rx, ry, rz] = [200.0000, 100.0000, 500.0000, 0.5236, 0.0000, 0.0000]"))
+      << second.screen();
+  ASSERT_TRUE(second.wait_for(kMenuPrompt)) << second.screen();
+  second.type(kCtrlD);
+  EXPECT_EQ(second.exit_status(), 0) << "Ctrl-D at the menu leaves:\n" << second.screen();
+
+  // The edited pose is the one computed: the same Jac as the subcommand's.
+  const Outcome reference = run(dir, "jacobian --pose 200,100,500,pi/6,0,0");
+  ASSERT_EQ(reference.status, 0) << reference.err;
+  ASSERT_NE(jac_rows(reference.out), "");
+  EXPECT_EQ(jac_rows(second.screen()), jac_rows(reference.out));
+}
+
+TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
+  TempDir dir;
+  Terminal t(dir, "-o out");
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  t.type("4\r");
+  ASSERT_TRUE(t.wait_for(kDisplacementPrompt)) << t.screen();
+  t.type("[12 ");
+  t.type(kCtrlC);
+  ASSERT_TRUE(t.wait_for("^C")) << t.screen();
+  ASSERT_TRUE(t.wait_for("INDEX")) << "the menu again:\n" << t.screen();
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  // The menu still works after it: option 4 with the defaults.
+  t.type("4\r\r\r\r\r");
+  ASSERT_TRUE(t.wait_for("condition number = ")) << t.screen();
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  t.type(kCtrlC);
+  EXPECT_EQ(t.exit_status(), 0) << "Ctrl-C at the menu leaves:\n" << t.screen();
+  EXPECT_EQ(t.screen().find("error"), std::string::npos) << t.screen();
+}
+
+TEST(TerminalE2e, PipedInputWritesNoHistory) {
+  TempDir dir;
+  const Outcome r = run(dir, "-o out", "4\n[200 100 400]\npi/6\n\n\n0\n",
+                        "XDG_STATE_HOME='" + (dir / "state").string() + "' HOME='" + dir.path().string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("det(Phi_q) = -3.59609e+07"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "state"));
+  EXPECT_FALSE(fs::exists(dir / ".local"));
+}
+
+}  // namespace
+}  // namespace hexaglide::app::testing
