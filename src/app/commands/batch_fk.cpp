@@ -13,7 +13,6 @@
 namespace hexaglide::app {
 
 namespace {
-constexpr std::array<std::string_view, 7> kActuatorColumns{"t", "z1", "z2", "z3", "z4", "z5", "z6"};
 /// Failures printed one by one at the most; the rest are counted.
 constexpr std::size_t kMaxFailuresShown = 10;
 }  // namespace

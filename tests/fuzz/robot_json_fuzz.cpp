@@ -1,0 +1,38 @@
+// The robot parameter reader (interface.md "Robot parameters") on arbitrary bytes: JSON or
+// not, nested or not. Every input is either a robot or an InputError naming the source;
+// parameters it accepts make a Robot (find_parameter_error agrees) whose inverse kinematics,
+// pose check, Jacobian and forward kinematics run at the reference pose without fault of
+// their own (UBSan and ASan watch them).
+#include <cmath>
+#include <string>
+
+#include "exit_status.hpp"
+#include "fuzz_check.hpp"
+#include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/jacobian.hpp"
+#include "hexaglide/pose_check.hpp"
+#include "input/robot_file.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  hexaglide::RobotParameters p;
+  try {
+    p = hexaglide::app::parse_robot_parameters(hexaglide::fuzz::as_text(data, size), "fuzz.json");
+  } catch (const hexaglide::app::InputError& e) {
+    const std::string message = e.what();
+    HEXAGLIDE_FUZZ_CHECK(message.compare(0, 11, "fuzz.json: ") == 0);
+    return 0;
+  }
+  HEXAGLIDE_FUZZ_CHECK(!hexaglide::find_parameter_error(p).has_value());
+  const hexaglide::Robot robot(p);  // throws (a finding) if it disagrees with the reader
+  const hexaglide::Pose reference(0, 0, 400, 0, 0, 0);
+  const hexaglide::PoseCheck check = hexaglide::check_pose(robot, reference);
+  const hexaglide::IkResult& ik = check.ik;
+  for (int i = 0; i < 6; ++i) HEXAGLIDE_FUZZ_CHECK(std::isnan(ik.z[i]) || std::isfinite(ik.z[i]));
+  if (check.inside()) {
+    (void)hexaglide::analyse_jacobian(robot, ik);
+    hexaglide::FkResult fk;
+    fk.errors.reserve(101);
+    hexaglide::solve_forward_kinematics(robot, hexaglide::SliderHeights(ik.z), hexaglide::FkOptions{}, fk);
+  }
+  return 0;
+}
