@@ -33,6 +33,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(src/core)
 add_subdirectory(src/render)
 add_subdirectory(src/app)
+include(cmake/packaging.cmake)
 
 if(HEXAGLIDE_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -12,6 +12,7 @@ pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 add_library(hexaglide_app STATIC
   cli.cpp
   exit_status.cpp
+  man_page.cpp
   menu.cpp
   commands/batch_fk.cpp
   commands/batch_ik.cpp
@@ -20,6 +21,7 @@ add_library(hexaglide_app STATIC
   commands/jacobian.cpp
   commands/not_built.cpp
   commands/video.cpp
+  input/assets.cpp
   input/csv.cpp
   input/line_editor.cpp
   input/prompt.cpp
@@ -41,8 +43,19 @@ target_link_libraries(hexaglide_app
 target_link_libraries(hexaglide_app PUBLIC hexaglide::render)
 target_compile_definitions(hexaglide_app PUBLIC
   HEXAGLIDE_VERSION="${PROJECT_VERSION}"
-  HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  HEXAGLIDE_OSMESA_SONAME="${HEXAGLIDE_OSMESA_SONAME}")
 
 add_executable(hexaglide main.cpp)
 target_link_libraries(hexaglide PRIVATE hexaglide_app hexaglide_warnings)
 set_target_properties(hexaglide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The program finds its assets beside itself (input/assets.hpp): in the build tree at
+# <build>/assets, a link to the source's; installed at <prefix>/share/hexaglide/assets.
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${PROJECT_BINARY_DIR}/assets SYMBOLIC)
+
+# hexaglide(1), printed by the program itself from its --help text (man_page.hpp).
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/hexaglide.1.gz
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hexaglide> -DOUTPUT=${PROJECT_BINARY_DIR}/hexaglide.1
+          -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+  DEPENDS hexaglide ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+  COMMENT "Making the manual page hexaglide(1)")
+add_custom_target(hexaglide_man_page ALL DEPENDS ${PROJECT_BINARY_DIR}/hexaglide.1.gz)

@@ -15,6 +15,7 @@
 #include "commands/jacobian.hpp"
 #include "commands/video.hpp"
 #include "commands/not_built.hpp"
+#include "man_page.hpp"
 #include "menu.hpp"
 #include "output/pictures.hpp"
 #include "input/line_editor.hpp"
@@ -295,9 +296,25 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   CLI::App app{"hexaglide: kinematic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
                "Without a subcommand: the interactive menu.",
                "hexaglide"};
+  // The footer ends --help and makes the last sections of the manual page (man_page.hpp:
+  // a paragraph "Heading: text" is a section).
+  app.footer(
+      "Exit status: 0 done; 1 no solution (an unreachable pose, forward kinematics that did not converge, an "
+      "entry not built yet); 2 bad input (a flag, a value, a file, robot parameters); 3 an output could not be "
+      "written (also: the pictures cannot be made). The piped menu exits with the highest status it met.\n\n"
+      "Environment: HEXAGLIDE_OSMESA names the OSMesa library the pictures are drawn with (default " +
+      std::string(HEXAGLIDE_OSMESA_SONAME) +
+      ", Debian package libosmesa6; it is loaded by the first picture only). XDG_STATE_HOME (or HOME): the menu "
+      "at a terminal keeps its answers in $XDG_STATE_HOME/hexaglide/, else ~/.local/state/hexaglide/, one "
+      "history per kind of prompt, recalled with the up arrow. The line editor reads ~/.editrc.\n\n"
+      "Files: the sample trajectories are in share/hexaglide/assets/trajectories/ of the installation (beside the "
+      "program's bin/; /usr/share/hexaglide/assets/ for the Debian package).\n\n"
+      "License: BSD-3-Clause.");
   CommonOptions common;
   add_common_options(&app, common);
   app.require_subcommand(0, 1);
+  bool man = false;
+  app.add_flag("--man", man, "Print the manual page (troff), made from this help")->group("");
 
   const Runner menu = [&in, stdin_is_terminal, edit_lines](Context& ctx) {
     if (ctx.common.json) throw InputError("--json is for the subcommands; the menu prints its report");
@@ -330,6 +347,10 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     // --help and --version are "errors" with code 0 in CLI11; every other one is a bad flag.
     const int code = app.exit(e, out, err);
     return code == 0 ? 0 : static_cast<int>(ExitStatus::bad_input);
+  }
+  if (man) {
+    out << man_page(app, HEXAGLIDE_VERSION);
+    return 0;
   }
   const Runner* run = &menu;
   for (const Command& c : commands)

@@ -17,12 +17,14 @@ set_target_properties(hexaglide_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXP
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+# The `development` component (cmake/packaging.cmake: the package hexaglide-dev).
 install(TARGETS hexaglide_core EXPORT hexaglideTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hexaglide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT hexaglideTargets NAMESPACE hexaglide:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide)
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hexaglide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
+install(EXPORT hexaglideTargets NAMESPACE hexaglide:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide
+  COMPONENT development)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfig.cmake
   "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3 3.4 NO_MODULE)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hexaglideTargets.cmake)\n")
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide COMPONENT development)

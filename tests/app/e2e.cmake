@@ -5,6 +5,7 @@ add_executable(app_e2e_tests
   e2e/batch_e2e_test.cpp
   e2e/commands_e2e_test.cpp
   e2e/interrupt_e2e_test.cpp
+  e2e/man_page_e2e_test.cpp
   e2e/menu_e2e_test.cpp
   e2e/pictures_e2e_test.cpp
   e2e/startup_e2e_test.cpp
@@ -15,8 +16,9 @@ target_compile_definitions(app_e2e_tests PRIVATE
   HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
   HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
   HEXAGLIDE_VERSION="${PROJECT_VERSION}"
+  HEXAGLIDE_MAN_PAGE="${PROJECT_BINARY_DIR}/hexaglide.1.gz"
   HEXAGLIDE_OSMESA_SONAME="${HEXAGLIDE_OSMESA_SONAME}")
-add_dependencies(app_e2e_tests hexaglide)
+add_dependencies(app_e2e_tests hexaglide hexaglide_man_page)
 # The binary renders (draw, fk, video): under HEXAGLIDE_SANITIZE LeakSanitizer ignores Mesa's
 # own leaks as in the renderer's tests (tests/render/lsan.supp), nothing else.
 gtest_discover_tests(app_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e

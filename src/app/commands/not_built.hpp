@@ -11,6 +11,7 @@
 #include "context.hpp"
 #include "exit_status.hpp"
 #include "hexaglide/pose.hpp"
+#include "input/assets.hpp"
 
 namespace hexaglide::app {
 
@@ -43,7 +44,7 @@ struct PathOptions {
 ExitStatus run_path(const PathOptions& options, Context& ctx);
 
 /// The sample pose trajectory shipped in assets/: option 8's default.
-inline const std::string kSampleTrajectory = HEXAGLIDE_ASSETS_DIR "/trajectories/circle.csv";
+inline const std::string kSampleTrajectory = (assets_directory() / "trajectories/circle.csv").string();
 
 /// Option 8 / `id [--trajectory FILE]`.
 struct IdOptions {

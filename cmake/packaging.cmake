@@ -1,0 +1,50 @@
+# Installation and the Debian package (issue 8), in two components:
+# - runtime (the package hexaglide): the program, its assets, hexaglide(1), the licence;
+# - development (hexaglide-dev): the core library, its headers and CMake package
+#   (rules in src/core/CMakeLists.txt), for find_package(hexaglide) in a controller.
+#   cmake --install BUILD --prefix PREFIX [--component runtime|development]
+#   cpack -G DEB (in BUILD; scripts/package.sh does it and checks the result)
+include(GNUInstallDirs)
+
+install(TARGETS hexaglide RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# input/assets.hpp looks for <bin>/../share/hexaglide/assets.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hexaglide/assets COMPONENT runtime)
+install(FILES ${PROJECT_BINARY_DIR}/hexaglide.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
+# Debian wants the licence as /usr/share/doc/<package>/copyright.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/hexaglide
+        RENAME copyright COMPONENT runtime)
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/hexaglide-dev
+        RENAME copyright COMPONENT development)
+
+set(CPACK_PACKAGE_NAME hexaglide)
+set(CPACK_PACKAGE_VENDOR "the hexaglide developers")
+set(CPACK_PACKAGE_CONTACT "the hexaglide developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_COMPONENTS_ALL runtime development)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # hexaglide_0.1.0_amd64.deb, hexaglide-dev_0.1.0_amd64.deb
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME hexaglide)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
+# dpkg-shlibdeps sees only linked libraries: libOSMesa is loaded with dlopen by the first
+# picture (src/render/osmesa_context.cpp), so it is declared here.
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libosmesa6")
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "ffmpeg")  # video --mp4
+# The extended description (the synopsis is CPACK_PACKAGE_DESCRIPTION_SUMMARY); one string:
+# separate arguments would be a CMake list, joined with ';'.
+set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
+    "The program of the eight-option menu of the thesis' MainHexaglide, with subcommands for\n\
+scripts and JSON output, batch inverse and forward kinematics of long logs, and pictures\n\
+and videos of the robot drawn off-screen with OSMesa.")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME hexaglide-dev)
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4)")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
+    "The core of hexaglide as a static library with its headers and CMake package\n\
+(find_package(hexaglide), target hexaglide::core): inverse kinematics, the Jacobian,\n\
+forward kinematics and the workspace check with no heap allocation, for a controller.")
+include(CPack)
