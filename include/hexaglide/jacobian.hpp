@@ -63,6 +63,13 @@ Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik);
 /// kDirectSingularityReciprocalCondition. Precondition: ik.intersects(). No allocation.
 double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik);
 
+/// Whether the pose of `ik` is a direct singularity: exactly
+/// `!(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition)`, in
+/// about a third of its time where the pose is far from one (a rigorous bound on the
+/// reciprocal condition from the LU factors decides without the estimate). Precondition:
+/// ik.intersects(). No allocation; forward kinematics asks it at every iterate.
+bool at_direct_singularity(const Robot& robot, const IkResult& ik);
+
 /// d z / d q: derivative of the six slider heights with respect to the pose coordinates
 /// (x, y, z, rx, ry, rz), = -Jinv * blockdiag(I, E(q)) since z_i = -lambda_i + const.
 /// Precondition: the Jinv of the same pose.

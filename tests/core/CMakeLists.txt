@@ -1,5 +1,6 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(core_tests
+  direct_singularity_test.cpp
   forward_kinematics_test.cpp
   kinematic_identities_test.cpp
   motion_test.cpp

@@ -76,8 +76,7 @@ Matrix6 slider_height_difference(const Robot& robot, const Pose& q, const Slider
 FkStatus singularity_at(const Robot& robot, const IkResult& ik, const Pose& q) {
   if (!(ik.radicand.array() > 0.0).all()) return FkStatus::inverse_singularity;
   if (!(std::abs(std::cos(q[4])) >= kAngleSingularityCosine)) return FkStatus::angle_singularity;
-  if (!(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition))
-    return FkStatus::direct_singularity;
+  if (at_direct_singularity(robot, ik)) return FkStatus::direct_singularity;
   return FkStatus::converged;
 }
 
