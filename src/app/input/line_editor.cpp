@@ -24,15 +24,18 @@ constexpr int kHistorySize = 500;
 
 // The signals a prompt handles while it waits (see SignalScope). They are blocked except
 // inside ppoll(), so one that comes is seen by read_char() before the next read().
-constexpr std::array kPromptSignals{SIGINT, SIGTERM, SIGHUP, SIGWINCH};
+constexpr std::array kPromptSignals{SIGINT, SIGTERM, SIGHUP, SIGWINCH, SIGCONT};
 
-volatile std::sig_atomic_t g_signal = 0;   // SIGINT, SIGTERM or SIGHUP, once one came
-volatile std::sig_atomic_t g_resized = 0;  // SIGWINCH came
-sigset_t g_wait_mask;                      // the mask inside ppoll(): the caller's
+volatile std::sig_atomic_t g_signal = 0;     // SIGINT, SIGTERM or SIGHUP, once one came
+volatile std::sig_atomic_t g_resized = 0;    // SIGWINCH came: the terminal has a new size
+volatile std::sig_atomic_t g_continued = 0;  // SIGCONT came: back from Ctrl-Z, redraw the line
+sigset_t g_wait_mask;                        // the mask inside ppoll(): the caller's
 
 extern "C" void on_prompt_signal(int signal) {
   if (signal == SIGWINCH)
     g_resized = 1;
+  else if (signal == SIGCONT)
+    g_continued = 1;
   else
     g_signal = signal;
 }
@@ -44,6 +47,7 @@ class SignalScope {
   SignalScope() {
     g_signal = 0;
     g_resized = 0;
+    g_continued = 0;
     sigset_t block;
     sigemptyset(&block);
     for (const int s : kPromptSignals) sigaddset(&block, s);
@@ -84,6 +88,10 @@ int read_char(EditLine* el, wchar_t* wc) {
       if (g_resized != 0) {
         g_resized = 0;
         el_resize(el);
+      }
+      if (g_continued != 0) {
+        g_continued = 0;
+        el_set(el, EL_REFRESH);  // the shell drew its own prompt while we were stopped
       }
       continue;
     }

@@ -193,6 +193,30 @@ TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
   EXPECT_EQ(t.screen().find("error"), std::string::npos) << t.screen();
 }
 
+TEST(TerminalE2e, CtrlCOutsideAPromptStillEndsTheRunAndCleansUp) {
+  TempDir dir;
+  Terminal t(dir, "-o out --width 64 --height 48");
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  t.type("3\r\r\r\r\r2000\r");  // a video of 2000 frames: long enough to be interrupted
+  // Interrupt once frames are being written (counted on disk, whatever the report says).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int frames = 0;
+  while (frames < 3 && std::chrono::steady_clock::now() < deadline) {
+    frames = 0;
+    std::error_code ec;
+    for (fs::directory_iterator it(dir / "out/video", ec), end; !ec && it != end; it.increment(ec)) ++frames;
+    if (frames < 3) ::usleep(2000);
+  }
+  ASSERT_GE(frames, 3) << t.screen();
+  t.type(kCtrlC);
+  const int status = t.exit_status();
+  if (status == 0) GTEST_SKIP() << "the video finished before the interrupt";
+  EXPECT_EQ(status, 128 + SIGINT) << "ended by the interrupt, as before line editing:\n" << t.screen();
+  std::error_code ec;
+  for (fs::directory_iterator it(dir / "out/video", ec), end; !ec && it != end; it.increment(ec))
+    EXPECT_NE(it->path().filename().string().front(), '.') << "a temporary file was left: " << it->path();
+}
+
 TEST(TerminalE2e, PipedInputWritesNoHistory) {
   TempDir dir;
   const Outcome r = run(dir, "-o out", "4\n[200 100 400]\npi/6\n\n\n0\n",
