@@ -83,14 +83,14 @@ void check_line_reader(std::string_view bytes, std::size_t buffer_size) {
   }
 }
 
-void check_csv_reader(std::string_view bytes) {
+void check_csv_reader(std::string_view bytes, std::size_t buffer_size) {
   constexpr auto& columns = hexaglide::app::HEXAGLIDE_CSV_COLUMNS;
   std::size_t longest = 0;
   const std::size_t line_count = reference_lines(bytes, longest).size();
   std::array<double, columns.size()> row{};
   std::size_t rows = 0;
   try {
-    hexaglide::app::CsvReader reader(scratch_file(), columns);
+    hexaglide::app::CsvReader reader(scratch_file(), columns, buffer_size);
     while (reader.next(row)) {
       ++rows;
       for (const double v : row) HEXAGLIDE_FUZZ_CHECK(std::isfinite(v));
@@ -116,8 +116,10 @@ void check_csv_reader(std::string_view bytes) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes = hexaglide::fuzz::as_text(data, size);
   write_scratch(bytes);
-  check_csv_reader(bytes);
-  // A buffer from 1 to 64 bytes, chosen by the last byte, so refills fall everywhere.
+  // The CSV reader with a 4 kB buffer (the default 1 MB costs more than the parsing of a small
+  // input; lines longer than the buffer are rejected as they are at 1 MB), the line reader
+  // alone with 1 to 64 bytes, chosen by the last byte, so refills fall everywhere.
+  check_csv_reader(bytes, 4096);
   check_line_reader(bytes, size == 0 ? 1 : 1 + data[size - 1] % 64);
   return 0;
 }

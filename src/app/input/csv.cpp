@@ -107,8 +107,9 @@ bool parse_csv_number(std::string_view field, double& value) {
   return result.ec == std::errc() && result.ptr == field.data() + field.size() && std::isfinite(value);
 }
 
-CsvReader::CsvReader(const std::filesystem::path& file, std::span<const std::string_view> columns)
-    : lines_(file), columns_(columns), fields_(columns.size()) {
+CsvReader::CsvReader(const std::filesystem::path& file, std::span<const std::string_view> columns,
+                     std::size_t buffer_size)
+    : lines_(file, buffer_size), columns_(columns), fields_(columns.size()) {
   std::string_view header;
   if (!next_content_line(header))
     throw InputError(file.string() + ": no header line: expected one starting with " + join(columns));

@@ -13,13 +13,16 @@
 
 namespace hexaglide::app {
 
+/// Bytes of the line buffer of LineReader and CsvReader unless told otherwise: the longest line read.
+inline constexpr std::size_t kLineBufferSize = std::size_t{1} << 20;
+
 /// Reads a file line by line through one fixed buffer: constant memory whatever the file's
 /// length. Lines are returned without their "\n" or "\r\n"; a line longer than the buffer is
 /// an error.
 class LineReader {
  public:
   /// Opens `file`; throws InputError naming it when it cannot be read.
-  explicit LineReader(const std::filesystem::path& file, std::size_t buffer_size = std::size_t{1} << 20);
+  explicit LineReader(const std::filesystem::path& file, std::size_t buffer_size = kLineBufferSize);
   /// The next line, valid until the next call; false at the end of the file.
   bool next(std::string_view& line);
   /// 1-based number of the line last returned.
@@ -56,8 +59,10 @@ inline constexpr std::array<std::string_view, 7> kActuatorColumns{"t", "z1", "z2
 /// lines starting with `#` are skipped. Every error is an InputError `FILE:LINE: message`.
 class CsvReader {
  public:
-  /// Opens `file` and checks its header; `columns` must outlive the reader.
-  CsvReader(const std::filesystem::path& file, std::span<const std::string_view> columns);
+  /// Opens `file` and checks its header; `columns` must outlive the reader. `buffer_size`:
+  /// the longest line (the fuzzing harness makes it small, to reach every refill quickly).
+  CsvReader(const std::filesystem::path& file, std::span<const std::string_view> columns,
+            std::size_t buffer_size = kLineBufferSize);
   /// Reads the next row into `values` (size columns.size()); false at the end of the file.
   bool next(std::span<double> values);
   /// Line number of the row last read (1-based, counting every line of the file).
