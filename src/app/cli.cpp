@@ -320,7 +320,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     if (ctx.common.json) throw InputError("--json is for the subcommands; the menu prints its report");
     // Piped input never sets libedit up (nor writes a history): transcripts stay byte for byte.
     std::unique_ptr<LineEditor> editor;
-    if (stdin_is_terminal && edit_lines) editor = std::make_unique<LineEditor>(history_directory());
+    if (stdin_is_terminal && edit_lines) editor = LineEditor::open(history_directory());
     Prompter prompter(in, ctx.out, ctx.err, stdin_is_terminal, editor.get());
     return run_menu(ctx, prompter);
   };

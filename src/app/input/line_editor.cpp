@@ -14,7 +14,6 @@
 #include <cstdlib>
 #include <cwchar>
 #include <map>
-#include <stdexcept>
 
 namespace hexaglide::app {
 namespace {
@@ -152,13 +151,16 @@ struct LineEditor::Impl {
   }
 };
 
-LineEditor::LineEditor(std::filesystem::path history_dir) : impl_(std::make_unique<Impl>()) {
-  impl_->dir = std::move(history_dir);
+LineEditor::LineEditor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+std::unique_ptr<LineEditor> LineEditor::open(std::filesystem::path history_dir) {
+  auto impl = std::make_unique<Impl>();
+  impl->dir = std::move(history_dir);
   std::setlocale(LC_CTYPE, "");  // libedit edits characters, not bytes
   EditLine* el = el_init("hexaglide", stdin, stdout, stderr);
-  if (el == nullptr) throw std::runtime_error("libedit could not be set up on the terminal");
-  impl_->el = el;
-  el_set(el, EL_CLIENTDATA, impl_.get());
+  if (el == nullptr) return nullptr;
+  impl->el = el;
+  el_set(el, EL_CLIENTDATA, impl.get());
   el_set(el, EL_EDITOR, "emacs");
   char* (*prompt_of)(EditLine*) = [](EditLine* e) {
     void* data = nullptr;
@@ -168,6 +170,7 @@ LineEditor::LineEditor(std::filesystem::path history_dir) : impl_(std::make_uniq
   el_set(el, EL_PROMPT, prompt_of);
   el_set(el, EL_GETCFN, &read_char);
   el_source(el, nullptr);  // the user's ~/.editrc, as every libedit program reads it
+  return std::unique_ptr<LineEditor>(new LineEditor(std::move(impl)));
 }
 
 LineEditor::~LineEditor() {

@@ -19,10 +19,11 @@ class LineEditor {
     interrupted,   ///< Ctrl-C while editing
   };
 
-  /// Sets libedit up on the process' standard input and output (emacs keys, ~/.editrc read).
+  /// Sets libedit up on the process' standard input and output (emacs keys, ~/.editrc read),
+  /// or nothing when it cannot be (the caller reads plain lines then).
   /// `history_dir`: where the histories are kept, one file per kind (created on the first
   /// answer, mode 0700); empty: histories live only as long as the editor.
-  explicit LineEditor(std::filesystem::path history_dir);
+  static std::unique_ptr<LineEditor> open(std::filesystem::path history_dir);
   ~LineEditor();
   LineEditor(const LineEditor&) = delete;
   LineEditor& operator=(const LineEditor&) = delete;
@@ -37,6 +38,7 @@ class LineEditor {
 
  private:
   struct Impl;
+  explicit LineEditor(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 
