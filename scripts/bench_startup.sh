@@ -17,20 +17,22 @@ trap 'rm -rf "$tmp"' EXIT
 bash "$root/scripts/bench_poses.sh" "$tmp/poses.csv"
 "$bin/hexaglide" ik --trajectory "$tmp/poses.csv" -o "$tmp/ik" >/dev/null  # the slider log for fk
 
-echo "load average: $(cut -d' ' -f1-3 /proc/loadavg); $runs runs each"
-read -r hello_ms hello_best hello_kb < <("$timer" "$runs" "$bin/tests/bench/hello_world")
-printf '%-52s %8s %8s %9s %10s\n' "run" "median" "best" "- hello" "RSS"
-show() {  # show LABEL TARGET CMD...
-  local label="$1" target="$2"; shift 2
-  read -r ms best kb < <("$timer" "$runs" "$@")
-  printf '%-52s %6.2f ms %6.2f ms %+7.2f ms %7.1f MB   %s\n' "$label" "$ms" "$best" \
-    "$(awk -v a="$ms" -v b="$hello_ms" 'BEGIN { print a - b }')" "$(awk -v k="$kb" 'BEGIN { print k / 1024 }')" "$target"
-}
-show "C++ hello world" "(the baseline)" "$bin/tests/bench/hello_world"
-show "hexaglide --version" "(target: hello + 3 ms, < 10 MB)" "$bin/hexaglide" --version
-show "hexaglide jacobian --pose 200,100,400,pi/6,0,0 --json" "(target: hello + 3 ms, < 10 MB)" \
-  "$bin/hexaglide" jacobian --pose 200,100,400,pi/6,0,0 --json
-show "hexaglide ik --trajectory (100,000 poses)" "(target: <= 100 ms)" \
-  "$bin/hexaglide" ik --trajectory "$tmp/poses.csv" -o "$tmp/ik2"
-show "hexaglide fk --actuators-file (100,000 samples)" "(target: <= 170 ms)" \
-  "$bin/hexaglide" fk --actuators-file "$tmp/ik/ik_actuators.csv" -o "$tmp/fk"
+echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg); $runs runs of each, taking turns"
+labels=("C++ hello world" "hexaglide --version" "hexaglide jacobian --pose 200,100,400,pi/6,0,0 --json"
+        "hexaglide ik --trajectory (100,000 poses)" "hexaglide fk --actuators-file (100,000 samples)")
+targets=("(the baseline)" "(target: hello + 3 ms, < 10 MB)" "(target: hello + 3 ms, < 10 MB)"
+         "(target: <= 100 ms)" "(target: <= 170 ms)")
+mapfile -t results < <("$timer" "$runs" "$bin/tests/bench/hello_world" \
+  -- "$bin/hexaglide" --version \
+  -- "$bin/hexaglide" jacobian --pose 200,100,400,pi/6,0,0 --json \
+  -- "$bin/hexaglide" ik --trajectory "$tmp/poses.csv" -o "$tmp/ik2" \
+  -- "$bin/hexaglide" fk --actuators-file "$tmp/ik/ik_actuators.csv" -o "$tmp/fk")
+read -r hello_ms _ _ <<<"${results[0]}"
+printf '%-54s %9s %9s %10s %8s\n' "run" "median" "best" "- hello" "RSS"
+for i in "${!labels[@]}"; do
+  read -r ms best kb <<<"${results[$i]}"
+  printf '%-54s %6.2f ms %6.2f ms %+7.2f ms %5.1f MB  %s\n' "${labels[$i]}" "$ms" "$best" \
+    "$(awk -v a="$ms" -v b="$hello_ms" 'BEGIN { print a - b }')" "$(awk -v k="$kb" 'BEGIN { print k / 1024 }')" \
+    "${targets[$i]}"
+done
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
