@@ -65,8 +65,9 @@ double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik);
 
 /// Whether the pose of `ik` is a direct singularity: exactly
 /// `!(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition)`, in
-/// about a third of its time where the pose is far from one (a rigorous bound on the
-/// reciprocal condition from the LU factors decides without the estimate). Precondition:
+/// about two thirds of its time where the pose is far from one (a rigorous bound on the
+/// reciprocal condition from the LU factors decides without the estimate; BM_AtDirectSingularity
+/// in tests/bench). Precondition:
 /// ik.intersects(). No allocation; forward kinematics asks it at every iterate.
 bool at_direct_singularity(const Robot& robot, const IkResult& ik);
 

@@ -49,6 +49,30 @@ void BM_JacobianAnalysis(benchmark::State& state) {
 }
 BENCHMARK(BM_JacobianAnalysis);
 
+/// The direct-singularity test of every FK iterate: the reciprocal-condition estimate, and
+/// at_direct_singularity, which gives the same answer from a bound (no estimate far from one).
+void BM_PhiQReciprocalCondition(benchmark::State& state) {
+  const Robot robot;
+  const IkResult ik = inverse_kinematics(robot, jacobian_pose());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ik);
+    const bool singular = !(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition);
+    benchmark::DoNotOptimize(singular);
+  }
+}
+BENCHMARK(BM_PhiQReciprocalCondition);
+
+void BM_AtDirectSingularity(benchmark::State& state) {
+  const Robot robot;
+  const IkResult ik = inverse_kinematics(robot, jacobian_pose());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ik);
+    const bool singular = at_direct_singularity(robot, ik);
+    benchmark::DoNotOptimize(singular);
+  }
+}
+BENCHMARK(BM_AtDirectSingularity);
+
 void solve_thesis_example(benchmark::State& state, FkMethod method) {
   const Robot robot;
   const SliderHeights z = thesis_example_heights();
