@@ -5,6 +5,7 @@ add_library(hexaglide_core STATIC
   kinematics/pose.cpp
   kinematics/inverse_kinematics.cpp
   kinematics/jacobian.cpp
+  kinematics/lu_bounds.cpp
   kinematics/forward_kinematics.cpp
   kinematics/motion.cpp
   workspace/pose_check.cpp)

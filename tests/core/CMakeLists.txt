@@ -8,6 +8,8 @@ add_executable(core_tests
   reference_values_test.cpp
   robot_parameters_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
+# direct_singularity_test checks the core's internal LU bounds (src/core/kinematics/lu_bounds.hpp).
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core/kinematics)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # The allocation tests interpose malloc, which the sanitizers' own malloc forbids.

@@ -8,6 +8,7 @@
 
 #include "hexaglide/inverse_kinematics.hpp"
 #include "hexaglide/jacobian.hpp"
+#include "lu_bounds.hpp"
 
 namespace hexaglide {
 
@@ -71,21 +72,26 @@ Matrix6 slider_height_difference(const Robot& robot, const Pose& q, const Slider
   return d;
 }
 
-/// Why the derivative at an iterate cannot be inverted, judged on the analytic matrices
-/// (geometry.md "Singularities") whatever the method; converged when it can.
-FkStatus singularity_at(const Robot& robot, const IkResult& ik, const Pose& q) {
+/// Why the derivative at an iterate cannot be formed, judged on the analytic matrices
+/// (geometry.md "Singularities") whatever the method: a horizontal bar, or ry = +-pi/2;
+/// converged when it can. (Direct singularities, where it cannot be inverted, come next.)
+FkStatus parametrisation_singularity(const IkResult& ik, const Pose& q) {
   if (!(ik.radicand.array() > 0.0).all()) return FkStatus::inverse_singularity;
   if (!(std::abs(std::cos(q[4])) >= kAngleSingularityCosine)) return FkStatus::angle_singularity;
-  if (at_direct_singularity(robot, ik)) return FkStatus::direct_singularity;
   return FkStatus::converged;
 }
 
-/// The Newton step -(dz/dq)^-1 r with dz/dq = -Jinv blockdiag(I, E) (jacobian.hpp), from a
-/// derivative whose rotational columns are scaled by s_2 so that its LU is unit-free.
-Vector6 newton_step(const Matrix6& derivative, const Vector6& residual, double s2) {
+/// The LU of a derivative dz/dq whose rotational columns are scaled by s_2, so that it is unit-free.
+Eigen::PartialPivLU<Matrix6> scaled_lu(const Matrix6& derivative, double s2) {
   Matrix6 scaled = derivative;
   scaled.rightCols<3>() /= s2;
-  Vector6 step = -Eigen::PartialPivLU<Matrix6>(scaled).solve(residual);
+  return Eigen::PartialPivLU<Matrix6>(scaled);
+}
+
+/// The Newton step -(dz/dq)^-1 r with dz/dq = -Jinv blockdiag(I, E) (jacobian.hpp), from the
+/// scaled_lu of the derivative.
+Vector6 newton_step(const Eigen::PartialPivLU<Matrix6>& lu, const Vector6& residual, double s2) {
+  Vector6 step = -lu.solve(residual);
   step.tail<3>() /= s2;
   return step;
 }
@@ -124,15 +130,24 @@ void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target,
       out.status = FkStatus::max_iterations;
       return;
     }
-    if (const FkStatus singular = singularity_at(robot, ik, out.pose); singular != FkStatus::converged) {
+    if (const FkStatus singular = parametrisation_singularity(ik, out.pose); singular != FkStatus::converged) {
       out.status = singular;
       return;
     }
     const Vector6 residual = ik.z - z_target;
-    const Matrix6 derivative = options.method == FkMethod::newton
-                                   ? slider_height_derivative(*inverse_jacobian(robot, ik), out.pose)
-                                   : slider_height_difference(robot, out.pose, ik.z);
-    Vector6 step = newton_step(derivative, residual, s2);
+    // Jinv is defined here (every radicand > 0, and IK intersects at every iterate).
+    const bool newton = options.method == FkMethod::newton;
+    const Eigen::PartialPivLU<Matrix6> lu =
+        scaled_lu(newton ? slider_height_derivative(*inverse_jacobian(robot, ik), out.pose)
+                         : slider_height_difference(robot, out.pose, ik.z),
+                  s2);
+    // The same test for both methods, on the analytic Phi_q; Newton's own LU settles it
+    // without a second one when the iterate is far from a direct singularity.
+    if (!(newton && detail::derivative_proves_regular(robot, ik, out.pose, lu)) && at_direct_singularity(robot, ik)) {
+      out.status = FkStatus::direct_singularity;
+      return;
+    }
+    Vector6 step = newton_step(lu, residual, s2);
     if (!step.allFinite()) {
       out.status = FkStatus::direct_singularity;
       return;

@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "lu_bounds.hpp"
+
 namespace hexaglide {
 
 namespace {
@@ -91,46 +93,14 @@ double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik) {
   return std::isfinite(r) ? r : 0.0;  // a NaN estimate comes from a singular factor
 }
 
-namespace {
-
-/// An upper bound of ||A^-1||_1 from the factors of P A = L U: |T^-1| <= M(T)^-1 entrywise for
-/// a triangular T and its comparison matrix M(T) (|t_ii| on the diagonal, -|t_ij| off it;
-/// Higham, Accuracy and Stability of Numerical Algorithms, 2002, Thm. 8.12), so ||A^-1||_1 =
-/// ||U^-1 L^-1||_1 <= ||M(U)^-1 M(L)^-1||_1, the largest entry of w in M(L)^T w = y,
-/// M(U)^T y = e (all entries >= 0). Two triangular solves; infinite or NaN for a zero or
-/// non-finite pivot.
-double inverse_l1_norm_bound(const Eigen::PartialPivLU<Matrix6>& lu) {
-  const Matrix6& f = lu.matrixLU();  // U on and above the diagonal, L below (unit diagonal)
-  Vector6 y;
-  for (int i = 0; i < 6; ++i) {
-    double s = 1.0;
-    for (int j = 0; j < i; ++j) s += std::abs(f(j, i)) * y[j];
-    y[i] = s / std::abs(f(i, i));
-  }
-  double largest = 0.0;
-  Vector6 w;
-  for (int i = 5; i >= 0; --i) {
-    double s = y[i];
-    for (int j = i + 1; j < 6; ++j) s += std::abs(f(j, i)) * w[j];
-    w[i] = s;
-    largest = std::max(largest, s);
-  }
-  return largest;
-}
-
-/// How far below the bound's reciprocal condition the threshold must be for the bound alone
-/// to decide: room for the rounding of the bound and of the estimate it stands in for.
-constexpr double kBoundMargin = 100.0;
-
-}  // namespace
-
 bool at_direct_singularity(const Robot& robot, const IkResult& ik) {
   const Matrix6 a = scaled_phi_q(robot, ik);
   const Eigen::PartialPivLU<Matrix6> lu(a);
   // rcond estimate >= true 1-norm reciprocal condition (the estimate of ||A^-1||_1 is a lower
   // bound of it) >= 1 / (||A||_1 * bound): far above the threshold, no estimate is needed.
   const double norm = a.cwiseAbs().colwise().sum().maxCoeff();
-  if (norm * inverse_l1_norm_bound(lu) * kBoundMargin * kDirectSingularityReciprocalCondition <= 1.0) return false;
+  if (norm * detail::inverse_l1_norm_bound(lu) * detail::kBoundMargin * kDirectSingularityReciprocalCondition <= 1.0)
+    return false;
   const double r = lu.rcond();  // what phi_q_reciprocal_condition computes
   return !((std::isfinite(r) ? r : 0.0) >= kDirectSingularityReciprocalCondition);
 }
