@@ -27,7 +27,7 @@ double det_phi_q(const Robot& robot, const Pose& q) { return analyse_jacobian(ro
 bool newton_lu_proves_regular(const Robot& robot, const IkResult& ik, const Pose& q) {
   Matrix6 d = slider_height_derivative(*inverse_jacobian(robot, ik), q);
   d.rightCols<3>() /= robot.joint_radius();
-  return detail::derivative_proves_regular(robot, ik, q, Eigen::PartialPivLU<Matrix6>(d));
+  return detail::derivative_proves_regular(robot, ik, Eigen::PartialPivLU<Matrix6>(d));
 }
 
 TEST(DirectSingularity, AgreesWithTheEstimateAtRandomPoses) {

@@ -143,7 +143,7 @@ void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target,
                   s2);
     // The same test for both methods, on the analytic Phi_q; Newton's own LU settles it
     // without a second one when the iterate is far from a direct singularity.
-    if (!(newton && detail::derivative_proves_regular(robot, ik, out.pose, lu)) && at_direct_singularity(robot, ik)) {
+    if (!(newton && detail::derivative_proves_regular(robot, ik, lu)) && at_direct_singularity(robot, ik)) {
       out.status = FkStatus::direct_singularity;
       return;
     }
