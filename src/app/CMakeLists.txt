@@ -28,6 +28,7 @@ add_library(hexaglide_app STATIC
   input/robot_file.cpp
   input/value_checks.cpp
   input/values.cpp
+  output/csv_rows.cpp
   output/frame_sequence.cpp
   output/interrupt_cleanup.cpp
   output/output_files.cpp
@@ -36,9 +37,10 @@ add_library(hexaglide_app STATIC
   output/subprocess.cpp)
 add_library(hexaglide::app ALIAS hexaglide_app)
 target_include_directories(hexaglide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
 target_link_libraries(hexaglide_app
   PUBLIC hexaglide::core CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::MUPARSER
-  PRIVATE PkgConfig::LIBEDIT hexaglide_warnings)
+  PRIVATE PkgConfig::LIBEDIT Threads::Threads hexaglide_warnings)
 # The pictures of draw, fk and video.
 target_link_libraries(hexaglide_app PUBLIC hexaglide::render)
 target_compile_definitions(hexaglide_app PUBLIC

@@ -8,6 +8,7 @@
 
 #include "commands/fk.hpp"
 #include "input/csv.hpp"
+#include "output/csv_rows.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -23,6 +24,8 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
   AtomicFile file = ctx.output.open("fk_poses.csv");
   BufferedWriter out(file);
   out.put("t,x,y,z,rx,ry,rz,iterations,error\n");
+  // Formatted on a second thread while the next samples are solved; column 8 (iterations) is a whole number.
+  CsvRowWriter rows(out, 9, std::uint64_t{1} << 7);
 
   FkOptions solver = options.solver;
   FkResult result;
@@ -51,17 +54,10 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
         ctx.err << in.where() << "forward kinematics: " << describe(result.status) << " (error "
                 << format_error(error) << " mm after " << result.iterations << " iterations)\n";
     }
-    out.put(row[0]);
-    for (int i = 0; i < 6; ++i) {
-      out.put(',');
-      out.put(result.pose[i]);
-    }
-    out.put(',');
-    out.put(result.iterations);
-    out.put(',');
-    out.put(error);
-    out.put('\n');
+    rows.add(std::array<double, 9>{row[0], result.pose[0], result.pose[1], result.pose[2], result.pose[3],
+                                   result.pose[4], result.pose[5], static_cast<double>(result.iterations), error});
   }
+  rows.finish();
   out.flush();
   file.commit();
   if (failed > kMaxFailuresShown)

@@ -6,6 +6,7 @@
 
 #include "input/csv.hpp"
 #include "hexaglide/pose_check.hpp"
+#include "output/csv_rows.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -15,6 +16,7 @@ ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
   AtomicFile file = ctx.output.open("ik_actuators.csv");
   BufferedWriter out(file);
   out.put("t,z1,z2,z3,z4,z5,z6\n");
+  CsvRowWriter rows(out, 7);  // formatted on a second thread while the next poses are solved
   std::array<double, 7> row{};
   std::size_t samples = 0;
   while (in.next(row)) {
@@ -26,14 +28,12 @@ ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
       return ExitStatus::no_solution;
     }
     const IkResult& ik = check.ik;
-    out.put(row[0]);
-    for (int i = 0; i < kLegs; ++i) {
-      out.put(',');
-      out.put(ik.z[i]);
-    }
-    out.put('\n');
+    std::array<double, 7> heights{row[0]};
+    for (int i = 0; i < kLegs; ++i) heights[static_cast<std::size_t>(i) + 1] = ik.z[i];
+    rows.add(heights);
     ++samples;
   }
+  rows.finish();
   out.flush();
   file.commit();
   if (ctx.common.json) {
