@@ -67,6 +67,14 @@ Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik);
 /// Precondition: ik.intersects() (else the figure means nothing). No allocation.
 double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik);
 
+/// Whether the pose of `ik` is a direct singularity: exactly
+/// `!(phi_q_reciprocal_condition(robot, ik) >= kDirectSingularityReciprocalCondition)`, in
+/// about two thirds of its time where the pose is far from one (a rigorous bound on the
+/// reciprocal condition from the LU factors decides without the estimate; BM_AtDirectSingularity
+/// in tests/bench). Precondition:
+/// ik.intersects(). No allocation; forward kinematics asks it at every iterate.
+bool at_direct_singularity(const Robot& robot, const IkResult& ik);
+
 /// d z / d q: derivative of the six slider heights with respect to the pose coordinates
 /// (x, y, z, rx, ry, rz), = -Jinv * blockdiag(I, E(q)) since z_i = -lambda_i + const.
 /// Precondition: `jinv` is inverse_jacobian at the same pose q.

@@ -3,6 +3,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+# Line editing of the menu at a terminal: libedit (BSD licence; never GNU readline, GPL).
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 # Rooms: commands/ (one subcommand each), input/ (what users type and the files they give),
@@ -10,6 +12,7 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 add_library(hexaglide_app STATIC
   cli.cpp
   exit_status.cpp
+  man_page.cpp
   menu.cpp
   commands/ball.cpp
   commands/ball_output.cpp
@@ -25,12 +28,15 @@ add_library(hexaglide_app STATIC
   commands/path.cpp
   commands/video.cpp
   commands/workspace.cpp
+  input/assets.cpp
   input/csv.cpp
   input/force_table.cpp
+  input/line_editor.cpp
   input/prompt.cpp
   input/robot_file.cpp
   input/value_checks.cpp
   input/values.cpp
+  output/csv_rows.cpp
   output/frame_sequence.cpp
   output/interrupt_cleanup.cpp
   output/output_files.cpp
@@ -40,15 +46,27 @@ add_library(hexaglide_app STATIC
   output/subprocess.cpp)
 add_library(hexaglide::app ALIAS hexaglide_app)
 target_include_directories(hexaglide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+find_package(Threads REQUIRED)
 target_link_libraries(hexaglide_app
   PUBLIC hexaglide::core CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::MUPARSER
-  PRIVATE hexaglide_warnings)
+  PRIVATE PkgConfig::LIBEDIT Threads::Threads hexaglide_warnings)
 # The pictures of draw, fk and video.
 target_link_libraries(hexaglide_app PUBLIC hexaglide::render)
 target_compile_definitions(hexaglide_app PUBLIC
   HEXAGLIDE_VERSION="${PROJECT_VERSION}"
-  HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  HEXAGLIDE_OSMESA_SONAME="${HEXAGLIDE_OSMESA_SONAME}")
 
 add_executable(hexaglide main.cpp)
 target_link_libraries(hexaglide PRIVATE hexaglide_app hexaglide_warnings)
 set_target_properties(hexaglide PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The program finds its assets beside itself (input/assets.hpp): in the build tree at
+# <build>/assets, a link to the source's; installed at <prefix>/share/hexaglide/assets.
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/assets ${PROJECT_BINARY_DIR}/assets SYMBOLIC)
+
+# hexaglide(1), printed by the program itself from its --help text (man_page.hpp).
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/hexaglide.1.gz
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:hexaglide> -DOUTPUT=${PROJECT_BINARY_DIR}/hexaglide.1
+          -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+  DEPENDS hexaglide ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
+  COMMENT "Making the manual page hexaglide(1)")
+add_custom_target(hexaglide_man_page ALL DEPENDS ${PROJECT_BINARY_DIR}/hexaglide.1.gz)

@@ -23,6 +23,8 @@
 #include "commands/singularities.hpp"
 #include "commands/video.hpp"
 #include "commands/workspace.hpp"
+#include "input/line_editor.hpp"
+#include "man_page.hpp"
 #include "menu.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
@@ -351,7 +353,7 @@ Command setup_id(CLI::App& app, CommonOptions& common) {
   auto trajectory = std::make_shared<std::string>();
   CLI::App* sub = subcommand(app, common, "id", "Option 8: inverse dynamics: the actuator forces for a pose trajectory: writes id_forces.csv and id_forces.png");
   sub->add_option("--trajectory", *trajectory,
-                  "Pose trajectory CSV (t,x,y,z,rx,ry,rz first); default the sample " + kSampleTrajectory);
+                  "Pose trajectory CSV (t,x,y,z,rx,ry,rz first); default the sample " + sample_trajectory());
   return {sub, [trajectory](Context& ctx) { return run_id(IdOptions{*trajectory}, ctx); }};
 }
 
@@ -500,17 +502,36 @@ Command setup_ball(CLI::App& app, CommonOptions& common) {
 }  // namespace
 
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
-            bool stdin_is_terminal, bool stderr_is_terminal) {
+            bool stdin_is_terminal, bool stderr_is_terminal, bool edit_lines) {
   CLI::App app{"hexaglide: kinematic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
                "Without a subcommand: the interactive menu.",
                "hexaglide"};
+  // The footer ends --help and makes the last sections of the manual page (man_page.hpp:
+  // a paragraph "Heading: text" is a section).
+  app.footer(
+      "Exit status: 0 done; 1 no solution (an unreachable pose, forward kinematics that did not converge, an "
+      "entry not built yet); 2 bad input (a flag, a value, a file, robot parameters); 3 an output could not be "
+      "written (also: the pictures cannot be made). The piped menu exits with the highest status it met.\n\n"
+      "Environment: HEXAGLIDE_OSMESA names the OSMesa library the pictures are drawn with (default " +
+      std::string(HEXAGLIDE_OSMESA_SONAME) +
+      ", Debian package libosmesa6; it is loaded by the first picture only). XDG_STATE_HOME (or HOME): the menu "
+      "at a terminal keeps its answers in $XDG_STATE_HOME/hexaglide/, else ~/.local/state/hexaglide/, one "
+      "history per kind of prompt, recalled with the up arrow. The line editor reads ~/.editrc.\n\n"
+      "Files: the sample trajectories are in share/hexaglide/assets/trajectories/ of the installation (beside the "
+      "program's bin/; /usr/share/hexaglide/assets/ for the Debian package).\n\n"
+      "License: BSD-3-Clause.");
   CommonOptions common;
   add_common_options(&app, common);
   app.require_subcommand(0, 1);
+  bool man = false;
+  app.add_flag("--man", man, "Print the manual page (troff), made from this help")->group("");
 
-  const Runner menu = [&in, stdin_is_terminal](Context& ctx) {
+  const Runner menu = [&in, stdin_is_terminal, edit_lines](Context& ctx) {
     if (ctx.common.json) throw InputError("--json is for the subcommands; the menu prints its report");
-    Prompter prompter(in, ctx.out, ctx.err, stdin_is_terminal);
+    // Piped input never sets libedit up (nor writes a history): transcripts stay byte for byte.
+    std::unique_ptr<LineEditor> editor;
+    if (stdin_is_terminal && edit_lines) editor = LineEditor::open(history_directory());
+    Prompter prompter(in, ctx.out, ctx.err, stdin_is_terminal, editor.get());
     return run_menu(ctx, prompter);
   };
   std::vector<Command> commands;
@@ -539,6 +560,10 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     // --help and --version are "errors" with code 0 in CLI11; every other one is a bad flag.
     const int code = app.exit(e, out, err);
     return code == 0 ? 0 : static_cast<int>(ExitStatus::bad_input);
+  }
+  if (man) {
+    out << man_page(app, HEXAGLIDE_VERSION);
+    return 0;
   }
   const Runner* run = &menu;
   for (const Command& c : commands)

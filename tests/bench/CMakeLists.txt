@@ -8,3 +8,6 @@ add_executable(dynamics_bench dynamics_bench.cpp)
 target_link_libraries(dynamics_bench PRIVATE hexaglide::app benchmark::benchmark hexaglide_warnings)
 add_executable(ball_bench ball_bench.cpp)
 target_link_libraries(ball_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)
+# Whole-process start-up (scripts/bench_startup.sh): the baseline program and the timer.
+add_executable(hello_world hello_world.cpp)
+add_executable(process_timer process_timer.cpp)

@@ -1,11 +1,12 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(core_tests
+  ball_controller_test.cpp
+  ball_test.cpp
   certify_against_scan_test.cpp
   certify_interval_test.cpp
   certify_test.cpp
+  direct_singularity_test.cpp
   forward_dynamics_test.cpp
-  ball_controller_test.cpp
-  ball_test.cpp
   forward_kinematics_test.cpp
   inverse_dynamics_test.cpp
   kinematic_identities_test.cpp
@@ -25,6 +26,8 @@ find_package(Boost 1.74 REQUIRED)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_link_libraries(core_tests PRIVATE Boost::headers)
 set_source_files_properties(certify_interval_test.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
+# direct_singularity_test checks the core's internal LU bounds (src/core/kinematics/lu_bounds.hpp).
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core/kinematics)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # The allocation tests interpose malloc, which the sanitizers' own malloc forbids.

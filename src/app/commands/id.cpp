@@ -8,6 +8,7 @@
 #include "hexaglide/inverse_dynamics.hpp"
 #include "hexaglide/pose_check.hpp"
 #include "hexaglide/render/renderer.hpp"
+#include "input/assets.hpp"
 #include "input/csv.hpp"
 #include "input/force_table.hpp"
 #include "output/pictures.hpp"
@@ -118,8 +119,10 @@ void write_plot(Context& ctx, const fs::path& file, const std::vector<double>& t
 
 }  // namespace
 
+std::string sample_trajectory() { return (assets_directory() / "trajectories" / "circle.csv").string(); }
+
 ExitStatus run_id(const IdOptions& options, Context& ctx) {
-  const fs::path file = options.trajectory.empty() ? fs::path(kSampleTrajectory) : options.trajectory;
+  const fs::path file = options.trajectory.empty() ? fs::path(sample_trajectory()) : options.trajectory;
   const Trajectory tr = read_trajectory(file);
   const std::size_t n = tr.t.size();
   // Every pose in the workspace first: the trajectory is input that must be valid (issue 7:

@@ -11,14 +11,14 @@
 namespace hexaglide::app {
 
 /// The sample pose trajectory shipped in assets/ (a circle, at rest at both ends at the
-/// reference pose): option 8's default.
-inline const std::string kSampleTrajectory = HEXAGLIDE_ASSETS_DIR "/trajectories/circle.csv";
+/// reference pose), found beside the program (assets_directory): option 8's default.
+std::string sample_trajectory();
 
 /// Most poses `id` reads (all are kept in memory, about 400 bytes each with their derivatives).
 inline constexpr std::size_t kMaxTrajectorySamples = 1'000'000;
 
 struct IdOptions {
-  std::filesystem::path trajectory;  ///< `--trajectory`; empty: kSampleTrajectory
+  std::filesystem::path trajectory;  ///< `--trajectory`; empty: sample_trajectory()
 };
 
 /// Reads the trajectory (t,x,y,z,rx,ry,rz first; at least 3 rows, t strictly increasing, any

@@ -8,6 +8,8 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "lu_bounds.hpp"
+
 namespace hexaglide {
 
 namespace {
@@ -94,6 +96,18 @@ Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik) {
 double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik) {
   const double r = Eigen::PartialPivLU<Matrix6>(scaled_phi_q(robot, ik)).rcond();
   return std::isfinite(r) ? r : 0.0;  // a NaN estimate comes from a singular factor
+}
+
+bool at_direct_singularity(const Robot& robot, const IkResult& ik) {
+  const Matrix6 a = scaled_phi_q(robot, ik);
+  const Eigen::PartialPivLU<Matrix6> lu(a);
+  // rcond estimate >= true 1-norm reciprocal condition (the estimate of ||A^-1||_1 is a lower
+  // bound of it) >= 1 / (||A||_1 * bound): far above the threshold, no estimate is needed.
+  const double norm = a.cwiseAbs().colwise().sum().maxCoeff();
+  if (norm * detail::inverse_l1_norm_bound(lu) * detail::kBoundMargin * kDirectSingularityReciprocalCondition <= 1.0)
+    return false;
+  const double r = lu.rcond();  // what phi_q_reciprocal_condition computes
+  return !((std::isfinite(r) ? r : 0.0) >= kDirectSingularityReciprocalCondition);
 }
 
 Matrix6 slider_height_derivative(const Matrix6& jinv, const Pose& q) {

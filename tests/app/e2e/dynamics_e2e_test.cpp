@@ -343,10 +343,10 @@ TEST(DynamicsMenuE2e, OptionsSixToEightRunFromTheirPrompts) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(count(r.out, "The platform stayed in the workspace.\n"), 2) << r.out;
   EXPECT_NE(r.out.find("Point [100.0000, 0.0000, 0.0000] (platform frame, mm)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("Enter the trajectory file [" HEXAGLIDE_ASSETS_DIR "/trajectories/circle.csv]: \n"),
+  EXPECT_NE(r.out.find("Enter the trajectory file [" HEXAGLIDE_PROGRAM_ASSETS_DIR "/trajectories/circle.csv]: \n"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("Inverse dynamics of 401 poses of " HEXAGLIDE_ASSETS_DIR "/trajectories/circle.csv"),
+  EXPECT_NE(r.out.find("Inverse dynamics of 401 poses of " HEXAGLIDE_PROGRAM_ASSETS_DIR "/trajectories/circle.csv"),
             std::string::npos)
       << r.out;
   for (const char* f : {"fd_trajectory.csv", "path.csv", "id_forces.csv"})
