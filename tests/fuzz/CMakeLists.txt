@@ -28,3 +28,6 @@ hexaglide_fuzzer(menu_lines menu_lines_fuzz.cpp)
 # src/app/input/csv.hpp (a new format: one more line and a seed folder tests/fuzz/<name>/).
 hexaglide_fuzzer(csv_pose_trajectory csv_fuzz.cpp HEXAGLIDE_CSV_COLUMNS=kPoseColumns)
 hexaglide_fuzzer(csv_slider_log csv_fuzz.cpp HEXAGLIDE_CSV_COLUMNS=kActuatorColumns)
+hexaglide_fuzzer(csv_ball_path csv_fuzz.cpp HEXAGLIDE_CSV_COLUMNS=kBallPathColumns)
+# Force files: the table on top of the CSV reader (times increasing, interpolation).
+hexaglide_fuzzer(force_table force_table_fuzz.cpp)

@@ -3,9 +3,6 @@
 // either read to its end or rejected with an InputError "FILE:LINE: ..." at a line the file
 // has; rows are finite numbers. The line reader under it is checked against a plain split of
 // the bytes, with a buffer small enough (chosen by the input) to refill in every position.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -23,18 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using hexaglide::app::InputError;
 
-/// One scratch file per process, rewritten for each input.
-const fs::path& scratch_file() {
-  static const fs::path path = fs::temp_directory_path() / ("hexaglide_fuzz_" + std::to_string(::getpid()) + ".csv");
-  return path;
-}
-
-void write_scratch(std::string_view bytes) {
-  const int fd = ::open(scratch_file().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  HEXAGLIDE_FUZZ_CHECK(fd >= 0);
-  HEXAGLIDE_FUZZ_CHECK(::write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size()));
-  ::close(fd);
-}
+const fs::path& scratch_file() { return hexaglide::fuzz::scratch_file("csv"); }
 
 /// The lines of `bytes` as LineReader promises them: split at '\n', one '\r' before it (or at
 /// the end) dropped, no empty last line after a final '\n'.
@@ -115,7 +101,7 @@ void check_csv_reader(std::string_view bytes, std::size_t buffer_size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes = hexaglide::fuzz::as_text(data, size);
-  write_scratch(bytes);
+  hexaglide::fuzz::write_file(scratch_file(), bytes);
   // The CSV reader with a 4 kB buffer (the default 1 MB costs more than the parsing of a small
   // input; lines longer than the buffer are rejected as they are at 1 MB), the line reader
   // alone with 1 to 64 bytes, chosen by the last byte, so refills fall everywhere.

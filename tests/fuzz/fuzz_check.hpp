@@ -3,10 +3,15 @@
 // a broken property as a finding (an abort the fuzzer keeps as a crash, the replay test as a
 // failure). Harnesses are built twice: with clang and -fsanitize=fuzzer (scripts/fuzz.sh),
 // and as plain programs that replay the corpora (replay_main.cpp) in the test suite.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <string>
 #include <string_view>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
@@ -28,3 +33,23 @@ inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
 /// Aborts (a finding) when `condition` is false: a property every input must keep.
 #define HEXAGLIDE_FUZZ_CHECK(condition) \
   ((condition) ? void(0) : ::hexaglide::fuzz::finding(#condition, __FILE__, __LINE__))
+
+namespace hexaglide::fuzz {
+
+/// A scratch file of this process for the readers that take a path (one per harness and
+/// process: `hexaglide_fuzz_<stem>_<pid>.csv` in the temporary folder), rewritten per input.
+inline const std::filesystem::path& scratch_file(const char* stem) {
+  static const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("hexaglide_fuzz_" + std::string(stem) + "_" + std::to_string(::getpid()) + ".csv");
+  return path;
+}
+
+/// Replaces the contents of `path` by `bytes`.
+inline void write_file(const std::filesystem::path& path, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  HEXAGLIDE_FUZZ_CHECK(fd >= 0);
+  HEXAGLIDE_FUZZ_CHECK(::write(fd, bytes.data(), bytes.size()) == static_cast<ssize_t>(bytes.size()));
+  ::close(fd);
+}
+
+}  // namespace hexaglide::fuzz

@@ -20,8 +20,6 @@ namespace {
 /// Most rows of a `--path` or `--trajectory` file: an hour at 1 kHz.
 constexpr std::size_t kMaxRows = 3600000;
 
-constexpr std::array<std::string_view, 3> kPathColumns{"t", "x", "y"};
-
 std::string point_text(const Vector2& p) {
   // Appended piece by piece: GCC 12 warns falsely about "(" + std::string (PR 105329).
   std::string s(1, '(');
@@ -63,7 +61,7 @@ void read_timed_rows(const fs::path& file, const std::array<std::string_view, N>
 BallPath path_from_file(const fs::path& file, const BallModel& model) {
   std::vector<double> t;
   std::vector<Vector2> p;
-  read_timed_rows(file, kPathColumns, [&](const std::array<double, 3>& v, const CsvReader& in) {
+  read_timed_rows(file, kBallPathColumns, [&](const std::array<double, 3>& v, const CsvReader& in) {
     const Vector2 point(v[1], v[2]);
     if (!model.on_face(point))
       throw InputError(in.where() + "the point " + point_text(point) + " mm is off the plate (the triangular face)");

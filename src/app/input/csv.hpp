@@ -53,6 +53,8 @@ bool parse_csv_number(std::string_view field, double& value);
 inline constexpr std::array<std::string_view, 7> kPoseColumns{"t", "x", "y", "z", "rx", "ry", "rz"};
 /// The leading columns of a log of slider heights (the input of `fk --actuators-file`): s, mm.
 inline constexpr std::array<std::string_view, 7> kActuatorColumns{"t", "z1", "z2", "z3", "z4", "z5", "z6"};
+/// The leading columns of the ball's reference path (`ball --path FILE`): s, mm on the platform.
+inline constexpr std::array<std::string_view, 3> kBallPathColumns{"t", "x", "y"};
 
 /// A CSV file whose header starts with given column names, read row by row: the first
 /// `columns.size()` fields of each row as numbers; further columns are ignored. Blank lines and

@@ -1,6 +1,7 @@
 #include "input/force_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -46,8 +47,15 @@ Vector6 ForceTable::forces(double t) {
     while (t > t_[k + 1]) ++k;
   }
   segment_ = k;
-  const double s = (t - t_[k]) / (t_[k + 1] - t_[k]);
-  return f_[k] + s * (f_[k + 1] - f_[k]);
+  // std::lerp: exactly the row at its own time and never outside the two rows, whatever their
+  // magnitudes (f_k + s (f_k+1 - f_k) overflows between forces of opposite signs near DBL_MAX).
+  // A span of times too wide for a double (s NaN) gives the row before.
+  double s = (t - t_[k]) / (t_[k + 1] - t_[k]);
+  if (!(s > 0.0)) s = 0.0;
+  if (s > 1.0) s = 1.0;
+  Vector6 f;
+  for (int i = 0; i < 6; ++i) f[i] = std::lerp(f_[k][i], f_[k + 1][i], s);
+  return f;
 }
 
 }  // namespace hexaglide::app
