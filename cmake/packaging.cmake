@@ -31,7 +31,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME hexaglide)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 # dpkg-shlibdeps sees only linked libraries: libOSMesa is loaded with dlopen by the first
-# picture (src/render/osmesa_context.cpp), so it is declared here.
+# picture (src/render/gl/osmesa_context.cpp), so it is declared here.
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "libosmesa6")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "ffmpeg")  # video --mp4
 # The extended description (the synopsis is CPACK_PACKAGE_DESCRIPTION_SUMMARY); one string:

@@ -7,27 +7,27 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
-# Rooms: commands/ (one subcommand each), input/ (what users type and the files they give),
+# Rooms: commands/ (one subcommand each, by subject: kinematics/, workspace/, dynamics/, ball/), input/ (what users type and the files they give),
 # output/ (files, pictures, reports); the menu and the command line at the top.
 add_library(hexaglide_app STATIC
   cli.cpp
   exit_status.cpp
   man_page.cpp
   menu.cpp
-  commands/ball.cpp
-  commands/ball_output.cpp
-  commands/batch_fk.cpp
-  commands/batch_ik.cpp
-  commands/certify.cpp
-  commands/draw.cpp
-  commands/fd.cpp
-  commands/fk.cpp
-  commands/id.cpp
-  commands/jacobian.cpp
-  commands/singularities.cpp
-  commands/path.cpp
-  commands/video.cpp
-  commands/workspace.cpp
+  commands/ball/ball.cpp
+  commands/ball/ball_output.cpp
+  commands/dynamics/fd.cpp
+  commands/dynamics/id.cpp
+  commands/dynamics/path.cpp
+  commands/kinematics/batch_fk.cpp
+  commands/kinematics/batch_ik.cpp
+  commands/kinematics/draw.cpp
+  commands/kinematics/fk.cpp
+  commands/kinematics/jacobian.cpp
+  commands/kinematics/video.cpp
+  commands/workspace/certify.cpp
+  commands/workspace/singularities.cpp
+  commands/workspace/workspace.cpp
   input/assets.cpp
   input/csv.cpp
   input/force_table.cpp

@@ -5,14 +5,14 @@
 #include <span>
 #include <string>
 
-#include "commands/draw.hpp"
-#include "commands/fd.hpp"
-#include "commands/fk.hpp"
-#include "commands/id.hpp"
-#include "commands/jacobian.hpp"
-#include "commands/path.hpp"
-#include "commands/video.hpp"
-#include "commands/workspace.hpp"
+#include "commands/kinematics/draw.hpp"
+#include "commands/dynamics/fd.hpp"
+#include "commands/kinematics/fk.hpp"
+#include "commands/dynamics/id.hpp"
+#include "commands/kinematics/jacobian.hpp"
+#include "commands/dynamics/path.hpp"
+#include "commands/kinematics/video.hpp"
+#include "commands/workspace/workspace.hpp"
 #include "input/text.hpp"
 #include "output/report_format.hpp"
 #include "input/value_checks.hpp"

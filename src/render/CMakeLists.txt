@@ -3,7 +3,7 @@
 # the DejaVu fonts are embedded in the library at build time.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
-# libOSMesa is loaded with dlopen by the first picture (osmesa_context.cpp), not linked: it
+# libOSMesa is loaded with dlopen by the first picture (gl/osmesa_context.cpp), not linked: it
 # brings all of LLVM, whose loading and relocation cost every run ~50 ms and ~50 MB. Only its
 # headers are used at build time; the soname to load is read from the development library.
 find_library(HEXAGLIDE_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
@@ -27,31 +27,36 @@ endforeach()
 
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 add_library(hexaglide_render STATIC
-  annotate.cpp
-  ball_pictures.cpp
-  canvas.cpp
-  colour_scale.cpp
-  certify_map.cpp
-  fonts.cpp
-  frame_pipeline.cpp
-  image.cpp
-  mesh.cpp
-  osmesa_context.cpp
-  path_picture.cpp
-  plot.cpp
-  renderer.cpp
-  scene.cpp
-  workspace_picture.cpp)
+  gl/frame_pipeline.cpp
+  gl/mesh.cpp
+  gl/osmesa_context.cpp
+  gl/renderer.cpp
+  gl/scene.cpp
+  pictures/annotate.cpp
+  pictures/ball_pictures.cpp
+  pictures/certify_map.cpp
+  pictures/path_picture.cpp
+  pictures/plot.cpp
+  pictures/workspace_picture.cpp
+  raster/canvas.cpp
+  raster/colour_scale.cpp
+  raster/fonts.cpp
+  raster/image.cpp)
 add_library(hexaglide::render ALIAS hexaglide_render)
 target_include_directories(hexaglide_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The renderer's own headers, by room: gl/ (OpenGL through OSMesa: the context, meshes, the
+# robot scenes, the frame pipeline), raster/ (pixels: canvas, fonts, PNG, colour scales),
+# pictures/ (the figures built from both: labels on the robot, plots, workspace, path, ball,
+# certify map).
+target_include_directories(hexaglide_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexaglide_render
   PUBLIC hexaglide::core
   PRIVATE Freetype::Freetype PNG::PNG Threads::Threads ${CMAKE_DL_LIBS} hexaglide_warnings)
 target_include_directories(hexaglide_render PRIVATE ${OSMESA_INCLUDE_DIRS})
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/osmesa_context.cpp PROPERTIES
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/gl/osmesa_context.cpp PROPERTIES
   COMPILE_DEFINITIONS "HEXAGLIDE_OSMESA_SONAME=\"${HEXAGLIDE_OSMESA_SONAME}\"")
 set_target_properties(hexaglide_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# fonts.cpp pulls the font files in with the assembler's .incbin.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fonts.cpp PROPERTIES
+# raster/fonts.cpp pulls the font files in with the assembler's .incbin.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/raster/fonts.cpp PROPERTIES
   COMPILE_DEFINITIONS "HEXAGLIDE_FONT_SANS=\"${HEXAGLIDE_FONT_DIR}/DejaVuSans.ttf\";HEXAGLIDE_FONT_BOLD=\"${HEXAGLIDE_FONT_DIR}/DejaVuSans-Bold.ttf\""
   OBJECT_DEPENDS "${HEXAGLIDE_FONT_DIR}/DejaVuSans.ttf;${HEXAGLIDE_FONT_DIR}/DejaVuSans-Bold.ttf")

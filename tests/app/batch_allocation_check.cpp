@@ -8,8 +8,8 @@
 #include <string>
 
 #include "../core/allocation_counter.hpp"
-#include "commands/batch_fk.hpp"
-#include "commands/batch_ik.hpp"
+#include "commands/kinematics/batch_fk.hpp"
+#include "commands/kinematics/batch_ik.hpp"
 #include "temp_dir.hpp"
 
 namespace hexaglide::app {

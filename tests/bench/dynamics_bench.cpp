@@ -10,8 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "commands/fd.hpp"
-#include "commands/id.hpp"
+#include "commands/dynamics/fd.hpp"
+#include "commands/dynamics/id.hpp"
 #include "hexaglide/forward_dynamics.hpp"
 #include "hexaglide/inverse_dynamics.hpp"
 

@@ -1,31 +1,34 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
+# By the core's rooms (kinematics/, workspace/, certify/, dynamics/, ball/); the helpers they
+# share (random and singular poses, smooth motions, the allocation counter) at the top.
 add_executable(core_tests
-  ball_controller_test.cpp
-  ball_test.cpp
-  certify_against_scan_test.cpp
-  certify_interval_test.cpp
-  certify_test.cpp
-  direct_singularity_test.cpp
-  forward_dynamics_test.cpp
-  forward_kinematics_test.cpp
-  inverse_dynamics_test.cpp
-  kinematic_identities_test.cpp
-  motion_test.cpp
-  non_finite_input_test.cpp
-  platform_dynamics_test.cpp
-  pose_check_test.cpp
-  reference_values_test.cpp
-  robot_parameters_test.cpp
-  singularity_scan_test.cpp
-  workspace_test.cpp)
+  ball/ball_controller_test.cpp
+  ball/ball_test.cpp
+  certify/certify_against_scan_test.cpp
+  certify/certify_interval_test.cpp
+  certify/certify_test.cpp
+  dynamics/forward_dynamics_test.cpp
+  dynamics/inverse_dynamics_test.cpp
+  dynamics/platform_dynamics_test.cpp
+  kinematics/direct_singularity_test.cpp
+  kinematics/forward_kinematics_test.cpp
+  kinematics/kinematic_identities_test.cpp
+  kinematics/motion_test.cpp
+  kinematics/non_finite_input_test.cpp
+  kinematics/pose_check_test.cpp
+  kinematics/reference_values_test.cpp
+  kinematics/robot_parameters_test.cpp
+  workspace/singularity_scan_test.cpp
+  workspace/workspace_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # tests/thesis_values.hpp: the thesis' figures, stated once for every test.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # The certifier's interval layer is internal (src/core/certify) and rounds with Boost.Interval.
 find_package(Boost 1.74 REQUIRED)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_link_libraries(core_tests PRIVATE Boost::headers)
-set_source_files_properties(certify_interval_test.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
+set_source_files_properties(certify/certify_interval_test.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
 # direct_singularity_test checks the core's internal LU bounds (src/core/kinematics/lu_bounds.hpp).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core/kinematics)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

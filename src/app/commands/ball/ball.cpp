@@ -1,0 +1,301 @@
+#include "commands/ball/ball.hpp"
+
+#include <array>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+#include <vector>
+
+#include "commands/ball/ball_output.hpp"
+#include "commands/kinematics/video.hpp"
+#include "hexaglide/ball_simulation.hpp"
+#include "input/csv.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Most rows of a `--path` or `--trajectory` file: an hour at 1 kHz.
+constexpr std::size_t kMaxRows = 3600000;
+
+std::string point_text(const Vector2& p) {
+  // Appended piece by piece: GCC 12 warns falsely about "(" + std::string (PR 105329).
+  std::string s(1, '(');
+  s += shortest(p.x());
+  s += ", ";
+  s += shortest(p.y());
+  s += ')';
+  return s;
+}
+
+/// Throws InputError unless the contact point p lies on the face.
+void require_on_face(const BallModel& model, const Vector2& p, const std::string& what) {
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !model.on_face(p))
+    throw InputError(what + " " + point_text(p) + " mm is off the plate: the contact point must lie on the triangular "
+                                                  "face (platform coordinates, corners at " +
+                     point_text(model.face()[0]) + ", " + point_text(model.face()[1]) + ", " +
+                     point_text(model.face()[2]) + ")");
+}
+
+/// The rows of `file` (CSV starting with `columns`): times strictly increasing, at least one
+/// row; `row(values, reader)` takes each.
+template <std::size_t N, class Row>
+void read_timed_rows(const fs::path& file, const std::array<std::string_view, N>& columns, Row&& row) {
+  CsvReader in(file, columns);
+  std::array<double, N> values{};
+  std::size_t rows = 0;
+  double previous = -INFINITY;
+  while (in.next(values)) {
+    if (++rows > kMaxRows) throw InputError(in.where() + "more than " + std::to_string(kMaxRows) + " rows");
+    if (!(values[0] > previous))
+      throw InputError(in.where() + "t = " + shortest(values[0]) + " s does not come after the previous row's " +
+                       shortest(previous) + " s: times must increase");
+    previous = values[0];
+    row(values, in);
+  }
+  if (rows == 0) throw InputError(file.string() + ": no rows (only the header, comments or blank lines)");
+}
+
+BallPath path_from_file(const fs::path& file, const BallModel& model) {
+  std::vector<double> t;
+  std::vector<Vector2> p;
+  read_timed_rows(file, kBallPathColumns, [&](const std::array<double, 3>& v, const CsvReader& in) {
+    const Vector2 point(v[1], v[2]);
+    if (!model.on_face(point))
+      throw InputError(in.where() + "the point " + point_text(point) + " mm is off the plate (the triangular face)");
+    t.push_back(v[0]);
+    p.push_back(point);
+  });
+  return BallPath::sampled(t, p);
+}
+
+/// The target of a controlled run; every point of it checked to lie on the face.
+BallPath target_path(const BallOptions& o, const BallModel& model) {
+  switch (o.path) {
+    case BallPathKind::none: {
+      const Vector2 target = o.target.value_or(Vector2::Zero());
+      require_on_face(model, target, "--target");
+      return BallPath::point(target);
+    }
+    case BallPathKind::file: return path_from_file(o.path_file, model);
+    case BallPathKind::circle:
+    case BallPathKind::figure_eight: {
+      const bool circle = o.path == BallPathKind::circle;
+      const BallPath path =
+          circle ? BallPath::circle(o.path_radius, o.path_period) : BallPath::figure_eight(o.path_radius, o.path_period);
+      for (const Vector2& p : path.outline(720))
+        if (!model.on_face(p))
+          throw InputError("--path " + std::string(circle ? "circle" : "figure8") + " of radius " +
+                           shortest(o.path_radius) + " mm leaves the plate (at " + point_text(p) +
+                           " mm; the face's inscribed circle has radius " +
+                           fixed(model.distance_inside_face(Vector2::Zero()), 2) + " mm)");
+      return path;
+    }
+  }
+  return {};
+}
+
+/// The platform's trajectory of an uncontrolled run, every sample checked with check_pose.
+/// Returns nothing (after saying why on ctx.err) when a pose is unreachable.
+std::optional<PoseTrajectorySpline> read_trajectory(const fs::path& file, Context& ctx) {
+  std::vector<double> t;
+  std::vector<Pose> q;
+  std::optional<std::string> unreachable;
+  read_timed_rows(file, kPoseColumns, [&](const std::array<double, 7>& v, const CsvReader& in) {
+    const Pose pose(Eigen::Map<const Vector6>(v.data() + 1));
+    if (!unreachable) {
+      const PoseCheck check = check_pose(ctx.robot, pose);
+      if (!check.inside())
+        unreachable = in.where() + "pose " + format_vector(pose, 4) + " unreachable: " + unreachable_reason(check);
+    }
+    t.push_back(v[0]);
+    q.push_back(pose);
+  });
+  if (unreachable) {
+    ctx.err << *unreachable << "; nothing written\n";
+    return std::nullopt;
+  }
+  return differentiate_pose_trajectory(t, q);
+}
+
+/// The flags' combinations that make no scenario.
+void check_combinations(const BallOptions& o, Context& ctx) {
+  if (o.mp4 && ctx.common.no_images) throw InputError("--mp4 needs the frames: it cannot go with --no-images");
+  if (o.controlled && !o.trajectory.empty())
+    throw InputError("--trajectory moves the platform without the controller: it needs --controller off");
+  if (!o.controlled && (o.target || o.path != BallPathKind::none))
+    throw InputError("--target and --path are for the controller: they cannot go with --controller off");
+  if (o.kick && o.kick_time > o.time)
+    throw InputError("--kick-time " + shortest(o.kick_time) + " s is after the end of the run (--time " +
+                     shortest(o.time) + " s)");
+  if (!ctx.common.no_images && ball_frame_count(o.time, o.fps) > kMaxFrames)
+    throw InputError("--time " + shortest(o.time) + " s at --fps " + shortest(o.fps) + " makes more than " +
+                     std::to_string(kMaxFrames) + " frames: lower --fps or use --no-images");
+}
+
+std::string describe_ball(const Robot& robot) {
+  const BallParameters& b = robot.parameters().ball;
+  std::ostringstream s;
+  s << "ball of radius " << shortest(b.radius) << " mm, " << shortest(b.mass) << " kg, k = " << shortest(b.inertia_ratio)
+    << ", mu = " << shortest(b.friction);
+  if (b.rolling_resistance > 0) s << ", rolling resistance " << shortest(b.rolling_resistance);
+  return s.str();
+}
+
+std::string target_text(const BallOptions& o) {
+  switch (o.path) {
+    case BallPathKind::none: return "target " + point_text(o.target.value_or(Vector2::Zero())) + " mm";
+    case BallPathKind::circle:
+      return "circle of radius " + shortest(o.path_radius) + " mm in " + shortest(o.path_period) + " s";
+    case BallPathKind::figure_eight:
+      return "figure eight of radius " + shortest(o.path_radius) + " mm in " + shortest(o.path_period) + " s";
+    case BallPathKind::file: return "path " + o.path_file.filename().string();
+  }
+  return "";
+}
+
+nlohmann::json optional_json(const std::optional<double>& v) { return v ? finite_or_null(*v) : nlohmann::json(nullptr); }
+
+/// "x.xx unit" or "not measured (why)".
+std::string figure(const std::optional<double>& v, int decimals, const std::string& unit, const std::string& why) {
+  return v ? fixed(*v, decimals) + unit : "not measured (" + why + ")";
+}
+
+void print_report(const BallOptions& o, const BallScenario& scenario, const BallRun& run, const BallFigures& f,
+                  Context& ctx) {
+  std::ostream& out = ctx.out;
+  const BallControllerOptions& c = scenario.controller;
+  out << "Ball: " << describe_ball(ctx.robot) << ".\n";
+  if (o.controlled) {
+    out << "Controller: LQI, " << target_text(o) << "; camera " << shortest(o.camera.frame_rate) << " frames/s, "
+        << shortest(o.camera.latency_frames) << " frames late, " << shortest(o.camera.noise) << " mm noise.\n";
+  } else {
+    out << "No controller: the platform " << (o.trajectory.empty() ? "stays at the reference pose" : "follows " + o.trajectory.string())
+        << ".\n";
+  }
+  out << "Ran " << fixed(run.samples.back().t, 3) << " s (" << run.samples.size() << " samples at 1 kHz): ";
+  if (run.stop == BallEvent::none)
+    out << "the ball rolled on the plate throughout.\n";
+  else
+    out << "stopped at t = " << fixed(run.stop_time, 3) << " s: " << describe(run.stop) << ".\n";
+  const std::string stopped = "the run stopped";
+  if (o.controlled) {
+    if (scenario.target.kind() == BallPath::Kind::point) {
+      if (f.step_size > 1e-9) {
+        out << "Step of " << fixed(f.step_size, 1) << " mm: settling time (2%) "
+            << figure(f.settling_time, 3, " s", "it did not settle") << ", overshoot " << fixed(f.overshoot.value_or(0), 1)
+            << "%.\n";
+      }
+      out << "Holding the target: RMS error " << figure(f.rms_error, 3, " mm", stopped) << ", peak "
+          << figure(f.peak_error, 3, " mm", stopped) << (f.step_size > 1e-9 ? " (after settling)" : "") << ".\n";
+    } else {
+      out << "On the path (second half of the run): RMS error " << figure(f.path_rms_error, 3, " mm", stopped)
+          << ", lag " << figure(f.path_lag, 4, " s", f.path_rms_error ? "no lag within 0.5 s fits" : stopped) << ".\n";
+    }
+    if (o.kick) {
+      out << "Kick of " << point_text(*o.kick) << " mm/s at " << shortest(o.kick_time) << " s: peak excursion "
+          << figure(f.peak_excursion, 1, " mm", "no kick in the run") << ", recovery time (back within "
+          << fixed(f.recovery_band, 1) << " mm) " << figure(f.recovery_time, 3, " s", "it did not recover") << ".\n";
+    }
+    out << "Peak tilt " << fixed(f.peak_tilt, 4) << " rad (limit " << shortest(c.max_tilt) << "), slider speed "
+        << fixed(f.peak_slider_speed, 1) << " mm/s (limit " << shortest(c.max_slider_speed) << "), slider acceleration "
+        << fixed(f.peak_slider_acceleration, 0) << " mm/s^2 (limit " << shortest(c.max_slider_acceleration) << ").\n";
+  } else {
+    out << "Peak tilt " << fixed(f.peak_tilt, 4) << " rad, slider speed " << fixed(f.peak_slider_speed, 1)
+        << " mm/s, slider acceleration " << fixed(f.peak_slider_acceleration, 0) << " mm/s^2.\n";
+  }
+  out << "Smallest normal force " << fixed(f.min_normal_force, 4) << " N; largest friction use "
+      << (std::isfinite(f.max_friction_use) ? fixed(f.max_friction_use, 3) : std::string("infinite")) << " (of mu N).\n";
+  if (o.controlled) {
+    out << "Worst controller step " << fixed(f.worst_step_time * 1e6, 1) << " us of CPU time (median "
+        << fixed(f.median_step_time * 1e6, 2) << " us)";
+    if (run.held_ticks > 0) out << "; the pose check refused " << run.held_ticks << " poses (held)";
+    out << ".\n";
+  }
+}
+
+nlohmann::json report_json(const BallScenario& scenario, const BallRun& run, const BallFigures& f, Context& ctx) {
+  nlohmann::json j;
+  j["samples"] = run.samples.size();
+  j["stopped"] = run.stop == BallEvent::none
+                     ? nlohmann::json(nullptr)
+                     : nlohmann::json{{"reason", std::string(describe(run.stop))}, {"t", run.stop_time}};
+  if (scenario.controlled) {
+    j["settling_time"] = optional_json(f.settling_time);
+    j["overshoot"] = optional_json(f.overshoot);
+    j["rms_error"] = optional_json(f.rms_error);
+    j["peak_error"] = optional_json(f.peak_error);
+    j["path_rms_error"] = optional_json(f.path_rms_error);
+    j["path_lag"] = optional_json(f.path_lag);
+    j["recovery_time"] = optional_json(f.recovery_time);
+    j["peak_excursion"] = optional_json(f.peak_excursion);  // issue 10 item 4 (not in interface.md's list)
+    j["peak_tilt"] = f.peak_tilt;
+    j["peak_slider_speed"] = f.peak_slider_speed;
+    j["peak_slider_acceleration"] = f.peak_slider_acceleration;
+  }
+  j["min_normal_force"] = finite_or_null(f.min_normal_force);
+  j["max_friction_use"] = finite_or_null(f.max_friction_use);
+  if (scenario.controlled) j["worst_step_time"] = f.worst_step_time;
+  j["files"] = ctx.output.written();
+  return j;
+}
+
+}  // namespace
+
+ExitStatus run_ball(const BallOptions& o, Context& ctx) {
+  check_combinations(o, ctx);
+  const BallModel model(ctx.robot);
+  require_on_face(model, o.start, "--start");
+
+  BallScenario scenario;
+  scenario.duration = o.time;
+  scenario.start_position = o.start;
+  scenario.start_velocity = o.start_velocity;
+  if (o.kick) scenario.kick = BallKick{o.kick_time, *o.kick};
+  scenario.controlled = o.controlled;
+  scenario.level_error = o.level_error;
+  scenario.camera = o.camera;
+  scenario.controller.max_tilt = o.max_tilt;
+  scenario.controller.max_slider_speed = o.max_slider_speed;
+  scenario.controller.max_slider_acceleration = o.max_slider_acceleration;
+  if (o.controlled) {
+    scenario.target = target_path(o, model);
+    if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(ctx.robot, scenario.controller)) {
+      ctx.err << "The controller cannot tilt the platform by up to " << shortest(scenario.controller.max_tilt)
+              << " rad about " << format_vector(scenario.controller.centre, 4) << ": at " << format_vector(fault->pose, 4)
+              << " ";
+      if (!fault->check.inside())
+        ctx.err << "the pose is unreachable: " << unreachable_reason(fault->check);
+      else
+        ctx.err << "the scaled Phi_q has condition number " << fixed(fault->condition, 1) << " (above "
+                << fixed(fault->condition_limit, 1) << ": too close to a direct singularity)";
+      ctx.err << "; nothing written\n";
+      return ExitStatus::no_solution;
+    }
+  } else if (!o.trajectory.empty()) {
+    std::optional<PoseTrajectorySpline> trajectory = read_trajectory(o.trajectory, ctx);
+    if (!trajectory) return ExitStatus::no_solution;
+    scenario.trajectory = std::move(*trajectory);
+  }
+
+  const BallRun run = run_ball_scenario(ctx.robot, scenario);
+  const BallFigures f = ball_figures(run, scenario);
+
+  write_ball_csv(ctx, run);
+  int frames = 0;
+  if (!ctx.common.no_images) {
+    std::string title = o.controlled ? "ball: " + target_text(o) : std::string("ball: no controller");
+    write_ball_figure(ctx, run, scenario, title);
+    frames = write_ball_frames(ctx, run, scenario, o.fps);
+  }
+  const bool mp4_ok = !o.mp4 || encode_mp4(ctx, kBallFrames, frames, o.fps);
+  if (ctx.common.json)
+    ctx.out << report_json(scenario, run, f, ctx).dump(2) << '\n';
+  else
+    print_report(o, scenario, run, f, ctx);
+  return mp4_ok ? ExitStatus::ok : ExitStatus::write_failed;
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,233 @@
+#include "commands/dynamics/fd.hpp"
+
+#include <cmath>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "commands/kinematics/video.hpp"
+#include "input/force_table.hpp"
+#include "input/values.hpp"
+#include "output/pictures.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+
+namespace {
+
+/// Decimals that show a time on the grid of dt: 3 for 1 ms, 4 for 0.5 ms, at least 3.
+int time_decimals(double dt) {
+  for (int d = 3; d < 9; ++d) {
+    const double scaled = dt * std::pow(10.0, d);
+    if (std::abs(scaled - std::round(scaled)) <= 1e-6 * scaled) return d;
+  }
+  return 9;
+}
+
+std::string seconds(double t, double dt) { return rounded(t, time_decimals(dt)) + " s"; }
+
+/// Picks the samples shown as frames: at j / fps for j = 0, 1, ... the sample nearest that time,
+/// and the last sample kept (where the motion ended) when it is not the last frame already.
+class FrameSampler {
+ public:
+  explicit FrameSampler(double fps) : fps_(fps) {}
+
+  void offer(const DynamicsSample& s) {
+    while (static_cast<double>(next_) / fps_ <= s.t) {
+      const double at = static_cast<double>(next_) / fps_;
+      const bool previous_nearer = have_previous_ && at - previous_.t < s.t - at;
+      push(previous_nearer ? previous_ : s);
+      ++next_;
+    }
+    previous_ = s;
+    have_previous_ = true;
+  }
+
+  /// The frames' poses and times, the last sample included.
+  const std::vector<DynamicsSample>& frames() {
+    if (have_previous_ && (frames_.empty() || frames_.back().step != previous_.step)) push(previous_);
+    return frames_;
+  }
+
+ private:
+  void push(const DynamicsSample& s) { frames_.push_back(s); }
+
+  double fps_;
+  long long next_ = 0;
+  DynamicsSample previous_;
+  bool have_previous_ = false;
+  std::vector<DynamicsSample> frames_;
+};
+
+void put_row(BufferedWriter& csv, const DynamicsSample& s) {
+  csv.put(s.t);
+  const Vector6 twist = s.state.twist();
+  const auto put6 = [&csv](const Vector6& v) {
+    for (int k = 0; k < 6; ++k) {
+      csv.put(',');
+      csv.put(v[k]);
+    }
+  };
+  put6(s.pose);
+  put6(twist);
+  put6(s.z);
+  csv.put('\n');
+}
+
+}  // namespace
+
+Simulation set_up_simulation(const FdOptions& options) {
+  Simulation sim;
+  double duration = 0.0;
+  if (!options.forces_file.empty()) {
+    auto table = std::make_unique<ForceTable>(ForceTable::read(options.forces_file));
+    const std::string file = options.forces_file.string();
+    const double start = table->start_time(), end = table->end_time();
+    duration = options.time.value_or(end);
+    // Interpolation only: the file must cover [0, T].
+    if (start > 0.0)
+      throw InputError(file + ": the forces start at t = " + shortest(start) +
+                       " s, after the simulation's start at t = 0 s (the file must cover t = 0 to the end)");
+    if (!(end > 0.0))
+      throw InputError(file + ": the forces end at t = " + shortest(end) + " s: nothing to simulate after t = 0 s");
+    if (duration > end)
+      throw InputError(file + ": the forces end at t = " + shortest(end) + " s, before the simulation's end at --time " +
+                       shortest(duration) + " s (without --time the whole file is simulated)");
+    sim.forces_text = "the forces of " + file + " (" + std::to_string(table->size()) + " rows, t = " +
+                      shortest(start) + " to " + shortest(end) + " s)";
+    sim.profile = std::move(table);
+  } else {
+    if (options.forces.empty()) throw InputError("--forces F6 or --forces-file FILE is required");
+    try {
+      sim.profile = std::make_unique<ForceProfile>(ForceProfile::parse(options.forces, kLegs));
+    } catch (const ValueError& e) {
+      throw InputError(std::string("--forces: ") + e.what());
+    }
+    duration = options.time.value_or(1.0);
+    sim.forces_text = "forces " + options.forces + " N";
+  }
+  if (!(duration > 0.0) || !std::isfinite(duration))
+    throw InputError("--time: must be positive, got " + shortest(duration));
+  if (!(options.dt > 0.0) || !std::isfinite(options.dt))
+    throw InputError("--dt: must be positive, got " + shortest(options.dt));
+  if (options.dt > duration)
+    throw InputError("--dt: " + shortest(options.dt) + " s is longer than the simulation time " + shortest(duration) +
+                     " s");
+  sim.options.duration = duration;
+  sim.options.dt = options.dt;
+  const long long steps = step_count(sim.options);
+  if (steps > kMaxSteps)
+    throw InputError("--time " + shortest(duration) + " s at --dt " + shortest(options.dt) + " s is " +
+                     std::to_string(steps) + " steps, more than the " + std::to_string(kMaxSteps) +
+                     " a run may take: a longer --dt or a shorter --time");
+  return sim;
+}
+
+bool initial_pose_inside(const Simulation& sim, const FdOptions& options, Context& ctx) {
+  const PoseCheck start = check_pose(ctx.robot, options.initial_pose, sim.options.workspace);
+  if (!start.inside())
+    ctx.err << "Initial pose " << format_vector(options.initial_pose, 4) << " unreachable: " << unreachable_reason(start)
+            << "; nothing simulated\n";
+  return start.inside();
+}
+
+ForwardDynamicsSummary run_simulation(Simulation& sim, const FdOptions& options, Context& ctx,
+                                      const std::function<void(const DynamicsSample&)>& on_sample) {
+  ForwardDynamicsSummary summary;
+  try {
+    summary = simulate_forward_dynamics(ctx.robot, *sim.profile, PlatformState::at_rest(options.initial_pose),
+                                        sim.options, on_sample);
+  } catch (const ValueError& e) {
+    throw InputError(std::string("--forces: ") + e.what() + " (the run stopped there; nothing written)");
+  }
+  if (summary.stop == DynamicsStop::non_finite_forces)
+    throw InputError("a force is not finite at t = " + shortest(summary.exit_time) +
+                     " s (the run stopped there; nothing written)");
+  return summary;
+}
+
+void report_simulation(const Simulation& sim, const FdOptions& options, const ForwardDynamicsSummary& summary,
+                       Context& ctx) {
+  const double dt = sim.options.dt;
+  std::ostream& out = ctx.out;
+  out << "Forward dynamics: " << sim.forces_text << ", from rest at " << format_vector(options.initial_pose, 4)
+      << ", t = 0 to " << seconds(sim.options.duration, dt) << " in steps of " << shortest(dt) << " s.\n";
+  out << "Final pose at t = " << seconds(summary.final_time, dt) << ": " << describe_pose(summary.final_state.pose())
+      << '\n';
+  if (summary.stop == DynamicsStop::completed) {
+    out << "The platform stayed in the workspace.\n";
+  } else {
+    out << "The platform left the workspace at t = " << seconds(summary.exit_time, dt) << ": "
+        << (summary.stop == DynamicsStop::left_workspace ? unreachable_reason(summary.exit_check)
+                                                          : std::string(describe(summary.stop)))
+        << "; the motion up to t = " << seconds(summary.final_time, dt) << " is kept.\n";
+  }
+  out << "Peak speed: " << fixed(summary.peak_speed, 4) << " mm/s at t = " << seconds(summary.peak_speed_time, dt)
+      << "; peak angular speed: " << fixed(summary.peak_angular_speed, 4) << " rad/s at t = "
+      << seconds(summary.peak_angular_speed_time, dt) << ".\n";
+}
+
+nlohmann::json simulation_json(const ForwardDynamicsSummary& summary) {
+  return nlohmann::json{{"samples", summary.steps + 1},
+                        {"final_pose", to_json(summary.final_state.pose())},
+                        {"left_workspace", summary.stop != DynamicsStop::completed},
+                        {"exit_time", summary.stop != DynamicsStop::completed ? nlohmann::json(summary.exit_time)
+                                                                              : nlohmann::json()}};
+}
+
+ExitStatus run_fd(const FdOptions& options, Context& ctx) {
+  if (options.mp4 && ctx.common.no_images) throw InputError("--mp4 needs the frames: it cannot go with --no-images");
+  if (!(options.fps > 0.0)) throw InputError("--fps: must be positive, got " + shortest(options.fps));
+  Simulation sim = set_up_simulation(options);
+  const bool images = !ctx.common.no_images;
+  // One frame per 1 / fps of simulated time, plus the last state.
+  if (images && sim.options.duration * options.fps + 2.0 > kMaxFrames)
+    throw InputError("--fps " + shortest(options.fps) + " over " + shortest(sim.options.duration) + " s makes more than " +
+                     std::to_string(kMaxFrames) + " frames: a lower --fps, or --no-images");
+
+  if (!initial_pose_inside(sim, options, ctx)) return ExitStatus::no_solution;
+
+  AtomicFile file = ctx.output.open("fd_trajectory.csv");
+  BufferedWriter csv(file);
+  csv.put("t,x,y,z,rx,ry,rz,vx,vy,vz,wx,wy,wz,z1,z2,z3,z4,z5,z6\n");
+  FrameSampler frames(options.fps);
+  // An exception (a force not finite) discards `file`: nothing is written.
+  const ForwardDynamicsSummary summary = run_simulation(sim, options, ctx, [&](const DynamicsSample& s) {
+    put_row(csv, s);
+    if (images) frames.offer(s);
+  });
+  csv.flush();
+  file.commit();
+
+  if (!ctx.common.json) report_simulation(sim, options, summary, ctx);
+  bool mp4_ok = true;
+  int n = 0;
+  if (images) {
+    const std::vector<DynamicsSample>& shown = frames.frames();
+    n = static_cast<int>(shown.size());
+    render::Renderer& r = renderer(ctx);
+    render::SceneOptions scene;
+    write_frames(ctx, kFdFrames, n, [&](int k) {
+      const DynamicsSample& s = shown[static_cast<std::size_t>(k)];
+      scene.title = "Forward dynamics: t = " + seconds(s.t, sim.options.dt);
+      if (k == n - 1 && summary.stop != DynamicsStop::completed)
+        scene.title += " (left the workspace at t = " + seconds(summary.exit_time, sim.options.dt) + ")";
+      return r.draw_robot(ctx.robot, s.pose, inverse_kinematics(ctx.robot, s.pose), render::View::perspective, scene);
+    });
+    if (options.mp4) mp4_ok = encode_mp4(ctx, kFdFrames, n, options.fps);
+    if (!ctx.common.json) {
+      ctx.out << "Frames: " << n << " at " << shortest(options.fps) << " per second of simulated time in "
+              << (ctx.output.dir() / kFdFrames.folder).string() << ".\n";
+      if (options.mp4 && mp4_ok) ctx.out << kFdFrames.mp4 << ": " << n << " frames at " << shortest(options.fps)
+                                         << " frames/s (real time).\n";
+    }
+  }
+  if (ctx.common.json) {
+    nlohmann::json j = simulation_json(summary);
+    j["files"] = ctx.output.written();
+    ctx.out << j.dump(2) << '\n';
+  }
+  return mp4_ok ? ExitStatus::ok : ExitStatus::write_failed;
+}
+
+}  // namespace hexaglide::app

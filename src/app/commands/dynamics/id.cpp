@@ -1,0 +1,190 @@
+#include "commands/dynamics/id.hpp"
+
+#include <array>
+#include <cmath>
+#include <ostream>
+#include <vector>
+
+#include "hexaglide/inverse_dynamics.hpp"
+#include "hexaglide/pose_check.hpp"
+#include "hexaglide/render/renderer.hpp"
+#include "input/assets.hpp"
+#include "input/csv.hpp"
+#include "input/force_table.hpp"
+#include "output/pictures.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A pose trajectory as read: times, poses and the file line of each.
+struct Trajectory {
+  std::vector<double> t;
+  std::vector<Pose> q;
+  std::vector<std::size_t> lines;
+};
+
+Trajectory read_trajectory(const fs::path& file) {
+  Trajectory tr;
+  CsvReader in(file, kPoseColumns);
+  std::array<double, 7> row{};
+  while (in.next(row)) {
+    if (tr.t.size() == kMaxTrajectorySamples)
+      throw InputError(in.where() + "more than " + std::to_string(kMaxTrajectorySamples) + " poses");
+    if (!tr.t.empty() && !(row[0] > tr.t.back()))
+      throw InputError(in.where() + "t = " + shortest(row[0]) + " s does not come after the previous row's t = " +
+                       shortest(tr.t.back()) + " s: the times must increase strictly");
+    tr.t.push_back(row[0]);
+    tr.q.emplace_back(Eigen::Map<const Vector6>(row.data() + 1));
+    tr.lines.push_back(in.line_number());
+  }
+  if (tr.t.size() < 3)
+    throw InputError(file.string() + ": " + std::to_string(tr.t.size()) + (tr.t.size() == 1 ? " pose" : " poses") +
+                     ": at least 3 are needed to differentiate the motion");
+  return tr;
+}
+
+/// What sizing an actuator needs, over the whole motion.
+struct ActuatorSizing {
+  double peak_force = 0.0, peak_force_time = 0.0;  ///< max |tau_i| (N) and when (s)
+  double rms_force = 0.0;                          ///< sqrt of the time average of tau_i^2 (N)
+  double peak_speed = 0.0;                         ///< max |lambda_dot_i| (mm/s)
+  double peak_power = 0.0;                         ///< max |tau_i lambda_dot_i| (W)
+};
+
+/// The sizing figures; the RMS is weighted by time (trapezoids), so uneven spacing counts right.
+std::array<ActuatorSizing, kLegs> sizing(const std::vector<double>& t, const std::vector<ActuatorLoads>& loads) {
+  std::array<ActuatorSizing, kLegs> s{};
+  Vector6 integral = Vector6::Zero();
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const Vector6& f = loads[k].forces;
+    const Vector6 power = loads[k].power();
+    for (int i = 0; i < kLegs; ++i) {
+      if (std::abs(f[i]) > s[i].peak_force) {
+        s[i].peak_force = std::abs(f[i]);
+        s[i].peak_force_time = t[k];
+      }
+      s[i].peak_speed = std::max(s[i].peak_speed, std::abs(loads[k].slider_velocity[i]));
+      s[i].peak_power = std::max(s[i].peak_power, std::abs(power[i]));
+    }
+    if (k > 0) integral += 0.5 * (t[k] - t[k - 1]) * (f.cwiseAbs2() + loads[k - 1].forces.cwiseAbs2());
+  }
+  const double duration = t.back() - t.front();
+  for (int i = 0; i < kLegs; ++i) s[i].rms_force = std::sqrt(integral[i] / duration);
+  return s;
+}
+
+void write_forces(Context& ctx, const std::vector<double>& t, const std::vector<ActuatorLoads>& loads) {
+  AtomicFile file = ctx.output.open("id_forces.csv");
+  BufferedWriter csv(file);
+  for (std::size_t c = 0; c < kForceColumns.size(); ++c) {
+    csv.put(kForceColumns[c]);
+    csv.put(c + 1 < kForceColumns.size() ? ',' : '\n');
+  }
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    csv.put(t[k]);
+    for (int i = 0; i < kLegs; ++i) {
+      csv.put(',');
+      csv.put(loads[k].forces[i]);
+    }
+    csv.put('\n');
+  }
+  csv.flush();
+  file.commit();
+}
+
+void write_plot(Context& ctx, const fs::path& file, const std::vector<double>& t,
+                const std::vector<ActuatorLoads>& loads) {
+  render::Plot plot;
+  plot.title = "Inverse dynamics: actuator forces for " + file.filename().string();
+  plot.x_label = "t (s)";
+  plot.y_label = "actuator force (N, positive pushes the slider down)";
+  for (int i = 0; i < kLegs; ++i) {
+    render::Series series;
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, PR 105329) on "f" + std::string.
+    const std::string leg = std::to_string(i + 1);
+    series.name.append("f").append(leg).append(" (leg ").append(leg).append(")");
+    series.x = t;
+    series.y.reserve(t.size());
+    for (const ActuatorLoads& l : loads) series.y.push_back(l.forces[i]);
+    series.colour = render::palette().legs[static_cast<std::size_t>(i)];
+    series.markers = t.size() <= 60;
+    plot.series.push_back(std::move(series));
+  }
+  const std::vector<unsigned char> png = render::encode_png(renderer(ctx).draw_plot(plot));
+  ctx.output.write_file("id_forces.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+}  // namespace
+
+std::string sample_trajectory() { return (assets_directory() / "trajectories" / "circle.csv").string(); }
+
+ExitStatus run_id(const IdOptions& options, Context& ctx) {
+  const fs::path file = options.trajectory.empty() ? fs::path(sample_trajectory()) : options.trajectory;
+  const Trajectory tr = read_trajectory(file);
+  const std::size_t n = tr.t.size();
+  // Every pose in the workspace first: the trajectory is input that must be valid (issue 7:
+  // an unreachable pose is bad input, status 2), and nothing is written for one the robot
+  // cannot follow.
+  const PoseCheckOptions workspace{.reject_singular = true, .min_bar_angle = 0.0};
+  for (std::size_t k = 0; k < n; ++k) {
+    const PoseCheck check = check_pose(ctx.robot, tr.q[k], workspace);
+    if (check.inside()) continue;
+    throw InputError(file.string() + ":" + std::to_string(tr.lines[k]) + ": pose unreachable: " +
+                     unreachable_reason(check) + "; nothing written");
+  }
+
+  std::vector<Vector6> twist(n), acceleration(n);
+  std::vector<Matrix3> rotations(n);
+  differentiate_trajectory(tr.t, tr.q, rotations, TrajectoryMotion{twist, acceleration});
+  std::vector<ActuatorLoads> loads;
+  loads.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    InverseDynamicsFault fault = InverseDynamicsFault::none;
+    const std::optional<ActuatorLoads> l = actuator_loads(ctx.robot, tr.q[k], twist[k], acceleration[k], &fault);
+    if (!l) {
+      ctx.err << file.string() << ":" << tr.lines[k] << ": no forces: " << describe(fault) << "; nothing written\n";
+      return ExitStatus::no_solution;
+    }
+    if (!l->forces.allFinite() || !l->slider_velocity.allFinite())
+      throw InputError(file.string() + ":" + std::to_string(tr.lines[k]) +
+                       ": the forces are not finite there (times too close together for the motion?)");
+    loads.push_back(*l);
+  }
+
+  write_forces(ctx, tr.t, loads);
+  if (!ctx.common.no_images) write_plot(ctx, file, tr.t, loads);
+  const std::array<ActuatorSizing, kLegs> s = sizing(tr.t, loads);
+
+  if (ctx.common.json) {
+    nlohmann::json j{{"samples", n}};
+    const auto column = [&s](auto member) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const ActuatorSizing& x : s) a.push_back(x.*member);
+      return a;
+    };
+    j["max_abs_force"] = column(&ActuatorSizing::peak_force);
+    j["rms_force"] = column(&ActuatorSizing::rms_force);
+    j["max_abs_slider_speed"] = column(&ActuatorSizing::peak_speed);
+    j["max_abs_power"] = column(&ActuatorSizing::peak_power);
+    j["files"] = ctx.output.written();
+    ctx.out << j.dump(2) << '\n';
+    return ExitStatus::ok;
+  }
+  ctx.out << "Inverse dynamics of " << n << " poses of " << file.string() << ", t = " << shortest(tr.t.front())
+          << " to " << shortest(tr.t.back()) << " s.\n"
+          << "actuator  peak |force| (N)  at t (s)  RMS force (N)  peak slider speed (mm/s)  peak power (W)\n";
+  for (int i = 0; i < kLegs; ++i) {
+    const auto cell = [](const std::string& text, std::size_t width) {
+      return std::string(text.size() < width ? width - text.size() : 0, ' ') + text;
+    };
+    ctx.out << cell(std::to_string(i + 1), 8) << cell(fixed(s[i].peak_force, 4), 18)
+            << cell(rounded(s[i].peak_force_time, 4), 10) << cell(fixed(s[i].rms_force, 4), 15)
+            << cell(fixed(s[i].peak_speed, 3), 26) << cell(fixed(s[i].peak_power, 4), 16) << '\n';
+  }
+  return ExitStatus::ok;
+}
+
+}  // namespace hexaglide::app

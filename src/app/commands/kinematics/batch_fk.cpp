@@ -1,0 +1,87 @@
+#include "commands/kinematics/batch_fk.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <ostream>
+#include <string_view>
+
+#include "commands/kinematics/fk.hpp"
+#include "input/csv.hpp"
+#include "output/csv_rows.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+
+namespace {
+/// Failures printed one by one at the most; the rest are counted.
+constexpr std::size_t kMaxFailuresShown = 10;
+}  // namespace
+
+ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
+  check_initial_pose(ctx.robot, options.solver);
+  CsvReader in(options.actuators_file, kActuatorColumns);
+  AtomicFile file = ctx.output.open("fk_poses.csv");
+  BufferedWriter out(file);
+  out.put("t,x,y,z,rx,ry,rz,iterations,error\n");
+  // Formatted on a second thread while the next samples are solved; column 8 (iterations) is a whole number.
+  CsvRowWriter rows(out, 9, std::uint64_t{1} << 7);
+
+  FkOptions solver = options.solver;
+  FkResult result;
+  // Reserved once: solve_forward_kinematics then allocates nothing per line.
+  result.errors.reserve(static_cast<std::size_t>(solver.max_iterations) + 1);
+  std::array<double, 7> row{};
+  std::size_t samples = 0, failed = 0, off_rail = 0, first_off_rail_line = 0;
+  int max_iterations = 0;
+  double max_error = 0.0;
+  while (in.next(row)) {
+    const SliderHeights z(Eigen::Map<const Vector6>(row.data() + 1));
+    if (!std::all_of(z.begin(), z.end(), [&ctx](double zi) { return ctx.robot.on_rail(zi); })) {
+      if (off_rail++ == 0) first_off_rail_line = in.line_number();
+    }
+    solve_forward_kinematics(ctx.robot, z, solver, result);
+    // The initial pose was checked, later starts are converged poses and the reader only
+    // passes finite heights, so `errors` is not empty; NaN marks the row if it ever were.
+    const double error = result.errors.empty() ? std::numeric_limits<double>::quiet_NaN() : result.errors.back();
+    ++samples;
+    max_iterations = std::max(max_iterations, result.iterations);
+    max_error = std::max(max_error, error);
+    if (result.converged()) {
+      solver.initial_pose = result.pose;
+    } else {
+      if (failed++ < kMaxFailuresShown)
+        ctx.err << in.where() << "forward kinematics: " << describe(result.status) << " (error "
+                << format_error(error) << " mm after " << result.iterations << " iterations)\n";
+    }
+    rows.add(std::array<double, 9>{row[0], result.pose[0], result.pose[1], result.pose[2], result.pose[3],
+                                   result.pose[4], result.pose[5], static_cast<double>(result.iterations), error});
+  }
+  rows.finish();
+  out.flush();
+  file.commit();
+  if (failed > kMaxFailuresShown)
+    ctx.err << "... and " << failed - kMaxFailuresShown << " more samples that did not converge\n";
+  if (off_rail > 0)
+    ctx.err << "warning: " << off_rail << " samples have heights outside the rails (the first at line "
+            << first_off_rail_line << "); solved anyway\n";
+  if (ctx.common.json) {
+    ctx.out << nlohmann::json{{"samples", samples},
+                              {"max_iterations", max_iterations},
+                              {"max_error", max_error},
+                              {"failed", failed},
+                              {"files", ctx.output.written()}}
+                   .dump(2)
+            << '\n';
+  } else {
+    ctx.out << "Forward kinematics of " << samples << " samples: " << failed << " did not converge; at most "
+            << max_iterations << " iterations, largest error " << format_error(max_error) << " mm.\n";
+  }
+  if (failed > 0) {
+    ctx.err << failed << " of " << samples << " samples did not converge\n";
+    return ExitStatus::no_solution;
+  }
+  return ExitStatus::ok;
+}
+
+}  // namespace hexaglide::app

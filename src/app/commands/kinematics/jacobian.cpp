@@ -1,0 +1,46 @@
+#include "commands/kinematics/jacobian.hpp"
+
+#include <cmath>
+#include <ostream>
+
+#include "hexaglide/jacobian.hpp"
+#include "hexaglide/pose_check.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+
+ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
+  const PoseCheck check = check_pose(ctx.robot, options.pose);
+  if (!check.inside()) {
+    ctx.err << "Pose unreachable: " << unreachable_reason(check) << '\n';
+    return ExitStatus::no_solution;
+  }
+  const std::optional<JacobianAnalysis> a = analyse_jacobian(ctx.robot, check.ik);
+  if (!a) {
+    ctx.err << "Pose unreachable: a bar is horizontal (an inverse singularity), where Jac is undefined\n";
+    return ExitStatus::no_solution;
+  }
+  if (!(a->phi_q_condition_number <= kNearDirectSingularityCondition))
+    ctx.err << "warning: the pose is close to a direct singularity: the scaled Phi_q has condition number "
+            << (std::isfinite(a->phi_q_condition_number) ? fixed(a->phi_q_condition_number, 1) : std::string("infinite"))
+            << " (above " << fixed(kNearDirectSingularityCondition, 0) << ")\n";
+  if (ctx.common.json) {
+    nlohmann::json j{{"pose", to_json(options.pose)},
+                     {"jacobian", to_json(a->jinv)},
+                     {"det_phi_q", a->det_phi_q},
+                     {"condition_number", finite_or_null(a->condition_number)},
+                     {"files", ctx.output.written()}};
+    ctx.out << j.dump(2) << '\n';
+    return ExitStatus::ok;
+  }
+  ctx.out << "Pose " << describe_pose(options.pose) << "\n"
+          << "Jac =\n"
+          << format_matrix(a->jinv) << "det(Phi_q) = " << significant(a->det_phi_q) << "\n"
+          << "condition number = "
+          << (std::isfinite(a->condition_number) ? fixed(a->condition_number, 4) : std::string("infinite (singular)"))
+          << " (scaled: the rotational columns divided by the joint radius, " << fixed(ctx.robot.joint_radius(), 4)
+          << " mm)\n";
+  return ExitStatus::ok;
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,218 @@
+#include "commands/workspace/certify.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <ostream>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "hexaglide/render/certify_map.hpp"
+#include "output/pictures.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+/// "0.3261 rad (18.68 deg)".
+std::string angle_text(double rad) { return fixed(rad, 4) + " rad (" + fixed(rad / kDegree, 2) + " deg)"; }
+
+/// A length as typed when it is short (100, -12.5), else to 2 decimals (830.52).
+std::string length_text(double mm) {
+  const std::string s = shortest(mm);
+  return s.size() <= 8 ? s : fixed(mm, 2);
+}
+
+std::string region_text(const CertifyRegion& r) {
+  return "x from " + length_text(r.x.lower) + " to " + length_text(r.x.upper) + " mm, y from " +
+         length_text(r.y.lower) + " to " + length_text(r.y.upper) + " mm";
+}
+
+std::string sign_word(double v) { return v > 0 ? "positive" : "negative"; }
+
+/// "[a, b] mm^3" with 6 significant digits.
+std::string det_range_text(const Range& r) {
+  char text[96];
+  std::snprintf(text, sizeof text, "[%.6g, %.6g] mm^3", r.lower, r.upper);
+  return text;
+}
+
+CertifyOptions core_options(const CertifyCommandOptions& o) {
+  CertifyOptions c;
+  c.max_angle = o.max_angle;
+  c.region = o.region;
+  c.min_bar_angle = o.min_bar_angle;
+  c.max_boxes = o.max_boxes;
+  c.time_limit = o.time_limit;
+  c.threads = o.threads;
+  c.record_tiles = true;
+  return c;
+}
+
+void print_counts(std::ostream& out, const CertifyResult& r) {
+  const CertifyStatistics& s = r.stats;
+  out << "Boxes: " << s.boxes << " examined in " << fixed(r.seconds, 2) << " s (" << s.certified << " certified, "
+      << s.outside << " outside the workspace, " << s.undecided << " undecided, " << s.unexamined
+      << " not examined; signs told by the regularity test " << s.by_regularity << ", by the determinant's bound "
+      << s.by_mean_value << "; " << s.samples << " random poses tried first)\n";
+}
+
+void print_witness(std::ostream& out, const CertifyWitness& w, const char* indent) {
+  out << indent << "witness pose " << describe_pose(w.pose) << "\n"
+      << indent << "every digit, for --pose: " << typed(std::span(w.pose.data(), 6)) << "\n"
+      << indent << "rotation angle " << angle_text(w.angle) << "; det(Phi_q) in " << det_range_text(w.det_phi_q);
+  if (w.is_reference) out << " (contains 0)\n";
+  else out << " (" << sign_word(w.det_phi_q.lower) << "), scaled det " << w.scaled_det_phi_q << "\n";
+}
+
+void print_answer(std::ostream& out, const CertifyResult& r) {
+  out << "Answer: ";
+  switch (r.answer) {
+    case CertifyAnswer::certified:
+      out << "CERTIFIED: no direct singularity. det(Phi_q) is " << sign_word(r.reference_det.lower)
+          << ", as at the reference pose, at every pose of the workspace with C in the region and a rotation angle "
+             "of at most "
+          << angle_text(r.max_angle) << " (proof, README \"certify\")\n";
+      break;
+    case CertifyAnswer::singular:
+      out << "SINGULAR: "
+          << (r.witness->is_reference ? r.note
+                                      : "a pose of the workspace within the limit has det(Phi_q) of the other sign than "
+                                        "the reference pose (another assembly mode: a motion to it inside the "
+                                        "workspace crosses a direct singularity)")
+          << "\n";
+      print_witness(out, *r.witness, "  ");
+      break;
+    case CertifyAnswer::unknown:
+      out << "UNKNOWN: " << r.note << " (" << r.stats.undecided << " undecided, " << r.stats.unexamined
+          << " not examined); raise --time-limit or --max-boxes, or shrink --region\n";
+      break;
+  }
+}
+
+/// certify.png of `r` (the last certification), the witness marked.
+void write_picture(Context& ctx, const CertifyResult& r, const std::optional<CertifyWitness>& witness,
+                   const std::string& title) {
+  render::CertifyMap map;
+  map.title = title;
+  map.subtitle = std::string(describe(r.answer)) + " at " + fixed(r.max_angle, 4) + " rad: ";
+  if (r.stats.boxes == 0 && r.witness && !r.witness->is_reference)
+    map.subtitle += "witness found among the " + std::to_string(r.stats.samples) + " random poses tried first, " +
+                    fixed(r.seconds, 1) + " s (no box examined)";
+  else
+    map.subtitle += std::to_string(r.stats.boxes) + " boxes, " + fixed(r.seconds, 1) + " s; " +
+                    std::to_string(r.stats.certified) + " certified, " + std::to_string(r.stats.outside) +
+                    " outside, " + std::to_string(r.stats.undecided) + " undecided, " +
+                    std::to_string(r.stats.unexamined) + " not examined";
+  map.region = r.region;
+  map.tiles = r.tiles;
+  if (witness) map.witness_xy = Vector2(witness->pose[0], witness->pose[1]);
+  const std::vector<unsigned char> png = render::encode_png(renderer(ctx).draw_certify_map(ctx.robot, map));
+  ctx.output.write_file("certify.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+nlohmann::json witness_json(const std::optional<CertifyWitness>& w) {
+  return w ? to_json(w->pose) : nlohmann::json();
+}
+
+nlohmann::json region_json(const CertifyRegion& r) {
+  return {{"x", {r.x.lower, r.x.upper}}, {"y", {r.y.lower, r.y.upper}}};
+}
+
+ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
+  const CertifyResult r = certify_no_direct_singularity(ctx.robot, core_options(options));
+  if (!ctx.common.json) {
+    ctx.out << "Certifying that det(Phi_q) does not vanish in the workspace with the rotation angle at most "
+            << angle_text(r.max_angle) << ", C in " << region_text(r.region);
+    if (r.min_bar_angle > 0) ctx.out << ", every bar at least " << angle_text(r.min_bar_angle) << " from horizontal";
+    ctx.out << "\nReference pose: det(Phi_q) in " << det_range_text(r.reference_det) << "\n";
+    print_counts(ctx.out, r);
+    print_answer(ctx.out, r);
+  }
+  if (!ctx.common.no_images)
+    write_picture(ctx, r, r.witness, "certify: rotation angle up to " + fixed(r.max_angle, 4) + " rad, boxes projected on (x, y)");
+  if (ctx.common.json) {
+    nlohmann::json j{{"answer", describe(r.answer)},
+                     {"max_angle", r.max_angle},
+                     {"boxes", r.stats.boxes},
+                     {"witness_pose", witness_json(r.witness)},
+                     {"seconds", r.seconds},
+                     {"region", region_json(r.region)},
+                     {"min_bar_angle", r.min_bar_angle},
+                     {"undecided", r.stats.undecided},
+                     {"unexamined", r.stats.unexamined},
+                     {"files", ctx.output.written()}};
+    ctx.out << j.dump(2) << '\n';
+  }
+  return ExitStatus::ok;
+}
+
+ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
+  LimitOptions lo;
+  lo.certify = core_options(options);
+  lo.tolerance = options.tolerance;
+  const LimitResult r = find_certified_limit(ctx.robot, lo);
+  const CertifyResult& last = r.last;
+  if (!ctx.common.json) {
+    ctx.out << "Searching the largest rotation angle free of direct singularities, C in " << region_text(last.region);
+    if (last.min_bar_angle > 0) ctx.out << ", every bar at least " << angle_text(last.min_bar_angle) << " from horizontal";
+    ctx.out << " (to " << fixed(options.tolerance, 4) << " rad)\n";
+    int n = 0;
+    for (const LimitStep& s : r.steps) {
+      ctx.out << "  step " << ++n << ": limit " << angle_text(s.max_angle) << ": " << describe(s.answer);
+      if (s.answer == CertifyAnswer::singular) ctx.out << " (witness at " << fixed(s.witness_angle, 4) << " rad)";
+      ctx.out << ", " << s.boxes << " boxes, " << fixed(s.seconds, 2) << " s\n";
+    }
+    ctx.out << "Boxes: " << r.boxes << " examined in " << fixed(r.seconds, 2) << " s\n";
+    if (r.certified_angle)
+      ctx.out << "Certified angle: " << angle_text(*r.certified_angle)
+              << ": every rotation up to it is proven free of direct singularities\n";
+    else
+      ctx.out << "Certified angle: none\n";
+    if (r.witness) {
+      ctx.out << "Witness angle:   " << angle_text(r.witness->angle)
+              << (r.witness->is_reference ? ": the reference pose itself\n" : ": a pose of the other sign\n");
+      print_witness(ctx.out, *r.witness, "  ");
+    } else {
+      ctx.out << "Witness angle:   none found\n";
+    }
+    if (r.certified_angle && r.witness)
+      ctx.out << "Interval: [" << fixed(*r.certified_angle, 4) << ", " << fixed(r.witness->angle, 4) << "] rad, "
+              << fixed(r.witness->angle - *r.certified_angle, 4) << " rad wide\n";
+    if (!r.note.empty()) ctx.out << "Note: " << r.note << "\n";
+  }
+  if (!ctx.common.no_images)
+    write_picture(ctx, last, r.witness,
+                  "certify --find-limit: the last certification's boxes on (x, y) and the witness");
+  if (ctx.common.json) {
+    nlohmann::json j{{"answer", describe(r.certified_angle ? CertifyAnswer::certified : last.answer)},
+                     {"max_angle", r.certified_angle.value_or(last.max_angle)},
+                     {"boxes", r.boxes},
+                     {"witness_pose", witness_json(r.witness)},
+                     {"certified_angle", r.certified_angle ? nlohmann::json(*r.certified_angle) : nlohmann::json()},
+                     {"witness_angle", r.witness ? nlohmann::json(r.witness->angle) : nlohmann::json()},
+                     {"seconds", r.seconds},
+                     {"converged", r.converged},
+                     {"region", region_json(last.region)},
+                     {"min_bar_angle", last.min_bar_angle},
+                     {"files", ctx.output.written()}};
+    ctx.out << j.dump(2) << '\n';
+  }
+  return ExitStatus::ok;
+}
+
+}  // namespace
+
+ExitStatus run_certify(const CertifyCommandOptions& options, Context& ctx) {
+  CertifyOptions check = core_options(options);
+  if (options.find_limit) check.max_angle = std::numbers::pi / 6.0;
+  if (std::optional<std::string> e = find_certify_option_error(check)) throw InputError(*e);
+  if (options.find_limit && !(options.tolerance > 0.0 && options.tolerance < std::numbers::pi))
+    throw InputError("the tolerance must be in (0, pi) rad, got " + shortest(options.tolerance));
+  return options.find_limit ? run_search(options, ctx) : run_once(options, ctx);
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,253 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "pictures/plot_detail.hpp"
+#include "gl/scene_detail.hpp"
+
+namespace hexaglide::render {
+
+const std::vector<Rgb>& plot_colours() {
+  static const std::vector<Rgb> colours = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},
+                                           {255, 127, 14}, {148, 103, 189}, {140, 86, 75}};
+  return colours;
+}
+
+Eigen::Vector2d PlotFrame::to_pixel(double x, double y) const {
+  return {x_pixel(x), y_pixel(log_y ? std::log10(y) : y)};
+}
+
+namespace {
+
+bool usable(const Plot& plot, double x, double y) {
+  return std::isfinite(x) && std::isfinite(y) && (!plot.log_y || y > 0.0);
+}
+
+}  // namespace
+
+std::vector<double> detail::nice_ticks(double& lo, double& hi, int target) {
+  if (!(hi > lo)) {
+    const double pad = lo == 0.0 ? 1.0 : std::abs(lo) * 0.1;
+    lo -= pad;
+    hi += pad;
+  }
+  const double raw = (hi - lo) / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * magnitude >= raw) {
+      step = m * magnitude;
+      break;
+    }
+  lo = std::floor(lo / step + 1e-9) * step;
+  hi = std::ceil(hi / step - 1e-9) * step;
+  std::vector<double> ticks;
+  for (double t = lo; t <= hi + step * 1e-6; t += step) ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
+  return ticks;
+}
+
+PlotFrame make_plot_frame(const Plot& plot, int width, int height) {
+  PlotFrame f;
+  f.width = width;
+  f.height = height;
+  f.log_y = plot.log_y;
+  const double s = detail::picture_layout(width, height).scale;
+  f.left = 96 * s;
+  f.right = width - 34 * s;
+  f.top = 58 * s;
+  f.bottom = height - 70 * s;
+
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const Series& series : plot.series) {
+    if (series.x.size() != series.y.size())
+      throw std::invalid_argument("plot series '" + series.name + "': " + std::to_string(series.x.size()) +
+                                  " x values but " + std::to_string(series.y.size()) + " y values");
+    for (std::size_t k = 0; k < series.x.size(); ++k) {
+      if (!usable(plot, series.x[k], series.y[k])) continue;
+      const double v = plot.log_y ? std::log10(series.y[k]) : series.y[k];
+      x0 = std::min(x0, series.x[k]);
+      x1 = std::max(x1, series.x[k]);
+      y0 = std::min(y0, v);
+      y1 = std::max(y1, v);
+    }
+  }
+  if (!std::isfinite(x0)) {  // no data: an empty unit frame
+    x0 = 0;
+    x1 = 1;
+    y0 = 0;
+    y1 = 1;
+  }
+  f.x_ticks = detail::nice_ticks(x0, x1, 8);
+  f.x_min = x0;
+  f.x_max = x1;
+  if (plot.log_y) {
+    double lo = std::floor(y0), hi = std::ceil(y1);
+    if (hi <= lo) {
+      lo -= 1;
+      hi += 1;
+    }
+    f.y_min = lo;
+    f.y_max = hi;
+    const int decades = static_cast<int>(hi - lo);
+    const int every = std::max(1, static_cast<int>(std::ceil(decades / 16.0)));
+    for (int d = static_cast<int>(lo); d <= static_cast<int>(hi); ++d)
+      if ((d - static_cast<int>(lo)) % every == 0) f.y_ticks.push_back(d);
+    if (decades <= 8)
+      for (int d = static_cast<int>(lo); d < static_cast<int>(hi); ++d)
+        for (int m = 2; m <= 9; ++m) f.y_minor_ticks.push_back(d + std::log10(m));
+  } else {
+    f.y_ticks = detail::nice_ticks(y0, y1, 6);
+    f.y_min = y0;
+    f.y_max = y1;
+  }
+  return f;
+}
+
+namespace detail {
+
+namespace {
+
+const Rgb kAxis{70, 74, 82};
+const Rgb kGrid{226, 229, 234};
+const Rgb kMinorGrid{240, 242, 245};
+
+Rgb series_colour(const Plot& plot, std::size_t k) {
+  return plot.series[k].colour.value_or(plot_colours()[k % plot_colours().size()]);
+}
+
+using V3 = Eigen::Vector3d;
+V3 at(double x, double y) { return {x, y, 0.0}; }
+
+}  // namespace
+
+void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mesh& curves) {
+  const double s = picture_layout(f.width, f.height).scale;
+  const V3 n = V3::UnitZ();
+
+  for (double v : f.y_minor_ticks) {
+    const double y = f.y_pixel(v);
+    frame_mesh.flat_line(at(f.left, y), at(f.right, y), 1.0 * s, n, kMinorGrid);
+  }
+  for (double v : f.y_ticks) {
+    const double y = f.y_pixel(v);
+    frame_mesh.flat_line(at(f.left, y), at(f.right, y), 1.2 * s, n, kGrid);
+    frame_mesh.flat_line(at(f.left - 6 * s, y), at(f.left, y), 1.5 * s, n, kAxis);
+  }
+  for (double v : f.y_minor_ticks) {
+    const double y = f.y_pixel(v);
+    frame_mesh.flat_line(at(f.left - 3.5 * s, y), at(f.left, y), 1.2 * s, n, kAxis);
+  }
+  for (double x : f.x_ticks) {
+    const double px = f.x_pixel(x);
+    frame_mesh.flat_line(at(px, f.top), at(px, f.bottom), 1.2 * s, n, kGrid);
+    frame_mesh.flat_line(at(px, f.bottom), at(px, f.bottom + 6 * s), 1.5 * s, n, kAxis);
+  }
+  // The box, its corners closed.
+  const double w = 1.5 * s, h = w / 2;
+  frame_mesh.flat_line(at(f.left - h, f.top), at(f.right + h, f.top), w, n, kAxis);
+  frame_mesh.flat_line(at(f.left - h, f.bottom), at(f.right + h, f.bottom), w, n, kAxis);
+  frame_mesh.flat_line(at(f.left, f.top), at(f.left, f.bottom), w, n, kAxis);
+  frame_mesh.flat_line(at(f.right, f.top), at(f.right, f.bottom), w, n, kAxis);
+
+  for (std::size_t k = 0; k < plot.series.size(); ++k) {
+    const Series& series = plot.series[k];
+    const Rgb colour = series_colour(plot, k);
+    const double width = std::max(2.0, 2.6 * s);
+    bool have_previous = false;
+    Eigen::Vector2d previous;
+    for (std::size_t j = 0; j < series.x.size(); ++j) {
+      if (!usable(plot, series.x[j], series.y[j])) {
+        have_previous = false;
+        continue;
+      }
+      const Eigen::Vector2d p = f.to_pixel(series.x[j], series.y[j]);
+      if (have_previous) curves.flat_line(at(previous.x(), previous.y()), at(p.x(), p.y()), width, n, colour);
+      curves.flat_disc(at(p.x(), p.y()), width / 2, n, colour, 12);  // round joins
+      if (series.markers) {
+        curves.flat_disc(at(p.x(), p.y()), 5.2 * s, n, Rgb{255, 255, 255}, 24);
+        curves.flat_disc(at(p.x(), p.y()), 4.0 * s, n, colour, 24);
+      }
+      previous = p;
+      have_previous = true;
+    }
+  }
+}
+
+std::string tick_label(double v, double step) {
+  int decimals = 0;
+  if (step > 0)
+    decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 8);
+  return format_fixed(v, decimals);
+}
+
+namespace {
+
+std::string decade_label(int d) {
+  if (d == 0) return "1";
+  if (d == 1) return "10";
+  std::string e = std::to_string(std::abs(d));
+  return "10^{" + std::string(d < 0 ? "\u2212" : "") + e + "}";
+}
+
+}  // namespace
+
+void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const PlotFrame& f) {
+  const double s = picture_layout(f.width, f.height).scale;
+  const auto px = [s](double v) { return static_cast<int>(std::lround(v * s)); };
+  const Rgb ink{25, 27, 32};
+  const TextStyle tick{px(14), Weight::regular, Rgb{50, 54, 62}};
+  const double cap = text.cap_height(tick.size, tick.weight);
+
+  const double x_step = f.x_ticks.size() > 1 ? f.x_ticks[1] - f.x_ticks[0] : 0.0;
+  for (double x : f.x_ticks)
+    text.draw(image, f.x_pixel(x), f.bottom + 10 * s + cap, tick_label(x, x_step), tick,
+              Align::centre);
+  const double y_step = f.y_ticks.size() > 1 ? f.y_ticks[1] - f.y_ticks[0] : 0.0;
+  double widest = 0;
+  for (double v : f.y_ticks) {
+    const std::string label = f.log_y ? decade_label(static_cast<int>(std::lround(v))) : tick_label(v, y_step);
+    const double y = f.y_pixel(v);
+    text.draw(image, f.left - 10 * s, y + cap / 2.0, label, tick, Align::right);
+    widest = std::max(widest, text.width(label, tick));
+  }
+
+  const TextStyle label{px(16), Weight::regular, ink};
+  if (!plot.x_label.empty())
+    text.draw(image, 0.5 * (f.left + f.right), f.height - 18 * s, plot.x_label, label, Align::centre);
+  if (!plot.y_label.empty())
+    text.draw_vertical_centred(image, std::max(20 * s, f.left - 10 * s - widest - 12 * s), 0.5 * (f.top + f.bottom),
+                               plot.y_label, label);
+  if (!plot.title.empty())
+    text.draw(image, 0.5 * (f.left + f.right), f.top - 20 * s, plot.title, TextStyle{px(19), Weight::bold, ink},
+              Align::centre);
+
+  // Legend at the top right inside the box.
+  std::vector<std::size_t> named;
+  for (std::size_t k = 0; k < plot.series.size(); ++k)
+    if (!plot.series[k].name.empty()) named.push_back(k);
+  if (named.empty()) return;
+  const TextStyle entry{px(14), Weight::regular, ink};
+  double widest_name = 0;
+  for (std::size_t k : named) widest_name = std::max(widest_name, text.width(plot.series[k].name, entry));
+  const double row = 22 * s, sample = 30 * s, pad = 10 * s;
+  const double w = pad + sample + 8 * s + widest_name + pad;
+  const double h = pad * 0.8 + row * named.size() + pad * 0.4;
+  const double x1 = f.right - 12 * s, y0 = f.top + 12 * s, x0 = x1 - w;
+  const auto ix = [](double v) { return static_cast<int>(std::lround(v)); };
+  fill_rect(image, ix(x0) - 1, ix(y0) - 1, ix(x1) + 1, ix(y0 + h) + 1, Rgb{200, 204, 212});
+  fill_rect(image, ix(x0), ix(y0), ix(x1), ix(y0 + h), Rgb{255, 255, 255}, 0.94);
+  for (std::size_t r = 0; r < named.size(); ++r) {
+    const std::size_t k = named[r];
+    const Rgb colour = series_colour(plot, k);
+    const double yc = y0 + pad * 0.8 + row * (r + 0.5);
+    fill_rect(image, ix(x0 + pad), ix(yc - 1.3 * s), ix(x0 + pad + sample), ix(yc + 1.3 * s), colour);
+    if (plot.series[k].markers) fill_disc(image, x0 + pad + sample / 2, yc, 4.0 * s, colour);
+    text.draw(image, x0 + pad + sample + 8 * s, yc + cap / 2.0, plot.series[k].name, entry);
+  }
+}
+
+}  // namespace detail
+}  // namespace hexaglide::render

@@ -1,0 +1,52 @@
+#pragma once
+/// How the workspace picture is put together (internal): where its parts go, the solid, the
+/// sections and their annotations.
+#include <array>
+
+#include "raster/canvas.hpp"
+#include "hexaglide/render/scene.hpp"
+#include "hexaglide/render/workspace_picture.hpp"
+#include "gl/mesh.hpp"
+
+namespace hexaglide::render::detail {
+
+/// One section's panel: its box and the data (u, v, mm) to pixel mapping, equal in both axes.
+struct SectionPanel {
+  double left = 0, top = 0, right = 0, bottom = 0;  ///< the plot box, pixels
+  double u0 = 0, v0 = 0;                            ///< data at the box's bottom-left corner
+  double mm_per_pixel = 1;
+  double tick = 100;                                ///< tick spacing, mm
+  double panel_top = 0;                             ///< where the panel's title goes
+
+  Eigen::Vector2d to_pixel(double u, double v) const {
+    return {left + (u - u0) / mm_per_pixel, bottom - (v - v0) / mm_per_pixel};
+  }
+  double u1() const { return u0 + (right - left) * mm_per_pixel; }
+  double v1() const { return v0 + (bottom - top) * mm_per_pixel; }
+};
+
+/// Where everything goes in a width x height workspace picture.
+struct WorkspaceLayout {
+  double scale = 1;          ///< as picture_layout
+  int title_height = 0, caption_height = 0;
+  int view_width = 0;        ///< the 3-D view: [0, view_width) x [title, height - caption)
+  std::array<SectionPanel, 3> panels;  ///< x-z, y-z, x-y, stacked on the right
+  double bar_left = 0, bar_top = 0, bar_right = 0, bar_bottom = 0;  ///< the colour bar
+};
+
+WorkspaceLayout workspace_layout(const WorkspacePicture& picture, int width, int height);
+
+/// The camera of the 3-D view (the robot's perspective camera fitted to the view's width).
+Camera workspace_camera(const Robot& robot, const WorkspaceLayout& layout, int height);
+
+/// The solid: every boundary triangle, flat-shaded, its corners coloured by condition number.
+void build_workspace_solid(const WorkspacePicture& picture, Mesh& mesh);
+
+/// The three sections, their outlines, boxes and ticks, in pixel coordinates (unlit).
+void build_section_panels(const WorkspacePicture& picture, const WorkspaceLayout& layout, Mesh& mesh);
+
+/// Title, colour bar, panel titles, tick labels, axis names and the caption.
+void annotate_workspace(Image& image, TextPainter& text, const Robot& robot, const Camera& camera,
+                        const WorkspacePicture& picture, const WorkspaceLayout& layout);
+
+}  // namespace hexaglide::render::detail
