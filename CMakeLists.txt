@@ -16,6 +16,13 @@ option(HEXAGLIDE_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (clang; 
 # Warnings for the project's own targets only (system headers stay quiet).
 add_library(hexaglide_warnings INTERFACE)
 target_compile_options(hexaglide_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 warns falsely inside libstdc++'s std::string concatenation once it is inlined at -O2
+# ("forming offset [32, N] is out of the bounds [0, 32]": GCC bugs 105329 and 105651, fixed in
+# 13); the warnings name only std::string's own memcpy, never the project's code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12 AND
+   CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(hexaglide_warnings INTERFACE -Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+endif()
 if(HEXAGLIDE_SANITIZE)
   target_compile_options(hexaglide_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(hexaglide_warnings INTERFACE -fsanitize=address,undefined)
@@ -29,6 +36,16 @@ if(HEXAGLIDE_FUZZ)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Precompiled headers: Eigen, the standard library and GoogleTest are parsed once per target
+# instead of once per file (a third of a test file's compile time; scripts/test.sh builds
+# everything twice). hexaglide_precompile(TARGET HEADER...) names what TARGET's files share.
+option(HEXAGLIDE_PRECOMPILED_HEADERS "Precompile the headers the project's targets share" ON)
+function(hexaglide_precompile target)
+  if(HEXAGLIDE_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
 
 add_subdirectory(src/core)
 add_subdirectory(src/render)

@@ -13,7 +13,10 @@ bash "$root/scripts/build.sh" "$root/build/test"
 ctest --test-dir "$root/build/test" --output-on-failure -j"$jobs"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer) =="
-bash "$root/scripts/build.sh" "$root/build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHEXAGLIDE_SANITIZE=ON -DHEXAGLIDE_BUILD_BENCHMARKS=OFF
+# -O1 -g1, as AddressSanitizer's documentation advises: line tables are all its reports need,
+# and the instrumented build takes half the time of -O2 -g (which made it most of the run).
+bash "$root/scripts/build.sh" "$root/build/asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DHEXAGLIDE_SANITIZE=ON -DHEXAGLIDE_BUILD_BENCHMARKS=OFF
 # Leaks are checked too; the tests that render suppress only libOSMesa's own driver-global
 # allocations (tests/render/lsan.supp, set on those tests in CMake).
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \

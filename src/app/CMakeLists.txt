@@ -45,6 +45,7 @@ add_library(hexaglide_app STATIC
   output/report_format.cpp
   output/subprocess.cpp)
 add_library(hexaglide::app ALIAS hexaglide_app)
+hexaglide_precompile(hexaglide_app <Eigen/Dense> <filesystem> <ostream> <string> <vector>)
 target_include_directories(hexaglide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(hexaglide_app

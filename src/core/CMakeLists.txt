@@ -40,6 +40,9 @@ find_package(Threads REQUIRED)
 set(HEXAGLIDE_CERTIFY_SOURCES certify/box_model.cpp certify/determinant.cpp certify/examine.cpp
     certify/find_limit.cpp certify/search.cpp certify/witness.cpp)
 set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES COMPILE_OPTIONS -frounding-math)
+# (and so without the precompiled headers, which are made without it)
+set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+hexaglide_precompile(hexaglide_core <Eigen/Dense> <vector>)
 target_include_directories(hexaglide_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexaglide_core PRIVATE $<BUILD_INTERFACE:Boost::headers> PUBLIC Threads::Threads)
 target_include_directories(hexaglide_core PUBLIC

@@ -18,6 +18,7 @@ add_executable(app_e2e_tests
 # tests/thesis_values.hpp states the thesis' figures once.
 target_include_directories(app_e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(app_e2e_tests PRIVATE hexaglide::core GTest::gtest_main nlohmann_json::nlohmann_json hexaglide_warnings)
+hexaglide_precompile(app_e2e_tests <Eigen/Dense> <filesystem> <gtest/gtest.h> <nlohmann/json.hpp> <string>)
 target_compile_definitions(app_e2e_tests PRIVATE
   HEXAGLIDE_BINARY="$<TARGET_FILE:hexaglide>"
   HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -21,6 +21,7 @@ add_executable(core_tests
   workspace/singularity_scan_test.cpp
   workspace/workspace_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
+hexaglide_precompile(core_tests <Eigen/Dense> <gtest/gtest.h>)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # tests/thesis_values.hpp: the thesis' figures, stated once for every test.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -29,6 +30,7 @@ find_package(Boost 1.74 REQUIRED)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_link_libraries(core_tests PRIVATE Boost::headers)
 set_source_files_properties(certify/certify_interval_test.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
+set_source_files_properties(certify/certify_interval_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # direct_singularity_test checks the core's internal LU bounds (src/core/kinematics/lu_bounds.hpp).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core/kinematics)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

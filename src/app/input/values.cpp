@@ -138,7 +138,7 @@ bool is_utf8_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0
 std::string column(std::size_t offset) { return std::to_string(offset + 1); }
 
 /// `text` in quotes, cut to kMaxQuoted bytes (at a character boundary) with "..." after.
-std::string quoted(std::string_view text) {
+std::string quoted_text(std::string_view text) {
   std::size_t cut = text.size();
   if (cut > kMaxQuoted) {
     cut = kMaxQuoted;
@@ -166,7 +166,7 @@ std::string quoted_token(std::string_view text, std::size_t offset) {
   } else {
     while (end < text.size() && is_utf8_continuation(text[end])) ++end;
   }
-  return quoted(text.substr(offset, end - offset));
+  return quoted_text(text.substr(offset, end - offset));
 }
 
 [[noreturn]] void fail(const std::string& what, std::size_t offset) {
@@ -174,11 +174,11 @@ std::string quoted_token(std::string_view text, std::size_t offset) {
 }
 
 [[noreturn]] void fail_not_finite(std::string_view source, std::size_t offset) {
-  throw ValueError("value at column " + column(offset) + " is not finite: " + quoted(source));
+  throw ValueError("value at column " + column(offset) + " is not finite: " + quoted_text(source));
 }
 
 [[noreturn]] void fail_incomplete(std::string_view source, std::size_t offset) {
-  throw ValueError("expression at column " + column(offset) + " is incomplete: " + quoted(source));
+  throw ValueError("expression at column " + column(offset) + " is incomplete: " + quoted_text(source));
 }
 
 /// One element of a vector: bytes [begin, end) of the text, without surrounding white space.
@@ -380,7 +380,7 @@ class Scanner {
       name_ = start;
       last_ = Last::kFunction;
     } else {
-      fail("unknown name " + quoted(name), start);
+      fail("unknown name " + quoted_text(name), start);
     }
   }
 
@@ -394,7 +394,7 @@ class Scanner {
       if (last_ == Last::kComma) fail("missing argument", i_);
       const int arguments = last_ == Last::kOpen ? 0 : paren.commas + 1;
       if (arguments != paren.function->arity()) {
-        fail("wrong number of arguments to " + quoted(paren.function->name) + " (expected " +
+        fail("wrong number of arguments to " + quoted_text(paren.function->name) + " (expected " +
                  std::to_string(paren.function->arity()) + ", got " + std::to_string(arguments) +
                  ")",
              paren.name);
@@ -500,7 +500,7 @@ double compile(mu::Parser& parser, std::string_view text, const Element& element
         break;
     }
     throw ValueError("invalid expression at column " + column(element.begin) + ": " +
-                     quoted(source));
+                     quoted_text(source));
   }
 }
 
@@ -624,7 +624,7 @@ Vector6 ForceProfile::evaluate(double t) const {
     const double value = force.parser ? force.parser->Eval() : force.value;
     if (!std::isfinite(value)) {
       throw ValueError("force " + std::to_string(i + 1) +
-                       " is not finite at t = " + format_number(t) + ": " + quoted(force.text));
+                       " is not finite at t = " + format_number(t) + ": " + quoted_text(force.text));
     }
     values[static_cast<Eigen::Index>(i)] = value;
   }

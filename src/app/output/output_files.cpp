@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const fs::path& p) {
+std::string quoted_path(const fs::path& p) {
   // Appended piece by piece: `"'" + p.string()` trips GCC 12's false -Wrestrict (PR 105329).
   std::string s(1, '\'');
   s += p.string();
@@ -30,7 +30,7 @@ std::string quoted(const fs::path& p) {
 }
 
 [[noreturn]] void throw_output_error(const std::string& what, const fs::path& path, int error) {
-  throw OutputError("cannot write " + quoted(path) + ": " + what + ": " + std::strerror(error));
+  throw OutputError("cannot write " + quoted_path(path) + ": " + what + ": " + std::strerror(error));
 }
 
 }  // namespace
@@ -78,7 +78,7 @@ void AtomicFile::write(const char* data, std::size_t size) {
 }
 
 void AtomicFile::commit() {
-  if (owner_ == nullptr) throw OutputError("cannot write " + quoted(final_path_) + ": the file was already closed");
+  if (owner_ == nullptr) throw OutputError("cannot write " + quoted_path(final_path_) + ": the file was already closed");
   // close() reports delayed write errors (e.g. a full disk on NFS); only then rename.
   const int fd = std::exchange(fd_, -1);
   if (::close(fd) != 0) {
@@ -122,7 +122,7 @@ void AtomicFolder::discard() noexcept {
 
 void AtomicFolder::write_file(const std::string& name, std::string_view bytes) {
   const fs::path shown = final_path(name);
-  if (owner_ == nullptr) throw OutputError("cannot write " + quoted(shown) + ": the folder was already closed");
+  if (owner_ == nullptr) throw OutputError("cannot write " + quoted_path(shown) + ": the folder was already closed");
   // Straight into the temporary folder: the whole folder is the unit that appears or not.
   const fs::path path = temp_path_ / name;
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -143,7 +143,7 @@ void AtomicFolder::write_file(const std::string& name, std::string_view bytes) {
 }
 
 int AtomicFolder::commit(const std::function<bool(std::string_view)>& replaced, std::string_view summary) {
-  if (owner_ == nullptr) throw OutputError("cannot write " + quoted(final_path_) + ": the folder was already closed");
+  if (owner_ == nullptr) throw OutputError("cannot write " + quoted_path(final_path_) + ": the folder was already closed");
   std::error_code ec;
   const bool had_folder = fs::is_directory(fs::symlink_status(final_path_, ec));
   int replaced_count = 0;
@@ -162,7 +162,7 @@ int AtomicFolder::commit(const std::function<bool(std::string_view)>& replaced, 
       }
       if (::link(it->path().c_str(), (temp_path_ / name).c_str()) != 0) move_after.push_back(name);
     }
-    if (ec) throw OutputError("cannot list " + quoted(final_path_) + ": " + ec.message());
+    if (ec) throw OutputError("cannot list " + quoted_path(final_path_) + ": " + ec.message());
   }
   // From the swap on, a failure leaves the old folder where it is (hidden), never removed.
   OutputDir* owner = owner_;
@@ -193,10 +193,10 @@ int AtomicFolder::commit(const std::function<bool(std::string_view)>& replaced, 
   }
   for (const std::string& name : move_after)
     if (std::rename((old / name).c_str(), (final_path_ / name).c_str()) != 0)
-      throw_output_error("cannot keep " + quoted(old / name) + " in the new folder", final_path_ / name, errno);
+      throw_output_error("cannot keep " + quoted_path(old / name) + " in the new folder", final_path_ / name, errno);
   if (had_folder) {
     fs::remove_all(old, ec);
-    if (ec) throw OutputError("cannot remove the earlier folder " + quoted(old) + ": " + ec.message());
+    if (ec) throw OutputError("cannot remove the earlier folder " + quoted_path(old) + ": " + ec.message());
   }
   watched_.release();
   std::vector<fs::path> files;
@@ -224,7 +224,7 @@ void create_output_directory(const fs::path& dir) {
   if (dir.empty()) return;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw OutputError("cannot create the output directory " + quoted(dir) + ": " + ec.message());
+  if (ec) throw OutputError("cannot create the output directory " + quoted_path(dir) + ": " + ec.message());
 }
 
 }  // namespace
