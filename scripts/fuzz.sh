@@ -27,8 +27,13 @@ run_one() {
   mkdir -p "$build/corpus/$h" "$build/findings/$h"
   echo "== $h: ${seconds} s ==" >&2
   # -rss_limit_mb: ASan's shadow memory counts; -timeout: a hang is a finding too.
+  local mode=()
+  # The menu runs whole commands, and some answers ask for long but bounded work (101 s of
+  # forward dynamics at 1 ms: 0.15 s in Release, over 10 s under the fuzzer's instrumentation).
+  # Its harness runs in fork mode, which keeps an input that times out as a finding and goes on.
+  [ "$h" = menu_lines ] && mode=(-fork=1 -ignore_timeouts=1)
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+    "$exe" "${mode[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
       -artifact_prefix="$build/findings/$h/" "$build/corpus/$h" "$root/tests/fuzz/$h" \
       >"$build/$h.log" 2>&1 || true
 }
@@ -43,7 +48,9 @@ wait
 echo "harness               executions  corpus  findings"
 for h in "${harnesses[@]}"; do
   log="$build/$h.log"
-  execs="$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" 2>/dev/null | awk '{print $2}' | tail -1)"
+  execs="$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" 2>/dev/null | awk '{print $2}' | tail -1 || true)"
+  # Fork mode prints no final stats; its last "#N: cov: ..." line counts the executions.
+  [ -n "$execs" ] || execs="$(grep -o '^#[0-9]*: cov' "$log" 2>/dev/null | tail -1 | tr -dc 0-9 || true)"
   corpus="$(ls "$build/corpus/$h" 2>/dev/null | wc -l)"
   findings="$(ls "$build/findings/$h" 2>/dev/null | wc -l)"
   printf '%-20s %12s %7s %9s\n' "$h" "${execs:-?}" "$corpus" "$findings"
