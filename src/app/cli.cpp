@@ -503,7 +503,7 @@ Command setup_ball(CLI::App& app, CommonOptions& common) {
 
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
             bool stdin_is_terminal, bool stderr_is_terminal, bool edit_lines) {
-  CLI::App app{"hexaglide: kinematic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
+  CLI::App app{"hexaglide: kinematic and dynamic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
                "Without a subcommand: the interactive menu.",
                "hexaglide"};
   // The footer ends --help and makes the last sections of the manual page (man_page.hpp:
