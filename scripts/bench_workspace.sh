@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Whole processes of `workspace` and `singularities` as a user waits for them (issue 6), and the
-# program's start-up alone (`hexaglide --version`: loading the executable and its libraries,
-# OSMesa's among them), so that the part of each figure that is start-up can be told apart.
+# program's start-up alone (`hexaglide --version`: loading the executable and its libraries;
+# OSMesa only when a picture is drawn), so that the part of each figure that is start-up can be
+# told apart.
 # Medians of 9 runs (3 for the scan). Targets: workspace at 10 mm without images <= 50 ms,
 # at 2 mm <= 0.5 s; the scan at its defaults <= 10 s.
 # Usage: scripts/bench_workspace.sh [BUILD_DIR]   (default: builds Release in build/bench)
