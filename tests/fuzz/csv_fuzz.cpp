@@ -20,7 +20,10 @@ namespace {
 namespace fs = std::filesystem;
 using hexaglide::app::InputError;
 
-const fs::path& scratch_file() { return hexaglide::fuzz::scratch_file("csv"); }
+const fs::path& scratch_file() {
+  static const fs::path path = hexaglide::fuzz::scratch_file_path("csv");
+  return path;
+}
 
 /// The lines of `bytes` as LineReader promises them: split at '\n', one '\r' before it (or at
 /// the end) dropped, no empty last line after a final '\n'.

@@ -18,7 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path& scratch_file() { return hexaglide::fuzz::scratch_file("forces"); }
+const fs::path& scratch_file() {
+  static const fs::path path = hexaglide::fuzz::scratch_file_path("forces");
+  return path;
+}
 
 /// The forces at t lie componentwise between the rows a and b around it (a straight line:
 /// bounded by its ends, whatever their magnitudes).

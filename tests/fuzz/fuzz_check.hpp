@@ -36,12 +36,11 @@ inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
 
 namespace hexaglide::fuzz {
 
-/// A scratch file of this process for the readers that take a path (one per harness and
-/// process: `hexaglide_fuzz_<stem>_<pid>.csv` in the temporary folder), rewritten per input.
-inline const std::filesystem::path& scratch_file(const char* stem) {
-  static const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("hexaglide_fuzz_" + std::string(stem) + "_" + std::to_string(::getpid()) + ".csv");
-  return path;
+/// The scratch file of this process for the readers that take a path:
+/// `hexaglide_fuzz_<stem>_<pid>.csv` in the temporary folder, rewritten for each input.
+inline std::filesystem::path scratch_file_path(const char* stem) {
+  return std::filesystem::temp_directory_path() /
+         ("hexaglide_fuzz_" + std::string(stem) + "_" + std::to_string(::getpid()) + ".csv");
 }
 
 /// Replaces the contents of `path` by `bytes`.

@@ -49,8 +49,9 @@ Vector6 ForceTable::forces(double t) {
   segment_ = k;
   // std::lerp: exactly the row at its own time and never outside the two rows, whatever their
   // magnitudes (f_k + s (f_k+1 - f_k) overflows between forces of opposite signs near DBL_MAX).
-  // A span of times too wide for a double (s NaN) gives the row before.
-  double s = (t - t_[k]) / (t_[k + 1] - t_[k]);
+  // Times spanning more than a double holds are halved first (exact for all but subnormals).
+  const double span = t_[k + 1] - t_[k];
+  double s = std::isfinite(span) ? (t - t_[k]) / span : (0.5 * t - 0.5 * t_[k]) / (0.5 * t_[k + 1] - 0.5 * t_[k]);
   if (!(s > 0.0)) s = 0.0;
   if (s > 1.0) s = 1.0;
   Vector6 f;
