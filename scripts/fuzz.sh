@@ -54,5 +54,7 @@ for h in "${harnesses[@]}"; do
   corpus="$(ls "$build/corpus/$h" 2>/dev/null | wc -l)"
   findings="$(ls "$build/findings/$h" 2>/dev/null | wc -l)"
   printf '%-20s %12s %7s %9s\n' "$h" "${execs:-?}" "$corpus" "$findings"
-  for f in "$build/findings/$h"/*; do [ -e "$f" ] && echo "  finding: $f (log: $log)"; done
+  for f in "$build/findings/$h"/*; do
+    if [ -e "$f" ]; then echo "  finding: $f (log: $log)"; fi
+  done
 done

@@ -150,25 +150,30 @@ void remove_file(const char* path) {
   ::close(parent);
 }
 
-/// Removes the files of a folder this run filled (no subfolders), then the folder.
+/// Removes the files of a folder this run filled (no subfolders), then the folder. Another
+/// thread may still be writing into it (the frame pipeline's, while a video renders): a file
+/// it creates after the listing makes the folder non-empty again, so the listing is repeated
+/// until the folder goes (a pass takes microseconds, a frame milliseconds).
 void remove_folder(const char* path) {
   char name[NAME_MAX + 1];
   const int parent = open_parent(path, name);
   if (parent < 0) return;
-  const int fd = ::openat(parent, name, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    alignas(8) char buffer[4096];
-    for (ssize_t n; (n = ::getdents64(fd, buffer, sizeof buffer)) > 0;) {
-      for (ssize_t at = 0; at < n;) {
-        const auto* entry = reinterpret_cast<const dirent64*>(buffer + at);
-        at += entry->d_reclen;
-        if (std::strcmp(entry->d_name, ".") != 0 && std::strcmp(entry->d_name, "..") != 0)
-          ::unlinkat(fd, entry->d_name, 0);
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const int fd = ::openat(parent, name, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd >= 0) {
+      alignas(8) char buffer[4096];
+      for (ssize_t n; (n = ::getdents64(fd, buffer, sizeof buffer)) > 0;) {
+        for (ssize_t at = 0; at < n;) {
+          const auto* entry = reinterpret_cast<const dirent64*>(buffer + at);
+          at += entry->d_reclen;
+          if (std::strcmp(entry->d_name, ".") != 0 && std::strcmp(entry->d_name, "..") != 0)
+            ::unlinkat(fd, entry->d_name, 0);
+        }
       }
+      ::close(fd);
     }
-    ::close(fd);
+    if (::unlinkat(parent, name, AT_REMOVEDIR) == 0 || errno != ENOTEMPTY) break;
   }
-  ::unlinkat(parent, name, AT_REMOVEDIR);
   ::close(parent);
 }
 

@@ -31,8 +31,14 @@ constexpr std::string_view kMenuPrompt = "Choose an option: ";
 constexpr std::string_view kDisplacementPrompt =
     "Enter the platform displacement in mm as follows [dispx, dispy, dispz] [[0, 0, 400]]: ";
 constexpr std::string_view kRotationXPrompt = "Enter the platform x rotation in radians [0]: ";
+constexpr std::string_view kRotationYPrompt = "Enter the platform y rotation in radians [0]: ";
+constexpr std::string_view kRotationZPrompt = "Enter the platform z rotation in radians [0]: ";
+constexpr std::string_view kFramesPrompt = "Enter the number of frames [60]: ";
 
 /// hexaglide in a pseudo-terminal of 120 x 40, in `dir`, with the state folder `dir/state`.
+/// Keys are typed as a user types them: an answer once its prompt is on the screen. (Typed
+/// ahead of a prompt, they would meet libedit between lines, with the terminal in cooked mode,
+/// where Ctrl-D is the line discipline's end of file, not a key.)
 class Terminal {
  public:
   Terminal(const TempDir& dir, const std::string& args) {
@@ -64,6 +70,13 @@ class Terminal {
   /// Types `keys`.
   void type(std::string_view keys) { ASSERT_EQ(::write(master_, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); }
 
+  /// Waits for `prompt`, then types `keys`; false when the prompt did not come.
+  bool answer(std::string_view prompt, std::string_view keys) {
+    if (!wait_for(prompt)) return false;
+    type(keys);
+    return true;
+  }
+
   /// Reads what the program writes until `text` has come (counting from what has not been
   /// waited for yet) or 20 s have passed; true when it came.
   bool wait_for(std::string_view text) {
@@ -79,12 +92,20 @@ class Terminal {
     }
   }
 
-  /// Waits for the program to end (reading what it still writes) and returns its exit status.
+  /// Waits for the program to end (reading what it still writes) and returns its exit status;
+  /// -1 when it is still running 20 s after it last wrote (it is then killed: a test fails,
+  /// it never hangs).
   int exit_status() {
     while (read_some(20000)) {
     }
     int raw = 0;
-    ::waitpid(pid_, &raw, 0);
+    for (int i = 0; i < 100 && ::waitpid(pid_, &raw, WNOHANG) == 0; ++i) ::usleep(50000);
+    if (::waitpid(pid_, &raw, WNOHANG) == 0) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+      status_ = -1;
+      return status_;
+    }
     status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
     return status_;
   }
@@ -137,7 +158,9 @@ TEST(TerminalE2e, AnUpArrowRecallsAPoseOfAnEarlierRunToEdit) {
     ASSERT_TRUE(first.wait_for(kDisplacementPrompt)) << first.screen();
     first.type("[200 100 400]\r");
     ASSERT_TRUE(first.wait_for(kRotationXPrompt)) << first.screen();
-    first.type("pi/6\r\r\r");
+    first.type("pi/6\r");
+    ASSERT_TRUE(first.answer(kRotationYPrompt, "\r")) << first.screen();
+    ASSERT_TRUE(first.answer(kRotationZPrompt, "\r")) << first.screen();
     ASSERT_TRUE(first.wait_for("det(Phi_q) = -3.59609e+07")) << first.screen();
     ASSERT_TRUE(first.wait_for(kMenuPrompt)) << first.screen();
     first.type("0\r");
@@ -159,7 +182,9 @@ TEST(TerminalE2e, AnUpArrowRecallsAPoseOfAnEarlierRunToEdit) {
   ASSERT_TRUE(second.wait_for(kRotationXPrompt)) << second.screen();
   second.type(kUp);
   ASSERT_TRUE(second.wait_for("pi/6")) << second.screen();
-  second.type("\r\r\r");
+  second.type("\r");
+  ASSERT_TRUE(second.answer(kRotationYPrompt, "\r")) << second.screen();
+  ASSERT_TRUE(second.answer(kRotationZPrompt, "\r")) << second.screen();
   ASSERT_TRUE(second.wait_for("Pose [x, y, z, rx, ry, rz] = [200.0000, 100.0000, 500.0000, 0.5236, 0.0000, 0.0000]"))
       << second.screen();
   ASSERT_TRUE(second.wait_for(kMenuPrompt)) << second.screen();
@@ -185,7 +210,9 @@ TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
   ASSERT_TRUE(t.wait_for("INDEX")) << "the menu again:\n" << t.screen();
   ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
   // The menu still works after it: option 4 with the defaults.
-  t.type("4\r\r\r\r\r");
+  t.type("4\r");
+  for (const std::string_view prompt : {kDisplacementPrompt, kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
+    ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
   ASSERT_TRUE(t.wait_for("condition number = ")) << t.screen();
   ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
   t.type(kCtrlC);
@@ -197,7 +224,10 @@ TEST(TerminalE2e, CtrlCOutsideAPromptStillEndsTheRunAndCleansUp) {
   TempDir dir;
   Terminal t(dir, "-o out --width 64 --height 48");
   ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
-  t.type("3\r\r\r\r\r2000\r");  // a video of 2000 frames: long enough to be interrupted
+  t.type("3\r");
+  for (const std::string_view prompt : {kDisplacementPrompt, kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
+    ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kFramesPrompt, "2000\r")) << t.screen();  // long enough to be interrupted
   // Interrupt once frames are being written (counted on disk, whatever the report says): into
   // the hidden folder (.video.tmp.*) that replaces out/video when all are written.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
