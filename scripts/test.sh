@@ -10,7 +10,14 @@ jobs="$(nproc)"
 
 echo "== tests (Release) =="
 bash "$root/scripts/build.sh" "$root/build/test"
-ctest --test-dir "$root/build/test" --output-on-failure -j"$jobs"
+# The menu in a pseudo-terminal (TerminalE2e) runs apart, after the rest and alone, with up to
+# three tries: under load a key typed at a prompt is sometimes not read (libedit and the
+# terminal's mode; README, "Tests"); every other test has one try.
+run_suite() {
+  ctest --test-dir "$1" --output-on-failure -j"$jobs" -E '^TerminalE2e[.]'
+  ctest --test-dir "$1" --output-on-failure -R '^TerminalE2e[.]' --repeat until-pass:3
+}
+run_suite "$root/build/test"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer) =="
 # -O1 -g1, as AddressSanitizer's documentation advises: line tables are all its reports need,
@@ -20,4 +27,4 @@ bash "$root/scripts/build.sh" "$root/build/asan" -DCMAKE_BUILD_TYPE=RelWithDebIn
 # Leaks are checked too; the tests that render suppress only libOSMesa's own driver-global
 # allocations (tests/render/lsan.supp, set on those tests in CMake).
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  ctest --test-dir "$root/build/asan" --output-on-failure -j"$jobs"
+  run_suite "$root/build/asan"

@@ -36,9 +36,10 @@ constexpr std::string_view kRotationZPrompt = "Enter the platform z rotation in 
 constexpr std::string_view kFramesPrompt = "Enter the number of frames [60]: ";
 
 /// hexaglide in a pseudo-terminal of 120 x 40, in `dir`, with the state folder `dir/state`.
-/// Keys are typed as a user types them: an answer once its prompt is on the screen. (Typed
-/// ahead of a prompt, they would meet libedit between lines, with the terminal in cooked mode,
-/// where Ctrl-D is the line discipline's end of file, not a key.)
+/// Keys are typed as a user types them: an answer a moment after its prompt is on the screen.
+/// (Typed ahead, or the instant the prompt shows, a key can reach the terminal while it is still
+/// in cooked mode, before libedit sets it raw for the line: there Ctrl-D is the line
+/// discipline's end of file, and was seen to be lost.)
 class Terminal {
  public:
   Terminal(const TempDir& dir, const std::string& args) {
@@ -70,9 +71,11 @@ class Terminal {
   /// Types `keys`.
   void type(std::string_view keys) { ASSERT_EQ(::write(master_, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); }
 
-  /// Waits for `prompt`, then types `keys`; false when the prompt did not come.
+  /// Waits for `prompt`, then, 0.1 s later (a quick typist), types `keys`; false when the
+  /// prompt did not come.
   bool answer(std::string_view prompt, std::string_view keys) {
     if (!wait_for(prompt)) return false;
+    ::usleep(100000);
     type(keys);
     return true;
   }
@@ -153,17 +156,13 @@ TEST(TerminalE2e, AnUpArrowRecallsAPoseOfAnEarlierRunToEdit) {
   {
     Terminal first(dir, "-o out");
     ASSERT_TRUE(first.started());
-    ASSERT_TRUE(first.wait_for(kMenuPrompt)) << first.screen();
-    first.type("4\r");
-    ASSERT_TRUE(first.wait_for(kDisplacementPrompt)) << first.screen();
-    first.type("[200 100 400]\r");
-    ASSERT_TRUE(first.wait_for(kRotationXPrompt)) << first.screen();
-    first.type("pi/6\r");
+    ASSERT_TRUE(first.answer(kMenuPrompt, "4\r")) << first.screen();
+    ASSERT_TRUE(first.answer(kDisplacementPrompt, "[200 100 400]\r")) << first.screen();
+    ASSERT_TRUE(first.answer(kRotationXPrompt, "pi/6\r")) << first.screen();
     ASSERT_TRUE(first.answer(kRotationYPrompt, "\r")) << first.screen();
     ASSERT_TRUE(first.answer(kRotationZPrompt, "\r")) << first.screen();
     ASSERT_TRUE(first.wait_for("det(Phi_q) = -3.59609e+07")) << first.screen();
-    ASSERT_TRUE(first.wait_for(kMenuPrompt)) << first.screen();
-    first.type("0\r");
+    ASSERT_TRUE(first.answer(kMenuPrompt, "0\r")) << first.screen();
     EXPECT_EQ(first.exit_status(), 0) << first.screen();
   }
   EXPECT_TRUE(fs::exists(dir / "state/hexaglide/platform_displacement.history"));
@@ -173,22 +172,18 @@ TEST(TerminalE2e, AnUpArrowRecallsAPoseOfAnEarlierRunToEdit) {
   // A new run: the up arrow brings "[200 100 400]" back, the cursor goes left past ']', three
   // backspaces and "500" make it "[200 100 500]"; the x rotation is recalled as it was.
   Terminal second(dir, "-o out");
-  ASSERT_TRUE(second.wait_for(kMenuPrompt)) << second.screen();
-  second.type("4\r");
-  ASSERT_TRUE(second.wait_for(kDisplacementPrompt)) << second.screen();
-  second.type(kUp);
+  ASSERT_TRUE(second.answer(kMenuPrompt, "4\r")) << second.screen();
+  ASSERT_TRUE(second.answer(kDisplacementPrompt, kUp)) << second.screen();
   ASSERT_TRUE(second.wait_for("[200 100 400]")) << "recalled:\n" << second.screen();
   second.type(std::string(kLeft) + kBackspace + kBackspace + kBackspace + "500\r");
-  ASSERT_TRUE(second.wait_for(kRotationXPrompt)) << second.screen();
-  second.type(kUp);
+  ASSERT_TRUE(second.answer(kRotationXPrompt, kUp)) << second.screen();
   ASSERT_TRUE(second.wait_for("pi/6")) << second.screen();
   second.type("\r");
   ASSERT_TRUE(second.answer(kRotationYPrompt, "\r")) << second.screen();
   ASSERT_TRUE(second.answer(kRotationZPrompt, "\r")) << second.screen();
   ASSERT_TRUE(second.wait_for("Pose [x, y, z, rx, ry, rz] = [200.0000, 100.0000, 500.0000, 0.5236, 0.0000, 0.0000]"))
       << second.screen();
-  ASSERT_TRUE(second.wait_for(kMenuPrompt)) << second.screen();
-  second.type(kCtrlD);
+  ASSERT_TRUE(second.answer(kMenuPrompt, kCtrlD)) << second.screen();
   EXPECT_EQ(second.exit_status(), 0) << "Ctrl-D at the menu leaves:\n" << second.screen();
 
   // The edited pose is the one computed: the same Jac as the subcommand's.
@@ -201,21 +196,17 @@ TEST(TerminalE2e, AnUpArrowRecallsAPoseOfAnEarlierRunToEdit) {
 TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
   TempDir dir;
   Terminal t(dir, "-o out");
-  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
-  t.type("4\r");
-  ASSERT_TRUE(t.wait_for(kDisplacementPrompt)) << t.screen();
-  t.type("[12 ");
+  ASSERT_TRUE(t.answer(kMenuPrompt, "4\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kDisplacementPrompt, "[12 ")) << t.screen();
   t.type(kCtrlC);
   ASSERT_TRUE(t.wait_for("^C")) << t.screen();
   ASSERT_TRUE(t.wait_for("INDEX")) << "the menu again:\n" << t.screen();
-  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
   // The menu still works after it: option 4 with the defaults.
-  t.type("4\r");
+  ASSERT_TRUE(t.answer(kMenuPrompt, "4\r")) << t.screen();
   for (const std::string_view prompt : {kDisplacementPrompt, kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
     ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
   ASSERT_TRUE(t.wait_for("condition number = ")) << t.screen();
-  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
-  t.type(kCtrlC);
+  ASSERT_TRUE(t.answer(kMenuPrompt, kCtrlC)) << t.screen();
   EXPECT_EQ(t.exit_status(), 0) << "Ctrl-C at the menu leaves:\n" << t.screen();
   EXPECT_EQ(t.screen().find("error"), std::string::npos) << t.screen();
 }
@@ -223,8 +214,7 @@ TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
 TEST(TerminalE2e, CtrlCOutsideAPromptStillEndsTheRunAndCleansUp) {
   TempDir dir;
   Terminal t(dir, "-o out --width 64 --height 48");
-  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
-  t.type("3\r");
+  ASSERT_TRUE(t.answer(kMenuPrompt, "3\r")) << t.screen();
   for (const std::string_view prompt : {kDisplacementPrompt, kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
     ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
   ASSERT_TRUE(t.answer(kFramesPrompt, "2000\r")) << t.screen();  // long enough to be interrupted
