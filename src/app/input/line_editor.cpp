@@ -2,7 +2,9 @@
 
 #include <histedit.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -93,6 +95,17 @@ int read_char(EditLine* el, wchar_t* wc) {
         el_set(el, EL_REFRESH);  // the shell drew its own prompt while we were stopped
       }
       continue;
+    }
+    // A Ctrl-C between the wake-up and the read flushes the input (ISIG without NOFLSH) and its
+    // SIGINT waits, blocked outside ppoll: a read then would wait for ever. In raw mode, read
+    // only what is there (the pending signal then ends the next ppoll); a hang-up, or cooked
+    // mode's end of file, is read as it is.
+    if ((input.revents & (POLLHUP | POLLERR)) == 0) {
+      termios mode{};
+      int available = 0;
+      if (::tcgetattr(STDIN_FILENO, &mode) == 0 && (mode.c_lflag & ICANON) == 0 &&
+          ::ioctl(STDIN_FILENO, FIONREAD, &available) == 0 && available == 0)
+        continue;
     }
     char byte = 0;
     const ssize_t n = ::read(STDIN_FILENO, &byte, 1);
