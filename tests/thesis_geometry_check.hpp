@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "thesis_values.hpp"
 
 namespace hexaglide::thesis {

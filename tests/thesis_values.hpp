@@ -8,8 +8,8 @@
 #include <numbers>
 #include <string>
 
-#include "hexaglide/forward_kinematics.hpp"
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 
 namespace hexaglide::thesis {
 

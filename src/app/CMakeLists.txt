@@ -24,6 +24,7 @@ add_library(hexaglide_app STATIC
   commands/kinematics/draw.cpp
   commands/kinematics/fk.cpp
   commands/kinematics/jacobian.cpp
+  commands/kinematics/motion.cpp
   commands/kinematics/video.cpp
   commands/workspace/certify.cpp
   commands/workspace/singularities.cpp

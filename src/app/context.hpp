@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "output/output_files.hpp"
 
 namespace hexaglide::render {

@@ -4,7 +4,7 @@
 
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 #include "input/prompt.hpp"
 
 namespace hexaglide::app {

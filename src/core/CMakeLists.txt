@@ -7,7 +7,6 @@ add_library(hexaglide_core STATIC
   kinematics/jacobian.cpp
   kinematics/lu_bounds.cpp
   kinematics/forward_kinematics.cpp
-  kinematics/motion.cpp
   workspace/pose_check.cpp
   workspace/column_interval.cpp
   workspace/workspace.cpp
@@ -56,7 +55,8 @@ include(CMakePackageConfigHelpers)
 # The `development` component (cmake/packaging.cmake: the package hexaglide-dev).
 install(TARGETS hexaglide_core EXPORT hexaglideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hexaglide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hexaglide DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT development
+  PATTERN render EXCLUDE)
 install(EXPORT hexaglideTargets NAMESPACE hexaglide:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide
   COMPONENT development)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfig.cmake

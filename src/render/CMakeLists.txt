@@ -44,7 +44,9 @@ add_library(hexaglide_render STATIC
   raster/image.cpp)
 add_library(hexaglide::render ALIAS hexaglide_render)
 hexaglide_precompile(hexaglide_render <Eigen/Dense> <string> <vector>)
-target_include_directories(hexaglide_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(hexaglide_render PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 # The renderer's own headers, by room: gl/ (OpenGL through OSMesa: the context, meshes, the
 # robot scenes, the frame pipeline), raster/ (pixels: canvas, fonts, PNG, colour scales),
 # pictures/ (the figures built from both: labels on the robot, plots, workspace, path, ball,

@@ -4,6 +4,7 @@ add_executable(app_tests
   csv_test.cpp
   exit_status_test.cpp
   interrupt_cleanup_test.cpp
+  motion_test.cpp
   force_table_test.cpp
   output_files_test.cpp
   prompt_test.cpp

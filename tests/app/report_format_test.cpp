@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "input/text.hpp"
 #include "output/report_format.hpp"
 

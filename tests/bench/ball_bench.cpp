@@ -3,7 +3,7 @@
 // See README.md beside this file for what the figures mean.
 #include <benchmark/benchmark.h>
 
-#include "hexaglide/ball_simulation.hpp"
+#include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide {
 namespace {

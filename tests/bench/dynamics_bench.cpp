@@ -12,8 +12,8 @@
 
 #include "commands/dynamics/fd.hpp"
 #include "commands/dynamics/id.hpp"
-#include "hexaglide/forward_dynamics.hpp"
-#include "hexaglide/inverse_dynamics.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
 
 namespace hexaglide {
 namespace {

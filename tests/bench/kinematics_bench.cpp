@@ -2,8 +2,8 @@
 // See README.md beside this file for what the figures mean.
 #include <benchmark/benchmark.h>
 
-#include "hexaglide/forward_kinematics.hpp"
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "thesis_values.hpp"
 
 namespace hexaglide {

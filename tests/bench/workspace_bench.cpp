@@ -5,9 +5,9 @@
 
 #include <numbers>
 
-#include "hexaglide/singularity_scan.hpp"
-#include "hexaglide/workspace.hpp"
-#include "hexaglide/workspace_boundary.hpp"
+#include "hexaglide/workspace/singularity_scan.hpp"
+#include "hexaglide/workspace/workspace.hpp"
+#include "hexaglide/workspace/workspace_boundary.hpp"
 
 namespace hexaglide {
 namespace {

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <hexaglide/forward_kinematics.hpp>
-#include <hexaglide/inverse_kinematics.hpp>
+#include <hexaglide/kinematics/forward_kinematics.hpp>
+#include <hexaglide/kinematics/inverse_kinematics.hpp>
 
 int main() {
   const hexaglide::Robot robot;

@@ -13,7 +13,6 @@ add_executable(core_tests
   kinematics/direct_singularity_test.cpp
   kinematics/forward_kinematics_test.cpp
   kinematics/kinematic_identities_test.cpp
-  kinematics/motion_test.cpp
   kinematics/non_finite_input_test.cpp
   kinematics/pose_check_test.cpp
   kinematics/reference_values_test.cpp

@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "hexaglide/forward_dynamics.hpp"
-#include "hexaglide/ball_controller.hpp"
-#include "hexaglide/forward_kinematics.hpp"
-#include "hexaglide/inverse_dynamics.hpp"
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose_check.hpp"
-#include "hexaglide/workspace.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
+#include "hexaglide/ball/controller.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
+#include "hexaglide/workspace/workspace.hpp"
 #include "thesis_values.hpp"
 
 namespace hexaglide {

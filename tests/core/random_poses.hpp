@@ -2,7 +2,7 @@
 // Seeded random reachable poses for the round-trip and derivative tests.
 #include <random>
 
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 
 namespace hexaglide {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <optional>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide::testing {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 
 namespace hexaglide::testing {
 

@@ -8,9 +8,9 @@
 
 #include "exit_status.hpp"
 #include "fuzz_check.hpp"
-#include "hexaglide/forward_kinematics.hpp"
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "input/robot_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
 
 namespace hr = hexaglide::render;

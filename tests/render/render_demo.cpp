@@ -7,7 +7,7 @@
 #include <numbers>
 #include <string>
 
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/renderer.hpp"
 
 namespace hr = hexaglide::render;

@@ -13,7 +13,7 @@
 
 #include <png.h>
 
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "thesis_values.hpp"

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "hexaglide/forward_dynamics.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
 
 namespace hexaglide::app {
 

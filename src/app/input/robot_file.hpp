@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string_view>
 
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 
 namespace hexaglide::app {
 

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "hexaglide/forward_dynamics.hpp"
-#include "hexaglide/pose.hpp"
-#include "hexaglide/types.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
+#include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/types.hpp"
 
 namespace hexaglide::app {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "context.hpp"
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/renderer.hpp"
 
 namespace hexaglide::app {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "hexaglide/render/colour_scale.hpp"
-#include "hexaglide/workspace_boundary.hpp"
+#include "hexaglide/workspace/workspace_boundary.hpp"
 
 namespace hexaglide::app {
 

@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hexaglide/inverse_kinematics.hpp"
-#include "hexaglide/pose_check.hpp"
-#include "hexaglide/types.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
+#include "hexaglide/model/types.hpp"
 
 namespace hexaglide::app {
 

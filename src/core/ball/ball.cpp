@@ -1,5 +1,5 @@
 // The ball's equations of motion: docs/ball_model.md, equations B1-B9 (the numbers below).
-#include "hexaglide/ball.hpp"
+#include "hexaglide/ball/ball.hpp"
 
 #include <algorithm>
 #include <cmath>

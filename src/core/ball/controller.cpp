@@ -1,10 +1,10 @@
 // The reference ball controller: ball_controller.hpp; the model is docs/ball_model.md B10.
-#include "hexaglide/ball_controller.hpp"
+#include "hexaglide/ball/controller.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide {
 namespace {

@@ -1,4 +1,4 @@
-#include "hexaglide/ball_estimator.hpp"
+#include "hexaglide/ball/estimator.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hexaglide/ball_simulation.hpp"
+#include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide {
 namespace {

@@ -3,7 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "hexaglide/ball_controller.hpp"
+#include "hexaglide/ball/controller.hpp"
 
 namespace hexaglide {
 

@@ -1,4 +1,4 @@
-#include "hexaglide/ball_path.hpp"
+#include "hexaglide/ball/path.hpp"
 
 #include "natural_spline.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <Eigen/Geometry>
 
-#include "hexaglide/ball_platform_motion.hpp"
+#include "hexaglide/ball/platform_motion.hpp"
 #include "natural_spline.hpp"
 
 namespace hexaglide {

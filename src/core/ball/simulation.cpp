@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hexaglide/ball_simulation.hpp"
+#include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
 

@@ -7,8 +7,8 @@
 #include <type_traits>
 
 #include "certify/interval.hpp"
-#include "hexaglide/certify_box.hpp"
-#include "hexaglide/robot.hpp"
+#include "hexaglide/certify/pose_box.hpp"
+#include "hexaglide/model/robot.hpp"
 
 namespace hexaglide::certify_detail {
 

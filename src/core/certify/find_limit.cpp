@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "hexaglide/certify.hpp"
+#include "hexaglide/certify/certify.hpp"
 
 namespace hexaglide {
 

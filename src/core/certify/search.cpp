@@ -15,8 +15,8 @@
 
 #include "certify/examine.hpp"
 #include "certify/witness.hpp"
-#include "hexaglide/certify.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/certify/certify.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
 

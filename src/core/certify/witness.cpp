@@ -5,8 +5,8 @@
 #include <random>
 
 #include "certify/examine.hpp"
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide::certify_detail {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "certify/box_model.hpp"
-#include "hexaglide/certify.hpp"
+#include "hexaglide/certify/certify.hpp"
 
 namespace hexaglide::certify_detail {
 

@@ -1,9 +1,9 @@
-#include "hexaglide/forward_dynamics.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
 
 #include <cmath>
 #include <limits>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide {
 

@@ -1,8 +1,8 @@
-#include "hexaglide/inverse_dynamics.hpp"
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
 
 #include <algorithm>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide {
 

@@ -1,8 +1,8 @@
-#include "hexaglide/platform_dynamics.hpp"
+#include "hexaglide/dynamics/platform_dynamics.hpp"
 
 #include <Eigen/LU>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide {
 

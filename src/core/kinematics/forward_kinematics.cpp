@@ -1,4 +1,4 @@
-#include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <Eigen/LU>
 
-#include "hexaglide/inverse_kinematics.hpp"
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "lu_bounds.hpp"
 
 namespace hexaglide {

@@ -1,4 +1,4 @@
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 #include <algorithm>
 #include <cmath>

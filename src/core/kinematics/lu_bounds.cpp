@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide::detail {
 

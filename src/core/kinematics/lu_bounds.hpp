@@ -3,9 +3,9 @@
 // known without the reciprocal-condition estimate where it is far from it.
 #include <Eigen/LU>
 
-#include "hexaglide/inverse_kinematics.hpp"
-#include "hexaglide/robot.hpp"
-#include "hexaglide/types.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "hexaglide/model/robot.hpp"
+#include "hexaglide/model/types.hpp"
 
 namespace hexaglide::detail {
 

@@ -1,4 +1,4 @@
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 
 #include <algorithm>
 #include <cmath>

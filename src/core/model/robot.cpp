@@ -1,4 +1,4 @@
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "hexaglide/types.hpp"
+#include "hexaglide/model/types.hpp"
 
 namespace hexaglide::detail {
 

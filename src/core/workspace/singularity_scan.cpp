@@ -1,6 +1,6 @@
 // The singularity scan (thesis section 7.2): samples the region, finds where det(Phi_q)
 // changes sign, bisects down to a singular pose, and refines the worst samples.
-#include "hexaglide/singularity_scan.hpp"
+#include "hexaglide/workspace/singularity_scan.hpp"
 
 #include <algorithm>
 #include <array>
@@ -14,8 +14,8 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/workspace.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/workspace.hpp"
 #include "planar_region.hpp"
 
 namespace hexaglide {

@@ -1,6 +1,6 @@
 // The workspace for a fixed orientation on a grid: the exact interval of every column, its
 // grid points, the volume, the bounds and the conditioning; and the thesis' point-by-point way.
-#include "hexaglide/workspace.hpp"
+#include "hexaglide/workspace/workspace.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide {
 

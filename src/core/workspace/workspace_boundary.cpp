@@ -1,5 +1,5 @@
 // The workspace's boundary mesh and its plane sections, cut from the exact column intervals.
-#include "hexaglide/workspace_boundary.hpp"
+#include "hexaglide/workspace/workspace_boundary.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 #include "gl/scene_detail.hpp"
 
 namespace hexaglide::render {

@@ -1,7 +1,7 @@
 #pragma once
 /// How a robot picture is put together (internal): the mesh, the lights, the annotations.
 #include "raster/canvas.hpp"
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/scene.hpp"
 #include "gl/mesh.hpp"
 

@@ -4,10 +4,10 @@
 #include <vector>
 
 #include "raster/canvas.hpp"
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 #include "hexaglide/render/ball_pictures.hpp"
 #include "hexaglide/render/scene.hpp"
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "gl/mesh.hpp"
 
 namespace hexaglide::render::detail {

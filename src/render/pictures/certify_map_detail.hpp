@@ -3,7 +3,7 @@
 #include "raster/canvas.hpp"
 #include "hexaglide/render/certify_map.hpp"
 #include "hexaglide/render/plot.hpp"
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "gl/mesh.hpp"
 
 namespace hexaglide::render::detail {

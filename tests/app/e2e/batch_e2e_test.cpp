@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "hexaglide/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "hexaglide/ball_simulation.hpp"
+#include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide {
 namespace {

@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
-#include "hexaglide/ball.hpp"
+#include "hexaglide/ball/ball.hpp"
 
 namespace hexaglide {
 namespace {

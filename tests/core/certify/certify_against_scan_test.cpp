@@ -4,8 +4,8 @@
 // the interval's width.
 #include <gtest/gtest.h>
 
-#include "hexaglide/certify.hpp"
-#include "hexaglide/singularity_scan.hpp"
+#include "hexaglide/certify/certify.hpp"
+#include "hexaglide/workspace/singularity_scan.hpp"
 
 namespace hexaglide {
 namespace {

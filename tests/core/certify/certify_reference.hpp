@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 
 namespace hexaglide {
 

@@ -11,9 +11,9 @@
 #include <Eigen/Geometry>
 
 #include "certify_reference.hpp"
-#include "hexaglide/certify.hpp"
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/certify/certify.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
 namespace {

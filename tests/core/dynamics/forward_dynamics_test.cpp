@@ -8,9 +8,9 @@
 #include <numbers>
 #include <vector>
 
-#include "hexaglide/forward_dynamics.hpp"
-#include "hexaglide/inverse_dynamics.hpp"
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "smooth_motion.hpp"
 
 namespace hexaglide {

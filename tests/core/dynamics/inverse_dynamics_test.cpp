@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "hexaglide/inverse_dynamics.hpp"
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "smooth_motion.hpp"
 
 namespace hexaglide {

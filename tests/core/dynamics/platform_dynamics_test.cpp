@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/platform_dynamics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/dynamics/platform_dynamics.hpp"
 #include "random_poses.hpp"
 
 namespace hexaglide {

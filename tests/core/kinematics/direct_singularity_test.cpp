@@ -10,7 +10,7 @@
 #include <cmath>
 #include <random>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "lu_bounds.hpp"
 #include "random_poses.hpp"
 

@@ -9,9 +9,9 @@
 #include <set>
 #include <string>
 
-#include "hexaglide/forward_kinematics.hpp"
-#include "hexaglide/inverse_kinematics.hpp"
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "random_poses.hpp"
 #include "singular_poses.hpp"
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "random_poses.hpp"
 
 namespace hexaglide {

@@ -7,11 +7,11 @@
 #include <limits>
 #include <vector>
 
-#include "hexaglide/forward_kinematics.hpp"
-#include "hexaglide/inverse_kinematics.hpp"
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose.hpp"
-#include "hexaglide/robot.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "singular_poses.hpp"
 #include "thesis_values.hpp"
 

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <random>
 
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
 namespace {

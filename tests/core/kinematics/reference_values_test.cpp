@@ -6,7 +6,7 @@
 
 #include <Eigen/LU>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "thesis_geometry_check.hpp"
 #include "thesis_values.hpp"
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 
 namespace hexaglide {
 namespace {

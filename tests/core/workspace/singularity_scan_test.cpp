@@ -10,9 +10,9 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose_check.hpp"
-#include "hexaglide/singularity_scan.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
+#include "hexaglide/workspace/singularity_scan.hpp"
 
 namespace hexaglide {
 namespace {

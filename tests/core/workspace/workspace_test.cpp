@@ -13,9 +13,9 @@
 
 #include <Eigen/Geometry>
 
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/workspace.hpp"
-#include "hexaglide/workspace_boundary.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/workspace.hpp"
+#include "hexaglide/workspace/workspace_boundary.hpp"
 
 namespace hexaglide {
 namespace {

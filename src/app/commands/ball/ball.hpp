@@ -8,7 +8,7 @@
 
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/ball_controller.hpp"
+#include "hexaglide/ball/controller.hpp"
 #include "output/frame_sequence.hpp"
 
 namespace hexaglide::app {

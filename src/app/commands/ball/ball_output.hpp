@@ -3,7 +3,7 @@
 #include <string>
 
 #include "context.hpp"
-#include "hexaglide/ball_simulation.hpp"
+#include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide::app {
 

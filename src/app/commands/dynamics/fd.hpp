@@ -12,7 +12,7 @@
 
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/forward_dynamics.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "output/frame_sequence.hpp"
 
 namespace hexaglide::app {

@@ -5,8 +5,8 @@
 #include <ostream>
 #include <vector>
 
-#include "hexaglide/inverse_dynamics.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "input/assets.hpp"
 #include "input/csv.hpp"

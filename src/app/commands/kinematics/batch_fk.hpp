@@ -5,7 +5,7 @@
 
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
 
 namespace hexaglide::app {
 

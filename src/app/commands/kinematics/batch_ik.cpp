@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "input/csv.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "output/csv_rows.hpp"
 #include "output/report_format.hpp"
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"

@@ -3,7 +3,7 @@
 /// thesis eq. 4.4) and the robot drawn there (thesis Figs. 3.6 and 3.7).
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 
 namespace hexaglide::app {
 

@@ -8,7 +8,7 @@
 #include <vector>
 #include <string>
 
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"

@@ -2,7 +2,7 @@
 /// Option 2 / `hexaglide fk --actuators Z6`: the pose from six slider heights (thesis 4.2).
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/forward_kinematics.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
 
 namespace hexaglide::app {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <ostream>
 
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {

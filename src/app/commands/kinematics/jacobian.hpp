@@ -2,7 +2,7 @@
 /// Option 4 / `hexaglide jacobian [--pose POSE]`: the Jacobian at a pose (thesis chapter 5).
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 
 namespace hexaglide::app {
 

@@ -4,9 +4,9 @@
 #include <ostream>
 #include <vector>
 
-#include "hexaglide/inverse_kinematics.hpp"
-#include "hexaglide/motion.hpp"
-#include "hexaglide/pose_check.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "commands/kinematics/motion.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "input/csv.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"

@@ -7,7 +7,7 @@
 #include "context.hpp"
 #include "output/frame_sequence.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/pose.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 
 namespace hexaglide::app {
 

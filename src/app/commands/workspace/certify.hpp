@@ -8,7 +8,7 @@
 
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/certify.hpp"
+#include "hexaglide/certify/certify.hpp"
 
 namespace hexaglide::app {
 

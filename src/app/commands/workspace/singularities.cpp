@@ -6,8 +6,8 @@
 #include <string>
 
 #include "commands/workspace/workspace.hpp"
-#include "hexaglide/jacobian.hpp"
-#include "hexaglide/singularity_scan.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/singularity_scan.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {

@@ -1,7 +1,7 @@
 #pragma once
 /// `hexaglide singularities [--max-angle RAD] [--step MM]`: the singularity scan over the
 /// workspace and every orientation with a rotation up to the angle (thesis section 7.2's claim,
-/// checked; include/hexaglide/singularity_scan.hpp).
+/// checked; include/hexaglide/workspace/singularity_scan.hpp).
 #include <numbers>
 
 #include "context.hpp"

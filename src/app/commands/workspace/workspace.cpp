@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "hexaglide/jacobian.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/render/renderer.hpp"
-#include "hexaglide/workspace.hpp"
-#include "hexaglide/workspace_boundary.hpp"
+#include "hexaglide/workspace/workspace.hpp"
+#include "hexaglide/workspace/workspace_boundary.hpp"
 #include "output/output_files.hpp"
 #include "output/pictures.hpp"
 #include "output/ply_file.hpp"

@@ -3,7 +3,7 @@
 /// a fixed orientation (thesis chapter 6; geometry.md "Workspace for a fixed orientation").
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/robot.hpp"
+#include "hexaglide/model/robot.hpp"
 
 namespace hexaglide::app {
 

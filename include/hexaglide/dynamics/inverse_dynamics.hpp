@@ -1,0 +1,73 @@
+#pragma once
+/// Inverse dynamics (thesis section 8.2, geometry.md "inverse dynamics"): the actuator forces
+/// that make the platform follow a sampled pose trajectory, and what sizing the actuators needs.
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "hexaglide/dynamics/platform_dynamics.hpp"
+
+namespace hexaglide {
+
+/// The weights of a finite-difference derivative at sample k of strictly increasing times t:
+/// f^(d)(t_k) ~ sum_j w[j] f(t_(first + j)), j < size. Lagrange stencils on the actual times,
+/// so any spacing is allowed.
+struct DerivativeStencil {
+  int first = 0;
+  int size = 0;
+  double w[4] = {0.0, 0.0, 0.0, 0.0};
+};
+
+/// The first derivative from three samples (at least 3 in t): central (k-1, k, k+1) inside,
+/// one-sided (0, 1, 2) and (n-3, n-2, n-1) at the ends. Exact for quadratics, second order.
+DerivativeStencil first_derivative_stencil(std::span<const double> t, int k);
+
+/// The second derivative from four samples (at least 4 in t): (k-1, k, k+1, k+2) inside
+/// ((n-3 .. n) at k = n-2), one-sided (0..3) and (n-4..n-1) at the ends. Exact for cubics, so
+/// second order for any spacing; on uniform times the inside stencil is the central
+/// (1, -2, 1) / h^2. With 3 samples: the parabola's (constant) second derivative, first order.
+DerivativeStencil second_derivative_stencil(std::span<const double> t, int k);
+
+/// The twist and acceleration of a sampled trajectory (pose.hpp, platform_dynamics.hpp
+/// conventions), each array as long as `t`.
+struct TrajectoryMotion {
+  std::span<Vector6> twist;         ///< (v_WC mm/s, w_W rad/s)
+  std::span<Vector6> acceleration;  ///< (a_WC mm/s^2, alpha_W rad/s^2)
+};
+
+/// Differentiates poses q at strictly increasing times t (s; at least 3 samples; any spacing),
+/// second-order accurate (first_derivative_stencil, second_derivative_stencil): v_WC and a_WC
+/// from the positions; w_W and alpha_W from the rotation matrices, not from the angles:
+/// R_dot = [w]x R and R_ddot = ([alpha]x + [w]x^2) R (thesis eq. 8.26), so w and alpha are the
+/// skew-symmetric parts of R_dot R^T and R_ddot R^T ([w]x^2 is symmetric).
+/// Preconditions: q.size() == t.size() == out's sizes >= 3, t strictly increasing. No
+/// allocation; `R_WP` is scratch of the same size (the rotation of each pose). (For the
+/// motion between samples, e.g. to drive the ball, see differentiate_pose_trajectory in
+/// ball_platform_motion.hpp: a spline.)
+void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q, std::span<Matrix3> R_WP,
+                              const TrajectoryMotion& out);
+
+/// What the actuators do at one instant of a motion.
+struct ActuatorLoads {
+  Vector6 forces;           ///< tau (N), positive pushes the slider down
+  Vector6 slider_velocity;  ///< lambda_dot = Jinv twist (mm/s, positive down: -z_i dot)
+  /// Mechanical power tau_i lambda_dot_i of each actuator (W): positive when it drives.
+  Vector6 power() const { return forces.cwiseProduct(slider_velocity) * kWattsPerNewtonMmPerS; }
+};
+
+/// Why the forces of an instant cannot be computed.
+enum class InverseDynamicsFault {
+  none,
+  jacobian_undefined,  ///< a bar does not reach its rail or is horizontal
+  singular,            ///< Phi_q is (numerically) singular: no forces hold the platform
+};
+
+std::string_view describe(InverseDynamicsFault fault);
+
+/// The actuator forces for the platform at pose q with `twist` and `acceleration` (thesis
+/// eqs. 8.34-8.39: wrench_for_acceleration, then Jinv^T tau = sigma), and the slider
+/// velocities, or the fault. No allocation.
+std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
+                                            const Vector6& acceleration, InverseDynamicsFault* fault = nullptr);
+
+}  // namespace hexaglide

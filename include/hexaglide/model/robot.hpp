@@ -1,0 +1,109 @@
+#pragma once
+/// The robot model of geometry.md: parameters (one immutable value) and derived points.
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "hexaglide/model/types.hpp"
+
+namespace hexaglide {
+
+/// Platform dimensions (geometry.md "Platform"), mm and kg.
+struct PlatformParameters {
+  /// Circumradius h_1 of the triangular plate; the thesis' (2/3) sqrt(170755.2).
+  double circumradius = (2.0 / 3.0) * std::sqrt(170755.2);
+  /// Distance from each corner, along a side, to the root of a short bar.
+  double short_bar_position = 60.0;
+  /// Length of each short bar (in the plate's plane, perpendicular to its side).
+  double short_bar_length = 42.33;
+  /// Mass of the plate (the thesis gives none).
+  double mass = 3.0;
+  /// Height of the plate's top face (where a ball rolls) above the joints' plane, in which C
+  /// and the joints B'_i lie (interface.md "Robot parameters": `platform.thickness`).
+  double thickness = 0.0;
+};
+
+/// The ball that rolls on the platform's top face (docs/ball_model.md; interface.md "Robot
+/// parameters": `ball`). The default is a solid steel ball of 40 mm diameter.
+struct BallParameters {
+  double radius = 20.0;             ///< r, mm
+  double mass = 0.263;              ///< m, kg (steel, 7850 kg/m^3, 40 mm diameter)
+  double inertia_ratio = 0.4;       ///< k = I / (m r^2): 2/5 a solid ball, 2/3 a thin shell
+  double friction = 0.3;            ///< mu: the ball slips when |F_t| > mu N
+  /// c_rr: the plate resists rolling with a couple c_rr r N about the ball's centre (the
+  /// normal force's lever), so that a free ball on a level plate decelerates at
+  /// c_rr g / (1 + k). 0: no rolling resistance.
+  double rolling_resistance = 0.0;
+};
+
+/// Robot parameters with the thesis' defaults (interface.md "Robot parameters"), mm, kg, m/s^2.
+struct RobotParameters {
+  double base_radius = 959.0;   ///< circumradius r_b of the base hexagon
+  double rail_offset = 354.7;   ///< x_g: rail distance from its hexagon vertex along the side
+  double rail_bottom = 300.0;   ///< z_g: height of the rails' lower end
+  double rail_length = 1500.0;  ///< h_g: rail length (an assumption: the thesis gives none)
+  double bar_length = 1000.0;   ///< l: length of the six long bars
+  PlatformParameters platform;
+  BallParameters ball;
+  double gravity = 9.81;        ///< magnitude of g, m/s^2, pointing down (-z)
+};
+
+/// What is wrong with a parameter set: the JSON key (dotted, e.g. "platform.mass") and why.
+struct ParameterError {
+  std::string key;
+  std::string message;
+};
+
+/// The first reason why `p` makes no robot (a non-finite or non-positive length, rails off
+/// their hexagon side, short bars off the triangle, a platform wider than the base; a ball
+/// with a non-positive radius or mass, an impossible inertia ratio, or larger than the plate:
+/// its radius must be less than the triangle's inradius), or nothing when it makes one.
+std::optional<ParameterError> find_parameter_error(const RobotParameters& p);
+
+/// The robot: its parameters and the points derived from them, computed once.
+/// Immutable and cheap to copy; every kinematic and dynamic function takes it by const&.
+/// Frames: W is the world (origin at floor level in the base centre, z up), P the platform
+/// (origin at the centroid C, z normal to the plate).
+class Robot {
+ public:
+  /// The thesis' robot.
+  Robot();
+  /// Throws std::invalid_argument with the message of find_parameter_error when `p` makes no robot.
+  explicit Robot(const RobotParameters& p);
+
+  const RobotParameters& parameters() const { return parameters_; }
+
+  /// Base hexagon vertices V_i at floor level (geometry.md), i = 1..6 stored at [i-1].
+  const std::array<Vector3, kLegs>& base_vertices_W() const { return p_WV_; }
+  /// Foot G_i of rail i at z = rail_bottom; the rail is the vertical segment above it.
+  const std::array<Vector3, kLegs>& rail_feet_W() const { return p_WG_; }
+  /// Platform joints B'_i (ends of the short bars), platform frame.
+  const std::array<Vector3, kLegs>& joints_P() const { return p_PB_; }
+  /// Roots of the short bars on the triangle's sides, platform frame.
+  const std::array<Vector3, kLegs>& short_bar_roots_P() const { return p_PR_; }
+  /// Triangle corners at 0, 120, 240 deg, platform frame.
+  const std::array<Vector3, 3>& corners_P() const { return p_PK_; }
+
+  double rail_bottom() const { return parameters_.rail_bottom; }
+  double rail_top() const { return parameters_.rail_bottom + parameters_.rail_length; }
+  /// True when a slider height z (mm) lies on the rail: rail_bottom <= z <= rail_top
+  /// (geometry.md "Workspace", bound 2, inclusive).
+  bool on_rail(double z) const { return z >= rail_bottom() && z <= rail_top(); }
+  double bar_length() const { return parameters_.bar_length; }
+  /// Side b = sqrt(3) h_1 of the triangular plate.
+  double platform_side() const;
+  /// Radius s_2 of the platform joints about C: the length used to make rotations unit-free.
+  double joint_radius() const { return joint_radius_; }
+
+ private:
+  RobotParameters parameters_;
+  std::array<Vector3, kLegs> p_WV_;
+  std::array<Vector3, kLegs> p_WG_;
+  std::array<Vector3, kLegs> p_PB_;
+  std::array<Vector3, kLegs> p_PR_;
+  std::array<Vector3, 3> p_PK_;
+  double joint_radius_ = 0.0;
+};
+
+}  // namespace hexaglide
