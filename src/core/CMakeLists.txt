@@ -14,21 +14,24 @@ add_library(hexaglide_core STATIC
   workspace/workspace_boundary.cpp
   workspace/singularity_scan.cpp
   certify/box_model.cpp
+  certify/certify.cpp
   certify/determinant.cpp
   certify/examine.cpp
   certify/find_limit.cpp
-  certify/search.cpp
+  certify/pose_box.cpp
   certify/witness.cpp
   dynamics/platform_dynamics.cpp
   dynamics/forward_dynamics.cpp
   dynamics/inverse_dynamics.cpp
   ball/ball.cpp
+  ball/camera.cpp
   ball/controller.cpp
   ball/estimator.cpp
   ball/figures.cpp
   ball/lqr.cpp
   ball/path.cpp
   ball/platform_motion.cpp
+  ball/reference_blend.cpp
   ball/simulation.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 # The certifier (issue 11): Boost.Interval (headers only, not in the public headers) rounds
@@ -36,8 +39,8 @@ add_library(hexaglide::core ALIAS hexaglide_core)
 # across the changes of rounding mode. Worker threads: Threads.
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
-set(HEXAGLIDE_CERTIFY_SOURCES certify/box_model.cpp certify/determinant.cpp certify/examine.cpp
-    certify/find_limit.cpp certify/search.cpp certify/witness.cpp)
+set(HEXAGLIDE_CERTIFY_SOURCES certify/box_model.cpp certify/certify.cpp certify/determinant.cpp certify/examine.cpp
+    certify/find_limit.cpp certify/pose_box.cpp certify/witness.cpp)
 set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES COMPILE_OPTIONS -frounding-math)
 # (and so without the precompiled headers, which are made without it)
 set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

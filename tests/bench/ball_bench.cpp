@@ -3,6 +3,7 @@
 // See README.md beside this file for what the figures mean.
 #include <benchmark/benchmark.h>
 
+#include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide {

@@ -11,6 +11,7 @@
 
 #include "hexaglide/ball/estimator.hpp"
 #include "hexaglide/ball/path.hpp"
+#include "hexaglide/ball/reference_blend.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
@@ -70,48 +71,6 @@ std::optional<TiltBoxFault> find_tilt_box_fault(const Robot& robot, const BallCo
 /// The pose `centre` with the plate tilted by `angle` (rad): angle.x about the y axis (added to
 /// ry), angle.y about -x (subtracted from rx), the axes of B10 (docs/ball_model.md).
 Pose tilted_pose(const Pose& centre, const Vector2& angle);
-
-/// A discrete LQR design: gain K (u = -K x), the Riccati solution P and how it was found.
-struct DiscreteLqr {
-  Eigen::MatrixXd K;
-  Eigen::MatrixXd P;
-  int iterations = 0;     ///< doubling steps taken
-  double residual = 0.0;  ///< max |DARE(P)| / max |P|
-};
-
-/// The infinite-horizon discrete LQR of x' = A x + B u with cost sum x^T Q x + u^T R u: the
-/// discrete algebraic Riccati equation P = A^T P A - A^T P B (R + B^T P B)^-1 B^T P A + Q
-/// solved by the structure-preserving doubling iteration (quadratic convergence; a plain
-/// Riccati iteration needs tens of thousands of steps at 1 kHz). Design time only: allocates.
-/// Preconditions: (A, B) stabilisable, Q >= 0, R > 0.
-DiscreteLqr design_discrete_lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                                const Eigen::MatrixXd& R);
-
-/// The per-axis model B10 with the integral state, discretised exactly over one tick (zero-order
-/// hold on the tilt acceleration): states (integral, p, v, theta, theta_dot), input theta_ddot.
-struct AxisModel {
-  Eigen::Matrix<double, 5, 5> A;
-  Eigen::Matrix<double, 5, 1> B;
-};
-AxisModel discrete_axis_model(double b, double l, double tick);
-
-/// The 7th-order smooth step s(tau) = 35 tau^4 - 84 tau^5 + 70 tau^6 - 20 tau^7 on [0, 1] (0
-/// before, 1 after) and its first four derivatives at tau: {s, s', s'', s''', s''''}. Its
-/// first three derivatives vanish at both ends, so a move built on it starts and ends with no
-/// velocity, acceleration or jerk.
-std::array<double, 5> smooth_step(double tau);
-
-/// A jump of the reference blended in: the offset o(t) = (1 - s(tau)) (e0 + e0_dot T tau),
-/// tau = (t - start) / T, added to the raw reference, starts at e0 with rate e0_dot and vanishes
-/// with its first three derivatives at tau = 1.
-struct ReferenceBlend {
-  double start = 0.0;                     ///< s
-  double duration = 0.0;                  ///< T, s; 0: no blend
-  Vector2 offset = Vector2::Zero();       ///< e0, mm
-  Vector2 offset_rate = Vector2::Zero();  ///< e0_dot, mm/s
-  /// The raw reference plus the offset at time t (derivatives included).
-  BallReference applied_to(const BallReference& raw, double t) const;
-};
 
 /// What one controller step decided.
 struct BallCommand {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "hexaglide/ball/simulation.hpp"
+#include "hexaglide/ball/figures.hpp"
 
 namespace hexaglide {
 namespace {

@@ -1,9 +1,9 @@
-// Offline LQR design for the ball controller (ball_controller.hpp).
+// Offline LQR design for the ball controller: lqr.hpp.
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
 
-#include "hexaglide/ball/controller.hpp"
+#include "hexaglide/ball/lqr.hpp"
 
 namespace hexaglide {
 

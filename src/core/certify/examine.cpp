@@ -1,4 +1,6 @@
-#include "certify/examine.hpp"
+#include "hexaglide/certify/examine.hpp"
+
+#include "certify/examine_detail.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "hexaglide/certify/certify.hpp"
+#include "hexaglide/certify/find_limit.hpp"
 
 namespace hexaglide {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "certify/examine.hpp"
+#include "certify/examine_detail.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 

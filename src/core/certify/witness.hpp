@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "certify/box_model.hpp"
+#include "certify/box_model_detail.hpp"
 #include "hexaglide/certify/certify.hpp"
 
 namespace hexaglide::certify_detail {

@@ -7,8 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "hexaglide/workspace/column_interval.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
-#include "hexaglide/workspace/workspace.hpp"
 
 namespace hexaglide {
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "hexaglide/ball/figures.hpp"
+#include "hexaglide/ball/lqr.hpp"
 #include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide {

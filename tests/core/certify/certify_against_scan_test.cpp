@@ -4,7 +4,7 @@
 // the interval's width.
 #include <gtest/gtest.h>
 
-#include "hexaglide/certify/certify.hpp"
+#include "hexaglide/certify/find_limit.hpp"
 #include "hexaglide/workspace/singularity_scan.hpp"
 
 namespace hexaglide {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "certify/box_model.hpp"
+#include "certify/box_model_detail.hpp"
 #include "certify/determinant.hpp"
 #include "certify_reference.hpp"
 

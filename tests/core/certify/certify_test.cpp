@@ -11,7 +11,10 @@
 #include <Eigen/Geometry>
 
 #include "certify_reference.hpp"
+#include "hexaglide/certify/box_model.hpp"
 #include "hexaglide/certify/certify.hpp"
+#include "hexaglide/certify/examine.hpp"
+#include "hexaglide/certify/find_limit.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 

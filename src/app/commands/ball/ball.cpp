@@ -8,6 +8,7 @@
 
 #include "commands/ball/ball_output.hpp"
 #include "commands/kinematics/video.hpp"
+#include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/simulation.hpp"
 #include "input/csv.hpp"
 #include "output/report_format.hpp"

@@ -8,7 +8,7 @@
 
 #include "context.hpp"
 #include "exit_status.hpp"
-#include "hexaglide/certify/certify.hpp"
+#include "hexaglide/certify/find_limit.hpp"
 
 namespace hexaglide::app {
 

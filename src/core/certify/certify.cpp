@@ -13,7 +13,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "certify/examine.hpp"
+#include "certify/examine_detail.hpp"
 #include "certify/witness.hpp"
 #include "hexaglide/certify/certify.hpp"
 #include "hexaglide/workspace/pose_check.hpp"

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "certify/box_model.hpp"
+#include "certify/box_model_detail.hpp"
 #include "certify/determinant.hpp"
 
 namespace hexaglide::certify_detail {
