@@ -43,7 +43,7 @@ struct TrajectoryMotion {
 /// Preconditions: q.size() == t.size() == out's sizes >= 3, t strictly increasing. No
 /// allocation; `R_WP` is scratch of the same size (the rotation of each pose). (For the
 /// motion between samples, e.g. to drive the ball, see differentiate_pose_trajectory in
-/// ball_platform_motion.hpp: a spline.)
+/// platform_motion.hpp: a spline.)
 void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q, std::span<Matrix3> R_WP,
                               const TrajectoryMotion& out);
 

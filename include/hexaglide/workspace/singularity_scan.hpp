@@ -5,7 +5,7 @@
 /// pi/6 the robot meets no singularity; this scan checks it by sampling densely, then refining.
 ///
 /// What it measures is the scaled Phi_q (its rotational columns divided by the joint radius
-/// s_2: unit-free), as workspace.hpp does: the 2-norm condition number and |det|. A pose is
+/// s_2: unit-free), as column_interval.hpp does: the 2-norm condition number and |det|. A pose is
 /// *singular* when check_pose with reject_singular refuses it: the scaled Phi_q's reciprocal
 /// condition number (LU estimate) is below kDirectSingularityReciprocalCondition = 1e-10.
 ///

@@ -1,4 +1,4 @@
-// The reference ball controller: ball_controller.hpp; the model is docs/ball_model.md B10.
+// The reference ball controller: controller.hpp; the model is docs/ball_model.md B10.
 #include "hexaglide/ball/controller.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The figures a balancer is judged by (issue 10 item 4): ball_simulation.hpp.
+// The figures a balancer is judged by: figures.hpp.
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// A ball scenario at 1 kHz: ball_simulation.hpp.
+// A ball scenario at 1 kHz: simulation.hpp.
 #include <algorithm>
 #include <ctime>
 #include <cmath>
