@@ -5,7 +5,7 @@
 
 #include "commands/kinematics/motion.hpp"
 
-namespace hexaglide {
+namespace hexaglide::app {
 namespace {
 
 TEST(Motion, ThereAndBackEndsAtRest) {
@@ -32,4 +32,4 @@ TEST(Motion, FramePhaseSpansZeroToOne) {
 }
 
 }  // namespace
-}  // namespace hexaglide
+}  // namespace hexaglide::app

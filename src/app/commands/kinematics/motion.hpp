@@ -3,7 +3,7 @@
 /// and back, at rest at the start, the turn and the end.
 #include "hexaglide/kinematics/pose.hpp"
 
-namespace hexaglide {
+namespace hexaglide::app {
 
 /// The pose at phase tau in [0, 1] of the there-and-back motion from `from` to `to`:
 /// from + s(tau) (to - from) with s(tau) = (1 - cos(2 pi tau)) / 2, so s(0) = s(1) = 0,
@@ -15,4 +15,4 @@ Pose there_and_back(const Pose& from, const Pose& to, double tau);
 /// last frame are both the start pose.
 inline double frame_phase(int k, int n) { return n > 1 ? static_cast<double>(k) / (n - 1) : 0.0; }
 
-}  // namespace hexaglide
+}  // namespace hexaglide::app
