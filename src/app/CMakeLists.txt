@@ -15,20 +15,33 @@ add_library(hexaglide_app STATIC
   man_page.cpp
   menu.cpp
   commands/ball/ball.cpp
+  commands/ball/ball_cli.cpp
   commands/ball/ball_output.cpp
   commands/dynamics/fd.cpp
+  commands/dynamics/fd_cli.cpp
   commands/dynamics/id.cpp
+  commands/dynamics/id_cli.cpp
   commands/dynamics/path.cpp
+  commands/dynamics/path_cli.cpp
+  commands/flags.cpp
   commands/kinematics/batch_fk.cpp
   commands/kinematics/batch_ik.cpp
   commands/kinematics/draw.cpp
+  commands/kinematics/draw_cli.cpp
   commands/kinematics/fk.cpp
+  commands/kinematics/fk_cli.cpp
+  commands/kinematics/ik_cli.cpp
   commands/kinematics/jacobian.cpp
+  commands/kinematics/jacobian_cli.cpp
   commands/kinematics/motion.cpp
   commands/kinematics/video.cpp
+  commands/kinematics/video_cli.cpp
   commands/workspace/certify.cpp
+  commands/workspace/certify_cli.cpp
   commands/workspace/singularities.cpp
+  commands/workspace/singularities_cli.cpp
   commands/workspace/workspace.cpp
+  commands/workspace/workspace_cli.cpp
   input/assets.cpp
   input/csv.cpp
   input/force_table.cpp

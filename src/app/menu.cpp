@@ -5,18 +5,18 @@
 #include <span>
 #include <string>
 
-#include "commands/kinematics/draw.hpp"
 #include "commands/dynamics/fd.hpp"
-#include "commands/kinematics/fk.hpp"
 #include "commands/dynamics/id.hpp"
-#include "commands/kinematics/jacobian.hpp"
 #include "commands/dynamics/path.hpp"
+#include "commands/kinematics/draw.hpp"
+#include "commands/kinematics/fk.hpp"
+#include "commands/kinematics/jacobian.hpp"
 #include "commands/kinematics/video.hpp"
 #include "commands/workspace/workspace.hpp"
 #include "input/text.hpp"
-#include "output/report_format.hpp"
 #include "input/value_checks.hpp"
 #include "input/values.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 
@@ -34,47 +34,55 @@ const std::string_view kMenuText =
 
 namespace {
 
-/// The three rotation prompts of a pose (and of option 5's orientation).
-Vector3 ask_rotation(Prompter& prompter) {
+/// A prompt's parser: the answer parsed by `parse`, put into a copy of `options` at `member`,
+/// and checked by the options' own `find_error` (their find_..._error, as for the command
+/// line): a value it refuses is a ValueError quoting the answer, and the prompt asks again.
+template <class Options, class Member, class Parse, class FindError>
+auto checked(const Options& options, Member Options::*member, Parse parse, FindError find_error) {
+  return [copy = options, member, parse, find_error](std::string_view text) mutable {
+    copy.*member = parse(text);
+    if (const std::optional<OptionError> e = find_error(copy)) throw ValueError(describe_value(*e, trim_blanks(text)));
+    return copy.*member;
+  };
+}
+
+/// The three rotation prompts of a pose (and of option 5's orientation), with `defaults`.
+Vector3 ask_rotation(Prompter& prompter, const Vector3& defaults) {
   Vector3 r;
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i)
-    r[i] = prompter.ask("Enter the platform " + std::string(axes[i]) + " rotation in radians", "0",
+    r[i] = prompter.ask("Enter the platform " + std::string(axes[i]) + " rotation in radians", shortest(defaults[i]),
                         [](std::string_view text) { return parse_scalar(text); });
   return r;
 }
 
 }  // namespace
 
-Pose ask_pose(Prompter& prompter) {
+Pose ask_pose(Prompter& prompter, const Pose& defaults) {
   // Every default stands in brackets at the end of its prompt; a vector default is written as
   // it would be typed, so the displacement prompt ends "[[0, 0, 400]]: ".
   const Vector3 displacement =
-      prompter.ask("Enter the platform displacement in mm as follows [dispx, dispy, dispz]", "[0, 0, 400]",
-                   [](std::string_view text) { return parse_vector3(text); });
-  return Pose(displacement, ask_rotation(prompter));
+      prompter.ask("Enter the platform displacement in mm as follows [dispx, dispy, dispz]",
+                   typed(std::span(defaults.data(), 3)), [](std::string_view text) { return parse_vector3(text); });
+  return Pose(displacement, ask_rotation(prompter, defaults.tail<3>()));
 }
 
 namespace {
 
-/// Options 6 and 7's prompts (interface.md): forces, simulation time, time step. The default
-/// forces hold the platform still at the reference pose: tau_i = -m g / 6 (geometry.md).
+/// Options 6 and 7's prompts (docs/interface.md): forces, simulation time, time step. The
+/// default forces hold the platform still at the reference pose: tau_i = -m g / 6
+/// (docs/model.md "Rigid-body dynamics of the platform").
 FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
   const RobotParameters& p = ctx.robot.parameters();
   std::array<double, kLegs> hold;
   hold.fill(-p.platform.mass * p.gravity / 6.0);
-  const std::string default_forces = typed(hold);
   FdOptions o;
   o.forces = prompter.ask("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]",
-                          default_forces, [](std::string_view text) {
-                            ForceProfile::parse(text, 6);  // checked now, kept as typed
-                            return std::string(text);
-                          });
-  o.time = prompter.ask("Enter the simulation time in s", "1",
-                        [](std::string_view text) { return parse_positive(text, 1e6); });
-  const double max_dt = *o.time;
-  o.dt = prompter.ask("Enter the time step in s", "0.001",
-                      [max_dt](std::string_view text) { return parse_positive(text, max_dt); });
+                          typed(hold), checked(o, &FdOptions::forces, [](std::string_view text) { return std::string(text); },
+                                               find_fd_option_error));
+  o.time = prompter.ask("Enter the simulation time in s", shortest(kDefaultSimulationTime),
+                        checked(o, &FdOptions::time, parse_scalar, find_fd_option_error));
+  o.dt = prompter.ask("Enter the time step in s", shortest(o.dt), checked(o, &FdOptions::dt, parse_scalar, find_fd_option_error));
   return o;
 }
 
@@ -83,44 +91,43 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
   switch (choice) {
     case 1: {
       DrawOptions options;
-      options.pose = ask_pose(prompter);
+      options.pose = ask_pose(prompter, options.pose);
       return run_draw(options, ctx);
     }
     case 2: {
       FkCommandOptions options;
-      options.actuators = prompter.ask(
-          "Enter the actuator positions in mm as follows [zb1, zb2, zb3, zb4, zb5, zb6]",
-          typed(std::span(thesis_example_heights().data(), kLegs)), [](std::string_view text) { return parse_heights(text); });
+      options.actuators = prompter.ask("Enter the actuator positions in mm as follows [zb1, zb2, zb3, zb4, zb5, zb6]",
+                                       typed(std::span(options.actuators.data(), kLegs)),
+                                       [](std::string_view text) { return parse_heights(text); });
       options.compare = true;  // the thesis' method beside Newton in fk_error.png
       return run_fk(options, ctx);
     }
     case 3: {
       VideoOptions options;
-      options.to = ask_pose(prompter);
-      options.frames = prompter.ask("Enter the number of frames", "60",
-                                    [](std::string_view text) { return parse_count(text, 2, kMaxFrames); });
+      options.to = ask_pose(prompter, options.to);
+      options.frames = prompter.ask("Enter the number of frames", std::to_string(options.frames),
+                                    checked(options, &VideoOptions::frames, parse_int, find_video_option_error));
       return run_video(options, ctx);
     }
     case 4: {
       JacobianOptions options;
-      options.pose = ask_pose(prompter);
+      options.pose = ask_pose(prompter, options.pose);
       return run_jacobian(options, ctx);
     }
     case 5: {
       WorkspaceOptions options;
-      options.orientation = ask_rotation(prompter);
-      options.step = prompter.ask("Enter the grid step in mm", "10",
-                                  [](std::string_view text) { return parse_positive(text, 1000.0); });
+      options.orientation = ask_rotation(prompter, options.orientation);
+      options.step = prompter.ask("Enter the grid step in mm", shortest(options.step),
+                                  checked(options, &WorkspaceOptions::step, parse_scalar, find_workspace_option_error));
       return run_workspace(options, ctx);
     }
-    // Options 6 to 8 ask their pinned prompts before they say they are not built yet, so that
-    // a transcript written for them stays in step with the menu.
     case 6: return run_fd(ask_fd(ctx, prompter), ctx);
     case 7: {
       PathOptions options;
       options.fd = ask_fd(ctx, prompter);
       options.point = prompter.ask("Enter the point of the platform in mm, in platform coordinates, as follows [px, py, pz]",
-                                   "[0, 0, 0]", [](std::string_view text) { return parse_vector3(text); });
+                                   typed(std::span(options.point.data(), 3)),
+                                   [](std::string_view text) { return parse_vector3(text); });
       return run_path(options, ctx);
     }
     case 8: {

@@ -14,8 +14,9 @@ extern const std::string_view kMenuText;
 /// The prompt after the menu.
 inline constexpr std::string_view kMenuPrompt = "Choose an option: ";
 
-/// Asks the pose prompts (interface.md: displacement, then the x, y, z rotations).
-Pose ask_pose(Prompter& prompter);
+/// Asks the pose prompts (docs/interface.md: displacement, then the x, y, z rotations), each
+/// with the value of `defaults` as its default.
+Pose ask_pose(Prompter& prompter, const Pose& defaults);
 
 /// Shows the menu, runs the chosen options (each through the same run_x as its subcommand),
 /// and shows the menu again, until `0`, `q`, `exit` or the end of input. Returns 0 at a

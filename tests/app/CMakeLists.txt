@@ -5,6 +5,7 @@ add_executable(app_tests
   exit_status_test.cpp
   interrupt_cleanup_test.cpp
   motion_test.cpp
+  option_checks_test.cpp
   force_table_test.cpp
   output_files_test.cpp
   prompt_test.cpp

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include "hexaglide/workspace/pose_check.hpp"
@@ -15,6 +16,36 @@
 
 namespace hexaglide::app {
 namespace {
+
+TEST(ReportFormat, TypedNumbersReadBackExactlyWithAnUnpaddedExponent) {
+  EXPECT_EQ(typed_number(1e-9), "1e-9");
+  EXPECT_EQ(typed_number(1e6), "1e6");
+  EXPECT_EQ(typed_number(-2.5e-300), "-2.5e-300");
+  EXPECT_EQ(typed_number(1e100), "1e100");
+  EXPECT_EQ(typed_number(0.001), "0.001");
+  EXPECT_EQ(typed_number(600.0), "600");
+  EXPECT_EQ(typed_number(0.0), "0");
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+  for (int k = 0; k < 1000; ++k) {
+    const double v = std::pow(10.0, exponent(rng));
+    const std::string t = typed_number(v);
+    double back = 0.0;
+    std::from_chars(t.data(), t.data() + t.size(), back);
+    ASSERT_EQ(back, v) << t;
+    ASSERT_EQ(t.find("e+"), std::string::npos) << t;
+    ASSERT_EQ(t.find("e-0"), std::string::npos) << t;
+  }
+}
+
+TEST(ReportFormat, TypedAnglesNamePiFractions) {
+  EXPECT_EQ(typed_angle(std::numbers::pi), "pi");
+  EXPECT_EQ(typed_angle(std::numbers::pi / 2.0), "pi/2");
+  EXPECT_EQ(typed_angle(std::numbers::pi / 6.0), "pi/6");
+  EXPECT_EQ(typed_angle(0.01), "0.01");
+  EXPECT_EQ(typed_angle(0.0), "0");
+  EXPECT_EQ(typed_angle(std::nextafter(std::numbers::pi / 6.0, 1.0)), typed_number(std::nextafter(std::numbers::pi / 6.0, 1.0)));
+}
 
 TEST(ReportFormat, ShortestReadsBackExactly) {
   EXPECT_EQ(shortest(30.0), "30");

@@ -86,19 +86,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const double v = hexaglide::app::parse_scalar(text);
     HEXAGLIDE_FUZZ_CHECK(n == 1 && v == values[0]);
+    // The options' checks refuse exactly what is out of range (value_checks.hpp).
+    HEXAGLIDE_FUZZ_CHECK(hexaglide::app::check_positive("step", v, 1e6).has_value() == !(v > 0.0 && v <= 1e6));
     try {
-      const double p = hexaglide::app::parse_positive(text, 1e6);
-      HEXAGLIDE_FUZZ_CHECK(p == v && p > 0.0 && p <= 1e6);
+      const int c = hexaglide::app::parse_int(text);
+      HEXAGLIDE_FUZZ_CHECK(v == std::floor(v));
+      HEXAGLIDE_FUZZ_CHECK(std::abs(v) > 2e9 || c == v);
+      HEXAGLIDE_FUZZ_CHECK(hexaglide::app::check_count("frames", c, 2, 100000).has_value() == !(v >= 2 && v <= 100000));
     } catch (const ValueError& e) {
       check_message(e, size);
-      HEXAGLIDE_FUZZ_CHECK(!(v > 0.0 && v <= 1e6));
-    }
-    try {
-      const int c = hexaglide::app::parse_count(text, 2, 100000);
-      HEXAGLIDE_FUZZ_CHECK(c == v && c >= 2 && c <= 100000);
-    } catch (const ValueError& e) {
-      check_message(e, size);
-      HEXAGLIDE_FUZZ_CHECK(!(v >= 2 && v <= 100000 && v == std::floor(v)));
+      HEXAGLIDE_FUZZ_CHECK(v != std::floor(v));
     }
   } catch (const ValueError& e) {
     check_message(e, size);

@@ -36,6 +36,9 @@ struct CertifyRegion {
 /// triangle, so inside the hexagon whenever the platform is).
 CertifyRegion base_region(const Robot& robot);
 
+/// The most worker threads a certification takes.
+inline constexpr int kMaxCertifyThreads = 256;
+
 /// What to certify and the budget.
 struct CertifyOptions {
   /// Rotation-angle limit (rad, about any axis), in (0, pi).
@@ -48,7 +51,7 @@ struct CertifyOptions {
   /// Budget: boxes examined at most, and seconds of wall time at most (both > 0).
   std::int64_t max_boxes = 2'000'000'000;
   double time_limit = 600.0;
-  /// Worker threads; 0: one per hardware thread.
+  /// Worker threads, at most kMaxCertifyThreads; 0: one per hardware thread.
   int threads = 0;
   /// Random poses tried as witnesses before the search (cheap; finds most singular answers).
   int samples = 20000;

@@ -12,6 +12,12 @@
 
 namespace hexaglide::app {
 
+/// Most frames an animation may have (`video --frames`, the rows of `video --trajectory`, the
+/// frames of `fd` and `ball`): 55 minutes at 30 frames/s, and about 10 GB of 1024 x 768 frames.
+inline constexpr int kMaxFrames = 100000;
+/// Most frames per second an animation (and its mp4) may have (`--fps`).
+inline constexpr double kMaxFramesPerSecond = 1000.0;
+
 /// Where the frames of one kind of animation go, inside the output directory.
 struct FrameSequenceNames {
   std::string folder;  ///< "video": frames are folder/frame_0001.png ...

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string_view>
 #include <vector>
 
@@ -40,6 +41,24 @@ std::string typed(std::span<const double> values) {
   std::string s = "[";
   for (std::size_t i = 0; i < values.size(); ++i) (s += i == 0 ? "" : ", ") += shortest(values[i]);
   return s + "]";
+}
+
+std::string typed_number(double value) {
+  std::string s = shortest(value);
+  // std::to_chars writes at least two exponent digits and its sign: "1e-09", "1e+06".
+  const std::size_t e = s.find('e');
+  if (e == std::string::npos) return s;
+  std::string exponent = s.substr(e + 1);
+  const bool negative = exponent.front() == '-';
+  if (exponent.front() == '-' || exponent.front() == '+') exponent.erase(0, 1);
+  exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+  return s.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+}
+
+std::string typed_angle(double value) {
+  for (int d : {1, 2, 3, 4, 6, 12})
+    if (value == std::numbers::pi / d) return d == 1 ? std::string("pi") : "pi/" + std::to_string(d);
+  return typed_number(value);
 }
 
 std::string fixed(double value, int decimals) {

@@ -38,6 +38,14 @@ std::string shortest(double value);
 /// shortest text that reads back exactly).
 std::string typed(std::span<const double> values);
 
+/// A number as a help text writes a default or a bound, the way it would be typed: the
+/// shortest text that reads back exactly, its exponent unpadded ("1e-9", "0.001", "600").
+std::string typed_number(double value);
+
+/// An angle (rad) as it would be typed: "pi", "pi/2", "pi/6" for pi over 1, 2, 3, 4, 6 or 12
+/// exactly, else typed_number ("0.01").
+std::string typed_angle(double value);
+
 /// An error or residual in mm that stays readable from 652.05 down to 3e-10: four decimals
 /// at 0.001 and above ("652.0500"), three significant digits below ("3.02e-10"), "0" for 0.
 std::string format_error(double value);

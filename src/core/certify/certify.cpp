@@ -76,7 +76,8 @@ std::optional<std::string> find_certify_option_error(const CertifyOptions& o) {
   if (o.max_boxes <= 0) return "the box budget must be at least 1, got " + std::to_string(o.max_boxes);
   if (!(o.time_limit > 0.0) || !std::isfinite(o.time_limit))
     return "the time limit must be a positive number of seconds, got " + number(o.time_limit);
-  if (o.threads < 0 || o.threads > 256) return "threads must be 0 (all) to 256, got " + std::to_string(o.threads);
+  if (o.threads < 0 || o.threads > kMaxCertifyThreads)
+    return "threads must be 0 (all) to " + std::to_string(kMaxCertifyThreads) + ", got " + std::to_string(o.threads);
   if (o.samples < 0) return "samples must not be negative, got " + std::to_string(o.samples);
   if (!(o.min_box_width > 0.0) || !std::isfinite(o.min_box_width))
     return "the smallest box width must be positive, got " + number(o.min_box_width);

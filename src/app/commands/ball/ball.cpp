@@ -76,7 +76,7 @@ BallPath path_from_file(const fs::path& file, const BallModel& model) {
 BallPath target_path(const BallOptions& o, const BallModel& model) {
   switch (o.path) {
     case BallPathKind::none: {
-      const Vector2 target = o.target.value_or(Vector2::Zero());
+      const Vector2 target = o.target.value_or(kDefaultBallTarget);
       require_on_face(model, target, "--target");
       return BallPath::point(target);
     }
@@ -147,7 +147,7 @@ std::string describe_ball(const Robot& robot) {
 
 std::string target_text(const BallOptions& o) {
   switch (o.path) {
-    case BallPathKind::none: return "target " + point_text(o.target.value_or(Vector2::Zero())) + " mm";
+    case BallPathKind::none: return "target " + point_text(o.target.value_or(kDefaultBallTarget)) + " mm";
     case BallPathKind::circle:
       return "circle of radius " + shortest(o.path_radius) + " mm in " + shortest(o.path_period) + " s";
     case BallPathKind::figure_eight:
@@ -245,7 +245,34 @@ nlohmann::json report_json(const BallScenario& scenario, const BallRun& run, con
 
 }  // namespace
 
+std::optional<OptionError> find_ball_option_error(const BallOptions& o) {
+  if (auto e = check_positive("path-radius", o.path_radius, kMaxPathRadius)) return e;
+  if (auto e = check_positive("path-period", o.path_period, kMaxPathPeriod)) return e;
+  if (auto e = check_nonnegative("kick-time", o.kick_time, kMaxBallTime)) return e;
+  if (auto e = check_positive("time", o.time, kMaxBallTime)) return e;
+  if (auto e = check_positive("fps", o.fps, kMaxFramesPerSecond)) return e;
+  if (auto e = check_positive("camera-fps", o.camera.frame_rate, kMaxCameraFrameRate)) return e;
+  if (auto e = check_nonnegative("latency", o.camera.latency_frames, kMaxLatencyFrames)) return e;
+  if (o.camera.latency_frames / o.camera.frame_rate > kMaxLatencySeconds)
+    return OptionError{"latency",
+                       shortest(o.camera.latency_frames) + " frames at " + shortest(o.camera.frame_rate) +
+                           " frames/s is more than " + shortest(kMaxLatencySeconds) + " s",
+                       ""};
+  if (auto e = check_nonnegative("noise", o.camera.noise, kMaxCameraNoise)) return e;
+  if (auto e = check_positive("max-tilt", o.controller.max_tilt, kMaxTilt)) return e;
+  if (auto e = check_positive("max-slider-speed", o.controller.max_slider_speed, kMaxSliderSpeed)) return e;
+  if (auto e = check_positive("max-slider-acceleration", o.controller.max_slider_acceleration, kMaxSliderAcceleration))
+    return e;
+  const double level_error = o.level_error.cwiseAbs().maxCoeff();
+  if (!(level_error <= kMaxLevelError))
+    return OptionError{"level-error",
+                       "each angle must be within " + shortest(kMaxLevelError) + " rad, got " + shortest(level_error),
+                       ""};
+  return std::nullopt;
+}
+
 ExitStatus run_ball(const BallOptions& o, Context& ctx) {
+  throw_if_invalid(find_ball_option_error(o));
   check_combinations(o, ctx);
   const BallModel model(ctx.robot);
   require_on_face(model, o.start, "--start");
@@ -258,9 +285,7 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
   scenario.controlled = o.controlled;
   scenario.level_error = o.level_error;
   scenario.camera = o.camera;
-  scenario.controller.max_tilt = o.max_tilt;
-  scenario.controller.max_slider_speed = o.max_slider_speed;
-  scenario.controller.max_slider_acceleration = o.max_slider_acceleration;
+  scenario.controller = o.controller;
   if (o.controlled) {
     scenario.target = target_path(o, model);
     if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(ctx.robot, scenario.controller)) {

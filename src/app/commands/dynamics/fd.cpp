@@ -76,6 +76,24 @@ void put_row(BufferedWriter& csv, const DynamicsSample& s) {
 
 }  // namespace
 
+std::optional<OptionError> find_fd_option_error(const FdOptions& options) {
+  if (options.forces.empty() && options.forces_file.empty())
+    return OptionError{"", "--forces F6 or --forces-file FILE is required", ""};
+  if (options.forces_file.empty()) {
+    try {
+      ForceProfile::parse(options.forces, kLegs);
+    } catch (const ValueError& e) {
+      return OptionError{"forces", e.what(), ""};
+    }
+  }
+  if (options.time)
+    if (auto e = check_positive("time", *options.time, kMaxSimulationTime)) return e;
+  // Without --time a forces file's length is known only once it is read: set_up_simulation
+  // checks dt against it then.
+  if (auto e = check_positive("dt", options.dt, options.time.value_or(kMaxSimulationTime))) return e;
+  return check_positive("fps", options.fps, kMaxFramesPerSecond);
+}
+
 Simulation set_up_simulation(const FdOptions& options) {
   Simulation sim;
   double duration = 0.0;
@@ -97,19 +115,10 @@ Simulation set_up_simulation(const FdOptions& options) {
                       shortest(start) + " to " + shortest(end) + " s)";
     sim.profile = std::move(table);
   } else {
-    if (options.forces.empty()) throw InputError("--forces F6 or --forces-file FILE is required");
-    try {
-      sim.profile = std::make_unique<ForceProfile>(ForceProfile::parse(options.forces, kLegs));
-    } catch (const ValueError& e) {
-      throw InputError(std::string("--forces: ") + e.what());
-    }
-    duration = options.time.value_or(1.0);
+    sim.profile = std::make_unique<ForceProfile>(ForceProfile::parse(options.forces, kLegs));
+    duration = options.time.value_or(kDefaultSimulationTime);
     sim.forces_text = "forces " + options.forces + " N";
   }
-  if (!(duration > 0.0) || !std::isfinite(duration))
-    throw InputError("--time: must be positive, got " + shortest(duration));
-  if (!(options.dt > 0.0) || !std::isfinite(options.dt))
-    throw InputError("--dt: must be positive, got " + shortest(options.dt));
   if (options.dt > duration)
     throw InputError("--dt: " + shortest(options.dt) + " s is longer than the simulation time " + shortest(duration) +
                      " s");
@@ -176,8 +185,8 @@ nlohmann::json simulation_json(const ForwardDynamicsSummary& summary) {
 }
 
 ExitStatus run_fd(const FdOptions& options, Context& ctx) {
+  throw_if_invalid(find_fd_option_error(options));
   if (options.mp4 && ctx.common.no_images) throw InputError("--mp4 needs the frames: it cannot go with --no-images");
-  if (!(options.fps > 0.0)) throw InputError("--fps: must be positive, got " + shortest(options.fps));
   Simulation sim = set_up_simulation(options);
   const bool images = !ctx.common.no_images;
   // One frame per 1 / fps of simulated time, plus the last state.

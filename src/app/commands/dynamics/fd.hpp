@@ -10,9 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "commands/command.hpp"
 #include "context.hpp"
 #include "exit_status.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
+#include "input/value_checks.hpp"
 #include "output/frame_sequence.hpp"
 
 namespace hexaglide::app {
@@ -21,16 +23,27 @@ namespace hexaglide::app {
 /// fd_trajectory.csv and a few seconds of computing.
 inline constexpr long long kMaxSteps = 1'000'000;
 
+/// The simulated time of force expressions without `--time` (s).
+inline constexpr double kDefaultSimulationTime = 1.0;
+/// The longest simulated time `--time` takes (s); kMaxSteps bounds a run too.
+inline constexpr double kMaxSimulationTime = 1e6;
+
 struct FdOptions {
   std::string forces;                 ///< `--forces`: six expressions in t (ForceProfile::parse); empty with a file
   std::filesystem::path forces_file;  ///< `--forces-file`: CSV t,f1,...,f6
-  /// `--time` (s). Nothing: 1 s with expressions, the whole file with --forces-file.
+  /// `--time` (s), at most kMaxSimulationTime. Nothing: kDefaultSimulationTime with
+  /// expressions, the whole file with --forces-file.
   std::optional<double> time;
   double dt = 0.001;                  ///< `--dt` (s), at most the time
   Pose initial_pose = reference_pose();  ///< `--initial-pose`: where it starts, at rest
-  double fps = 30.0;                  ///< `--fps`: frames per second of simulated time
+  double fps = 30.0;                  ///< `--fps`: frames per second of simulated time, at most kMaxFramesPerSecond
   bool mp4 = false;                   ///< `--mp4`: encode fd.mp4 with ffmpeg from PATH
 };
+
+/// What is wrong with `options`: no forces, expressions that do not parse, a time, time step
+/// or frame rate out of range (a forces file is read, and its times checked, by
+/// set_up_simulation); or nothing.
+std::optional<OptionError> find_fd_option_error(const FdOptions& options);
 
 /// fd_frames/frame_0001.png ... and fd.mp4.
 inline const FrameSequenceNames kFdFrames{"fd_frames", "fd.mp4"};
@@ -42,8 +55,9 @@ struct Simulation {
   std::string forces_text;  ///< how the forces are named in reports: the expressions or the file
 };
 
-/// Checks the options (the forces, the file and the time it covers, dt, the number of steps) and
-/// sets the simulation up. Throws InputError naming the flag or the file.
+/// Reads the forces (the file, and the time it covers), checks the number of steps and sets the
+/// simulation up. Precondition: find_fd_option_error(options) found nothing. Throws
+/// InputError naming the flag or the file.
 Simulation set_up_simulation(const FdOptions& options);
 
 /// Whether options.initial_pose is in the workspace (as the simulation judges it: a direct
@@ -69,7 +83,11 @@ nlohmann::json simulation_json(const ForwardDynamicsSummary& summary);
 /// Simulates, streams fd_trajectory.csv (t, pose, twist, slider heights: one row per step kept),
 /// renders fd_frames/ at options.fps frames per second of simulated time (not with
 /// --no-images) and with `mp4` fd.mp4, and reports. Status 0 also when the platform left the
-/// workspace (a result); 1 for an initial pose outside; 2 for bad input; 3 when ffmpeg fails.
+/// workspace (a result); 1 for an initial pose outside; 2 for bad input (bad options:
+/// OptionInputError); 3 when ffmpeg fails.
 ExitStatus run_fd(const FdOptions& options, Context& ctx);
+
+/// `hexaglide fd`'s flags (commands/dynamics/fd_cli.cpp).
+Command setup_fd(const AddSubcommand& add_subcommand);
 
 }  // namespace hexaglide::app

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "commands/command.hpp"
 #include "context.hpp"
 #include "exit_status.hpp"
 
@@ -29,5 +30,8 @@ struct IdOptions {
 /// reads) and id_forces.png, and reports per actuator the peak |force| and when, the RMS force,
 /// the peak slider speed and the peak mechanical power.
 ExitStatus run_id(const IdOptions& options, Context& ctx);
+
+/// `hexaglide id`'s flags (commands/dynamics/id_cli.cpp).
+Command setup_id(const AddSubcommand& add_subcommand);
 
 }  // namespace hexaglide::app

@@ -20,7 +20,12 @@ std::string short_point(const Vector3& p) {
 
 }  // namespace
 
+std::optional<OptionError> find_path_option_error(const PathOptions& options) {
+  return find_fd_option_error(options.fd);
+}
+
 ExitStatus run_path(const PathOptions& options, Context& ctx) {
+  throw_if_invalid(find_path_option_error(options));
   Simulation sim = set_up_simulation(options.fd);
   if (!initial_pose_inside(sim, options.fd, ctx)) return ExitStatus::no_solution;
   AtomicFile file = ctx.output.open("path.csv");

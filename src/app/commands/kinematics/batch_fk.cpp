@@ -18,7 +18,12 @@ namespace {
 constexpr std::size_t kMaxFailuresShown = 10;
 }  // namespace
 
+std::optional<OptionError> find_fk_batch_option_error(const FkBatchOptions& options) {
+  return find_fk_solver_error(options.solver);
+}
+
 ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
+  throw_if_invalid(find_fk_batch_option_error(options));
   check_initial_pose(ctx.robot, options.solver);
   CsvReader in(options.actuators_file, kActuatorColumns);
   AtomicFile file = ctx.output.open("fk_poses.csv");

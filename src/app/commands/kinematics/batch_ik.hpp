@@ -3,6 +3,7 @@
 /// (interface.md "Subcommands", "Files").
 #include <filesystem>
 
+#include "commands/command.hpp"
 #include "context.hpp"
 #include "exit_status.hpp"
 
@@ -16,5 +17,8 @@ struct IkBatchOptions {
 /// with status 1 at the first unreachable pose, naming its line and legs, and leaves no file.
 /// A malformed CSV is InputError `FILE:LINE: message` (status 2), also leaving no file.
 ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx);
+
+/// `hexaglide ik`'s flags (commands/kinematics/ik_cli.cpp).
+Command setup_ik(const AddSubcommand& add_subcommand);
 
 }  // namespace hexaglide::app

@@ -15,6 +15,15 @@
 
 namespace hexaglide::app {
 
+std::optional<OptionError> find_fk_solver_error(const FkOptions& solver) {
+  if (auto e = check_positive("tolerance", solver.tolerance, kMaxFkTolerance)) return e;
+  return check_count("max-iterations", solver.max_iterations, 1, kMaxFkIterations);
+}
+
+std::optional<OptionError> find_fk_option_error(const FkCommandOptions& options) {
+  return find_fk_solver_error(options.solver);
+}
+
 void check_initial_pose(const Robot& robot, const FkOptions& solver) {
   const IkResult ik = inverse_kinematics(robot, solver.initial_pose);
   if (!ik.intersects())
@@ -138,6 +147,7 @@ void report_failure(const Robot& robot, const FkCommandOptions& options, const F
 }  // namespace
 
 ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
+  throw_if_invalid(find_fk_option_error(options));
   check_initial_pose(ctx.robot, options.solver);
   warn_off_rail(ctx.robot, options.actuators, ctx.err);
   // Heights that no pose has are said so at once, not after a hopeless iteration.

@@ -1,5 +1,6 @@
 #pragma once
 /// Option 4 / `hexaglide jacobian [--pose POSE]`: the Jacobian at a pose (thesis chapter 5).
+#include "commands/command.hpp"
 #include "context.hpp"
 #include "exit_status.hpp"
 #include "hexaglide/kinematics/pose.hpp"
@@ -14,5 +15,8 @@ struct JacobianOptions {
 /// object of interface.md "JSON keys". An unreachable pose (an IK fault, or a horizontal bar
 /// where Jac is undefined) is status 1 with the legs and the reason on `ctx.err`.
 ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx);
+
+/// `hexaglide jacobian`'s flags (commands/kinematics/jacobian_cli.cpp).
+Command setup_jacobian(const AddSubcommand& add_subcommand);
 
 }  // namespace hexaglide::app

@@ -50,7 +50,13 @@ Motion trajectory_motion(const fs::path& file) {
 
 }  // namespace
 
+std::optional<OptionError> find_video_option_error(const VideoOptions& options) {
+  if (auto e = check_count("frames", options.frames, kMinFrames, kMaxFrames)) return e;
+  return check_positive("fps", options.fps, kMaxFramesPerSecond);
+}
+
 ExitStatus run_video(const VideoOptions& options, Context& ctx) {
+  throw_if_invalid(find_video_option_error(options));
   if (options.mp4 && ctx.common.no_images) throw InputError("--mp4 needs the frames: it cannot go with --no-images");
   const bool from_file = !options.trajectory.empty();
   const Motion motion = from_file ? trajectory_motion(options.trajectory) : default_motion(options);

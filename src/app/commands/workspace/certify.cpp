@@ -40,18 +40,6 @@ std::string det_range_text(const Range& r) {
   return text;
 }
 
-CertifyOptions core_options(const CertifyCommandOptions& o) {
-  CertifyOptions c;
-  c.max_angle = o.max_angle;
-  c.region = o.region;
-  c.min_bar_angle = o.min_bar_angle;
-  c.max_boxes = o.max_boxes;
-  c.time_limit = o.time_limit;
-  c.threads = o.threads;
-  c.record_tiles = true;
-  return c;
-}
-
 void print_counts(std::ostream& out, const CertifyResult& r) {
   const CertifyStatistics& s = r.stats;
   out << "Boxes: " << s.boxes << " examined in " << fixed(r.seconds, 2) << " s (" << s.certified << " certified, "
@@ -123,7 +111,7 @@ nlohmann::json region_json(const CertifyRegion& r) {
 }
 
 ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
-  const CertifyResult r = certify_no_direct_singularity(ctx.robot, core_options(options));
+  const CertifyResult r = certify_no_direct_singularity(ctx.robot, options.limit.certify);
   if (!ctx.common.json) {
     ctx.out << "Certifying that det(Phi_q) does not vanish in the workspace with the rotation angle at most "
             << angle_text(r.max_angle) << ", C in " << region_text(r.region);
@@ -151,15 +139,12 @@ ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
 }
 
 ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
-  LimitOptions lo;
-  lo.certify = core_options(options);
-  lo.tolerance = options.tolerance;
-  const LimitResult r = find_certified_limit(ctx.robot, lo);
+  const LimitResult r = find_certified_limit(ctx.robot, options.limit);
   const CertifyResult& last = r.last;
   if (!ctx.common.json) {
     ctx.out << "Searching the largest rotation angle free of direct singularities, C in " << region_text(last.region);
     if (last.min_bar_angle > 0) ctx.out << ", every bar at least " << angle_text(last.min_bar_angle) << " from horizontal";
-    ctx.out << " (to " << fixed(options.tolerance, 4) << " rad)\n";
+    ctx.out << " (to " << fixed(options.limit.tolerance, 4) << " rad)\n";
     int n = 0;
     for (const LimitStep& s : r.steps) {
       ctx.out << "  step " << ++n << ": limit " << angle_text(s.max_angle) << ": " << describe(s.answer);
@@ -206,12 +191,26 @@ ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
 
 }  // namespace
 
+std::optional<OptionError> find_certify_command_error(const CertifyCommandOptions& options) {
+  constexpr double pi = std::numbers::pi;
+  const CertifyOptions& c = options.limit.certify;
+  if (auto e = check_interval("max-angle", c.max_angle, 0.0, true, pi, true, "(0, pi) rad")) return e;
+  if (auto e = check_interval("tolerance", options.limit.tolerance, 0.0, true, pi, true, "(0, pi) rad")) return e;
+  if (auto e = check_interval("min-bar-angle", c.min_bar_angle, 0.0, false, pi / 2.0, true, "[0, pi/2) rad")) return e;
+  if (c.region) {
+    CertifyOptions region_only;
+    region_only.region = c.region;
+    if (std::optional<std::string> e = find_certify_option_error(region_only)) return OptionError{"region", *e, ""};
+  }
+  if (auto e = check_count("max-boxes", c.max_boxes, 1, kMaxCertifyBoxes)) return e;
+  if (auto e = check_positive("time-limit", c.time_limit, kMaxCertifyTimeLimit)) return e;
+  return check_count("threads", c.threads, 0, kMaxCertifyThreads);
+}
+
 ExitStatus run_certify(const CertifyCommandOptions& options, Context& ctx) {
-  CertifyOptions check = core_options(options);
-  if (options.find_limit) check.max_angle = std::numbers::pi / 6.0;
-  if (std::optional<std::string> e = find_certify_option_error(check)) throw InputError(*e);
-  if (options.find_limit && !(options.tolerance > 0.0 && options.tolerance < std::numbers::pi))
-    throw InputError("the tolerance must be in (0, pi) rad, got " + shortest(options.tolerance));
+  throw_if_invalid(find_certify_command_error(options));
+  // The rest of the core's options (their defaults, for the command line).
+  if (std::optional<std::string> e = find_certify_option_error(options.limit.certify)) throw InputError(*e);
   return options.find_limit ? run_search(options, ctx) : run_once(options, ctx);
 }
 

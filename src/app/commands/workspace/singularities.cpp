@@ -37,20 +37,21 @@ std::string figure_line(const std::string& name, const std::string& value, const
 
 }  // namespace
 
+std::optional<OptionError> find_singularities_option_error(const SingularitiesOptions& options) {
+  if (auto e = check_positive("max-angle", options.scan.max_angle, kMaxScanAngle)) return e;
+  return check_positive("step", options.scan.step, kMaxWorkspaceStep);
+}
+
 ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx) {
-  if (!(options.max_angle > 0.0 && options.max_angle <= std::numbers::pi))
-    throw InputError("max angle: must be in (0, pi] rad, got " + shortest(options.max_angle));
-  check_grid_step(ctx.robot, options.step);
-  SingularityScanOptions scan_options;
-  scan_options.max_angle = options.max_angle;
-  scan_options.step = options.step;
-  const SingularityScan s = scan_singularities(ctx.robot, scan_options);
+  throw_if_invalid(find_singularities_option_error(options));
+  check_grid_step(ctx.robot, options.scan.step);
+  const SingularityScan s = scan_singularities(ctx.robot, options.scan);
   if (s.empty) {
     ctx.err << "No position is in the workspace at the level orientation: nothing to scan\n";
     return ExitStatus::no_solution;
   }
   if (ctx.common.json) {
-    ctx.out << nlohmann::json{{"max_angle", options.max_angle},
+    ctx.out << nlohmann::json{{"max_angle", options.scan.max_angle},
                               {"worst_condition",
                                {{"value", finite_or_null(s.worst_condition.value)}, {"pose", to_json(s.worst_condition.pose)}}},
                               {"min_abs_det_phi_q", {{"value", s.min_abs_det.value}, {"pose", to_json(s.min_abs_det.pose)}}},
@@ -63,18 +64,18 @@ ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx) 
     return ExitStatus::ok;
   }
   const std::string condition = condition_text(s.worst_condition.value);
-  ctx.out << "Singularity scan: rotations up to " << fixed(options.max_angle, 4) << " rad (" << degrees(options.max_angle)
-          << ") about any axis, positions of the workspace on a " << shortest(options.step) << " mm grid\n"
+  ctx.out << "Singularity scan: rotations up to " << fixed(options.scan.max_angle, 4) << " rad (" << degrees(options.scan.max_angle)
+          << ") about any axis, positions of the workspace on a " << shortest(options.scan.step) << " mm grid\n"
           << "  " << s.samples << " poses evaluated (" << s.orientations << " orientations: "
           << s.options.axes << " rotation axes, shells of rotation at most " << degrees(s.options.angle_spacing)
           << " apart, then refined)\n"
           << "  measured on Phi_q with its rotational columns divided by s_2 = " << fixed(ctx.robot.joint_radius(), 4)
           << " mm (unit-free); singular: its reciprocal condition number below "
           << shortest(kDirectSingularityReciprocalCondition) << "\n"
-          << "Worst found with a rotation up to " << fixed(options.max_angle, 4) << " rad:\n"
+          << "Worst found with a rotation up to " << fixed(options.scan.max_angle, 4) << " rad:\n"
           << figure_line("largest condition number", condition, s.worst_condition.pose)
           << figure_line("smallest |det|", format_error(s.min_abs_det.value), s.min_abs_det.pose);
-  ctx.out << "The thesis' claim (no singularity within " << fixed(options.max_angle, 4) << " rad): "
+  ctx.out << "The thesis' claim (no singularity within " << fixed(options.scan.max_angle, 4) << " rad): "
           << (s.claim_holds ? "holds on every pose sampled (a sampled scan cannot prove it: see certify)"
                             : "does not hold")
           << "\n";

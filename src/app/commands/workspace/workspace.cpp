@@ -107,10 +107,13 @@ void write_picture(Context& ctx, const Workspace& w, const WorkspaceBoundary& bo
 
 }  // namespace
 
+std::optional<OptionError> find_workspace_option_error(const WorkspaceOptions& options) {
+  return check_positive("step", options.step, kMaxWorkspaceStep);
+}
+
 // interface.md: "Bad input: a step ... so small that the grid would not fit in memory",
 // checked before any work from the number of columns alone.
 void check_grid_step(const Robot& robot, double step) {
-  if (!(std::isfinite(step) && step > 0.0)) throw InputError("grid step: must be a positive number of mm, got " + shortest(step));
   const double columns = workspace_column_count(robot, step);
   if (!(columns <= kMaxWorkspaceColumns)) {
     // Columns grow as 1 / step^2.
@@ -125,6 +128,7 @@ void check_grid_step(const Robot& robot, double step) {
 }
 
 ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
+  throw_if_invalid(find_workspace_option_error(options));
   check_grid_step(ctx.robot, options.step);
   const Workspace w = compute_workspace(ctx.robot, options.orientation, options.step);
   if (w.empty()) {

@@ -1,0 +1,55 @@
+#include "commands/flags.hpp"
+
+#include <vector>
+
+#include "input/value_checks.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+
+void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help) {
+  flag.name = name;
+  flag.option = sub->add_option(name, flag.text, help);
+}
+
+Pose pose_flag(const TextFlag& flag, const Pose& fallback) {
+  return flag.given() ? parsed(flag, [](std::string_view t) { return parse_pose(t); }) : fallback;
+}
+
+Vector3 vector3_flag(const TextFlag& flag, const Vector3& fallback) {
+  return flag.given() ? parsed(flag, [](std::string_view t) { return parse_vector3(t); }) : fallback;
+}
+
+Vector2 vector2_flag(const TextFlag& flag, const Vector2& fallback) {
+  if (!flag.given()) return fallback;
+  return parsed(flag, [](std::string_view t) {
+    const std::vector<double> v = parse_vector(t, 2);
+    return Vector2(v[0], v[1]);
+  });
+}
+
+double number_flag(const TextFlag& flag, double fallback) {
+  return flag.given() ? parsed(flag, [](std::string_view t) { return parse_scalar(t); }) : fallback;
+}
+
+long long whole_flag(const TextFlag& flag, long long fallback) {
+  return flag.given() ? parsed(flag, [](std::string_view t) { return parse_whole(t); }) : fallback;
+}
+
+int int_flag(const TextFlag& flag, int fallback) {
+  return flag.given() ? parsed(flag, [](std::string_view t) { return parse_int(t); }) : fallback;
+}
+
+std::string flag_value(std::span<const double> values) {
+  std::string s;
+  for (std::size_t i = 0; i < values.size(); ++i) (s += i == 0 ? "" : ",") += typed_number(values[i]);
+  return s;
+}
+
+std::string typed_text(const CLI::App& app, const std::string& option) {
+  const CLI::Option* o = app.get_option_no_throw("--" + option);
+  if (o == nullptr || o->count() == 0) return {};
+  return o->results().front();
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,61 @@
+#pragma once
+/// The flag helpers the commands' set-ups share (commands/*/<name>_cli.cpp): flags kept as
+/// text and parsed by the value parser after CLI11 (docs/interface.md "What a value may be"),
+/// so that CLI11 never splits `200,100,400,pi/6,0,0` at its commas, and a bad value names its
+/// flag. Ranges are not checked here: each command's find_..._error does, for every caller.
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <CLI/CLI.hpp>
+
+#include "exit_status.hpp"
+#include "hexaglide/kinematics/pose.hpp"
+#include "input/values.hpp"
+
+namespace hexaglide::app {
+
+/// A flag's text, as typed.
+struct TextFlag {
+  std::string name;  ///< "--pose"
+  std::string text;
+  CLI::Option* option = nullptr;
+  bool given() const { return option != nullptr && option->count() > 0; }
+};
+
+/// Adds `flag` to `sub` as the option `name` ("--pose").
+void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help);
+
+/// The flag's text parsed by `parse(std::string_view)`, a bad value's message naming the flag
+/// (InputError "--pose: expected 6 values, got 5").
+template <class Parse>
+auto parsed(const TextFlag& flag, Parse&& parse) {
+  try {
+    return parse(std::string_view(flag.text));
+  } catch (const ValueError& e) {
+    throw InputError(flag.name + ": " + e.what());
+  }
+}
+
+/// The flag's value, or `fallback` when it was not given.
+Pose pose_flag(const TextFlag& flag, const Pose& fallback);
+Vector3 vector3_flag(const TextFlag& flag, const Vector3& fallback);
+Vector2 vector2_flag(const TextFlag& flag, const Vector2& fallback);
+double number_flag(const TextFlag& flag, double fallback);
+/// A whole number (parse_whole).
+long long whole_flag(const TextFlag& flag, long long fallback);
+/// A whole number as an int (parse_int).
+int int_flag(const TextFlag& flag, int fallback);
+
+/// Values as a flag takes them, for a help text's default: "0,0,400,0,0,0" (typed_number).
+std::string flag_value(std::span<const double> values);
+template <class Vector>
+std::string flag_value(const Vector& v) {
+  return flag_value(std::span<const double>(v.data(), static_cast<std::size_t>(v.size())));
+}
+
+/// The text `option` (without its dashes) was given with on `app`, or nothing: what an
+/// OptionError quotes on the command line.
+std::string typed_text(const CLI::App& app, const std::string& option);
+
+}  // namespace hexaglide::app
