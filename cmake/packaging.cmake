@@ -1,4 +1,4 @@
-# Installation and the Debian package (issue 8), in two components:
+# Installation and the Debian package, in two components:
 # - runtime (the package hexaglide): the program, its assets, hexaglide(1), the licence;
 # - development (hexaglide-dev): the core library, its headers and CMake package
 #   (rules in src/core/CMakeLists.txt), for find_package(hexaglide) in a controller.

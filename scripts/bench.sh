@@ -24,7 +24,7 @@ echo "== pictures =="
 bash "$root/scripts/bench_draw.sh" | tail -n 1
 bash "$root/scripts/bench_render.sh" | grep -E "frames/s|one draw"
 
-echo "== workspace and singularities (issue 6) =="
+echo "== workspace and singularities =="
 bash "$root/scripts/bench_workspace.sh" "$bin"
 echo "== ball =="
 bash "$root/scripts/bench_ball.sh" | grep -E "BM_|whole process"

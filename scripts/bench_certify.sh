@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole `hexaglide certify --find-limit` on the thesis' robot (issue 11): the interval
+# The whole `hexaglide certify --find-limit` on the thesis' robot: the interval
 # [certified angle, witness angle] to 0.01 rad over the whole base, both cores. Target: at most
 # 10 minutes. Prints the machine's load before each run (the figure means little on a busy
 # machine), each run's boxes, wall and CPU time and both angles, and the median wall time.

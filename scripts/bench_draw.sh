@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole `hexaglide draw` process as a user waits for it (issue 3): start-up, the renderer's
+# The whole `hexaglide draw` process as a user waits for it: start-up, the renderer's
 # context, both views at 1024x768 with 4x MSAA, PNG encoding and the two files written.
 # Best of 5 runs; target <= 0.5 s.
 # Usage: scripts/bench_draw.sh   (builds Release in build/bench)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The dynamics' speed targets (issue 7): the Google Benchmark medians of tests/bench/dynamics_bench
+# The dynamics' speed targets: the Google Benchmark medians of tests/bench/dynamics_bench
 # (one RK4 step <= 2 us; 10 s at dt = 1 ms <= 20 ms; inverse dynamics of 10,000 samples
 # <= 10 ms; the fd and id commands in-process without images), then `fd` rendering its frames
 # at 1024 x 768, timed as a whole process (target >= 20 frames/s, the video's rate).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The renderer's speed end to end (issue 3): 120 video frames at 1024x768 with 4x MSAA, each
+# The renderer's speed end to end: 120 video frames at 1024x768 with 4x MSAA, each
 # rendered, encoded to PNG on the second thread and written to a file in a temporary folder;
 # then the time of one `draw` picture pair; then the real `hexaglide video` command, timed as a
 # whole process. Target: >= 20 frames/s; one draw <= 0.5 s (scripts/bench_draw.sh: the process).

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Start-up and batch runs, whole processes, beside a C++ hello world built and run the same way
-# (issue 8): median (and best) wall-clock time and median peak RSS of RUNS runs each (default 20).
+# Start-up and batch runs, whole processes, beside a C++ hello world built and run the same way:
+# median (and best) wall-clock time and median peak RSS of RUNS runs each (default 20).
 #   bash scripts/bench_startup.sh [RUNS]
 # Targets: --version and jacobian --json within 3 ms of the hello world and under 10 MB;
 # ik --trajectory of 100,000 poses within 0.1 s; fk --actuators-file of 100,000 samples within

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole processes of `workspace` and `singularities` as a user waits for them (issue 6), and the
+# Whole processes of `workspace` and `singularities` as a user waits for them, and the
 # program's start-up alone (`hexaglide --version`: loading the executable and its libraries;
 # OSMesa only when a picture is drawn), so that the part of each figure that is start-up can be
 # told apart.

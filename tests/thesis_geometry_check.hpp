@@ -1,6 +1,6 @@
 #pragma once
-// One check of every derived point of the thesis' robot against geometry.md's tables, for the
-// default robot (tests/core) and for the spec's example robot file (tests/app).
+// One check of every derived point of the thesis' robot against docs/model.md's tables, for the
+// default robot (tests/core) and for the example robot file of docs/interface.md "Robot parameters" (tests/app).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +13,7 @@ namespace hexaglide::thesis {
 
 /// Expects the base vertices, the rail feet, the rails' ends, the platform joints and their angles, the short-bar
 /// roots, the platform's side and circumradius, the bar length, the mass and gravity of
-/// `robot` to be geometry.md's (to the 4 decimals of its tables).
+/// `robot` to be docs/model.md's (to the 4 decimals of its tables).
 inline void expect_thesis_geometry(const Robot& robot) {
   for (int i = 0; i < kLegs; ++i) {
     // V_i = r_b (cos t_i, sin t_i, 0), t_i = 60 deg i - 90 deg, r_b = 959 mm.

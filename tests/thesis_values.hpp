@@ -1,7 +1,7 @@
 #pragma once
-// The thesis' and geometry.md's figures, stated once for every test (core, app, end-to-end,
+// The thesis' and docs/model.md's figures, stated once for every test (core, app, end-to-end,
 // render, benchmarks): the Fig. 5.2 pose and its Jac, the independent check values of
-// geometry.md "Singularities", and its tables of rail feet and platform joints. The thesis'
+// docs/model.md "Singularities", and its tables of rail feet and platform joints. The thesis'
 // forward-kinematics example heights are the core's own thesis_example_heights().
 #include <charconv>
 #include <cmath>
@@ -13,7 +13,7 @@
 
 namespace hexaglide::thesis {
 
-/// The pose of the thesis' Fig. 5.2 (geometry.md "Check values"): (200, 100, 400, pi/6, 0, 0).
+/// The pose of the thesis' Fig. 5.2 (docs/model.md "Check values"): (200, 100, 400, pi/6, 0, 0).
 inline Pose fig_5_2_pose() { return Pose(200, 100, 400, std::numbers::pi / 6, 0, 0); }
 
 /// The same pose as a user types it on the command line (`--pose`).
@@ -27,7 +27,7 @@ inline constexpr double kFig5_2Jac[6][6] = {{-0.1107, 0.9838, -1.0000, 90.5164, 
                                             {1.6312, 0.1345, -1.0000, 166.6647, -325.7180, 228.0381},
                                             {-0.2377, 0.9258, -1.0000, 325.9025, -35.4751, -110.2951}};
 
-/// geometry.md "Singularities", from an independent implementation, to the digits printed there:
+/// docs/model.md "Singularities", from an independent implementation, to the digits printed there:
 /// at the Fig. 5.2 pose the raw det(Phi_q) (mm^3), the det with the rotational columns divided
 /// by s_2, and the condition number of Jac scaled the same way; that condition number at the
 /// reference pose.
@@ -36,16 +36,16 @@ inline constexpr double kFig5_2ScaledDetPhiQ = -2.204756;
 inline constexpr double kFig5_2Condition = 4.509585;
 inline constexpr double kReferenceCondition = 2.596024;
 
-/// geometry.md "Base and rails": the rail feet G_i (x, y), mm, 4 decimals.
+/// docs/model.md "Base and rails": the rail feet G_i (x, y), mm, 4 decimals.
 inline constexpr double kRailFeet[6][2] = {{523.3392, -656.8500}, {523.3392, 656.8500}, {307.1792, 781.6500},
                                            {-830.5184, 124.8000}, {-830.5184, -124.8000}, {307.1792, -781.6500}};
 
-/// geometry.md "Platform": the joints B'_i (x, y in mm, phi_i in degrees), 4 decimals.
+/// docs/model.md "Platform": the joints B'_i (x, y in mm, phi_i in degrees), 4 decimals.
 inline constexpr double kJoints[6][3] = {{244.6871, -66.6589, -15.2390},  {244.6871, 66.6589, 15.2390},
                                          {-64.6153, 245.2346, 104.7610},  {-180.0718, 178.5758, 135.2390},
                                          {-180.0718, -178.5758, 224.7610}, {-64.6153, -245.2346, 255.2390}};
 
-/// geometry.md "Platform": the joint radius s_2, the short-bar root radius s_1, the side b and
+/// docs/model.md "Platform": the joint radius s_2, the short-bar root radius s_1, the side b and
 /// the circumradius h_1 (mm); "Inverse kinematics": every slider height at the reference pose.
 inline constexpr double kJointRadius = 253.6043;
 inline constexpr double kShortBarRootRadius = 225.5263;

@@ -1,11 +1,11 @@
 #pragma once
-/// The command line (interface.md "Subcommands"): CLI11 set-up of every subcommand, each an
+/// The command line (docs/interface.md "Subcommands"): CLI11 set-up of every subcommand, each an
 /// options struct filled from its flags and handed to its run_x(); the menu by default.
 #include <iosfwd>
 
 namespace hexaglide::app {
 
-/// Runs hexaglide with `argv` and returns the process exit status (interface.md "Exit
+/// Runs hexaglide with `argv` and returns the process exit status (docs/interface.md "Exit
 /// status"). `stdin_is_terminal` decides how the menu reads (re-ask or stop, echo or not);
 /// `stderr_is_terminal` whether long runs show a progress line on `err`; `edit_lines` (both
 /// standard input and output are terminals, and `in` and `out` are they): the menu reads its

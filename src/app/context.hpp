@@ -1,6 +1,6 @@
 #pragma once
 /// What every run function gets: the robot, the options common to all subcommands
-/// (interface.md "Subcommands"), the output streams and the output directory.
+/// (docs/interface.md "Subcommands"), the output streams and the output directory.
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
@@ -15,7 +15,7 @@ class Renderer;
 
 namespace hexaglide::app {
 
-/// Options for every subcommand (interface.md "Subcommands": `--robot`, `-o`, `--json`,
+/// Options for every subcommand (docs/interface.md "Subcommands": `--robot`, `-o`, `--json`,
 /// `--width`, `--height`, `--no-images`).
 struct CommonOptions {
   std::filesystem::path robot_file;  ///< empty: the thesis' robot

@@ -1,5 +1,5 @@
 #pragma once
-/// Exit statuses (interface.md "Exit status") and the exceptions that become them.
+/// Exit statuses (docs/interface.md "Exit status") and the exceptions that become them.
 #include <algorithm>
 #include <exception>
 #include <iosfwd>
@@ -8,7 +8,7 @@
 
 namespace hexaglide::app {
 
-/// The process exit statuses of interface.md "Exit status". Higher is worse: the piped menu
+/// The process exit statuses of docs/interface.md "Exit status". Higher is worse: the piped menu
 /// exits with the highest one it met.
 enum class ExitStatus : int {
   ok = 0,            ///< done
@@ -16,7 +16,7 @@ enum class ExitStatus : int {
   bad_input = 2,     ///< flags, values, files, robot parameters
   write_failed = 3,  ///< an output could not be written (a file, a picture, the report itself)
   internal = 4,      ///< not the user's doing: an internal error (a bug) or no memory left;
-                     ///< the spec has no status for it, the README documents this one
+                     ///< docs/interface.md "Exit status"
 };
 
 /// The worse of two statuses.

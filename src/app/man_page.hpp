@@ -1,5 +1,5 @@
 #pragma once
-/// The manual page hexaglide(1), made from the command line's own text (issue 8): the same
+/// The manual page hexaglide(1), made from the command line's own text: the same
 /// descriptions, options, defaults and footer that `--help` prints, so that a subcommand added
 /// to cli.cpp is in the manual without a word written twice. Printed by the hidden flag
 /// `--man`, which the build runs to make hexaglide.1.

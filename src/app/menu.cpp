@@ -144,7 +144,7 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
 
 ExitStatus run_menu(Context& ctx, Prompter& prompter) {
   ExitStatus met = ExitStatus::ok;
-  // interface.md: leaving is status 0; piped, the highest status met.
+  // docs/interface.md: leaving is status 0; piped, the highest status met.
   auto leave = [&] { return prompter.interactive() ? ExitStatus::ok : met; };
   for (;;) {
     ctx.out << kMenuText;
@@ -186,7 +186,7 @@ ExitStatus run_menu(Context& ctx, Prompter& prompter) {
     if (end_of_input) return status;
     if (interrupted) continue;
     // At a terminal the user sees the message and chooses again; piped, only a result without
-    // a solution lets the transcript go on (interface.md "Exit status").
+    // a solution lets the transcript go on (docs/interface.md "Exit status").
     if (!prompter.interactive() && static_cast<int>(status) > static_cast<int>(ExitStatus::no_solution)) return status;
     ctx.out << '\n';
   }

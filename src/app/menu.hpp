@@ -1,5 +1,5 @@
 #pragma once
-/// The interactive menu of the thesis' MainHexaglide (interface.md "The menu").
+/// The interactive menu of the thesis' MainHexaglide (docs/interface.md "The menu").
 #include <string_view>
 
 #include "context.hpp"
@@ -9,7 +9,7 @@
 
 namespace hexaglide::app {
 
-/// The menu's text, exactly as interface.md pins it, ending with the line before the prompt.
+/// The menu's text, exactly as docs/interface.md pins it, ending with the line before the prompt.
 extern const std::string_view kMenuText;
 /// The prompt after the menu.
 inline constexpr std::string_view kMenuPrompt = "Choose an option: ";

@@ -34,7 +34,7 @@ add_library(hexaglide_core STATIC
   ball/reference_blend.cpp
   ball/simulation.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
-# The certifier (issue 11): Boost.Interval (headers only, not in the public headers) rounds
+# The certifier: Boost.Interval (headers only, not in the public headers) rounds
 # outward; -frounding-math keeps the compiler from folding or moving floating-point operations
 # across the changes of rounding mode. Worker threads: Threads.
 find_package(Boost 1.74 REQUIRED)

@@ -1,4 +1,4 @@
-# The off-screen renderer (issue 3): robot scenes and 2-D plots as RGB8 images and PNG bytes.
+# The off-screen renderer: robot scenes and 2-D plots as RGB8 images and PNG bytes.
 # OpenGL 4.5 core through OSMesa (llvmpipe), text with FreeType, PNG with libpng. No file I/O:
 # the DejaVu fonts are embedded in the library at build time.
 find_package(PkgConfig REQUIRED)

@@ -1,5 +1,5 @@
 # End-to-end tests: run the built `hexaglide` with transcripts piped in and flags given, and
-# check what it prints, the files it writes and its exit status (interface.md).
+# check what it prints, the files it writes and its exit status (docs/interface.md).
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(app_e2e_tests
   e2e/ball_e2e_test.cpp

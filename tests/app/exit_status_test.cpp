@@ -1,4 +1,4 @@
-// The one place where exceptions become exit statuses (exit_status.cpp, interface.md "Exit
+// The one place where exceptions become exit statuses (exit_status.cpp, docs/interface.md "Exit
 // status", the README's table): each kind of failure, its status and how it is said.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Output files are written whole or not at all, announced, and listed (interface.md "Files").
+// Output files are written whole or not at all, announced, and listed (docs/interface.md "Files").
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -76,7 +76,7 @@ TEST(Menu, PipedTheHighestStatusMetIsTheExitStatus) {
 }
 
 // History kinds: the prompts of one kind share a history file, every pinned prompt of the
-// menu (interface.md) has a kind of its own, and any question makes a plain file name.
+// menu (docs/interface.md) has a kind of its own, and any question makes a plain file name.
 TEST(HistoryKind, ThePinnedPromptsHaveAKindEach) {
   EXPECT_EQ(history_kind("Enter the platform displacement in mm as follows [dispx, dispy, dispz]"),
             "platform_displacement");

@@ -1,4 +1,4 @@
-// Robot parameter files (interface.md "Robot parameters"): defaults, and every way to be wrong.
+// Robot parameter files (docs/interface.md "Robot parameters"): defaults, and every way to be wrong.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -39,8 +39,8 @@ TEST(RobotFile, MissingKeysKeepTheirDefaults) {
   EXPECT_EQ(p.platform.short_bar_length, 42.33);
 }
 
-// interface.md "Robot parameters": the example file gives the thesis' robot, checked on every
-// derived point against geometry.md's tables (not against the defaults, which it might share a
+// docs/interface.md "Robot parameters": the example file gives the thesis' robot, checked on every
+// derived point against docs/model.md's tables (not against the defaults, which it might share a
 // mistake with). The file leaves out `platform.thickness` and the `ball` object: no parameter
 // of the robot holds them yet.
 TEST(RobotFile, TheSpecsExampleIsTheThesisRobot) {

@@ -1,4 +1,4 @@
-// Values as users type them (interface.md "What a value may be"): MATLAB's results and
+// Values as users type them (docs/interface.md "What a value may be"): MATLAB's results and
 // spacing rules, and the exact messages (with columns) of bad values.
 #include "input/values.hpp"
 

@@ -1,4 +1,4 @@
-# Fuzzing harnesses (issue 8; README.md here). Each harness is one LLVMFuzzerTestOneInput and
+# Fuzzing harnesses (README.md here). Each harness is one LLVMFuzzerTestOneInput and
 # its seed corpus tests/fuzz/<name>/ (which also keeps every input that ever crashed it).
 # Built two ways from the same source:
 # - HEXAGLIDE_FUZZ=ON (scripts/fuzz.sh, clang): fuzz_<name>, a libFuzzer program;

@@ -1,8 +1,8 @@
-// The menu's line handling on arbitrary bytes, piped (interface.md "The menu"): the Prompter
+// The menu's line handling on arbitrary bytes, piped (docs/interface.md "The menu"): the Prompter
 // reads and echoes lines, the menu parses the choice, each option asks its prompts and runs
 // its command (with --no-images: nothing is drawn or written). However the bytes come (NUL,
-// '\r', no final newline, 100 kB lines, invalid UTF-8), the run ends with a status of the
-// spec (0, 1, 2 or 3), never an internal error.
+// '\r', no final newline, 100 kB lines, invalid UTF-8), the run ends with a status of
+// docs/interface.md "Exit status" (0, 1, 2 or 3), never an internal error.
 #include <filesystem>
 #include <sstream>
 #include <string>

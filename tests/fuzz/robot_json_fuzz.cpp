@@ -1,4 +1,4 @@
-// The robot parameter reader (interface.md "Robot parameters") on arbitrary bytes: JSON or
+// The robot parameter reader (docs/interface.md "Robot parameters") on arbitrary bytes: JSON or
 // not, nested or not. Every input is either a robot or an InputError naming the source;
 // parameters it accepts make a Robot (find_parameter_error agrees) whose inverse kinematics,
 // pose check, Jacobian and forward kinematics run at the reference pose without fault of

@@ -1,4 +1,4 @@
-// The value parser (interface.md "What a value may be") on arbitrary bytes: scalars, vectors,
+// The value parser (docs/interface.md "What a value may be") on arbitrary bytes: scalars, vectors,
 // poses, heights, the range checks and force profiles. Every input either parses or throws
 // ValueError (nothing else escapes), and what parses keeps its promises: finite values, the
 // same values whichever entry point reads them, counts enforced, messages short and naming a

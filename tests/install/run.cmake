@@ -1,4 +1,4 @@
-# The installed program runs on its own (issue 8): installs the runtime component into a
+# The installed program runs on its own: installs the runtime component into a
 # scratch prefix outside the source tree, runs the installed hexaglide from a folder outside
 # it too, and checks the thesis' Fig. 5.2, the assets it finds (its own, not the source
 # tree's: the binary names no path of the source tree) and the manual page.

@@ -86,7 +86,7 @@ enum class BallEvent : std::uint8_t {
   left_plate,    ///< the contact point is off the triangular face
 };
 
-/// "contact lost", "slipped", "left the plate" (interface.md "JSON keys": ball `stopped.reason`);
+/// "contact lost", "slipped", "left the plate" (docs/interface.md "JSON keys": ball `stopped.reason`);
 /// "rolling" for none.
 std::string_view describe(BallEvent event);
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The reference controller that balances the ball (issue 10, item 2): every control tick it
+/// The reference controller that balances the ball (README "The reference controller: what it is and why"): every control tick it
 /// estimates the ball (BallEstimator), chooses the platform's tilt by LQI state feedback on the
 /// linear model B10 (docs/ball_model.md) with feed-forward along the target's path, keeps the
 /// tilt, the slider speeds and accelerations within their limits, maps the pose through IK to

@@ -7,7 +7,7 @@
 
 namespace hexaglide {
 
-/// The figures of a run (issue 10 item 4; interface.md "JSON keys", ball). Empty optionals
+/// The figures of a run (docs/interface.md "JSON keys", ball). Empty optionals
 /// are not applicable or not reached (JSON null).
 struct BallFigures {
   std::optional<double> settling_time;         ///< s: last time the error left 2% of the step

@@ -3,7 +3,7 @@
 /// "Notation"), from pose rates or from a sampled pose trajectory.
 ///
 /// Conventions (the same as the dynamics' twist (v_WC, w_W) and acceleration (a_WC, alpha_W),
-/// geometry.md "Rigid-body dynamics"): mm, s, rad; the velocity and acceleration of C and the
+/// docs/model.md "Rigid-body dynamics of the platform"): mm, s, rad; the velocity and acceleration of C and the
 /// angular velocity and acceleration in the world frame W.
 #include <span>
 #include <vector>
@@ -62,7 +62,7 @@ class PoseTrajectorySpline {
 /// t.size() == q.size() >= 1 and t strictly increasing (the caller checks its file). One
 /// sample is a platform at rest there. Not the same job as inverse dynamics'
 /// differentiate_trajectory (inverse_dynamics.hpp), which gives the motion at the samples
-/// only, by the finite differences issue 7 prescribes: the ball's RK4 needs the platform's
+/// only, by finite differences: the ball's RK4 needs the platform's
 /// pose, twist and acceleration between the samples too, at every millisecond and its middle,
 /// and a C2 spline gives them continuous.
 PoseTrajectorySpline differentiate_pose_trajectory(std::span<const double> t, std::span<const Pose> q);

@@ -1,8 +1,7 @@
 #pragma once
 /// A ball scenario run at 1 kHz (`hexaglide ball`): the ball (ball.hpp) on the platform,
 /// which either the controller drives (controller.hpp, seeing the ball through the
-/// camera) or follows a pose trajectory, or stays still; and the figures a balancer is judged
-/// by (issue 10, item 4).
+/// camera) or follows a pose trajectory, or stays still (its figures: figures.hpp).
 #include <optional>
 #include <vector>
 

@@ -8,7 +8,7 @@ namespace hexaglide {
 
 /// False only when no pose of `box` (at any height) can be in the workspace with a rotation
 /// angle of at most `max_angle` (rad) and every bar at least `min_bar_angle` (rad) from
-/// horizontal: the interval form of geometry.md "Workspace"'s conditions, each test pruning
+/// horizontal: the interval form of docs/model.md "Workspace for a fixed orientation"'s conditions, each test pruning
 /// only what is surely outside (every bar reaches its rail; the fifteen platform points
 /// horizontally inside the base hexagon; a non-empty range of heights for the conditions
 /// linear in z). True means "may hold one". Thread-safe.

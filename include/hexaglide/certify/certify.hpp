@@ -1,8 +1,8 @@
 #pragma once
-/// Proven, not sampled: whether a direct singularity (det(Phi_q) = 0, geometry.md
+/// Proven, not sampled: whether a direct singularity (det(Phi_q) = 0, docs/model.md
 /// "Singularities") exists anywhere in the workspace with the platform's rotation angle within
 /// a limit, by branch and bound over boxes of positions and orientations in interval
-/// arithmetic rounded outward (Boost.Interval; issue 11, README "certify"). Offline analysis:
+/// arithmetic rounded outward (Boost.Interval; README "certify"). Offline analysis:
 /// allocates, runs seconds to minutes on worker threads; no I/O.
 #include <cstdint>
 #include <numbers>
@@ -24,7 +24,7 @@ enum class CertifyAnswer : std::uint8_t {
   unknown,    ///< the budget ran out, or boxes too small to split stayed undecided
 };
 
-/// "certified", "singular" or "unknown" (the JSON values of interface.md).
+/// "certified", "singular" or "unknown" (the JSON values of docs/interface.md).
 std::string_view describe(CertifyAnswer answer);
 
 /// The positions of the platform centre C that are examined: an x, y box (mm), any height.
@@ -137,7 +137,7 @@ struct CertifyResult {
 };
 
 /// Decides whether det(Phi_q) can vanish at a pose q with C's (x, y) in the region, rotation
-/// angle at most max_angle, in the workspace (geometry.md's conditions 1-4 as the interval
+/// angle at most max_angle, in the workspace (docs/model.md's conditions 1-4 as the interval
 /// tests of box_may_hold_workspace_pose, plus min_bar_angle):
 /// CERTIFIED proves that it cannot (its sign is the reference pose's at every such pose);
 /// SINGULAR gives a witness; UNKNOWN says which boxes stayed open. Throws

@@ -20,7 +20,7 @@ struct Range {
 
 /// A box of platform poses with any height: the centre C's x and y (mm) and the orientation's
 /// Gibbs vector g = tan(theta / 2) u (rotation by theta about the unit axis u). The height
-/// does not enter Phi_q (geometry.md "Singularities": the rails are vertical).
+/// does not enter Phi_q (docs/model.md "Singularities": the rails are vertical).
 struct PoseBox {
   Range x, y;
   std::array<Range, 3> g;
@@ -38,7 +38,7 @@ Vector3 gibbs_from_rotation(const Matrix3& R_WP);
 double rotation_angle_of_gibbs(const Vector3& g);
 
 /// The pose with centre (x, y, z) and orientation rotation_from_gibbs(g) (roll-pitch-yaw as
-/// geometry.md "Pose").
+/// docs/model.md "Pose").
 Pose pose_from_gibbs(double x, double y, double z, const Vector3& g);
 
 }  // namespace hexaglide

@@ -1,5 +1,5 @@
 #pragma once
-/// Forward dynamics (thesis section 8.1, geometry.md "Rigid-body dynamics of the platform"):
+/// Forward dynamics (thesis section 8.1, docs/model.md "Rigid-body dynamics of the platform"):
 /// the platform's motion under actuator forces given as a function of time, integrated with
 /// classical RK4 on the coupled state (position, velocity, quaternion, angular velocity), the
 /// wrench evaluated at the pose of every stage, the quaternion renormalised after every step.
@@ -46,7 +46,7 @@ enum class StepStatus {
 std::string_view describe(StepStatus status);
 
 /// The time derivative of the state at time t: (v_WC, a_WC) and the rates of the quaternion
-/// (1/2 (0, w_W) Q_WP, geometry.md; the thesis' eq. 8.27 drops the 1/2) and of w_W, with the
+/// (1/2 (0, w_W) Q_WP, docs/model.md; the thesis' eq. 8.27 drops the 1/2) and of w_W, with the
 /// wrench Jinv^T tau(t) at the state's pose. Components of `rate` in the order of
 /// PlatformState: p, v, then Q's coefficients (x, y, z, w), then w.
 using StateRate = Eigen::Matrix<double, 13, 1>;

@@ -1,5 +1,5 @@
 #pragma once
-/// Inverse dynamics (thesis section 8.2, geometry.md "inverse dynamics"): the actuator forces
+/// Inverse dynamics (thesis section 8.2, docs/model.md "Rigid-body dynamics of the platform"): the actuator forces
 /// that make the platform follow a sampled pose trajectory, and what sizing the actuators needs.
 #include <optional>
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-/// Rigid-body dynamics of the platform (thesis chapter 8, geometry.md "Rigid-body dynamics of
+/// Rigid-body dynamics of the platform (thesis chapter 8, docs/model.md "Rigid-body dynamics of
 /// the platform"): its state, its inertia, the wrench the actuators apply through the bars, and
 /// Newton-Euler both ways. Shared by forward dynamics, inverse dynamics and the ball.
 ///
@@ -46,7 +46,7 @@ struct PlatformState {
 
 /// The platform's central inertia in the platform frame, the principal moments of a thin
 /// equilateral plate of side b and mass m: (m b^2/24, m b^2/24, m b^2/12) (kg mm^2;
-/// geometry.md corrects the thesis' eq. 8.3).
+/// docs/model.md corrects the thesis' eq. 8.3).
 Vector3 platform_inertia_P(const Robot& robot);
 
 /// Gravity's acceleration g_W = (0, 0, -g) in mm/s^2.
@@ -54,7 +54,7 @@ Vector3 gravity_W(const Robot& robot);
 
 /// The wrench sigma = Jinv^T tau of the bars on the platform for actuator forces tau (N), at
 /// the pose whose inverse kinematics is `ik`: bar i pushes the platform with
-/// tau_i n_i / (a_i^T n_i) at its joint B_i (geometry.md; the thesis' eq. 8.4 multiplies by
+/// tau_i n_i / (a_i^T n_i) at its joint B_i (docs/model.md; the thesis' eq. 8.4 multiplies by
 /// a_i^T n_i, which contradicts its own eq. 8.38). Nothing where Jinv is undefined (a bar
 /// does not reach its rail or is horizontal). No allocation.
 std::optional<Vector6> actuator_wrench(const Robot& robot, const IkResult& ik, const Vector6& tau);
@@ -63,7 +63,7 @@ std::optional<Vector6> actuator_wrench(const Robot& robot, const IkResult& ik, c
 inline Vector6 actuator_wrench(const Matrix6& jinv, const Vector6& tau) { return jinv.transpose() * tau; }
 
 /// The actuator forces tau (N) whose wrench is sigma, i.e. the solution of Jinv^T tau = sigma
-/// (geometry.md "inverse dynamics"), at the pose of `ik`. Nothing where Jinv is undefined or
+/// (docs/model.md "Rigid-body dynamics of the platform"), at the pose of `ik`. Nothing where Jinv is undefined or
 /// Phi_q is singular (reciprocal condition below kDirectSingularityReciprocalCondition). No
 /// allocation.
 std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Vector6& sigma);
@@ -72,7 +72,7 @@ std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkRe
 std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Matrix6& jinv,
                                                   const Vector6& sigma);
 
-/// Newton-Euler forward (thesis eqs. 8.7, 8.8 as corrected by geometry.md): the acceleration
+/// Newton-Euler forward (thesis eqs. 8.7, 8.8 as corrected by docs/model.md): the acceleration
 /// (a_WC, alpha_W) (mm/s^2, rad/s^2) of the platform with orientation R_WP and angular velocity
 /// w_W (rad/s) under the wrench sigma (N, N mm) and gravity:
 ///   m a = F_C + m g,   I w_P_dot = M_P - w_P x (I w_P),   alpha_W = R_WP w_P_dot,

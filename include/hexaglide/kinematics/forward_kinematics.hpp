@@ -1,5 +1,5 @@
 #pragma once
-/// Forward kinematics (thesis section 4.2, geometry.md "Forward kinematics").
+/// Forward kinematics (thesis section 4.2, docs/model.md "Forward kinematics").
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -39,7 +39,7 @@ enum class FkStatus {
 /// |cos ry| below this is an angle singularity of the roll-pitch-yaw coordinates.
 inline constexpr double kAngleSingularityCosine = 1e-9;
 
-/// The thesis' forward-kinematics example (its Fig. 4.2; geometry.md "Forward kinematics"):
+/// The thesis' forward-kinematics example (its Fig. 4.2; docs/model.md "Forward kinematics"):
 /// z_b = [1410 1540.9 1510.3 1019.1 931 1297.9] mm. Stated here once, for the menu's default,
 /// the tests and the benchmarks.
 SliderHeights thesis_example_heights();

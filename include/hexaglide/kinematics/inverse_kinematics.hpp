@@ -1,5 +1,5 @@
 #pragma once
-/// Inverse kinematics (thesis eq. 4.4, geometry.md "Inverse kinematics").
+/// Inverse kinematics (thesis eq. 4.4, docs/model.md "Inverse kinematics").
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -28,7 +28,7 @@ struct IkResult {
   /// non-finite pose every z_i is NaN and every fault non_finite_pose.
   SliderHeights z;
   /// Radicand l^2 - (G_x - B_x)^2 - (G_y - B_y)^2 per leg (mm^2): < 0 means no intersection,
-  /// 0 a horizontal bar (an inverse singularity, geometry.md).
+  /// 0 a horizontal bar (an inverse singularity, docs/model.md).
   Vector6 radicand;
   /// Platform joints B_i in the world (mm).
   std::array<Vector3, kLegs> p_WB;

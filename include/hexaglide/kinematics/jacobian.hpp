@@ -6,10 +6,10 @@
 
 namespace hexaglide {
 
-/// The matrices of geometry.md "The actuator coordinate and the Jacobian" at one pose.
+/// The matrices of docs/model.md "The actuator coordinate and the Jacobian" at one pose.
 /// n_i is the unit vector from slider i to joint B_i; a_i = (0, 0, -1) points down the rail.
 struct JacobianAnalysis {
-  /// The inverse Jacobian Jinv, printed as `Jac` (and the JSON key `jacobian`, interface.md):
+  /// The inverse Jacobian Jinv, printed as `Jac` (and the JSON key `jacobian`, docs/interface.md):
   /// lambda_dot = Jinv (v_C, omega_W); rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i).
   Matrix6 jinv;
   /// Phi_q = rows [n_i^T, (n_i x B_iC)^T]; singular at direct singularities.
@@ -19,14 +19,14 @@ struct JacobianAnalysis {
   /// det(Phi_q), raw (mm^3): what option 4 prints.
   double det_phi_q = 0.0;
   /// det(Phi_q) with its rotational columns divided by the joint radius s_2: unit-free
-  /// (geometry.md "Singularities": -2.204756 at the Fig. 5.2 pose).
+  /// (docs/model.md "Singularities": -2.204756 at the Fig. 5.2 pose).
   double scaled_det_phi_q = 0.0;
   /// 2-norm condition number of Jac with its rotational columns divided by
   /// Robot::joint_radius() (mm per rad), so that every column is unit-free (option 4's
   /// figure: 4.509585 at the Fig. 5.2 pose). +infinity when that matrix is singular.
   double condition_number = 0.0;
   /// 2-norm condition number of Phi_q scaled the same way: the closeness to a direct
-  /// singularity (geometry.md "Singularities"; unlike Jac's it stays bounded where a bar
+  /// singularity (docs/model.md "Singularities"; unlike Jac's it stays bounded where a bar
   /// turns horizontal). +infinity at a direct singularity.
   double phi_q_condition_number = 0.0;
 };

@@ -1,5 +1,5 @@
 #pragma once
-/// Platform pose q = (x, y, z, rx, ry, rz) and its rotation (geometry.md "Pose").
+/// Platform pose q = (x, y, z, rx, ry, rz) and its rotation (docs/model.md "Pose").
 #include "hexaglide/model/types.hpp"
 
 namespace hexaglide {
@@ -25,7 +25,7 @@ class Pose : public Vector6 {
   Vector3 rpy() const { return tail<3>(); }
 };
 
-/// The reference pose (0, 0, 400, 0, 0, 0) of geometry.md.
+/// The reference pose (0, 0, 400, 0, 0, 0) of docs/model.md.
 Pose reference_pose();
 
 /// R_WP = Rx(rx) Ry(ry) Rz(rz) for the angles of a pose.

@@ -1,5 +1,5 @@
 #pragma once
-/// The robot model of geometry.md: parameters (one immutable value) and derived points.
+/// The robot model of docs/model.md: parameters (one immutable value) and derived points.
 #include <array>
 #include <cmath>
 #include <optional>
@@ -9,7 +9,7 @@
 
 namespace hexaglide {
 
-/// Platform dimensions (geometry.md "Platform"), mm and kg.
+/// Platform dimensions (docs/model.md "Platform"), mm and kg.
 struct PlatformParameters {
   /// Circumradius h_1 of the triangular plate; the thesis' (2/3) sqrt(170755.2).
   double circumradius = (2.0 / 3.0) * std::sqrt(170755.2);
@@ -20,11 +20,11 @@ struct PlatformParameters {
   /// Mass of the plate (the thesis gives none).
   double mass = 3.0;
   /// Height of the plate's top face (where a ball rolls) above the joints' plane, in which C
-  /// and the joints B'_i lie (interface.md "Robot parameters": `platform.thickness`).
+  /// and the joints B'_i lie (docs/interface.md "Robot parameters": `platform.thickness`).
   double thickness = 0.0;
 };
 
-/// The ball that rolls on the platform's top face (docs/ball_model.md; interface.md "Robot
+/// The ball that rolls on the platform's top face (docs/ball_model.md; docs/interface.md "Robot
 /// parameters": `ball`). The default is a solid steel ball of 40 mm diameter.
 struct BallParameters {
   double radius = 20.0;             ///< r, mm
@@ -37,7 +37,7 @@ struct BallParameters {
   double rolling_resistance = 0.0;
 };
 
-/// Robot parameters with the thesis' defaults (interface.md "Robot parameters"), mm, kg, m/s^2.
+/// Robot parameters with the thesis' defaults (docs/interface.md "Robot parameters"), mm, kg, m/s^2.
 struct RobotParameters {
   double base_radius = 959.0;   ///< circumradius r_b of the base hexagon
   double rail_offset = 354.7;   ///< x_g: rail distance from its hexagon vertex along the side
@@ -74,7 +74,7 @@ class Robot {
 
   const RobotParameters& parameters() const { return parameters_; }
 
-  /// Base hexagon vertices V_i at floor level (geometry.md), i = 1..6 stored at [i-1].
+  /// Base hexagon vertices V_i at floor level (docs/model.md), i = 1..6 stored at [i-1].
   const std::array<Vector3, kLegs>& base_vertices_W() const { return p_WV_; }
   /// Foot G_i of rail i at z = rail_bottom; the rail is the vertical segment above it.
   const std::array<Vector3, kLegs>& rail_feet_W() const { return p_WG_; }
@@ -88,7 +88,7 @@ class Robot {
   double rail_bottom() const { return parameters_.rail_bottom; }
   double rail_top() const { return parameters_.rail_bottom + parameters_.rail_length; }
   /// True when a slider height z (mm) lies on the rail: rail_bottom <= z <= rail_top
-  /// (geometry.md "Workspace", bound 2, inclusive).
+  /// (docs/model.md "Workspace for a fixed orientation", bound 2, inclusive).
   bool on_rail(double z) const { return z >= rail_bottom() && z <= rail_top(); }
   double bar_length() const { return parameters_.bar_length; }
   /// Side b = sqrt(3) h_1 of the triangular plate.

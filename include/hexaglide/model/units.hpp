@@ -1,5 +1,5 @@
 #pragma once
-/// The unit conversions of the core, stated once. Lengths are in mm throughout (interface.md
+/// The unit conversions of the core, stated once. Lengths are in mm throughout (docs/interface.md
 /// "Units"), so the dynamics of the platform and of the ball work in kg, mm and s: a force of
 /// 1 N is 1 kg m/s^2 = 1000 kg mm/s^2, and a moment of 1 N mm is 1000 kg mm^2/s^2. Every
 /// function converts at its boundary and says which unit it takes.

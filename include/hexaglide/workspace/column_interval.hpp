@@ -3,7 +3,7 @@
 /// one z interval in closed form (see workspace.hpp), and the conditioning of Phi_q there.
 ///
 /// Conditioning: closeness to a direct singularity is measured on Phi_q, not on Jac
-/// (geometry.md "Singularities"), with Phi_q's three rotational columns divided by the joint
+/// (docs/model.md "Singularities"), with Phi_q's three rotational columns divided by the joint
 /// radius s_2 so that every column is unit-free. The figures reported are the 2-norm condition
 /// number of that scaled Phi_q (JacobianAnalysis::phi_q_condition_number) and the absolute
 /// value of its determinant, |det(Phi_q)| / s_2^3 (JacobianAnalysis::scaled_det_phi_q), both
@@ -46,7 +46,7 @@ class FixedOrientation {
 
 /// The positions of C on the vertical line (x, y), at a fixed orientation, that are in the
 /// workspace: every z with z_low < z <= z_high (low_open, when the floor sets the lower end:
-/// geometry.md's condition 4 is strict) or z_low <= z <= z_high (the rails set it), provided
+/// docs/model.md's condition 4 is strict) or z_low <= z <= z_high (the rails set it), provided
 /// xy_margin >= 0.
 struct ColumnInterval {
   /// Conditions 1 and the horizontal part of 3 (which depend on (x, y) only) as a margin, mm:
@@ -82,7 +82,7 @@ struct ColumnInterval {
 };
 
 /// The interval of the vertical line (x, y) (mm) at orientation `o`, in closed form
-/// (geometry.md "Workspace", conditions 1 to 4). No allocation.
+/// (docs/model.md "Workspace for a fixed orientation", conditions 1 to 4). No allocation.
 ColumnInterval column_interval(const FixedOrientation& o, double x, double y);
 
 /// How close to a direct singularity a pose is, on the scaled Phi_q (see the top of this file).

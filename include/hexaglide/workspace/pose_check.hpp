@@ -1,5 +1,5 @@
 #pragma once
-/// The one test of whether a pose is in the workspace (geometry.md "Workspace for a fixed
+/// The one test of whether a pose is in the workspace (docs/model.md "Workspace for a fixed
 /// orientation", its four conditions), used by every command, the workspace, the dynamics and
 /// the controllers alike.
 #include <array>
@@ -11,7 +11,7 @@
 namespace hexaglide {
 
 /// The points of the platform that must stay inside the base prism and above the floor
-/// (geometry.md "Workspace", conditions 3 and 4): the three corners of the triangle, the six
+/// (docs/model.md "Workspace for a fixed orientation", conditions 3 and 4): the three corners of the triangle, the six
 /// roots of the short bars and the six joints B_i at their ends. The platform is the triangle
 /// plus six short segments; the prism is convex, so a triangle or segment is inside it as soon
 /// as its end points are, and these fifteen points decide.
@@ -53,7 +53,7 @@ enum class PoseFault : std::uint8_t {
 /// A short English phrase for a fault, e.g. "a platform point is below the floor".
 std::string_view describe(PoseFault fault);
 
-/// What, beyond the four conditions of geometry.md, counts as leaving the workspace.
+/// What, beyond the four conditions of docs/model.md, counts as leaving the workspace.
 struct PoseCheckOptions {
   /// Also reject poses at (or numerically at) a direct singularity: the dynamics and the ball
   /// controller stop there, since the actuators cannot hold the platform.
@@ -78,7 +78,7 @@ struct PoseCheck {
   bool inside() const { return fault == PoseFault::none; }
 };
 
-/// Whether pose q is in the workspace of `robot` (geometry.md "Workspace": every leg reaches
+/// Whether pose q is in the workspace of `robot` (docs/model.md "Workspace for a fixed orientation": every leg reaches
 /// its rail with the slider on it, bounds inclusive; every platform point inside the base
 /// prism, bounds inclusive, and strictly above the floor), and if not, the first condition it
 /// fails and where. Any q is accepted. No allocation; 1 kHz safe (about 0.1 us, 0.3 us with

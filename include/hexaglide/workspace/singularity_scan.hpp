@@ -1,5 +1,5 @@
 #pragma once
-/// The search for direct singularities over a region of poses (thesis section 7.2, geometry.md
+/// The search for direct singularities over a region of poses (thesis section 7.2, docs/model.md
 /// "Singularities"): every position of the workspace and every orientation whose rotation
 /// angle (about any axis) is at most a limit. The thesis claims, from observation, that within
 /// pi/6 the robot meets no singularity; this scan checks it by sampling densely, then refining.

@@ -1,5 +1,5 @@
 #pragma once
-/// The workspace for a fixed orientation (thesis chapter 6; geometry.md "Workspace for a fixed
+/// The workspace for a fixed orientation (thesis chapter 6; docs/model.md "Workspace for a fixed
 /// orientation"), computed the exact way: for a fixed orientation, conditions 1 and the
 /// horizontal part of 3 depend on the platform centre's (x, y) only, and conditions 2, the top
 /// of 3 and 4 are linear in its z, so on each vertical line (x, y) the positions that pass

@@ -1,6 +1,6 @@
 #pragma once
 /// The shape of the workspace for a fixed orientation, for files and pictures: its boundary as
-/// a closed triangle mesh, and plane sections through it (geometry.md "Workspace for a fixed
+/// a closed triangle mesh, and plane sections through it (docs/model.md "Workspace for a fixed
 /// orientation"). Both are cut from the exact column intervals of column_interval.hpp on a grid of
 /// their own, whose cell is chosen for the picture or the file, not the workspace's step.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-/// Streaming CSV input for the batch commands (interface.md "Files": one header line, lines
+/// Streaming CSV input for the batch commands (docs/interface.md "Files": one header line, lines
 /// starting with `#` are comments; long files are streamed in constant memory).
 #include <array>
 #include <cstddef>
@@ -49,7 +49,7 @@ std::size_t split_fields(std::string_view line, std::span<std::string_view> fiel
 /// prints). Returns false for anything else, including nan, inf and out-of-range values.
 bool parse_csv_number(std::string_view field, double& value);
 
-/// The leading columns of a pose trajectory (interface.md "Files"): s, mm, rad.
+/// The leading columns of a pose trajectory (docs/interface.md "Files"): s, mm, rad.
 inline constexpr std::array<std::string_view, 7> kPoseColumns{"t", "x", "y", "z", "rx", "ry", "rz"};
 /// The leading columns of a log of slider heights (the input of `fk --actuators-file`): s, mm.
 inline constexpr std::array<std::string_view, 7> kActuatorColumns{"t", "z1", "z2", "z3", "z4", "z5", "z6"};

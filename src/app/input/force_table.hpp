@@ -1,5 +1,5 @@
 #pragma once
-/// Actuator forces from a CSV file `t,f1,...,f6` (interface.md "Files": s, N; the format `id`
+/// Actuator forces from a CSV file `t,f1,...,f6` (docs/interface.md "Files": s, N; the format `id`
 /// writes), linearly interpolated in t: `fd --forces-file` and `path --forces-file`.
 #include <array>
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-/// Line editing for the menu's prompts at a terminal (issue 8), with libedit (BSD licence; GNU
+/// Line editing for the menu's prompts at a terminal, with libedit (BSD licence; GNU
 /// readline would make the program GPL): arrow keys and the usual emacs keys on the line, the
 /// up arrow recalls earlier answers to the same kind of prompt, kept across runs in
 /// `history_directory()`. Only made when standard input and output are terminals: piped input

@@ -1,5 +1,5 @@
 #pragma once
-/// Reading the menu's answers (interface.md "The menu"): one line per prompt, the default
+/// Reading the menu's answers (docs/interface.md "The menu"): one line per prompt, the default
 /// shown at the end in brackets and taken for an empty line, each line echoed when piped.
 #include <cstddef>
 #include <exception>

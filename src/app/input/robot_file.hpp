@@ -1,5 +1,5 @@
 #pragma once
-/// Robot parameters from a JSON file (interface.md "Robot parameters (`--robot FILE`)").
+/// Robot parameters from a JSON file (docs/interface.md "Robot parameters").
 #include <filesystem>
 #include <string_view>
 

@@ -14,7 +14,7 @@
 
 // Who does what: the Scanner below splits the text into elements by MATLAB's rules (which are
 // not muParser's: muParser knows neither brackets nor white space as a separator) and rejects
-// everything that is not a name, number, operator or parenthesis of interface.md, so that
+// everything that is not a name, number, operator or parenthesis of docs/interface.md, so that
 // muParser only ever sees one ASCII element at a time whose positions map back to columns.
 
 namespace hexaglide::app {
@@ -52,7 +52,7 @@ struct Function {
   int arity() const { return one != nullptr ? 1 : 2; }
 };
 
-// Exactly the functions of interface.md, with MATLAB's meaning (log is the natural log);
+// Exactly the functions of docs/interface.md, with MATLAB's meaning (log is the natural log);
 // muParser's own set is cleared because it lacks floor, ceil and mod and has extras (ln, sinh,
 // sum, ...) that MATLAB users would not expect to work.
 constexpr std::array kFunctions{
@@ -107,7 +107,7 @@ bool is_constant(std::string_view name) {
   return false;
 }
 
-/// A muParser instance that knows exactly the names of interface.md; `t` (may be null) is the
+/// A muParser instance that knows exactly the names of docs/interface.md; `t` (may be null) is the
 /// address muParser reads the variable t from.
 void configure(mu::Parser& parser, double* t) {
   parser.ClearFun();
@@ -188,7 +188,7 @@ struct Element {
   bool uses_time = false;
 };
 
-/// Splits a value into elements by MATLAB's rules (interface.md "What a value may be") and
+/// Splits a value into elements by MATLAB's rules (docs/interface.md "What a value may be") and
 /// rejects, with its column, anything muParser should not see: unknown names, characters
 /// outside the grammar, unbalanced brackets or parentheses, wrong argument counts.
 class Scanner {

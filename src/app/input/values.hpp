@@ -1,5 +1,5 @@
 #pragma once
-/// Values as users type them (interface.md "What a value may be"): MATLAB-like scalar
+/// Values as users type them (docs/interface.md "What a value may be"): MATLAB-like scalar
 /// expressions and vectors, and force profiles in t compiled once and evaluated many times.
 #include <cstddef>
 #include <memory>

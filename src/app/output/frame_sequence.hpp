@@ -1,5 +1,5 @@
 #pragma once
-/// The frames of one animation (interface.md "Files": `video/frame_0001.png` ... and
+/// The frames of one animation (docs/interface.md "Files": `video/frame_0001.png` ... and
 /// `video.mp4`; the same for `fd_frames/` and `fd.mp4`, `ball_frames/` and `ball.mp4`): their
 /// names, rendering them on one thread while another encodes and writes, and the mp4.
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-/// Files written whole or not at all, also when the run is interrupted (interface.md
+/// Files written whole or not at all, also when the run is interrupted (docs/interface.md
 /// "Files"). Temporary files and folders register here before they are created, and child
 /// processes (ffmpeg) before they are started. SIGINT, SIGTERM and SIGHUP then stop and reap
 /// every registered child, remove every registered temporary, and end the process as the

@@ -1,5 +1,5 @@
 #pragma once
-/// Output files written whole or not at all (interface.md "Files"): each file is written to a
+/// Output files written whole or not at all (docs/interface.md "Files"): each file is written to a
 /// temporary file in the same directory and renamed over its name when complete, so a failed
 /// run leaves no truncated file behind; a folder of files (an animation's frames) is written
 /// to a temporary folder that replaces it when complete. Every committed file is announced as

@@ -1,5 +1,5 @@
 #pragma once
-/// The pictures of draw, fk and video (interface.md "Files"): the process' renderer, made once,
+/// The pictures of draw, fk and video (docs/interface.md "Files"): the process' renderer, made once,
 /// and the helpers the commands share.
 #include <string>
 

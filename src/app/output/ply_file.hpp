@@ -1,5 +1,5 @@
 #pragma once
-/// The boundary of the workspace as a PLY file (interface.md "Files": workspace.ply).
+/// The boundary of the workspace as a PLY file (docs/interface.md "Files": workspace.ply).
 #include <string>
 #include <vector>
 

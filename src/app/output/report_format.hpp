@@ -56,7 +56,7 @@ std::string format_vector(const Vector3& v, int decimals);
 std::string format_vector(const Vector6& v, int decimals);
 
 /// A matrix as MATLAB prints it: 4 decimals, right-aligned columns of a common width of at
-/// least 10 characters, one row a line (geometry.md "Check values").
+/// least 10 characters, one row a line (docs/model.md "Check values").
 std::string format_matrix(const Matrix6& m);
 
 /// The faulty legs of an IK result and why, e.g. "leg 4: slider above its rail; leg 5: ...".

@@ -1,5 +1,5 @@
 #pragma once
-/// The kinematics of geometry.md over a box of (x, y, g): Phi_q's rows and the workspace
+/// The kinematics of docs/model.md over a box of (x, y, g): Phi_q's rows and the workspace
 /// conditions that do not depend on the height, evaluated in interval arithmetic
 /// (internal to the certifier). g is the Gibbs vector: R = ((1 - g.g) I + 2 g g^T + 2 [g]x) /
 /// (1 + g.g), rotation angle 2 atan |g|, so that only + - * / and sqrt are needed.
@@ -87,7 +87,7 @@ S rotate_component(const Rotation<S>& R, int row, const std::array<Interval, 3>&
 
 /// Per leg: r = R B'_i (joint about C), the horizontal offset (dx, dy) of the joint from its
 /// rail, the radicand l^2 - dx^2 - dy^2, its square root w (the bar's rise), and row i of
-/// Phi_q times l: [dx, dy, -w, (r x d)^T] with d = (dx, dy, -w) = l n_i (geometry.md).
+/// Phi_q times l: [dx, dy, -w, (r x d)^T] with d = (dx, dy, -w) = l n_i (docs/model.md).
 template <class S>
 struct Legs {
   std::array<std::array<S, 3>, kLegs> r;
@@ -132,7 +132,7 @@ struct BoxIntervals {
 };
 BoxIntervals intervals_of(const PoseBox& box);
 
-/// True when no pose of the box can be in the workspace (geometry.md "Workspace", the
+/// True when no pose of the box can be in the workspace (docs/model.md "Workspace for a fixed orientation", the
 /// conditions that only depend on x, y and the orientation) with a rotation angle within the
 /// limit: every test is an interval test and prunes only what is surely outside.
 /// `legs` and `R` are the box's natural enclosures.

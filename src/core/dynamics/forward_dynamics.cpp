@@ -57,7 +57,7 @@ StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile
   const Vector6 tau = profile.forces(t);
   if (!tau.allFinite()) return StepStatus::non_finite_forces;
   const Vector6 a = platform_acceleration(robot, R_WP, s.w_W, actuator_wrench(*jinv, tau));
-  // Q_dot = 1/2 (0, w_W) Q (geometry.md), a quaternion product.
+  // Q_dot = 1/2 (0, w_W) Q (docs/model.md), a quaternion product.
   const Eigen::Quaterniond w(0.0, s.w_W.x(), s.w_W.y(), s.w_W.z());
   rate << s.v_WC, a.head<3>(), 0.5 * (w * s.Q_WP).coeffs(), a.tail<3>();
   return StepStatus::ok;

@@ -50,7 +50,7 @@ std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkRe
 std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Matrix6& jinv,
                                                   const Vector6& sigma) {
   // Jinv = D Phi_q with D = diag(1 / a_i^T n_i), and Phi_q = Phi_s C with Phi_s the scaled
-  // Phi_q (rotational columns / s_2, geometry.md) and C = diag(1, 1, 1, s_2, s_2, s_2). So
+  // Phi_q (rotational columns / s_2, docs/model.md) and C = diag(1, 1, 1, s_2, s_2, s_2). So
   // Jinv^T tau = sigma is Phi_s^T (D tau) = C^-1 sigma: one LU of Phi_s judges the singularity
   // as check_pose does (its reciprocal condition) and solves.
   const double s2 = robot.joint_radius();

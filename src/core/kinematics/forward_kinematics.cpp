@@ -58,7 +58,7 @@ namespace {
 constexpr int kMaxHalvings = 40;
 /// The thesis' step reduction `escala` (eq. 4.9).
 constexpr double kSeedScale = 1.5;
-/// The thesis' method: forward-difference step (mm, rad), geometry.md.
+/// The thesis' method: forward-difference step (mm, rad), docs/model.md.
 constexpr double kSeedDifferenceStep = 1e-6;
 
 /// d z / d q by forward differences of IK (thesis eq. 4.8), one column per pose coordinate.
@@ -73,7 +73,7 @@ Matrix6 slider_height_difference(const Robot& robot, const Pose& q, const Slider
 }
 
 /// Why the derivative at an iterate cannot be formed, judged on the analytic matrices
-/// (geometry.md "Singularities") whatever the method: a horizontal bar, or ry = +-pi/2;
+/// (docs/model.md "Singularities") whatever the method: a horizontal bar, or ry = +-pi/2;
 /// converged when it can. (Direct singularities, where it cannot be inverted, come next.)
 FkStatus parametrisation_singularity(const IkResult& ik, const Pose& q) {
   if (!(ik.radicand.array() > 0.0).all()) return FkStatus::inverse_singularity;

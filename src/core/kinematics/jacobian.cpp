@@ -15,7 +15,7 @@ namespace hexaglide {
 namespace {
 
 /// Phi_q = rows [n_i^T, (n_i x B_iC)^T] and the diagonal n_i,z of Phi_Lambda, with n_i from
-/// slider S_i = (G_x, G_y, z_i) to joint B_i (geometry.md).
+/// slider S_i = (G_x, G_y, z_i) to joint B_i (docs/model.md).
 void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q, Vector6& n_z) {
   const double inv_l = 1.0 / robot.bar_length();
   for (int i = 0; i < kLegs; ++i) {
@@ -33,7 +33,7 @@ void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q,
   }
 }
 
-/// The matrix with its rotational columns divided by the joint radius s_2 (geometry.md
+/// The matrix with its rotational columns divided by the joint radius s_2 (docs/model.md
 /// "Singularities"): a rotation of 1 rad moves a joint by about s_2 mm.
 Matrix6 unit_free(Matrix6 m, double s2) {
   m.rightCols<3>() /= s2;

@@ -21,7 +21,7 @@ Vector3 planar(double radius, double angle) {
   return Vector3(radius * std::cos(angle), radius * std::sin(angle), 0.0);
 }
 
-/// Base vertices V_i and rail feet G_i (geometry.md "Base and rails").
+/// Base vertices V_i and rail feet G_i (docs/model.md "Base and rails").
 void base_points(const RobotParameters& p, std::array<Vector3, kLegs>& p_WV, std::array<Vector3, kLegs>& p_WG) {
   // V_i = r_b (cos t_i, sin t_i, 0), t_i = 60 i - 90 deg (thesis eq. 3.7).
   for (int i = 1; i <= kLegs; ++i) p_WV[i - 1] = planar(p.base_radius, (60.0 * i - 90.0) * kDeg);
@@ -34,7 +34,7 @@ void base_points(const RobotParameters& p, std::array<Vector3, kLegs>& p_WV, std
   }
 }
 
-/// Triangle corners, short-bar roots and joints B'_i in the platform frame (geometry.md
+/// Triangle corners, short-bar roots and joints B'_i in the platform frame (docs/model.md
 /// "Platform"). Legs (2j+1, 2j+2) share corner j; the odd one's short bar sits on the side
 /// towards corner j-1, the even one's towards corner j+1, and sticks out perpendicular to it.
 void platform_points(const PlatformParameters& pl, std::array<Vector3, 3>& p_PK, std::array<Vector3, kLegs>& p_PR,

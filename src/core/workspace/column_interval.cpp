@@ -1,4 +1,4 @@
-// The closed form of the workspace on one vertical line (geometry.md "Workspace for a fixed
+// The closed form of the workspace on one vertical line (docs/model.md "Workspace for a fixed
 // orientation"), and the conditioning of the scaled Phi_q, which is constant along that line.
 #include <algorithm>
 #include <cmath>

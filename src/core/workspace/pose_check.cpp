@@ -39,7 +39,7 @@ PlatformPoint platform_point(int k) {
 }
 
 double outside_base_hexagon(const Robot& robot, const Vector3& p_W) {
-  // The vertices stand at 60 i - 90 deg (geometry.md), so the sides' outward normals point at
+  // The vertices stand at 60 i - 90 deg (docs/model.md), so the sides' outward normals point at
   // 0, 60, ..., 300 deg, at the apothem r_b cos 30 deg from the centre.
   const double apothem = robot.parameters().base_radius * std::cos(std::numbers::pi / 6.0);
   double worst = -apothem;

@@ -1,4 +1,4 @@
-// `hexaglide ball` (interface.md "Subcommands", "Files", "JSON keys"; issue 10): the figures of
+// `hexaglide ball` (docs/interface.md "Subcommands", "Files", "JSON keys"): the figures of
 // controlled runs, uncontrolled runs, ball.csv, the pictures, and every kind of bad input.
 #include <gtest/gtest.h>
 

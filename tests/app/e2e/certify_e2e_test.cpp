@@ -1,4 +1,4 @@
-// `hexaglide certify` (issue 11): answers, JSON keys, the picture, witnesses that the other
+// `hexaglide certify`: answers, JSON keys, the picture, witnesses that the other
 // commands confirm, a planted singular robot, bad input.
 #include <gtest/gtest.h>
 

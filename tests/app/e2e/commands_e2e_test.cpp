@@ -29,7 +29,7 @@ TEST(JacobianE2e, JsonHasTheSpecsKeysAndTheThesisNumbers) {
   EXPECT_NEAR(j["jacobian"][4][4].get<double>(), -325.7180, 5e-5);
   EXPECT_EQ(j["jacobian"][2][2].get<double>(), -1.0);
   EXPECT_EQ(j["pose"][3].get<double>(), thesis::fig_5_2_pose()[3]);
-  // geometry.md "Singularities": -3.596089e7 mm^3 and 4.509585.
+  // docs/model.md "Singularities": -3.596089e7 mm^3 and 4.509585.
   EXPECT_NEAR(j["det_phi_q"].get<double>(), thesis::kFig5_2DetPhiQ, 5.0);
   EXPECT_NEAR(j["condition_number"].get<double>(), thesis::kFig5_2Condition, 5e-7);
   EXPECT_TRUE(j["files"].empty());
@@ -54,7 +54,7 @@ TEST(JacobianE2e, UnreachablePoseIsOneWithNoJson) {
   EXPECT_NE(r.err.find("Pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail"), std::string::npos);
 }
 
-// The one pose check (issue 6 item 5): the floor and the base prism bound every command.
+// The one pose check (docs/model.md "Workspace for a fixed orientation"): the floor and the base prism bound every command.
 TEST(WorkspaceChecksE2e, APoseBelowTheFloorIsUnreachableEverywhere) {
   TempDir dir;
   const std::string reason = "a platform point is at or below the floor (the joint of leg ";
@@ -153,7 +153,7 @@ TEST(FkE2e, SeedMethodNeedsMoreSteps) {
   TempDir dir;
   const Outcome r = run(dir, "fk --json --no-images --method seed --tolerance 1e-6 " + kThesisActuators);
   ASSERT_EQ(r.status, 0) << r.err;
-  // geometry.md: the thesis' damped method divides the error by 3 a step, 19 steps to 1e-6 mm.
+  // docs/model.md: the thesis' damped method divides the error by 3 a step, 19 steps to 1e-6 mm.
   EXPECT_EQ(json::parse(r.out)["iterations"], 19);
 }
 
@@ -206,7 +206,7 @@ TEST(CommonFlagsE2e, BadFlagsAndSubcommandsAreTwo) {
   }
 }
 
-// Outputs that cannot be written are status 3 (interface.md "Exit status"): the pictures
+// Outputs that cannot be written are status 3 (docs/interface.md "Exit status"): the pictures
 // when no OpenGL 4.5 context can be made (Mesa told to offer 2.1 only), and the report itself
 // on a full standard output.
 TEST(OutputFailureE2e, PicturesThatCannotBeMadeAreThreeAndNothingIsWritten) {

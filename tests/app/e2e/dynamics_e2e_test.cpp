@@ -254,7 +254,7 @@ TEST(IdE2e, BadTrajectoriesAreTwoNamingTheLineAndWriteNothing) {
   EXPECT_NE(folder.err.find("it is a directory"), std::string::npos) << folder.err;
 }
 
-// The trajectory is input that must be valid (issue 7): an unreachable pose in it is bad
+// The trajectory is input that must be valid (docs/interface.md "id (option 8)"): an unreachable pose in it is bad
 // input, named by its line.
 TEST(IdE2e, AnUnreachablePoseIsBadInputWithItsLine) {
   TempDir dir;

@@ -1,4 +1,4 @@
-// Interrupted and failed runs leave things as they were (interface.md "Files": written whole or
+// Interrupted and failed runs leave things as they were (docs/interface.md "Files": written whole or
 // not at all): no file behind, not even a hidden temporary; no ffmpeg left running; an earlier
 // video's frames untouched by a video that fails half-way.
 #include <gtest/gtest.h>

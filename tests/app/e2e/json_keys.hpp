@@ -1,5 +1,5 @@
 #pragma once
-// The keys of a JSON object, to compare with interface.md's lists.
+// The keys of a JSON object, to compare with docs/interface.md's lists.
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>

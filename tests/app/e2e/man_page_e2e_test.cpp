@@ -1,4 +1,4 @@
-// The manual page hexaglide(1) is made from the --help text (issue 8; src/app/man_page.hpp):
+// The manual page hexaglide(1) is made from the --help text (src/app/man_page.hpp):
 // every subcommand and every option that --help lists is in it, with the same descriptions,
 // and the page the build installs is what `hexaglide --man` prints.
 #include <gtest/gtest.h>

@@ -48,7 +48,7 @@ TEST(MenuE2e, OptionFourPrintsTheThesisJacobian) {
                        "Enter the platform z rotation in radians [0]: \n"),
             std::string::npos)
       << r.out;
-  // geometry.md "Check values", Fig. 5.2 of the thesis, row by row as printed.
+  // docs/model.md "Check values", Fig. 5.2 of the thesis, row by row as printed.
   EXPECT_NE(r.out.find("Jac =\n"
                        "   -0.1107    0.9838   -1.0000   90.5164  248.3758  234.3241\n"
                        "   -0.0911   -0.5784   -1.0000  -38.4510  241.6493 -136.2622\n"
@@ -56,7 +56,7 @@ TEST(MenuE2e, OptionFourPrintsTheThesisJacobian) {
                        "    1.6683    0.2547   -1.0000 -177.3944  -31.1172 -303.8644\n"
                        "    1.6312    0.1345   -1.0000  166.6647 -325.7180  228.0381\n"
                        "   -0.2377    0.9258   -1.0000  325.9025  -35.4751 -110.2951\n"
-                       // geometry.md "Singularities": -3.596089e7 and 4.509585.
+                       // docs/model.md "Singularities": -3.596089e7 and 4.509585.
                        "det(Phi_q) = -3.59609e+07\n"
                        "condition number = 4.5096 (scaled: the rotational columns divided by the joint radius, "
                        "253.6043 mm)\n"),
@@ -69,7 +69,7 @@ TEST(MenuE2e, OptionTwoConvergesOnTheThesisExample) {
   TempDir dir;
   const Outcome r = run(dir, "--no-images", "2\n" + thesis::example_heights_text() + "\n0\n");
   EXPECT_EQ(r.status, 0) << r.err;
-  // geometry.md: plain Newton's errors 652.05, 320.8, 34.1, 0.945, 6.6e-4, 3.0e-10.
+  // docs/model.md: plain Newton's errors 652.05, 320.8, 34.1, 0.945, 6.6e-4, 3.0e-10.
   EXPECT_NE(r.out.find("iteration 0: error = 652.0473 mm\n"
                        "iteration 1: error = 320.8220 mm\n"
                        "iteration 2: error = 34.1078 mm\n"

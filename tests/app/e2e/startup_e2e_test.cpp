@@ -1,4 +1,4 @@
-// Start-up (issue 8): libOSMesa, and LLVM behind it, is loaded by the first picture only
+// Start-up: libOSMesa, and LLVM behind it, is loaded by the first picture only
 // (src/render/gl/osmesa_context.cpp), so that --version and a JSON report never pay for it; a
 // missing or broken OSMesa is status 3 when a picture is asked for, and no problem otherwise.
 // What the process loads is read from the dynamic loader's own log (LD_DEBUG=files).

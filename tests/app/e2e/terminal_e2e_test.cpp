@@ -1,4 +1,4 @@
-// The menu at a terminal (issue 8): hexaglide runs in a pseudo-terminal as in a user's
+// The menu at a terminal: hexaglide runs in a pseudo-terminal as in a user's
 // terminal emulator, keys are typed into it (arrows as the escape sequences a terminal sends),
 // and what the screen receives is read back. Line editing with libedit, the up arrow
 // recalling the answers of an earlier run (history files under $XDG_STATE_HOME/hexaglide),

@@ -1,5 +1,5 @@
 // Option 5 / `workspace` and `singularities` as users run them: the report, the JSON keys of
-// interface.md, the files (the PLY read back and checked closed, the points CSV), bad input.
+// docs/interface.md, the files (the PLY read back and checked closed, the points CSV), bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>

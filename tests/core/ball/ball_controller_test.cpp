@@ -1,4 +1,4 @@
-// The reference ball controller (issue 10 item 2 and "What it must show"): its design pieces
+// The reference ball controller (README "The reference controller: what it is and why", "Measured"): its design pieces
 // (Riccati, discretisation, blend, camera, filter), the figures, and closed-loop runs on the
 // thesis' robot with the default steel ball and camera.
 #include <gtest/gtest.h>
@@ -239,8 +239,8 @@ TEST(BallFigures, StepHoldAndPathFiguresOfSyntheticRuns) {
   EXPECT_FALSE(f.settling_time);
 }
 
-// The controller on the thesis' robot with the default steel ball and camera (issue 10,
-// "What it must show"). Each run is 10 s of simulated time at 1 kHz.
+// The controller on the thesis' robot with the default steel ball and camera (README
+// "Measured"). Each run is 10 s of simulated time at 1 kHz.
 
 /// No limit of the controller is exceeded in `run` (tilt, slider speed and acceleration), and
 /// the pose check never refused a pose.

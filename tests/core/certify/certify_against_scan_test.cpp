@@ -1,4 +1,4 @@
-// The certifier (issue 11) against the sampled scan (issue 6): a proof can never reach past a
+// The certifier against the sampled scan: a proof can never reach past a
 // singular pose that sampling found. Over a region around the scan's first singular pose, the
 // certified angle is below that pose's rotation angle, and the witness angle at most that plus
 // the interval's width.

@@ -1,7 +1,7 @@
 #pragma once
 // An independent evaluation of det(Phi_q) in long double, for the certifier's tests: the
 // rotation from the Gibbs vector by Cayley's formula, rows [n_i^T, (r_i x n_i)^T] with n_i the
-// unit vector from slider i to joint i and r_i = R B'_i (geometry.md), Eigen's LU.
+// unit vector from slider i to joint i and r_i = R B'_i (docs/model.md), Eigen's LU.
 #include <cmath>
 
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-// The certifier (issue 11): enclosures that contain the true determinant, pruning that keeps
+// The certifier: enclosures that contain the true determinant, pruning that keeps
 // every workspace pose, certificates that dense sampling cannot break, witnesses that are of
 // the other sign, a planted singular robot, bad options, budgets.
 #include <gtest/gtest.h>

@@ -109,7 +109,7 @@ TEST(ForwardDynamics, WithoutGravityOrForcesASpinningPlateKeepsItsAngularMomentu
 
 TEST(ForwardDynamics, SpinAboutThePlateNormalIsARotationAtHalfTheQuaternionRate) {
   // About a principal axis w stays constant and R(t) = Rz(w t) R(0): checks the 1/2 in
-  // Q_dot = 1/2 (0, w) Q (geometry.md), which the thesis' eq. 8.27 drops.
+  // Q_dot = 1/2 (0, w) Q (docs/model.md), which the thesis' eq. 8.27 drops.
   RobotParameters p;
   p.gravity = 0.0;
   const Robot robot(p);

@@ -33,7 +33,7 @@ TEST(PlatformDynamics, InertiaIsThatOfTheThinTriangularPlate) {
 }
 
 TEST(PlatformDynamics, WrenchIsTheSumOfTheBarForces) {
-  // Bar i pushes the platform at B_i with tau_i n_i / (a_i^T n_i) (geometry.md); its moment about
+  // Bar i pushes the platform at B_i with tau_i n_i / (a_i^T n_i) (docs/model.md); its moment about
   // C is (B_i - C) x f_i.
   const Robot robot;
   std::mt19937_64 rng(7);

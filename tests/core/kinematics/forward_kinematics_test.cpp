@@ -24,7 +24,7 @@ TEST(ForwardKinematics, NewtonSolvesThesisExampleWithinSixSteps) {
   ASSERT_TRUE(r.converged()) << describe(r.status);
   EXPECT_LE(r.iterations, 6);
   ASSERT_EQ(r.errors.size(), static_cast<std::size_t>(r.iterations) + 1);
-  // The figures of geometry.md (an independent implementation): 652.05, 320.8, 34.1, 0.945, 6.6e-4.
+  // The figures of docs/model.md (an independent implementation): 652.05, 320.8, 34.1, 0.945, 6.6e-4.
   EXPECT_NEAR(r.errors[0], 652.05, 0.01);
   EXPECT_NEAR(r.errors[1], 320.8, 0.1);
   EXPECT_NEAR(r.errors[2], 34.1, 0.1);
@@ -40,7 +40,7 @@ TEST(ForwardKinematics, SeedMethodDividesTheErrorByThree) {
   options.tolerance = 1e-6;
   const FkResult r = forward_kinematics(robot, thesis_example_heights(), options);
   ASSERT_TRUE(r.converged()) << describe(r.status);
-  EXPECT_EQ(r.iterations, 19);  // geometry.md: 19 steps to 1e-6 mm
+  EXPECT_EQ(r.iterations, 19);  // docs/model.md: 19 steps to 1e-6 mm
   EXPECT_NEAR(r.errors[4], 10.1, 0.05);
   EXPECT_NEAR(r.errors[5], 3.4, 0.05);
   // Linear convergence with ratio 1 / (1 - 1/1.5) = 3 once near the solution.
@@ -130,7 +130,7 @@ TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
 namespace hexaglide {
 namespace {
 
-// A tolerance below what double precision reaches on the thesis' example (geometry.md: the
+// A tolerance below what double precision reaches on the thesis' example (docs/model.md: the
 // error falls to about 3e-13 mm) ends as stagnation, with the error reached, in both methods.
 TEST(ForwardKinematics, ToleranceBelowThePrecisionFloorStagnates) {
   const Robot robot;

@@ -23,7 +23,7 @@ Pose moved(const Pose& q, const Vector6& twist, double h) {
   return pose_from(q.head<3>() + h * twist.head<3>(), dR * platform_rotation(q));
 }
 
-// lambda_dot = Jac (v_C, omega_W) with lambda_i = -z_i (geometry.md): each column of Jac
+// lambda_dot = Jac (v_C, omega_W) with lambda_i = -z_i (docs/model.md): each column of Jac
 // against a central difference of -z along that twist direction, at 1,000 random poses.
 TEST(Jacobian, MatchesFiniteDifferencesOfSliderHeights) {
   const Robot robot;
@@ -112,7 +112,7 @@ TEST(Symmetry, Mirror) {
   }
 }
 
-// Phi_Lambda becomes singular exactly where the IK radicand reaches 0 (geometry.md).
+// Phi_Lambda becomes singular exactly where the IK radicand reaches 0 (docs/model.md).
 TEST(Singularity, InverseSingularityAtTheReachBoundary) {
   const Robot robot;
   Pose q = reference_pose();

@@ -1,5 +1,5 @@
-// The one pose check (geometry.md "Workspace", conditions 1-4): each condition met and failed,
-// bounds inclusive or strict as the spec says, and NaN never inside.
+// The one pose check (docs/model.md "Workspace for a fixed orientation", conditions 1-4): each condition met and failed,
+// bounds inclusive or strict as docs/model.md "Workspace for a fixed orientation" says, and NaN never inside.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Known values of the thesis and geometry.md: derived points, IK, the Fig. 5.2 Jacobian, and
-// det(Phi_q) and the scaled condition numbers from geometry.md's independent implementation.
+// Known values of the thesis and docs/model.md: derived points, IK, the Fig. 5.2 Jacobian, and
+// det(Phi_q) and the scaled condition numbers from docs/model.md's independent implementation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,7 +51,7 @@ TEST(Jacobian, ReproducesThesisFigure5_2) {
       EXPECT_NEAR((*jinv)(r, c), thesis::kFig5_2Jac[r][c], 1e-4) << "Jac(" << r + 1 << "," << c + 1 << ")";
 }
 
-// geometry.md "Singularities": the figures of an independent implementation, to the digits it
+// docs/model.md "Singularities": the figures of an independent implementation, to the digits it
 // prints (half a unit of the last one).
 TEST(Jacobian, DeterminantAndConditionNumbersAreGeometryMdsFigures) {
   const Robot robot;
@@ -69,7 +69,7 @@ TEST(Jacobian, DeterminantAndConditionNumbersAreGeometryMdsFigures) {
 }
 
 // det(Phi_q) again, from central differences of IK alone (no Jacobian code): with
-// dz/dq = -Jinv blockdiag(I, E), det E = cos ry and Jinv = -diag(1/n_z) Phi_q (geometry.md),
+// dz/dq = -Jinv blockdiag(I, E), det E = cos ry and Jinv = -diag(1/n_z) Phi_q (docs/model.md),
 // det(Phi_q) = det(dz/dq) prod(n_z) / cos(ry), where n_z = -(z_i - B_i,z) / l comes from IK.
 TEST(Jacobian, DeterminantAgreesWithFiniteDifferencesOfIk) {
   const Robot robot;
@@ -101,7 +101,7 @@ TEST(Jacobian, PhiLambdaIsTheBarsVerticalComponent) {
   for (int i = 0; i < kLegs; ++i) {
     // n_i points from the slider down to its joint: n_z = (B_z - z_i) / l < 0.
     EXPECT_NEAR(a->phi_lambda[i], (ik.p_WB[i].z() - ik.z[i]) / robot.bar_length(), 1e-12) << "leg " << i + 1;
-    // Each row of Jac is that of Phi_q divided by a_i^T n_i = -n_z (geometry.md).
+    // Each row of Jac is that of Phi_q divided by a_i^T n_i = -n_z (docs/model.md).
     EXPECT_LE((a->jinv.row(i) * -a->phi_lambda[i] - a->phi_q.row(i)).norm(), 1e-12 * a->phi_q.row(i).norm());
   }
 }

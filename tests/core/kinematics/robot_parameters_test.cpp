@@ -1,4 +1,4 @@
-// Parameter sets that make no robot are named by their JSON key (interface.md "Robot parameters").
+// Parameter sets that make no robot are named by their JSON key (docs/interface.md "Robot parameters").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The workspace for a fixed orientation (geometry.md "Workspace for a fixed orientation"): the
+// The workspace for a fixed orientation (docs/model.md "Workspace for a fixed orientation"): the
 // exact intervals against check_pose at every grid point, convergence of the volume, the
 // robot's three-fold symmetry, monotonicity in the rail length, the conditioning against the
 // Jacobian analysis, and the boundary mesh and sections against the volume they bound.

@@ -231,7 +231,7 @@ nlohmann::json report_json(const BallScenario& scenario, const BallRun& run, con
     j["path_rms_error"] = optional_json(f.path_rms_error);
     j["path_lag"] = optional_json(f.path_lag);
     j["recovery_time"] = optional_json(f.recovery_time);
-    j["peak_excursion"] = optional_json(f.peak_excursion);  // issue 10 item 4 (not in interface.md's list)
+    j["peak_excursion"] = optional_json(f.peak_excursion);  // after a kick: the ball's largest error
     j["peak_tilt"] = f.peak_tilt;
     j["peak_slider_speed"] = f.peak_slider_speed;
     j["peak_slider_acceleration"] = f.peak_slider_acceleration;

@@ -1,5 +1,5 @@
 #pragma once
-/// `hexaglide ball` (interface.md "Subcommands"): a ball on the platform, balanced by the
+/// `hexaglide ball` (docs/interface.md "Subcommands"): a ball on the platform, balanced by the
 /// reference controller (or on a platform that follows a pose trajectory or stays still);
 /// writes ball.csv, ball.png, ball_frames/ and ball.mp4, and prints the figures of the run.
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-/// The files of `hexaglide ball` (interface.md "Files"): ball.csv, ball.png and the frames.
+/// The files of `hexaglide ball` (docs/interface.md "Files"): ball.csv, ball.png and the frames.
 #include <string>
 
 #include "context.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 /// Option 6 / `hexaglide fd (--forces F6 | --forces-file FILE) [--time T] [--dt DT]
-/// [--initial-pose POSE] [--fps F] [--mp4]`: forward dynamics (interface.md "option 6"), and the
+/// [--initial-pose POSE] [--fps F] [--mp4]`: forward dynamics (docs/interface.md "fd (option 6)"), and the
 /// simulation `path` (option 7) shares.
 #include <filesystem>
 #include <functional>
@@ -76,7 +76,7 @@ ForwardDynamicsSummary run_simulation(Simulation& sim, const FdOptions& options,
 void report_simulation(const Simulation& sim, const FdOptions& options, const ForwardDynamicsSummary& summary,
                        Context& ctx);
 
-/// The JSON keys shared by fd and path (interface.md): samples, final_pose, left_workspace,
+/// The JSON keys shared by fd and path (docs/interface.md): samples, final_pose, left_workspace,
 /// exit_time; `files` is added by the caller.
 nlohmann::json simulation_json(const ForwardDynamicsSummary& summary);
 

@@ -125,8 +125,8 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
   const fs::path file = options.trajectory.empty() ? fs::path(sample_trajectory()) : options.trajectory;
   const Trajectory tr = read_trajectory(file);
   const std::size_t n = tr.t.size();
-  // Every pose in the workspace first: the trajectory is input that must be valid (issue 7:
-  // an unreachable pose is bad input, status 2), and nothing is written for one the robot
+  // Every pose in the workspace first: the trajectory is input that must be valid (an
+  // unreachable pose is bad input, status 2: docs/interface.md "id (option 8)"), and nothing is written for one the robot
   // cannot follow.
   const PoseCheckOptions workspace{.reject_singular = true, .min_bar_angle = 0.0};
   for (std::size_t k = 0; k < n; ++k) {

@@ -1,5 +1,5 @@
 #pragma once
-/// Option 8 / `hexaglide id [--trajectory FILE]`: inverse dynamics (interface.md "option 8"):
+/// Option 8 / `hexaglide id [--trajectory FILE]`: inverse dynamics (docs/interface.md "id (option 8)"):
 /// the actuator forces a pose trajectory needs, and what sizing the actuators needs.
 #include <cstddef>
 #include <filesystem>

@@ -1,7 +1,7 @@
 #pragma once
 /// Option 7 / `hexaglide path (--forces F6 | --forces-file FILE) [--time T] [--dt DT]
 /// [--initial-pose POSE] [--point P3]`: the world path of a platform point under forward
-/// dynamics (interface.md "option 7").
+/// dynamics (docs/interface.md "path (option 7)").
 #include <optional>
 
 #include "commands/dynamics/fd.hpp"

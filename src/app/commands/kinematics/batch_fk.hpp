@@ -1,6 +1,6 @@
 #pragma once
 /// `hexaglide fk --actuators-file FILE`: poses for a log of slider heights, streamed
-/// (interface.md "Subcommands", "Files").
+/// (docs/interface.md "Subcommands", "Files").
 #include <filesystem>
 #include <optional>
 

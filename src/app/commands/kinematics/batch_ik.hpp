@@ -1,6 +1,6 @@
 #pragma once
 /// `hexaglide ik --trajectory FILE`: slider heights for a pose trajectory, streamed
-/// (interface.md "Subcommands", "Files").
+/// (docs/interface.md "Subcommands", "Files").
 #include <filesystem>
 
 #include "commands/command.hpp"

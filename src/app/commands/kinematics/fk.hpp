@@ -35,7 +35,7 @@ std::optional<OptionError> find_fk_option_error(const FkCommandOptions& options)
 /// bad input (status 2), not a failure to converge. Shared with the batch command.
 void check_initial_pose(const Robot& robot, const FkOptions& solver);
 
-/// Prints each iteration's error and the pose found (or the JSON object of interface.md), and
+/// Prints each iteration's error and the pose found (or the JSON object of docs/interface.md), and
 /// writes fk_error.png (error against iteration, log scale; also when not converged, to show
 /// why) and fk_3d.png (the robot at the solution; only when converged), unless --no-images.
 /// Heights outside the rails give a warning and are solved all the same. Not converging is

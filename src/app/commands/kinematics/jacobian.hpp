@@ -12,7 +12,7 @@ struct JacobianOptions {
 };
 
 /// Prints `Jac =` and the matrix (4 decimals), det(Phi_q) and the condition number, or the JSON
-/// object of interface.md "JSON keys". An unreachable pose (an IK fault, or a horizontal bar
+/// object of docs/interface.md "JSON keys". An unreachable pose (an IK fault, or a horizontal bar
 /// where Jac is undefined) is status 1 with the legs and the reason on `ctx.err`.
 ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx);
 

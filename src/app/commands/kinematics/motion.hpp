@@ -1,5 +1,5 @@
 #pragma once
-/// The video's default motion (interface.md "option 3"): from a start pose to a final pose
+/// The video's default motion (docs/interface.md "video (option 3)"): from a start pose to a final pose
 /// and back, at rest at the start, the turn and the end.
 #include "hexaglide/kinematics/pose.hpp"
 

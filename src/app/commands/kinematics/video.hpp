@@ -1,6 +1,6 @@
 #pragma once
 /// Option 3 / `hexaglide video [--to POSE] [--frames N] [--trajectory FILE] [--fps F] [--mp4]`:
-/// the frames of a motion (interface.md "option 3"), optionally encoded to video.mp4.
+/// the frames of a motion (docs/interface.md "video (option 3)"), optionally encoded to video.mp4.
 #include <filesystem>
 #include <optional>
 #include <string>

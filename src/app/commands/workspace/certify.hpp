@@ -1,7 +1,7 @@
 #pragma once
 /// `hexaglide certify [--max-angle RAD | --find-limit] [--region ...] [--min-bar-angle RAD]`:
 /// proves, or disproves with a witness, that no direct singularity exists in the workspace
-/// within a rotation-angle limit (issue 11, README "certify").
+/// within a rotation-angle limit (README "certify").
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -33,7 +33,7 @@ struct CertifyCommandOptions {
 std::optional<OptionError> find_certify_command_error(const CertifyCommandOptions& options);
 
 /// Runs the certifier (or the search for the limit) and prints the boxes examined, the time
-/// and the answer (or the JSON object of interface.md "JSON keys"), and writes certify.png.
+/// and the answer (or the JSON object of docs/interface.md "JSON keys"), and writes certify.png.
 /// Every answer is a result (status 0); bad options are InputError (status 2).
 ExitStatus run_certify(const CertifyCommandOptions& options, Context& ctx);
 

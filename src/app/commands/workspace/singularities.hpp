@@ -28,7 +28,7 @@ std::optional<OptionError> find_singularities_option_error(const SingularitiesOp
 
 /// Runs scan_singularities and prints the worst condition number and smallest |det| of the
 /// scaled Phi_q found with their poses, whether the thesis' claim holds at max_angle, and the
-/// first singular angle found (or the JSON object of interface.md). A max angle outside
+/// first singular angle found (or the JSON object of docs/interface.md). A max angle outside
 /// (0, pi] or a step that makes no grid is bad input (status 2); nothing reachable at the
 /// level orientation is status 1. A singular pose found is a result (status 0).
 ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx);

@@ -111,7 +111,7 @@ std::optional<OptionError> find_workspace_option_error(const WorkspaceOptions& o
   return check_positive("step", options.step, kMaxWorkspaceStep);
 }
 
-// interface.md: "Bad input: a step ... so small that the grid would not fit in memory",
+// docs/interface.md: "Bad input: a step ... so small that the grid would not fit in memory",
 // checked before any work from the number of columns alone.
 void check_grid_step(const Robot& robot, double step) {
   const double columns = workspace_column_count(robot, step);

@@ -1,6 +1,6 @@
 #pragma once
 /// Option 5 / `hexaglide workspace [--orientation R3] [--step MM] [--points]`: the workspace for
-/// a fixed orientation (thesis chapter 6; geometry.md "Workspace for a fixed orientation").
+/// a fixed orientation (thesis chapter 6; docs/model.md "Workspace for a fixed orientation").
 #include <optional>
 
 #include "commands/command.hpp"
@@ -33,7 +33,7 @@ void check_grid_step(const Robot& robot, double step);
 inline constexpr double kMaxWorkspacePointRows = 1e8;
 
 /// Computes the workspace (compute_workspace), prints the orientation, step, points, volume,
-/// bounds and worst conditioning (or the JSON object of interface.md), and writes
+/// bounds and worst conditioning (or the JSON object of docs/interface.md), and writes
 /// workspace.ply, workspace.png (unless --no-images) and with --points workspace_points.csv.
 /// A step that is not positive, or so small that the grid would not fit in memory, is bad
 /// input (status 2) before any work; an orientation at which nothing is reachable is status 1.
