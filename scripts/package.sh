@@ -34,7 +34,7 @@ fig="$("$program" jacobian --pose 200,100,400,pi/6,0,0)"
 grep -qF -- '   -0.1107    0.9838   -1.0000   90.5164  248.3758  234.3241' <<<"$fig" || fail "no Fig. 5.2: $fig"
 grep -qF -- 'det(Phi_q) = -3.59609e+07' <<<"$fig" || fail "no det(Phi_q) of Fig. 5.2: $fig"
 sample="$scratch/root/usr/share/hexaglide/assets/trajectories/circle.csv"
-menu="$(printf '8\n\n0\n' | "$program" 2>&1 || true)"  # option 8 is status 1 while it is not built
+menu="$(printf '8\n\n0\n' | "$program" --no-images -o menu 2>&1)" || fail "option 8 with its default failed: $menu"
 grep -qF "Enter the trajectory file [$sample]" <<<"$menu" || fail "option 8 does not default to $sample: $menu"
 "$program" ik --trajectory "$sample" >/dev/null || fail "ik of the shipped sample failed"
 "$program" draw --width 64 --height 48 -o pictures >/dev/null || fail "draw failed (libOSMesa is loaded at the first picture)"

@@ -57,9 +57,10 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   // The footer ends --help and makes the last sections of the manual page (man_page.hpp:
   // a paragraph "Heading: text" is a section).
   app.footer(
-      "Exit status: 0 done; 1 no solution (an unreachable pose, forward kinematics that did not converge, an "
-      "entry not built yet); 2 bad input (a flag, a value, a file, robot parameters); 3 an output could not be "
-      "written (also: the pictures cannot be made). The piped menu exits with the highest status it met.\n\n"
+      "Exit status: 0 done; 1 no solution (an unreachable pose, forward kinematics that did not converge); 2 bad "
+      "input (a flag, a value, a file, robot parameters); 3 an output could not be written (also: the pictures "
+      "cannot be made); 4 an internal error (a bug: please report it). The piped menu exits with the highest "
+      "status it met.\n\n"
       "Environment: HEXAGLIDE_OSMESA names the OSMesa library the pictures are drawn with (default " +
       std::string(HEXAGLIDE_OSMESA_SONAME) +
       ", Debian package libosmesa6; it is loaded by the first picture only). XDG_STATE_HOME (or HOME): the menu "

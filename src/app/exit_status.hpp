@@ -12,7 +12,7 @@ namespace hexaglide::app {
 /// exits with the highest one it met.
 enum class ExitStatus : int {
   ok = 0,            ///< done
-  no_solution = 1,   ///< unreachable pose, no convergence, or an entry that is not built yet
+  no_solution = 1,   ///< unreachable pose, no convergence
   bad_input = 2,     ///< flags, values, files, robot parameters
   write_failed = 3,  ///< an output could not be written (a file, a picture, the report itself)
   internal = 4,      ///< not the user's doing: an internal error (a bug) or no memory left;
