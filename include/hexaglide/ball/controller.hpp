@@ -101,7 +101,7 @@ class BallController {
   void reset();
   /// Tick k: takes the camera's measurement delivered now (if any), estimates, chooses the tilt
   /// acceleration for this tick towards `target`, limits it, and returns the pose and set-points
-  /// at the end of the tick. No allocation; about 1 us.
+  /// at the end of the tick. No allocation (its cost: tests/bench/README.md).
   BallCommand step(std::int64_t k, const BallReference& target, const std::optional<BallMeasurement>& measurement);
 
   const BallControllerOptions& options() const { return options_; }

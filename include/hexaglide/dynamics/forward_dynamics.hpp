@@ -55,7 +55,7 @@ StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile
 
 /// One classical RK4 step of length dt (s) from time t: advances `state` in place (the
 /// quaternion renormalised at the end, thesis eq. 8.33). On a status other than ok, `state` is
-/// left as it was. No allocation, no I/O (about 1 us).
+/// left as it was. No allocation, no I/O (its cost: tests/bench/README.md).
 StepStatus rk4_step(const Robot& robot, ActuatorForceProfile& profile, double t, double dt, PlatformState& state);
 
 /// One computed instant of a simulation.

@@ -81,8 +81,7 @@ struct PoseCheck {
 /// Whether pose q is in the workspace of `robot` (docs/model.md "Workspace for a fixed orientation": every leg reaches
 /// its rail with the slider on it, bounds inclusive; every platform point inside the base
 /// prism, bounds inclusive, and strictly above the floor), and if not, the first condition it
-/// fails and where. Any q is accepted. No allocation; 1 kHz safe (about 0.1 us, 0.3 us with
-/// reject_singular).
+/// fails and where. Any q is accepted. No allocation, so 1 kHz safe (its cost: tests/bench/README.md).
 PoseCheck check_pose(const Robot& robot, const Pose& q, const PoseCheckOptions& options = {});
 
 }  // namespace hexaglide

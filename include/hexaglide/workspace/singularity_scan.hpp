@@ -77,7 +77,7 @@ struct SingularityScan {
 };
 
 /// Scans `robot` as described at the top of this file. Throws std::invalid_argument with the
-/// message of find_scan_option_error. About 2 s of one core at the defaults.
+/// message of find_scan_option_error. Seconds of one core at the defaults (tests/bench/README.md).
 SingularityScan scan_singularities(const Robot& robot, const SingularityScanOptions& options = {});
 
 /// The rotation angle of the platform (rad, in [0, pi]): the angle of R_WP about its axis.

@@ -83,7 +83,7 @@ struct Workspace {
 /// column in closed form; the grid points it counts inside are exactly those check_pose
 /// accepts (a point within 1e-7 mm of a bound, where rounding could decide, is decided by
 /// check_pose itself). Throws std::invalid_argument as workspace_grid does, and for a
-/// non-finite orientation. About 10 ms at 10 mm.
+/// non-finite orientation.
 Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step);
 
 /// The thesis' way (its Workspace.m): check_pose at every point of the grid's bounding box.
@@ -99,7 +99,7 @@ struct PointByPointWorkspace {
   }
 };
 
-/// check_pose at each of grid.points() points (about 0.1 us each). Throws as compute_workspace.
+/// check_pose at each of grid.points() points. Throws as compute_workspace.
 PointByPointWorkspace workspace_by_point_check(const Robot& robot, const Vector3& rpy, double step);
 
 }  // namespace hexaglide

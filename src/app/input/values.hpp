@@ -40,8 +40,8 @@ Pose parse_pose(std::string_view text);
 SliderHeights parse_heights(std::string_view text);
 
 /// Six (or `expected`) expressions in the variable t (s), parsed once; evaluate() is cheap
-/// (bytecode, no allocation; about 0.1 us for six expressions with sin/exp, constants are
-/// not re-evaluated) so it can be called in every integration stage.
+/// (bytecode, no allocation, constants not re-evaluated), so it can be called in every
+/// integration stage.
 /// Not thread-safe: one instance per thread. As the core's ActuatorForceProfile it is what
 /// `fd` and `path` simulate with (its forces() is evaluate(), errors included).
 class ForceProfile final : public ActuatorForceProfile {

@@ -10,9 +10,8 @@
 
 namespace hexaglide {
 
-namespace cd = certify_detail;
 
-namespace certify_detail {
+namespace detail {
 
 namespace {
 
@@ -152,15 +151,15 @@ HeightRange height_range(const BoxModel& m, const Rotation<Interval>& R, const L
   return {lower, upper};
 }
 
-}  // namespace certify_detail
+}  // namespace detail
 
 bool box_may_hold_workspace_pose(const Robot& robot, const PoseBox& box, double max_angle, double min_bar_angle) {
-  const cd::BoxModel model(robot, max_angle, min_bar_angle);
-  cd::RoundingUpward guard;
-  const cd::BoxIntervals b = cd::intervals_of(box);
-  const cd::Rotation<cd::Interval> R = cd::rotation_from_gibbs(b.g1, b.g2, b.g3);
-  const cd::Legs<cd::Interval> legs = cd::evaluate_legs(model, b.x, b.y, R, false);
-  return !cd::surely_outside(model, b, R, legs);
+  const detail::BoxModel model(robot, max_angle, min_bar_angle);
+  detail::RoundingUpward guard;
+  const detail::BoxIntervals b = detail::intervals_of(box);
+  const detail::Rotation<detail::Interval> R = detail::rotation_from_gibbs(b.g1, b.g2, b.g3);
+  const detail::Legs<detail::Interval> legs = detail::evaluate_legs(model, b.x, b.y, R, false);
+  return !detail::surely_outside(model, b, R, legs);
 }
 
 }  // namespace hexaglide

@@ -10,7 +10,7 @@
 #include "hexaglide/certify/pose_box.hpp"
 #include "hexaglide/model/robot.hpp"
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 using Row = std::array<Interval, 6>;
 using IntervalMatrix = std::array<Row, 6>;
@@ -146,4 +146,4 @@ struct HeightRange {
 };
 HeightRange height_range(const BoxModel& m, const Rotation<Interval>& R, const Legs<Interval>& legs);
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail

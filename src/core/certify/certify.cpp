@@ -20,7 +20,6 @@
 
 namespace hexaglide {
 
-namespace cd = certify_detail;
 
 std::string_view describe(CertifyAnswer answer) {
   switch (answer) {
@@ -130,7 +129,7 @@ struct Local {
 
 class Search {
  public:
-  Search(const cd::BoxModel& model, const CertifyOptions& options, const CertifyRegion& region, int reference_sign,
+  Search(const detail::BoxModel& model, const CertifyOptions& options, const CertifyRegion& region, int reference_sign,
          Clock::time_point deadline)
       : m_(model), o_(options), region_(region), sign_(reference_sign), deadline_(deadline) {}
 
@@ -220,8 +219,8 @@ class Search {
   }
 
   /// The witness, if p is one (the first one found wins and stops the search).
-  bool found_witness(const cd::Point& p) {
-    std::optional<CertifyWitness> w = cd::confirm_witness(m_, p, -sign_);
+  bool found_witness(const detail::Point& p) {
+    std::optional<CertifyWitness> w = detail::confirm_witness(m_, p, -sign_);
     if (!w) return false;
     std::lock_guard lock(mu_);
     if (!witness_) witness_ = std::move(w);
@@ -231,12 +230,12 @@ class Search {
 
   /// Points of a box of the other sign tried as witnesses: its middle and the middles of its
   /// 32 sub-boxes of half the size.
-  bool box_has_witness(const PoseBox& box, const cd::Point& middle) {
+  bool box_has_witness(const PoseBox& box, const detail::Point& middle) {
     if (found_witness(middle)) return true;
     for (int corner = 0; corner < 32; ++corner) {
-      cd::Point p{};
-      for (int k = 0; k < cd::kBoxDims; ++k) {
-        const Range& r = cd::coordinate(box, k);
+      detail::Point p{};
+      for (int k = 0; k < detail::kBoxDims; ++k) {
+        const Range& r = detail::coordinate(box, k);
         p[k] = r.lower + r.width() * ((corner >> k) & 1 ? 0.75 : 0.25);
       }
       if (found_witness(p)) return true;
@@ -247,8 +246,8 @@ class Search {
   /// Largest width of a box in mm of joint motion (the Gibbs vector's times 2 s_2).
   double motion_width(const PoseBox& box, int& widest) const {
     double largest = -1.0;
-    for (int k = 0; k < cd::kBoxDims; ++k) {
-      const double w = cd::coordinate(box, k).width() * (k < 2 ? 1.0 : 2.0 * m_.robot->joint_radius());
+    for (int k = 0; k < detail::kBoxDims; ++k) {
+      const double w = detail::coordinate(box, k).width() * (k < 2 ? 1.0 : 2.0 * m_.robot->joint_radius());
       if (w > largest) {
         largest = w;
         widest = k;
@@ -258,7 +257,7 @@ class Search {
   }
 
   void split(const Item& item, int k, Local& local, std::vector<Item>& children) {
-    const Range& r = cd::coordinate(item.box, k);
+    const Range& r = detail::coordinate(item.box, k);
     const double mid = std::clamp(0.5 * (r.lower + r.upper), r.lower, r.upper);
     if (!(mid > r.lower && mid < r.upper)) {  // the width is down to an ulp
       ++local.stats.undecided;
@@ -266,8 +265,8 @@ class Search {
       return;
     }
     Item a = item, b = item;
-    cd::coordinate(a.box, k).upper = mid;
-    cd::coordinate(b.box, k).lower = mid;
+    detail::coordinate(a.box, k).upper = mid;
+    detail::coordinate(b.box, k).lower = mid;
     a.depth = b.depth = item.depth + 1;
     children.push_back(a);
     children.push_back(b);
@@ -276,21 +275,21 @@ class Search {
   void process(const Item& item, Local& local, std::vector<Item>& children) {
     ++local.stats.boxes;
     local.stats.depth = std::max(local.stats.depth, item.depth);
-    cd::Examination e;
+    detail::Examination e;
     {
-      const cd::RoundingUpward guard;
-      e = cd::examine_box(m_, item.box, true);
+      const detail::RoundingUpward guard;
+      e = detail::examine_box(m_, item.box, true);
     }
-    if (e.decider == cd::Decider::regularity) ++local.stats.by_regularity;
-    if (e.decider == cd::Decider::mean_value) ++local.stats.by_mean_value;
+    if (e.decider == detail::Decider::regularity) ++local.stats.by_regularity;
+    if (e.decider == detail::Decider::mean_value) ++local.stats.by_mean_value;
     int widest = 0;
     const double width = motion_width(item.box, widest);
     switch (e.finding) {
-      case cd::Finding::outside:
+      case detail::Finding::outside:
         ++local.stats.outside;
         leaf(local, item.box, TileVerdict::outside);
         return;
-      case cd::Finding::sign_known:
+      case detail::Finding::sign_known:
         if (e.sign == sign_) {
           ++local.stats.certified;
           leaf(local, item.box, TileVerdict::certified);
@@ -303,7 +302,7 @@ class Search {
           return;
         }
         break;
-      case cd::Finding::undecided:
+      case detail::Finding::undecided:
         if (e.middle_sign == -sign_ && found_witness(e.middle)) {
           leaf(local, item.box, TileVerdict::witness);
           return;
@@ -319,7 +318,7 @@ class Search {
     split(item, widest, local, children);
   }
 
-  const cd::BoxModel& m_;
+  const detail::BoxModel& m_;
   const CertifyOptions& o_;
   const CertifyRegion region_;
   const int sign_;
@@ -343,13 +342,13 @@ double seconds_since(Clock::time_point start) {
 }
 
 /// The reference pose as a witness of its own singularity (its det cannot be told from 0).
-std::optional<CertifyWitness> reference_witness(const cd::BoxModel& m, const CertifyRegion& region, const Range& det) {
+std::optional<CertifyWitness> reference_witness(const detail::BoxModel& m, const CertifyRegion& region, const Range& det) {
   if (!region.x.contains(0.0) || !region.y.contains(0.0)) return std::nullopt;
   std::optional<Pose> q;
   PoseCheckOptions po;
   po.min_bar_angle = m.min_bar_angle;
   if (check_pose(*m.robot, reference_pose(), po).inside()) q = reference_pose();
-  else q = cd::workspace_pose_at(m, {0, 0, 0, 0, 0});
+  else q = detail::workspace_pose_at(m, {0, 0, 0, 0, 0});
   if (!q) return std::nullopt;
   CertifyWitness w;
   w.pose = *q;
@@ -366,7 +365,7 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
   const Clock::time_point start = Clock::now();
   const Clock::time_point deadline =
       start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.time_limit));
-  const cd::BoxModel model(robot, options.max_angle, options.min_bar_angle);
+  const detail::BoxModel model(robot, options.max_angle, options.min_bar_angle);
   CertifyResult r;
   r.max_angle = options.max_angle;
   r.min_bar_angle = options.min_bar_angle;
@@ -374,12 +373,12 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
 
   // The reference sign: det(Phi_q) at the reference pose (any height), enclosed.
   {
-    const cd::RoundingUpward guard;
+    const detail::RoundingUpward guard;
     const PoseBox reference{{0, 0}, {0, 0}, {{{0, 0}, {0, 0}, {0, 0}}}};
-    const cd::Interval l6 = boost::numeric::pow(cd::Interval(robot.bar_length()), 6);
-    const cd::Interval det = cd::scaled_determinant_enclosure(model, reference) / l6;
+    const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.bar_length()), 6);
+    const detail::Interval det = detail::scaled_determinant_enclosure(model, reference) / l6;
     r.reference_det = {det.lower(), det.upper()};
-    r.reference_sign = cd::sign_at(model, {0, 0, 0, 0, 0});
+    r.reference_sign = detail::sign_at(model, {0, 0, 0, 0, 0});
   }
   if (r.reference_sign == 0) {
     r.witness = reference_witness(model, r.region, r.reference_det);
@@ -394,7 +393,7 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
 
   // Cheap first: random poses of the set (a few witnesses, each polished: the best is kept).
   int tried = 0;
-  std::vector<CertifyWitness> found = cd::sample_for_witnesses(model, r.region, -r.reference_sign, options.samples,
+  std::vector<CertifyWitness> found = detail::sample_for_witnesses(model, r.region, -r.reference_sign, options.samples,
                                                                options.seed, kSampledWitnesses, tried);
   r.stats.samples = tried;
   if (found.empty()) {
@@ -411,7 +410,7 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
     r.answer = CertifyAnswer::singular;
     for (std::size_t k = 0; k < found.size(); ++k) {
       const CertifyWitness w = options.polish_witness
-                                   ? cd::polish_witness(model, r.region, found[k], -r.reference_sign, options.seed + k)
+                                   ? detail::polish_witness(model, r.region, found[k], -r.reference_sign, options.seed + k)
                                    : found[k];
       if (k == 0 || w.angle < r.witness->angle) r.witness = w;
     }

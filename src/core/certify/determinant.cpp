@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 namespace {
 
@@ -66,4 +66,4 @@ S determinant_by_laplace(const Matrix6Of<S>& a) {
 template Interval determinant_by_laplace<Interval>(const Matrix6Of<Interval>&);
 template Dual determinant_by_laplace<Dual>(const Matrix6Of<Dual>&);
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail

@@ -5,7 +5,7 @@
 
 #include "certify/interval.hpp"
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 template <class S>
 using Matrix6Of = std::array<std::array<S, 6>, 6>;
@@ -26,4 +26,4 @@ S determinant_by_laplace(const Matrix6Of<S>& a);
 extern template Interval determinant_by_laplace<Interval>(const Matrix6Of<Interval>&);
 extern template Dual determinant_by_laplace<Dual>(const Matrix6Of<Dual>&);
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail

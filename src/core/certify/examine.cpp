@@ -9,7 +9,7 @@
 
 #include <Eigen/LU>
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 namespace {
 
@@ -225,15 +225,15 @@ Interval scaled_determinant_enclosure(const BoxModel& m, const PoseBox& box) {
                          box, mid, true);
 }
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail
 
 namespace hexaglide {
 
 Range det_phi_q_enclosure(const Robot& robot, const PoseBox& box) {
-  const certify_detail::BoxModel model(robot, std::numbers::pi / 2.0, 0.0);
-  const certify_detail::RoundingUpward guard;
-  const certify_detail::Interval l6 = boost::numeric::pow(certify_detail::Interval(robot.bar_length()), 6);
-  const certify_detail::Interval det = certify_detail::scaled_determinant_enclosure(model, box) / l6;
+  const detail::BoxModel model(robot, std::numbers::pi / 2.0, 0.0);
+  const detail::RoundingUpward guard;
+  const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.bar_length()), 6);
+  const detail::Interval det = detail::scaled_determinant_enclosure(model, box) / l6;
   return {det.lower(), det.upper()};
 }
 

@@ -8,7 +8,7 @@
 #include "certify/box_model_detail.hpp"
 #include "certify/determinant.hpp"
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 /// What examine_box found.
 enum class Finding : std::uint8_t {
@@ -53,4 +53,4 @@ int sign_at(const BoxModel& m, const std::array<double, kBoxDims>& p);
 /// the natural enclosure intersected with the mean-value form. Requires a RoundingUpward.
 Interval scaled_determinant_enclosure(const BoxModel& m, const PoseBox& box);
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail

@@ -18,7 +18,7 @@
 
 #include <boost/numeric/interval.hpp>
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 namespace bi = boost::numeric::interval_lib;
 
@@ -159,4 +159,4 @@ inline Interval sqrt(const Interval& a) { return sqrt_clamped(a); }
 inline const Interval& value(const Interval& a) { return a; }
 inline const Interval& value(const Dual& a) { return a.v; }
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail

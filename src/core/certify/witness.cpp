@@ -8,7 +8,7 @@
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 namespace {
 
@@ -140,4 +140,4 @@ std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const Certif
   return found;
 }
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail

@@ -12,7 +12,7 @@
 #include "certify/box_model_detail.hpp"
 #include "hexaglide/certify/certify.hpp"
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 
 using Point = std::array<double, kBoxDims>;
 
@@ -38,4 +38,4 @@ CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, co
 std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const CertifyRegion& region, int sign,
                                                  int samples, std::uint64_t seed, std::size_t wanted, int& tried);
 
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail

@@ -11,7 +11,7 @@
 #include "certify/determinant.hpp"
 #include "certify_reference.hpp"
 
-namespace hexaglide::certify_detail {
+namespace hexaglide::detail {
 namespace {
 
 TEST(CertifyInterval, RoundsOutwardWhileTheGuardLivesAndRestoresAfter) {
@@ -130,4 +130,4 @@ TEST(CertifyInterval, DeterminantsContainTheLongDoubleDeterminant) {
 }
 
 }  // namespace
-}  // namespace hexaglide::certify_detail
+}  // namespace hexaglide::detail
