@@ -1,10 +1,10 @@
 #pragma once
 // One check of every derived point of the thesis' robot against docs/model.md's tables, for the
 // default robot (tests/core) and for the example robot file of docs/interface.md "Robot parameters" (tests/app).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 #include "hexaglide/model/robot.hpp"
 #include "thesis_values.hpp"

@@ -37,12 +37,12 @@ inline constexpr double kFig5_2Condition = 4.509585;
 inline constexpr double kReferenceCondition = 2.596024;
 
 /// docs/model.md "Base and rails": the rail feet G_i (x, y), mm, 4 decimals.
-inline constexpr double kRailFeet[6][2] = {{523.3392, -656.8500}, {523.3392, 656.8500}, {307.1792, 781.6500},
+inline constexpr double kRailFeet[6][2] = {{523.3392, -656.8500}, {523.3392, 656.8500},   {307.1792, 781.6500},
                                            {-830.5184, 124.8000}, {-830.5184, -124.8000}, {307.1792, -781.6500}};
 
 /// docs/model.md "Platform": the joints B'_i (x, y in mm, phi_i in degrees), 4 decimals.
-inline constexpr double kJoints[6][3] = {{244.6871, -66.6589, -15.2390},  {244.6871, 66.6589, 15.2390},
-                                         {-64.6153, 245.2346, 104.7610},  {-180.0718, 178.5758, 135.2390},
+inline constexpr double kJoints[6][3] = {{244.6871, -66.6589, -15.2390},   {244.6871, 66.6589, 15.2390},
+                                         {-64.6153, 245.2346, 104.7610},   {-180.0718, 178.5758, 135.2390},
                                          {-180.0718, -178.5758, 224.7610}, {-64.6153, -245.2346, 255.2390}};
 
 /// docs/model.md "Platform": the joint radius s_2, the short-bar root radius s_1, the side b and

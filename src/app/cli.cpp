@@ -1,11 +1,12 @@
 #include "cli.hpp"
 
-#include <CLI/CLI.hpp>
 #include <istream>
 #include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "commands/ball/ball.hpp"
 #include "commands/command.hpp"
@@ -51,9 +52,10 @@ void add_common_options(CLI::App* app, CommonOptions& common) {
 
 int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& out, std::ostream& err,
             bool stdin_is_terminal, bool stderr_is_terminal, bool edit_lines) {
-  CLI::App app{"hexaglide: kinematic and dynamic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
-               "Without a subcommand: the interactive menu.",
-               "hexaglide"};
+  CLI::App app{
+      "hexaglide: kinematic and dynamic analysis of the Hexaglide parallel robot (the thesis' MainHexaglide).\n"
+      "Without a subcommand: the interactive menu.",
+      "hexaglide"};
   // The footer ends --help and makes the last sections of the manual page (man_page.hpp:
   // a paragraph "Heading: text" is a section).
   app.footer(
@@ -89,9 +91,9 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     return run_menu(ctx, prompter);
   };
   std::vector<Command> commands{{add_subcommand("menu", "The interactive menu (the default)"), menu}};
-  for (const auto setup : {&setup_draw, &setup_fk, &setup_video, &setup_jacobian, &setup_workspace,
-                           &setup_singularities, &setup_fd, &setup_path, &setup_id, &setup_ik, &setup_certify,
-                           &setup_ball})
+  for (const auto setup :
+       {&setup_draw, &setup_fk, &setup_video, &setup_jacobian, &setup_workspace, &setup_singularities, &setup_fd,
+        &setup_path, &setup_id, &setup_ik, &setup_certify, &setup_ball})
     commands.push_back(setup(add_subcommand));
 
   try {

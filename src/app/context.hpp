@@ -20,10 +20,10 @@ namespace hexaglide::app {
 struct CommonOptions {
   std::filesystem::path robot_file;  ///< empty: the thesis' robot
   std::filesystem::path output_dir = "hexaglide_output";
-  bool json = false;                 ///< one JSON object on stdout instead of the report
-  int width = 1024;                  ///< image size in pixels
+  bool json = false;  ///< one JSON object on stdout instead of the report
+  int width = 1024;   ///< image size in pixels
   int height = 768;
-  bool no_images = false;            ///< compute and report, render nothing
+  bool no_images = false;  ///< compute and report, render nothing
 };
 
 /// The environment of one run: built once by the CLI (or the menu) and handed to run_x().
@@ -37,9 +37,9 @@ struct Context {
 
   const Robot robot;
   const CommonOptions common;
-  std::ostream& out;   ///< the report, or the JSON object with --json
-  std::ostream& err;   ///< errors, warnings
-  OutputDir output;    ///< every file goes through here (atomic, announced, listed)
+  std::ostream& out;  ///< the report, or the JSON object with --json
+  std::ostream& err;  ///< errors, warnings
+  OutputDir output;   ///< every file goes through here (atomic, announced, listed)
   /// Standard error is a terminal: long runs (the video) show a progress line there.
   bool err_is_terminal = false;
   /// The process' one renderer, made by the first picture (pictures.hpp: renderer()) and kept

@@ -20,9 +20,7 @@ enum class ExitStatus : int {
 };
 
 /// The worse of two statuses.
-inline ExitStatus worst(ExitStatus a, ExitStatus b) {
-  return static_cast<int>(a) >= static_cast<int>(b) ? a : b;
-}
+inline ExitStatus worst(ExitStatus a, ExitStatus b) { return static_cast<int>(a) >= static_cast<int>(b) ? a : b; }
 
 /// Bad input at the boundary (a flag, a value, an input file, robot parameters): status 2.
 /// what() is the whole message, already naming the flag, file or key.

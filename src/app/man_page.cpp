@@ -1,11 +1,12 @@
 #include "man_page.hpp"
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
 #include <set>
 #include <string_view>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace hexaglide::app {
 namespace {
@@ -31,9 +32,8 @@ std::string escaped(std::string_view text) {
 
 /// The options of `app` shown by --help (hidden ones have no group), minus those named in `skip`.
 std::vector<const CLI::Option*> shown_options(const CLI::App& app, const std::set<std::string>& skip) {
-  return app.get_options([&skip](const CLI::Option* o) {
-    return !o->get_group().empty() && skip.count(o->get_name(false, true)) == 0;
-  });
+  return app.get_options(
+      [&skip](const CLI::Option* o) { return !o->get_group().empty() && skip.count(o->get_name(false, true)) == 0; });
 }
 
 /// One option as a tagged paragraph: its names and value type, then its description and

@@ -77,12 +77,14 @@ FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
   std::array<double, kLegs> hold;
   hold.fill(-p.platform.mass * p.gravity / 6.0);
   FdOptions o;
-  o.forces = prompter.ask("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]",
-                          typed(hold), checked(o, &FdOptions::forces, [](std::string_view text) { return std::string(text); },
-                                               find_fd_option_error));
+  o.forces = prompter.ask(
+      "Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]", typed(hold),
+      checked(
+          o, &FdOptions::forces, [](std::string_view text) { return std::string(text); }, find_fd_option_error));
   o.time = prompter.ask("Enter the simulation time in s", shortest(kDefaultSimulationTime),
                         checked(o, &FdOptions::time, parse_scalar, find_fd_option_error));
-  o.dt = prompter.ask("Enter the time step in s", shortest(o.dt), checked(o, &FdOptions::dt, parse_scalar, find_fd_option_error));
+  o.dt = prompter.ask("Enter the time step in s", shortest(o.dt),
+                      checked(o, &FdOptions::dt, parse_scalar, find_fd_option_error));
   return o;
 }
 
@@ -125,9 +127,9 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
     case 7: {
       PathOptions options;
       options.fd = ask_fd(ctx, prompter);
-      options.point = prompter.ask("Enter the point of the platform in mm, in platform coordinates, as follows [px, py, pz]",
-                                   typed(std::span(options.point.data(), 3)),
-                                   [](std::string_view text) { return parse_vector3(text); });
+      options.point = prompter.ask(
+          "Enter the point of the platform in mm, in platform coordinates, as follows [px, py, pz]",
+          typed(std::span(options.point.data(), 3)), [](std::string_view text) { return parse_vector3(text); });
       return run_path(options, ctx);
     }
     case 8: {

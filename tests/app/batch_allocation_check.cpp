@@ -1,11 +1,11 @@
 // The batch commands allocate nothing per line (docs/interface.md: they stream files of millions
 // of lines): a run over 2000 lines makes exactly as many allocations as one over 10.
 // Built apart from app_tests because it interposes malloc (tests/core/allocation_counter).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "../core/allocation_counter.hpp"
 #include "commands/kinematics/batch_fk.hpp"

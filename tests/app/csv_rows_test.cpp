@@ -1,7 +1,7 @@
 // CsvRowWriter formats on a second thread exactly what BufferedWriter::put writes value by
 // value: the same bytes for rows of every kind of double (and whole-number columns), across
 // many blocks, and a writer dropped halfway stops cleanly.
-#include <gtest/gtest.h>
+#include "output/csv_rows.hpp"
 
 #include <array>
 #include <cmath>
@@ -9,7 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "output/csv_rows.hpp"
+#include <gtest/gtest.h>
+
 #include "output/output_files.hpp"
 #include "temp_dir.hpp"
 
@@ -26,8 +27,16 @@ constexpr std::uint64_t kIntegerColumns = std::uint64_t{1} << 7;
 std::vector<std::array<double, kColumns>> sample_rows(int n) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> uniform(-2000.0, 2000.0);
-  const double specials[] = {0.0, -0.0, 1.0, 0.001, 1e-300, -2.2250738585072014e-308, 1e300, 1157.6460293184947,
-                             std::numeric_limits<double>::denorm_min(), 123456789012345678.0};
+  const double specials[] = {0.0,
+                             -0.0,
+                             1.0,
+                             0.001,
+                             1e-300,
+                             -2.2250738585072014e-308,
+                             1e300,
+                             1157.6460293184947,
+                             std::numeric_limits<double>::denorm_min(),
+                             123456789012345678.0};
   std::vector<std::array<double, kColumns>> rows(static_cast<std::size_t>(n));
   for (int r = 0; r < n; ++r) {
     for (std::size_t c = 0; c < kColumns; ++c) {

@@ -1,11 +1,12 @@
 // The streaming CSV reader: lines, fields, numbers and every malformed-file message.
-#include <gtest/gtest.h>
+#include "input/csv.hpp"
 
 #include <array>
 #include <string>
 #include <vector>
 
-#include "input/csv.hpp"
+#include <gtest/gtest.h>
+
 #include "exit_status.hpp"
 #include "temp_dir.hpp"
 

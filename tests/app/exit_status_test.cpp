@@ -1,12 +1,13 @@
 // The one place where exceptions become exit statuses (exit_status.cpp, docs/interface.md "Exit
 // status", the README's table): each kind of failure, its status and how it is said.
-#include <gtest/gtest.h>
+#include "exit_status.hpp"
 
 #include <new>
 #include <sstream>
 #include <stdexcept>
 
-#include "exit_status.hpp"
+#include <gtest/gtest.h>
+
 #include "hexaglide/render/image.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "input/values.hpp"
@@ -35,11 +36,13 @@ TEST(ExitStatus, EachFailureHasItsStatusAndSaysWhat) {
   EXPECT_EQ(s.message, "error: cannot write 'out/a.csv': write failed: No space left on device\n");
   s = status_of(render::RenderError("OSMesa could not create a context"));
   EXPECT_EQ(s.status, ExitStatus::write_failed);
-  EXPECT_EQ(s.message, "error: cannot make the pictures: OSMesa could not create a context (--no-images computes without them)\n");
+  EXPECT_EQ(s.message,
+            "error: cannot make the pictures: OSMesa could not create a context (--no-images computes without them)\n");
   // libpng failing is an output that cannot be written, not an internal error.
   s = status_of(render::PngError("libpng: out of memory"));
   EXPECT_EQ(s.status, ExitStatus::write_failed);
-  EXPECT_EQ(s.message, "error: cannot encode a picture as PNG: libpng: out of memory (--no-images computes without them)\n");
+  EXPECT_EQ(s.message,
+            "error: cannot encode a picture as PNG: libpng: out of memory (--no-images computes without them)\n");
   s = status_of(std::bad_alloc());
   EXPECT_EQ(s.status, ExitStatus::internal);
   EXPECT_EQ(s.message, "error: out of memory\n");

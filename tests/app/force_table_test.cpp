@@ -1,11 +1,12 @@
 // The CSV force profile of fd --forces-file: linear interpolation, its ends, and its checks.
-#include <gtest/gtest.h>
+#include "input/force_table.hpp"
 
 #include <random>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "exit_status.hpp"
-#include "input/force_table.hpp"
 #include "temp_dir.hpp"
 
 namespace hexaglide::app {
@@ -65,11 +66,15 @@ TEST(ForceTable, BadFilesAreNamedWithTheirLine) {
   };
   for (const Case& c : {
            Case{"", "f.csv: no header line"},
-           Case{"t,f1,f2,f3,f4,f5\n0,1,2,3,4,5\n", "f.csv:1: the header must start with t,f1,f2,f3,f4,f5,f6 (column 7 is missing)"},
-           Case{"t,f1,f2,f3,f4,f5,f6\n0,1,2,3,4,5,six\n1,1,1,1,1,1,1\n", "f.csv:2: column 7 (f6): 'six' is not a finite number"},
+           Case{"t,f1,f2,f3,f4,f5\n0,1,2,3,4,5\n",
+                "f.csv:1: the header must start with t,f1,f2,f3,f4,f5,f6 (column 7 is missing)"},
+           Case{"t,f1,f2,f3,f4,f5,f6\n0,1,2,3,4,5,six\n1,1,1,1,1,1,1\n",
+                "f.csv:2: column 7 (f6): 'six' is not a finite number"},
            Case{"t,f1,f2,f3,f4,f5,f6\n0,1,2,3,4,5,nan\n", "f.csv:2: column 7 (f6): 'nan' is not a finite number"},
-           Case{"t,f1,f2,f3,f4,f5,f6\n0,1,2,3,4,5,6\n0,1,2,3,4,5,6\n", "f.csv:3: t = 0 s does not come after the previous row's t = 0 s"},
-           Case{"t,f1,f2,f3,f4,f5,f6\n1,1,2,3,4,5,6\n0.5,1,2,3,4,5,6\n", "f.csv:3: t = 0.5 s does not come after the previous row's t = 1 s"},
+           Case{"t,f1,f2,f3,f4,f5,f6\n0,1,2,3,4,5,6\n0,1,2,3,4,5,6\n",
+                "f.csv:3: t = 0 s does not come after the previous row's t = 0 s"},
+           Case{"t,f1,f2,f3,f4,f5,f6\n1,1,2,3,4,5,6\n0.5,1,2,3,4,5,6\n",
+                "f.csv:3: t = 0.5 s does not come after the previous row's t = 1 s"},
            Case{"t,f1,f2,f3,f4,f5,f6\n0,1,2,3,4,5,6\n", "f.csv: only one row of forces"},
            Case{"t,f1,f2,f3,f4,f5,f6\n0,1,2,3,4,5\n", "f.csv:2: expected 7 columns as in the header, got 6"},
        }) {

@@ -1,11 +1,10 @@
 // The interrupt registry (output/interrupt_cleanup.hpp) in a child process that gets SIGTERM:
 // thousands of registered files, a path longer than PATH_MAX, a folder of files and a running
 // child process are all cleaned up; a released path is left alone.
-#include <gtest/gtest.h>
+#include "output/interrupt_cleanup.hpp"
 
 #include <signal.h>
 #include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,7 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "output/interrupt_cleanup.hpp"
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
 #include "output/subprocess.hpp"
 #include "temp_dir.hpp"
 

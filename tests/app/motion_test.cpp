@@ -1,9 +1,9 @@
 // The video's there-and-back motion: ends, turn, zero velocity at all three.
-#include <gtest/gtest.h>
+#include "commands/kinematics/motion.hpp"
 
 #include <numbers>
 
-#include "commands/kinematics/motion.hpp"
+#include <gtest/gtest.h>
 
 namespace hexaglide::app {
 namespace {

@@ -1,12 +1,12 @@
 // One validity check per options struct (input/value_checks.hpp and each command's
 // find_..._error): the bounds and their messages, the defaults valid, a library caller held
 // to the same bounds as the command line and the menu.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <limits>
 #include <numbers>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "commands/ball/ball.hpp"
 #include "commands/dynamics/fd.hpp"

@@ -1,14 +1,15 @@
 // Output files are written whole or not at all, announced, and listed (docs/interface.md "Files").
-#include <gtest/gtest.h>
+#include "output/output_files.hpp"
 
 #include <cstdlib>
 #include <set>
 #include <sstream>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
+
+#include <gtest/gtest.h>
 
 #include "exit_status.hpp"
-#include "output/output_files.hpp"
 #include "temp_dir.hpp"
 
 namespace hexaglide::app {

@@ -1,10 +1,9 @@
 // The menu's reading at a terminal (re-ask) and piped (echo, stop), in-process.
-#include <gtest/gtest.h>
-
-#include <sstream>
-
 #include <cstdlib>
+#include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "input/line_editor.hpp"
 #include "input/values.hpp"
@@ -86,8 +85,9 @@ TEST(HistoryKind, ThePinnedPromptsHaveAKindEach) {
             "actuator_positions");
   EXPECT_EQ(history_kind("Enter the number of frames"), "number_of_frames");
   EXPECT_EQ(history_kind("Enter the grid step in mm"), "grid_step");
-  EXPECT_EQ(history_kind("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]"),
-            "actuator_forces");
+  EXPECT_EQ(
+      history_kind("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]"),
+      "actuator_forces");
   EXPECT_EQ(history_kind("Enter the simulation time in s"), "simulation_time");
   EXPECT_EQ(history_kind("Enter the time step in s"), "time_step");
   EXPECT_EQ(history_kind("Enter the point of the platform in mm, in platform coordinates, as follows [px, py, pz]"),

@@ -1,18 +1,19 @@
 // The one way each kind of number and message is written (output/report_format.hpp,
 // input/text.hpp): shortest round-trip text, %g figures, rounded titles, trimming.
-#include <gtest/gtest.h>
+#include "output/report_format.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "hexaglide/workspace/pose_check.hpp"
 #include "input/text.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {
@@ -44,7 +45,8 @@ TEST(ReportFormat, TypedAnglesNamePiFractions) {
   EXPECT_EQ(typed_angle(std::numbers::pi / 6.0), "pi/6");
   EXPECT_EQ(typed_angle(0.01), "0.01");
   EXPECT_EQ(typed_angle(0.0), "0");
-  EXPECT_EQ(typed_angle(std::nextafter(std::numbers::pi / 6.0, 1.0)), typed_number(std::nextafter(std::numbers::pi / 6.0, 1.0)));
+  EXPECT_EQ(typed_angle(std::nextafter(std::numbers::pi / 6.0, 1.0)),
+            typed_number(std::nextafter(std::numbers::pi / 6.0, 1.0)));
 }
 
 TEST(ReportFormat, ShortestReadsBackExactly) {

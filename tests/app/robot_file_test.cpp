@@ -1,10 +1,11 @@
 // Robot parameter files (docs/interface.md "Robot parameters"): defaults, and every way to be wrong.
-#include <gtest/gtest.h>
+#include "input/robot_file.hpp"
 
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "exit_status.hpp"
-#include "input/robot_file.hpp"
 #include "thesis_geometry_check.hpp"
 
 namespace hexaglide::app {
@@ -121,9 +122,7 @@ TEST(RobotFile, MissingFileOrDirectoryIsBadInput) {
   EXPECT_THROW(load_robot_parameters(HEXAGLIDE_TEST_DATA_DIR), InputError);
 }
 
-TEST(RobotFile, EmptyPathIsTheThesisRobot) {
-  EXPECT_EQ(load_robot("").parameters().bar_length, 1000.0);
-}
+TEST(RobotFile, EmptyPathIsTheThesisRobot) { EXPECT_EQ(load_robot("").parameters().bar_length, 1000.0); }
 
 }  // namespace
 }  // namespace hexaglide::app

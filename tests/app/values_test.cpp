@@ -2,8 +2,6 @@
 // spacing rules, and the exact messages (with columns) of bad values.
 #include "input/values.hpp"
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "thesis_values.hpp"
 
@@ -77,8 +77,7 @@ void expect_values(const std::string& text, const std::vector<double>& expected)
   SCOPED_TRACE(text);
   const std::vector<double> got = parse_vector(text, 0);
   ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i)
-    EXPECT_DOUBLE_EQ(got[i], expected[i]) << "element " << i;
+  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_DOUBLE_EQ(got[i], expected[i]) << "element " << i;
 }
 
 TEST(ParseScalar, Numbers) {
@@ -160,14 +159,12 @@ TEST(ParseScalar, PrecedenceAsInMatlab) {
 }
 
 TEST(ParseVector, ExamplesOfTheSpec) {
-  expect_values("[1410 1540.9 1510.3 1019.1 931 1297.9]",
-                {1410, 1540.9, 1510.3, 1019.1, 931, 1297.9});
+  expect_values("[1410 1540.9 1510.3 1019.1 931 1297.9]", {1410, 1540.9, 1510.3, 1019.1, 931, 1297.9});
   expect_values("[200, 100, 400]", {200, 100, 400});
   expect_values("200,100,400,pi/6,0,0", {200, 100, 400, kPi / 6, 0, 0});
   expect_values("[200 100 400 pi/6 0 0]", {200, 100, 400, kPi / 6, 0, 0});
   expect_values("[pi/6 -pi/6 0]", {kPi / 6, -kPi / 6, 0});
-  expect_values("[1410, 1540.9, 1510.3, 1019.1, 931, 1297.9]",
-                {1410, 1540.9, 1510.3, 1019.1, 931, 1297.9});
+  expect_values("[1410, 1540.9, 1510.3, 1019.1, 931, 1297.9]", {1410, 1540.9, 1510.3, 1019.1, 931, 1297.9});
 }
 
 TEST(ParseVector, MatlabSpacingRules) {
@@ -282,12 +279,9 @@ TEST(BadValues, Parentheses) {
 }
 
 TEST(BadValues, Functions) {
-  EXPECT_EQ(scalar_error("atan2(1)"),
-            "wrong number of arguments to 'atan2' (expected 2, got 1) at column 1");
-  EXPECT_EQ(scalar_error("1+sin(1,2)"),
-            "wrong number of arguments to 'sin' (expected 1, got 2) at column 3");
-  EXPECT_EQ(scalar_error("sin()"),
-            "wrong number of arguments to 'sin' (expected 1, got 0) at column 1");
+  EXPECT_EQ(scalar_error("atan2(1)"), "wrong number of arguments to 'atan2' (expected 2, got 1) at column 1");
+  EXPECT_EQ(scalar_error("1+sin(1,2)"), "wrong number of arguments to 'sin' (expected 1, got 2) at column 3");
+  EXPECT_EQ(scalar_error("sin()"), "wrong number of arguments to 'sin' (expected 1, got 0) at column 1");
   EXPECT_EQ(scalar_error("mod(1,)"), "missing argument at column 7");
   EXPECT_EQ(scalar_error("mod(,1)"), "missing argument at column 5");
   EXPECT_EQ(scalar_error("sin 1"), "missing '(' after 'sin' at column 1");
@@ -317,8 +311,7 @@ class MegabyteLine : public ::testing::Test {
   static constexpr std::size_t kSize = std::size_t{1} << 20;
   void SetUp() override { start_ = std::chrono::steady_clock::now(); }
   void TearDown() override {
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     // Generous for loaded sanitizer builds (7 s seen); a quadratic scan of 1 MB takes hours.
     EXPECT_LT(seconds, 30.0);
   }
@@ -355,16 +348,14 @@ TEST_F(MegabyteLine, ExpressionsParsed) {
 
 TEST_F(MegabyteLine, OneLongExpression) {
   const std::string line = repeated("1+") + "1";
-  EXPECT_EQ(scalar_error(line), "expression at column 1 is too long: " +
-                                    std::to_string(line.size()) + " characters, at most 19999");
+  EXPECT_EQ(scalar_error(line),
+            "expression at column 1 is too long: " + std::to_string(line.size()) + " characters, at most 19999");
 }
 
 TEST_F(MegabyteLine, DeepParentheses) {
-  EXPECT_EQ(scalar_error(std::string(kSize, '(')),
-            "missing ')' at column " + std::to_string(kSize + 1));
+  EXPECT_EQ(scalar_error(std::string(kSize, '(')), "missing ')' at column " + std::to_string(kSize + 1));
   EXPECT_EQ(scalar_error(std::string(kSize, '-') + "1"),
-            "expression at column 1 is too long: " + std::to_string(kSize + 1) +
-                " characters, at most 19999");
+            "expression at column 1 is too long: " + std::to_string(kSize + 1) + " characters, at most 19999");
 }
 
 TEST_F(MegabyteLine, LongNameIsCutInTheMessage) {
@@ -372,9 +363,7 @@ TEST_F(MegabyteLine, LongNameIsCutInTheMessage) {
   EXPECT_EQ(message, "unknown name '" + std::string(60, 'x') + "...' at column 1");
 }
 
-TEST_F(MegabyteLine, ForceProfile) {
-  EXPECT_EQ(profile_error(repeated("t ")), "expected 6 values, got 524288");
-}
+TEST_F(MegabyteLine, ForceProfile) { EXPECT_EQ(profile_error(repeated("t ")), "expected 6 values, got 524288"); }
 
 TEST(ForceProfile, EvaluatesAgainstHandValues) {
   const std::string text = "[100*sin(2*pi*t) 200 -t^2 mod(t,0.3) t/2 exp(-t)]";
@@ -429,12 +418,10 @@ TEST(ForceProfile, FewerThanSix) {
 TEST(ForceProfile, NotFiniteAtSomeT) {
   const ForceProfile profile = ForceProfile::parse("[0 0 1/(t-0.5) 0 0 0]");
   EXPECT_EQ(profile.evaluate(0.25)[2], -4.0);
-  EXPECT_EQ(message_of([&] { profile.evaluate(0.5); }),
-            "force 3 is not finite at t = 0.5: '1/(t-0.5)'");
+  EXPECT_EQ(message_of([&] { profile.evaluate(0.5); }), "force 3 is not finite at t = 0.5: '1/(t-0.5)'");
   const ForceProfile root = ForceProfile::parse("sqrt(t-1),0,0,0,0,0");
   EXPECT_EQ(root.evaluate(5.0)[0], 2.0);
-  EXPECT_EQ(message_of([&] { root.evaluate(0.001); }),
-            "force 1 is not finite at t = 0.001: 'sqrt(t-1)'");
+  EXPECT_EQ(message_of([&] { root.evaluate(0.001); }), "force 1 is not finite at t = 0.001: 'sqrt(t-1)'");
 }
 
 TEST(ForceProfile, BadTexts) {
@@ -465,8 +452,7 @@ TEST(ForceProfile, EvaluateAllocatesNothing) {
   delete guard;
   ASSERT_GE(g_news - before_guard, 2u) << "the counter does not see allocations";
 
-  const ForceProfile profile =
-      ForceProfile::parse("[100*sin(2*pi*t) 200 -t^2 mod(t,0.3) t/2 exp(-t)]");
+  const ForceProfile profile = ForceProfile::parse("[100*sin(2*pi*t) 200 -t^2 mod(t,0.3) t/2 exp(-t)]");
   profile.evaluate(0.0);
   double sum = 0.0;
   const std::size_t before = g_news;

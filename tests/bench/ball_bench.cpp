@@ -13,8 +13,9 @@ void BM_BallStep(benchmark::State& state) {
   const Robot robot;
   const BallModel model(robot);
   // A tilting, turning plate: every term of B6 is at work.
-  PlatformMotion start = platform_motion(Pose(0, 0, 400, 0.03, -0.02, 0.1), (Vector6() << 10, 0, 0, 0.2, 0.1, 0.05).finished(),
-                                         (Vector6() << 0, 100, 0, 1, -2, 0.5).finished());
+  PlatformMotion start =
+      platform_motion(Pose(0, 0, 400, 0.03, -0.02, 0.1), (Vector6() << 10, 0, 0, 0.2, 0.1, 0.05).finished(),
+                      (Vector6() << 0, 100, 0, 1, -2, 0.5).finished());
   PlatformMotion middle = start, end = start;
   BallState ball;
   ball.p_PQ = Vector2(30, -20);

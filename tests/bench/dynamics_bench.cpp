@@ -1,14 +1,14 @@
 // The dynamics' speed targets (README "Speed"): one RK4 step, 10 s of forward dynamics at 1 ms, the
 // inverse dynamics of 10,000 samples, in the core; and the fd and id commands run in-process
 // without images (CSV reading and writing included). See README.md beside this file.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "commands/dynamics/fd.hpp"
 #include "commands/dynamics/id.hpp"
@@ -112,8 +112,9 @@ void BM_FdCommand10s(benchmark::State& state) {
   // evaluated by muParser, fd_trajectory.csv (10,001 rows) written.
   const Folder folder;
   app::FdOptions options;
-  options.forces = "[-4.905+0.3*sin(5*t) -4.905+0.3*sin(5*t+1.1) -4.905+0.3*sin(5*t+2.2) -4.905+0.3*sin(5*t+3.3) "
-                   "-4.905+0.3*sin(5*t+4.4) -4.905+0.3*sin(5*t+5.5)]";
+  options.forces =
+      "[-4.905+0.3*sin(5*t) -4.905+0.3*sin(5*t+1.1) -4.905+0.3*sin(5*t+2.2) -4.905+0.3*sin(5*t+3.3) "
+      "-4.905+0.3*sin(5*t+4.4) -4.905+0.3*sin(5*t+5.5)]";
   options.time = 10.0;
   for (auto _ : state) {
     if (run_command(folder.path, [&](app::Context& ctx) { return app::run_fd(options, ctx); }) != app::ExitStatus::ok)

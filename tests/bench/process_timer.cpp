@@ -5,8 +5,6 @@
 // command: "median_ms best_ms median_max_rss_kb", the wall-clock time from fork to the end of
 // the child and its peak resident set size (wait4's ru_maxrss). Fails if a run fails.
 #include <fcntl.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +13,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
 
 namespace {
 

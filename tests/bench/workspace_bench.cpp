@@ -1,9 +1,9 @@
 // The workspace for a fixed orientation (closed form per column, against the thesis'
 // point-by-point way), its boundary mesh, and the singularity scan at its defaults.
 // See README.md beside this file for what the figures mean.
-#include <benchmark/benchmark.h>
-
 #include <numbers>
+
+#include <benchmark/benchmark.h>
 
 #include "hexaglide/workspace/singularity_scan.hpp"
 #include "hexaglide/workspace/workspace.hpp"

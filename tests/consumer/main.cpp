@@ -11,8 +11,8 @@ int main() {
   const hexaglide::FkResult fk = hexaglide::forward_kinematics(robot, ik.z);
   // -m g / 6 on every slider holds the reference pose (docs/model.md "Rigid-body dynamics of
   // the platform").
-  hexaglide::ConstantForces hold(hexaglide::Vector6::Constant(-robot.parameters().platform.mass *
-                                                              robot.parameters().gravity / 6.0));
+  hexaglide::ConstantForces hold(
+      hexaglide::Vector6::Constant(-robot.parameters().platform.mass * robot.parameters().gravity / 6.0));
   hexaglide::PlatformState s = hexaglide::PlatformState::at_rest(hexaglide::reference_pose());
   const hexaglide::StepStatus step = hexaglide::rk4_step(robot, hold, 0.0, 1e-3, s);
   std::printf("z1 = %.4f mm, FK %s, drift after one step %.3g mm\n", ik.z[0], fk.converged() ? "converged" : "failed",

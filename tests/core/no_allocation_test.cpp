@@ -1,15 +1,15 @@
 // The 1 kHz hot paths allocate nothing: IK, Jac, FK (with a reserved result) and their analysis.
-#include <gtest/gtest.h>
-
 #include <limits>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "allocation_counter.hpp"
-#include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/ball/controller.hpp"
-#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/workspace/workspace.hpp"

@@ -19,7 +19,9 @@ struct SmoothMotion {
     return Pose(reference_pose() + amplitude.cwiseProduct((Vector6::Ones() - (omega * t).array().cos().matrix())));
   }
   /// d q / dt.
-  Vector6 rate(double t) const { return amplitude.cwiseProduct(omega).cwiseProduct((omega * t).array().sin().matrix()); }
+  Vector6 rate(double t) const {
+    return amplitude.cwiseProduct(omega).cwiseProduct((omega * t).array().sin().matrix());
+  }
   /// d^2 q / dt^2.
   Vector6 rate2(double t) const {
     return amplitude.cwiseProduct(omega).cwiseProduct(omega).cwiseProduct((omega * t).array().cos().matrix());

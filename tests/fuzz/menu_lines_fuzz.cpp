@@ -3,10 +3,11 @@
 // its command (with --no-images: nothing is drawn or written). However the bytes come (NUL,
 // '\r', no final newline, 100 kB lines, invalid UTF-8), the run ends with a status of
 // docs/interface.md "Exit status" (0, 1, 2 or 3), never an internal error.
+#include <unistd.h>
+
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "context.hpp"
 #include "exit_status.hpp"

@@ -1,8 +1,8 @@
 // The certification picture (certify.png): the tiles in their colours where they belong, the
 // witness marked, same input same bytes.
-#include <gtest/gtest.h>
-
 #include <cstdlib>
+
+#include <gtest/gtest.h>
 
 #include "hexaglide/render/renderer.hpp"
 

@@ -27,9 +27,7 @@ void write_file(const std::filesystem::path& path, const std::vector<unsigned ch
   std::filesystem::rename(temporary, path);
 }
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
 
@@ -83,7 +81,8 @@ int main(int argc, char** argv) {
   double t_render = 0, t_encode = 0;
   for (int k = 0; k < probes; ++k) {
     Clock::time_point t = Clock::now();
-    const hr::Image image = renderer.draw_robot(robot, q1, hexaglide::inverse_kinematics(robot, q1), hr::View::perspective);
+    const hr::Image image =
+        renderer.draw_robot(robot, q1, hexaglide::inverse_kinematics(robot, q1), hr::View::perspective);
     t_render += seconds_since(t);
     t = Clock::now();
     const std::vector<unsigned char> png = hr::encode_png(image);
@@ -94,7 +93,7 @@ int main(int argc, char** argv) {
   std::printf("stages alone: draw_robot %.1f ms, encode_png %.1f ms\n", 1e3 * t_render / probes,
               1e3 * t_encode / probes);
   std::printf("one draw (both views, %dx%d, encoded and written): %.3f s\n", width, height, t_still);
-  std::printf("video: %d frames %dx%d in %.3f s: %.1f frames/s (%.0f kB per frame)\n", frames, width, height,
-              t_frames, frames / t_frames, bytes / 1024.0 / std::max(frames, 1));
+  std::printf("video: %d frames %dx%d in %.3f s: %.1f frames/s (%.0f kB per frame)\n", frames, width, height, t_frames,
+              frames / t_frames, bytes / 1024.0 / std::max(frames, 1));
   return 0;
 }

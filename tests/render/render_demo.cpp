@@ -16,8 +16,8 @@ namespace {
 
 void write(const std::filesystem::path& path, const hr::Image& image) {
   const std::vector<unsigned char> png = hr::encode_png(image);
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(png.data()),
-                                               static_cast<std::streamsize>(png.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
   std::printf("Wrote %s\n", path.c_str());
 }
 

@@ -1,17 +1,17 @@
 // Tests of the renderer on the pictures themselves.
-#include <gtest/gtest.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <csetjmp>
 #include <memory>
-#include <numbers>
-#include <condition_variable>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
-#include <png.h>
+#include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
@@ -65,8 +65,11 @@ double chroma_distance(hr::Rgb a, hr::Rgb b) {
 /// The palette colour (among the parts') a pixel looks most like.
 std::string closest_part(hr::Rgb c) {
   const hr::Palette& p = hr::palette();
-  const std::pair<const char*, hr::Rgb> parts[] = {{"platform", p.platform}, {"slider", p.slider}, {"rail", p.rail},
-                                                   {"frame", p.frame}, {"background", p.background}};
+  const std::pair<const char*, hr::Rgb> parts[] = {{"platform", p.platform},
+                                                   {"slider", p.slider},
+                                                   {"rail", p.rail},
+                                                   {"frame", p.frame},
+                                                   {"background", p.background}};
   std::string best;
   double best_d = 1e9;
   for (const auto& [name, colour] : parts) {
@@ -175,14 +178,14 @@ TEST(Renderer, RejectsBadSizesWithAMessage) {
 }
 
 TEST(Renderer, PlatformCentreHasThePlatformColourInThePlanView) {
-  for (const Pose& q : {hexaglide::reference_pose(), hexaglide::thesis::fig_5_2_pose(),
-                        pose(0, 0, 500, 0.4, -0.35, 0.3)}) {
+  for (const Pose& q :
+       {hexaglide::reference_pose(), hexaglide::thesis::fig_5_2_pose(), pose(0, 0, 500, 0.4, -0.35, 0.3)}) {
     const hr::Image image = draw(q, hr::View::plan);
     const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
     const hexaglide::Vector3 c = q.head<3>();
     const hr::Rgb seen = pixel_at(image, camera.project(c));
-    EXPECT_EQ(closest_part(seen), "platform") << q.transpose() << ": " << int(seen.r) << " " << int(seen.g) << " "
-                                               << int(seen.b);
+    EXPECT_EQ(closest_part(seen), "platform")
+        << q.transpose() << ": " << int(seen.r) << " " << int(seen.g) << " " << int(seen.b);
   }
 }
 

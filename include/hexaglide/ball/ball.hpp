@@ -72,9 +72,9 @@ struct BallContact {
 
 /// The time derivative of the state and the contact force that goes with it.
 struct BallRates {
-  Vector2 v_PQ;        ///< d p_PQ / dt (mm/s)
-  Vector2 a_PQ;        ///< d v_PQ / dt (mm/s^2), eq. B6
-  double spin_rate;    ///< d spin / dt (rad/s^2), eq. B7
+  Vector2 v_PQ;      ///< d p_PQ / dt (mm/s)
+  Vector2 a_PQ;      ///< d v_PQ / dt (mm/s^2), eq. B6
+  double spin_rate;  ///< d spin / dt (rad/s^2), eq. B7
   BallContact contact;
 };
 
@@ -101,8 +101,8 @@ BallEvent ball_event(const BallModel& model, const BallState& state, const BallC
 /// One classical RK4 step of `dt` seconds from `state` (updated in place): `start`, `middle`
 /// and `end` are the platform's motion at t, t + dt/2 and t + dt. Returns the rates at the
 /// start of the step (their contact force is the one at t). No allocation.
-BallRates step_ball(const BallModel& model, BallState& state, const PlatformMotion& start,
-                    const PlatformMotion& middle, const PlatformMotion& end, double dt);
+BallRates step_ball(const BallModel& model, BallState& state, const PlatformMotion& start, const PlatformMotion& middle,
+                    const PlatformMotion& end, double dt);
 
 /// The ball's centre in the world (mm), eq. B1's position.
 Vector3 ball_centre_W(const BallModel& model, const BallState& state, const PlatformMotion& platform);

@@ -1,9 +1,9 @@
 #pragma once
-/// The reference controller that balances the ball (README "The reference controller: what it is and why"): every control tick it
-/// estimates the ball (BallEstimator), chooses the platform's tilt by LQI state feedback on the
-/// linear model B10 (docs/ball_model.md) with feed-forward along the target's path, keeps the
-/// tilt, the slider speeds and accelerations within their limits, maps the pose through IK to
-/// slider set-points and checks it (check_pose). One step allocates nothing.
+/// The reference controller that balances the ball (README "The reference controller: what it is and why"): every
+/// control tick it estimates the ball (BallEstimator), chooses the platform's tilt by LQI state feedback on the linear
+/// model B10 (docs/ball_model.md) with feed-forward along the target's path, keeps the tilt, the slider speeds and
+/// accelerations within their limits, maps the pose through IK to slider set-points and checks it (check_pose). One
+/// step allocates nothing.
 #include <array>
 #include <optional>
 
@@ -20,11 +20,11 @@ namespace hexaglide {
 /// velocity error, tilt error, tilt-rate error) and the input (tilt acceleration). Bryson's
 /// rule: each weight is 1 / (the largest acceptable value)^2.
 struct LqiWeights {
-  double integral = 1.0 / (10.0 * 10.0);        ///< mm s
-  double position = 1.0 / (15.0 * 15.0);        ///< mm
-  double velocity = 1.0 / (60.0 * 60.0);        ///< mm/s
-  double tilt = 1.0 / (0.04 * 0.04);            ///< rad
-  double tilt_rate = 1.0 / (0.4 * 0.4);         ///< rad/s
+  double integral = 1.0 / (10.0 * 10.0);         ///< mm s
+  double position = 1.0 / (15.0 * 15.0);         ///< mm
+  double velocity = 1.0 / (60.0 * 60.0);         ///< mm/s
+  double tilt = 1.0 / (0.04 * 0.04);             ///< rad
+  double tilt_rate = 1.0 / (0.4 * 0.4);          ///< rad/s
   double tilt_acceleration = 1.0 / (2.0 * 2.0);  ///< rad/s^2 (the input)
 };
 
@@ -57,9 +57,9 @@ struct BallControllerOptions {
 /// Why the controller cannot work from `options` on `robot`: a pose of its tilt box that is
 /// outside the workspace or too close to a direct singularity.
 struct TiltBoxFault {
-  Pose pose;                 ///< the offending pose
-  PoseCheck check;           ///< its pose check (inside() when the fault is the conditioning)
-  double condition = 0.0;    ///< its scaled Phi_q condition number
+  Pose pose;               ///< the offending pose
+  PoseCheck check;         ///< its pose check (inside() when the fault is the conditioning)
+  double condition = 0.0;  ///< its scaled Phi_q condition number
   double condition_limit = 0.0;
 };
 

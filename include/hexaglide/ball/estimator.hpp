@@ -45,8 +45,8 @@ struct BallEstimate {
 class BallEstimator {
  public:
   /// `history_ticks`: how far back a measurement may be (at least latency + one frame).
-  BallEstimator(const BallModel& model, const EstimatorOptions& options, double measurement_noise,
-                double tick_period, std::int64_t history_ticks);
+  BallEstimator(const BallModel& model, const EstimatorOptions& options, double measurement_noise, double tick_period,
+                std::int64_t history_ticks);
   /// Forgets everything: the estimate is invalid until the next measurement.
   void reset();
   /// At tick k: takes the measurement delivered now (if any). Afterwards estimate() is for tick k.

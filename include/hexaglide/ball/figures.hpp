@@ -10,25 +10,25 @@ namespace hexaglide {
 /// The figures of a run (docs/interface.md "JSON keys", ball). Empty optionals
 /// are not applicable or not reached (JSON null).
 struct BallFigures {
-  std::optional<double> settling_time;         ///< s: last time the error left 2% of the step
-  std::optional<double> overshoot;             ///< % of the step, past the target along the step
-  std::optional<double> rms_error;             ///< mm, holding a point (after settling, kick excluded)
-  std::optional<double> peak_error;            ///< mm, the same
-  std::optional<double> path_rms_error;        ///< mm, on a path (second half of the run)
+  std::optional<double> settling_time;   ///< s: last time the error left 2% of the step
+  std::optional<double> overshoot;       ///< % of the step, past the target along the step
+  std::optional<double> rms_error;       ///< mm, holding a point (after settling, kick excluded)
+  std::optional<double> peak_error;      ///< mm, the same
+  std::optional<double> path_rms_error;  ///< mm, on a path (second half of the run)
   /// s, the time shift (within +-0.5 s) that best matches ball and path; none when the best
   /// is at the edge of that range (the ball is not following the path)
   std::optional<double> path_lag;
-  std::optional<double> recovery_time;         ///< s, from the kick until back within the band
-  std::optional<double> peak_excursion;        ///< mm, largest error after the kick
-  double peak_tilt = 0.0;                      ///< rad
-  double peak_slider_speed = 0.0;              ///< mm/s
-  double peak_slider_acceleration = 0.0;       ///< mm/s^2
-  double min_normal_force = 0.0;               ///< N
-  double max_friction_use = 0.0;               ///< |F_t| / (mu N)
-  double worst_step_time = 0.0;                ///< s
-  double median_step_time = 0.0;               ///< s
-  double step_size = 0.0;                      ///< mm, |target(0) - start| for a point target
-  double recovery_band = 0.0;                  ///< mm, the band recovery_time is measured against
+  std::optional<double> recovery_time;    ///< s, from the kick until back within the band
+  std::optional<double> peak_excursion;   ///< mm, largest error after the kick
+  double peak_tilt = 0.0;                 ///< rad
+  double peak_slider_speed = 0.0;         ///< mm/s
+  double peak_slider_acceleration = 0.0;  ///< mm/s^2
+  double min_normal_force = 0.0;          ///< N
+  double max_friction_use = 0.0;          ///< |F_t| / (mu N)
+  double worst_step_time = 0.0;           ///< s
+  double median_step_time = 0.0;          ///< s
+  double step_size = 0.0;                 ///< mm, |target(0) - start| for a point target
+  double recovery_band = 0.0;             ///< mm, the band recovery_time is measured against
 };
 
 /// The band (mm) within which the ball counts as back after a kick: 5% of the peak excursion,

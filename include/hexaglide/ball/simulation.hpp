@@ -37,14 +37,14 @@ struct BallScenario {
 struct BallSample {
   double t = 0.0;
   BallState ball;
-  Vector3 p_WB = Vector3::Zero();        ///< ball centre, world (mm)
-  Vector2 estimate = Vector2::Zero();    ///< the filter's contact point (NaN before its first frame)
-  Vector2 target = Vector2::Zero();      ///< where the ball should be (controlled runs)
-  Pose pose;                             ///< the platform's real pose
-  SliderHeights z;                       ///< slider positions (the controller's set-points)
-  double tilt = 0.0;                     ///< angle of the plate's normal from the vertical (rad)
+  Vector3 p_WB = Vector3::Zero();      ///< ball centre, world (mm)
+  Vector2 estimate = Vector2::Zero();  ///< the filter's contact point (NaN before its first frame)
+  Vector2 target = Vector2::Zero();    ///< where the ball should be (controlled runs)
+  Pose pose;                           ///< the platform's real pose
+  SliderHeights z;                     ///< slider positions (the controller's set-points)
+  double tilt = 0.0;                   ///< angle of the plate's normal from the vertical (rad)
   BallContact contact;
-  double step_time = 0.0;                ///< CPU time of the controller's step (s); 0 uncontrolled
+  double step_time = 0.0;  ///< CPU time of the controller's step (s); 0 uncontrolled
 };
 
 /// The run: one sample per tick from t = 0, and how it ended.

@@ -12,7 +12,6 @@ namespace hexaglide {
 /// only what is surely outside (every bar reaches its rail; the fifteen platform points
 /// horizontally inside the base hexagon; a non-empty range of heights for the conditions
 /// linear in z). True means "may hold one". Thread-safe.
-bool box_may_hold_workspace_pose(const Robot& robot, const PoseBox& box, double max_angle,
-                                 double min_bar_angle = 0.0);
+bool box_may_hold_workspace_pose(const Robot& robot, const PoseBox& box, double max_angle, double min_bar_angle = 0.0);
 
 }  // namespace hexaglide

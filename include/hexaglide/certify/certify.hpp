@@ -90,9 +90,9 @@ struct CertifyTile {
 /// assembly mode, so that any motion inside the set from the reference pose to it passes a
 /// direct singularity.
 struct CertifyWitness {
-  Pose pose;                 ///< passes check_pose (with min_bar_angle); angle within the limit
-  Vector3 gibbs;             ///< its orientation's Gibbs vector
-  double angle = 0.0;        ///< its rotation angle (rad)
+  Pose pose;           ///< passes check_pose (with min_bar_angle); angle within the limit
+  Vector3 gibbs;       ///< its orientation's Gibbs vector
+  double angle = 0.0;  ///< its rotation angle (rad)
   /// An enclosure of det(Phi_q) (raw, mm^3) over a small box around the pose that covers the
   /// rounding of its roll-pitch-yaw angles: the other sign than the reference's; or, when the
   /// reference pose itself is the witness, an enclosure that contains 0.
@@ -104,15 +104,15 @@ struct CertifyWitness {
 
 /// Counts of the search.
 struct CertifyStatistics {
-  std::int64_t boxes = 0;        ///< boxes examined
-  std::int64_t outside = 0;      ///< leaves pruned
-  std::int64_t certified = 0;    ///< leaves proven of the reference sign
-  std::int64_t undecided = 0;    ///< leaves too small to split
-  std::int64_t unexamined = 0;   ///< boxes left when the search stopped
-  std::int64_t by_regularity = 0;   ///< signs told by the regularity test
-  std::int64_t by_mean_value = 0;   ///< signs told by the determinant's mean-value form
-  std::int64_t samples = 0;      ///< random poses tried before the search
-  int depth = 0;                 ///< deepest bisection
+  std::int64_t boxes = 0;          ///< boxes examined
+  std::int64_t outside = 0;        ///< leaves pruned
+  std::int64_t certified = 0;      ///< leaves proven of the reference sign
+  std::int64_t undecided = 0;      ///< leaves too small to split
+  std::int64_t unexamined = 0;     ///< boxes left when the search stopped
+  std::int64_t by_regularity = 0;  ///< signs told by the regularity test
+  std::int64_t by_mean_value = 0;  ///< signs told by the determinant's mean-value form
+  std::int64_t samples = 0;        ///< random poses tried before the search
+  int depth = 0;                   ///< deepest bisection
 };
 
 /// The outcome of certify_no_direct_singularity.
@@ -128,7 +128,7 @@ struct CertifyResult {
   std::optional<CertifyWitness> witness;
   CertifyStatistics stats;
   double seconds = 0.0;
-  bool out_of_budget = false;   ///< stopped by max_boxes or time_limit
+  bool out_of_budget = false;  ///< stopped by max_boxes or time_limit
   /// One sentence on why the answer is what it is when it is not obvious (empty otherwise).
   std::string note;
   /// The boxes' projections on (x, y), each rectangle once with the worst verdict over it

@@ -32,11 +32,11 @@ struct LimitStep {
 /// second.
 struct LimitResult {
   std::optional<double> certified_angle;
-  std::optional<CertifyWitness> witness;   ///< at witness->angle
+  std::optional<CertifyWitness> witness;  ///< at witness->angle
   std::vector<LimitStep> steps;
-  std::int64_t boxes = 0;   ///< over all steps
+  std::int64_t boxes = 0;  ///< over all steps
   double seconds = 0.0;
-  bool converged = false;   ///< witness angle - certified angle <= tolerance
+  bool converged = false;  ///< witness angle - certified angle <= tolerance
   std::string note;
   /// The last certification that was CERTIFIED (for its picture), else the last one.
   CertifyResult last;

@@ -60,11 +60,11 @@ StepStatus rk4_step(const Robot& robot, ActuatorForceProfile& profile, double t,
 
 /// One computed instant of a simulation.
 struct DynamicsSample {
-  int step = 0;            ///< 0 for the initial state
-  double t = 0.0;          ///< s
+  int step = 0;    ///< 0 for the initial state
+  double t = 0.0;  ///< s
   PlatformState state;
-  Pose pose;               ///< state.pose()
-  SliderHeights z;         ///< the slider heights there (mm)
+  Pose pose;        ///< state.pose()
+  SliderHeights z;  ///< the slider heights there (mm)
 };
 
 /// What simulate_forward_dynamics runs.

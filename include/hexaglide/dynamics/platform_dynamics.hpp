@@ -27,10 +27,10 @@ namespace hexaglide {
 
 /// The platform's motion state: what forward dynamics integrates.
 struct PlatformState {
-  Vector3 p_WC = Vector3(0.0, 0.0, 400.0);               ///< position of C, world (mm)
-  Vector3 v_WC = Vector3::Zero();                        ///< velocity of C, world (mm/s)
+  Vector3 p_WC = Vector3(0.0, 0.0, 400.0);                   ///< position of C, world (mm)
+  Vector3 v_WC = Vector3::Zero();                            ///< velocity of C, world (mm/s)
   Eigen::Quaterniond Q_WP = Eigen::Quaterniond::Identity();  ///< unit quaternion: R_WP
-  Vector3 w_W = Vector3::Zero();                         ///< angular velocity, world (rad/s)
+  Vector3 w_W = Vector3::Zero();                             ///< angular velocity, world (rad/s)
 
   /// At rest at pose q.
   static PlatformState at_rest(const Pose& q);

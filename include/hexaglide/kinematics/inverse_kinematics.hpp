@@ -11,11 +11,11 @@ namespace hexaglide {
 
 /// Why a leg cannot reach a pose.
 enum class LegFault : std::uint8_t {
-  none,               ///< the slider height is real and on the rail
-  no_intersection,    ///< the bar cannot reach the rail: l^2 - horizontal distance^2 < 0
-  below_rail,         ///< the upper intersection lies below the rail's lower end
-  above_rail,         ///< the upper intersection lies above the rail's upper end
-  non_finite_pose,    ///< the pose has a NaN or infinite coordinate (every leg gets this fault)
+  none,             ///< the slider height is real and on the rail
+  no_intersection,  ///< the bar cannot reach the rail: l^2 - horizontal distance^2 < 0
+  below_rail,       ///< the upper intersection lies below the rail's lower end
+  above_rail,       ///< the upper intersection lies above the rail's upper end
+  non_finite_pose,  ///< the pose has a NaN or infinite coordinate (every leg gets this fault)
 };
 
 /// A short English phrase for a fault, e.g. "no real intersection of bar and rail".

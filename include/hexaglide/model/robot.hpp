@@ -27,10 +27,10 @@ struct PlatformParameters {
 /// The ball that rolls on the platform's top face (docs/ball_model.md; docs/interface.md "Robot
 /// parameters": `ball`). The default is a solid steel ball of 40 mm diameter.
 struct BallParameters {
-  double radius = 20.0;             ///< r, mm
-  double mass = 0.263;              ///< m, kg (steel, 7850 kg/m^3, 40 mm diameter)
-  double inertia_ratio = 0.4;       ///< k = I / (m r^2): 2/5 a solid ball, 2/3 a thin shell
-  double friction = 0.3;            ///< mu: the ball slips when |F_t| > mu N
+  double radius = 20.0;        ///< r, mm
+  double mass = 0.263;         ///< m, kg (steel, 7850 kg/m^3, 40 mm diameter)
+  double inertia_ratio = 0.4;  ///< k = I / (m r^2): 2/5 a solid ball, 2/3 a thin shell
+  double friction = 0.3;       ///< mu: the ball slips when |F_t| > mu N
   /// c_rr: the plate resists rolling with a couple c_rr r N about the ball's centre (the
   /// normal force's lever), so that a free ball on a level plate decelerates at
   /// c_rr g / (1 + k). 0: no rolling resistance.
@@ -46,7 +46,7 @@ struct RobotParameters {
   double bar_length = 1000.0;   ///< l: length of the six long bars
   PlatformParameters platform;
   BallParameters ball;
-  double gravity = 9.81;        ///< magnitude of g, m/s^2, pointing down (-z)
+  double gravity = 9.81;  ///< magnitude of g, m/s^2, pointing down (-z)
 };
 
 /// What is wrong with a parameter set: the JSON key (dotted, e.g. "platform.mass") and why.

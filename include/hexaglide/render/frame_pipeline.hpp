@@ -30,8 +30,7 @@ class FramePipeline {
 
   /// Renders the next frame (Renderer::draw_robot) and queues it for encoding.
   /// Rethrows a sink's exception from an earlier frame.
-  void submit(const Robot& robot, const Pose& q, const IkResult& ik, View view,
-              const SceneOptions& options = {});
+  void submit(const Robot& robot, const Pose& q, const IkResult& ik, View view, const SceneOptions& options = {});
   /// Queues an image already drawn.
   void submit(Image image);
   /// Waits until every submitted frame has reached the sink; rethrows a sink's exception.

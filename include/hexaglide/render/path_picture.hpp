@@ -12,9 +12,9 @@ namespace hexaglide::render {
 
 /// A point's world positions over time.
 struct PointPath {
-  std::vector<double> t;               ///< s, increasing
-  std::vector<Eigen::Vector3d> p_W;    ///< mm, world frame, as many as t
-  std::string title;                   ///< at the top of the picture
+  std::vector<double> t;             ///< s, increasing
+  std::vector<Eigen::Vector3d> p_W;  ///< mm, world frame, as many as t
+  std::string title;                 ///< at the top of the picture
 };
 
 /// The colour of time fraction u in [0, 1] on the path's scale (dark blue through green to

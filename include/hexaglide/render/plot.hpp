@@ -12,11 +12,11 @@ namespace hexaglide::render {
 
 /// One curve: points (x[k], y[k]) joined by straight lines, each marked with a dot.
 struct Series {
-  std::string name;          ///< shown in the legend (no legend entry when empty)
-  std::vector<double> x;     ///< same length as y
+  std::string name;       ///< shown in the legend (no legend entry when empty)
+  std::vector<double> x;  ///< same length as y
   std::vector<double> y;
-  std::optional<Rgb> colour; ///< default: the k-th colour of plot_colours()
-  bool markers = true;       ///< a dot on every data point
+  std::optional<Rgb> colour;  ///< default: the k-th colour of plot_colours()
+  bool markers = true;        ///< a dot on every data point
 };
 
 struct Plot {
@@ -34,14 +34,14 @@ const std::vector<Rgb>& plot_colours();
 
 /// The axes of a plot drawn at a size: data ranges, ticks and the data -> pixel mapping.
 struct PlotFrame {
-  int width = 0, height = 0;           ///< picture size, pixels
+  int width = 0, height = 0;                        ///< picture size, pixels
   double left = 0, top = 0, right = 0, bottom = 0;  ///< the plot box, pixels from top-left
-  double x_min = 0, x_max = 1;         ///< data range on x
-  double y_min = 0, y_max = 1;         ///< data range on y (log10 of y when log_y)
+  double x_min = 0, x_max = 1;                      ///< data range on x
+  double y_min = 0, y_max = 1;                      ///< data range on y (log10 of y when log_y)
   bool log_y = false;
-  std::vector<double> x_ticks;         ///< data values of the x tick marks
-  std::vector<double> y_ticks;         ///< tick values (log10 of y when log_y: integers)
-  std::vector<double> y_minor_ticks;   ///< log_y only: log10 of 2..9 times each decade
+  std::vector<double> x_ticks;        ///< data values of the x tick marks
+  std::vector<double> y_ticks;        ///< tick values (log10 of y when log_y: integers)
+  std::vector<double> y_minor_ticks;  ///< log_y only: log10 of 2..9 times each decade
 
   /// The picture point (pixels, from the top-left corner) of data point (x, y) (y > 0 when
   /// log_y).

@@ -6,14 +6,14 @@
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/pose.hpp"
-#include "hexaglide/render/certify_map.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "hexaglide/render/ball_pictures.hpp"
+#include "hexaglide/render/certify_map.hpp"
 #include "hexaglide/render/image.hpp"
 #include "hexaglide/render/path_picture.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "hexaglide/render/scene.hpp"
 #include "hexaglide/render/workspace_picture.hpp"
-#include "hexaglide/model/robot.hpp"
 
 namespace hexaglide::render {
 
@@ -48,8 +48,7 @@ class Renderer {
   /// Preconditions: ik == inverse_kinematics(robot, q) and ik.reachable() (the caller refuses
   /// unreachable poses; a leg with a fault is still drawn where ik puts it). Throws RenderError
   /// when the driver fails.
-  Image draw_robot(const Robot& robot, const Pose& q, const IkResult& ik, View view,
-                   const SceneOptions& options = {});
+  Image draw_robot(const Robot& robot, const Pose& q, const IkResult& ik, View view, const SceneOptions& options = {});
 
   /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
   Image draw_plot(const Plot& plot);

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "hexaglide/render/image.hpp"
 #include "hexaglide/model/robot.hpp"
+#include "hexaglide/render/image.hpp"
 
 namespace hexaglide::render {
 
@@ -32,15 +32,15 @@ struct SceneOptions {
 /// The colours of the parts (before shading).
 struct Palette {
   Rgb background{255, 255, 255};
-  Rgb platform{52, 110, 190};    ///< the triangular plate
-  Rgb slider{245, 150, 20};      ///< the six sliders
-  Rgb rail{150, 155, 162};       ///< the six rails
-  Rgb frame{72, 78, 88};         ///< the base prism: floor and top outlines, corner posts
-  Rgb short_bar{60, 60, 66};     ///< the short bars of the platform
-  Rgb joint{30, 30, 34};         ///< the joints B_i (spheres)
-  Rgb bar{120, 120, 128};        ///< long bars when SceneOptions::leg_colours is off
-  std::array<Rgb, 6> legs{{{214, 39, 40}, {44, 160, 44}, {148, 103, 189},
-                           {140, 86, 75}, {227, 119, 194}, {23, 166, 182}}};
+  Rgb platform{52, 110, 190};  ///< the triangular plate
+  Rgb slider{245, 150, 20};    ///< the six sliders
+  Rgb rail{150, 155, 162};     ///< the six rails
+  Rgb frame{72, 78, 88};       ///< the base prism: floor and top outlines, corner posts
+  Rgb short_bar{60, 60, 66};   ///< the short bars of the platform
+  Rgb joint{30, 30, 34};       ///< the joints B_i (spheres)
+  Rgb bar{120, 120, 128};      ///< long bars when SceneOptions::leg_colours is off
+  std::array<Rgb, 6> legs{
+      {{214, 39, 40}, {44, 160, 44}, {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {23, 166, 182}}};
 };
 
 /// The renderer's palette.
@@ -50,15 +50,15 @@ const Palette& palette();
 /// geometry only (not on the pose), so every frame of a video shares one camera.
 struct Camera {
   View view = View::perspective;
-  int width = 0;   ///< picture size, pixels
+  int width = 0;  ///< picture size, pixels
   int height = 0;
   /// The 3-D viewport inside the picture (pixels, origin top-left): the band at the bottom is
   /// kept for the caption.
   int viewport_x = 0, viewport_y = 0, viewport_width = 0, viewport_height = 0;
   Eigen::Matrix4d view_matrix = Eigen::Matrix4d::Identity();        ///< world -> eye (mm)
   Eigen::Matrix4d projection_matrix = Eigen::Matrix4d::Identity();  ///< eye -> clip
-  Eigen::Vector3d eye_W = Eigen::Vector3d::Zero();  ///< camera position (perspective), mm
-  Eigen::Vector3d view_direction_W = -Eigen::Vector3d::UnitZ();  ///< unit, into the scene
+  Eigen::Vector3d eye_W = Eigen::Vector3d::Zero();                  ///< camera position (perspective), mm
+  Eigen::Vector3d view_direction_W = -Eigen::Vector3d::UnitZ();     ///< unit, into the scene
 
   /// The picture point (pixels: x to the right, y down, from the top-left corner of the
   /// picture; pixel (i, j) covers [i, i+1) x [j, j+1)) where world point p_W (mm) projects.

@@ -43,10 +43,10 @@ WorkspaceGrid workspace_grid(const Robot& robot, double step);
 
 /// One column of the grid that the workspace meets.
 struct WorkspaceColumn {
-  int i = 0, j = 0;          ///< x = i step, y = j step
-  ColumnInterval interval;   ///< the exact interval (reachable)
-  int k_first = 0;           ///< the grid points inside: z = k step for k_first <= k <= k_last
-  int k_last = -1;           ///< (none when k_last < k_first)
+  int i = 0, j = 0;               ///< x = i step, y = j step
+  ColumnInterval interval;        ///< the exact interval (reachable)
+  int k_first = 0;                ///< the grid points inside: z = k step for k_first <= k <= k_last
+  int k_last = -1;                ///< (none when k_last < k_first)
   PhiQConditioning conditioning;  ///< of the scaled Phi_q on this column
 
   int points() const { return k_last >= k_first ? k_last - k_first + 1 : 0; }

@@ -45,7 +45,7 @@ struct WorkspaceSection {
   SectionPlane plane = SectionPlane::xz;
   double at = 0.0;  ///< the plane: y = at (xz), x = at (yz) or z = at (xy), mm
   std::vector<Vector2> vertices;
-  std::vector<double> condition;  ///< condition number of the scaled Phi_q at each vertex
+  std::vector<double> condition;              ///< condition number of the scaled Phi_q at each vertex
   std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise in (u, v)
   std::vector<std::array<int, 2>> outline;    ///< the region's boundary, region on the left
 

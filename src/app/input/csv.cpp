@@ -32,7 +32,8 @@ std::string join(std::span<const std::string_view> names) {
 LineReader::LineReader(const std::filesystem::path& file, std::size_t buffer_size)
     : file_(file), stream_(nullptr, &std::fclose), buffer_(buffer_size) {
   std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw InputError("cannot read '" + file.string() + "': it is a directory");
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError("cannot read '" + file.string() + "': it is a directory");
   stream_.reset(std::fopen(file.c_str(), "rb"));
   if (!stream_) throw InputError("cannot read '" + file.string() + "': " + std::strerror(errno));
 }
@@ -50,8 +51,7 @@ bool LineReader::refill() {
   const std::size_t n = std::fread(buffer_.data() + end_, 1, buffer_.size() - end_, stream_.get());
   end_ += n;
   if (n == 0) {
-    if (std::ferror(stream_.get()))
-      throw InputError("cannot read '" + file_.string() + "': " + std::strerror(errno));
+    if (std::ferror(stream_.get())) throw InputError("cannot read '" + file_.string() + "': " + std::strerror(errno));
     eof_ = true;
   }
   return n > 0;
@@ -133,8 +133,8 @@ bool CsvReader::next(std::span<double> values) {
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     if (!parse_csv_number(fields_[i], values[i])) {
       const std::string_view f = fields_[i];
-      fail("column " + std::to_string(i + 1) + " (" + std::string(columns_[i]) + "): " +
-           (f.empty() ? std::string("empty") : shown(f) + " is not a finite number"));
+      fail("column " + std::to_string(i + 1) + " (" + std::string(columns_[i]) +
+           "): " + (f.empty() ? std::string("empty") : shown(f) + " is not a finite number"));
     }
   }
   return true;

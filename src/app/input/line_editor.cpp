@@ -2,8 +2,6 @@
 
 #include <histedit.h>
 #include <poll.h>
-#include <sys/ioctl.h>
-#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -16,6 +14,9 @@
 #include <cstdlib>
 #include <cwchar>
 #include <map>
+
+#include <sys/ioctl.h>
+#include <sys/stat.h>
 
 namespace hexaglide::app {
 namespace {
@@ -143,7 +144,7 @@ struct LineEditor::Impl {
     History* h = history_init();
     HistEvent event;
     history(h, &event, H_SETSIZE, kHistorySize);
-    history(h, &event, H_SETUNIQUE, 1);  // the same answer twice in a row is kept once
+    history(h, &event, H_SETUNIQUE, 1);                                   // the same answer twice in a row is kept once
     if (!dir.empty()) history(h, &event, H_LOAD, file_of(kind).c_str());  // none yet: fine
     histories.emplace(std::string(kind), h);
     return h;

@@ -58,7 +58,8 @@ std::optional<std::string> Prompter::read_line(std::string_view prompt, bool* to
 std::string Prompter::read_answer(const std::string& prompt, std::string_view question) {
   for (;;) {
     bool too_long = false;
-    std::optional<std::string> line = read_line(prompt, &too_long, editor_ != nullptr ? history_kind(question) : std::string());
+    std::optional<std::string> line =
+        read_line(prompt, &too_long, editor_ != nullptr ? history_kind(question) : std::string());
     if (!line) throw EndOfInput("end of input in the middle of an option, at: " + std::string(question));
     if (!too_long) return *std::move(line);
     bad_value("the line is longer than " + std::to_string(kMaxLine) + " characters");

@@ -48,7 +48,8 @@ class Prompter {
   /// of input throws EndOfInput, Ctrl-C in the editor PromptInterrupted. Each question has the
   /// history of its kind (history_kind(question)).
   template <class Parse>
-  auto ask(std::string_view question, std::string_view default_text, Parse&& parse) -> decltype(parse(std::string_view{})) {
+  auto ask(std::string_view question, std::string_view default_text, Parse&& parse)
+      -> decltype(parse(std::string_view{})) {
     const std::string prompt = std::string(question) + " [" + std::string(default_text) + "]: ";
     for (;;) {
       const std::string line = read_answer(prompt, question);

@@ -124,9 +124,7 @@ void configure(mu::Parser& parser, double* t) {
   if (t != nullptr) parser.DefineVar(std::string(kTime), t);
 }
 
-bool is_space(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
-}
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_name_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_name_char(char c) { return is_name_start(c) || is_digit(c); }
@@ -253,8 +251,8 @@ class Scanner {
   }
 
   bool starts_number(std::size_t i) const {
-    return i < text_.size() && (is_digit(text_[i]) || (text_[i] == '.' && i + 1 < text_.size() &&
-                                                       is_digit(text_[i + 1])));
+    return i < text_.size() &&
+           (is_digit(text_[i]) || (text_[i] == '.' && i + 1 < text_.size() && is_digit(text_[i + 1])));
   }
 
   bool at_operand_start(std::size_t i) const {
@@ -269,8 +267,7 @@ class Scanner {
   /// before its operand ("-pi" does, "- pi" does not).
   bool starts_operand() const {
     if (at_operand_start(i_)) return true;
-    return is_sign(text_[i_]) &&
-           (at_operand_start(i_ + 1) || (i_ + 1 < text_.size() && is_sign(text_[i_ + 1])));
+    return is_sign(text_[i_]) && (at_operand_start(i_ + 1) || (i_ + 1 < text_.size() && is_sign(text_[i_ + 1])));
   }
 
   void start_element() {
@@ -313,24 +310,19 @@ class Scanner {
       case '-':
       case '*':
       case '/':
-      case '^':
-        last_ = Last::kOperator;
-        break;
+      case '^': last_ = Last::kOperator; break;
       case '(':
         parens_.push_back(last_ == Last::kFunction ? Paren{function_, name_, 0} : Paren{});
         last_ = Last::kOpen;
         break;
-      case ')':
-        close_paren();
-        break;
+      case ')': close_paren(); break;
       case ',':  // inside parentheses: an argument separator
         if (parens_.back().function == nullptr) fail("unexpected ','", start);
         if (last_ == Last::kOpen || last_ == Last::kComma) fail("missing argument", start);
         ++parens_.back().commas;
         last_ = Last::kComma;
         break;
-      default:
-        fail("unexpected " + quoted_token(text_, start), start);
+      default: fail("unexpected " + quoted_token(text_, start), start);
     }
     ++i_;
   }
@@ -356,11 +348,9 @@ class Scanner {
     }
     const std::string_view literal = text_.substr(start, i_ - start);
     double value = 0.0;
-    const auto [end, error] =
-        std::from_chars(literal.data(), literal.data() + literal.size(), value);
+    const auto [end, error] = std::from_chars(literal.data(), literal.data() + literal.size(), value);
     // from_chars reports underflow (1e-400, which is 0 as in MATLAB) like overflow.
-    if (error == std::errc::result_out_of_range &&
-        std::isinf(std::strtod(std::string(literal).c_str(), nullptr))) {
+    if (error == std::errc::result_out_of_range && std::isinf(std::strtod(std::string(literal).c_str(), nullptr))) {
       fail_not_finite(literal, start);
     }
     last_ = Last::kOperand;
@@ -395,8 +385,7 @@ class Scanner {
       const int arguments = last_ == Last::kOpen ? 0 : paren.commas + 1;
       if (arguments != paren.function->arity()) {
         fail("wrong number of arguments to " + quoted_text(paren.function->name) + " (expected " +
-                 std::to_string(paren.function->arity()) + ", got " + std::to_string(arguments) +
-                 ")",
+                 std::to_string(paren.function->arity()) + ", got " + std::to_string(arguments) + ")",
              paren.name);
       }
     }
@@ -438,8 +427,7 @@ std::string muparser_text(std::string_view element) {
       continue;
     }
     if (c == '(' && name != kNone && name_end != i) {
-      std::rotate(out.begin() + static_cast<std::ptrdiff_t>(name),
-                  out.begin() + static_cast<std::ptrdiff_t>(name_end),
+      std::rotate(out.begin() + static_cast<std::ptrdiff_t>(name), out.begin() + static_cast<std::ptrdiff_t>(name_end),
                   out.begin() + static_cast<std::ptrdiff_t>(i));
     }
     name = kNone;
@@ -464,9 +452,8 @@ std::string_view source_of(std::string_view text, const Element& element) {
 double compile(mu::Parser& parser, std::string_view text, const Element& element) {
   const std::string_view source = source_of(text, element);
   if (source.size() > kMaxExpressionLength) {
-    throw ValueError("expression at column " + column(element.begin) +
-                     " is too long: " + std::to_string(source.size()) + " characters, at most " +
-                     std::to_string(kMaxExpressionLength));
+    throw ValueError("expression at column " + column(element.begin) + " is too long: " +
+                     std::to_string(source.size()) + " characters, at most " + std::to_string(kMaxExpressionLength));
   }
   try {
     parser.SetExpr(muparser_text(source));
@@ -475,8 +462,7 @@ double compile(mu::Parser& parser, std::string_view text, const Element& element
     const int position = error.GetPos();
     const bool inside = position >= 0 && static_cast<std::size_t>(position) < source.size();
     switch (error.GetCode()) {
-      case mu::ecUNEXPECTED_EOF:
-        fail_incomplete(source, element.begin);
+      case mu::ecUNEXPECTED_EOF: fail_incomplete(source, element.begin);
       case mu::ecUNEXPECTED_OPERATOR:
       case mu::ecUNASSIGNABLE_TOKEN:
       case mu::ecUNEXPECTED_ARG_SEP:
@@ -489,18 +475,15 @@ double compile(mu::Parser& parser, std::string_view text, const Element& element
           // Snap to the start of a token: a name moved up to its '(' starts further right.
           std::size_t offset = element.begin + static_cast<std::size_t>(position);
           while (offset + 1 < element.end && is_space(text[offset])) ++offset;
-          while (offset > element.begin && is_name_char(text[offset - 1]) &&
-                 is_name_char(text[offset])) {
+          while (offset > element.begin && is_name_char(text[offset - 1]) && is_name_char(text[offset])) {
             --offset;
           }
           fail("unexpected " + quoted_token(text, offset), offset);
         }
         break;
-      default:
-        break;
+      default: break;
     }
-    throw ValueError("invalid expression at column " + column(element.begin) + ": " +
-                     quoted_text(source));
+    throw ValueError("invalid expression at column " + column(element.begin) + ": " + quoted_text(source));
   }
 }
 
@@ -514,8 +497,7 @@ std::optional<double> plain_number(std::string_view source) {
 }
 
 /// The finite value of an element without t; `parser` is made on first need.
-double evaluate_constant(std::optional<mu::Parser>& parser, std::string_view text,
-                         const Element& element) {
+double evaluate_constant(std::optional<mu::Parser>& parser, std::string_view text, const Element& element) {
   const std::string_view source = source_of(text, element);
   std::optional<double> value = plain_number(source);
   if (!value) {
@@ -528,8 +510,8 @@ double evaluate_constant(std::optional<mu::Parser>& parser, std::string_view tex
 
 void check_count(std::size_t got, std::size_t expected) {
   if (expected != 0 && got != expected) {
-    throw ValueError("expected " + std::to_string(expected) +
-                     (expected == 1 ? " value" : " values") + ", got " + std::to_string(got));
+    throw ValueError("expected " + std::to_string(expected) + (expected == 1 ? " value" : " values") + ", got " +
+                     std::to_string(got));
   }
 }
 
@@ -583,8 +565,7 @@ struct ForceProfile::Impl {
 
 ForceProfile ForceProfile::parse(std::string_view text, std::size_t expected) {
   if (expected == 0 || expected > static_cast<std::size_t>(Vector6::RowsAtCompileTime)) {
-    throw std::invalid_argument("ForceProfile::parse: expected must be 1 to 6, got " +
-                                std::to_string(expected));
+    throw std::invalid_argument("ForceProfile::parse: expected must be 1 to 6, got " + std::to_string(expected));
   }
   const std::vector<Element> elements = Scanner(text, /*allow_time=*/true).run();
   check_count(elements.size(), expected);
@@ -623,8 +604,8 @@ Vector6 ForceProfile::evaluate(double t) const {
     const Impl::Force& force = impl_->forces[i];
     const double value = force.parser ? force.parser->Eval() : force.value;
     if (!std::isfinite(value)) {
-      throw ValueError("force " + std::to_string(i + 1) +
-                       " is not finite at t = " + format_number(t) + ": " + quoted_text(force.text));
+      throw ValueError("force " + std::to_string(i + 1) + " is not finite at t = " + format_number(t) + ": " +
+                       quoted_text(force.text));
     }
     values[static_cast<Eigen::Index>(i)] = value;
   }

@@ -31,7 +31,8 @@ int digits_for(int n) {
 /// True for "frame_<digits>.png", the names frame_name() gives.
 bool is_frame_file(std::string_view name) {
   constexpr std::string_view prefix = "frame_", suffix = ".png";
-  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix)) return false;
+  if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) || !name.ends_with(suffix))
+    return false;
   const std::string_view digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
   return digits.find_first_not_of("0123456789") == std::string_view::npos;
 }
@@ -110,8 +111,8 @@ void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const st
   remove_earlier_mp4(ctx.output.dir(), names, ctx.err);
   const int replaced = folder.commit(is_frame_file, frames_summary(folder, names, n));
   if (replaced > 0)
-    ctx.err << "note: removed the " << replaced << (replaced == 1 ? " frame" : " frames") << " of an earlier video from "
-            << (ctx.output.dir() / names.folder).string() << '\n';
+    ctx.err << "note: removed the " << replaced << (replaced == 1 ? " frame" : " frames")
+            << " of an earlier video from " << (ctx.output.dir() / names.folder).string() << '\n';
 }
 
 bool encode_mp4(Context& ctx, const FrameSequenceNames& names, int n, double fps) {
@@ -128,11 +129,27 @@ bool encode_mp4(Context& ctx, const FrameSequenceNames& names, int n, double fps
   const ScopedTempPath watched_log(log);
   // Absolute paths: a name starting with '-' or containing ':' is never read as an option or
   // a protocol. pad: libx264's yuv420p needs even sides.
-  const std::vector<std::string> argv{ffmpeg->string(), "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
-                                      "-framerate", shortest(fps), "-start_number", "1", "-i",
-                                      frame_pattern(video_dir, n), "-vf",
-                                      "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white", "-c:v", "libx264", "-pix_fmt",
-                                      "yuv420p", "-f", "mp4", out.string()};
+  const std::vector<std::string> argv{ffmpeg->string(),
+                                      "-nostdin",
+                                      "-hide_banner",
+                                      "-loglevel",
+                                      "error",
+                                      "-y",
+                                      "-framerate",
+                                      shortest(fps),
+                                      "-start_number",
+                                      "1",
+                                      "-i",
+                                      frame_pattern(video_dir, n),
+                                      "-vf",
+                                      "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
+                                      "-c:v",
+                                      "libx264",
+                                      "-pix_fmt",
+                                      "yuv420p",
+                                      "-f",
+                                      "mp4",
+                                      out.string()};
   const ProgramResult r = run_program(*ffmpeg, argv, log);
   if (!r.ok()) {
     ctx.err << "ffmpeg (" << ffmpeg->string() << ") ";

@@ -3,18 +3,19 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <pthread.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <climits>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <utility>
+
+#include <sys/wait.h>
 
 namespace hexaglide::app {
 
@@ -28,9 +29,9 @@ struct CleanupNode {
   enum State : int { kNone = 0, kSpawning = 1, kRunning = 2 };
 
   Type type = file;
-  std::string path;                 ///< file or folder; its c_str() is what the handler uses
-  std::atomic<pid_t> pid{-1};       ///< child
-  std::atomic<int> state{kNone};    ///< child
+  std::string path;               ///< file or folder; its c_str() is what the handler uses
+  std::atomic<pid_t> pid{-1};     ///< child
+  std::atomic<int> state{kNone};  ///< child
   std::atomic<CleanupNode*> next{nullptr};
 };
 
@@ -192,7 +193,7 @@ extern "C" void clean_up_and_end(int sig) {
   const int saved_errno = errno;
   stop_children();
   remove_temporaries();
-  struct sigaction default_action{};
+  struct sigaction default_action {};
   default_action.sa_handler = SIG_DFL;
   sigemptyset(&default_action.sa_mask);
   ::sigaction(sig, &default_action, nullptr);
@@ -205,12 +206,12 @@ extern "C" void clean_up_and_end(int sig) {
 }  // namespace
 
 void install_interrupt_cleanup() {
-  struct sigaction action{};
+  struct sigaction action {};
   action.sa_handler = clean_up_and_end;
   sigemptyset(&action.sa_mask);
   for (int sig : kSignals) sigaddset(&action.sa_mask, sig);  // no second handler on this thread
   for (int sig : kSignals) {
-    struct sigaction old{};
+    struct sigaction old {};
     if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
     ::sigaction(sig, &action, nullptr);
   }

@@ -12,9 +12,10 @@
 /// mutex among its own threads, never frees a node a handler may be reading, and never
 /// changes a node once published.
 #include <signal.h>
-#include <sys/types.h>
 
 #include <filesystem>
+
+#include <sys/types.h>
 
 namespace hexaglide::app {
 

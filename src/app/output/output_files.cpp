@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <stdio.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +11,8 @@
 #include <ostream>
 #include <system_error>
 #include <utility>
+
+#include <sys/stat.h>
 
 #include "exit_status.hpp"
 #include "output/report_format.hpp"
@@ -78,7 +79,8 @@ void AtomicFile::write(const char* data, std::size_t size) {
 }
 
 void AtomicFile::commit() {
-  if (owner_ == nullptr) throw OutputError("cannot write " + quoted_path(final_path_) + ": the file was already closed");
+  if (owner_ == nullptr)
+    throw OutputError("cannot write " + quoted_path(final_path_) + ": the file was already closed");
   // close() reports delayed write errors (e.g. a full disk on NFS); only then rename.
   const int fd = std::exchange(fd_, -1);
   if (::close(fd) != 0) {
@@ -143,7 +145,8 @@ void AtomicFolder::write_file(const std::string& name, std::string_view bytes) {
 }
 
 int AtomicFolder::commit(const std::function<bool(std::string_view)>& replaced, std::string_view summary) {
-  if (owner_ == nullptr) throw OutputError("cannot write " + quoted_path(final_path_) + ": the folder was already closed");
+  if (owner_ == nullptr)
+    throw OutputError("cannot write " + quoted_path(final_path_) + ": the folder was already closed");
   std::error_code ec;
   const bool had_folder = fs::is_directory(fs::symlink_status(final_path_, ec));
   int replaced_count = 0;

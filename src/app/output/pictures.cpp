@@ -29,8 +29,8 @@ std::string short_heights(const Vector6& z) {
   return s;
 }
 
-void write_robot_picture(Context& ctx, const std::string& name, const Pose& q, const IkResult& ik,
-                         render::View view, const std::string& title) {
+void write_robot_picture(Context& ctx, const std::string& name, const Pose& q, const IkResult& ik, render::View view,
+                         const std::string& title) {
   render::SceneOptions options;
   options.title = title;
   render::Renderer& r = renderer(ctx);

@@ -26,7 +26,7 @@ std::string short_heights(const Vector6& z);
 
 /// Writes `name` (a PNG) of the robot at pose q (ik == inverse_kinematics(robot, q), reachable)
 /// seen in `view`, titled `title`.
-void write_robot_picture(Context& ctx, const std::string& name, const Pose& q, const IkResult& ik,
-                         render::View view, const std::string& title);
+void write_robot_picture(Context& ctx, const std::string& name, const Pose& q, const IkResult& ik, render::View view,
+                         const std::string& title);
 
 }  // namespace hexaglide::app

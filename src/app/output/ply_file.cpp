@@ -1,8 +1,8 @@
 #include "output/ply_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 
 namespace hexaglide::app {
 

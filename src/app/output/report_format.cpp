@@ -145,12 +145,12 @@ std::string unreachable_reason(const PoseCheck& check) {
   switch (check.fault) {
     case PoseFault::leg: return describe_faults(check.ik);
     case PoseFault::outside_base:
-      return std::string(describe(check.fault)) + " (" + point_name(check.point) + " at x, y = " +
-             fixed(check.p_W.x(), 4) + ", " + fixed(check.p_W.y(), 4) + " mm)";
+      return std::string(describe(check.fault)) + " (" + point_name(check.point) +
+             " at x, y = " + fixed(check.p_W.x(), 4) + ", " + fixed(check.p_W.y(), 4) + " mm)";
     case PoseFault::above_base:
     case PoseFault::below_floor:
-      return std::string(describe(check.fault)) + " (" + point_name(check.point) + " at z = " + fixed(check.p_W.z(), 4) +
-             " mm)";
+      return std::string(describe(check.fault)) + " (" + point_name(check.point) +
+             " at z = " + fixed(check.p_W.z(), 4) + " mm)";
     case PoseFault::bar_too_flat:
       return std::string(describe(check.fault)) + " (the bar of leg " + std::to_string(check.leg + 1) + ")";
     default: return std::string(describe(check.fault));

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
-#include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/model/types.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide::app {
 

@@ -3,12 +3,13 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <string_view>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
 
 #include "output/interrupt_cleanup.hpp"
 
@@ -23,7 +24,7 @@ std::optional<std::filesystem::path> find_on_path(const std::string& name, const
     const std::size_t colon = rest.find(':');
     const std::string_view dir = rest.substr(0, colon);
     const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : std::string(dir)) / name;
-    struct stat st{};
+    struct stat st {};
     if (::stat(candidate.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(candidate.c_str(), X_OK) == 0)
       return candidate;
     if (colon == std::string_view::npos) return std::nullopt;

@@ -17,8 +17,8 @@ std::optional<std::filesystem::path> find_on_path(const std::string& name, const
 struct ProgramResult {
   bool started = false;  ///< false: posix_spawn failed (`error` is its errno)
   int error = 0;
-  bool exited = false;   ///< it exited (else a signal ended it: `signal`)
-  int status = 0;        ///< its exit status when `exited`
+  bool exited = false;  ///< it exited (else a signal ended it: `signal`)
+  int status = 0;       ///< its exit status when `exited`
   int signal = 0;
   bool ok() const { return started && exited && status == 0; }
 };

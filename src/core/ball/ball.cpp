@@ -24,8 +24,7 @@ BallModel::BallModel(const Robot& robot)
     : BallModel(robot.parameters().ball, robot.parameters().platform.thickness, robot_face(robot),
                 robot.parameters().gravity) {}
 
-BallModel::BallModel(const BallParameters& ball, double face_height, const std::array<Vector2, 3>& face,
-                     double gravity)
+BallModel::BallModel(const BallParameters& ball, double face_height, const std::array<Vector2, 3>& face, double gravity)
     : ball_(ball), face_height_(face_height), g_W_(0.0, 0.0, -gravity * kMmPerM), face_(face) {
   for (int i = 0; i < 3; ++i) {
     const Vector2 edge = face_[(i + 1) % 3] - face_[i];
@@ -104,8 +103,8 @@ BallEvent ball_event(const BallModel& model, const BallState& state, const BallC
   return BallEvent::none;
 }
 
-BallRates step_ball(const BallModel& model, BallState& state, const PlatformMotion& start,
-                    const PlatformMotion& middle, const PlatformMotion& end, double dt) {
+BallRates step_ball(const BallModel& model, BallState& state, const PlatformMotion& start, const PlatformMotion& middle,
+                    const PlatformMotion& end, double dt) {
   const auto advance = [](const BallState& s, const BallRates& k, double h) {
     BallState next;
     next.p_PQ = s.p_PQ + h * k.v_PQ;

@@ -11,7 +11,8 @@ BallCamera::BallCamera(const CameraOptions& options, double tick_period)
   latency_ticks_ = std::llround(options.latency_frames / options.frame_rate / tick_period);
   const double ticks_per_frame = 1.0 / (options.frame_rate * tick_period);
   frame_ticks_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(ticks_per_frame - 1e-9)));
-  const std::int64_t shortest = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(ticks_per_frame + 1e-9)));
+  const std::int64_t shortest =
+      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(ticks_per_frame + 1e-9)));
   in_flight_.resize(static_cast<std::size_t>(latency_ticks_ / shortest + 2));
 }
 

@@ -105,8 +105,9 @@ std::optional<TiltBoxFault> find_tilt_box_fault(const Robot& robot, const BallCo
 BallController::BallController(const Robot& robot, const BallControllerOptions& options, const CameraOptions& camera)
     : robot_(robot),
       options_(options),
-      estimator_(BallModel(robot), options.estimator, camera.noise, options.tick,
-                 BallCamera(camera, options.tick).latency_ticks() + 3 * BallCamera(camera, options.tick).frame_ticks() + 4) {
+      estimator_(
+          BallModel(robot), options.estimator, camera.noise, options.tick,
+          BallCamera(camera, options.tick).latency_ticks() + 3 * BallCamera(camera, options.tick).frame_ticks() + 4) {
   const BallModel model(robot);
   const double k = model.inertia_ratio(), r = model.radius();
   b_ = -model.gravity_W().z() / (1.0 + k);  // B10
@@ -114,9 +115,9 @@ BallController::BallController(const Robot& robot, const BallControllerOptions& 
 
   const AxisModel axis = discrete_axis_model(b_, l_, options.tick);
   const LqiWeights& w = options.weights;
-  Eigen::MatrixXd Q = Eigen::VectorXd((Eigen::VectorXd(5) << w.integral, w.position, w.velocity, w.tilt, w.tilt_rate)
-                                          .finished())
-                          .asDiagonal();
+  Eigen::MatrixXd Q =
+      Eigen::VectorXd((Eigen::VectorXd(5) << w.integral, w.position, w.velocity, w.tilt, w.tilt_rate).finished())
+          .asDiagonal();
   const DiscreteLqr lqr = design_discrete_lqr(axis.A, axis.B, Q, Eigen::MatrixXd::Constant(1, 1, w.tilt_acceleration));
   K_ = lqr.K;
 
@@ -155,7 +156,8 @@ ReferenceBlend BallController::plan_blend(double t, const Vector2& offset, const
   // through B10 they need tilt, tilt rate and tilt acceleration of those over b.
   const std::array<double, 5>& S = smooth_step_peaks();
   const double e = offset.norm(), e_dot = offset_rate.norm(), share = options_.blend_share;
-  const double limits[3] = {share * b_ * max_axis_tilt_, share * b_ * max_tilt_rate_, share * b_ * max_tilt_acceleration_};
+  const double limits[3] = {share * b_ * max_axis_tilt_, share * b_ * max_tilt_rate_,
+                            share * b_ * max_tilt_acceleration_};
   ReferenceBlend blend;
   blend.start = t;
   blend.offset = offset;

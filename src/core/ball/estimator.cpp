@@ -20,16 +20,18 @@ BallEstimator::BallEstimator(const BallModel& model, const EstimatorOptions& opt
                              double tick_period, std::int64_t history_ticks)
     : dt_(tick_period) {
   const double k = model.inertia_ratio(), r = model.radius();
-  b_ = -model.gravity_W().z() / (1.0 + k);                  // B10
+  b_ = -model.gravity_W().z() / (1.0 + k);  // B10
   l_ = (model.face_height() + r + k * r) / (1.0 + k);
   r_ = std::max(measurement_noise * measurement_noise, kMinimumMeasurementVariance);
   const double t = dt_, t2 = t * t, t3 = t2 * t, t4 = t3 * t, t5 = t4 * t;
   Phi_ << 1, t, t2 / 2, 0, 1, t, 0, 0, 1;
   // White acceleration noise on v_dot and a random walk of the bias, integrated over one tick.
   const double qa = options.acceleration_noise, qb = options.bias_noise;
+  // clang-format off
   Q_ << qa * t3 / 3 + qb * t5 / 20, qa * t2 / 2 + qb * t4 / 8, qb * t3 / 6,
       qa * t2 / 2 + qb * t4 / 8, qa * t + qb * t3 / 3, qb * t2 / 2,
       qb * t3 / 6, qb * t2 / 2, qb * t;
+  // clang-format on
   inputs_.assign(static_cast<std::size_t>(std::max<std::int64_t>(history_ticks, 1) + 1), Matrix3x2::Zero());
   reset();
 }
@@ -47,8 +49,9 @@ BallEstimator::Matrix3x2 BallEstimator::input_of(const TiltMotion& tilt) const {
   // dv = b (angle dt + rate dt^2/2 + acc dt^3/6) - l acc dt, and p gains its integral.
   const double t = dt_, t2 = t * t, t3 = t2 * t, t4 = t3 * t;
   Matrix3x2 u;
-  u.row(0) = (b_ * (tilt.angle * t2 / 2 + tilt.rate * t3 / 6 + tilt.acceleration * t4 / 24) -
-              l_ * tilt.acceleration * t2 / 2).transpose();
+  u.row(0) =
+      (b_ * (tilt.angle * t2 / 2 + tilt.rate * t3 / 6 + tilt.acceleration * t4 / 24) - l_ * tilt.acceleration * t2 / 2)
+          .transpose();
   u.row(1) = (b_ * (tilt.angle * t + tilt.rate * t2 / 2 + tilt.acceleration * t3 / 6) - l_ * tilt.acceleration * t)
                  .transpose();
   u.row(2).setZero();
@@ -66,8 +69,8 @@ void BallEstimator::correct(std::int64_t k, const std::optional<BallMeasurement>
   if (!now_.valid) {
     x_measured_.setZero();
     x_measured_.row(0) = m.p_PQ.transpose();
-    P_measured_ = Vector3(r_, kInitialVelocitySigma * kInitialVelocitySigma, kInitialBiasSigma * kInitialBiasSigma)
-                      .asDiagonal();
+    P_measured_ =
+        Vector3(r_, kInitialVelocitySigma * kInitialVelocitySigma, kInitialBiasSigma * kInitialBiasSigma).asDiagonal();
   } else {
     for (std::int64_t j = measured_tick_; j < m.tick; ++j) {
       advance(x_measured_, j);

@@ -1,9 +1,9 @@
 // The figures a balancer is judged by: figures.hpp.
+#include "hexaglide/ball/figures.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include "hexaglide/ball/figures.hpp"
 
 namespace hexaglide {
 namespace {
@@ -91,8 +91,8 @@ BallFigures ball_figures(const BallRun& run, const BallScenario& scenario) {
     f.worst_step_time = std::max(f.worst_step_time, s[k].step_time);
     if (k >= 1) f.peak_slider_speed = std::max(f.peak_slider_speed, (s[k].z - s[k - 1].z).cwiseAbs().maxCoeff() / dt);
     if (k >= 2)
-      f.peak_slider_acceleration = std::max(
-          f.peak_slider_acceleration, (s[k].z - 2.0 * s[k - 1].z + s[k - 2].z).cwiseAbs().maxCoeff() / (dt * dt));
+      f.peak_slider_acceleration = std::max(f.peak_slider_acceleration,
+                                            (s[k].z - 2.0 * s[k - 1].z + s[k - 2].z).cwiseAbs().maxCoeff() / (dt * dt));
   }
   if (!scenario.controlled) return f;
   std::vector<double> times(s.size());

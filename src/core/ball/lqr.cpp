@@ -1,9 +1,10 @@
 // Offline LQR design for the ball controller: lqr.hpp.
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
+#include "hexaglide/ball/lqr.hpp"
+
 #include <cmath>
 
-#include "hexaglide/ball/lqr.hpp"
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 namespace hexaglide {
 

@@ -1,8 +1,8 @@
 #pragma once
 // A natural cubic spline through samples of a vector-valued function of time (internal to the
 // core): continuous value, first and second derivatives; zero second derivative at both ends.
-// Vector: a fixed-size Eigen vector. Used for the platform's pose trajectory (platform_motion.hpp) and the ball's sampled
-// path (path.hpp).
+// Vector: a fixed-size Eigen vector. Used for the platform's pose trajectory (platform_motion.hpp) and the ball's
+// sampled path (path.hpp).
 #include <algorithm>
 #include <cstddef>
 #include <span>

@@ -1,10 +1,10 @@
 #include "hexaglide/ball/path.hpp"
 
-#include "natural_spline.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "natural_spline.hpp"
 
 namespace hexaglide {
 
@@ -40,9 +40,7 @@ BallPath BallPath::sampled(std::span<const double> t, std::span<const Vector2> p
 BallReference BallPath::at(double t) const {
   BallReference r;
   switch (kind_) {
-    case Kind::point:
-      r.p = point_;
-      return r;
+    case Kind::point: r.p = point_; return r;
     case Kind::circle:
     case Kind::figure_eight: {
       const double w = 2.0 * std::numbers::pi / period_;

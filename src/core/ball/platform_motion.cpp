@@ -1,9 +1,10 @@
+#include "hexaglide/ball/platform_motion.hpp"
+
 #include <algorithm>
 #include <cstddef>
 
 #include <Eigen/Geometry>
 
-#include "hexaglide/ball/platform_motion.hpp"
 #include "natural_spline.hpp"
 
 namespace hexaglide {

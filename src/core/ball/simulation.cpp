@@ -1,10 +1,10 @@
 // A ball scenario at 1 kHz: simulation.hpp.
-#include <algorithm>
-#include <ctime>
-#include <cmath>
-#include <limits>
-
 #include "hexaglide/ball/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <limits>
 
 namespace hexaglide {
 namespace {

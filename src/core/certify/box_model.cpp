@@ -1,15 +1,13 @@
 #include "hexaglide/certify/box_model.hpp"
 
-#include "certify/box_model_detail.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "certify/box_model_detail.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
-
 
 namespace detail {
 
@@ -86,8 +84,7 @@ BoxIntervals intervals_of(const PoseBox& box) {
           Interval(box.g[2].lower, box.g[2].upper)};
 }
 
-bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Interval>& R,
-                    const Legs<Interval>& legs) {
+bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Interval>& R, const Legs<Interval>& legs) {
   // The rotation angle: every g of the box has |g| > tan(max_angle / 2).
   if ((square(b.g1) + square(b.g2) + square(b.g3)).lower() > m.gibbs_max2) return true;
   // Condition 1: every bar reaches its rail (radicand >= 0); and the bar-angle limit.
@@ -98,12 +95,8 @@ bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Int
   // Condition 3, horizontally: every platform point inside the base hexagon, whose sides'
   // outward normals point at 0, 60, ..., 300 deg at the apothem from the centre.
   const Interval half(0.5), zero(0.0), one(1.0);
-  const std::array<std::array<Interval, 2>, 6> normals{{{one, zero},
-                                                        {half, m.sqrt3_2},
-                                                        {-half, m.sqrt3_2},
-                                                        {-one, zero},
-                                                        {-half, -m.sqrt3_2},
-                                                        {half, -m.sqrt3_2}}};
+  const std::array<std::array<Interval, 2>, 6> normals{
+      {{one, zero}, {half, m.sqrt3_2}, {-half, m.sqrt3_2}, {-one, zero}, {-half, -m.sqrt3_2}, {half, -m.sqrt3_2}}};
   for (int k = 0; k < 15; ++k) {
     const Interval px = b.x + rotate_component(R, 0, m.p_P[k]);
     const Interval py = b.y + rotate_component(R, 1, m.p_P[k]);
@@ -118,7 +111,8 @@ bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Int
   const Interval h_g(m.rail_length), top(m.rail_top);
   for (int i = 0; i < kLegs; ++i)
     for (int j = 0; j < kLegs; ++j)
-      if (i != j && (rotate_component(R, 2, m.b_minus_b[j][i]) + legs.w[j] - legs.w[i] - h_g).lower() > 0.0) return true;
+      if (i != j && (rotate_component(R, 2, m.b_minus_b[j][i]) + legs.w[j] - legs.w[i] - h_g).lower() > 0.0)
+        return true;
   if (m.slider_vs_top)
     for (int i = 0; i < kLegs; ++i)
       for (int k = 0; k < 15; ++k)

@@ -23,16 +23,16 @@ struct BoxModel {
   const Robot* robot;
   double max_angle;
   double min_bar_angle;
-  std::array<Vector3, kLegs> b_P;         ///< joints B'_i, platform frame
-  std::array<double, kLegs> gx, gy;       ///< rail feet G_i (x, y)
-  std::array<Vector3, 15> p_P;            ///< the fifteen platform points (platform_points_P)
-  double l2;                              ///< bar length squared (rounded up and down: see l2_lo)
-  Interval l2_i;                          ///< bar length squared, enclosed
-  Interval min_bar_rise2;                 ///< (l sin(min_bar_angle))^2 enclosed from below: 0 when no limit
-  double gibbs_max2;                      ///< an upper bound on tan(max_angle / 2)^2
-  double gibbs_inner2;                    ///< a lower bound on tan(max_angle / 2)^2 (witnesses stay inside)
-  Interval apothem;                       ///< r_b sqrt(3) / 2, enclosed
-  Interval sqrt3_2;                       ///< sqrt(3) / 2, enclosed
+  std::array<Vector3, kLegs> b_P;    ///< joints B'_i, platform frame
+  std::array<double, kLegs> gx, gy;  ///< rail feet G_i (x, y)
+  std::array<Vector3, 15> p_P;       ///< the fifteen platform points (platform_points_P)
+  double l2;                         ///< bar length squared (rounded up and down: see l2_lo)
+  Interval l2_i;                     ///< bar length squared, enclosed
+  Interval min_bar_rise2;            ///< (l sin(min_bar_angle))^2 enclosed from below: 0 when no limit
+  double gibbs_max2;                 ///< an upper bound on tan(max_angle / 2)^2
+  double gibbs_inner2;               ///< a lower bound on tan(max_angle / 2)^2 (witnesses stay inside)
+  Interval apothem;                  ///< r_b sqrt(3) / 2, enclosed
+  Interval sqrt3_2;                  ///< sqrt(3) / 2, enclosed
   double rail_bottom, rail_top, rail_length;
   /// Differences of platform points, enclosed: joint j minus joint i, point k minus joint i,
   /// point k' minus point k (for the height conditions' pairs).

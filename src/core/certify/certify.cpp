@@ -1,5 +1,7 @@
 // The branch and bound of certify_no_direct_singularity: boxes of (x, y, g) examined by worker
 // threads from one shared stack, each pruned, certified, split or given up.
+#include "hexaglide/certify/certify.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -15,11 +17,9 @@
 
 #include "certify/examine_detail.hpp"
 #include "certify/witness.hpp"
-#include "hexaglide/certify/certify.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
-
 
 std::string_view describe(CertifyAnswer answer) {
   switch (answer) {
@@ -56,8 +56,8 @@ std::optional<std::string> range_error(const char* name, const Range& r) {
     return std::string("the region's ") + name + " range is inverted: from " + number(r.lower) + " to " +
            number(r.upper) + " mm";
   if (r.lower == r.upper)
-    return std::string("the region's ") + name + " range is empty: from " + number(r.lower) + " to " +
-           number(r.upper) + " mm";
+    return std::string("the region's ") + name + " range is empty: from " + number(r.lower) + " to " + number(r.upper) +
+           " mm";
   return std::nullopt;
 }
 
@@ -337,18 +337,19 @@ class Search {
   std::vector<Local> locals_;
 };
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 /// The reference pose as a witness of its own singularity (its det cannot be told from 0).
-std::optional<CertifyWitness> reference_witness(const detail::BoxModel& m, const CertifyRegion& region, const Range& det) {
+std::optional<CertifyWitness> reference_witness(const detail::BoxModel& m, const CertifyRegion& region,
+                                                const Range& det) {
   if (!region.x.contains(0.0) || !region.y.contains(0.0)) return std::nullopt;
   std::optional<Pose> q;
   PoseCheckOptions po;
   po.min_bar_angle = m.min_bar_angle;
-  if (check_pose(*m.robot, reference_pose(), po).inside()) q = reference_pose();
-  else q = detail::workspace_pose_at(m, {0, 0, 0, 0, 0});
+  if (check_pose(*m.robot, reference_pose(), po).inside())
+    q = reference_pose();
+  else
+    q = detail::workspace_pose_at(m, {0, 0, 0, 0, 0});
   if (!q) return std::nullopt;
   CertifyWitness w;
   w.pose = *q;
@@ -394,7 +395,7 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
   // Cheap first: random poses of the set (a few witnesses, each polished: the best is kept).
   int tried = 0;
   std::vector<CertifyWitness> found = detail::sample_for_witnesses(model, r.region, -r.reference_sign, options.samples,
-                                                               options.seed, kSampledWitnesses, tried);
+                                                                   options.seed, kSampledWitnesses, tried);
   r.stats.samples = tried;
   if (found.empty()) {
     const double t = std::sqrt(model.gibbs_max2);
@@ -409,9 +410,9 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
   if (!found.empty()) {
     r.answer = CertifyAnswer::singular;
     for (std::size_t k = 0; k < found.size(); ++k) {
-      const CertifyWitness w = options.polish_witness
-                                   ? detail::polish_witness(model, r.region, found[k], -r.reference_sign, options.seed + k)
-                                   : found[k];
+      const CertifyWitness w = options.polish_witness ? detail::polish_witness(model, r.region, found[k],
+                                                                               -r.reference_sign, options.seed + k)
+                                                      : found[k];
       if (k == 0 || w.angle < r.witness->angle) r.witness = w;
     }
   } else if (r.stats.undecided > 0 || r.stats.unexamined > 0) {

@@ -18,8 +18,7 @@ S det3(const Matrix6Of<S>& a, const std::array<int, 3>& rows, int c) {
   const auto& r0 = a[rows[0]];
   const auto& r1 = a[rows[1]];
   const auto& r2 = a[rows[2]];
-  return r0[c] * (r1[c + 1] * r2[c + 2] - r1[c + 2] * r2[c + 1]) -
-         r0[c + 1] * (r1[c] * r2[c + 2] - r1[c + 2] * r2[c]) +
+  return r0[c] * (r1[c + 1] * r2[c + 2] - r1[c + 2] * r2[c + 1]) - r0[c + 1] * (r1[c] * r2[c + 2] - r1[c + 2] * r2[c]) +
          r0[c + 2] * (r1[c] * r2[c + 1] - r1[c + 1] * r2[c]);
 }
 

@@ -1,13 +1,13 @@
 #include "hexaglide/certify/examine.hpp"
 
-#include "certify/examine_detail.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
 #include <Eigen/LU>
+
+#include "certify/examine_detail.hpp"
 
 namespace hexaglide::detail {
 
@@ -208,8 +208,8 @@ Examination examine_box(const BoxModel& m, const PoseBox& box, bool mean_value) 
     return out;
   }
   if (!(relative < std::numeric_limits<double>::infinity())) out.weight = motion_widths(m, box);
-  const int s = certain_sign(
-      box_determinant(legs, mid_rows, det_mid, box, out.middle, mean_value && relative < kMeanValueReach));
+  const int s =
+      certain_sign(box_determinant(legs, mid_rows, det_mid, box, out.middle, mean_value && relative < kMeanValueReach));
   if (s != 0) {
     out.finding = Finding::sign_known;
     out.sign = s;
@@ -221,8 +221,8 @@ Examination examine_box(const BoxModel& m, const PoseBox& box, bool mean_value) 
 Interval scaled_determinant_enclosure(const BoxModel& m, const PoseBox& box) {
   const std::array<double, kBoxDims> mid = middle_of(box);
   const Matrix6Of<Interval> mid_rows = rows_at(m, mid);
-  return box_determinant(dual_legs(m, intervals_of(box)), mid_rows, std::optional<Interval>(determinant_by_laplace(mid_rows)),
-                         box, mid, true);
+  return box_determinant(dual_legs(m, intervals_of(box)), mid_rows,
+                         std::optional<Interval>(determinant_by_laplace(mid_rows)), box, mid, true);
 }
 
 }  // namespace hexaglide::detail

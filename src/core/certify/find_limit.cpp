@@ -1,10 +1,10 @@
 // find_certified_limit: bisection on the rotation-angle limit, each step one certification.
+#include "hexaglide/certify/find_limit.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-
-#include "hexaglide/certify/find_limit.hpp"
 
 namespace hexaglide {
 
@@ -12,9 +12,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
 

@@ -25,7 +25,8 @@ namespace bi = boost::numeric::interval_lib;
 /// The protected interval type: each of its operations saves the rounding mode, rounds
 /// upward and restores the mode (what RoundingUpward does once for a whole computation).
 using ProtectedInterval =
-    boost::numeric::interval<double, bi::policies<bi::save_state<bi::rounded_arith_opp<double>>, bi::checking_base<double>>>;
+    boost::numeric::interval<double,
+                             bi::policies<bi::save_state<bi::rounded_arith_opp<double>>, bi::checking_base<double>>>;
 
 /// The interval used in all computations: valid only while a RoundingUpward is alive.
 using Interval = bi::unprotect<ProtectedInterval>::type;

@@ -52,8 +52,7 @@ std::optional<CertifyWitness> confirm_witness(const BoxModel& m, const Point& p,
   PoseBox box;
   box.x = {p[0], p[0]};
   box.y = {p[1], p[1]};
-  for (int k = 0; k < 3; ++k)
-    box.g[k] = {std::min(g[k], g_written[k]) - delta, std::max(g[k], g_written[k]) + delta};
+  for (int k = 0; k < 3; ++k) box.g[k] = {std::min(g[k], g_written[k]) - delta, std::max(g[k], g_written[k]) + delta};
   CertifyWitness w;
   {
     const RoundingUpward guard;
@@ -100,8 +99,10 @@ CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, co
     const Point p0 = point_of(best);
     for (int k = 0; k < 30 && hi - lo > 1e-9; ++k) {
       const double s = 0.5 * (lo + hi);
-      if (try_point({p0[0], p0[1], p0[2] * s, p0[3] * s, p0[4] * s})) hi = s;
-      else lo = s;
+      if (try_point({p0[0], p0[1], p0[2] * s, p0[3] * s, p0[4] * s}))
+        hi = s;
+      else
+        lo = s;
     }
     double step = 1.0;
     for (int it = 0; it < iterations && step > 1e-6; ++it) {
@@ -116,8 +117,8 @@ CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, co
   return best;
 }
 
-std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const CertifyRegion& region, int sign,
-                                                 int samples, std::uint64_t seed, std::size_t wanted, int& tried) {
+std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const CertifyRegion& region, int sign, int samples,
+                                                 std::uint64_t seed, std::size_t wanted, int& tried) {
   std::vector<CertifyWitness> found;
   tried = 0;
   std::mt19937_64 rng(seed);
@@ -132,8 +133,8 @@ std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const Certif
     // Uniform in the ball for even s, in the shell 0.8 t..t for odd s.
     const double radius = (s % 2 == 0) ? t * std::cbrt(unit(rng)) : t * (0.8 + 0.2 * unit(rng));
     const Vector3 g = radius * u;
-    const Point p{region.x.lower + region.x.width() * unit(rng), region.y.lower + region.y.width() * unit(rng),
-                  g.x(), g.y(), g.z()};
+    const Point p{region.x.lower + region.x.width() * unit(rng), region.y.lower + region.y.width() * unit(rng), g.x(),
+                  g.y(), g.z()};
     if (!workspace_pose_at(m, p) || rigorous_sign_at(m, p) != sign) continue;
     if (std::optional<CertifyWitness> w = confirm_witness(m, p, sign)) found.push_back(*w);
   }

@@ -35,7 +35,7 @@ CertifyWitness polish_witness(const BoxModel& m, const CertifyRegion& region, co
 /// Up to `wanted` witnesses among `samples` seeded random points of the region and the ball of
 /// allowed Gibbs vectors (half of them near its surface, where singularities appear first);
 /// `tried`: how many points were tried.
-std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const CertifyRegion& region, int sign,
-                                                 int samples, std::uint64_t seed, std::size_t wanted, int& tried);
+std::vector<CertifyWitness> sample_for_witnesses(const BoxModel& m, const CertifyRegion& region, int sign, int samples,
+                                                 std::uint64_t seed, std::size_t wanted, int& tried);
 
 }  // namespace hexaglide::detail

@@ -24,7 +24,8 @@ std::string_view describe(DynamicsStop stop) {
     case DynamicsStop::left_workspace: return "left the workspace";
     case DynamicsStop::wrench_undefined: return describe(StepStatus::wrench_undefined);
     case DynamicsStop::non_finite_forces: return describe(StepStatus::non_finite_forces);
-    case DynamicsStop::invalid_options: return "the duration and the time step must be positive, dt at most the duration";
+    case DynamicsStop::invalid_options:
+      return "the duration and the time step must be positive, dt at most the duration";
   }
   return "unknown stop";
 }
@@ -137,8 +138,8 @@ ForwardDynamicsSummary simulate_forward_dynamics(const Robot& robot, ActuatorFor
     const double t1 = step_time(options, k, n);
     const StepStatus status = rk4_step(robot, profile, t0, t1 - t0, sample.state);
     if (status != StepStatus::ok) {
-      summary.stop = status == StepStatus::wrench_undefined ? DynamicsStop::wrench_undefined
-                                                             : DynamicsStop::non_finite_forces;
+      summary.stop =
+          status == StepStatus::wrench_undefined ? DynamicsStop::wrench_undefined : DynamicsStop::non_finite_forces;
       summary.exit_time = t1;
       return summary;
     }

@@ -10,7 +10,8 @@ std::string_view describe(InverseDynamicsFault fault) {
   switch (fault) {
     case InverseDynamicsFault::none: return "none";
     case InverseDynamicsFault::jacobian_undefined: return "a bar does not reach its rail or is horizontal";
-    case InverseDynamicsFault::singular: return "the pose is at a direct singularity: no forces hold the platform there";
+    case InverseDynamicsFault::singular:
+      return "the pose is at a direct singularity: no forces hold the platform there";
   }
   return "unknown fault";
 }

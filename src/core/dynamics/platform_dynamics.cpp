@@ -96,8 +96,7 @@ Vector6 wrench_for_acceleration(const Robot& robot, const Matrix3& R_WP, const V
 double kinetic_energy(const Robot& robot, const PlatformState& s) {
   const double m = robot.parameters().platform.mass;
   const Vector3 w_P = s.w_P();
-  return 0.5 * (m * s.v_WC.squaredNorm() + w_P.dot(platform_inertia_P(robot).cwiseProduct(w_P))) *
-         kJoulesPerKgMm2PerS2;
+  return 0.5 * (m * s.v_WC.squaredNorm() + w_P.dot(platform_inertia_P(robot).cwiseProduct(w_P))) * kJoulesPerKgMm2PerS2;
 }
 
 double potential_energy(const Robot& robot, const PlatformState& s) {

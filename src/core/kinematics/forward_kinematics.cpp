@@ -26,7 +26,8 @@ std::string_view describe(FkStatus status) {
     case FkStatus::no_descent: return "no step lowers the error inside the reachable region";
     case FkStatus::stagnated:
       return "the error stopped falling at the precision of double arithmetic, above the tolerance";
-    case FkStatus::diverged: return "the error is beyond the range of double arithmetic (heights beyond about 1e154 mm)";
+    case FkStatus::diverged:
+      return "the error is beyond the range of double arithmetic (heights beyond about 1e154 mm)";
     case FkStatus::non_finite_input: return "the slider heights or the initial pose are not finite";
     case FkStatus::unreachable_start: return "the initial pose is unreachable (a bar cannot reach its rail)";
     case FkStatus::invalid_options: return "the tolerance must be a finite number >= 0 and the iteration limit >= 0";

@@ -9,7 +9,8 @@ namespace hexaglide {
 std::string_view describe(LegFault fault) {
   switch (fault) {
     case LegFault::none: return "reachable";
-    case LegFault::no_intersection: return "no real intersection of bar and rail (the joint is farther than the bar length from the rail)";
+    case LegFault::no_intersection:
+      return "no real intersection of bar and rail (the joint is farther than the bar length from the rail)";
     case LegFault::below_rail: return "slider below its rail";
     case LegFault::above_rail: return "slider above its rail";
     case LegFault::non_finite_pose: return "the pose is not finite (NaN or infinite)";
@@ -28,7 +29,8 @@ bool IkResult::reachable() const {
 
 IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
   // Angles that are not finite give no rotation: the other overload reports the fault.
-  if (!q.allFinite()) return inverse_kinematics(robot, q.position(), Matrix3::Constant(std::numeric_limits<double>::quiet_NaN()));
+  if (!q.allFinite())
+    return inverse_kinematics(robot, q.position(), Matrix3::Constant(std::numeric_limits<double>::quiet_NaN()));
   return inverse_kinematics(robot, q.position(), platform_rotation(q));
 }
 
@@ -55,10 +57,10 @@ IkResult inverse_kinematics(const Robot& robot, const Vector3& p_WC, const Matri
     out.radicand[i] = radicand;
     out.z[i] = z;
     // Written so that a NaN (a coordinate near the largest double overflowing) fails.
-    out.faults[i] = !(radicand >= 0.0)       ? LegFault::no_intersection
-                    : robot.on_rail(z)       ? LegFault::none
+    out.faults[i] = !(radicand >= 0.0)        ? LegFault::no_intersection
+                    : robot.on_rail(z)        ? LegFault::none
                     : z < robot.rail_bottom() ? LegFault::below_rail
-                                             : LegFault::above_rail;
+                                              : LegFault::above_rail;
   }
   return out;
 }

@@ -23,9 +23,9 @@ void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q,
     // B_z - z_i = -sqrt(radicand) (eq. 4.4), taken from the radicand rather than by subtracting
     // two heights: n_z is then nonzero whenever the radicand is positive, however small, and
     // Jinv stays finite wherever it is defined.
-    const Vector3 n = Vector3(ik.p_WB[i].x() - p_WG.x(), ik.p_WB[i].y() - p_WG.y(),
-                              -std::sqrt(std::max(ik.radicand[i], 0.0))) *
-                      inv_l;
+    const Vector3 n =
+        Vector3(ik.p_WB[i].x() - p_WG.x(), ik.p_WB[i].y() - p_WG.y(), -std::sqrt(std::max(ik.radicand[i], 0.0))) *
+        inv_l;
     const Vector3 p_BC = ik.p_WC - ik.p_WB[i];
     phi_q.block<1, 3>(i, 0) = n.transpose();
     phi_q.block<1, 3>(i, 3) = n.cross(p_BC).transpose();

@@ -26,8 +26,8 @@ inline constexpr double kBoundMargin = 100.0;
 /// that at_direct_singularity(robot, ik) is false: dz/dq = diag(1/n_z) Phi_q blockdiag(I, E),
 /// so with the scaling S (1/s_2 on the rotational columns) (Phi_q S)^-1 = blockdiag(I, E)
 /// (dz/dq S)^-1 diag(1/n_z), the columns of E are unit vectors, and every entry of Phi_q S
-/// is at most max(1, |p_BC| / s_2) (rows [n^T, (n x p_BC)^T] with |n| = 1, |p_BC| = |p_PB|). False (ask the estimate) near a singularity or for
-/// a horizontal bar. Forward kinematics saves the LU of Phi_q with it at every iterate.
+/// is at most max(1, |p_BC| / s_2) (rows [n^T, (n x p_BC)^T] with |n| = 1, |p_BC| = |p_PB|). False (ask the estimate)
+/// near a singularity or for a horizontal bar. Forward kinematics saves the LU of Phi_q with it at every iterate.
 bool derivative_proves_regular(const Robot& robot, const IkResult& ik,
                                const Eigen::PartialPivLU<Matrix6>& derivative_lu);
 

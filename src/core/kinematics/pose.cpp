@@ -17,9 +17,11 @@ Matrix3 rotation_from_rpy(double rx, double ry, double rz) {
   const double cc = std::cos(rz), sc = std::sin(rz);
   Matrix3 R;
   // Rx(rx) Ry(ry) Rz(rz) multiplied out.
+  // clang-format off
   R << cb * cc, -cb * sc, sb,
       sa * sb * cc + ca * sc, -sa * sb * sc + ca * cc, -sa * cb,
       -ca * sb * cc + sa * sc, ca * sb * sc + sa * cc, ca * cb;
+  // clang-format on
   return R;
 }
 
@@ -41,9 +43,11 @@ Matrix3 angular_velocity_map(const Pose& q) {
   const double cb = std::cos(q[4]), sb = std::sin(q[4]);
   Matrix3 E;
   // Columns: x, Rx(rx) y, Rx(rx) Ry(ry) z.
+  // clang-format off
   E << 1.0, 0.0, sb,
       0.0, ca, -sa * cb,
       0.0, sa, ca * cb;
+  // clang-format on
   return E;
 }
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace hexaglide {
 namespace {
@@ -17,9 +17,7 @@ std::optional<ParameterError> require_positive(const char* key, double value) {
   return std::nullopt;
 }
 
-Vector3 planar(double radius, double angle) {
-  return Vector3(radius * std::cos(angle), radius * std::sin(angle), 0.0);
-}
+Vector3 planar(double radius, double angle) { return Vector3(radius * std::cos(angle), radius * std::sin(angle), 0.0); }
 
 /// Base vertices V_i and rail feet G_i (docs/model.md "Base and rails").
 void base_points(const RobotParameters& p, std::array<Vector3, kLegs>& p_WV, std::array<Vector3, kLegs>& p_WG) {
@@ -55,8 +53,10 @@ void platform_points(const PlatformParameters& pl, std::array<Vector3, 3>& p_PK,
 /// The ball's keys (docs/ball_model.md "Parameters"). Precondition: the platform's are valid.
 std::optional<ParameterError> find_ball_error(const RobotParameters& p) {
   const BallParameters& b = p.ball;
-  for (const auto& [key, value] : {std::pair{"ball.radius", b.radius}, {"ball.mass", b.mass},
-                                   {"ball.inertia_ratio", b.inertia_ratio}, {"ball.friction", b.friction}}) {
+  for (const auto& [key, value] : {std::pair{"ball.radius", b.radius},
+                                   {"ball.mass", b.mass},
+                                   {"ball.inertia_ratio", b.inertia_ratio},
+                                   {"ball.friction", b.friction}}) {
     if (auto e = require_positive(key, value)) return e;
   }
   if (!std::isfinite(b.rolling_resistance)) return ParameterError{"ball.rolling_resistance", "must be a finite number"};
@@ -68,8 +68,10 @@ std::optional<ParameterError> find_ball_error(const RobotParameters& p) {
   // The inscribed circle of the equilateral face has half its circumradius.
   const double inradius = p.platform.circumradius / 2.0;
   if (b.radius >= inradius)
-    return ParameterError{"ball.radius", "the ball is larger than the plate: its radius must be less than the "
-                                         "face's inradius (" + std::to_string(inradius) + " mm)"};
+    return ParameterError{"ball.radius",
+                          "the ball is larger than the plate: its radius must be less than the "
+                          "face's inradius (" +
+                              std::to_string(inradius) + " mm)"};
   return std::nullopt;
 }
 
@@ -77,11 +79,13 @@ std::optional<ParameterError> find_ball_error(const RobotParameters& p) {
 
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
   const PlatformParameters& pl = p.platform;
-  for (const auto& [key, value] :
-       {std::pair{"base_radius", p.base_radius}, {"rail_offset", p.rail_offset},
-        {"rail_length", p.rail_length}, {"bar_length", p.bar_length},
-        {"platform.circumradius", pl.circumradius}, {"platform.short_bar_position", pl.short_bar_position},
-        {"platform.mass", pl.mass}}) {
+  for (const auto& [key, value] : {std::pair{"base_radius", p.base_radius},
+                                   {"rail_offset", p.rail_offset},
+                                   {"rail_length", p.rail_length},
+                                   {"bar_length", p.bar_length},
+                                   {"platform.circumradius", pl.circumradius},
+                                   {"platform.short_bar_position", pl.short_bar_position},
+                                   {"platform.mass", pl.mass}}) {
     if (auto e = require_positive(key, value)) return e;
   }
   for (const auto& [key, value] : {std::pair{"rail_bottom", p.rail_bottom},
@@ -114,8 +118,9 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
   for (int i = 0; i < kLegs; ++i) {
     const double gap = (feet[i] - joints[i]).head<2>().norm();
     if (p.bar_length <= gap)
-      return ParameterError{"bar_length", "is too short to reach the rails from the centred platform (needs more than " +
-                                              std::to_string(gap) + " mm)"};
+      return ParameterError{
+          "bar_length",
+          "is too short to reach the rails from the centred platform (needs more than " + std::to_string(gap) + " mm)"};
   }
   return std::nullopt;
 }

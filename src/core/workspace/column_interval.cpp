@@ -1,5 +1,7 @@
 // The closed form of the workspace on one vertical line (docs/model.md "Workspace for a fixed
 // orientation"), and the conditioning of the scaled Phi_q, which is constant along that line.
+#include "hexaglide/workspace/column_interval.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,7 +9,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "hexaglide/workspace/column_interval.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide {

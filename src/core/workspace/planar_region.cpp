@@ -14,7 +14,13 @@ constexpr int kBisections = 40;
 class Cutter {
  public:
   Cutter(double u0, double v0, double h, int na, int nb, const std::function<double(double, double)>& f)
-      : u0_(u0), v0_(v0), h_(h), na_(na), nb_(nb), f_(f), node_value_((na + 1) * (nb + 1)),
+      : u0_(u0),
+        v0_(v0),
+        h_(h),
+        na_(na),
+        nb_(nb),
+        f_(f),
+        node_value_((na + 1) * (nb + 1)),
         node_vertex_((na + 1) * (nb + 1), -1) {
     for (int b = 0; b <= nb; ++b)
       for (int a = 0; a <= na; ++a) node_value_[node(a, b)] = f_(u(a), v(b));

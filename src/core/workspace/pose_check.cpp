@@ -100,8 +100,7 @@ PoseCheck check_pose(const Robot& robot, const Pose& q, const PoseCheckOptions& 
       }
     }
   }
-  if (options.reject_singular &&
-      !(phi_q_reciprocal_condition(robot, c.ik) >= kDirectSingularityReciprocalCondition)) {
+  if (options.reject_singular && !(phi_q_reciprocal_condition(robot, c.ik) >= kDirectSingularityReciprocalCondition)) {
     c.fault = PoseFault::direct_singularity;
   }
   return c;

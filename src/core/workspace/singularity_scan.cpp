@@ -107,8 +107,8 @@ class Lowest {
 /// Nelder-Mead minimisation of f over R^5 from x0 with initial steps `scale` (a value of
 /// +infinity marks a point outside the search region). Returns the best point found.
 Eigen::Matrix<double, 5, 1> nelder_mead(const std::function<double(const Eigen::Matrix<double, 5, 1>&)>& f,
-                                        const Eigen::Matrix<double, 5, 1>& x0,
-                                        const Eigen::Matrix<double, 5, 1>& scale, int max_evaluations) {
+                                        const Eigen::Matrix<double, 5, 1>& x0, const Eigen::Matrix<double, 5, 1>& scale,
+                                        int max_evaluations) {
   using V5 = Eigen::Matrix<double, 5, 1>;
   std::array<V5, 6> x;
   std::array<double, 6> fx;
@@ -163,7 +163,8 @@ Eigen::Matrix<double, 5, 1> nelder_mead(const std::function<double(const Eigen::
     }
     // Stop once the simplex has shrunk to nothing in every coordinate's own scale.
     double spread = 0.0;
-    for (int k = 0; k < 6; ++k) spread = std::max(spread, ((x[k] - x[best]).cwiseQuotient(scale)).cwiseAbs().maxCoeff());
+    for (int k = 0; k < 6; ++k)
+      spread = std::max(spread, ((x[k] - x[best]).cwiseQuotient(scale)).cwiseAbs().maxCoeff());
     if (spread < 1e-6) break;
   }
   int best = 0;
@@ -182,9 +183,13 @@ double svd_condition(const Robot& robot, const Pose& q) {
 class Scanner {
  public:
   Scanner(const Robot& robot, const SingularityScanOptions& options)
-      : robot_(robot), options_(options), grid_(workspace_grid(robot, options.step)),
-        axes_(sphere_axes(options.axes)), sparse_axes_(sphere_axes(std::max(1, options.axes / 2))),
-        by_rcond_(options.refine), by_det_(options.refine) {
+      : robot_(robot),
+        options_(options),
+        grid_(workspace_grid(robot, options.step)),
+        axes_(sphere_axes(options.axes)),
+        sparse_axes_(sphere_axes(std::max(1, options.axes / 2))),
+        by_rcond_(options.refine),
+        by_det_(options.refine) {
     result_.options = options;
   }
 
@@ -346,8 +351,7 @@ class Scanner {
     for (const auto& t : f.region.triangles)
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
-          if (across(t[a]) && usual(t[b]) &&
-              bisect_positions(o, f.region.vertices[t[a]], f.region.vertices[t[b]]))
+          if (across(t[a]) && usual(t[b]) && bisect_positions(o, f.region.vertices[t[a]], f.region.vertices[t[b]]))
             return true;
     return false;
   }
@@ -428,7 +432,8 @@ class Scanner {
     const auto point = [](const V5& v) { return ScanPoint{v[0], v[1], v.tail<3>()}; };
     const auto vec = [](const ScanPoint& p) { return (V5() << p.x, p.y, p.r).finished(); };
     V5 scale;
-    const double angle_step = options_.max_angle / std::max(1.0, std::ceil(options_.max_angle / options_.angle_spacing));
+    const double angle_step =
+        options_.max_angle / std::max(1.0, std::ceil(options_.max_angle / options_.angle_spacing));
     scale << options_.step / 2.0, options_.step / 2.0, angle_step / 2.0, angle_step / 2.0, angle_step / 2.0;
     const double inf = std::numeric_limits<double>::infinity();
     // Each figure as a value to minimise; +infinity outside the workspace or the region.

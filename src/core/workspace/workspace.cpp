@@ -52,7 +52,8 @@ WorkspaceGrid workspace_grid(const Robot& robot, double step) {
     throw std::invalid_argument("a grid step of " + std::to_string(step) + " mm gives " + std::to_string(columns) +
                                 " columns, more than the " + std::to_string(kMaxWorkspaceColumns) + " allowed");
   const double layers = std::floor(robot.rail_top() / step);
-  if (!(layers <= 1e9)) throw std::invalid_argument("a grid step of " + std::to_string(step) + " mm gives too many layers");
+  if (!(layers <= 1e9))
+    throw std::invalid_argument("a grid step of " + std::to_string(step) + " mm gives too many layers");
   double x0, x1, y0, y1;
   hexagon_box(robot, x0, x1, y0, y1);
   WorkspaceGrid g;
@@ -145,10 +146,9 @@ Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step)
     const WorkspaceColumn& wc = w.columns[worst_condition];
     w.max_condition.position = where(wc);
     // The reported figure by the SVD, as option 4 computes it.
-    const std::optional<JacobianAnalysis> a =
-        analyse_jacobian(robot, inverse_kinematics(robot, o.pose(w.max_condition.position.x(),
-                                                                 w.max_condition.position.y(),
-                                                                 w.max_condition.position.z())));
+    const std::optional<JacobianAnalysis> a = analyse_jacobian(
+        robot, inverse_kinematics(robot, o.pose(w.max_condition.position.x(), w.max_condition.position.y(),
+                                                w.max_condition.position.z())));
     if (a) w.max_condition.value = a->phi_q_condition_number;
     w.min_abs_det.position = where(w.columns[worst_det]);
   }
@@ -160,7 +160,8 @@ PointByPointWorkspace workspace_by_point_check(const Robot& robot, const Vector3
   PointByPointWorkspace w;
   w.grid = workspace_grid(robot, step);
   if (!(static_cast<double>(w.grid.points()) <= kMaxPointByPoint))
-    throw std::invalid_argument("a grid step of " + std::to_string(step) + " mm gives too many points to test one by one");
+    throw std::invalid_argument("a grid step of " + std::to_string(step) +
+                                " mm gives too many points to test one by one");
   w.inside.assign(static_cast<std::size_t>(w.grid.points()), 0);
   const WorkspaceGrid& g = w.grid;
   for (int k = g.k_min; k <= g.k_max; ++k)

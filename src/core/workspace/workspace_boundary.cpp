@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <utility>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -55,8 +55,7 @@ void base_box(const Robot& robot, Vector3& lo, Vector3& hi) {
 
 double WorkspaceBoundary::enclosed_volume() const {
   double six_v = 0.0;
-  for (const auto& t : triangles)
-    six_v += vertices_W[t[0]].dot(vertices_W[t[1]].cross(vertices_W[t[2]]));
+  for (const auto& t : triangles) six_v += vertices_W[t[0]].dot(vertices_W[t[1]].cross(vertices_W[t[2]]));
   return six_v / 6.0;
 }
 
@@ -68,9 +67,9 @@ WorkspaceBoundary workspace_boundary(const Robot& robot, const Vector3& rpy, dou
   check_cut(rpy, cell, hi.x() - lo.x(), hi.y() - lo.y());
   const FixedOrientation o(robot, rpy);
   const Axis ax = axis_over(lo.x(), hi.x(), cell), ay = axis_over(lo.y(), hi.y(), cell);
-  const detail::PlanarRegion footprint = detail::cut_planar_region(
-      ax.origin, ay.origin, cell, ax.cells, ay.cells,
-      [&o](double x, double y) { return column_interval(o, x, y).footprint_margin(); });
+  const detail::PlanarRegion footprint =
+      detail::cut_planar_region(ax.origin, ay.origin, cell, ax.cells, ay.cells,
+                                [&o](double x, double y) { return column_interval(o, x, y).footprint_margin(); });
 
   WorkspaceBoundary mesh;
   const std::size_t n = footprint.vertices.size();
@@ -127,8 +126,8 @@ WorkspaceBoundary workspace_boundary(const Robot& robot, const Vector3& rpy, dou
       return id;
     };
     for (const std::vector<int>& polygon : footprint.polygons) {
-      std::vector<int> ring;        // mesh vertices, counter-clockwise seen from above
-      std::vector<bool> fan_from;   // a vertex the fan may start from (not on the boundary)
+      std::vector<int> ring;         // mesh vertices, counter-clockwise seen from above
+      std::vector<bool> fan_from;    // a vertex the fan may start from (not on the boundary)
       std::vector<std::size_t> cut;  // where in the ring the crease points are
       const std::size_t m = polygon.size();
       for (std::size_t k = 0; k < m; ++k) {
@@ -146,8 +145,10 @@ WorkspaceBoundary workspace_boundary(const Robot& robot, const Vector3& rpy, dou
         for (std::size_t k = 1; k + 1 < count; ++k) {
           const int p = ring[first % ring.size()], q = ring[(first + k) % ring.size()],
                     r = ring[(first + k + 1) % ring.size()];
-          if (upper) add(p, q, r);
-          else add(p, r, q);
+          if (upper)
+            add(p, q, r);
+          else
+            add(p, r, q);
         }
       };
       // The cell's polygon is strictly convex; a crease point lies inside one of its sides.
@@ -185,8 +186,7 @@ double WorkspaceSection::area() const {
   return twice / 2.0;
 }
 
-WorkspaceSection workspace_section(const Robot& robot, const Vector3& rpy, SectionPlane plane, double at,
-                                   double cell) {
+WorkspaceSection workspace_section(const Robot& robot, const Vector3& rpy, SectionPlane plane, double at, double cell) {
   Vector3 lo, hi;
   base_box(robot, lo, hi);
   // (u, v) axes of the plane in the world.

@@ -72,10 +72,18 @@ void Mesh::cylinder(const V3& a, const V3& b, double radius, Rgb colour, int seg
     const V3 n0 = std::cos(t0) * u + std::sin(t0) * v;
     const V3 n1 = std::cos(t1) * u + std::sin(t1) * v;
     const V3 a0 = a + radius * n0, a1 = a + radius * n1, b0 = b + radius * n0, b1 = b + radius * n1;
-    push(a0, n0, col); push(a1, n1, col); push(b1, n1, col);
-    push(a0, n0, col); push(b1, n1, col); push(b0, n0, col);
-    push(a, -d, col); push(a1, -d, col); push(a0, -d, col);
-    push(b, d, col); push(b0, d, col); push(b1, d, col);
+    push(a0, n0, col);
+    push(a1, n1, col);
+    push(b1, n1, col);
+    push(a0, n0, col);
+    push(b1, n1, col);
+    push(b0, n0, col);
+    push(a, -d, col);
+    push(a1, -d, col);
+    push(a0, -d, col);
+    push(b, d, col);
+    push(b0, d, col);
+    push(b1, d, col);
   }
 }
 
@@ -92,8 +100,12 @@ void Mesh::cone(const V3& base, const V3& tip, double radius, Rgb colour, int se
     const V3 rm = std::cos(tm) * u + std::sin(tm) * v;
     const V3 n0 = (r0 + slope * d).normalized(), n1 = (r1 + slope * d).normalized();
     const V3 nm = (rm + slope * d).normalized();
-    push(base + radius * r0, n0, col); push(base + radius * r1, n1, col); push(tip, nm, col);
-    push(base, -d, col); push(base + radius * r1, -d, col); push(base + radius * r0, -d, col);
+    push(base + radius * r0, n0, col);
+    push(base + radius * r1, n1, col);
+    push(tip, nm, col);
+    push(base, -d, col);
+    push(base + radius * r1, -d, col);
+    push(base + radius * r0, -d, col);
   }
 }
 
@@ -108,11 +120,13 @@ void Mesh::sphere(const V3& centre, double radius, Rgb colour, int slices, int s
     for (int i = 0; i < slices; ++i) {
       const V3 p00 = point(i, j), p10 = point(i + 1, j), p01 = point(i, j + 1), p11 = point(i + 1, j + 1);
       if (j > 0) {
-        push(centre + radius * p00, p00, col); push(centre + radius * p01, p01, col);
+        push(centre + radius * p00, p00, col);
+        push(centre + radius * p01, p01, col);
         push(centre + radius * p10, p10, col);
       }
       if (j < stacks - 1) {
-        push(centre + radius * p10, p10, col); push(centre + radius * p01, p01, col);
+        push(centre + radius * p10, p10, col);
+        push(centre + radius * p01, p01, col);
         push(centre + radius * p11, p11, col);
       }
     }

@@ -2,10 +2,11 @@
 
 #include <dlfcn.h>
 
-#include <GL/osmesa.h>
 #include <cstdlib>
 #include <string>
 #include <type_traits>
+
+#include <GL/osmesa.h>
 
 #include "hexaglide/render/renderer.hpp"
 
@@ -37,8 +38,7 @@ std::string library_name(bool& from_environment) {
 OsMesaLibrary load_library() {
   bool from_environment = false;
   const std::string name = library_name(from_environment);
-  const std::string described =
-      name + (from_environment ? " (from HEXAGLIDE_OSMESA)" : " (Debian package libosmesa6)");
+  const std::string described = name + (from_environment ? " (from HEXAGLIDE_OSMESA)" : " (Debian package libosmesa6)");
   // RTLD_LOCAL: Mesa's and LLVM's symbols stay out of the global namespace.
   void* handle = ::dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
@@ -73,13 +73,20 @@ const OsMesaLibrary& osmesa_library() {
 }  // namespace
 
 OsMesaContext::OsMesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
-  const int attributes[] = {OSMESA_FORMAT,         OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS,     0,
-                            OSMESA_STENCIL_BITS,   0,
-                            OSMESA_ACCUM_BITS,     0,
-                            OSMESA_PROFILE,        OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                            OSMESA_CONTEXT_MINOR_VERSION, 5,
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            4,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            5,
                             0};
   context_ = osmesa_library().create_context_attribs(attributes, nullptr);
   if (context_ == nullptr)

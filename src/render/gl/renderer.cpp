@@ -4,13 +4,13 @@
 #include <optional>
 #include <string>
 
-#include "pictures/certify_map_detail.hpp"
-#include "pictures/ball_pictures_detail.hpp"
 #include "gl/gl_api.hpp"
 #include "gl/osmesa_context.hpp"
+#include "gl/scene_detail.hpp"
+#include "pictures/ball_pictures_detail.hpp"
+#include "pictures/certify_map_detail.hpp"
 #include "pictures/path_picture_detail.hpp"
 #include "pictures/plot_detail.hpp"
-#include "gl/scene_detail.hpp"
 #include "pictures/workspace_picture_detail.hpp"
 
 namespace hexaglide::render {
@@ -82,8 +82,8 @@ struct Renderer::Impl {
   detail::GlApi gl;
   GLuint program = 0, vao = 0, vbo = 0;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, resolve_fbo = 0, resolve_colour = 0;
-  GLint u_mvp = -1, u_orthographic = -1, u_eye = -1, u_view_direction = -1, u_key = -1, u_fill = -1,
-        u_ambient = -1, u_key_strength = -1, u_fill_strength = -1, u_specular = -1;
+  GLint u_mvp = -1, u_orthographic = -1, u_eye = -1, u_view_direction = -1, u_key = -1, u_fill = -1, u_ambient = -1,
+        u_key_strength = -1, u_fill_strength = -1, u_specular = -1;
   detail::TextPainter text;
   detail::Mesh mesh, mesh2;
   std::vector<std::uint8_t> readback;
@@ -111,8 +111,8 @@ struct Renderer::Impl {
   }
 
   void load_functions() {
-#define HEXAGLIDE_GL_LOAD(type, name)                                            \
-  gl.name = reinterpret_cast<type>(context.proc("gl" #name));                   \
+#define HEXAGLIDE_GL_LOAD(type, name)                         \
+  gl.name = reinterpret_cast<type>(context.proc("gl" #name)); \
   if (gl.name == nullptr) throw RenderError("OpenGL function gl" #name " is missing");
     HEXAGLIDE_GL_FUNCTIONS(HEXAGLIDE_GL_LOAD)
 #undef HEXAGLIDE_GL_LOAD
@@ -174,7 +174,8 @@ struct Renderer::Impl {
     gl.GenBuffers(1, &vbo);
     gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
     const auto stride = static_cast<GLsizei>(sizeof(detail::Vertex));
-    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(detail::Vertex, position)));
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<void*>(offsetof(detail::Vertex, position)));
     gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(detail::Vertex, normal)));
     gl.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(detail::Vertex, colour)));
     for (GLuint a = 0; a < 3; ++a) gl.EnableVertexAttribArray(a);
@@ -354,8 +355,7 @@ int checked_size(int v, const char* what) {
 }
 
 int checked_samples(int s) {
-  if (s != 1 && s != 2 && s != 4 && s != 8)
-    throw RenderError("samples must be 1, 2, 4 or 8, not " + std::to_string(s));
+  if (s != 1 && s != 2 && s != 4 && s != 8) throw RenderError("samples must be 1, 2, 4 or 8, not " + std::to_string(s));
   return s;
 }
 
@@ -442,14 +442,14 @@ Image Renderer::draw_path(const Robot& robot, const Pose& q, const IkResult& ik,
   const Eigen::Matrix4d mvp = cam.projection_matrix * cam.view_matrix;
   const detail::Lighting light = detail::lighting_for(cam);
   const int viewport[4] = {cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height};
-  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y,
-         cam.viewport_width, cam.viewport_height, true, viewport);
+  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width,
+         cam.viewport_height, true, viewport);
   // The path over the robot: hidden by nothing but itself.
   r.gl.Clear(GL_DEPTH_BUFFER_BIT);
   r.mesh.clear();
   detail::build_path_tube(path, layout, r.mesh);
-  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y,
-         cam.viewport_width, cam.viewport_height, true, viewport);
+  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width,
+         cam.viewport_height, true, viewport);
   // The projections, in pixels (x right, y down) as draw_plot's.
   r.mesh.clear();
   detail::build_path_panels(path, layout, r.mesh);

@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
-#include "hexaglide/kinematics/pose.hpp"
 #include "gl/scene_detail.hpp"
+#include "hexaglide/kinematics/pose.hpp"
 
 namespace hexaglide::render {
 
@@ -19,8 +19,7 @@ const Palette& palette() {
 Eigen::Vector2d Camera::project(const Eigen::Vector3d& p_W) const {
   const Eigen::Vector4d clip = projection_matrix * view_matrix * p_W.homogeneous();
   const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
-  return {viewport_x + 0.5 * (ndc.x() + 1.0) * viewport_width,
-          viewport_y + 0.5 * (1.0 - ndc.y()) * viewport_height};
+  return {viewport_x + 0.5 * (ndc.x() + 1.0) * viewport_width, viewport_y + 0.5 * (1.0 - ndc.y()) * viewport_height};
 }
 
 using Eigen::Matrix4d;
@@ -74,7 +73,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kAzimuth = -37.5 * kDeg;
 constexpr double kElevation = 28.0 * kDeg;
 constexpr double kFovY = 30.0 * kDeg;
-
 
 }  // namespace
 
@@ -202,8 +200,7 @@ Vector3d slider_point(const Robot& robot, const IkResult& ik, int leg) {
 
 }  // namespace
 
-void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options,
-                      Mesh& mesh) {
+void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options, Mesh& mesh) {
   const Palette& pal = palette();
   const double top = robot.rail_top();
   const double rb = robot.parameters().base_radius;

@@ -1,9 +1,9 @@
 #pragma once
 /// How a robot picture is put together (internal): the mesh, the lights, the annotations.
-#include "raster/canvas.hpp"
+#include "gl/mesh.hpp"
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/scene.hpp"
-#include "gl/mesh.hpp"
+#include "raster/canvas.hpp"
 
 namespace hexaglide::render::detail {
 
@@ -38,11 +38,10 @@ double floor_radius(const Robot& robot);
 Eigen::Vector3d world_axis_tip(const Robot& robot, int axis);
 
 /// Every solid part of the robot at the pose of `ik`, plus the floor, grid and axes of `options`.
-void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options,
-                      Mesh& mesh);
+void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options, Mesh& mesh);
 
 /// Title, leg badges, axis labels, legend and caption, drawn over the read-back picture.
-void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const Robot& robot,
-                    const Pose& q, const IkResult& ik, const SceneOptions& options);
+void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const Robot& robot, const Pose& q,
+                    const IkResult& ik, const SceneOptions& options);
 
 }  // namespace hexaglide::render::detail

@@ -34,8 +34,8 @@ void leg_badge(Image& image, TextPainter& text, double cx, double cy, double rad
 
 }  // namespace
 
-void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const Robot& robot,
-                    const Pose& q, const IkResult& ik, const SceneOptions& options) {
+void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const Robot& robot, const Pose& q,
+                    const IkResult& ik, const SceneOptions& options) {
   const PictureLayout layout = picture_layout(image.width, image.height);
   const double s = layout.scale;
   const auto px = [s](double v) { return static_cast<int>(std::lround(v * s)); };
@@ -76,7 +76,7 @@ void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const
   // smaller type, down to 15 px; longer still, the key gives way (the title says what the
   // picture is, the key only repeats the palette).
   const double title_base = layout.title_height * 0.70;
-  const std::string title = !options.title.empty() ? options.title
+  const std::string title = !options.title.empty()      ? options.title
                             : camera.view == View::plan ? "Hexaglide: plan view"
                                                         : "Hexaglide: perspective view";
   const Palette& pal = palette();
@@ -84,8 +84,11 @@ void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const
     const char* name;
     Rgb colour;
   };
-  const Entry entries[] = {{"platform", pal.platform}, {"sliders", pal.slider}, {"rails", pal.rail},
-                           {"frame", pal.frame}, {"joints", pal.joint}};
+  const Entry entries[] = {{"platform", pal.platform},
+                           {"sliders", pal.slider},
+                           {"rails", pal.rail},
+                           {"frame", pal.frame},
+                           {"joints", pal.joint}};
   const TextStyle entry_style{px(14), Weight::regular, kMuted};
   const double box = 11 * s;
   double legend_width = 0;

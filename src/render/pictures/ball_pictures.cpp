@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "gl/scene_detail.hpp"
 #include "pictures/ball_pictures_detail.hpp"
 #include "pictures/plot_detail.hpp"
-#include "gl/scene_detail.hpp"
 
 namespace hexaglide::render::detail {
 namespace {
@@ -58,7 +58,8 @@ void add_ball_mesh(const Robot& robot, const Pose& q, const BallScene& ball, Mes
     mesh.flat_line(on_plate(ball.path_P[k], 1.5 * unit), on_plate(ball.path_P[k + 1], 1.5 * unit), 3.0 * unit, n,
                    mix(kTarget, Rgb{255, 255, 255}, 0.35));
   if (ball.target_P) {
-    mesh.flat_disc(on_plate(*ball.target_P, 2.0 * unit), std::max(8.0 * unit, 0.7 * ball.radius), n, Rgb{255, 255, 255}, 32);
+    mesh.flat_disc(on_plate(*ball.target_P, 2.0 * unit), std::max(8.0 * unit, 0.7 * ball.radius), n, Rgb{255, 255, 255},
+                   32);
     mesh.flat_disc(on_plate(*ball.target_P, 2.5 * unit), std::max(6.0 * unit, 0.55 * ball.radius), n, kTarget, 32);
   }
   mesh.sphere(on_plate(ball.ball_P, ball.radius), ball.radius, kSteel, 32, 18);
@@ -129,7 +130,8 @@ BallFigureLayout layout_ball_figure(const BallFigure& figure, int width, int hei
 
 void build_ball_figure_mesh(const BallFigure& figure, const BallFigureLayout& layout, Mesh& frames, Mesh& curves) {
   build_plot_mesh(figure.plan, layout.plan, frames, curves);
-  for (std::size_t k = 0; k < figure.panels.size(); ++k) build_plot_mesh(figure.panels[k], layout.panels[k], frames, curves);
+  for (std::size_t k = 0; k < figure.panels.size(); ++k)
+    build_plot_mesh(figure.panels[k], layout.panels[k], frames, curves);
 }
 
 void annotate_ball_figure(Image& image, TextPainter& text, const BallFigure& figure, const BallFigureLayout& layout) {

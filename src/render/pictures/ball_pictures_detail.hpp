@@ -3,12 +3,12 @@
 /// layout of the figure of a run.
 #include <vector>
 
-#include "raster/canvas.hpp"
+#include "gl/mesh.hpp"
 #include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "hexaglide/render/ball_pictures.hpp"
 #include "hexaglide/render/scene.hpp"
-#include "hexaglide/model/robot.hpp"
-#include "gl/mesh.hpp"
+#include "raster/canvas.hpp"
 
 namespace hexaglide::render::detail {
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "gl/scene_detail.hpp"
 #include "pictures/certify_map_detail.hpp"
 #include "pictures/plot_detail.hpp"
-#include "gl/scene_detail.hpp"
 
 namespace hexaglide::render::detail {
 
@@ -33,9 +33,8 @@ VerdictStyle style_of(TileVerdict v) {
   return {{0, 0, 0}, {0, 0, 0}, ""};
 }
 
-constexpr std::array<TileVerdict, 5> kVerdicts = {TileVerdict::certified, TileVerdict::outside,
-                                                  TileVerdict::unexamined, TileVerdict::undecided,
-                                                  TileVerdict::witness};
+constexpr std::array<TileVerdict, 5> kVerdicts = {TileVerdict::certified, TileVerdict::outside, TileVerdict::unexamined,
+                                                  TileVerdict::undecided, TileVerdict::witness};
 
 const Rgb kHexagon{40, 44, 52};
 const Rgb kRail{31, 119, 180};

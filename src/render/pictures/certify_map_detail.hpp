@@ -1,10 +1,10 @@
 #pragma once
 /// How the certification picture is put together (internal).
-#include "raster/canvas.hpp"
+#include "gl/mesh.hpp"
+#include "hexaglide/model/robot.hpp"
 #include "hexaglide/render/certify_map.hpp"
 #include "hexaglide/render/plot.hpp"
-#include "hexaglide/model/robot.hpp"
-#include "gl/mesh.hpp"
+#include "raster/canvas.hpp"
 
 namespace hexaglide::render::detail {
 

@@ -5,9 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "gl/scene_detail.hpp"
 #include "pictures/path_picture_detail.hpp"
 #include "pictures/plot_detail.hpp"
-#include "gl/scene_detail.hpp"
 
 namespace hexaglide::render {
 
@@ -117,8 +117,7 @@ PathLayout make_path_layout(const Robot& robot, const PointPath& path, int width
   const double s = l.scale = bands.scale;
   const int left_width = static_cast<int>(std::lround(0.56 * width));
   const int bar_band = static_cast<int>(std::lround(74 * s));
-  l.camera = view_camera(robot, left_width, bands.title_height,
-                         std::max(1, height - bands.title_height - bar_band));
+  l.camera = view_camera(robot, left_width, bands.title_height, std::max(1, height - bands.title_height - bar_band));
   l.bar_left = 58 * s;  // room for "t (s)" on its left
   l.bar_right = left_width - 40 * s;
   l.bar_top = height - bar_band + 16 * s;
@@ -163,7 +162,8 @@ void build_path_tube(const PointPath& path, const PathLayout& layout, Mesh& mesh
   // Sizes in pixels of the picture, whatever the path's size: mm per pixel where the path is.
   const Vector3d centre = 0.5 * (path.p_W.front() + path.p_W.back());
   const double pixels_per_m =
-      (layout.camera.project(centre + Vector3d(500, 0, 0)) - layout.camera.project(centre - Vector3d(500, 0, 0))).norm();
+      (layout.camera.project(centre + Vector3d(500, 0, 0)) - layout.camera.project(centre - Vector3d(500, 0, 0)))
+          .norm();
   const double unit = layout.scale * 1000.0 / std::max(pixels_per_m, 1e-9);  // mm a pixel
   const std::vector<std::size_t> shown = shown_samples(path.p_W.size(), 1500);
   for (std::size_t i = 0; i + 1 < shown.size(); ++i) {

@@ -4,20 +4,20 @@
 #include <string>
 #include <vector>
 
-#include "raster/canvas.hpp"
+#include "gl/mesh.hpp"
 #include "hexaglide/render/path_picture.hpp"
 #include "hexaglide/render/scene.hpp"
-#include "gl/mesh.hpp"
+#include "raster/canvas.hpp"
 
 namespace hexaglide::render::detail {
 
 /// One projection of the path: world axes `ax` (across) and `ay` (up), an equal scale on both.
 struct ProjectionPanel {
   int ax = 0, ay = 1;
-  std::string name;                           ///< "top view (x, y)"
-  double left = 0, top = 0, right = 0, bottom = 0;  ///< the data box, pixels from the top-left
+  std::string name;                                   ///< "top view (x, y)"
+  double left = 0, top = 0, right = 0, bottom = 0;    ///< the data box, pixels from the top-left
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  ///< mm at the box's edges
-  std::vector<double> x_ticks, y_ticks;       ///< mm
+  std::vector<double> x_ticks, y_ticks;               ///< mm
 
   double x_pixel(double x) const { return left + (x - x_min) / (x_max - x_min) * (right - left); }
   double y_pixel(double y) const { return bottom - (y - y_min) / (y_max - y_min) * (bottom - top); }

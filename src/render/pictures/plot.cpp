@@ -5,13 +5,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "pictures/plot_detail.hpp"
 #include "gl/scene_detail.hpp"
+#include "pictures/plot_detail.hpp"
 
 namespace hexaglide::render {
 
 const std::vector<Rgb>& plot_colours() {
-  static const std::vector<Rgb> colours = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},
+  static const std::vector<Rgb> colours = {{31, 119, 180}, {214, 39, 40},   {44, 160, 44},
                                            {255, 127, 14}, {148, 103, 189}, {140, 86, 75}};
   return colours;
 }
@@ -178,8 +178,7 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
 
 std::string tick_label(double v, double step) {
   int decimals = 0;
-  if (step > 0)
-    decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 8);
+  if (step > 0) decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 8);
   return format_fixed(v, decimals);
 }
 
@@ -203,8 +202,7 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
 
   const double x_step = f.x_ticks.size() > 1 ? f.x_ticks[1] - f.x_ticks[0] : 0.0;
   for (double x : f.x_ticks)
-    text.draw(image, f.x_pixel(x), f.bottom + 10 * s + cap, tick_label(x, x_step), tick,
-              Align::centre);
+    text.draw(image, f.x_pixel(x), f.bottom + 10 * s + cap, tick_label(x, x_step), tick, Align::centre);
   const double y_step = f.y_ticks.size() > 1 ? f.y_ticks[1] - f.y_ticks[0] : 0.0;
   double widest = 0;
   for (double v : f.y_ticks) {

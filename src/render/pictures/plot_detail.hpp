@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "raster/canvas.hpp"
-#include "hexaglide/render/plot.hpp"
 #include "gl/mesh.hpp"
+#include "hexaglide/render/plot.hpp"
+#include "raster/canvas.hpp"
 
 namespace hexaglide::render::detail {
 

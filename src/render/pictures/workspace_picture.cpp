@@ -170,8 +170,8 @@ void build_section_panels(const WorkspacePicture& picture, const WorkspaceLayout
     const auto dashed = [&](Vector2d a, Vector2d b) {
       const double length = (b - a).norm(), dash = 7 * s;
       for (double t = 0; t < length; t += 2 * dash)
-        mesh.flat_line(at(a + (b - a) * (t / length)), at(a + (b - a) * (std::min(length, t + dash) / length)),
-                       1.2 * s, n, kMuted);
+        mesh.flat_line(at(a + (b - a) * (t / length)), at(a + (b - a) * (std::min(length, t + dash) / length)), 1.2 * s,
+                       n, kMuted);
     };
     const double u_plane = plane_of[kU[k]], v_plane = plane_of[kV[k]];
     dashed(p.to_pixel(u_plane, p.v0), p.to_pixel(u_plane, p.v1()));
@@ -191,8 +191,8 @@ namespace {
 /// times 1, 2, 5, or 1 alone, whichever gives at most eight.
 std::vector<double> bar_ticks(const ColourScale& scale) {
   std::vector<double> ticks;
-  for (const std::vector<double>& mantissas : {std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9},
-                                               std::vector<double>{1, 2, 5}, std::vector<double>{1}}) {
+  for (const std::vector<double>& mantissas :
+       {std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}, std::vector<double>{1, 2, 5}, std::vector<double>{1}}) {
     ticks.clear();
     for (int e = static_cast<int>(std::floor(std::log10(scale.low))); e <= std::ceil(std::log10(scale.high)); ++e)
       for (double m : mantissas) {
@@ -208,10 +208,14 @@ std::vector<double> bar_ticks(const ColourScale& scale) {
 std::string short_number(double v) {
   char text[32];
   if (!std::isfinite(v)) return "\u221e";
-  if (v >= 1e5) std::snprintf(text, sizeof text, "%.1e", v);
-  else if (v >= 100) std::snprintf(text, sizeof text, "%.0f", v);
-  else if (v >= 10) std::snprintf(text, sizeof text, "%.1f", v);
-  else std::snprintf(text, sizeof text, "%.2f", v);
+  if (v >= 1e5)
+    std::snprintf(text, sizeof text, "%.1e", v);
+  else if (v >= 100)
+    std::snprintf(text, sizeof text, "%.0f", v);
+  else if (v >= 10)
+    std::snprintf(text, sizeof text, "%.1f", v);
+  else
+    std::snprintf(text, sizeof text, "%.2f", v);
   std::string s = text;
   // Trim "2.00" to "2", "35.0" to "35".
   if (s.find('.') != std::string::npos && s.find('e') == std::string::npos) {
@@ -237,7 +241,8 @@ void annotate_workspace(Image& image, TextPainter& text, const Robot& robot, con
     Vector2d p = camera.project(world_axis_tip(robot, a));
     p += (p - origin).normalized() * 13 * s;
     const TextStyle style{px(18), Weight::bold, axis_colours[a], 2};
-    text.draw(image, p.x(), p.y() + text.cap_height(style.size, style.weight) / 2.0, kAxisName[a], style, Align::centre);
+    text.draw(image, p.x(), p.y() + text.cap_height(style.size, style.weight) / 2.0, kAxisName[a], style,
+              Align::centre);
   }
 
   // Title.
@@ -252,13 +257,17 @@ void annotate_workspace(Image& image, TextPainter& text, const Robot& robot, con
     fill_rect(image, ix(layout.bar_left), y, ix(layout.bar_right), y + 1, ColourScale::at(t));
   }
   const Rgb frame{120, 124, 132};
-  fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_top) - 1, ix(layout.bar_right) + 1, ix(layout.bar_top), frame);
-  fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_bottom), ix(layout.bar_right) + 1, ix(layout.bar_bottom) + 1, frame);
+  fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_top) - 1, ix(layout.bar_right) + 1, ix(layout.bar_top),
+            frame);
+  fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_bottom), ix(layout.bar_right) + 1, ix(layout.bar_bottom) + 1,
+            frame);
   fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_top), ix(layout.bar_left), ix(layout.bar_bottom), frame);
   fill_rect(image, ix(layout.bar_right), ix(layout.bar_top), ix(layout.bar_right) + 1, ix(layout.bar_bottom), frame);
   const TextStyle tick{px(13), Weight::regular, Rgb{50, 54, 62}, 2};
   const double cap = text.cap_height(tick.size, tick.weight);
-  const auto bar_y = [&](double v) { return layout.bar_bottom - scale.position(v) * (layout.bar_bottom - layout.bar_top); };
+  const auto bar_y = [&](double v) {
+    return layout.bar_bottom - scale.position(v) * (layout.bar_bottom - layout.bar_top);
+  };
   double widest = 0;
   for (double v : bar_ticks(scale)) {
     const double y = bar_y(v);
@@ -272,8 +281,7 @@ void annotate_workspace(Image& image, TextPainter& text, const Robot& robot, con
   // The ends: the lowest value, and the highest (with a "at least" when values above it were
   // clamped to its colour).
   const TextStyle end{px(13), Weight::bold, kInk, 2};
-  text.draw(image, layout.bar_right, layout.bar_bottom + 16 * s, short_number(scale.low), end,
-            Align::right);
+  text.draw(image, layout.bar_right, layout.bar_bottom + 16 * s, short_number(scale.low), end, Align::right);
   text.draw(image, layout.bar_right, layout.bar_top - 7 * s,
             (picture.scale_clamped ? "≥ " : "") + short_number(scale.high), end, Align::right);
   if (picture.scale_mark > scale.low && picture.scale_mark < scale.high) {

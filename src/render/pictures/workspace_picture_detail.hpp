@@ -3,10 +3,10 @@
 /// sections and their annotations.
 #include <array>
 
-#include "raster/canvas.hpp"
+#include "gl/mesh.hpp"
 #include "hexaglide/render/scene.hpp"
 #include "hexaglide/render/workspace_picture.hpp"
-#include "gl/mesh.hpp"
+#include "raster/canvas.hpp"
 
 namespace hexaglide::render::detail {
 
@@ -15,8 +15,8 @@ struct SectionPanel {
   double left = 0, top = 0, right = 0, bottom = 0;  ///< the plot box, pixels
   double u0 = 0, v0 = 0;                            ///< data at the box's bottom-left corner
   double mm_per_pixel = 1;
-  double tick = 100;                                ///< tick spacing, mm
-  double panel_top = 0;                             ///< where the panel's title goes
+  double tick = 100;     ///< tick spacing, mm
+  double panel_top = 0;  ///< where the panel's title goes
 
   Eigen::Vector2d to_pixel(double u, double v) const {
     return {left + (u - u0) / mm_per_pixel, bottom - (v - v0) / mm_per_pixel};
@@ -27,9 +27,9 @@ struct SectionPanel {
 
 /// Where everything goes in a width x height workspace picture.
 struct WorkspaceLayout {
-  double scale = 1;          ///< as picture_layout
+  double scale = 1;  ///< as picture_layout
   int title_height = 0, caption_height = 0;
-  int view_width = 0;        ///< the 3-D view: [0, view_width) x [title, height - caption)
+  int view_width = 0;                  ///< the 3-D view: [0, view_width) x [title, height - caption)
   std::array<SectionPanel, 3> panels;  ///< x-z, y-z, x-y, stacked on the right
   double bar_left = 0, bar_top = 0, bar_right = 0, bar_bottom = 0;  ///< the colour bar
 };

@@ -8,8 +8,8 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
-#include "raster/fonts.hpp"
 #include "hexaglide/render/renderer.hpp"
+#include "raster/fonts.hpp"
 
 namespace hexaglide::render::detail {
 
@@ -29,8 +29,8 @@ TextPainter::TextPainter() : ft_(std::make_unique<FreeType>()) {
   if (FT_Init_FreeType(&ft_->library) != 0) throw RenderError("FreeType could not be initialised");
   const std::span<const unsigned char> fonts[2] = {sans_font(), bold_font()};
   for (int i = 0; i < 2; ++i) {
-    if (FT_New_Memory_Face(ft_->library, fonts[i].data(), static_cast<FT_Long>(fonts[i].size()), 0,
-                           &ft_->faces[i]) != 0)
+    if (FT_New_Memory_Face(ft_->library, fonts[i].data(), static_cast<FT_Long>(fonts[i].size()), 0, &ft_->faces[i]) !=
+        0)
       throw RenderError("the embedded DejaVu font could not be loaded");
   }
 }
@@ -179,8 +179,8 @@ TextMask TextPainter::layout(std::string_view text, const TextStyle& style) {
   mask.alpha.assign(static_cast<std::size_t>(mask.width) * mask.height, 0);
   for (const Placed& p : placed) {
     for (int r = 0; r < p.g->rows; ++r) {
-      std::uint8_t* row = &mask.alpha[static_cast<std::size_t>(mask.origin_y + p.y + r) * mask.width +
-                                      mask.origin_x + p.x];
+      std::uint8_t* row =
+          &mask.alpha[static_cast<std::size_t>(mask.origin_y + p.y + r) * mask.width + mask.origin_x + p.x];
       const std::uint8_t* src = &p.g->bitmap[static_cast<std::size_t>(r) * p.g->width];
       for (int c = 0; c < p.g->width; ++c) row[c] = std::max(row[c], src[c]);
     }
@@ -216,12 +216,9 @@ double TextPainter::width(std::string_view text, const TextStyle& style) {
   return layout(text, plain).advance;
 }
 
-double TextPainter::cap_height(int size, Weight weight) {
-  return glyph(weight, size, U'H').top;
-}
+double TextPainter::cap_height(int size, Weight weight) { return glyph(weight, size, U'H').top; }
 
-void TextPainter::draw(Image& image, double x, double y, std::string_view text,
-                       const TextStyle& style, Align align) {
+void TextPainter::draw(Image& image, double x, double y, std::string_view text, const TextStyle& style, Align align) {
   const TextMask mask = layout(text, style);
   double start = x;
   if (align == Align::centre) start -= mask.advance / 2.0;
@@ -274,8 +271,7 @@ inline void blend_pixel(Image& image, int x, int y, Rgb c, double a) {
 
 }  // namespace
 
-void blend_mask(Image& image, const TextMask& mask, int x, int y, Rgb colour, double opacity,
-                bool rotate) {
+void blend_mask(Image& image, const TextMask& mask, int x, int y, Rgb colour, double opacity, bool rotate) {
   for (int my = 0; my < mask.height; ++my)
     for (int mx = 0; mx < mask.width; ++mx) {
       const std::uint8_t a = mask.alpha[static_cast<std::size_t>(my) * mask.width + mx];

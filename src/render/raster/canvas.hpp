@@ -48,12 +48,10 @@ class TextPainter {
   double cap_height(int size, Weight weight);
 
   /// Draws `text` with its baseline at y, aligned at x (pixels from the top-left).
-  void draw(Image& image, double x, double y, std::string_view text, const TextStyle& style,
-            Align align = Align::left);
+  void draw(Image& image, double x, double y, std::string_view text, const TextStyle& style, Align align = Align::left);
   /// Draws `text` rotated 90 degrees counter-clockwise (read bottom to top), its baseline at x,
   /// centred on y.
-  void draw_vertical_centred(Image& image, double x, double y, std::string_view text,
-                             const TextStyle& style);
+  void draw_vertical_centred(Image& image, double x, double y, std::string_view text, const TextStyle& style);
 
  private:
   struct Glyph {

@@ -30,12 +30,8 @@ Rgb ColourScale::at(double t) {
   // A heat ramp (after ColorBrewer's YlOrRd): pale yellow where the figure is lowest, dark
   // red where it is highest; lightness falls all the way, so it also reads in grey, and it
   // has no blue, the platform's colour in the pictures.
-  static constexpr std::array<Rgb, 6> stops{{{250, 232, 135},
-                                             {254, 196, 79},
-                                             {253, 141, 60},
-                                             {240, 82, 40},
-                                             {200, 20, 30},
-                                             {105, 0, 28}}};
+  static constexpr std::array<Rgb, 6> stops{
+      {{250, 232, 135}, {254, 196, 79}, {253, 141, 60}, {240, 82, 40}, {200, 20, 30}, {105, 0, 28}}};
   t = std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0) * (stops.size() - 1);
   const std::size_t k = std::min(static_cast<std::size_t>(t), stops.size() - 2);
   const double f = t - k;

@@ -2,14 +2,17 @@
 
 // The font files are pulled into .rodata by the assembler (paths from CMake), so the renderer
 // needs no font file at run time.
-#define HEXAGLIDE_EMBED(symbol, path)                                     \
-  __asm__(".pushsection .rodata\n"                                        \
-          ".balign 16\n"                                                  \
-          ".globl " #symbol "\n.hidden " #symbol "\n" #symbol ":\n"     \
-          ".incbin \"" path "\"\n"                                        \
-          ".globl " #symbol "_end\n.hidden " #symbol "_end\n"            \
-          #symbol "_end:\n"                                              \
-          ".popsection\n")
+#define HEXAGLIDE_EMBED(symbol, path)                             \
+  __asm__(                                                        \
+      ".pushsection .rodata\n"                                    \
+      ".balign 16\n"                                              \
+      ".globl " #symbol "\n.hidden " #symbol "\n" #symbol         \
+      ":\n"                                                       \
+      ".incbin \"" path                                           \
+      "\"\n"                                                      \
+      ".globl " #symbol "_end\n.hidden " #symbol "_end\n" #symbol \
+      "_end:\n"                                                   \
+      ".popsection\n")
 
 HEXAGLIDE_EMBED(hexaglide_font_sans, HEXAGLIDE_FONT_SANS);
 HEXAGLIDE_EMBED(hexaglide_font_bold, HEXAGLIDE_FONT_BOLD);

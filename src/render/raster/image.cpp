@@ -1,10 +1,10 @@
 #include "hexaglide/render/image.hpp"
 
+#include <png.h>
+
 #include <csetjmp>
 #include <stdexcept>
 #include <string>
-
-#include <png.h>
 
 namespace hexaglide::render {
 
@@ -43,8 +43,7 @@ void on_warning(png_structp, png_const_charp) {}
 }  // namespace
 
 std::vector<unsigned char> encode_png(const Image& image) {
-  if (image.width <= 0 || image.height <= 0)
-    throw std::invalid_argument("encode_png: empty image");
+  if (image.width <= 0 || image.height <= 0) throw std::invalid_argument("encode_png: empty image");
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw std::invalid_argument("encode_png: pixel buffer size does not match width x height x 3");
 
@@ -68,9 +67,8 @@ std::vector<unsigned char> encode_png(const Image& image) {
     throw PngError("libpng: " + sink.error);
   }
   png_set_write_fn(png, &sink, write_bytes, flush_bytes);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // Pictures are mostly flat background: the Sub filter with zlib level 2 is several times
   // faster than the defaults for files about 10-20 % larger (measured by render_bench).
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);

@@ -1,12 +1,12 @@
 // `hexaglide ball` (docs/interface.md "Subcommands", "Files", "JSON keys"): the figures of
 // controlled runs, uncontrolled runs, ball.csv, the pictures, and every kind of bad input.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "json_keys.hpp"
 #include "run.hpp"
@@ -16,10 +16,23 @@ namespace {
 
 using nlohmann::json;
 
-const std::set<std::string> kControlledKeys{
-    "samples", "stopped", "settling_time", "overshoot", "rms_error", "peak_error", "path_rms_error", "path_lag",
-    "recovery_time", "peak_excursion", "peak_tilt", "peak_slider_speed", "peak_slider_acceleration",
-    "min_normal_force", "max_friction_use", "worst_step_time", "files"};
+const std::set<std::string> kControlledKeys{"samples",
+                                            "stopped",
+                                            "settling_time",
+                                            "overshoot",
+                                            "rms_error",
+                                            "peak_error",
+                                            "path_rms_error",
+                                            "path_lag",
+                                            "recovery_time",
+                                            "peak_excursion",
+                                            "peak_tilt",
+                                            "peak_slider_speed",
+                                            "peak_slider_acceleration",
+                                            "min_normal_force",
+                                            "max_friction_use",
+                                            "worst_step_time",
+                                            "files"};
 
 TEST(BallE2e, AStepOfTheTargetSettlesAndItsJsonHasTheSpecsKeys) {
   TempDir dir;
@@ -188,8 +201,9 @@ TEST(BallE2e, BadInputIsNamedAndWritesNothing) {
 
 TEST(BallE2e, TheControllersLimitsAreFlagsAndAreKept) {
   TempDir dir;
-  const Outcome r = run(dir, "ball --json --no-images --kick 200,100 --kick-time 1 --time 4 --max-tilt 0.1 "
-                             "--max-slider-speed 250 --max-slider-acceleration 3000");
+  const Outcome r = run(dir,
+                        "ball --json --no-images --kick 200,100 --kick-time 1 --time 4 --max-tilt 0.1 "
+                        "--max-slider-speed 250 --max-slider-acceleration 3000");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_LE(j["peak_tilt"].get<double>(), 0.1);

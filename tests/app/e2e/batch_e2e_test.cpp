@@ -1,11 +1,11 @@
 // Batch ik and fk: the round trip on the shipped trajectory, failures, malformed files, and
 // output files written whole or not at all.
-#include <gtest/gtest.h>
-
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "run.hpp"
@@ -94,7 +94,8 @@ TEST(BatchE2e, IkWritesTheHeightsOfEachPose) {
 
 TEST(BatchE2e, UnreachablePoseStopsWithItsLineAndLeavesNoFile) {
   TempDir dir;
-  dir.write("traj.csv", "# a comment\nt,x,y,z,rx,ry,rz,note\n0,0,0,400,0,0,0,a\n0.1,0,0,1500,0,0,0,b\n0.2,0,0,400,0,0,0,c\n");
+  dir.write("traj.csv",
+            "# a comment\nt,x,y,z,rx,ry,rz,note\n0,0,0,400,0,0,0,a\n0.1,0,0,1500,0,0,0,b\n0.2,0,0,400,0,0,0,c\n");
   const Outcome r = run(dir, "ik --trajectory traj.csv");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, "traj.csv:4: pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail\n");
@@ -110,7 +111,8 @@ TEST(BatchE2e, MalformedCsvIsTwoWithFileAndLine) {
   for (const Case& c :
        {Case{"x,y\n0,1\n", "bad.csv:1: the header must start with t,x,y,z,rx,ry,rz"},
         Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0\n", "bad.csv:2: expected 7 columns as in the header, got 6"},
-        Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n1,0,0,abc,0,0,0\n", "bad.csv:3: column 4 (z): 'abc' is not a finite number"},
+        Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n1,0,0,abc,0,0,0\n",
+             "bad.csv:3: column 4 (z): 'abc' is not a finite number"},
         Case{"t,x,y,z,rx,ry,rz\n0,0,0,inf,0,0,0\n", "bad.csv:2: column 4 (z): 'inf' is not a finite number"},
         Case{"", "bad.csv: no header line"}}) {
     dir.write("bad.csv", c.text);

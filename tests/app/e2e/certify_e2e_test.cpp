@@ -1,10 +1,10 @@
 // `hexaglide certify`: answers, JSON keys, the picture, witnesses that the other
 // commands confirm, a planted singular robot, bad input.
-#include <gtest/gtest.h>
-
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "run.hpp"
 

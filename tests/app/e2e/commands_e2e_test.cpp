@@ -1,8 +1,8 @@
 // The subcommands fk and jacobian, their JSON, the common flags and the exit statuses.
-#include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
 #include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "json_keys.hpp"
@@ -54,7 +54,8 @@ TEST(JacobianE2e, UnreachablePoseIsOneWithNoJson) {
   EXPECT_NE(r.err.find("Pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail"), std::string::npos);
 }
 
-// The one pose check (docs/model.md "Workspace for a fixed orientation"): the floor and the base prism bound every command.
+// The one pose check (docs/model.md "Workspace for a fixed orientation"): the floor and the base prism bound every
+// command.
 TEST(WorkspaceChecksE2e, APoseBelowTheFloorIsUnreachableEverywhere) {
   TempDir dir;
   const std::string reason = "a platform point is at or below the floor (the joint of leg ";
@@ -69,8 +70,9 @@ TEST(WorkspaceChecksE2e, APoseBelowTheFloorIsUnreachableEverywhere) {
   EXPECT_NE(ik.err.find("low.csv:3: pose unreachable: " + reason), std::string::npos) << ik.err;
   const Outcome video = run(dir, "video --no-images --trajectory low.csv");
   EXPECT_EQ(video.status, 1);
-  EXPECT_NE(video.err.find("frame 2 of 2: pose [0.0000, 0.0000, 10.0000, 0.3000, 0.0000, 0.0000] unreachable: " + reason),
-            std::string::npos)
+  EXPECT_NE(
+      video.err.find("frame 2 of 2: pose [0.0000, 0.0000, 10.0000, 0.3000, 0.0000, 0.0000] unreachable: " + reason),
+      std::string::npos)
       << video.err;
 }
 
@@ -78,8 +80,9 @@ TEST(WorkspaceChecksE2e, FkSaysWhenItsPoseIsOutsideTheWorkspace) {
   TempDir dir;
   const Outcome r = run(dir, "fk --actuators 1,2,3,4,5,6");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: the pose found is outside the workspace: legs 1, 2, 3, 4, 5, 6: slider below its rail"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("warning: the pose found is outside the workspace: legs 1, 2, 3, 4, 5, 6: slider below its rail"),
+      std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("note: fk_3d.png not written: the pose found is outside the workspace"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "hexaglide_output/fk_error.png"));
@@ -170,7 +173,9 @@ TEST(FkE2e, NotConvergedIsOneAndSaysWhy) {
 TEST(FkE2e, HeightsOffTheRailsWarnButSolve) {
   TempDir dir;
   const Outcome r = run(dir, "fk --no-images --actuators 1900,1157.646,1157.646,1157.646,1157.646,1157.646");
-  EXPECT_NE(r.err.find("warning: actuator 1 (1900.0000 mm) is outside the rails (300.0 to 1800.0 mm)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: actuator 1 (1900.0000 mm) is outside the rails (300.0 to 1800.0 mm)"),
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.out.find("iteration 0: error = "), std::string::npos);
 }
 
@@ -180,13 +185,12 @@ TEST(FkE2e, BadSolverFlagsAreTwo) {
     std::string flags;
     std::string message;
   };
-  for (const Case& c : {Case{"--tolerance -1", "--tolerance: must be positive, got -1"},
-                        Case{"--tolerance nan", "--tolerance: "},
-                        Case{"--max-iterations 0", "--max-iterations: must be from 1 to 100000, got 0"},
-                        Case{"--max-iterations 1e9", "--max-iterations: must be from 1 to 100000"},
-                        Case{"--max-iterations 2.5", "--max-iterations: must be a whole number, got 2.5"},
-                        Case{"--method fast", "--method"},
-                        Case{"--initial-pose 5000,0,400,0,0,0", "the initial pose"}}) {
+  for (const Case& c :
+       {Case{"--tolerance -1", "--tolerance: must be positive, got -1"}, Case{"--tolerance nan", "--tolerance: "},
+        Case{"--max-iterations 0", "--max-iterations: must be from 1 to 100000, got 0"},
+        Case{"--max-iterations 1e9", "--max-iterations: must be from 1 to 100000"},
+        Case{"--max-iterations 2.5", "--max-iterations: must be a whole number, got 2.5"},
+        Case{"--method fast", "--method"}, Case{"--initial-pose 5000,0,400,0,0,0", "the initial pose"}}) {
     const Outcome r = run(dir, "fk --no-images " + c.flags + " " + kThesisActuators);
     EXPECT_EQ(r.status, 2) << c.flags;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.flags << " -> " << r.err;
@@ -225,8 +229,8 @@ TEST(OutputFailureE2e, PicturesThatCannotBeMadeAreThreeAndNothingIsWritten) {
 TEST(OutputFailureE2e, AReportThatCannotBeWrittenIsThree) {
   TempDir dir;
   for (const char* args : {"jacobian", "jacobian --json", "draw --no-images"}) {
-    const std::string command = "cd '" + dir.path().string() + "' && '" HEXAGLIDE_BINARY "' " + args +
-                                " > /dev/full 2> .stderr";
+    const std::string command =
+        "cd '" + dir.path().string() + "' && '" HEXAGLIDE_BINARY "' " + args + " > /dev/full 2> .stderr";
     const int raw = std::system(command.c_str());
     EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 3) << args;
     EXPECT_EQ(read_file(dir / ".stderr"), "error: cannot write the report to standard output\n") << args;

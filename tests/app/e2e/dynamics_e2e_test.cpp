@@ -1,14 +1,14 @@
 // fd, path and id (options 6-8) as a user runs them: known answers, the files and their
 // columns, the JSON keys, the id -> fd round trip, video playing fd's output, and bad input.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 #include <sstream>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "run.hpp"
 
@@ -134,12 +134,14 @@ TEST(FdE2e, FramesComeAtFpsOfSimulatedTimeWithTheLastState) {
   const Outcome r = run(dir, std::string("fd --time 0.5 --fps 10 --width 320 --height 240 ") + kHold);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("Frames: 6 at 10 per second of simulated time"), std::string::npos) << r.out;
-  for (int k = 1; k <= 6; ++k) EXPECT_TRUE(fs::exists(dir / ("hexaglide_output/fd_frames/frame_000" + std::to_string(k) + ".png")));
+  for (int k = 1; k <= 6; ++k)
+    EXPECT_TRUE(fs::exists(dir / ("hexaglide_output/fd_frames/frame_000" + std::to_string(k) + ".png")));
   EXPECT_FALSE(fs::exists(dir / "hexaglide_output/fd_frames/frame_0007.png"));
   // Stopped early, the last frame shows where the motion ended.
   const Outcome fall = run(dir, std::string("fd --fps 10 --width 320 --height 240 ") + kZero);
   ASSERT_EQ(fall.status, 0) << fall.err;
-  EXPECT_NE(fall.out.find("Frames: 4 at 10 per second"), std::string::npos) << "0, 0.1, 0.2 s and 0.285 s: " << fall.out;
+  EXPECT_NE(fall.out.find("Frames: 4 at 10 per second"), std::string::npos)
+      << "0, 0.1, 0.2 s and 0.285 s: " << fall.out;
   EXPECT_FALSE(fs::exists(dir / "hexaglide_output/fd_frames/frame_0005.png")) << "the earlier run's frames are gone";
   EXPECT_EQ(run(dir, std::string("fd --no-images --mp4 ") + kHold).status, 2);
 }
@@ -233,12 +235,15 @@ TEST(IdE2e, BadTrajectoriesAreTwoNamingTheLineAndWriteNothing) {
            Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,4OO,0,0,0\n0.2,0,0,400,0,0,0\n",
                 "bad.csv:3: column 4 (z): '4OO' is not a finite number"},
            Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,400,0,0,0\n0.1,0,0,400,0,0,0\n",
-                "bad.csv:4: t = 0.1 s does not come after the previous row's t = 0.1 s: the times must increase strictly"},
+                "bad.csv:4: t = 0.1 s does not come after the previous row's t = 0.1 s: the times must increase "
+                "strictly"},
            Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.2,0,0,400,0,0,0\n0.1,0,0,400,0,0,0\n",
                 "bad.csv:4: t = 0.1 s does not come after the previous row's t = 0.2 s"},
            Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n", "bad.csv: 1 pose: at least 3 are needed to differentiate"},
-           Case{"t,x,y,z,rx,ry\n0,0,0,400,0,0\n", "bad.csv:1: the header must start with t,x,y,z,rx,ry,rz (column 7 is missing)"},
-           Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,400,0,0\n", "bad.csv:3: expected 7 columns as in the header, got 6"},
+           Case{"t,x,y,z,rx,ry\n0,0,0,400,0,0\n",
+                "bad.csv:1: the header must start with t,x,y,z,rx,ry,rz (column 7 is missing)"},
+           Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,400,0,0\n",
+                "bad.csv:3: expected 7 columns as in the header, got 6"},
            Case{"", "bad.csv: no header line"},
        }) {
     dir.write("bad.csv", c.text);
@@ -261,7 +266,8 @@ TEST(IdE2e, AnUnreachablePoseIsBadInputWithItsLine) {
   dir.write("far.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,1500,0,0,0\n0.2,0,0,400,0,0,0\n");
   const Outcome r = run(dir, "id --trajectory far.csv -o out");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.err, "error: far.csv:3: pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail; nothing written\n");
+  EXPECT_EQ(r.err,
+            "error: far.csv:3: pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail; nothing written\n");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
@@ -279,7 +285,8 @@ TEST(FdE2e, BadForcesAndStepsAreTwoAndWriteNothing) {
            Case{"--forces '[0 0 0 0 0]'", "--forces: expected 6 values, got 5"},
            // Holds the platform until t = 0.3 s, where 0 * log(0) is NaN.
            Case{"--forces '[-4.905+0*log(0.3-t) -4.905 -4.905 -4.905 -4.905 -4.905]'",
-                "--forces: force 1 is not finite at t = 0.3: '-4.905+0*log(0.3-t)' (the run stopped there; nothing written)"},
+                "--forces: force 1 is not finite at t = 0.3: '-4.905+0*log(0.3-t)' (the run stopped there; nothing "
+                "written)"},
            Case{std::string(kHold) + " --dt 0", "--dt: "},
            Case{std::string(kHold) + " --dt -0.001", "--dt: "},
            Case{std::string(kHold) + " --dt 2", "--dt: "},
@@ -287,7 +294,8 @@ TEST(FdE2e, BadForcesAndStepsAreTwoAndWriteNothing) {
            Case{std::string(kHold) + " --time 1001",
                 "--time 1001 s at --dt 0.001 s is 1001000 steps, more than the 1000000 a run may take"},
            Case{"--forces-file late.csv", "late.csv: the forces start at t = 0.5 s, after the simulation's start"},
-           Case{"--forces-file short.csv --time 1", "short.csv: the forces end at t = 0.5 s, before the simulation's end"},
+           Case{"--forces-file short.csv --time 1",
+                "short.csv: the forces end at t = 0.5 s, before the simulation's end"},
            Case{"--forces-file short.csv --dt 0.6", "--dt: 0.6 s is longer than the simulation time 0.5 s"},
            Case{"--forces-file text.csv", "text.csv:3: column 4 (f3): 'zero' is not a finite number"},
            Case{"--forces-file missing.csv", "cannot read 'missing.csv'"},
@@ -306,13 +314,15 @@ TEST(FdE2e, AnInitialPoseOutsideIsOneAndSimulatesNothing) {
   TempDir dir;
   const Outcome r = run(dir, std::string("fd --no-images -o out --initial-pose 0,0,10,0.3,0,0 ") + kHold);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("Initial pose [0.0000, 0.0000, 10.0000, 0.3000, 0.0000, 0.0000] unreachable: a platform point is "
-                       "at or below the floor"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("Initial pose [0.0000, 0.0000, 10.0000, 0.3000, 0.0000, 0.0000] unreachable: a platform point is "
+                 "at or below the floor"),
+      std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
   // Elsewhere it starts at rest there.
-  const Outcome ok = run(dir, std::string("fd --no-images --json --time 0.01 --initial-pose 50,0,450,0.1,0,0 ") + kHold);
+  const Outcome ok =
+      run(dir, std::string("fd --no-images --json --time 0.01 --initial-pose 50,0,450,0.1,0,0 ") + kHold);
   ASSERT_EQ(ok.status, 0) << ok.err;
   EXPECT_NEAR(json::parse(ok.out)["final_pose"][0].get<double>(), 50.0, 1.0);
 }

@@ -1,11 +1,7 @@
 // Interrupted and failed runs leave things as they were (docs/interface.md "Files": written whole or
 // not at all): no file behind, not even a hidden temporary; no ffmpeg left running; an earlier
 // video's frames untouched by a video that fails half-way.
-#include <gtest/gtest.h>
-
 #include <signal.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,6 +15,10 @@
 #include <set>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 
 #include "run.hpp"
 
@@ -36,7 +36,8 @@ bool has_any_file(const fs::path& dir) {
 }
 
 /// Starts `hexaglide ARGS` in `dir` with the environment plus `extra` (NAME=value overrides).
-pid_t start(const TempDir& dir, const std::vector<std::string>& args, const std::map<std::string, std::string>& extra = {}) {
+pid_t start(const TempDir& dir, const std::vector<std::string>& args,
+            const std::map<std::string, std::string>& extra = {}) {
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry = *e;
@@ -255,8 +256,8 @@ TEST(VideoFailureE2e, AnInterruptionInTheMiddleLeavesTheEarlierVideo) {
   TempDir dir;
   ASSERT_EQ(run(dir, "video --frames 3 --to 0,0,450,0,0,0 --width 160 --height 120 -o out").status, 0);
   const std::map<std::string, std::string> earlier = contents_of(dir / "out/video");
-  const pid_t pid = start(dir, {"video", "--frames", "400", "--to", "100,0,500,0.2,0,0", "--width", "160", "--height",
-                                "120", "-o", "out"});
+  const pid_t pid = start(
+      dir, {"video", "--frames", "400", "--to", "100,0,500,0.2,0,0", "--width", "160", "--height", "120", "-o", "out"});
   ASSERT_GT(pid, 0);
   const bool writing = wait_for([&] { return frames_being_written(dir / "out"); });
   const int raw = signal_and_wait(pid, SIGINT);

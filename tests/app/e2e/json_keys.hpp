@@ -1,8 +1,9 @@
 #pragma once
 // The keys of a JSON object, to compare with docs/interface.md's lists.
-#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace hexaglide::app::testing {
 

@@ -1,12 +1,12 @@
 // The manual page hexaglide(1) is made from the --help text (src/app/man_page.hpp):
 // every subcommand and every option that --help lists is in it, with the same descriptions,
 // and the page the build installs is what `hexaglide --man` prints.
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "run.hpp"
 

@@ -115,16 +115,14 @@ TEST(MenuE2e, BadValuePipedStopsWithTwo) {
     const char* input;
     const char* message;
   };
-  for (const Case& c : {Case{"4\n[1 2\n", "error: bad value: missing ']'"},
-                        Case{"4\nabc\n", "error: bad value: unknown name 'abc' at column 1"},
-                        Case{"4\n1,2\n", "error: bad value: expected 3 values, got 2"},
-                        Case{"4\n0,0,400\n1/0\n", "not finite"},
-                        Case{"4\n0,0,400\nnan\n", "not finite"},
-                        Case{"4\n0,0,400\n1e400\n", "not finite"},
-                        Case{"2\n[1 2 3 4 5]\n", "error: bad value: expected 6 values, got 5"},
-                        Case{"2\n[1 2 3 4 5 6 7]\n", "error: bad value: expected 6 values, got 7"},
-                        Case{"9\n", "error: unknown option '9'"},
-                        Case{"hello\n", "error: unknown option 'hello'"}}) {
+  for (const Case& c :
+       {Case{"4\n[1 2\n", "error: bad value: missing ']'"},
+        Case{"4\nabc\n", "error: bad value: unknown name 'abc' at column 1"},
+        Case{"4\n1,2\n", "error: bad value: expected 3 values, got 2"}, Case{"4\n0,0,400\n1/0\n", "not finite"},
+        Case{"4\n0,0,400\nnan\n", "not finite"}, Case{"4\n0,0,400\n1e400\n", "not finite"},
+        Case{"2\n[1 2 3 4 5]\n", "error: bad value: expected 6 values, got 5"},
+        Case{"2\n[1 2 3 4 5 6 7]\n", "error: bad value: expected 6 values, got 7"},
+        Case{"9\n", "error: unknown option '9'"}, Case{"hello\n", "error: unknown option 'hello'"}}) {
     const Outcome r = run(dir, "", c.input);
     EXPECT_EQ(r.status, 2) << c.input;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.input << " -> " << r.err;

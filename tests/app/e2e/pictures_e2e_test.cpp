@@ -1,13 +1,13 @@
 // The pictures of draw (option 1), video (option 3) and fk (option 2), run as a user runs
 // them: heights printed, files announced and written at the asked size, unreachable poses
 // refused before anything is written, mp4 through ffmpeg. Small pictures keep them quick.
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <utility>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "run.hpp"
 
@@ -94,7 +94,8 @@ TEST(DrawE2e, ImageSizesTheRendererCannotMakeAreBadFlags) {
 
 TEST(VideoE2e, FramesMoveAndTheFirstIsTheLast) {
   TempDir dir;
-  const Outcome r = run(dir, std::string("video --json --frames 5 --to ") + thesis::kFig5_2PoseText + " --width 160 --height 120 -o out");
+  const Outcome r = run(
+      dir, std::string("video --json --frames 5 --to ") + thesis::kFig5_2PoseText + " --width 160 --height 120 -o out");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["frames"], 5);
@@ -130,8 +131,7 @@ TEST(VideoE2e, TrajectoryGivesOneFramePerRowAndNamesTheLineOfAnUnreachableOne) {
             "0.1,50,0,420,0.05,0,0,1\n# a comment\n0.2,100,0,440,0.1,0,0,1\n");
   const Outcome r = run(dir, "video --trajectory short.csv --width 160 --height 120 -o out");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(names_in(dir / "out/video"),
-            (std::set<std::string>{"frame_0001.png", "frame_0002.png", "frame_0003.png"}));
+  EXPECT_EQ(names_in(dir / "out/video"), (std::set<std::string>{"frame_0001.png", "frame_0002.png", "frame_0003.png"}));
   EXPECT_NE(r.out.find("Video: 3 frames of short.csv"), std::string::npos) << r.out;
 
   dir.write("bad.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n# here\n0.1,0,0,1500,0,0,0\n");
@@ -170,7 +170,8 @@ TEST(VideoE2e, Mp4WithFfmpegIsWholeAndNamed) {
 
 TEST(VideoE2e, Mp4WithoutFfmpegSaysSoAndKeepsTheFrames) {
   TempDir dir;
-  const Outcome r = run(dir, "video --json --frames 3 --to 0,0,450,0,0,0 --mp4 --width 160 --height 120 -o out", "", "PATH=");
+  const Outcome r =
+      run(dir, "video --json --frames 3 --to 0,0,450,0,0,0 --mp4 --width 160 --height 120 -o out", "", "PATH=");
   EXPECT_EQ(r.status, 3);
   EXPECT_EQ(r.err, "ffmpeg not found on PATH: frames written, no video.mp4\n");
   EXPECT_EQ(json::parse(r.out)["files"].size(), 3u);
@@ -225,8 +226,9 @@ TEST(FkPicturesE2e, NotConvergedStillPlotsTheErrorButDrawsNoRobot) {
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(fs::exists(dir / "out/fk_error.png"));
   EXPECT_FALSE(fs::exists(dir / "out/fk_3d.png"));
-  EXPECT_NE(r.err.find("note: fk_3d.png not written: forward kinematics did not converge, so there is no pose to draw\n"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("note: fk_3d.png not written: forward kinematics did not converge, so there is no pose to draw\n"),
+      std::string::npos)
       << r.err;
   const Outcome none = run(dir, "fk --no-images " + kThesisActuators + " -o none");
   EXPECT_EQ(none.status, 0);

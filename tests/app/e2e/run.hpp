@@ -1,10 +1,10 @@
 #pragma once
 // Runs the hexaglide binary as a user or a script would: input piped from a file (so stdin is
 // not a terminal), stdout and stderr captured separately, the exit status returned.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <string>
+
+#include <sys/wait.h>
 
 #include "temp_dir.hpp"
 #include "thesis_values.hpp"

@@ -2,10 +2,10 @@
 // (src/render/gl/osmesa_context.cpp), so that --version and a JSON report never pay for it; a
 // missing or broken OSMesa is status 3 when a picture is asked for, and no problem otherwise.
 // What the process loads is read from the dynamic loader's own log (LD_DEBUG=files).
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "run.hpp"
 
@@ -75,7 +75,7 @@ TEST(StartupE2e, MissingOsMesaIsStatusThreeWhenAPictureIsAsked) {
 TEST(StartupE2e, ALibraryThatIsNotOsMesaIsNamed) {
   TempDir dir;
   const Outcome r = run(dir, "fk --actuators 1410,1540.9,1510.3,1019.1,931,1297.9 --width 64 --height 48 -o out", "",
-                            "HEXAGLIDE_OSMESA=libm.so.6");
+                        "HEXAGLIDE_OSMESA=libm.so.6");
   EXPECT_EQ(r.status, 3);
   EXPECT_NE(r.err.find("libm.so.6 (from HEXAGLIDE_OSMESA) is not an OSMesa library: it has no "
                        "OSMesaCreateContextAttribs"),

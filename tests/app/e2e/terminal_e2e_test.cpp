@@ -4,16 +4,17 @@
 // recalling the answers of an earlier run (history files under $XDG_STATE_HOME/hexaglide),
 // Ctrl-C at a prompt back to the menu, Ctrl-C or Ctrl-D at the menu leaving; piped input
 // writes no history.
-#include <gtest/gtest.h>
 #include <poll.h>
 #include <pty.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include "run.hpp"
 
@@ -69,7 +70,9 @@ class Terminal {
   bool started() const { return pid_ > 0; }
 
   /// Types `keys`.
-  void type(std::string_view keys) { ASSERT_EQ(::write(master_, keys.data(), keys.size()), static_cast<ssize_t>(keys.size())); }
+  void type(std::string_view keys) {
+    ASSERT_EQ(::write(master_, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
+  }
 
   /// Waits for `prompt`, then, 0.1 s later (a quick typist), types `keys`; false when the
   /// prompt did not come.
@@ -90,7 +93,8 @@ class Terminal {
         seen_ = at + text.size();
         return true;
       }
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0 || !read_some(static_cast<int>(left.count()))) return false;
     }
   }

@@ -1,14 +1,14 @@
 // Option 5 / `workspace` and `singularities` as users run them: the report, the JSON keys of
 // docs/interface.md, the files (the PLY read back and checked closed, the points CSV), bad input.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "json_keys.hpp"
 #include "run.hpp"
@@ -40,7 +40,11 @@ Ply read_ply(const std::filesystem::path& path) {
     words >> word;
     if (word == "element") {
       words >> element;
-      (element == "vertex" ? vertices : faces) = [&] { std::size_t n; words >> n; return n; }();
+      (element == "vertex" ? vertices : faces) = [&] {
+        std::size_t n;
+        words >> n;
+        return n;
+      }();
     } else if (word == "property" && element == "vertex") {
       std::string type, name;
       words >> type >> name;
@@ -76,7 +80,8 @@ double enclosed_volume(const Ply& ply) {
     const auto& a = ply.vertices[f[0]];
     const auto& b = ply.vertices[f[1]];
     const auto& c = ply.vertices[f[2]];
-    six_v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    six_v +=
+        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return six_v / 6;
 }
@@ -168,12 +173,12 @@ TEST(WorkspaceE2e, BadStepsAndOrientationsAreTwoBeforeAnyWork) {
   struct Case {
     std::string args, message;
   };
-  for (const Case& c : {Case{"--step 0", "--step"}, Case{"--step -5", "--step"}, Case{"--step nan", "--step"},
-                        Case{"--step 1e400", "--step"}, Case{"--step abc", "--step"},
-                        Case{"--step 0.001", "use a step of at least 0.57 mm"},
-                        Case{"--orientation 1,2", "expected 3 values, got 2"},
-                        Case{"--orientation '[0 0 0 0]'", "expected 3 values, got 4"},
-                        Case{"--orientation 0,nan,0", "--orientation"}}) {
+  for (const Case& c :
+       {Case{"--step 0", "--step"}, Case{"--step -5", "--step"}, Case{"--step nan", "--step"},
+        Case{"--step 1e400", "--step"}, Case{"--step abc", "--step"},
+        Case{"--step 0.001", "use a step of at least 0.57 mm"}, Case{"--orientation 1,2", "expected 3 values, got 2"},
+        Case{"--orientation '[0 0 0 0]'", "expected 3 values, got 4"},
+        Case{"--orientation 0,nan,0", "--orientation"}}) {
     const Outcome r = run(dir, "workspace " + c.args);
     EXPECT_EQ(r.status, 2) << c.args;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;

@@ -1,11 +1,11 @@
 // The reference ball controller (README "The reference controller: what it is and why", "Measured"): its design pieces
 // (Riccati, discretisation, blend, camera, filter), the figures, and closed-loop runs on the
 // thesis' robot with the default steel ball and camera.
-#include <gtest/gtest.h>
-
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
 
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/lqr.hpp"
@@ -40,8 +40,9 @@ TEST(BallLqr, TheControllersAxisDesignIsStableAndSolved) {
   const double b = 9810 / 1.4, l = 20.0;  // the steel ball on a face at the joints' plane
   const AxisModel m = discrete_axis_model(b, l, options.tick);
   const LqiWeights& w = options.weights;
-  const Eigen::MatrixXd Q = Eigen::VectorXd((Eigen::VectorXd(5) << w.integral, w.position, w.velocity, w.tilt,
-                                             w.tilt_rate).finished()).asDiagonal();
+  const Eigen::MatrixXd Q =
+      Eigen::VectorXd((Eigen::VectorXd(5) << w.integral, w.position, w.velocity, w.tilt, w.tilt_rate).finished())
+          .asDiagonal();
   const DiscreteLqr lqr = design_discrete_lqr(m.A, m.B, Q, Eigen::MatrixXd::Constant(1, 1, w.tilt_acceleration));
   EXPECT_LT(lqr.residual, 1e-9);
   const Eigen::MatrixXd closed = m.A - m.B * lqr.K;

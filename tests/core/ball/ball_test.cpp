@@ -1,6 +1,6 @@
 // The ball's equations (docs/ball_model.md) against known answers on synthetic plate motions,
 // against an independent Newton-Euler solve in the world frame, and RK4's order.
-#include <gtest/gtest.h>
+#include "hexaglide/ball/ball.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -8,15 +8,14 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-
-#include "hexaglide/ball/ball.hpp"
+#include <gtest/gtest.h>
 
 namespace hexaglide {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kG = 9.81;             // m/s^2
-constexpr double kGmm = kG * 1000.0;    // mm/s^2
+constexpr double kG = 9.81;           // m/s^2
+constexpr double kGmm = kG * 1000.0;  // mm/s^2
 
 /// A face far larger than any motion below: the synthetic tests are not about the edges.
 std::array<Vector2, 3> huge_face() {
@@ -45,7 +44,9 @@ PlatformMotion still(const Matrix3& R, const Vector3& p = Vector3(0, 0, 400)) {
   return m;
 }
 
-Matrix3 rot(const Vector3& axis, double angle) { return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix(); }
+Matrix3 rot(const Vector3& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
 
 /// Integrates `seconds` with step dt on a platform given as a function of time.
 template <class Motion>
@@ -218,8 +219,8 @@ PlatformMotion wobble(double t) {
   Pose q(30 * std::sin(t), 20 * std::cos(2 * t), 400 + 10 * std::sin(5 * t), 0.2 * std::sin(3 * t),
          0.15 * std::cos(2 * t), 0.3 * std::sin(1.5 * t));
   Vector6 q_dot, q_ddot;
-  q_dot << 30 * std::cos(t), -40 * std::sin(2 * t), 50 * std::cos(5 * t), 0.6 * std::cos(3 * t),
-      -0.3 * std::sin(2 * t), 0.45 * std::cos(1.5 * t);
+  q_dot << 30 * std::cos(t), -40 * std::sin(2 * t), 50 * std::cos(5 * t), 0.6 * std::cos(3 * t), -0.3 * std::sin(2 * t),
+      0.45 * std::cos(1.5 * t);
   q_ddot << -30 * std::sin(t), -80 * std::cos(2 * t), -250 * std::sin(5 * t), -1.8 * std::sin(3 * t),
       -0.6 * std::cos(2 * t), -0.675 * std::sin(1.5 * t);
   return platform_motion(q, q_dot, q_ddot);

@@ -1,11 +1,11 @@
 // The certifier's interval layer (internal, src/core/certify): outward rounding that holds
 // under the sanitizers too, derivative enclosures, rigorous determinants. Compiled with
 // -frounding-math, as the certifier is.
-#include <gtest/gtest.h>
-
 #include <cfenv>
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "certify/box_model_detail.hpp"
 #include "certify/determinant.hpp"
@@ -62,7 +62,8 @@ TEST(CertifyInterval, DerivativeEnclosuresContainFiniteDifferences) {
       std::array<std::array<long double, 6>, 6> a{};
       for (int i = 0; i < kLegs; ++i) {
         const LongVector3 r = R * robot.joints_P()[i].cast<long double>();
-        const long double dx = q[0] + r.x() - robot.rail_feet_W()[i].x(), dy = q[1] + r.y() - robot.rail_feet_W()[i].y();
+        const long double dx = q[0] + r.x() - robot.rail_feet_W()[i].x(),
+                          dy = q[1] + r.y() - robot.rail_feet_W()[i].y();
         const long double rad = robot.bar_length() * robot.bar_length() - dx * dx - dy * dy;
         const LongVector3 d(dx, dy, -std::sqrt(std::max(rad, 0.0L)));
         const LongVector3 mom = r.cross(d);
@@ -72,7 +73,8 @@ TEST(CertifyInterval, DerivativeEnclosuresContainFiniteDifferences) {
     };
     // The box: 2h wide around p, so that the central difference's mean-value point is in it.
     const RoundingUpward guard;
-    const Dual x = Dual::variable(Interval(p[0] - h[0], p[0] + h[0]), 0), y = Dual::variable(Interval(p[1] - h[1], p[1] + h[1]), 1);
+    const Dual x = Dual::variable(Interval(p[0] - h[0], p[0] + h[0]), 0),
+               y = Dual::variable(Interval(p[1] - h[1], p[1] + h[1]), 1);
     const Rotation<Dual> R = rotation_from_gibbs(Dual::variable(Interval(p[2] - h[2], p[2] + h[2]), 2),
                                                  Dual::variable(Interval(p[3] - h[3], p[3] + h[3]), 3),
                                                  Dual::variable(Interval(p[4] - h[4], p[4] + h[4]), 4));

@@ -1,7 +1,7 @@
 // The certifier: enclosures that contain the true determinant, pruning that keeps
 // every workspace pose, certificates that dense sampling cannot break, witnesses that are of
 // the other sign, a planted singular robot, bad options, budgets.
-#include <gtest/gtest.h>
+#include "hexaglide/certify/certify.hpp"
 
 #include <cfenv>
 #include <cmath>
@@ -9,10 +9,10 @@
 #include <random>
 
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "certify_reference.hpp"
 #include "hexaglide/certify/box_model.hpp"
-#include "hexaglide/certify/certify.hpp"
 #include "hexaglide/certify/examine.hpp"
 #include "hexaglide/certify/find_limit.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
@@ -246,15 +246,16 @@ TEST(Certify, CertifiedRegionStaysCertifiedWhenShrunk) {
   const Robot robot;
   const CertifyRegion region{{-150, 150}, {-100, 100}};
   ASSERT_EQ(certify_no_direct_singularity(robot, small_options(0.25, region)).answer, CertifyAnswer::certified);
-  for (const CertifyRegion& part : {CertifyRegion{{-150, 0}, {-100, 0}}, CertifyRegion{{0, 150}, {0, 100}},
-                                    CertifyRegion{{-20, 30}, {-70, 90}}})
+  for (const CertifyRegion& part :
+       {CertifyRegion{{-150, 0}, {-100, 0}}, CertifyRegion{{0, 150}, {0, 100}}, CertifyRegion{{-20, 30}, {-70, 90}}})
     for (double angle : {0.25, 0.2, 0.05})
       EXPECT_EQ(certify_no_direct_singularity(robot, small_options(angle, part)).answer, CertifyAnswer::certified)
           << "angle " << angle;
 }
 
 /// Checks that w is a witness of the other sign than the thesis robot's reference (negative).
-void expect_witness(const Robot& robot, const CertifyWitness& w, double max_angle, const PoseCheckOptions& options = {}) {
+void expect_witness(const Robot& robot, const CertifyWitness& w, double max_angle,
+                    const PoseCheckOptions& options = {}) {
   EXPECT_FALSE(w.is_reference);
   EXPECT_TRUE(check_pose(robot, w.pose, options).inside());
   const Eigen::AngleAxisd aa(platform_rotation(w.pose));

@@ -1,14 +1,15 @@
 // Forward dynamics against known answers: free fall, the holding forces, conservation of
 // angular momentum and energy, RK4's fourth order, the work-energy theorem, the inverse
 // dynamics' forces reproducing their motion, and clean stops.
-#include <gtest/gtest.h>
+#include "hexaglide/dynamics/forward_dynamics.hpp"
 
 #include <cmath>
 #include <functional>
 #include <numbers>
 #include <vector>
 
-#include "hexaglide/dynamics/forward_dynamics.hpp"
+#include <gtest/gtest.h>
+
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "smooth_motion.hpp"
@@ -165,9 +166,8 @@ TEST(ForwardDynamics, InverseDynamicsForcesReproduceTheirMotion) {
   // inverse); forward dynamics integrates Newton-Euler under Jinv^T tau.
   const Robot robot;
   const testing::SmoothMotion motion;
-  FunctionForces forces([&](double t) {
-    return actuator_loads(robot, motion.pose(t), motion.twist(t), motion.acceleration(t))->forces;
-  });
+  FunctionForces forces(
+      [&](double t) { return actuator_loads(robot, motion.pose(t), motion.twist(t), motion.acceleration(t))->forces; });
   const auto samples = simulate(robot, forces, PlatformState::at_rest(motion.pose(0)), 1.0, 1e-3);
   ASSERT_EQ(samples.size(), 1001u);
   double position = 0, angle = 0;
@@ -199,14 +199,13 @@ TEST(ForwardDynamics, APushOutOfTheWorkspaceStopsThereKeepingWhatCameBefore) {
 
 TEST(ForwardDynamics, ANonFiniteForceStopsTheRunAtItsStep) {
   const Robot robot;
-  FunctionForces forces([&](double t) {
-    return t > 0.0102 ? Vector6::Constant(std::nan("")) : Vector6::Constant(hold(robot));
-  });
+  FunctionForces forces(
+      [&](double t) { return t > 0.0102 ? Vector6::Constant(std::nan("")) : Vector6::Constant(hold(robot)); });
   ForwardDynamicsSummary summary;
   const auto samples = simulate(robot, forces, PlatformState::at_rest(reference_pose()), 1.0, 1e-3, &summary);
   EXPECT_EQ(summary.stop, DynamicsStop::non_finite_forces);
   EXPECT_FALSE(summary.left());
-  EXPECT_DOUBLE_EQ(summary.exit_time, 0.011)  << "the step from 0.010 s meets it at its stage t = 0.0105";
+  EXPECT_DOUBLE_EQ(summary.exit_time, 0.011) << "the step from 0.010 s meets it at its stage t = 0.0105";
   EXPECT_EQ(samples.size(), 11u);
 }
 
@@ -233,8 +232,8 @@ TEST(ForwardDynamics, StepCountAndTheShortenedLastStep) {
   EXPECT_EQ(count(0.3, 0.1), 3);
   EXPECT_EQ(count(1.0, 0.3), 4);
   EXPECT_EQ(count(1.0, 1.0), 1);
-  for (const auto& [duration, dt] : {std::pair{1.0, 0.0}, {1.0, -1e-3}, {1.0, 2.0}, {0.0, 1e-3},
-                                     {1.0, std::nan("")}, {HUGE_VAL, 1e-3}})
+  for (const auto& [duration, dt] :
+       {std::pair{1.0, 0.0}, {1.0, -1e-3}, {1.0, 2.0}, {0.0, 1e-3}, {1.0, std::nan("")}, {HUGE_VAL, 1e-3}})
     EXPECT_EQ(count(duration, dt), 0) << duration << " " << dt;
   const Robot robot;
   ConstantForces holding(Vector6::Constant(hold(robot)));

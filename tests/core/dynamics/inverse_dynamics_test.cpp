@@ -1,13 +1,14 @@
 // Inverse dynamics: the differentiation of sampled poses (exact for quadratics, second order on
 // any spacing, the angular velocity from the rotations) and the forces against analytic ones.
-#include <gtest/gtest.h>
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <vector>
 
-#include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include <gtest/gtest.h>
+
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "smooth_motion.hpp"
 
@@ -88,7 +89,9 @@ TEST(InverseDynamics, DifferentiationIsSecondOrderOnUniformAndJitteredTimes) {
       double ev = 0, ea = 0;
       for (int k = 0; k < n; ++k) {
         ev = std::max(ev, (d.twist[k] - motion.twist(t[k])).cwiseQuotient(Vector6(1, 1, 1, 0.01, 0.01, 0.01)).norm());
-        ea = std::max(ea, (d.acceleration[k] - motion.acceleration(t[k])).cwiseQuotient(Vector6(1, 1, 1, 0.01, 0.01, 0.01)).norm());
+        ea = std::max(
+            ea,
+            (d.acceleration[k] - motion.acceleration(t[k])).cwiseQuotient(Vector6(1, 1, 1, 0.01, 0.01, 0.01)).norm());
       }
       if (previous_v > 0) {
         EXPECT_GT(previous_v / ev, 3.0) << "twist, jitter " << jitter << ", n " << n;

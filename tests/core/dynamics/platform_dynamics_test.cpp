@@ -1,12 +1,13 @@
 // The platform's rigid-body model: inertia, the actuators' wrench, Newton-Euler both ways,
 // against independent formulations (bar by bar, the plate's moments by quadrature, Euler's
 // torque-free equations).
-#include <gtest/gtest.h>
+#include "hexaglide/dynamics/platform_dynamics.hpp"
 
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "hexaglide/kinematics/jacobian.hpp"
-#include "hexaglide/dynamics/platform_dynamics.hpp"
 #include "random_poses.hpp"
 
 namespace hexaglide {

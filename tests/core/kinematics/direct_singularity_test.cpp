@@ -5,10 +5,10 @@
 // calls a pose regular that the estimate calls singular. At 10,000 seeded random poses and
 // along segments that cross a direct singularity (det(Phi_q) changes sign), sampled ever
 // closer to the crossing.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "lu_bounds.hpp"
@@ -59,9 +59,12 @@ TEST(DirectSingularity, AgreesWithTheEstimateAcrossASingularity) {
     bool ok = true;
     for (int i = 0; i < 80 && ok; ++i) {
       const double mid = 0.5 * (lo + hi);
-      if (!analysable(at(mid))) ok = false;
-      else if (det_phi_q(robot, at(mid)) * det_phi_q(robot, a) > 0.0) lo = mid;
-      else hi = mid;
+      if (!analysable(at(mid)))
+        ok = false;
+      else if (det_phi_q(robot, at(mid)) * det_phi_q(robot, a) > 0.0)
+        lo = mid;
+      else
+        hi = mid;
     }
     if (!ok) continue;
     ++crossings;

@@ -1,5 +1,5 @@
 // Forward kinematics: the thesis' example (Fig. 4.2), both methods, and seeded round trips.
-#include <gtest/gtest.h>
+#include "hexaglide/kinematics/forward_kinematics.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,7 +9,8 @@
 #include <set>
 #include <string>
 
-#include "hexaglide/kinematics/forward_kinematics.hpp"
+#include <gtest/gtest.h>
+
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "random_poses.hpp"
@@ -102,7 +103,8 @@ TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
     const SliderHeights z = inverse_kinematics(robot, q).z;
     solve_forward_kinematics(robot, z, FkOptions{}, r);
     const bool same = (r.pose - q).head<3>().norm() <= 1e-6 && (r.pose - q).tail<3>().norm() <= 1e-9;
-    if (r.converged() && same) ++recovered;
+    if (r.converged() && same)
+      ++recovered;
     else if (r.converged()) {
       ++other_mode;
       const double det_true = analyse_jacobian(robot, q)->det_phi_q;
@@ -113,9 +115,10 @@ TEST(ForwardKinematics, RoundTripRecoversRandomPoses) {
     }
   }
   const double rate = static_cast<double>(recovered) / kPoses;
-  std::printf("round trip: %d/%d recovered (%.2f%%), %d converged to another assembly mode (%d with det(Phi_q) "
-              "of the other sign), %d did not converge\n",
-              recovered, kPoses, 100.0 * rate, other_mode, across_singularity, not_converged);
+  std::printf(
+      "round trip: %d/%d recovered (%.2f%%), %d converged to another assembly mode (%d with det(Phi_q) "
+      "of the other sign), %d did not converge\n",
+      recovered, kPoses, 100.0 * rate, other_mode, across_singularity, not_converged);
   RecordProperty("recovered", recovered);
   RecordProperty("other_assembly_mode", other_mode);
   RecordProperty("not_converged", not_converged);
@@ -239,10 +242,10 @@ TEST(ForwardKinematics, NoStepThatLowersTheErrorIsNoDescent) {
 
 TEST(ForwardKinematics, EveryStatusHasItsOwnDescription) {
   std::set<std::string> seen;
-  for (FkStatus s : {FkStatus::converged, FkStatus::max_iterations, FkStatus::direct_singularity,
-                     FkStatus::inverse_singularity, FkStatus::angle_singularity, FkStatus::no_descent,
-                     FkStatus::stagnated, FkStatus::diverged, FkStatus::unreachable_start,
-                     FkStatus::non_finite_input, FkStatus::invalid_options})
+  for (FkStatus s :
+       {FkStatus::converged, FkStatus::max_iterations, FkStatus::direct_singularity, FkStatus::inverse_singularity,
+        FkStatus::angle_singularity, FkStatus::no_descent, FkStatus::stagnated, FkStatus::diverged,
+        FkStatus::unreachable_start, FkStatus::non_finite_input, FkStatus::invalid_options})
     EXPECT_TRUE(seen.insert(std::string(describe(s))).second) << describe(s);
 }
 

@@ -1,11 +1,11 @@
 // Analytic identities: Jac against finite differences, the RPY round trip, the robot's
 // three-fold and mirror symmetry.
-#include <gtest/gtest.h>
-
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <random>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "random_poses.hpp"
@@ -36,7 +36,8 @@ TEST(Jacobian, MatchesFiniteDifferencesOfSliderHeights) {
     ASSERT_TRUE(jinv.has_value());
     for (int j = 0; j < 6; ++j) {
       const Vector6 e = Vector6::Unit(j);
-      const Vector6 fd = -(inverse_kinematics(robot, moved(q, e, h)).z - inverse_kinematics(robot, moved(q, e, -h)).z) / (2 * h);
+      const Vector6 fd =
+          -(inverse_kinematics(robot, moved(q, e, h)).z - inverse_kinematics(robot, moved(q, e, -h)).z) / (2 * h);
       for (int i = 0; i < 6; ++i) {
         const double err = std::abs(fd[i] - (*jinv)(i, j)) / (1.0 + std::abs((*jinv)(i, j)));
         worst = std::max(worst, err);
@@ -57,7 +58,8 @@ TEST(Jacobian, SliderHeightDerivativeMatchesFiniteDifferences) {
     const Matrix6 d = slider_height_derivative(*inverse_jacobian(robot, q), q);
     for (int j = 0; j < 6; ++j) {
       const Vector6 e = Vector6::Unit(j) * h;
-      const Vector6 fd = (inverse_kinematics(robot, Pose(q + e)).z - inverse_kinematics(robot, Pose(q - e)).z) / (2 * h);
+      const Vector6 fd =
+          (inverse_kinematics(robot, Pose(q + e)).z - inverse_kinematics(robot, Pose(q - e)).z) / (2 * h);
       for (int i = 0; i < 6; ++i) ASSERT_NEAR(fd[i], d(i, j), 1e-4 * (1.0 + std::abs(d(i, j))));
     }
   }
@@ -77,7 +79,8 @@ TEST(Pose, RpyRoundTrip) {
 
 TEST(Pose, RotationIsRxRyRz) {
   const Matrix3 expected = (Eigen::AngleAxisd(0.3, Vector3::UnitX()) * Eigen::AngleAxisd(-0.2, Vector3::UnitY()) *
-                            Eigen::AngleAxisd(1.1, Vector3::UnitZ())).toRotationMatrix();
+                            Eigen::AngleAxisd(1.1, Vector3::UnitZ()))
+                               .toRotationMatrix();
   EXPECT_LE((rotation_from_rpy(0.3, -0.2, 1.1) - expected).norm(), 1e-15);
 }
 

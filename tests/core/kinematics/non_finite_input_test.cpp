@@ -1,11 +1,11 @@
 // The core on its own, as a controller links it: IK, the Jacobian and FK called with NaN,
 // infinite and absurdly large inputs through the public headers only. Each gets its documented
 // status, and no NaN is ever given as a result.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/inverse_kinematics.hpp"

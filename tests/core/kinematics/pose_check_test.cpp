@@ -1,14 +1,15 @@
-// The one pose check (docs/model.md "Workspace for a fixed orientation", conditions 1-4): each condition met and failed,
-// bounds inclusive or strict as docs/model.md "Workspace for a fixed orientation" says, and NaN never inside.
-#include <gtest/gtest.h>
+// The one pose check (docs/model.md "Workspace for a fixed orientation", conditions 1-4): each condition met and
+// failed, bounds inclusive or strict as docs/model.md "Workspace for a fixed orientation" says, and NaN never inside.
+#include "hexaglide/workspace/pose_check.hpp"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "hexaglide/kinematics/jacobian.hpp"
-#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
 namespace {
@@ -86,7 +87,8 @@ TEST(PoseCheck, VerdictsAgreeWithTheConditionsComputedIndependently) {
   const double apothem = 959 * std::cos(std::numbers::pi / 6);
   const auto in_hexagon = [&](const Vector3& p) {
     for (int k = 0; k < 6; ++k)
-      if (p.x() * std::cos(k * std::numbers::pi / 3) + p.y() * std::sin(k * std::numbers::pi / 3) > apothem) return false;
+      if (p.x() * std::cos(k * std::numbers::pi / 3) + p.y() * std::sin(k * std::numbers::pi / 3) > apothem)
+        return false;
     return true;
   };
   int counts[8] = {};

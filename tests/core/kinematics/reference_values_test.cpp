@@ -1,10 +1,9 @@
 // Known values of the thesis and docs/model.md: derived points, IK, the Fig. 5.2 Jacobian, and
 // det(Phi_q) and the scaled condition numbers from docs/model.md's independent implementation.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
 #include <Eigen/LU>
+#include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "thesis_geometry_check.hpp"

@@ -1,9 +1,9 @@
 // Parameter sets that make no robot are named by their JSON key (docs/interface.md "Robot parameters").
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "hexaglide/model/robot.hpp"
 

@@ -1,7 +1,7 @@
 // The singularity scan (thesis section 7.2): a robot built singular at its reference pose is
 // found so; the thesis' robot is found singular within pi/6, and the pose it returns is
 // checked independently; below the first singular angle the claim holds.
-#include <gtest/gtest.h>
+#include "hexaglide/workspace/singularity_scan.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -9,10 +9,10 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
-#include "hexaglide/workspace/singularity_scan.hpp"
 
 namespace hexaglide {
 namespace {

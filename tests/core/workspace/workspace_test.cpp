@@ -2,7 +2,7 @@
 // exact intervals against check_pose at every grid point, convergence of the volume, the
 // robot's three-fold symmetry, monotonicity in the rail length, the conditioning against the
 // Jacobian analysis, and the boundary mesh and sections against the volume they bound.
-#include <gtest/gtest.h>
+#include "hexaglide/workspace/workspace.hpp"
 
 #include <cmath>
 #include <map>
@@ -12,9 +12,9 @@
 #include <utility>
 
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/jacobian.hpp"
-#include "hexaglide/workspace/workspace.hpp"
 #include "hexaglide/workspace/workspace_boundary.hpp"
 
 namespace hexaglide {
@@ -203,7 +203,8 @@ TEST(Workspace, ConditioningIsTheJacobianAnalysisOfPhiQ) {
     double largest = 0.0, smallest = 1e300;
     for (const WorkspaceColumn& c : w.columns) {
       if (c.points() == 0) continue;
-      const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, o.pose(c.i * step, c.j * step, c.k_first * step));
+      const std::optional<JacobianAnalysis> a =
+          analyse_jacobian(robot, o.pose(c.i * step, c.j * step, c.k_first * step));
       ASSERT_TRUE(a);
       EXPECT_NEAR(c.conditioning.det, a->scaled_det_phi_q, 1e-9 * std::abs(a->scaled_det_phi_q) + 1e-13);
       if (a->phi_q_condition_number < 1e4) {

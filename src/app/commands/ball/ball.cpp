@@ -34,8 +34,9 @@ std::string point_text(const Vector2& p) {
 /// Throws InputError unless the contact point p lies on the face.
 void require_on_face(const BallModel& model, const Vector2& p, const std::string& what) {
   if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !model.on_face(p))
-    throw InputError(what + " " + point_text(p) + " mm is off the plate: the contact point must lie on the triangular "
-                                                  "face (platform coordinates, corners at " +
+    throw InputError(what + " " + point_text(p) +
+                     " mm is off the plate: the contact point must lie on the triangular "
+                     "face (platform coordinates, corners at " +
                      point_text(model.face()[0]) + ", " + point_text(model.face()[1]) + ", " +
                      point_text(model.face()[2]) + ")");
 }
@@ -84,8 +85,8 @@ BallPath target_path(const BallOptions& o, const BallModel& model) {
     case BallPathKind::circle:
     case BallPathKind::figure_eight: {
       const bool circle = o.path == BallPathKind::circle;
-      const BallPath path =
-          circle ? BallPath::circle(o.path_radius, o.path_period) : BallPath::figure_eight(o.path_radius, o.path_period);
+      const BallPath path = circle ? BallPath::circle(o.path_radius, o.path_period)
+                                   : BallPath::figure_eight(o.path_radius, o.path_period);
       for (const Vector2& p : path.outline(720))
         if (!model.on_face(p))
           throw InputError("--path " + std::string(circle ? "circle" : "figure8") + " of radius " +
@@ -139,8 +140,8 @@ void check_combinations(const BallOptions& o, Context& ctx) {
 std::string describe_ball(const Robot& robot) {
   const BallParameters& b = robot.parameters().ball;
   std::ostringstream s;
-  s << "ball of radius " << shortest(b.radius) << " mm, " << shortest(b.mass) << " kg, k = " << shortest(b.inertia_ratio)
-    << ", mu = " << shortest(b.friction);
+  s << "ball of radius " << shortest(b.radius) << " mm, " << shortest(b.mass)
+    << " kg, k = " << shortest(b.inertia_ratio) << ", mu = " << shortest(b.friction);
   if (b.rolling_resistance > 0) s << ", rolling resistance " << shortest(b.rolling_resistance);
   return s.str();
 }
@@ -157,7 +158,9 @@ std::string target_text(const BallOptions& o) {
   return "";
 }
 
-nlohmann::json optional_json(const std::optional<double>& v) { return v ? finite_or_null(*v) : nlohmann::json(nullptr); }
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? finite_or_null(*v) : nlohmann::json(nullptr);
+}
 
 /// "x.xx unit" or "not measured (why)".
 std::string figure(const std::optional<double>& v, int decimals, const std::string& unit, const std::string& why) {
@@ -173,8 +176,8 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
     out << "Controller: LQI, " << target_text(o) << "; camera " << shortest(o.camera.frame_rate) << " frames/s, "
         << shortest(o.camera.latency_frames) << " frames late, " << shortest(o.camera.noise) << " mm noise.\n";
   } else {
-    out << "No controller: the platform " << (o.trajectory.empty() ? "stays at the reference pose" : "follows " + o.trajectory.string())
-        << ".\n";
+    out << "No controller: the platform "
+        << (o.trajectory.empty() ? "stays at the reference pose" : "follows " + o.trajectory.string()) << ".\n";
   }
   out << "Ran " << fixed(run.samples.back().t, 3) << " s (" << run.samples.size() << " samples at 1 kHz): ";
   if (run.stop == BallEvent::none)
@@ -186,8 +189,8 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
     if (scenario.target.kind() == BallPath::Kind::point) {
       if (f.step_size > 1e-9) {
         out << "Step of " << fixed(f.step_size, 1) << " mm: settling time (2%) "
-            << figure(f.settling_time, 3, " s", "it did not settle") << ", overshoot " << fixed(f.overshoot.value_or(0), 1)
-            << "%.\n";
+            << figure(f.settling_time, 3, " s", "it did not settle") << ", overshoot "
+            << fixed(f.overshoot.value_or(0), 1) << "%.\n";
       }
       out << "Holding the target: RMS error " << figure(f.rms_error, 3, " mm", stopped) << ", peak "
           << figure(f.peak_error, 3, " mm", stopped) << (f.step_size > 1e-9 ? " (after settling)" : "") << ".\n";
@@ -208,7 +211,8 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
         << " mm/s, slider acceleration " << fixed(f.peak_slider_acceleration, 0) << " mm/s^2.\n";
   }
   out << "Smallest normal force " << fixed(f.min_normal_force, 4) << " N; largest friction use "
-      << (std::isfinite(f.max_friction_use) ? fixed(f.max_friction_use, 3) : std::string("infinite")) << " (of mu N).\n";
+      << (std::isfinite(f.max_friction_use) ? fixed(f.max_friction_use, 3) : std::string("infinite"))
+      << " (of mu N).\n";
   if (o.controlled) {
     out << "Worst controller step " << fixed(f.worst_step_time * 1e6, 1) << " us of CPU time (median "
         << fixed(f.median_step_time * 1e6, 2) << " us)";
@@ -290,8 +294,8 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
     scenario.target = target_path(o, model);
     if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(ctx.robot, scenario.controller)) {
       ctx.err << "The controller cannot tilt the platform by up to " << shortest(scenario.controller.max_tilt)
-              << " rad about " << format_vector(scenario.controller.centre, 4) << ": at " << format_vector(fault->pose, 4)
-              << " ";
+              << " rad about " << format_vector(scenario.controller.centre, 4) << ": at "
+              << format_vector(fault->pose, 4) << " ";
       if (!fault->check.inside())
         ctx.err << "the pose is unreachable: " << unreachable_reason(fault->check);
       else

@@ -22,11 +22,11 @@ inline constexpr double kMaxPathRadius = 1e4;          ///< mm
 inline constexpr double kMaxPathPeriod = 1e6;          ///< s
 inline constexpr double kMaxCameraFrameRate = 1000.0;  ///< frames/s
 inline constexpr double kMaxLatencyFrames = 1000.0;
-inline constexpr double kMaxLatencySeconds = 10.0;  ///< latency_frames / frame_rate
-inline constexpr double kMaxCameraNoise = 100.0;    ///< mm
-inline constexpr double kMaxLevelError = 0.1;       ///< rad, each angle
-inline constexpr double kMaxTilt = 1.0;             ///< rad
-inline constexpr double kMaxSliderSpeed = 1e5;      ///< mm/s
+inline constexpr double kMaxLatencySeconds = 10.0;     ///< latency_frames / frame_rate
+inline constexpr double kMaxCameraNoise = 100.0;       ///< mm
+inline constexpr double kMaxLevelError = 0.1;          ///< rad, each angle
+inline constexpr double kMaxTilt = 1.0;                ///< rad
+inline constexpr double kMaxSliderSpeed = 1e5;         ///< mm/s
 inline constexpr double kMaxSliderAcceleration = 1e7;  ///< mm/s^2
 
 /// Where the ball is held without `--target` or `--path`: the face's centre (mm, platform).

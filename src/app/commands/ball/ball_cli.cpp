@@ -21,20 +21,20 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
                                  "and the robot's kinematics at 1 kHz), or on a platform that follows a trajectory or "
                                  "stays still: writes ball.csv, ball.png, ball_frames/ (and ball.mp4) and prints the "
                                  "figures");
-  add_text_flag(sub, "--start", f->start,
-                "XY: the ball's contact point at t = 0 (mm, platform coordinates); default " +
-                    flag_value(defaults.start));
+  add_text_flag(
+      sub, "--start", f->start,
+      "XY: the ball's contact point at t = 0 (mm, platform coordinates); default " + flag_value(defaults.start));
   add_text_flag(sub, "--start-velocity", f->start_velocity,
                 "VXY: its velocity over the plate at t = 0 (mm/s); default " + flag_value(defaults.start_velocity));
-  add_text_flag(sub, "--target", f->target,
-                "XY: the point to hold the ball at (mm, platform coordinates); default " +
-                    flag_value(kDefaultBallTarget));
+  add_text_flag(
+      sub, "--target", f->target,
+      "XY: the point to hold the ball at (mm, platform coordinates); default " + flag_value(kDefaultBallTarget));
   CLI::Option* path = sub->add_option(
       "--path", f->path, "circle, figure8 (about the face's centre) or FILE (CSV t,x,y: s, mm) for the ball to follow");
   path->excludes(f->target.option);
-  add_text_flag(sub, "--path-radius", f->path_radius,
-                "Radius of the circle or half width of the figure eight (mm); default " +
-                    typed_number(defaults.path_radius));
+  add_text_flag(
+      sub, "--path-radius", f->path_radius,
+      "Radius of the circle or half width of the figure eight (mm); default " + typed_number(defaults.path_radius));
   add_text_flag(sub, "--path-period", f->path_period,
                 "Time of one round of the circle or figure eight (s); default " + typed_number(defaults.path_period));
   add_text_flag(sub, "--kick", f->kick, "VXY: a kick that changes the ball's velocity by this (mm/s) at --kick-time");
@@ -47,25 +47,26 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
   sub->add_option("--trajectory", f->trajectory,
                   "With --controller off: a pose trajectory CSV (t,x,y,z,rx,ry,rz first) the platform follows; "
                   "default: the platform stays at the reference pose");
-  add_text_flag(sub, "--time", f->time,
-                "Simulated time (s), at most " + typed_number(kMaxBallTime) + "; default " + typed_number(defaults.time));
-  add_text_flag(sub, "--fps", f->fps,
-                "Frames per second of simulated time in ball_frames/ and ball.mp4; default " +
-                    typed_number(defaults.fps));
+  add_text_flag(
+      sub, "--time", f->time,
+      "Simulated time (s), at most " + typed_number(kMaxBallTime) + "; default " + typed_number(defaults.time));
+  add_text_flag(
+      sub, "--fps", f->fps,
+      "Frames per second of simulated time in ball_frames/ and ball.mp4; default " + typed_number(defaults.fps));
   sub->add_flag("--mp4", f->mp4, "Also encode ball.mp4 with ffmpeg from PATH (status 3 when it is missing)");
   add_text_flag(sub, "--camera-fps", f->camera_fps,
                 "The camera's frame rate (frames/s); default " + typed_number(defaults.camera.frame_rate));
   add_text_flag(sub, "--latency", f->latency,
                 "The camera's latency, in frames; default " + typed_number(defaults.camera.latency_frames));
-  add_text_flag(sub, "--noise", f->noise,
-                "The camera's noise, standard deviation per coordinate (mm); default " +
-                    typed_number(defaults.camera.noise));
-  add_text_flag(sub, "--max-tilt", f->max_tilt,
-                "The controller's largest tilt of the plate (rad); default " +
-                    typed_number(defaults.controller.max_tilt));
-  add_text_flag(sub, "--max-slider-speed", f->max_slider_speed,
-                "The controller's largest slider speed (mm/s); default " +
-                    typed_number(defaults.controller.max_slider_speed));
+  add_text_flag(
+      sub, "--noise", f->noise,
+      "The camera's noise, standard deviation per coordinate (mm); default " + typed_number(defaults.camera.noise));
+  add_text_flag(
+      sub, "--max-tilt", f->max_tilt,
+      "The controller's largest tilt of the plate (rad); default " + typed_number(defaults.controller.max_tilt));
+  add_text_flag(
+      sub, "--max-slider-speed", f->max_slider_speed,
+      "The controller's largest slider speed (mm/s); default " + typed_number(defaults.controller.max_slider_speed));
   add_text_flag(sub, "--max-slider-acceleration", f->max_slider_acceleration,
                 "The controller's largest slider acceleration (mm/s^2); default " +
                     typed_number(defaults.controller.max_slider_acceleration));

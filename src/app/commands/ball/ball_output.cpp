@@ -111,10 +111,28 @@ void write_ball_csv(Context& ctx, const BallRun& run) {
   BufferedWriter out(file);
   out.put("t,xp,yp,xw,yw,zw,xe,ye,x,y,z,rx,ry,rz,z1,z2,z3,z4,z5,z6,normal_force,friction_use\n");
   for (const BallSample& s : run.samples) {
-    const double values[] = {s.t,         s.ball.p_PQ.x(), s.ball.p_PQ.y(), s.p_WB.x(),   s.p_WB.y(),   s.p_WB.z(),
-                             s.estimate.x(), s.estimate.y(),  s.pose[0],       s.pose[1],    s.pose[2],    s.pose[3],
-                             s.pose[4],   s.pose[5],       s.z[0],          s.z[1],       s.z[2],       s.z[3],
-                             s.z[4],      s.z[5],          s.contact.normal_force, s.contact.friction_use};
+    const double values[] = {s.t,
+                             s.ball.p_PQ.x(),
+                             s.ball.p_PQ.y(),
+                             s.p_WB.x(),
+                             s.p_WB.y(),
+                             s.p_WB.z(),
+                             s.estimate.x(),
+                             s.estimate.y(),
+                             s.pose[0],
+                             s.pose[1],
+                             s.pose[2],
+                             s.pose[3],
+                             s.pose[4],
+                             s.pose[5],
+                             s.z[0],
+                             s.z[1],
+                             s.z[2],
+                             s.z[3],
+                             s.z[4],
+                             s.z[5],
+                             s.contact.normal_force,
+                             s.contact.friction_use};
     bool first = true;
     for (double v : values) {
       if (!first) out.put(',');
@@ -152,7 +170,8 @@ void write_ball_figure(Context& ctx, const BallRun& run, const BallScenario& sce
   render::Plot tilt;
   tilt.title = "platform tilt";
   tilt.y_label = "angle (rad)";
-  render::Series rx = series("rx", render::plot_colours()[4], false), ry = series("ry", render::plot_colours()[3], false);
+  render::Series rx = series("rx", render::plot_colours()[4], false),
+                 ry = series("ry", render::plot_colours()[3], false);
   sampled(run, rx, [](const BallSample& s) { return s.pose[3]; });
   sampled(run, ry, [](const BallSample& s) { return s.pose[4]; });
   tilt.series = {rx, ry};

@@ -109,10 +109,11 @@ Simulation set_up_simulation(const FdOptions& options) {
     if (!(end > 0.0))
       throw InputError(file + ": the forces end at t = " + shortest(end) + " s: nothing to simulate after t = 0 s");
     if (duration > end)
-      throw InputError(file + ": the forces end at t = " + shortest(end) + " s, before the simulation's end at --time " +
-                       shortest(duration) + " s (without --time the whole file is simulated)");
-    sim.forces_text = "the forces of " + file + " (" + std::to_string(table->size()) + " rows, t = " +
-                      shortest(start) + " to " + shortest(end) + " s)";
+      throw InputError(file + ": the forces end at t = " + shortest(end) +
+                       " s, before the simulation's end at --time " + shortest(duration) +
+                       " s (without --time the whole file is simulated)");
+    sim.forces_text = "the forces of " + file + " (" + std::to_string(table->size()) + " rows, t = " + shortest(start) +
+                      " to " + shortest(end) + " s)";
     sim.profile = std::move(table);
   } else {
     sim.profile = std::make_unique<ForceProfile>(ForceProfile::parse(options.forces, kLegs));
@@ -135,8 +136,8 @@ Simulation set_up_simulation(const FdOptions& options) {
 bool initial_pose_inside(const Simulation& sim, const FdOptions& options, Context& ctx) {
   const PoseCheck start = check_pose(ctx.robot, options.initial_pose, sim.options.workspace);
   if (!start.inside())
-    ctx.err << "Initial pose " << format_vector(options.initial_pose, 4) << " unreachable: " << unreachable_reason(start)
-            << "; nothing simulated\n";
+    ctx.err << "Initial pose " << format_vector(options.initial_pose, 4)
+            << " unreachable: " << unreachable_reason(start) << "; nothing simulated\n";
   return start.inside();
 }
 
@@ -168,20 +169,20 @@ void report_simulation(const Simulation& sim, const FdOptions& options, const Fo
   } else {
     out << "The platform left the workspace at t = " << seconds(summary.exit_time, dt) << ": "
         << (summary.stop == DynamicsStop::left_workspace ? unreachable_reason(summary.exit_check)
-                                                          : std::string(describe(summary.stop)))
+                                                         : std::string(describe(summary.stop)))
         << "; the motion up to t = " << seconds(summary.final_time, dt) << " is kept.\n";
   }
   out << "Peak speed: " << fixed(summary.peak_speed, 4) << " mm/s at t = " << seconds(summary.peak_speed_time, dt)
-      << "; peak angular speed: " << fixed(summary.peak_angular_speed, 4) << " rad/s at t = "
-      << seconds(summary.peak_angular_speed_time, dt) << ".\n";
+      << "; peak angular speed: " << fixed(summary.peak_angular_speed, 4)
+      << " rad/s at t = " << seconds(summary.peak_angular_speed_time, dt) << ".\n";
 }
 
 nlohmann::json simulation_json(const ForwardDynamicsSummary& summary) {
-  return nlohmann::json{{"samples", summary.steps + 1},
-                        {"final_pose", to_json(summary.final_state.pose())},
-                        {"left_workspace", summary.stop != DynamicsStop::completed},
-                        {"exit_time", summary.stop != DynamicsStop::completed ? nlohmann::json(summary.exit_time)
-                                                                              : nlohmann::json()}};
+  return nlohmann::json{
+      {"samples", summary.steps + 1},
+      {"final_pose", to_json(summary.final_state.pose())},
+      {"left_workspace", summary.stop != DynamicsStop::completed},
+      {"exit_time", summary.stop != DynamicsStop::completed ? nlohmann::json(summary.exit_time) : nlohmann::json()}};
 }
 
 ExitStatus run_fd(const FdOptions& options, Context& ctx) {
@@ -191,8 +192,8 @@ ExitStatus run_fd(const FdOptions& options, Context& ctx) {
   const bool images = !ctx.common.no_images;
   // One frame per 1 / fps of simulated time, plus the last state.
   if (images && sim.options.duration * options.fps + 2.0 > kMaxFrames)
-    throw InputError("--fps " + shortest(options.fps) + " over " + shortest(sim.options.duration) + " s makes more than " +
-                     std::to_string(kMaxFrames) + " frames: a lower --fps, or --no-images");
+    throw InputError("--fps " + shortest(options.fps) + " over " + shortest(sim.options.duration) +
+                     " s makes more than " + std::to_string(kMaxFrames) + " frames: a lower --fps, or --no-images");
 
   if (!initial_pose_inside(sim, options, ctx)) return ExitStatus::no_solution;
 
@@ -227,8 +228,8 @@ ExitStatus run_fd(const FdOptions& options, Context& ctx) {
     if (!ctx.common.json) {
       ctx.out << "Frames: " << n << " at " << shortest(options.fps) << " per second of simulated time in "
               << (ctx.output.dir() / kFdFrames.folder).string() << ".\n";
-      if (options.mp4 && mp4_ok) ctx.out << kFdFrames.mp4 << ": " << n << " frames at " << shortest(options.fps)
-                                         << " frames/s (real time).\n";
+      if (options.mp4 && mp4_ok)
+        ctx.out << kFdFrames.mp4 << ": " << n << " frames at " << shortest(options.fps) << " frames/s (real time).\n";
     }
   }
   if (ctx.common.json) {

@@ -34,10 +34,10 @@ struct FdOptions {
   /// `--time` (s), at most kMaxSimulationTime. Nothing: kDefaultSimulationTime with
   /// expressions, the whole file with --forces-file.
   std::optional<double> time;
-  double dt = 0.001;                  ///< `--dt` (s), at most the time
+  double dt = 0.001;                     ///< `--dt` (s), at most the time
   Pose initial_pose = reference_pose();  ///< `--initial-pose`: where it starts, at rest
-  double fps = 30.0;                  ///< `--fps`: frames per second of simulated time, at most kMaxFramesPerSecond
-  bool mp4 = false;                   ///< `--mp4`: encode fd.mp4 with ffmpeg from PATH
+  double fps = 30.0;                     ///< `--fps`: frames per second of simulated time, at most kMaxFramesPerSecond
+  bool mp4 = false;                      ///< `--mp4`: encode fd.mp4 with ffmpeg from PATH
 };
 
 /// What is wrong with `options`: no forces, expressions that do not parse, a time, time step

@@ -11,8 +11,9 @@ void add_fd_flags(CLI::App* sub, FdFlags& f) {
   add_text_flag(sub, "--forces", f.forces, "F6: six force expressions in t (N)");
   sub->add_option("--forces-file", f.forces_file, "CSV t,f1,...,f6 (s, N), linearly interpolated")
       ->excludes(f.forces.option);
-  add_text_flag(sub, "--time", f.time,
-                "Simulation time (s); default " + typed_number(kDefaultSimulationTime) + ", or the whole --forces-file");
+  add_text_flag(
+      sub, "--time", f.time,
+      "Simulation time (s); default " + typed_number(kDefaultSimulationTime) + ", or the whole --forces-file");
   add_text_flag(sub, "--dt", f.dt, "Time step (s); default " + typed_number(defaults.dt));
   add_text_flag(sub, "--initial-pose", f.initial_pose, "POSE to start at rest at; default the reference pose");
 }

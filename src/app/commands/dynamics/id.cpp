@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
-#include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/render/renderer.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "input/assets.hpp"
 #include "input/csv.hpp"
 #include "input/force_table.hpp"
@@ -126,14 +126,14 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
   const Trajectory tr = read_trajectory(file);
   const std::size_t n = tr.t.size();
   // Every pose in the workspace first: the trajectory is input that must be valid (an
-  // unreachable pose is bad input, status 2: docs/interface.md "id (option 8)"), and nothing is written for one the robot
-  // cannot follow.
+  // unreachable pose is bad input, status 2: docs/interface.md "id (option 8)"), and nothing is written for one the
+  // robot cannot follow.
   const PoseCheckOptions workspace{.reject_singular = true, .min_bar_angle = 0.0};
   for (std::size_t k = 0; k < n; ++k) {
     const PoseCheck check = check_pose(ctx.robot, tr.q[k], workspace);
     if (check.inside()) continue;
-    throw InputError(file.string() + ":" + std::to_string(tr.lines[k]) + ": pose unreachable: " +
-                     unreachable_reason(check) + "; nothing written");
+    throw InputError(file.string() + ":" + std::to_string(tr.lines[k]) +
+                     ": pose unreachable: " + unreachable_reason(check) + "; nothing written");
   }
 
   std::vector<Vector6> twist(n), acceleration(n);

@@ -9,8 +9,8 @@
 namespace hexaglide::app {
 
 struct PathOptions {
-  FdOptions fd;                      ///< the simulation, as fd's (its fps and mp4 are not used)
-  Vector3 point = Vector3::Zero();   ///< `--point`: the point in platform coordinates (mm)
+  FdOptions fd;                     ///< the simulation, as fd's (its fps and mp4 are not used)
+  Vector3 point = Vector3::Zero();  ///< `--point`: the point in platform coordinates (mm)
 };
 
 /// What is wrong with `options` (find_fd_option_error of the simulation), or nothing.

@@ -56,8 +56,8 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
       solver.initial_pose = result.pose;
     } else {
       if (failed++ < kMaxFailuresShown)
-        ctx.err << in.where() << "forward kinematics: " << describe(result.status) << " (error "
-                << format_error(error) << " mm after " << result.iterations << " iterations)\n";
+        ctx.err << in.where() << "forward kinematics: " << describe(result.status) << " (error " << format_error(error)
+                << " mm after " << result.iterations << " iterations)\n";
     }
     rows.add(std::array<double, 9>{row[0], result.pose[0], result.pose[1], result.pose[2], result.pose[3],
                                    result.pose[4], result.pose[5], static_cast<double>(result.iterations), error});

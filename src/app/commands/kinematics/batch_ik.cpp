@@ -4,8 +4,8 @@
 #include <ostream>
 #include <string_view>
 
-#include "input/csv.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
+#include "input/csv.hpp"
 #include "output/csv_rows.hpp"
 #include "output/report_format.hpp"
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <string_view>
 
-#include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
 
@@ -38,7 +38,9 @@ ExitStatus run_draw(const DrawOptions& options, Context& ctx) {
     pipeline.finish();
   }
   if (ctx.common.json)
-    ctx.out << nlohmann::json{{"pose", to_json(options.pose)}, {"actuators", to_json(ik.z)}, {"files", ctx.output.written()}}
+    ctx.out << nlohmann::json{{"pose", to_json(options.pose)},
+                              {"actuators", to_json(ik.z)},
+                              {"files", ctx.output.written()}}
                    .dump(2)
             << '\n';
   return ExitStatus::ok;

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-#include <string>
 
-#include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/render/renderer.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
 
@@ -140,7 +140,8 @@ void report_failure(const Robot& robot, const FkCommandOptions& options, const F
       << (result.errors.empty() ? std::string("unknown") : format_error(result.errors.back())) << " mm after "
       << result.iterations << " iterations; last pose " << format_vector(result.pose, 4) << ")";
   if (result.status == FkStatus::stagnated)
-    err << "; a tolerance of at least " << format_error(fk_precision_floor(robot, options.actuators)) << " mm can be met";
+    err << "; a tolerance of at least " << format_error(fk_precision_floor(robot, options.actuators))
+        << " mm can be met";
   err << '\n';
 }
 
@@ -173,12 +174,9 @@ ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
   }
   if (!ctx.common.no_images) write_fk_pictures(options, result, ctx);
   if (ctx.common.json) {
-    nlohmann::json j{{"pose", to_json(result.pose)},
-                     {"actuators", to_json(options.actuators)},
-                     {"iterations", result.iterations},
-                     {"errors", result.errors},
-                     {"converged", result.converged()},
-                     {"files", ctx.output.written()}};
+    nlohmann::json j{{"pose", to_json(result.pose)},    {"actuators", to_json(options.actuators)},
+                     {"iterations", result.iterations}, {"errors", result.errors},
+                     {"converged", result.converged()}, {"files", ctx.output.written()}};
     ctx.out << j.dump(2) << '\n';
   }
   if (result.converged()) return ExitStatus::ok;

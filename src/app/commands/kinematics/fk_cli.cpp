@@ -41,8 +41,7 @@ Command setup_fk(const AddSubcommand& add_subcommand) {
                                  "fk_3d.png (the robot at the solution, when it converged); or poses for a log "
                                  "of them (--actuators-file, no pictures)");
   add_text_flag(sub, "--actuators", f->actuators, "Z6: the six slider heights zb1..zb6 (mm)");
-  CLI::Option* file =
-      sub->add_option("--actuators-file", f->actuators_file, "CSV t,z1,...,z6: writes fk_poses.csv");
+  CLI::Option* file = sub->add_option("--actuators-file", f->actuators_file, "CSV t,z1,...,z6: writes fk_poses.csv");
   file->excludes(f->actuators.option);
   sub->add_option("--method", f->solver.method, "newton (analytic derivative) or seed (the thesis' damped iteration)")
       ->check(CLI::IsMember({"newton", "seed"}))
@@ -53,9 +52,9 @@ Command setup_fk(const AddSubcommand& add_subcommand) {
                 "Steps allowed at the most; default " + std::to_string(defaults.max_iterations));
   add_text_flag(sub, "--initial-pose", f->solver.initial_pose,
                 "POSE where the iteration starts; default the reference pose");
-  CLI::Option* compare = sub->add_flag(
-      "--compare", f->compare,
-      "Also run the other method and draw both error curves in fk_error.png (the report is --method's)");
+  CLI::Option* compare =
+      sub->add_flag("--compare", f->compare,
+                    "Also run the other method and draw both error curves in fk_error.png (the report is --method's)");
   compare->excludes(file);
   return {sub, [f](Context& ctx) {
             if (!f->actuators_file.empty()) {

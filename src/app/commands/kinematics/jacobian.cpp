@@ -22,7 +22,8 @@ ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
   }
   if (!(a->phi_q_condition_number <= kNearDirectSingularityCondition))
     ctx.err << "warning: the pose is close to a direct singularity: the scaled Phi_q has condition number "
-            << (std::isfinite(a->phi_q_condition_number) ? fixed(a->phi_q_condition_number, 1) : std::string("infinite"))
+            << (std::isfinite(a->phi_q_condition_number) ? fixed(a->phi_q_condition_number, 1)
+                                                         : std::string("infinite"))
             << " (above " << fixed(kNearDirectSingularityCondition, 0) << ")\n";
   if (ctx.common.json) {
     nlohmann::json j{{"pose", to_json(options.pose)},

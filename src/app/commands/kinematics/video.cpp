@@ -4,8 +4,8 @@
 #include <ostream>
 #include <vector>
 
-#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "commands/kinematics/motion.hpp"
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 #include "input/csv.hpp"
 #include "output/pictures.hpp"

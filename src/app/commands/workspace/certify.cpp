@@ -52,8 +52,10 @@ void print_witness(std::ostream& out, const CertifyWitness& w, const char* inden
   out << indent << "witness pose " << describe_pose(w.pose) << "\n"
       << indent << "every digit, for --pose: " << typed(std::span(w.pose.data(), 6)) << "\n"
       << indent << "rotation angle " << angle_text(w.angle) << "; det(Phi_q) in " << det_range_text(w.det_phi_q);
-  if (w.is_reference) out << " (contains 0)\n";
-  else out << " (" << sign_word(w.det_phi_q.lower) << "), scaled det " << w.scaled_det_phi_q << "\n";
+  if (w.is_reference)
+    out << " (contains 0)\n";
+  else
+    out << " (" << sign_word(w.det_phi_q.lower) << "), scaled det " << w.scaled_det_phi_q << "\n";
 }
 
 void print_answer(std::ostream& out, const CertifyResult& r) {
@@ -67,10 +69,11 @@ void print_answer(std::ostream& out, const CertifyResult& r) {
       break;
     case CertifyAnswer::singular:
       out << "SINGULAR: "
-          << (r.witness->is_reference ? r.note
-                                      : "a pose of the workspace within the limit has det(Phi_q) of the other sign than "
-                                        "the reference pose (another assembly mode: a motion to it inside the "
-                                        "workspace crosses a direct singularity)")
+          << (r.witness->is_reference
+                  ? r.note
+                  : "a pose of the workspace within the limit has det(Phi_q) of the other sign than "
+                    "the reference pose (another assembly mode: a motion to it inside the "
+                    "workspace crosses a direct singularity)")
           << "\n";
       print_witness(out, *r.witness, "  ");
       break;
@@ -102,9 +105,7 @@ void write_picture(Context& ctx, const CertifyResult& r, const std::optional<Cer
   ctx.output.write_file("certify.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
-nlohmann::json witness_json(const std::optional<CertifyWitness>& w) {
-  return w ? to_json(w->pose) : nlohmann::json();
-}
+nlohmann::json witness_json(const std::optional<CertifyWitness>& w) { return w ? to_json(w->pose) : nlohmann::json(); }
 
 nlohmann::json region_json(const CertifyRegion& r) {
   return {{"x", {r.x.lower, r.x.upper}}, {"y", {r.y.lower, r.y.upper}}};
@@ -121,7 +122,8 @@ ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
     print_answer(ctx.out, r);
   }
   if (!ctx.common.no_images)
-    write_picture(ctx, r, r.witness, "certify: rotation angle up to " + fixed(r.max_angle, 4) + " rad, boxes projected on (x, y)");
+    write_picture(ctx, r, r.witness,
+                  "certify: rotation angle up to " + fixed(r.max_angle, 4) + " rad, boxes projected on (x, y)");
   if (ctx.common.json) {
     nlohmann::json j{{"answer", describe(r.answer)},
                      {"max_angle", r.max_angle},
@@ -143,7 +145,8 @@ ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
   const CertifyResult& last = r.last;
   if (!ctx.common.json) {
     ctx.out << "Searching the largest rotation angle free of direct singularities, C in " << region_text(last.region);
-    if (last.min_bar_angle > 0) ctx.out << ", every bar at least " << angle_text(last.min_bar_angle) << " from horizontal";
+    if (last.min_bar_angle > 0)
+      ctx.out << ", every bar at least " << angle_text(last.min_bar_angle) << " from horizontal";
     ctx.out << " (to " << fixed(options.limit.tolerance, 4) << " rad)\n";
     int n = 0;
     for (const LimitStep& s : r.steps) {

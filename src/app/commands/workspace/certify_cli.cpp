@@ -19,9 +19,9 @@ Command setup_certify(const AddSubcommand& add_subcommand) {
                                  "Proves that no direct singularity (det(Phi_q) = 0) exists in the workspace with the "
                                  "rotation angle within --max-angle, or finds a pose of the other sign (interval "
                                  "branch and bound); --find-limit bisects on the angle. Writes certify.png");
-  add_text_flag(sub, "--max-angle", f->max_angle,
-                "RAD: the rotation-angle limit (about any axis), in (0, pi); default " +
-                    typed_angle(defaults.certify.max_angle));
+  add_text_flag(
+      sub, "--max-angle", f->max_angle,
+      "RAD: the rotation-angle limit (about any axis), in (0, pi); default " + typed_angle(defaults.certify.max_angle));
   CLI::Option* find = sub->add_flag("--find-limit", f->find_limit,
                                     "Bisect on the limit: the largest angle certified and the smallest witness angle");
   find->excludes(f->max_angle.option);
@@ -35,9 +35,9 @@ Command setup_certify(const AddSubcommand& add_subcommand) {
                 "RAD: only poses where every bar is at least this far from horizontal, in [0, pi/2); default " +
                     typed_angle(defaults.certify.min_bar_angle));
   add_text_flag(sub, "--max-boxes", f->max_boxes, "Budget: boxes examined at most (over all steps of --find-limit)");
-  add_text_flag(sub, "--time-limit", f->time_limit,
-                "Budget: seconds at most (over all steps of --find-limit); default " +
-                    typed_number(defaults.certify.time_limit));
+  add_text_flag(
+      sub, "--time-limit", f->time_limit,
+      "Budget: seconds at most (over all steps of --find-limit); default " + typed_number(defaults.certify.time_limit));
   add_text_flag(sub, "--threads", f->threads,
                 "Worker threads, 0 for one per core; default " + std::to_string(defaults.certify.threads));
   return {sub, [f](Context& ctx) {

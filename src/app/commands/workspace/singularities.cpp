@@ -53,8 +53,10 @@ ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx) 
   if (ctx.common.json) {
     ctx.out << nlohmann::json{{"max_angle", options.scan.max_angle},
                               {"worst_condition",
-                               {{"value", finite_or_null(s.worst_condition.value)}, {"pose", to_json(s.worst_condition.pose)}}},
-                              {"min_abs_det_phi_q", {{"value", s.min_abs_det.value}, {"pose", to_json(s.min_abs_det.pose)}}},
+                               {{"value", finite_or_null(s.worst_condition.value)},
+                                {"pose", to_json(s.worst_condition.pose)}}},
+                              {"min_abs_det_phi_q",
+                               {{"value", s.min_abs_det.value}, {"pose", to_json(s.min_abs_det.pose)}}},
                               {"claim_holds", s.claim_holds},
                               {"first_singular_angle",
                                s.first_singular_angle ? nlohmann::json(*s.first_singular_angle) : nlohmann::json()},
@@ -64,10 +66,11 @@ ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx) 
     return ExitStatus::ok;
   }
   const std::string condition = condition_text(s.worst_condition.value);
-  ctx.out << "Singularity scan: rotations up to " << fixed(options.scan.max_angle, 4) << " rad (" << degrees(options.scan.max_angle)
-          << ") about any axis, positions of the workspace on a " << shortest(options.scan.step) << " mm grid\n"
-          << "  " << s.samples << " poses evaluated (" << s.orientations << " orientations: "
-          << s.options.axes << " rotation axes, shells of rotation at most " << degrees(s.options.angle_spacing)
+  ctx.out << "Singularity scan: rotations up to " << fixed(options.scan.max_angle, 4) << " rad ("
+          << degrees(options.scan.max_angle) << ") about any axis, positions of the workspace on a "
+          << shortest(options.scan.step) << " mm grid\n"
+          << "  " << s.samples << " poses evaluated (" << s.orientations << " orientations: " << s.options.axes
+          << " rotation axes, shells of rotation at most " << degrees(s.options.angle_spacing)
           << " apart, then refined)\n"
           << "  measured on Phi_q with its rotational columns divided by s_2 = " << fixed(ctx.robot.joint_radius(), 4)
           << " mm (unit-free); singular: its reciprocal condition number below "
@@ -82,7 +85,8 @@ ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx) 
   if (s.first_singular_angle)
     ctx.out << "First singular angle found: " << fixed(*s.first_singular_angle, 4) << " rad ("
             << degrees(*s.first_singular_angle) << "), searched up to " << fixed(s.searched_angle, 4)
-            << " rad; the singular pose (inside the workspace):\n    --pose " << typed_pose(s.first_singular_pose) << "\n";
+            << " rad; the singular pose (inside the workspace):\n    --pose " << typed_pose(s.first_singular_pose)
+            << "\n";
   else
     ctx.out << "No singular pose found with a rotation up to " << fixed(s.searched_angle, 4) << " rad ("
             << degrees(s.searched_angle) << ")\n";

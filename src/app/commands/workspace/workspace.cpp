@@ -135,17 +135,22 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
     ctx.err << "No position is in the workspace at orientation " << format_vector(options.orientation, 4)
             << " rad: no grid point of step " << shortest(options.step) << " mm passes the pose check\n";
     if (ctx.common.json)
-      ctx.out << nlohmann::json{{"orientation", to_json(options.orientation)}, {"step", options.step}, {"points", 0},
-                                {"volume", w.volume}, {"bounds", nullptr}, {"worst_condition", nullptr},
-                                {"min_abs_det_phi_q", nullptr}, {"files", ctx.output.written()}}
+      ctx.out << nlohmann::json{{"orientation", to_json(options.orientation)},
+                                {"step", options.step},
+                                {"points", 0},
+                                {"volume", w.volume},
+                                {"bounds", nullptr},
+                                {"worst_condition", nullptr},
+                                {"min_abs_det_phi_q", nullptr},
+                                {"files", ctx.output.written()}}
                      .dump(2)
               << '\n';
     return ExitStatus::no_solution;
   }
   if (options.points && static_cast<double>(w.points) > kMaxWorkspacePointRows)
-    throw InputError("--points: workspace_points.csv would have " + std::to_string(w.points) +
-                     " rows (about " + fixed(w.points * 40.0 / 1e9, 0) + " GB), more than " +
-                     fixed(kMaxWorkspacePointRows, 0) + "; use a coarser step");
+    throw InputError("--points: workspace_points.csv would have " + std::to_string(w.points) + " rows (about " +
+                     fixed(w.points * 40.0 / 1e9, 0) + " GB), more than " + fixed(kMaxWorkspacePointRows, 0) +
+                     "; use a coarser step");
 
   // The boundary on its own grid: never finer than the step, never coarser than a hundredth
   // of the base (so the file stays small at any step).
@@ -155,8 +160,8 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
   figures.push_back(w.max_condition.value);
   render::ColourScale scale = render::ColourScale::spanning(figures);
   scale.high = std::min(scale.high, std::max(kScaleCeiling, 1.5 * scale.low));
-  const std::string scale_note = "red, green, blue: condition on a log scale from " + shortest(scale.low) + " (blue) to " +
-                                 shortest(scale.high) + " (red)";
+  const std::string scale_note = "red, green, blue: condition on a log scale from " + shortest(scale.low) +
+                                 " (blue) to " + shortest(scale.high) + " (red)";
   ctx.output.write_file(
       "workspace.ply",
       workspace_ply(boundary, scale,
@@ -198,10 +203,11 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
           << "Worst conditioning (Phi_q with its rotational columns divided by s_2 = "
           << fixed(ctx.robot.joint_radius(), 4) << " mm: unit-free; constant along each vertical line):\n"
           << "  largest condition number = "
-          << (std::isfinite(w.max_condition.value) ? fixed(w.max_condition.value, 4) : std::string("infinite (singular)"))
+          << (std::isfinite(w.max_condition.value) ? fixed(w.max_condition.value, 4)
+                                                   : std::string("infinite (singular)"))
           << " at " << position_text(w.max_condition.position) << "\n"
-          << "  smallest |det| = " << format_error(w.min_abs_det.value) << " at " << position_text(w.min_abs_det.position)
-          << "\n";
+          << "  smallest |det| = " << format_error(w.min_abs_det.value) << " at "
+          << position_text(w.min_abs_det.position) << "\n";
   if (near_singular > 0)
     ctx.out << "  " << near_singular << " of the points (" << fixed(100.0 * near_singular / w.points, 1)
             << "%) are close to a direct singularity (condition number above "
