@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Runs every test: installs what is missing, builds and runs the suite, then builds it again
-# with -fsanitize=address,undefined and runs it there too. Both passes include the replay of
-# the fuzzing corpora (tests/fuzz, fuzz_replay_*), the installed program's test
-# (tests/install: Fig. 5.2 from a scratch prefix) and the menu in a pseudo-terminal.
+# Runs every test: installs what is missing, checks the sources' format (scripts/format.sh),
+# builds and runs the suite, then builds it again with -fsanitize=address,undefined and runs it
+# there too. Both passes include the replay of the fuzzing corpora (tests/fuzz, fuzz_replay_*),
+# the installed program's test (tests/install: Fig. 5.2 from a scratch prefix) and the menu in
+# a pseudo-terminal.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
 jobs="$(nproc)"
+
+echo "== format (.clang-format) =="
+bash "$root/scripts/format.sh" --check
 
 echo "== tests (Release) =="
 bash "$root/scripts/build.sh" "$root/build/test"
