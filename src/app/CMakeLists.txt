@@ -7,8 +7,9 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
-# Rooms: commands/ (one subcommand each, by subject: kinematics/, workspace/, dynamics/, ball/), input/ (what users type and the files they give),
-# output/ (files, pictures, reports); the menu and the command line at the top.
+# Rooms: commands/ (the subcommands by subject: kinematics/, workspace/, dynamics/, ball/; each
+# <name>.cpp its run, <name>_cli.cpp its flags), input/ (what users type and the files they
+# give), output/ (files, pictures, reports); the menu and the command line at the top.
 add_library(hexaglide_app STATIC
   cli.cpp
   exit_status.cpp

@@ -77,10 +77,11 @@ FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
   std::array<double, kLegs> hold;
   hold.fill(-p.platform.mass * p.gravity / 6.0);
   FdOptions o;
-  o.forces = prompter.ask(
-      "Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]", typed(hold),
-      checked(
-          o, &FdOptions::forces, [](std::string_view text) { return std::string(text); }, find_fd_option_error));
+  // Kept as typed: find_fd_option_error parses them, run_fd compiles them.
+  const auto as_typed = [](std::string_view text) { return std::string(text); };
+  o.forces =
+      prompter.ask("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]",
+                   typed(hold), checked(o, &FdOptions::forces, as_typed, find_fd_option_error));
   o.time = prompter.ask("Enter the simulation time in s", shortest(kDefaultSimulationTime),
                         checked(o, &FdOptions::time, parse_scalar, find_fd_option_error));
   o.dt = prompter.ask("Enter the time step in s", shortest(o.dt),
