@@ -20,6 +20,8 @@ if [ "${1:-}" != "--check" ]; then
   "$format" -i "${files[@]}"
   exit 0
 fi
+# One process for the whole tree; only when it finds something, file by file to name them.
+"$format" --dry-run --Werror "${files[@]}" >/dev/null 2>&1 && exit 0
 bad=()
 for f in "${files[@]}"; do
   "$format" "$f" | cmp -s - "$f" || bad+=("$f")
