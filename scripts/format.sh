@@ -33,3 +33,6 @@ if [ ${#bad[@]} -gt 0 ]; then
   diff -u "${bad[0]}" <("$format" "${bad[0]}") | head -n 30 >&2 || true
   exit 1
 fi
+# The whole-tree run failed, yet every file alone is formatted: say what clang-format said.
+"$format" --dry-run --Werror "${files[@]}" 2>&1 | head -n 20 >&2
+exit 1
