@@ -2,15 +2,38 @@
 
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "input/value_checks.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
 
+bool TextFlag::given() const { return option != nullptr && option->count() > 0; }
+
 void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help) {
   flag.name = name;
   flag.option = sub->add_option(name, flag.text, help);
 }
+
+CLI::Option* add_text_option(CLI::App* sub, const std::string& name, std::string& text, const std::string& help) {
+  return sub->add_option(name, text, help);
+}
+
+CLI::Option* add_switch(CLI::App* sub, const std::string& name, bool& on, const std::string& help) {
+  return sub->add_flag(name, on, help);
+}
+
+CLI::Option* add_choice(CLI::App* sub, const std::string& name, std::string& word, const std::string& help,
+                        const std::vector<std::string>& choices) {
+  return sub->add_option(name, word, help)->check(CLI::IsMember(choices))->capture_default_str();
+}
+
+void excludes(CLI::Option* option, CLI::Option* other) { option->excludes(other); }
+
+void needs(CLI::Option* option, CLI::Option* other) { option->needs(other); }
+
+void require(CLI::Option* option) { option->required(); }
 
 Pose pose_flag(const TextFlag& flag, const Pose& fallback) {
   return flag.given() ? parsed(flag, [](std::string_view t) { return parse_pose(t); }) : fallback;

@@ -3,15 +3,23 @@
 /// text and parsed by the value parser after CLI11 (docs/interface.md "What a value may be"),
 /// so that CLI11 never splits `200,100,400,pi/6,0,0` at its commas, and a bad value names its
 /// flag. Ranges are not checked here: each command's find_..._error does, for every caller.
+///
+/// The few CLI11 calls the set-ups make are here too, so that CLI11 (header-only, and 15 s of
+/// compiling for each file that adds an option) is compiled once, in flags.cpp, instead of in
+/// every set-up.
 #include <span>
 #include <string>
 #include <string_view>
-
-#include <CLI/CLI.hpp>
+#include <vector>
 
 #include "exit_status.hpp"
 #include "hexaglide/kinematics/pose.hpp"
 #include "input/values.hpp"
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace hexaglide::app {
 
@@ -20,11 +28,24 @@ struct TextFlag {
   std::string name;  ///< "--pose"
   std::string text;
   CLI::Option* option = nullptr;
-  bool given() const { return option != nullptr && option->count() > 0; }
+  bool given() const;
 };
 
 /// Adds `flag` to `sub` as the option `name` ("--pose").
 void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help);
+/// Adds the option `name` whose text is used as it is (a file, a word).
+CLI::Option* add_text_option(CLI::App* sub, const std::string& name, std::string& text, const std::string& help);
+/// Adds the flag `name`, without a value.
+CLI::Option* add_switch(CLI::App* sub, const std::string& name, bool& on, const std::string& help);
+/// Adds the option `name`, one of `choices` (the help shows them, and the default `word`).
+CLI::Option* add_choice(CLI::App* sub, const std::string& name, std::string& word, const std::string& help,
+                        const std::vector<std::string>& choices);
+/// `option` cannot be given with `other`: CLI11 refuses the pair (bad input).
+void excludes(CLI::Option* option, CLI::Option* other);
+/// `option` is only taken with `other`.
+void needs(CLI::Option* option, CLI::Option* other);
+/// `option` must be given.
+void require(CLI::Option* option);
 
 /// The flag's text parsed by `parse(std::string_view)`, a bad value's message naming the flag
 /// (InputError "--pose: expected 6 values, got 5").

@@ -29,9 +29,10 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
   add_text_flag(
       sub, "--target", f->target,
       "XY: the point to hold the ball at (mm, platform coordinates); default " + flag_value(kDefaultBallTarget));
-  CLI::Option* path = sub->add_option(
-      "--path", f->path, "circle, figure8 (about the face's centre) or FILE (CSV t,x,y: s, mm) for the ball to follow");
-  path->excludes(f->target.option);
+  CLI::Option* path =
+      add_text_option(sub, "--path", f->path,
+                      "circle, figure8 (about the face's centre) or FILE (CSV t,x,y: s, mm) for the ball to follow");
+  excludes(path, f->target.option);
   add_text_flag(
       sub, "--path-radius", f->path_radius,
       "Radius of the circle or half width of the figure eight (mm); default " + typed_number(defaults.path_radius));
@@ -39,12 +40,10 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
                 "Time of one round of the circle or figure eight (s); default " + typed_number(defaults.path_period));
   add_text_flag(sub, "--kick", f->kick, "VXY: a kick that changes the ball's velocity by this (mm/s) at --kick-time");
   add_text_flag(sub, "--kick-time", f->kick_time, "When the kick comes (s)");
-  f->kick.option->needs(f->kick_time.option);
-  f->kick_time.option->needs(f->kick.option);
-  sub->add_option("--controller", f->controller, "lqi (the reference controller) or off (no control)")
-      ->check(CLI::IsMember({"lqi", "off"}))
-      ->capture_default_str();
-  sub->add_option("--trajectory", f->trajectory,
+  needs(f->kick.option, f->kick_time.option);
+  needs(f->kick_time.option, f->kick.option);
+  add_choice(sub, "--controller", f->controller, "lqi (the reference controller) or off (no control)", {"lqi", "off"});
+  add_text_option(sub, "--trajectory", f->trajectory,
                   "With --controller off: a pose trajectory CSV (t,x,y,z,rx,ry,rz first) the platform follows; "
                   "default: the platform stays at the reference pose");
   add_text_flag(
@@ -53,7 +52,7 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
   add_text_flag(
       sub, "--fps", f->fps,
       "Frames per second of simulated time in ball_frames/ and ball.mp4; default " + typed_number(defaults.fps));
-  sub->add_flag("--mp4", f->mp4, "Also encode ball.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  add_switch(sub, "--mp4", f->mp4, "Also encode ball.mp4 with ffmpeg from PATH (status 3 when it is missing)");
   add_text_flag(sub, "--camera-fps", f->camera_fps,
                 "The camera's frame rate (frames/s); default " + typed_number(defaults.camera.frame_rate));
   add_text_flag(sub, "--latency", f->latency,

@@ -9,8 +9,8 @@ namespace hexaglide::app {
 void add_fd_flags(CLI::App* sub, FdFlags& f) {
   const FdOptions defaults;
   add_text_flag(sub, "--forces", f.forces, "F6: six force expressions in t (N)");
-  sub->add_option("--forces-file", f.forces_file, "CSV t,f1,...,f6 (s, N), linearly interpolated")
-      ->excludes(f.forces.option);
+  excludes(add_text_option(sub, "--forces-file", f.forces_file, "CSV t,f1,...,f6 (s, N), linearly interpolated"),
+           f.forces.option);
   add_text_flag(
       sub, "--time", f.time,
       "Simulation time (s); default " + typed_number(kDefaultSimulationTime) + ", or the whole --forces-file");
@@ -42,7 +42,7 @@ Command setup_fd(const AddSubcommand& add_subcommand) {
   add_fd_flags(sub, f->fd);
   add_text_flag(sub, "--fps", f->fps,
                 "Frames per second of simulated time (and of fd.mp4); default " + typed_number(FdOptions{}.fps));
-  sub->add_flag("--mp4", f->mp4, "Also encode fd.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  add_switch(sub, "--mp4", f->mp4, "Also encode fd.mp4 with ffmpeg from PATH (status 3 when it is missing)");
   return {sub, [f](Context& ctx) {
             FdOptions o = fd_options(f->fd);
             o.fps = number_flag(f->fps, o.fps);

@@ -9,7 +9,7 @@ Command setup_id(const AddSubcommand& add_subcommand) {
   CLI::App* sub = add_subcommand("id",
                                  "Option 8: inverse dynamics: the actuator forces for a pose trajectory: writes "
                                  "id_forces.csv and id_forces.png");
-  sub->add_option("--trajectory", *trajectory,
+  add_text_option(sub, "--trajectory", *trajectory,
                   "Pose trajectory CSV (t,x,y,z,rx,ry,rz first); default the sample " + sample_trajectory());
   return {sub, [trajectory](Context& ctx) { return run_id(IdOptions{*trajectory}, ctx); }};
 }

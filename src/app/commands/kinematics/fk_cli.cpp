@@ -41,11 +41,11 @@ Command setup_fk(const AddSubcommand& add_subcommand) {
                                  "fk_3d.png (the robot at the solution, when it converged); or poses for a log "
                                  "of them (--actuators-file, no pictures)");
   add_text_flag(sub, "--actuators", f->actuators, "Z6: the six slider heights zb1..zb6 (mm)");
-  CLI::Option* file = sub->add_option("--actuators-file", f->actuators_file, "CSV t,z1,...,z6: writes fk_poses.csv");
-  file->excludes(f->actuators.option);
-  sub->add_option("--method", f->solver.method, "newton (analytic derivative) or seed (the thesis' damped iteration)")
-      ->check(CLI::IsMember({"newton", "seed"}))
-      ->capture_default_str();
+  CLI::Option* file =
+      add_text_option(sub, "--actuators-file", f->actuators_file, "CSV t,z1,...,z6: writes fk_poses.csv");
+  excludes(file, f->actuators.option);
+  add_choice(sub, "--method", f->solver.method, "newton (analytic derivative) or seed (the thesis' damped iteration)",
+             {"newton", "seed"});
   add_text_flag(sub, "--tolerance", f->solver.tolerance,
                 "Stop when the residual norm is at most this (mm); default " + typed_number(defaults.tolerance));
   add_text_flag(sub, "--max-iterations", f->solver.max_iterations,
@@ -53,9 +53,9 @@ Command setup_fk(const AddSubcommand& add_subcommand) {
   add_text_flag(sub, "--initial-pose", f->solver.initial_pose,
                 "POSE where the iteration starts; default the reference pose");
   CLI::Option* compare =
-      sub->add_flag("--compare", f->compare,
-                    "Also run the other method and draw both error curves in fk_error.png (the report is --method's)");
-  compare->excludes(file);
+      add_switch(sub, "--compare", f->compare,
+                 "Also run the other method and draw both error curves in fk_error.png (the report is --method's)");
+  excludes(compare, file);
   return {sub, [f](Context& ctx) {
             if (!f->actuators_file.empty()) {
               FkBatchOptions o;

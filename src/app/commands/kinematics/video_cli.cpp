@@ -24,11 +24,12 @@ Command setup_video(const AddSubcommand& add_subcommand) {
                 "Number of frames, " + std::to_string(kMinFrames) + " to " + std::to_string(kMaxFrames) + "; default " +
                     std::to_string(defaults.frames));
   CLI::Option* trajectory =
-      sub->add_option("--trajectory", f->trajectory,
+      add_text_option(sub, "--trajectory", f->trajectory,
                       "A pose trajectory CSV (t,x,y,z,rx,ry,rz first) to animate instead: one frame per row");
-  trajectory->excludes(f->to.option)->excludes(f->frames.option);
+  excludes(trajectory, f->to.option);
+  excludes(trajectory, f->frames.option);
   add_text_flag(sub, "--fps", f->fps, "Frames per second of video.mp4; default " + typed_number(defaults.fps));
-  sub->add_flag("--mp4", f->mp4, "Also encode video.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  add_switch(sub, "--mp4", f->mp4, "Also encode video.mp4 with ffmpeg from PATH (status 3 when it is missing)");
   return {sub, [f](Context& ctx) {
             VideoOptions o;
             o.to = pose_flag(f->to, o.to);

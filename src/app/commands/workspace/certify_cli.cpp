@@ -22,12 +22,12 @@ Command setup_certify(const AddSubcommand& add_subcommand) {
   add_text_flag(
       sub, "--max-angle", f->max_angle,
       "RAD: the rotation-angle limit (about any axis), in (0, pi); default " + typed_angle(defaults.certify.max_angle));
-  CLI::Option* find = sub->add_flag("--find-limit", f->find_limit,
-                                    "Bisect on the limit: the largest angle certified and the smallest witness angle");
-  find->excludes(f->max_angle.option);
+  CLI::Option* find = add_switch(sub, "--find-limit", f->find_limit,
+                                 "Bisect on the limit: the largest angle certified and the smallest witness angle");
+  excludes(find, f->max_angle.option);
   add_text_flag(sub, "--tolerance", f->tolerance,
                 "RAD: with --find-limit, the width of the interval wanted; default " + typed_angle(defaults.tolerance));
-  f->tolerance.option->needs(find);
+  needs(f->tolerance.option, find);
   add_text_flag(sub, "--region", f->region,
                 "XMIN,XMAX,YMIN,YMAX: the positions of the platform centre examined (mm); default the base hexagon's "
                 "box");

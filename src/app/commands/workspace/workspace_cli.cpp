@@ -20,7 +20,8 @@ Command setup_workspace(const AddSubcommand& add_subcommand) {
   add_text_flag(
       sub, "--step", f->step,
       "Grid step (mm), up to " + typed_number(kMaxWorkspaceStep) + "; default " + typed_number(defaults.step));
-  sub->add_flag("--points", f->points, "Also write workspace_points.csv (x,y,z,condition of every grid point inside)");
+  add_switch(sub, "--points", f->points,
+             "Also write workspace_points.csv (x,y,z,condition of every grid point inside)");
   return {sub, [f](Context& ctx) {
             WorkspaceOptions o;
             o.orientation = vector3_flag(f->orientation, o.orientation);
