@@ -44,7 +44,7 @@ TEST(RobotFile, MissingKeysKeepTheirDefaults) {
 // derived point against docs/model.md's tables (not against the defaults, which it might share a
 // mistake with). The file leaves out `platform.thickness` and the `ball` object: no parameter
 // of the robot holds them yet.
-TEST(RobotFile, TheSpecsExampleIsTheThesisRobot) {
+TEST(RobotFile, TheDocumentedExampleIsTheThesisRobot) {
   thesis::expect_thesis_geometry(load_robot(HEXAGLIDE_TEST_DATA_DIR "/robot_thesis.json"));
 }
 

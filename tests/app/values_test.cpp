@@ -158,7 +158,7 @@ TEST(ParseScalar, PrecedenceAsInMatlab) {
   EXPECT_DOUBLE_EQ(parse_scalar("2^pi"), std::pow(2.0, kPi));
 }
 
-TEST(ParseVector, ExamplesOfTheSpec) {
+TEST(ParseVector, ExamplesOfTheInterfaceDocument) {
   expect_values("[1410 1540.9 1510.3 1019.1 931 1297.9]", {1410, 1540.9, 1510.3, 1019.1, 931, 1297.9});
   expect_values("[200, 100, 400]", {200, 100, 400});
   expect_values("200,100,400,pi/6,0,0", {200, 100, 400, kPi / 6, 0, 0});

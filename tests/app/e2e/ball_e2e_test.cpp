@@ -34,7 +34,7 @@ const std::set<std::string> kControlledKeys{"samples",
                                             "worst_step_time",
                                             "files"};
 
-TEST(BallE2e, AStepOfTheTargetSettlesAndItsJsonHasTheSpecsKeys) {
+TEST(BallE2e, AStepOfTheTargetSettlesAndItsJsonHasTheDocumentedKeys) {
   TempDir dir;
   const Outcome r = run(dir, "ball --json --no-images --target 100,0 --time 5");
   ASSERT_EQ(r.status, 0) << r.err;

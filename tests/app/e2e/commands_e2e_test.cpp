@@ -16,7 +16,7 @@ using nlohmann::json;
 const std::string kThesisActuators = thesis_actuators_flag();
 const std::string kFig5_2Pose = std::string("--pose ") + thesis::kFig5_2PoseText;
 
-TEST(JacobianE2e, JsonHasTheSpecsKeysAndTheThesisNumbers) {
+TEST(JacobianE2e, JsonHasTheDocumentedKeysAndTheThesisNumbers) {
   TempDir dir;
   const Outcome r = run(dir, "jacobian --json " + kFig5_2Pose);
   ASSERT_EQ(r.status, 0) << r.err;

@@ -101,7 +101,7 @@ TEST(WorkspaceE2e, ReportsTheLevelWorkspaceAndWritesItsFiles) {
   EXPECT_FALSE(std::filesystem::exists(dir / "hexaglide_output/workspace_points.csv"));
 }
 
-TEST(WorkspaceE2e, JsonHasTheSpecsKeysAndThePlyEnclosesTheVolume) {
+TEST(WorkspaceE2e, JsonHasTheDocumentedKeysAndThePlyEnclosesTheVolume) {
   TempDir dir;
   const Outcome r = run(dir, "workspace --orientation '[pi/6 pi/6 0]' --step 10 --json --points");
   ASSERT_EQ(r.status, 0) << r.err;
