@@ -61,6 +61,12 @@ std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkRes
 /// divided by the joint radius s_2 (unit-free). Precondition: ik.intersects().
 Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik);
 
+/// 2-norm condition number of `m`, the largest over the smallest singular value, by the SVD:
+/// its relative error is about 1e-16 times the condition number, where from the eigenvalues of
+/// m^T m it would be 1e-16 times its square (no digit left from 1e8 on). +infinity (never NaN)
+/// for a singular matrix or one whose singular values leave double's range. No allocation.
+double condition_number(const Matrix6& m);
+
 /// An estimate (LU, 1-norm: cheap, no SVD) of the reciprocal condition number of
 /// scaled_phi_q, in [0, 1]; 0 at a direct singularity, and 0 (never NaN) for the result of a
 /// pose that is not finite. Compare it with kDirectSingularityReciprocalCondition.

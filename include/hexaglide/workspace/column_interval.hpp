@@ -94,10 +94,13 @@ struct PhiQConditioning {
   double det = 0.0;
 };
 
-/// The conditioning of the scaled Phi_q at the pose of `ik`. The condition number comes from
-/// the eigenvalues of Phi^T Phi (a third of the time of an SVD; it agrees with
-/// JacobianAnalysis::phi_q_condition_number to about 1e-16 times its square, so to 1e-8 up
-/// to 1e4). Precondition: ik.intersects(). No allocation.
+/// Below this condition number phi_q_conditioning takes it from the eigenvalues of Phi^T Phi
+/// (to 1e-10 of the SVD's), above it from the SVD.
+inline constexpr double kGramConditionLimit = 1e3;
+
+/// The conditioning of the scaled Phi_q at the pose of `ik`: its determinant, and its condition
+/// number as JacobianAnalysis::phi_q_condition_number has it (condition_number, by the SVD), to
+/// 1e-10 relative (see kGramConditionLimit). Precondition: ik.intersects(). No allocation.
 PhiQConditioning phi_q_conditioning(const Robot& robot, const IkResult& ik);
 
 /// The conditioning on the vertical line (x, y) (any height: Phi_q does not depend on z).

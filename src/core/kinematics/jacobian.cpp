@@ -40,14 +40,6 @@ Matrix6 unit_free(Matrix6 m, double s2) {
   return m;
 }
 
-/// 2-norm condition number, +infinity for a singular matrix or one whose singular values
-/// leave double's range (never NaN).
-double condition_number(const Matrix6& m) {
-  const Vector6 sigma = Eigen::JacobiSVD<Matrix6>(m).singularValues();
-  const double c = sigma[0] / sigma[5];
-  return std::isfinite(c) ? c : std::numeric_limits<double>::infinity();
-}
-
 /// Jinv is defined where every bar reaches its rail and none is horizontal (n_z != 0).
 bool jacobian_defined(const IkResult& ik) { return ik.intersects() && (ik.radicand.array() > 0.0).all(); }
 
@@ -91,6 +83,12 @@ Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik) {
   Vector6 n_z;
   constraint_matrices(robot, ik, phi_q, n_z);
   return unit_free(phi_q, robot.joint_radius());
+}
+
+double condition_number(const Matrix6& m) {
+  const Vector6 sigma = Eigen::JacobiSVD<Matrix6>(m).singularValues();
+  const double c = sigma[0] / sigma[5];
+  return std::isfinite(c) ? c : std::numeric_limits<double>::infinity();
 }
 
 double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik) {

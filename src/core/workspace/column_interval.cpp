@@ -79,11 +79,13 @@ PhiQConditioning phi_q_conditioning(const Robot& robot, const IkResult& ik) {
   const Matrix6 a = scaled_phi_q(robot, ik);
   PhiQConditioning out;
   out.det = Eigen::PartialPivLU<Matrix6>(a).determinant();
-  // Singular values squared are the eigenvalues of a^T a (ascending).
+  // Every column of a workspace asks, so the eigenvalues of a^T a (a third of the SVD's time)
+  // answer where they can: their ratio's relative error is about 1e-16 times the condition
+  // number squared, 1e-10 below kGramConditionLimit. Above it, and for a NaN, the SVD does.
   const Matrix6 gram = a.transpose() * a;
   const Vector6 lambda = Eigen::SelfAdjointEigenSolver<Matrix6>(gram, Eigen::EigenvaluesOnly).eigenvalues();
-  out.condition = lambda[0] > 0.0 ? std::sqrt(lambda[5] / lambda[0]) : std::numeric_limits<double>::infinity();
-  if (!(out.condition >= 1.0)) out.condition = std::numeric_limits<double>::infinity();  // NaN from a singular matrix
+  const double estimate = std::sqrt(lambda[5] / lambda[0]);
+  out.condition = estimate >= 1.0 && estimate < kGramConditionLimit ? estimate : condition_number(a);
   return out;
 }
 

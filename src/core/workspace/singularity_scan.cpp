@@ -12,7 +12,6 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <Eigen/SVD>
 
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/workspace.hpp"
@@ -173,11 +172,10 @@ Eigen::Matrix<double, 5, 1> nelder_mead(const std::function<double(const Eigen::
   return x[best];
 }
 
-/// The 2-norm condition number of the scaled Phi_q by the SVD (as JacobianAnalysis computes
-/// it, but also where a bar is horizontal and Jac is undefined).
-double svd_condition(const Robot& robot, const Pose& q) {
-  const Vector6 sigma = Eigen::JacobiSVD<Matrix6>(scaled_phi_q(robot, inverse_kinematics(robot, q))).singularValues();
-  return sigma[5] > 0.0 ? sigma[0] / sigma[5] : std::numeric_limits<double>::infinity();
+/// The 2-norm condition number of the scaled Phi_q (as JacobianAnalysis computes it, but also
+/// where a bar is horizontal and Jac is undefined).
+double phi_q_condition(const Robot& robot, const Pose& q) {
+  return condition_number(scaled_phi_q(robot, inverse_kinematics(robot, q)));
 }
 
 class Scanner {
@@ -229,7 +227,7 @@ class Scanner {
     if (claim_fails()) {
       // The region holds a singular pose: that is the worst of both figures.
       const Pose& q = result_.first_singular_pose;
-      result_.worst_condition = {svd_condition(robot_, q), q};
+      result_.worst_condition = {phi_q_condition(robot_, q), q};
       result_.min_abs_det = {std::abs(evaluate_pose(q).det), q};
     }
     result_.claim_holds = !claim_fails();
@@ -453,7 +451,7 @@ class Scanner {
         const Evaluation e = evaluate(point(v), true);
         if (!e.reachable) continue;
         if (is_singular_pose(robot_, e.pose)) offer_witness(e.pose);
-        const double f = condition ? svd_condition(robot_, e.pose) : std::abs(e.det);
+        const double f = condition ? phi_q_condition(robot_, e.pose) : std::abs(e.det);
         if (!have || (condition ? f > best.value : f < best.value)) {
           best = {f, e.pose};
           have = true;

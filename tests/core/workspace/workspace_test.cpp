@@ -4,6 +4,7 @@
 // Jacobian analysis, and the boundary mesh and sections against the volume they bound.
 #include "hexaglide/workspace/workspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include <utility>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/jacobian.hpp"
@@ -207,9 +209,7 @@ TEST(Workspace, ConditioningIsTheJacobianAnalysisOfPhiQ) {
           analyse_jacobian(robot, o.pose(c.i * step, c.j * step, c.k_first * step));
       ASSERT_TRUE(a);
       EXPECT_NEAR(c.conditioning.det, a->scaled_det_phi_q, 1e-9 * std::abs(a->scaled_det_phi_q) + 1e-13);
-      if (a->phi_q_condition_number < 1e4) {
-        EXPECT_NEAR(c.conditioning.condition, a->phi_q_condition_number, 1e-8 * a->phi_q_condition_number);
-      }
+      EXPECT_NEAR(c.conditioning.condition, a->phi_q_condition_number, 1e-10 * a->phi_q_condition_number);
       largest = std::max(largest, a->phi_q_condition_number);
       smallest = std::min(smallest, std::abs(a->scaled_det_phi_q));
     }
@@ -222,6 +222,36 @@ TEST(Workspace, ConditioningIsTheJacobianAnalysisOfPhiQ) {
   // The level workspace is well conditioned everywhere; Fig. 6.2's orientation is not.
   EXPECT_LT(compute_workspace(robot, Vector3::Zero(), step).max_condition.value, 10.0);
   EXPECT_GT(compute_workspace(robot, Vector3(kPi / 6, kPi / 6, 0), step).max_condition.value, 1000.0);
+}
+
+TEST(Workspace, ConditionNumberKeepsItsDigitsNearASingularity) {
+  // A robot built singular at its reference pose (its platform joints at its rails' azimuths,
+  // tests/app/data/robot_singular.json), its short bars lengthened by delta: the scaled Phi_q's
+  // smallest singular value grows with delta, so the condition number runs from about 20 to
+  // 2e11, on both sides of kGramConditionLimit. The reference is the SVD of the same matrix in
+  // long double. The SVD in double keeps its relative error below about 1e-16 times the
+  // condition number (here at most 1e-5); from the eigenvalues of A^T A the error is about
+  // 1e-16 times its square, every digit from 1e8 on.
+  double smallest = 1e300, largest = 0.0;
+  for (const double delta : {100.0, 1.0, 1e-2, 1e-4, 1e-6, 1e-8}) {
+    RobotParameters p;
+    p.rail_offset = 50.0;
+    p.platform.circumradius = 400.0;
+    p.platform.short_bar_position = 60.0;
+    p.platform.short_bar_length = 353.8274697700471 + delta;
+    const Robot robot(p);
+    const IkResult ik = inverse_kinematics(robot, reference_pose());
+    ASSERT_TRUE(ik.intersects());
+    using MatrixL = Eigen::Matrix<long double, 6, 6>;
+    const auto sigma = Eigen::JacobiSVD<MatrixL>(scaled_phi_q(robot, ik).cast<long double>()).singularValues();
+    const double reference = static_cast<double>(sigma[0] / sigma[5]);
+    const double condition = phi_q_conditioning(robot, ik).condition;
+    EXPECT_NEAR(condition, reference, std::max(1e-10, 1e-15 * reference) * reference) << delta;
+    smallest = std::min(smallest, reference);
+    largest = std::max(largest, reference);
+  }
+  EXPECT_LT(smallest, kGramConditionLimit);
+  EXPECT_GT(largest, 1e11);
 }
 
 TEST(Workspace, BadGridsAreRefusedBeforeAnyWork) {
