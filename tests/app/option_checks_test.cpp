@@ -129,6 +129,16 @@ TEST(OptionChecks, EachBoundIsTheCommandsNamedConstant) {
   b.camera.latency_frames = 700;
   EXPECT_EQ(message_of(find_ball_option_error(b)), "--latency: 700 frames at 60 frames/s is more than 10 s");
   b = {};
+  b.camera.frame_rate = 1e-6;
+  b.camera.latency_frames = 0.0;
+  EXPECT_EQ(message_of(find_ball_option_error(b)),
+            "--camera-fps: 1e-06 frames/s is one frame every 1e+06 s, longer than the 10 s run");
+  b.camera.frame_rate = 1e-300;
+  EXPECT_EQ(message_of(find_ball_option_error(b)),
+            "--camera-fps: 1e-300 frames/s is one frame every 1e+300 s, longer than the 10 s run");
+  b.camera.frame_rate = 0.1;  // one frame in the run: allowed
+  EXPECT_FALSE(find_ball_option_error(b));
+  b = {};
   b.level_error = Vector2(0.0, -0.5);
   EXPECT_EQ(message_of(find_ball_option_error(b)), "--level-error: each angle must be within 0.1 rad, got 0.5");
 }

@@ -29,7 +29,9 @@ struct BallMeasurement {
 /// rounded to ticks).
 class BallCamera {
  public:
-  /// Preconditions: frame_rate > 0, latency_frames >= 0, noise >= 0, tick_period > 0.
+  /// Preconditions: frame_rate > 0, latency_frames >= 0, noise >= 0, tick_period > 0, and the
+  /// frame period 1 / frame_rate and the latency at most the run's length (the buffers are
+  /// sized by them, in ticks).
   BallCamera(const CameraOptions& options, double tick_period);
   /// Called once per tick k (0, 1, 2, ...) with the ball's true contact point: exposes a frame
   /// when one is due, and returns the measurement delivered at this tick, if any.

@@ -195,6 +195,8 @@ TEST(BallE2e, BadInputIsNamedAndWritesNothing) {
   expect_bad_input("--controller off --target 10,0", "--target and --path are for the controller");
   expect_bad_input("--mp4 --no-images", "--mp4 needs the frames");
   expect_bad_input("--latency -1", "--latency: must not be negative");
+  expect_bad_input("--camera-fps 1e-6 --latency 0", "--camera-fps: 1e-06 frames/s is one frame every 1e+06 s");
+  expect_bad_input("--camera-fps 1e-300 --latency 0 --time 2", "longer than the 2 s run");
   expect_bad_input("--noise inf", "--noise: value at column 1 is not finite");
   expect_bad_input("--level-error 0.5,0", "--level-error: each angle must be within 0.1 rad");
 }

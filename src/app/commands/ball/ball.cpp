@@ -256,6 +256,14 @@ std::optional<OptionError> find_ball_option_error(const BallOptions& o) {
   if (auto e = check_positive("time", o.time, kMaxBallTime)) return e;
   if (auto e = check_positive("fps", o.fps, kMaxFramesPerSecond)) return e;
   if (auto e = check_positive("camera-fps", o.camera.frame_rate, kMaxCameraFrameRate)) return e;
+  // A frame period longer than the run sees nothing, and sizes the estimator's buffers by it
+  // (1e-6 frames/s: 144 GB; 1e-300: a tick count beyond any integer).
+  if (o.camera.frame_rate * o.time < 1.0)
+    return OptionError{"camera-fps",
+                       shortest(o.camera.frame_rate) + " frames/s is one frame every " +
+                           significant(1.0 / o.camera.frame_rate) + " s, longer than the " + shortest(o.time) +
+                           " s run",
+                       ""};
   if (auto e = check_nonnegative("latency", o.camera.latency_frames, kMaxLatencyFrames)) return e;
   if (o.camera.latency_frames / o.camera.frame_rate > kMaxLatencySeconds)
     return OptionError{"latency",
