@@ -95,7 +95,25 @@ TEST(FdE2e, ZeroForcesFallFreelyUntilTheFloorAndTheRunSaysWhen) {
             std::string::npos)
       << text.out;
   EXPECT_NE(text.out.find("the motion up to t = 0.285 s is kept."), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("Peak speed: 2795.8500 mm/s at t = 0.285 s"), std::string::npos) << text.out;
+  // A peak that rounds to zero names no time: the fall does not turn the platform.
+  EXPECT_NE(text.out.find("Peak speed: 2795.8500 mm/s at t = 0.285 s; peak angular speed: 0.0000 rad/s.\n"),
+            std::string::npos)
+      << text.out;
+}
+
+TEST(FdE2e, HoldingForcesKeepThePlatformAtRestAndSaySo) {
+  // -m g / 6 on each slider holds the reference pose: the speeds stay at rounding (about
+  // 1e-12), which the report calls rest instead of a peak of 0.0000 at some time.
+  TempDir dir;
+  const Outcome r = run(dir, std::string("fd --no-images ") + kHold);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("The platform stayed at rest: its speed stayed below 0.0001 mm/s and 0.0001 rad/s.\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("Peak speed"), std::string::npos) << r.out;
+  const Outcome path = run(dir, std::string("path --no-images ") + kHold);
+  ASSERT_EQ(path.status, 0) << path.err;
+  EXPECT_NE(path.out.find("The platform stayed at rest"), std::string::npos) << path.out;
 }
 
 TEST(FdE2e, TheHoldingForcesKeepThePlatformAtTheReferencePose) {

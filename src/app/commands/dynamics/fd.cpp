@@ -172,9 +172,19 @@ void report_simulation(const Simulation& sim, const FdOptions& options, const Fo
                                                          : std::string(describe(summary.stop)))
         << "; the motion up to t = " << seconds(summary.final_time, dt) << " is kept.\n";
   }
-  out << "Peak speed: " << fixed(summary.peak_speed, 4) << " mm/s at t = " << seconds(summary.peak_speed_time, dt)
-      << "; peak angular speed: " << fixed(summary.peak_angular_speed, 4)
-      << " rad/s at t = " << seconds(summary.peak_angular_speed_time, dt) << ".\n";
+  // A peak that prints as 0.0000 is rounding (holding forces leave speeds of 1e-12): it has no
+  // time worth naming, and with both so the platform stayed at rest.
+  const bool moved = fixed(summary.peak_speed, 4) != fixed(0.0, 4);
+  const bool turned = fixed(summary.peak_angular_speed, 4) != fixed(0.0, 4);
+  if (!moved && !turned) {
+    out << "The platform stayed at rest: its speed stayed below 0.0001 mm/s and 0.0001 rad/s.\n";
+    return;
+  }
+  out << "Peak speed: " << fixed(summary.peak_speed, 4) << " mm/s";
+  if (moved) out << " at t = " << seconds(summary.peak_speed_time, dt);
+  out << "; peak angular speed: " << fixed(summary.peak_angular_speed, 4) << " rad/s";
+  if (turned) out << " at t = " << seconds(summary.peak_angular_speed_time, dt);
+  out << ".\n";
 }
 
 nlohmann::json simulation_json(const ForwardDynamicsSummary& summary) {
