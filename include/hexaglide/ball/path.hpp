@@ -49,6 +49,13 @@ class BallPath {
   /// Points along the whole path, for checks and pictures: the point itself, n points of one
   /// period, or the samples.
   std::vector<Vector2> outline(int n = 400) const;
+  /// The times (s) at which the path's component along one of `normals` can be extreme, so
+  /// that a convex region whose edges have these normals holds the whole path exactly when it
+  /// holds position(t) at these times. A sampled path: its sample times and, between two of
+  /// them, where the spline's velocity is perpendicular to a normal (the spline can overshoot
+  /// its samples); a circle or a figure eight: n + 1 times over one period (as outline(n));
+  /// a point: 0.
+  std::vector<double> extreme_times(std::span<const Vector2> normals, int n = 720) const;
 
  private:
   Kind kind_ = Kind::point;

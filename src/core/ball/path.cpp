@@ -1,6 +1,7 @@
 #include "hexaglide/ball/path.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -93,6 +94,44 @@ std::vector<Vector2> BallPath::outline(int n) const {
     }
   }
   return {};
+}
+
+std::vector<double> BallPath::extreme_times(std::span<const Vector2> normals, int n) const {
+  switch (kind_) {
+    case Kind::point: return {0.0};
+    case Kind::circle:
+    case Kind::figure_eight: {
+      std::vector<double> times;
+      times.reserve(static_cast<std::size_t>(n) + 1);
+      for (int i = 0; i <= n; ++i) times.push_back(period_ * i / n);
+      return times;
+    }
+    case Kind::sampled: break;
+  }
+  std::vector<double> times = t_;
+  for (std::size_t i = 0; i + 1 < t_.size(); ++i) {
+    // On a segment the spline is a cubic, so its velocity is quadratic: about the midpoint,
+    // v(tm + s) = v + a s + j s^2 / 2 exactly.
+    const double h = t_[i + 1] - t_[i], tm = t_[i] + h / 2;
+    Vector2 p, v, a, j;
+    detail::natural_spline_at<Vector2>(t_, p_, second_, tm, p, v, a, j);
+    for (const Vector2& normal : normals) {
+      const double c0 = normal.dot(v), c1 = normal.dot(a), c2 = normal.dot(j) / 2;
+      std::array<double, 2> roots{};
+      int count = 0;
+      if (c2 == 0.0) {
+        if (c1 != 0.0) roots[count++] = -c0 / c1;
+      } else if (const double disc = c1 * c1 - 4 * c2 * c0; disc >= 0.0) {
+        // The root of larger magnitude first, the other from their product (no cancellation).
+        const double q = -(c1 + std::copysign(std::sqrt(disc), c1)) / 2;
+        roots[count++] = q / c2;
+        if (q != 0.0) roots[count++] = c0 / q;
+      }
+      for (int k = 0; k < count; ++k)
+        if (std::abs(roots[k]) < h / 2) times.push_back(tm + roots[k]);
+    }
+  }
+  return times;
 }
 
 }  // namespace hexaglide

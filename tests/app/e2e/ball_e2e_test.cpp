@@ -195,6 +195,10 @@ TEST(BallE2e, BadInputIsNamedAndWritesNothing) {
   expect_bad_input("--controller off --target 10,0", "--target and --path are for the controller");
   expect_bad_input("--mp4 --no-images", "--mp4 needs the frames");
   expect_bad_input("--latency -1", "--latency: must not be negative");
+  // Every row is on the face, the spline through them is not (x = -150.875 at t = 2).
+  expect_bad_input("--path p.csv",
+                   "p.csv: the path through the rows at t = 1 and 3 s leaves the plate between them (at", "p.csv",
+                   "t,x,y\n0,-100,0\n1,-137,0\n3,-137,0\n4,-100,0\n");
   expect_bad_input("--camera-fps 1e-6 --latency 0", "--camera-fps: 1e-06 frames/s is one frame every 1e+06 s");
   expect_bad_input("--camera-fps 1e-300 --latency 0 --time 2", "longer than the 2 s run");
   expect_bad_input("--noise inf", "--noise: value at column 1 is not finite");

@@ -1,8 +1,11 @@
 // The reference ball controller (README "The reference controller: what it is and why", "Measured"): its design pieces
 // (Riccati, discretisation, blend, camera, filter), the figures, and closed-loop runs on the
 // thesis' robot with the default steel ball and camera.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -104,6 +107,51 @@ TEST(ReferenceBlend, StartsAtTheOffsetAndEndsOnTheRawReference) {
   EXPECT_LT((dp - mid.v).norm(), 1e-5);
   const Vector2 da = (blend.applied_to(raw, 2.3 + h).jerk - blend.applied_to(raw, 2.3 - h).jerk) / (2 * h);
   EXPECT_LT((da - mid.snap).norm(), 1e-2 * (1 + mid.snap.norm()));
+}
+
+TEST(BallPath, ExtremeTimesFindTheSplinesOvershootBetweenItsSamples) {
+  // Rows all on x >= -137 whose natural spline reaches x = -150.9 at t = 2 (between the two
+  // middle rows), and a wiggly path: the extreme times' lowest and highest component along
+  // each normal are those of a dense sampling (to its resolution), never inside them.
+  const std::vector<double> t1{0, 1, 3, 4};
+  const std::vector<Vector2> p1{{-100, 0}, {-137, 0}, {-137, 0}, {-100, 0}};
+  std::vector<double> t2;
+  std::vector<Vector2> p2;
+  for (int k = 0; k <= 30; ++k) {
+    t2.push_back(0.3 * k + 0.01 * k * k);
+    p2.emplace_back(60 * std::sin(1.7 * t2.back()), 30 * std::cos(1.1 * t2.back()));
+  }
+  const std::vector<Vector2> normals{{1, 0}, {-0.5, 0.8660254037844386}, {-0.5, -0.8660254037844386}};
+  for (const auto& [t, p] : {std::pair{t1, p1}, std::pair{t2, p2}}) {
+    const BallPath path = BallPath::sampled(t, p);
+    const std::vector<double> times = path.extreme_times(normals);
+    for (const Vector2& n : normals) {
+      double low = 1e300, high = -1e300;
+      for (double time : times) {
+        low = std::min(low, n.dot(path.position(time)));
+        high = std::max(high, n.dot(path.position(time)));
+      }
+      double dense_low = 1e300, dense_high = -1e300;
+      const int samples = 200000;
+      for (int i = 0; i <= samples; ++i) {
+        const double time = t.front() + (t.back() - t.front()) * i / samples;
+        dense_low = std::min(dense_low, n.dot(path.position(time)));
+        dense_high = std::max(dense_high, n.dot(path.position(time)));
+      }
+      EXPECT_LE(low, dense_low + 1e-9);
+      EXPECT_GE(high, dense_high - 1e-9);
+      EXPECT_NEAR(low, dense_low, 1e-4);
+      EXPECT_NEAR(high, dense_high, 1e-4);
+    }
+  }
+  const BallPath overshoot = BallPath::sampled(t1, p1);
+  double lowest_x = 1e300;
+  for (double time : overshoot.extreme_times(normals)) lowest_x = std::min(lowest_x, overshoot.position(time).x());
+  // By hand: by symmetry the second derivatives at the middle rows are one m, with
+  // 2 (1 + 2) m + 2 m = 6 (0 + 37), m = 27.75; at t = 2, the middle of the 2 s segment, the
+  // spline is -137 + 2 (1/8 - 1/2) m 2^2 / 6 = -150.875.
+  EXPECT_NEAR(lowest_x, -150.875, 1e-9);
+  EXPECT_NEAR(overshoot.position(2.0).x(), -150.875, 1e-9);
 }
 
 TEST(BallPath, ItsDerivativesAreThoseOfItsPosition) {

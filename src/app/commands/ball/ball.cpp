@@ -1,5 +1,6 @@
 #include "commands/ball/ball.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <ostream>
@@ -70,7 +71,28 @@ BallPath path_from_file(const fs::path& file, const BallModel& model) {
     t.push_back(v[0]);
     p.push_back(point);
   });
-  return BallPath::sampled(t, p);
+  // The target is the spline through the rows, which can overshoot them: checked where it is
+  // farthest along the normal of one of the face's edges.
+  BallPath path = BallPath::sampled(t, p);
+  const std::array<Vector2, 3>& face = model.face();
+  std::array<Vector2, 3> normals;
+  for (int i = 0; i < 3; ++i) {
+    const Vector2 edge = face[(i + 1) % 3] - face[i];
+    normals[i] = Vector2(-edge.y(), edge.x());
+  }
+  for (const double time : path.extreme_times(normals)) {
+    const Vector2 point = path.position(time);
+    if (!model.on_face(point)) {
+      // Strictly between two rows, as every row is on the face.
+      const auto after = std::clamp(std::upper_bound(t.begin(), t.end(), time), t.begin() + 1, t.end() - 1);
+      throw InputError(file.string() + ": the path through the rows at t = " + shortest(*(after - 1)) + " and " +
+                       shortest(*after) + " s leaves the plate between them (at " + point_text(point) +
+                       " mm, t = " + fixed(time, 3) +
+                       " s): the target follows a natural cubic spline through the "
+                       "rows, which overshoots them");
+    }
+  }
+  return path;
 }
 
 /// The target of a controlled run; every point of it checked to lie on the face.
