@@ -125,7 +125,10 @@ TEST(FkE2e, JsonOfTheThesisExample) {
   const Outcome r = run(dir, "fk --json --no-images " + kThesisActuators);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  EXPECT_EQ(keys(j), (std::set<std::string>{"pose", "actuators", "iterations", "errors", "converged", "files"}));
+  EXPECT_EQ(keys(j), (std::set<std::string>{"pose", "actuators", "iterations", "errors", "converged", "reachable",
+                                            "unreachable_reason", "files"}));
+  EXPECT_EQ(j["reachable"], true);
+  EXPECT_TRUE(j["unreachable_reason"].is_null());
   EXPECT_EQ(j["iterations"], 5);
   ASSERT_EQ(j["errors"].size(), 6u);
   EXPECT_NEAR(j["errors"][0].get<double>(), 652.05, 5e-3);
@@ -133,6 +136,24 @@ TEST(FkE2e, JsonOfTheThesisExample) {
   EXPECT_EQ(j["converged"], true);
   EXPECT_EQ(j["actuators"][1].get<double>(), 1540.9);
   EXPECT_NEAR(j["pose"][2].get<double>(), 599.9865, 1e-4);
+}
+
+// Heights that FK solves but no robot pose has (every slider below its rail, the platform
+// 754 mm below the floor): FK did its job (status 0), and the JSON says the pose is not
+// reachable, with the pose check's reason, for a script to tell.
+TEST(FkE2e, JsonSaysWhenTheSolvedPoseIsUnreachable) {
+  TempDir dir;
+  const Outcome r = run(dir, "fk --json --no-images --actuators 1,2,3,4,5,6");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["converged"], true);
+  EXPECT_LT(j["pose"][2].get<double>(), 0.0);
+  EXPECT_EQ(j["reachable"], false);
+  EXPECT_EQ(j["unreachable_reason"], "legs 1, 2, 3, 4, 5, 6: slider below its rail");
+  EXPECT_NE(
+      r.err.find("warning: the pose found is outside the workspace: legs 1, 2, 3, 4, 5, 6: slider below its rail"),
+      std::string::npos)
+      << r.err;
 }
 
 // From a start near the solution: the first error is that of the start, computed here, and
@@ -166,6 +187,8 @@ TEST(FkE2e, NotConvergedIsOneAndSaysWhy) {
   EXPECT_EQ(r.status, 1);
   const json j = json::parse(r.out);
   EXPECT_EQ(j["converged"], false);
+  EXPECT_EQ(j["reachable"], false);
+  EXPECT_EQ(j["unreachable_reason"], "forward kinematics did not converge");
   EXPECT_EQ(j["errors"].size(), 3u);
   EXPECT_NE(r.err.find("did not converge within the iteration limit"), std::string::npos) << r.err;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -168,15 +169,24 @@ ExitStatus run_fk(const FkCommandOptions& options, Context& ctx) {
               << " (tolerance " << format_error(options.solver.tolerance) << " mm).\n"
               << "Pose " << describe_pose(result.pose) << '\n';
   }
-  if (result.converged()) {
-    if (const PoseCheck check = check_pose(ctx.robot, result.pose); !check.inside())
-      ctx.err << "warning: the pose found is outside the workspace: " << unreachable_reason(check) << '\n';
+  // Whether the pose found is one the robot can take (status 0 either way: FK did its job).
+  std::optional<std::string> unreachable;
+  if (!result.converged()) {
+    unreachable = "forward kinematics did not converge";
+  } else if (const PoseCheck check = check_pose(ctx.robot, result.pose); !check.inside()) {
+    unreachable = unreachable_reason(check);
+    ctx.err << "warning: the pose found is outside the workspace: " << *unreachable << '\n';
   }
   if (!ctx.common.no_images) write_fk_pictures(options, result, ctx);
   if (ctx.common.json) {
-    nlohmann::json j{{"pose", to_json(result.pose)},    {"actuators", to_json(options.actuators)},
-                     {"iterations", result.iterations}, {"errors", result.errors},
-                     {"converged", result.converged()}, {"files", ctx.output.written()}};
+    nlohmann::json j{{"pose", to_json(result.pose)},
+                     {"actuators", to_json(options.actuators)},
+                     {"iterations", result.iterations},
+                     {"errors", result.errors},
+                     {"converged", result.converged()},
+                     {"reachable", !unreachable},
+                     {"unreachable_reason", unreachable ? nlohmann::json(*unreachable) : nlohmann::json()},
+                     {"files", ctx.output.written()}};
     ctx.out << j.dump(2) << '\n';
   }
   if (result.converged()) return ExitStatus::ok;
