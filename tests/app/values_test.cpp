@@ -424,6 +424,21 @@ TEST(ForceProfile, NotFiniteAtSomeT) {
   EXPECT_EQ(message_of([&] { root.evaluate(0.001); }), "force 1 is not finite at t = 0.001: 'sqrt(t-1)'");
 }
 
+// As the core's force callback it returns what it computed, never throws (the simulation stops
+// on the NaN with a status), and keeps the first fault's message for the report.
+TEST(ForceProfile, ForcesGiveTheNonFiniteValueAndKeepTheFirstFault) {
+  ForceProfile profile = ForceProfile::parse("[0 0 1/(t-0.5) 0 sqrt(t-1) 0]");
+  EXPECT_FALSE(profile.non_finite_message());
+  Vector6 at_half;
+  EXPECT_NO_THROW(at_half = profile.forces(0.5));
+  EXPECT_TRUE(std::isinf(at_half[2]));
+  EXPECT_TRUE(std::isnan(at_half[4]));
+  EXPECT_EQ(profile.non_finite_message(), "force 3 is not finite at t = 0.5: '1/(t-0.5)'");
+  EXPECT_TRUE(std::isnan(profile.forces(0.75)[4]));
+  EXPECT_EQ(profile.non_finite_message(), "force 3 is not finite at t = 0.5: '1/(t-0.5)'");
+  EXPECT_EQ(profile.forces(2.0)[4], 1.0);
+}
+
 TEST(ForceProfile, BadTexts) {
   EXPECT_EQ(profile_error("[1/0 0 0 0 0 0]"), "value at column 2 is not finite: '1/0'");
   EXPECT_EQ(profile_error("[t t]"), "expected 6 values, got 2");

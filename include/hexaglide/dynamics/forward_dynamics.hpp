@@ -18,7 +18,9 @@ namespace hexaglide {
 class ActuatorForceProfile {
  public:
   virtual ~ActuatorForceProfile() = default;
-  /// The six actuator forces tau (N, positive pushes the slider down) at time t (s).
+  /// The six actuator forces tau (N, positive pushes the slider down) at time t (s). Must not
+  /// throw: a force that cannot be given is NaN (or infinite), which ends a step with
+  /// StepStatus::non_finite_forces and a simulation with DynamicsStop::non_finite_forces.
   virtual Vector6 forces(double t) = 0;
 };
 

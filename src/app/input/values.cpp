@@ -561,6 +561,24 @@ struct ForceProfile::Impl {
   std::string text;
   double t = 0.0;  // muParser reads t from here, so Impl never moves (it lives behind impl_)
   std::vector<Force> forces;
+  std::optional<std::string> non_finite;  // the first forces() met
+
+  /// The values at t, non-finite ones included, and the index of the first of those (or -1).
+  Vector6 values_at(double time, int& first_non_finite) {
+    Vector6 values = Vector6::Zero();
+    t = time;
+    first_non_finite = -1;
+    for (std::size_t i = 0; i < forces.size(); ++i) {
+      const double value = forces[i].parser ? forces[i].parser->Eval() : forces[i].value;
+      if (!std::isfinite(value) && first_non_finite < 0) first_non_finite = static_cast<int>(i);
+      values[static_cast<Eigen::Index>(i)] = value;
+    }
+    return values;
+  }
+  std::string non_finite_text(double time, int i) const {
+    return "force " + std::to_string(i + 1) + " is not finite at t = " + format_number(time) + ": " +
+           quoted_text(forces[static_cast<std::size_t>(i)].text);
+  }
 };
 
 ForceProfile ForceProfile::parse(std::string_view text, std::size_t expected) {
@@ -598,18 +616,19 @@ std::size_t ForceProfile::size() const { return impl_->forces.size(); }
 const std::string& ForceProfile::text() const { return impl_->text; }
 
 Vector6 ForceProfile::evaluate(double t) const {
-  Vector6 values = Vector6::Zero();
-  impl_->t = t;
-  for (std::size_t i = 0; i < impl_->forces.size(); ++i) {
-    const Impl::Force& force = impl_->forces[i];
-    const double value = force.parser ? force.parser->Eval() : force.value;
-    if (!std::isfinite(value)) {
-      throw ValueError("force " + std::to_string(i + 1) + " is not finite at t = " + format_number(t) + ": " +
-                       quoted_text(force.text));
-    }
-    values[static_cast<Eigen::Index>(i)] = value;
-  }
+  int bad = -1;
+  const Vector6 values = impl_->values_at(t, bad);
+  if (bad >= 0) throw ValueError(impl_->non_finite_text(t, bad));
   return values;
 }
+
+Vector6 ForceProfile::forces(double t) {
+  int bad = -1;
+  const Vector6 values = impl_->values_at(t, bad);
+  if (bad >= 0 && !impl_->non_finite) impl_->non_finite = impl_->non_finite_text(t, bad);
+  return values;
+}
+
+const std::optional<std::string>& ForceProfile::non_finite_message() const { return impl_->non_finite; }
 
 }  // namespace hexaglide::app

@@ -3,6 +3,7 @@
 /// expressions and vectors, and force profiles in t compiled once and evaluated many times.
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -43,7 +44,7 @@ SliderHeights parse_heights(std::string_view text);
 /// (bytecode, no allocation, constants not re-evaluated), so it can be called in every
 /// integration stage.
 /// Not thread-safe: one instance per thread. As the core's ActuatorForceProfile it is what
-/// `fd` and `path` simulate with (its forces() is evaluate(), errors included).
+/// `fd` and `path` simulate with (forces(): the values without throwing).
 class ForceProfile final : public ActuatorForceProfile {
  public:
   /// Throws ValueError (unknown name, syntax, wrong count; a constant non-finite element).
@@ -57,8 +58,12 @@ class ForceProfile final : public ActuatorForceProfile {
   /// The values at time t (entries from size() on are 0). Throws ValueError naming the element
   /// and t when one is not finite: "force 3 is not finite at t = 0.5: '1/(t-0.5)'".
   Vector6 evaluate(double t) const;
-  /// evaluate(t), for forward dynamics.
-  Vector6 forces(double t) override { return evaluate(t); }
+  /// The values at time t for forward dynamics, a non-finite one included instead of thrown:
+  /// the simulation stops at it (DynamicsStop::non_finite_forces), and the first one is kept
+  /// for non_finite_message().
+  Vector6 forces(double t) override;
+  /// What evaluate() would have thrown at the first non-finite value forces() gave, or nothing.
+  const std::optional<std::string>& non_finite_message() const;
   /// The text of the profile as the user typed it.
   const std::string& text() const;
 

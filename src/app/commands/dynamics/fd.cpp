@@ -116,7 +116,9 @@ Simulation set_up_simulation(const FdOptions& options) {
                       " to " + shortest(end) + " s)";
     sim.profile = std::move(table);
   } else {
-    sim.profile = std::make_unique<ForceProfile>(ForceProfile::parse(options.forces, kLegs));
+    auto profile = std::make_unique<ForceProfile>(ForceProfile::parse(options.forces, kLegs));
+    sim.expressions = profile.get();
+    sim.profile = std::move(profile);
     duration = options.time.value_or(kDefaultSimulationTime);
     sim.forces_text = "forces " + options.forces + " N";
   }
@@ -143,16 +145,16 @@ bool initial_pose_inside(const Simulation& sim, const FdOptions& options, Contex
 
 ForwardDynamicsSummary run_simulation(Simulation& sim, const FdOptions& options, Context& ctx,
                                       const std::function<void(const DynamicsSample&)>& on_sample) {
-  ForwardDynamicsSummary summary;
-  try {
-    summary = simulate_forward_dynamics(ctx.robot, *sim.profile, PlatformState::at_rest(options.initial_pose),
-                                        sim.options, on_sample);
-  } catch (const ValueError& e) {
-    throw InputError(std::string("--forces: ") + e.what() + " (the run stopped there; nothing written)");
-  }
-  if (summary.stop == DynamicsStop::non_finite_forces)
+  const ForwardDynamicsSummary summary = simulate_forward_dynamics(
+      ctx.robot, *sim.profile, PlatformState::at_rest(options.initial_pose), sim.options, on_sample);
+  // One path for a force that is not finite, from expressions or a table: the core's status.
+  if (summary.stop == DynamicsStop::non_finite_forces) {
+    if (sim.expressions && sim.expressions->non_finite_message())
+      throw InputError("--forces: " + *sim.expressions->non_finite_message() +
+                       " (the run stopped there; nothing written)");
     throw InputError("a force is not finite at t = " + shortest(summary.exit_time) +
                      " s (the run stopped there; nothing written)");
+  }
   return summary;
 }
 

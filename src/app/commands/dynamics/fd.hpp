@@ -15,6 +15,7 @@
 #include "exit_status.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "input/value_checks.hpp"
+#include "input/values.hpp"
 #include "output/frame_sequence.hpp"
 
 namespace hexaglide::app {
@@ -51,6 +52,7 @@ inline const FrameSequenceNames kFdFrames{"fd_frames", "fd.mp4"};
 /// A simulation of options 6 and 7, set up and checked before it runs.
 struct Simulation {
   std::unique_ptr<ActuatorForceProfile> profile;
+  const ForceProfile* expressions = nullptr;  ///< the profile when it is --forces (it names a fault)
   ForwardDynamicsOptions options;
   std::string forces_text;  ///< how the forces are named in reports: the expressions or the file
 };
