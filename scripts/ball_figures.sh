@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The controller's figures for the record (README "Measured"), from the command
 # line as a user would get them: the default steel ball and a ping-pong ball (k = 2/3, 20 mm,
-# 2.7 g) on a 100 mm step, the 100 mm circle in 4 s, a kick and a 0.5 deg level error; then the
+# 2.7 g) on a 100 mm step, the 100 mm circle and figure eight in 4 s, a kick and a 0.5 deg level error; then the
 # largest camera latency (in frames at 60 frames/s) the controller stays stable with.
 # Usage: scripts/ball_figures.sh   (builds Release in build/bench)
 set -euo pipefail
@@ -18,7 +18,7 @@ field() { sed -n "s/^  \"$1\": \([^,]*\),\{0,1\}$/\1/p"; }  # a top-level value 
 
 for robot in "" "--robot $out/pingpong.json"; do
   if [[ -z "$robot" ]]; then echo "== steel ball, 40 mm, 0.263 kg =="; else echo "== ping-pong ball, 40 mm, 2.7 g, k = 2/3 =="; fi
-  for scenario in "--target 100,0" "--path circle" "--kick 200,100 --kick-time 3" \
+  for scenario in "--target 100,0" "--path circle" "--path figure8" "--kick 200,100 --kick-time 3" \
                   "--start 40,-30 --target 40,-30 --level-error 0.0052,0.0070 --time 12"; do
     echo "-- ball $scenario"
     ball $robot $scenario | grep -vE "^(Wrote|Ball:|Controller:)"

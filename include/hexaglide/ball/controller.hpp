@@ -117,9 +117,9 @@ class BallController {
 
  private:
   Pose pose_at(const Vector2& angle) const;
-  /// A blend from (offset, offset_rate) away from the raw reference, starting at time t, as
-  /// short as the blend_share of the limits allows.
-  ReferenceBlend plan_blend(double t, const Vector2& offset, const Vector2& offset_rate) const;
+  /// A hand-over from `from` (the ball, or the last reference) to `target`, starting at time t,
+  /// as short as the blend_share of the limits allows.
+  ReferenceBlend plan_blend(double t, const BallReference& from, const BallReference& target) const;
 
   Robot robot_;
   BallControllerOptions options_;

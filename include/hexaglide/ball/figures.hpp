@@ -10,11 +10,15 @@ namespace hexaglide {
 /// The figures of a run (docs/interface.md "JSON keys", ball). Empty optionals
 /// are not applicable or not reached (JSON null).
 struct BallFigures {
-  std::optional<double> settling_time;   ///< s: last time the error left 2% of the step
-  std::optional<double> overshoot;       ///< % of the step, past the target along the step
-  std::optional<double> rms_error;       ///< mm, holding a point (after settling, kick excluded)
-  std::optional<double> peak_error;      ///< mm, the same
-  std::optional<double> path_rms_error;  ///< mm, on a path (second half of the run)
+  std::optional<double> settling_time;  ///< s: last time the error left 2% of the step
+  std::optional<double> overshoot;      ///< % of the step, past the target along the step
+  std::optional<double> rms_error;      ///< mm, holding a point (after settling, kick excluded)
+  std::optional<double> peak_error;     ///< mm, the same
+  /// mm, the largest ball-target distance of the whole run (from the first sample, kick and
+  /// hand-over included), and when it was
+  std::optional<double> peak_error_whole_run;
+  double peak_error_whole_run_time = 0.0;  ///< s
+  std::optional<double> path_rms_error;    ///< mm, on a path (second half of the run)
   /// s, the time shift (within +-0.5 s) that best matches ball and path; none when the best
   /// is at the edge of that range (the ball is not following the path)
   std::optional<double> path_lag;

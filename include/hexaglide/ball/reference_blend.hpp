@@ -1,6 +1,7 @@
 #pragma once
-/// How the controller hands a jump of its target over to the LQI: a smooth 7th-order move
-/// from where the reference was to the raw target. No allocation.
+/// How the controller hands the ball over to its target (at first sight of the ball, or when
+/// the target jumps): a smooth 7th-order move from where the ball is to the raw target, never
+/// away from it. No allocation.
 #include <array>
 
 #include "hexaglide/ball/path.hpp"
@@ -14,15 +15,22 @@ namespace hexaglide {
 /// velocity, acceleration or jerk.
 std::array<double, 5> smooth_step(double tau);
 
-/// A jump of the reference blended in: the offset o(t) = (1 - s(tau)) (e0 + e0_dot T tau),
-/// tau = (t - start) / T, added to the raw reference, starts at e0 with rate e0_dot and vanishes
-/// with its first three derivatives at tau = 1.
+/// The integral of smooth_step from 0 to tau (tau - 1/2 after 1).
+double smooth_step_integral(double tau);
+
+/// A hand-over from the ball to the raw reference: r(t) = (1 - s(tau)) b(t) + s(tau) raw(t),
+/// tau = (t - start) / T, where b is the ball's own motion braked smoothly to rest over the
+/// blend (b' = v0 (1 - s), so b stops v0 T / 2 further on). r starts at the ball, with its
+/// velocity and no acceleration, and always lies between b and the raw reference, so its
+/// distance to the raw reference, (1 - s) |b - raw|, only shrinks while |b - raw| does not
+/// grow: the reference moves from the ball towards the path, never away from it. From tau = 1
+/// on r is the raw reference, which it meets with its first three derivatives.
 struct ReferenceBlend {
-  double start = 0.0;                     ///< s
-  double duration = 0.0;                  ///< T, s; 0: no blend
-  Vector2 offset = Vector2::Zero();       ///< e0, mm
-  Vector2 offset_rate = Vector2::Zero();  ///< e0_dot, mm/s
-  /// The raw reference plus the offset at time t (derivatives included).
+  double start = 0.0;                       ///< s
+  double duration = 0.0;                    ///< T, s; 0: no blend
+  Vector2 from_position = Vector2::Zero();  ///< the ball's (or the last reference's) position at start, mm
+  Vector2 from_velocity = Vector2::Zero();  ///< its velocity, mm/s
+  /// The raw reference handed over to at time t (derivatives included).
   BallReference applied_to(const BallReference& raw, double t) const;
 };
 

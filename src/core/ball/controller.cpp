@@ -151,20 +151,25 @@ BallController::BallController(const Robot& robot, const BallControllerOptions& 
   reset();
 }
 
-ReferenceBlend BallController::plan_blend(double t, const Vector2& offset, const Vector2& offset_rate) const {
-  // The blend's acceleration, jerk and snap are at most (S_k |e0| + k S_k-1 |e0_dot| T) / T^k;
-  // through B10 they need tilt, tilt rate and tilt acceleration of those over b.
+ReferenceBlend BallController::plan_blend(double t, const BallReference& from, const BallReference& target) const {
+  // The blend is sized by what it adds to the path: closing the gap |e0| and braking the ball's
+  // own speed |v0| need acceleration, jerk and snap of at most (S_k |e0| + k S_k-1 |v0| T) / T^k,
+  // and through B10 tilt, tilt rate and tilt acceleration of those over b. The gap in speed
+  // between the ball and a moving path is not in the bound: sized by it, a hand-over to a path
+  // that starts at 222 mm/s (the figure eight) lasts 2.2 s, and the path runs 90 mm away from
+  // the ball meanwhile; a short hand-over lets the tilt limits (limited_rate) shape that
+  // acceleration instead, which is as fast as the ball can follow (README "The reference controller").
   const std::array<double, 5>& S = smooth_step_peaks();
-  const double e = offset.norm(), e_dot = offset_rate.norm(), share = options_.blend_share;
+  const double e = (from.p - target.p).norm(), v = from.v.norm(), share = options_.blend_share;
   const double limits[3] = {share * b_ * max_axis_tilt_, share * b_ * max_tilt_rate_,
                             share * b_ * max_tilt_acceleration_};
   ReferenceBlend blend;
   blend.start = t;
-  blend.offset = offset;
-  blend.offset_rate = offset_rate;
+  blend.from_position = from.p;
+  blend.from_velocity = from.v;
   const auto fits = [&](double T) {
     for (int k = 2; k <= 4; ++k)
-      if ((S[k] * e + k * S[k - 1] * e_dot * T) / std::pow(T, k) > limits[k - 2]) return false;
+      if ((S[k] * e + k * S[k - 1] * v * T) / std::pow(T, k) > limits[k - 2]) return false;
     return true;
   };
   double T = options_.min_blend_time;
@@ -202,13 +207,16 @@ BallCommand BallController::step(std::int64_t k, const BallReference& target,
     // A jump of the target (or the first sight of the ball) is blended in from where the
     // reference was (or the ball is), so that the LQI never sees a step.
     if (!tracking_) {
-      blend_ = plan_blend(t, e.p - target.p, e.v - target.v);
+      BallReference ball;
+      ball.p = e.p;
+      ball.v = e.v;
+      blend_ = plan_blend(t, ball, target);
       tracking_ = true;
     } else {
       const BallReference& last = last_target_;
       const Vector2 predicted = last.p + last.v * dt + last.a * (dt * dt / 2);
       if ((target.p - predicted).norm() > kJumpDistance || (target.v - last.v - last.a * dt).norm() > kJumpSpeed)
-        blend_ = plan_blend(t, last_reference_.p - target.p, last_reference_.v - target.v);
+        blend_ = plan_blend(t, last_reference_, target);
     }
     c.reference = blend_.applied_to(target, t);
     last_target_ = target;

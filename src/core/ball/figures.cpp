@@ -95,6 +95,12 @@ BallFigures ball_figures(const BallRun& run, const BallScenario& scenario) {
                                             (s[k].z - 2.0 * s[k - 1].z + s[k - 2].z).cwiseAbs().maxCoeff() / (dt * dt));
   }
   if (!scenario.controlled) return f;
+  for (const BallSample& sample : s) {
+    if (const double e = error_at(sample); !f.peak_error_whole_run || e > *f.peak_error_whole_run) {
+      f.peak_error_whole_run = e;
+      f.peak_error_whole_run_time = sample.t;
+    }
+  }
   std::vector<double> times(s.size());
   for (std::size_t k = 0; k < s.size(); ++k) times[k] = s[k].step_time;
   std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());

@@ -22,6 +22,7 @@ const std::set<std::string> kControlledKeys{"samples",
                                             "overshoot",
                                             "rms_error",
                                             "peak_error",
+                                            "peak_error_whole_run",
                                             "path_rms_error",
                                             "path_lag",
                                             "recovery_time",
@@ -83,6 +84,19 @@ TEST(BallE2e, TracksACircleAndReportsThePathFigures) {
   EXPECT_LT(std::abs(j["path_lag"].get<double>()), 0.02);
   EXPECT_TRUE(j["settling_time"].is_null());
   EXPECT_TRUE(j["rms_error"].is_null());
+  // The hand-over from the ball at the centre to the circle 100 mm away: never much further.
+  EXPECT_GE(j["peak_error_whole_run"].get<double>(), 100.0);
+  EXPECT_LE(j["peak_error_whole_run"].get<double>(), 110.0);
+}
+
+TEST(BallE2e, TheReportSaysTheLargestDistanceOfTheWholeRun) {
+  TempDir dir;
+  const Outcome r = run(dir, "ball --no-images --path figure8 --time 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string key = "Largest distance from the target over the whole run: ";
+  const std::size_t at = r.out.find(key);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_LE(std::stod(r.out.substr(at + key.size())), 50.0) << r.out;
 }
 
 TEST(BallE2e, AKickIsRecoveredFrom) {

@@ -85,28 +85,47 @@ TEST(ReferenceBlend, SmoothStepsDerivativesAreItsDerivativesAndVanishAtTheEnds) 
   EXPECT_NEAR(end[0], 1.0, 1e-9);
 }
 
-TEST(ReferenceBlend, StartsAtTheOffsetAndEndsOnTheRawReference) {
+TEST(ReferenceBlend, StartsAtTheBallAndEndsOnTheRawReference) {
   ReferenceBlend blend;
   blend.start = 2.0;
   blend.duration = 0.8;
-  blend.offset = Vector2(-100, 30);
-  blend.offset_rate = Vector2(50, -20);
-  BallReference raw;
-  raw.p = Vector2(10, 20);  // a point target
-  const BallReference at_start = blend.applied_to(raw, 2.0);
+  blend.from_position = Vector2(-90, 50);
+  blend.from_velocity = Vector2(50, -20);
+  const BallPath path = BallPath::circle(100, 4);  // a raw reference that moves and curves
+  const BallReference at_start = blend.applied_to(path.at(2.0), 2.0);
   EXPECT_LT((at_start.p - Vector2(-90, 50)).norm(), 1e-12);
   EXPECT_LT((at_start.v - Vector2(50, -20)).norm(), 1e-12);
-  EXPECT_LT(at_start.a.norm(), 1e-12);
+  EXPECT_LT(at_start.a.norm(), 1e-9);
   EXPECT_LT(at_start.jerk.norm(), 1e-9);
-  const BallReference at_end = blend.applied_to(raw, 2.8);
-  EXPECT_EQ(at_end.p, raw.p);
-  // In between, v is the derivative of p.
+  const BallReference at_end = blend.applied_to(path.at(2.8), 2.8);
+  EXPECT_EQ(at_end.p, path.at(2.8).p);
+  // In between, each derivative is the derivative of the one before (central differences), the
+  // reference lies on the segment from the braked ball b = p0 + v0 T (tau - int s) to the raw
+  // reference, at the share s(tau) of it.
   const double h = 1e-6;
-  const BallReference mid = blend.applied_to(raw, 2.3);
-  const Vector2 dp = (blend.applied_to(raw, 2.3 + h).p - blend.applied_to(raw, 2.3 - h).p) / (2 * h);
-  EXPECT_LT((dp - mid.v).norm(), 1e-5);
-  const Vector2 da = (blend.applied_to(raw, 2.3 + h).jerk - blend.applied_to(raw, 2.3 - h).jerk) / (2 * h);
-  EXPECT_LT((da - mid.snap).norm(), 1e-2 * (1 + mid.snap.norm()));
+  for (double t : {2.05, 2.3, 2.61}) {
+    const BallReference r = blend.applied_to(path.at(t), t);
+    const BallReference up = blend.applied_to(path.at(t + h), t + h), down = blend.applied_to(path.at(t - h), t - h);
+    EXPECT_LT(((up.p - down.p) / (2 * h) - r.v).norm(), 1e-5 * (1 + r.v.norm())) << t;
+    EXPECT_LT(((up.v - down.v) / (2 * h) - r.a).norm(), 1e-5 * (1 + r.a.norm())) << t;
+    EXPECT_LT(((up.a - down.a) / (2 * h) - r.jerk).norm(), 1e-4 * (1 + r.jerk.norm())) << t;
+    EXPECT_LT(((up.jerk - down.jerk) / (2 * h) - r.snap).norm(), 1e-3 * (1 + r.snap.norm())) << t;
+    const double tau = (t - 2.0) / 0.8, s = smooth_step(tau)[0];
+    const Vector2 b = blend.from_position + blend.from_velocity * 0.8 * (tau - smooth_step_integral(tau));
+    EXPECT_LT((r.p - ((1 - s) * b + s * path.at(t).p)).norm(), 1e-9) << t;
+  }
+}
+
+TEST(ReferenceBlend, SmoothStepIntegralIsTheIntegralOfTheStep) {
+  // Simpson's rule on 1000 intervals is exact to rounding for a polynomial of degree 7 to 1e-12.
+  for (double tau : {0.25, 0.5, 0.9, 1.0}) {
+    const int n = 1000;
+    double sum = smooth_step(0)[0] + smooth_step(tau)[0];
+    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4 : 2) * smooth_step(tau * i / n)[0];
+    EXPECT_NEAR(smooth_step_integral(tau), sum * tau / (3 * n), 1e-12) << tau;
+  }
+  EXPECT_DOUBLE_EQ(smooth_step_integral(1.0), 0.5);
+  EXPECT_DOUBLE_EQ(smooth_step_integral(3.0), 2.5);
 }
 
 TEST(BallPath, ExtremeTimesFindTheSplinesOvershootBetweenItsSamples) {
@@ -331,6 +350,56 @@ TEST(BallController, TracksACircleOfRadius100mmIn4sWithin5mmRms) {
   EXPECT_LE(*f.path_rms_error, 5.0);
   EXPECT_LT(std::abs(*f.path_lag), 0.02);
   expect_within_limits(run, scenario);
+}
+
+/// The largest ball-target distance of `run` from time `from` on (mm).
+double peak_error_from(const BallRun& run, double from) {
+  double peak = 0.0;
+  for (const BallSample& s : run.samples)
+    if (s.t >= from - 1e-9) peak = std::max(peak, (s.ball.p_PQ - s.target).norm());
+  return peak;
+}
+
+// The hand-over from the ball at rest to a path that moves off (issue targets, README
+// "Measured"): the distance never grows much beyond where it started, and the ball is on the
+// path within 5 mm from 2.5 s on.
+TEST(BallController, AFigureEightStartingAtTheBallStaysWithin50mmOfItsTarget) {
+  const Robot robot;
+  BallScenario scenario;
+  scenario.target = BallPath::figure_eight(100, 4);
+  const BallRun run = run_ball_scenario(robot, scenario);
+  ASSERT_EQ(run.stop, BallEvent::none);
+  const BallFigures f = ball_figures(run, scenario);
+  ASSERT_TRUE(f.peak_error_whole_run);
+  EXPECT_EQ(*f.peak_error_whole_run, peak_error_from(run, 0.0));
+  EXPECT_LE(*f.peak_error_whole_run, 50.0);
+  EXPECT_LT(peak_error_from(run, 2.5), 5.0);
+  expect_within_limits(run, scenario);
+}
+
+TEST(BallController, ACircleStartingAwayFromTheBallIsReachedWithoutRunningAway) {
+  const Robot robot;
+  // The circle by its formula, and the same circle as a CSV path sampled every 50 ms.
+  std::vector<double> t;
+  std::vector<Vector2> p;
+  for (int k = 0; k <= 200; ++k) {
+    t.push_back(0.05 * k);
+    p.push_back(BallPath::circle(100, 4).at(0.05 * k).p);
+  }
+  for (const BallPath& path : {BallPath::circle(100, 4), BallPath::sampled(t, p)}) {
+    BallScenario scenario;
+    scenario.target = path;
+    const BallRun run = run_ball_scenario(robot, scenario);
+    ASSERT_EQ(run.stop, BallEvent::none);
+    const BallFigures f = ball_figures(run, scenario);
+    ASSERT_TRUE(f.peak_error_whole_run);
+    EXPECT_LE(*f.peak_error_whole_run, 110.0);
+    EXPECT_LT(peak_error_from(run, 2.5), 5.0);
+    // The distance starts at the circle's radius: it never grows by more than the ball's own
+    // lag behind a reference that moves only towards the path.
+    EXPECT_NEAR(run.samples.front().target.norm(), 100.0, 1e-9);
+    expect_within_limits(run, scenario);
+  }
 }
 
 TEST(BallController, APlatformHalfADegreeOffLevelLeavesNoSteadyStateError) {

@@ -220,6 +220,9 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
       out << "On the path (second half of the run): RMS error " << figure(f.path_rms_error, 3, " mm", stopped)
           << ", lag " << figure(f.path_lag, 4, " s", f.path_rms_error ? "no lag within 0.5 s fits" : stopped) << ".\n";
     }
+    if (f.peak_error_whole_run)
+      out << "Largest distance from the target over the whole run: " << fixed(*f.peak_error_whole_run, 1)
+          << " mm, at t = " << fixed(f.peak_error_whole_run_time, 3) << " s.\n";
     if (o.kick) {
       out << "Kick of " << point_text(*o.kick) << " mm/s at " << shortest(o.kick_time) << " s: peak excursion "
           << figure(f.peak_excursion, 1, " mm", "no kick in the run") << ", recovery time (back within "
@@ -254,6 +257,7 @@ nlohmann::json report_json(const BallScenario& scenario, const BallRun& run, con
     j["overshoot"] = optional_json(f.overshoot);
     j["rms_error"] = optional_json(f.rms_error);
     j["peak_error"] = optional_json(f.peak_error);
+    j["peak_error_whole_run"] = optional_json(f.peak_error_whole_run);
     j["path_rms_error"] = optional_json(f.path_rms_error);
     j["path_lag"] = optional_json(f.path_lag);
     j["recovery_time"] = optional_json(f.recovery_time);
