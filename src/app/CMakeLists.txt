@@ -49,6 +49,7 @@ add_library(hexaglide_app STATIC
   input/line_editor.cpp
   input/prompt.cpp
   input/robot_file.cpp
+  input/timed_rows.cpp
   input/value_checks.cpp
   input/values.cpp
   output/csv_rows.cpp

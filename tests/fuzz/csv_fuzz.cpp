@@ -14,6 +14,7 @@
 #include "exit_status.hpp"
 #include "fuzz_check.hpp"
 #include "input/csv.hpp"
+#include "input/timed_rows.hpp"
 
 namespace {
 
@@ -100,6 +101,34 @@ void check_csv_reader(std::string_view bytes, std::size_t buffer_size) {
   }
 }
 
+/// The same bytes through the one reader of time-stamped files (every format here starts with
+/// t): what it accepts has finite values and strictly increasing times; what it refuses is an
+/// InputError naming the file, and a file CsvReader reads whole is refused only for its times.
+void check_timed_reader(std::string_view bytes, std::size_t buffer_size) {
+  constexpr auto& columns = hexaglide::app::HEXAGLIDE_CSV_COLUMNS;
+  static_assert(columns[0] == "t");
+  std::array<double, columns.size()> row{};
+  std::size_t rows = 0;
+  double previous = -INFINITY;
+  try {
+    hexaglide::app::TimedRowReader reader(scratch_file(), columns, {.min_rows = 2, .max_rows = 50}, buffer_size);
+    while (reader.next(row)) {
+      ++rows;
+      for (const double v : row) HEXAGLIDE_FUZZ_CHECK(std::isfinite(v));
+      HEXAGLIDE_FUZZ_CHECK(row[0] > previous);
+      previous = row[0];
+    }
+    HEXAGLIDE_FUZZ_CHECK(rows >= 2 && rows == reader.rows());
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    HEXAGLIDE_FUZZ_CHECK(message.compare(0, scratch_file().string().size(), scratch_file().string()) == 0);
+    HEXAGLIDE_FUZZ_CHECK(message.size() <= 600);
+    HEXAGLIDE_FUZZ_CHECK(rows <= 50);
+    std::size_t longest = 0;
+    HEXAGLIDE_FUZZ_CHECK(line_of(message) <= reference_lines(bytes, longest).size());
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -109,6 +138,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // input; lines longer than the buffer are rejected as they are at 1 MB), the line reader
   // alone with 1 to 64 bytes, chosen by the last byte, so refills fall everywhere.
   check_csv_reader(bytes, 4096);
+  check_timed_reader(bytes, 4096);
   check_line_reader(bytes, size == 0 ? 1 : 1 + data[size - 1] % 64);
   return 0;
 }

@@ -255,8 +255,9 @@ TEST(BallE2e, PathFilesWithTheUsualDefectsAreNamed) {
   expect_bad_input("--path p.csv", "p.csv:1: the header must start with t,x,y", "p.csv", "t,y,x\n0,0,0\n");
   expect_bad_input("--path p.csv", "p.csv:3: expected 3 columns as in the header, got 2", "p.csv",
                    "t,x,y\n0,0,0\n1,5\n");
-  expect_bad_input("--path p.csv", "p.csv:3: t = 0 s does not come after the previous row's 0 s", "p.csv",
-                   "t,x,y\n0,0,0\n0,10,0\n");
+  expect_bad_input("--path p.csv",
+                   "p.csv:3: t = 0 s does not come after the previous row's t = 0 s: the times must increase strictly",
+                   "p.csv", "t,x,y\n0,0,0\n0,10,0\n");
   expect_bad_input("--path p.csv", "p.csv:3: the point (0, 200) mm is off the plate", "p.csv",
                    "t,x,y\n0,0,0\n1,0,200\n");
   expect_bad_input("--path p.csv", "p.csv: no rows", "p.csv", "t,x,y\n# nothing\n");

@@ -98,7 +98,9 @@ TEST(BatchE2e, UnreachablePoseStopsWithItsLineAndLeavesNoFile) {
             "# a comment\nt,x,y,z,rx,ry,rz,note\n0,0,0,400,0,0,0,a\n0.1,0,0,1500,0,0,0,b\n0.2,0,0,400,0,0,0,c\n");
   const Outcome r = run(dir, "ik --trajectory traj.csv");
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, "traj.csv:4: pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail\n");
+  EXPECT_EQ(r.err,
+            "traj.csv:4: pose [0.0000, 0.0000, 1500.0000, 0.0000, 0.0000, 0.0000] unreachable: legs 1, 2, 3, 4, 5, 6: "
+            "slider above its rail; nothing written\n");
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(entries(dir / "hexaglide_output"), 0) << "no file, not even a temporary one";
 }

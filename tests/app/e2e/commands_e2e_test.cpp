@@ -67,13 +67,46 @@ TEST(WorkspaceChecksE2e, APoseBelowTheFloorIsUnreachableEverywhere) {
   dir.write("low.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,10,0.3,0,0\n");
   const Outcome ik = run(dir, "ik --trajectory low.csv");
   EXPECT_EQ(ik.status, 1);
-  EXPECT_NE(ik.err.find("low.csv:3: pose unreachable: " + reason), std::string::npos) << ik.err;
-  const Outcome video = run(dir, "video --no-images --trajectory low.csv");
-  EXPECT_EQ(video.status, 1);
-  EXPECT_NE(
-      video.err.find("frame 2 of 2: pose [0.0000, 0.0000, 10.0000, 0.3000, 0.0000, 0.0000] unreachable: " + reason),
-      std::string::npos)
-      << video.err;
+  EXPECT_NE(ik.err.find("low.csv:3: pose [0.0000, 0.0000, 10.0000, 0.3000, 0.0000, 0.0000] unreachable: " + reason),
+            std::string::npos)
+      << ik.err;
+}
+
+// One reader and one policy for pose trajectory files (docs/interface.md "Files", "Exit status"):
+// the same file gives the same status and the same message, naming file and line, from every
+// command that reads one, and nothing is written.
+TEST(TrajectoryFilesE2e, EveryCommandReadsATrajectoryTheSameWay) {
+  TempDir dir;
+  const char* commands[] = {"id", "video --no-images", "ik", "ball --no-images --controller off --time 0.2"};
+  struct Case {
+    std::string text, message;
+    int status;
+  };
+  const std::string header = "t,x,y,z,rx,ry,rz\n";
+  for (const Case& c : {
+           Case{header + "0,0,0,400,0,0,0\n0.1,0,0,1500,0,0,0\n0.2,0,0,400,0,0,0\n",
+                "f.csv:3: pose [0.0000, 0.0000, 1500.0000, 0.0000, 0.0000, 0.0000] unreachable: legs 1, 2, 3, 4, 5, "
+                "6: slider above its rail; nothing written\n",
+                1},
+           Case{header + "0,0,0,400,0,0,0\n0.2,0,0,400,0,0,0\n0.1,0,0,400,0,0,0\n",
+                "error: f.csv:4: t = 0.1 s does not come after the previous row's t = 0.2 s: the times must increase "
+                "strictly\n",
+                2},
+           Case{header + "0,0,0,400,0,0,0\n0.1,0,0,400,nan,0,0\n0.2,0,0,400,0,0,0\n",
+                "error: f.csv:3: column 5 (rx): 'nan' is not a finite number\n", 2},
+           Case{header + "# only a comment\n", "error: f.csv: no rows (only the header, comments or blank lines)\n", 2},
+           Case{"t,x,y,z,rx,ry\n0,0,0,400,0,0\n",
+                "error: f.csv:1: the header must start with t,x,y,z,rx,ry,rz (column 7 is missing)\n", 2},
+       }) {
+    dir.write("f.csv", c.text);
+    for (const char* command : commands) {
+      std::filesystem::remove_all(dir / "out");
+      const Outcome r = run(dir, std::string(command) + " --trajectory f.csv -o out");
+      EXPECT_EQ(r.status, c.status) << command << ": " << c.text;
+      EXPECT_EQ(r.err, c.message) << command;
+      EXPECT_TRUE(!std::filesystem::exists(dir / "out") || entries(dir / "out") == 0) << command << ": nothing written";
+    }
+  }
 }
 
 TEST(WorkspaceChecksE2e, FkSaysWhenItsPoseIsOutsideTheWorkspace) {

@@ -257,7 +257,7 @@ TEST(IdE2e, BadTrajectoriesAreTwoNamingTheLineAndWriteNothing) {
                 "strictly"},
            Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.2,0,0,400,0,0,0\n0.1,0,0,400,0,0,0\n",
                 "bad.csv:4: t = 0.1 s does not come after the previous row's t = 0.2 s"},
-           Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n", "bad.csv: 1 pose: at least 3 are needed to differentiate"},
+           Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n", "bad.csv: 1 row: at least 3 are needed to differentiate"},
            Case{"t,x,y,z,rx,ry\n0,0,0,400,0,0\n",
                 "bad.csv:1: the header must start with t,x,y,z,rx,ry,rz (column 7 is missing)"},
            Case{"t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,400,0,0\n",
@@ -277,15 +277,17 @@ TEST(IdE2e, BadTrajectoriesAreTwoNamingTheLineAndWriteNothing) {
   EXPECT_NE(folder.err.find("it is a directory"), std::string::npos) << folder.err;
 }
 
-// The trajectory is input that must be valid (docs/interface.md "id (option 8)"): an unreachable pose in it is bad
-// input, named by its line.
-TEST(IdE2e, AnUnreachablePoseIsBadInputWithItsLine) {
+// An unreachable pose of the trajectory is "no solution", as in every command that reads one
+// (docs/interface.md "Exit status"), named by its line; id also refuses a singular pose, where no
+// forces hold the platform.
+TEST(IdE2e, AnUnreachablePoseIsOneWithItsLine) {
   TempDir dir;
   dir.write("far.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n0.1,0,0,1500,0,0,0\n0.2,0,0,400,0,0,0\n");
   const Outcome r = run(dir, "id --trajectory far.csv -o out");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err,
-            "error: far.csv:3: pose unreachable: legs 1, 2, 3, 4, 5, 6: slider above its rail; nothing written\n");
+            "far.csv:3: pose [0.0000, 0.0000, 1500.0000, 0.0000, 0.0000, 0.0000] unreachable: legs 1, 2, 3, 4, 5, 6: "
+            "slider above its rail; nothing written\n");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 

@@ -137,7 +137,7 @@ TEST(VideoE2e, TrajectoryGivesOneFramePerRowAndNamesTheLineOfAnUnreachableOne) {
   dir.write("bad.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n# here\n0.1,0,0,1500,0,0,0\n");
   const Outcome bad = run(dir, "video --trajectory bad.csv --width 160 --height 120 -o bad");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.err.find("bad.csv:4: frame 2 of 2: pose [0.0000, 0.0000, 1500.0000"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("bad.csv:4: pose [0.0000, 0.0000, 1500.0000"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir / "bad"));
 
   dir.write("empty.csv", "t,x,y,z,rx,ry,rz\n# nothing\n");

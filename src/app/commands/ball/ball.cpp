@@ -11,7 +11,7 @@
 #include "commands/kinematics/video.hpp"
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/simulation.hpp"
-#include "input/csv.hpp"
+#include "input/timed_rows.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -42,35 +42,18 @@ void require_on_face(const BallModel& model, const Vector2& p, const std::string
                      point_text(model.face()[2]) + ")");
 }
 
-/// The rows of `file` (CSV starting with `columns`): times strictly increasing, at least one
-/// row; `row(values, reader)` takes each.
-template <std::size_t N, class Row>
-void read_timed_rows(const fs::path& file, const std::array<std::string_view, N>& columns, Row&& row) {
-  CsvReader in(file, columns);
-  std::array<double, N> values{};
-  std::size_t rows = 0;
-  double previous = -INFINITY;
-  while (in.next(values)) {
-    if (++rows > kMaxRows) throw InputError(in.where() + "more than " + std::to_string(kMaxRows) + " rows");
-    if (!(values[0] > previous))
-      throw InputError(in.where() + "t = " + shortest(values[0]) + " s does not come after the previous row's " +
-                       shortest(previous) + " s: times must increase");
-    previous = values[0];
-    row(values, in);
-  }
-  if (rows == 0) throw InputError(file.string() + ": no rows (only the header, comments or blank lines)");
-}
-
 BallPath path_from_file(const fs::path& file, const BallModel& model) {
   std::vector<double> t;
   std::vector<Vector2> p;
-  read_timed_rows(file, kBallPathColumns, [&](const std::array<double, 3>& v, const CsvReader& in) {
+  TimedRowReader in(file, kBallPathColumns, {.max_rows = kMaxRows});
+  std::array<double, 3> v{};
+  while (in.next(v)) {
     const Vector2 point(v[1], v[2]);
     if (!model.on_face(point))
       throw InputError(in.where() + "the point " + point_text(point) + " mm is off the plate (the triangular face)");
     t.push_back(v[0]);
     p.push_back(point);
-  });
+  }
   // The target is the spline through the rows, which can overshoot them: checked where it is
   // farthest along the normal of one of the face's edges.
   BallPath path = BallPath::sampled(t, p);
@@ -124,24 +107,12 @@ BallPath target_path(const BallOptions& o, const BallModel& model) {
 /// The platform's trajectory of an uncontrolled run, every sample checked with check_pose.
 /// Returns nothing (after saying why on ctx.err) when a pose is unreachable.
 std::optional<PoseTrajectorySpline> read_trajectory(const fs::path& file, Context& ctx) {
-  std::vector<double> t;
-  std::vector<Pose> q;
-  std::optional<std::string> unreachable;
-  read_timed_rows(file, kPoseColumns, [&](const std::array<double, 7>& v, const CsvReader& in) {
-    const Pose pose(Eigen::Map<const Vector6>(v.data() + 1));
-    if (!unreachable) {
-      const PoseCheck check = check_pose(ctx.robot, pose);
-      if (!check.inside())
-        unreachable = in.where() + "pose " + format_vector(pose, 4) + " unreachable: " + unreachable_reason(check);
-    }
-    t.push_back(v[0]);
-    q.push_back(pose);
-  });
-  if (unreachable) {
-    ctx.err << *unreachable << "; nothing written\n";
+  const PoseTrajectory trajectory = read_pose_trajectory(file, {.max_rows = kMaxRows});
+  if (const auto unreachable = find_unreachable_pose(ctx.robot, trajectory)) {
+    ctx.err << *unreachable << '\n';
     return std::nullopt;
   }
-  return differentiate_pose_trajectory(t, q);
+  return differentiate_pose_trajectory(trajectory.t, trajectory.q);
 }
 
 /// The flags' combinations that make no scenario.

@@ -7,10 +7,9 @@
 
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/render/renderer.hpp"
-#include "hexaglide/workspace/pose_check.hpp"
 #include "input/assets.hpp"
-#include "input/csv.hpp"
 #include "input/force_table.hpp"
+#include "input/timed_rows.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
 
@@ -18,33 +17,6 @@ namespace hexaglide::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// A pose trajectory as read: times, poses and the file line of each.
-struct Trajectory {
-  std::vector<double> t;
-  std::vector<Pose> q;
-  std::vector<std::size_t> lines;
-};
-
-Trajectory read_trajectory(const fs::path& file) {
-  Trajectory tr;
-  CsvReader in(file, kPoseColumns);
-  std::array<double, 7> row{};
-  while (in.next(row)) {
-    if (tr.t.size() == kMaxTrajectorySamples)
-      throw InputError(in.where() + "more than " + std::to_string(kMaxTrajectorySamples) + " poses");
-    if (!tr.t.empty() && !(row[0] > tr.t.back()))
-      throw InputError(in.where() + "t = " + shortest(row[0]) + " s does not come after the previous row's t = " +
-                       shortest(tr.t.back()) + " s: the times must increase strictly");
-    tr.t.push_back(row[0]);
-    tr.q.emplace_back(Eigen::Map<const Vector6>(row.data() + 1));
-    tr.lines.push_back(in.line_number());
-  }
-  if (tr.t.size() < 3)
-    throw InputError(file.string() + ": " + std::to_string(tr.t.size()) + (tr.t.size() == 1 ? " pose" : " poses") +
-                     ": at least 3 are needed to differentiate the motion");
-  return tr;
-}
 
 /// What sizing an actuator needs, over the whole motion.
 struct ActuatorSizing {
@@ -123,17 +95,15 @@ std::string sample_trajectory() { return (assets_directory() / "trajectories" / 
 
 ExitStatus run_id(const IdOptions& options, Context& ctx) {
   const fs::path file = options.trajectory.empty() ? fs::path(sample_trajectory()) : options.trajectory;
-  const Trajectory tr = read_trajectory(file);
+  const PoseTrajectory tr = read_pose_trajectory(
+      file, {.min_rows = 3, .min_why = "to differentiate the motion", .max_rows = kMaxTrajectorySamples});
   const std::size_t n = tr.t.size();
-  // Every pose in the workspace first: the trajectory is input that must be valid (an
-  // unreachable pose is bad input, status 2: docs/interface.md "id (option 8)"), and nothing is written for one the
-  // robot cannot follow.
-  const PoseCheckOptions workspace{.reject_singular = true, .min_bar_angle = 0.0};
-  for (std::size_t k = 0; k < n; ++k) {
-    const PoseCheck check = check_pose(ctx.robot, tr.q[k], workspace);
-    if (check.inside()) continue;
-    throw InputError(file.string() + ":" + std::to_string(tr.lines[k]) +
-                     ": pose unreachable: " + unreachable_reason(check) + "; nothing written");
+  // Every pose in the workspace first, and none at a direct singularity, where no actuator
+  // forces hold the platform; an unreachable pose is "no solution" (status 1), as in every
+  // command that reads a trajectory (docs/interface.md "Exit status"), and nothing is written.
+  if (const auto unreachable = find_unreachable_pose(ctx.robot, tr, {.reject_singular = true, .min_bar_angle = 0.0})) {
+    ctx.err << *unreachable << '\n';
+    return ExitStatus::no_solution;
   }
 
   std::vector<Vector6> twist(n), acceleration(n);

@@ -5,14 +5,14 @@
 #include <string_view>
 
 #include "hexaglide/workspace/pose_check.hpp"
-#include "input/csv.hpp"
+#include "input/timed_rows.hpp"
 #include "output/csv_rows.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
 
 ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
-  CsvReader in(options.trajectory, kPoseColumns);
+  TimedRowReader in(options.trajectory, kPoseColumns, {});
   AtomicFile file = ctx.output.open("ik_actuators.csv");
   BufferedWriter out(file);
   out.put("t,z1,z2,z3,z4,z5,z6\n");
@@ -24,7 +24,7 @@ ExitStatus run_ik_batch(const IkBatchOptions& options, Context& ctx) {
     const PoseCheck check = check_pose(ctx.robot, q);
     if (!check.inside()) {
       // `file` is discarded on return: no partial ik_actuators.csv is left behind.
-      ctx.err << in.where() << "pose unreachable: " << unreachable_reason(check) << '\n';
+      ctx.err << unreachable_row_message(in.where(), q, check) << '\n';
       return ExitStatus::no_solution;
     }
     const IkResult& ik = check.ik;

@@ -7,7 +7,7 @@
 #include "commands/kinematics/motion.hpp"
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
-#include "input/csv.hpp"
+#include "input/timed_rows.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
 
@@ -16,11 +16,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The poses to animate, one per frame, and for a trajectory the file line of each.
+/// The poses to animate, one per frame.
 struct Motion {
   std::vector<Pose> poses;
-  std::vector<std::size_t> lines;  ///< empty for the default motion
-  std::string title;               ///< the frames' title
+  std::string title;  ///< the frames' title
 };
 
 Motion default_motion(const VideoOptions& options) {
@@ -32,19 +31,10 @@ Motion default_motion(const VideoOptions& options) {
   return m;
 }
 
-Motion trajectory_motion(const fs::path& file) {
+Motion trajectory_motion(const PoseTrajectory& trajectory) {
   Motion m;
-  CsvReader in(file, kPoseColumns);
-  std::array<double, 7> row{};
-  while (in.next(row)) {
-    if (m.poses.size() == static_cast<std::size_t>(kMaxFrames))
-      throw InputError(in.where() + "more than " + std::to_string(kMaxFrames) +
-                       " poses: a video has at most that many frames (cut the file or take every k-th row)");
-    m.poses.emplace_back(Eigen::Map<const Vector6>(row.data() + 1));
-    m.lines.push_back(in.line_number());
-  }
-  if (m.poses.empty()) throw InputError(file.string() + ": no poses (only the header, comments or blank lines)");
-  m.title = "video: " + file.filename().string();
+  m.poses = trajectory.q;
+  m.title = "video: " + trajectory.file.filename().string();
   return m;
 }
 
@@ -59,20 +49,31 @@ ExitStatus run_video(const VideoOptions& options, Context& ctx) {
   throw_if_invalid(find_video_option_error(options));
   if (options.mp4 && ctx.common.no_images) throw InputError("--mp4 needs the frames: it cannot go with --no-images");
   const bool from_file = !options.trajectory.empty();
-  const Motion motion = from_file ? trajectory_motion(options.trajectory) : default_motion(options);
-  const int n = static_cast<int>(motion.poses.size());
   if (!from_file && options.to == reference_pose())
     ctx.err << "note: the final pose is the reference pose, so every frame is the same picture\n";
-
   // Every pose is checked before anything is rendered or removed.
-  for (int k = 0; k < n; ++k) {
-    const PoseCheck check = check_pose(ctx.robot, motion.poses[k]);
-    if (check.inside()) continue;
-    if (from_file) ctx.err << options.trajectory.string() << ":" << motion.lines[k] << ": ";
-    ctx.err << "frame " << k + 1 << " of " << n << ": pose " << format_vector(motion.poses[k], 4)
-            << " unreachable: " << unreachable_reason(check) << "; no frames written\n";
-    return ExitStatus::no_solution;
+  Motion motion;
+  if (from_file) {
+    const PoseTrajectory trajectory = read_pose_trajectory(
+        options.trajectory,
+        {.max_rows = static_cast<std::size_t>(kMaxFrames),
+         .max_why = ": a video has at most that many frames (cut the file or take every k-th row)"});
+    if (const auto unreachable = find_unreachable_pose(ctx.robot, trajectory)) {
+      ctx.err << *unreachable << '\n';
+      return ExitStatus::no_solution;
+    }
+    motion = trajectory_motion(trajectory);
+  } else {
+    motion = default_motion(options);
+    for (std::size_t k = 0; k < motion.poses.size(); ++k) {
+      const PoseCheck check = check_pose(ctx.robot, motion.poses[k]);
+      if (check.inside()) continue;
+      ctx.err << "frame " << k + 1 << " of " << motion.poses.size() << ": pose " << format_vector(motion.poses[k], 4)
+              << " unreachable: " << unreachable_reason(check) << "; no frames written\n";
+      return ExitStatus::no_solution;
+    }
   }
+  const int n = static_cast<int>(motion.poses.size());
 
   if (!ctx.common.no_images) {
     render::SceneOptions scene;
