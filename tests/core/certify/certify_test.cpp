@@ -405,6 +405,49 @@ TEST(Certify, SameAnswerAndBoxesEveryRunAndTheRoundingModeRestored) {
   EXPECT_GE(certified_or_outside, 100.0 * 100.0 * (1 - 1e-12));
 }
 
+/// certify_no_direct_singularity with the caller's rounding mode set to `mode`; the mode is
+/// read back before it is restored to nearest.
+CertifyResult certify_rounding(const Robot& robot, const CertifyOptions& o, int mode, int& mode_after) {
+  std::fesetround(mode);
+  CertifyResult r = certify_no_direct_singularity(robot, o);
+  mode_after = std::fegetround();
+  std::fesetround(FE_TONEAREST);
+  return r;
+}
+
+TEST(Certify, TheCallersRoundingModeChangesNoVerdict) {
+  // The interval arithmetic needs the FPU to round upward, and the certifier sets that itself
+  // around every computation: whatever mode the caller left, each box gets the same verdict
+  // (so the same counts) and the caller gets the mode back. One thread: the counts of a
+  // singular answer depend on which worker finds the witness first.
+  const Robot robot;
+  CertifyOptions certified = small_options(0.3, CertifyRegion{{-300, -200}, {0, 100}});
+  CertifyOptions singular = small_options(0.4, CertifyRegion{{-491, -451}, {23, 63}});
+  for (CertifyOptions* o : {&certified, &singular}) {
+    o->samples = 0;
+    o->threads = 1;
+    o->record_tiles = false;
+  }
+  for (const CertifyOptions* p : {&certified, &singular}) {
+    const CertifyOptions& o = *p;
+    int after = 0;
+    const CertifyResult nearest = certify_rounding(robot, o, FE_TONEAREST, after);
+    EXPECT_EQ(after, FE_TONEAREST);
+    EXPECT_EQ(nearest.answer, p == &certified ? CertifyAnswer::certified : CertifyAnswer::singular);
+    for (int mode : {FE_DOWNWARD, FE_UPWARD, FE_TOWARDZERO}) {
+      const CertifyResult r = certify_rounding(robot, o, mode, after);
+      EXPECT_EQ(after, mode) << "the caller's rounding mode was not restored";
+      EXPECT_EQ(r.answer, nearest.answer) << "mode " << mode;
+      EXPECT_EQ(r.reference_sign, nearest.reference_sign) << "mode " << mode;
+      EXPECT_EQ(r.stats.boxes, nearest.stats.boxes) << "mode " << mode;
+      EXPECT_EQ(r.stats.outside, nearest.stats.outside) << "mode " << mode;
+      EXPECT_EQ(r.stats.certified, nearest.stats.certified) << "mode " << mode;
+      EXPECT_EQ(r.stats.by_regularity, nearest.stats.by_regularity) << "mode " << mode;
+      EXPECT_EQ(r.stats.by_mean_value, nearest.stats.by_mean_value) << "mode " << mode;
+    }
+  }
+}
+
 TEST(FindLimit, BracketsTheFirstSingularAngleOfARegion) {
   const Robot robot;
   LimitOptions o;
