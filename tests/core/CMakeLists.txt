@@ -7,6 +7,7 @@ add_executable(core_tests
   certify/certify_against_scan_test.cpp
   certify/certify_interval_test.cpp
   certify/certify_test.cpp
+  certify/examine_box_test.cpp
   dynamics/forward_dynamics_test.cpp
   dynamics/inverse_dynamics_test.cpp
   dynamics/platform_dynamics_test.cpp
@@ -28,8 +29,9 @@ target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 find_package(Boost 1.74 REQUIRED)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core)
 target_link_libraries(core_tests PRIVATE Boost::headers)
-set_source_files_properties(certify/certify_interval_test.cpp PROPERTIES COMPILE_OPTIONS -frounding-math)
-set_source_files_properties(certify/certify_interval_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# examine_box_test calls the certifier's internal examine_box, with its interval layer.
+set_source_files_properties(certify/certify_interval_test.cpp certify/examine_box_test.cpp
+                            PROPERTIES COMPILE_OPTIONS -frounding-math SKIP_PRECOMPILE_HEADERS ON)
 # direct_singularity_test checks the core's internal LU bounds (src/core/kinematics/lu_bounds.hpp).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core/kinematics)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

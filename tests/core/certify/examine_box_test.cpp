@@ -114,9 +114,8 @@ void check_box(const Robot& robot, const BoxModel& model, const PoseBox& box, st
                                   << p[2] << ", " << p[3] << ", " << p[4] << ")";
     }
     if (e.finding == Finding::outside && rotation_angle_of_gibbs(Vector3(p[2], p[3], p[4])) <= model.max_angle) {
-      ASSERT_FALSE(holds_workspace_pose(robot, p))
-          << "a box told outside holds a workspace pose at (" << p[0] << ", " << p[1] << ", " << p[2] << ", " << p[3]
-          << ", " << p[4] << ")";
+      ASSERT_FALSE(holds_workspace_pose(robot, p)) << "a box told outside holds a workspace pose at (" << p[0] << ", "
+                                                   << p[1] << ", " << p[2] << ", " << p[3] << ", " << p[4] << ")";
     }
   }
   if (positive && negative) ++tally.straddling;
@@ -157,14 +156,16 @@ TEST(ExamineBox, EachVerdictHoldsAtEverySampledPoseAcrossTheSingularSurfaceAndTh
     // A level pose at a random position of the region (reference sign) towards the witness.
     const Point5 level{-491 + 40 * unit(rng), 23 + 40 * unit(rng), 0.0, 0.0, 0.0};
     if (!(long_det_at(robot, level) < 0)) continue;
-    const Point5 on = bisect(level, witness, [&](const Point5& p) { return static_cast<double>(long_det_at(robot, p)); });
+    const Point5 on =
+        bisect(level, witness, [&](const Point5& p) { return static_cast<double>(long_det_at(robot, p)); });
     for (double h : {1e-5, 1e-3, 0.05, 1.0, 5.0}) check_box(robot, model, box_near(on, h, rng), rng, singular);
   }
   // Points of the edge where a bar turns horizontal: from the middle of the base outwards at a
   // random orientation, bisected on the smallest radicand.
   for (int k = 0; k < 60; ++k) {
     const double azimuth = 2 * std::numbers::pi * unit(rng);
-    const Vector3 g = std::tan(0.5 * max_angle * unit(rng)) * Vector3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized();
+    const Vector3 g =
+        std::tan(0.5 * max_angle * unit(rng)) * Vector3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized();
     const Point5 middle{0, 0, g[0], g[1], g[2]};
     const Point5 far{2000 * std::cos(azimuth), 2000 * std::sin(azimuth), g[0], g[1], g[2]};
     const Point5 on = bisect(far, middle, [&](const Point5& p) { return smallest_radicand(robot, p); });
