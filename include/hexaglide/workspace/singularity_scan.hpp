@@ -38,7 +38,8 @@ struct SingularityScanOptions {
   /// The first singular angle is looked for up to max(search_limit, max_angle) (rad).
   double search_limit = std::numbers::pi / 2.0;
   /// How many of the worst samples of each figure are refined locally (Nelder-Mead over
-  /// position and rotation, staying inside the workspace and the region).
+  /// position and rotation, staying inside the workspace and the region); with 0, the worst
+  /// sample of each figure is reported as it was sampled.
   int refine = 8;
 };
 

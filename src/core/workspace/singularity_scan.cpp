@@ -186,8 +186,9 @@ class Scanner {
         grid_(workspace_grid(robot, options.step)),
         axes_(sphere_axes(options.axes)),
         sparse_axes_(sphere_axes(std::max(1, options.axes / 2))),
-        by_rcond_(options.refine),
-        by_det_(options.refine) {
+        // The worst sample of each figure is kept even when none is refined (refine = 0).
+        by_rcond_(std::max(1, options.refine)),
+        by_det_(std::max(1, options.refine)) {
     result_.options = options;
   }
 
@@ -202,7 +203,12 @@ class Scanner {
       return result_;
     }
     reference_sign_ = level.best_det > 0.0 ? 1.0 : -1.0;
-    bool found = result_.first_singular_angle.has_value() || level.crosses;
+    // The level samples were taken before the reference sign was known: a position of the
+    // other sign among them is a crossing at the identity orientation itself.
+    const bool level_crosses = std::any_of(level.at.begin(), level.at.end(), [this](const Evaluation& e) {
+      return e.reachable && e.det * reference_sign_ < 0.0;
+    });
+    bool found = result_.first_singular_angle.has_value() || level_crosses;
     std::size_t first_shell = 0;
     std::vector<Vector3> crossing_axes;
     for (std::size_t s = 1; s < shells.size() && !found; ++s) {
@@ -424,7 +430,8 @@ class Scanner {
   }
 
   /// Refines the worst samples of the region (Nelder-Mead over (x, y, r), staying in the
-  /// workspace and within max_angle), for the largest condition number and smallest |det|.
+  /// workspace and within max_angle), for the largest condition number and smallest |det|;
+  /// with refine = 0, takes the worst sample of each as it is.
   void refine_worst() {
     using V5 = Eigen::Matrix<double, 5, 1>;
     const auto point = [](const V5& v) { return ScanPoint{v[0], v[1], v.tail<3>()}; };
@@ -447,7 +454,9 @@ class Scanner {
       PoseFigure& best = condition ? result_.worst_condition : result_.min_abs_det;
       bool have = false;
       for (const auto& [value, start] : (condition ? by_rcond_ : by_det_).items()) {
-        const V5 v = nelder_mead([&](const V5& x) { return figure(x, condition); }, vec(start), scale, 600);
+        const V5 v = options_.refine > 0
+                         ? nelder_mead([&](const V5& x) { return figure(x, condition); }, vec(start), scale, 600)
+                         : vec(start);
         const Evaluation e = evaluate(point(v), true);
         if (!e.reachable) continue;
         if (is_singular_pose(robot_, e.pose)) offer_witness(e.pose);

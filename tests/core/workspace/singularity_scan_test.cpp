@@ -3,6 +3,7 @@
 // checked independently; below the first singular angle the claim holds.
 #include "hexaglide/workspace/singularity_scan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/column_interval.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
@@ -43,9 +45,32 @@ SingularityScanOptions quick(double max_angle) {
   return o;
 }
 
+/// The scaled Phi_q built here from the bar vectors, not by the program's scaled_phi_q: rows
+/// [n_i^T, (n_i x (C - B_i))^T / s_2] (docs/model.md "Singularities"), with R_WP = Rx Ry Rz of
+/// the pose's roll-pitch-yaw, B_i = C + R_WP B'_i, the slider above B_i on rail i at the
+/// bar's length, and n_i the unit vector from the slider to B_i.
+Matrix6 phi_q_from_bars(const Robot& robot, const Pose& q) {
+  const Matrix3 R = (Eigen::AngleAxisd(q[3], Vector3::UnitX()) * Eigen::AngleAxisd(q[4], Vector3::UnitY()) *
+                     Eigen::AngleAxisd(q[5], Vector3::UnitZ()))
+                        .toRotationMatrix();
+  const Vector3 C = q.head<3>();
+  const double l = robot.bar_length();
+  Matrix6 phi;
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3 B = C + R * robot.joints_P()[i];
+    const Vector3 foot = robot.rail_feet_W()[i];
+    const double dx = B.x() - foot.x(), dy = B.y() - foot.y();
+    const Vector3 slider(foot.x(), foot.y(), B.z() + std::sqrt(std::max(0.0, l * l - dx * dx - dy * dy)));
+    const Vector3 n = (B - slider) / l;
+    phi.block<1, 3>(i, 0) = n.transpose();
+    phi.block<1, 3>(i, 3) = n.cross(C - B).transpose() / robot.joint_radius();
+  }
+  return phi;
+}
+
 /// The smallest singular value over the largest of the scaled Phi_q, by the SVD.
 double reciprocal_condition(const Robot& robot, const Pose& q) {
-  const Vector6 s = Eigen::JacobiSVD<Matrix6>(scaled_phi_q(robot, inverse_kinematics(robot, q))).singularValues();
+  const Vector6 s = Eigen::JacobiSVD<Matrix6>(phi_q_from_bars(robot, q)).singularValues();
   return s[5] / s[0];
 }
 
@@ -88,12 +113,21 @@ TEST(SingularityScan, TheThesisRobotMeetsASingularityWithinPiOverSix) {
   EXPECT_NEAR(*s.first_singular_angle, rotation_angle(q), 1e-12);
   EXPECT_GT(*s.first_singular_angle, 0.30);
   EXPECT_LT(*s.first_singular_angle, kPi / 6);
-  // Independently: inside by the pose check, and Phi_q's smallest singular value is nil.
+  // Independently: inside by the pose check, and Phi_q (built from the bars) has a nil
+  // smallest singular value.
   EXPECT_TRUE(check_pose(robot, q).inside());
   EXPECT_LT(reciprocal_condition(robot, q), 1e-10);
-  // And a turn of the same pose by 1% less has a well-defined Phi_q: the figure is a limit.
-  EXPECT_EQ(s.worst_condition.pose, q);
+  // The worst condition number reported is that of a singular pose of the region too.
+  EXPECT_LE(rotation_angle(s.worst_condition.pose), kPi / 6 + 1e-12);
+  EXPECT_LT(reciprocal_condition(robot, s.worst_condition.pose), 1e-10);
   EXPECT_GT(s.worst_condition.value, 1e10);
+  // And the same pose turned about the same axis by 0.99 of its angle is well conditioned:
+  // the singularity is where the angle reaches the scan's, not a neighbourhood of bad poses.
+  const Eigen::AngleAxisd turn(platform_rotation(q));
+  const Pose before = pose_from(q.head<3>(), Eigen::AngleAxisd(0.99 * turn.angle(), turn.axis()).toRotationMatrix());
+  EXPECT_NEAR(rotation_angle(before), 0.99 * *s.first_singular_angle, 1e-9);
+  EXPECT_TRUE(check_pose(robot, before).inside());
+  EXPECT_GT(reciprocal_condition(robot, before), 1e-3);
 }
 
 TEST(SingularityScan, BelowTheFirstSingularAngleTheClaimHolds) {
@@ -119,6 +153,64 @@ TEST(SingularityScan, BelowTheFirstSingularAngleTheClaimHolds) {
   EXPECT_GT(*s.first_singular_angle, limit);
   EXPECT_TRUE(is_singular_pose(robot, s.first_singular_pose));
   EXPECT_NEAR(s.searched_angle, kPi / 2, 1e-12);
+}
+
+TEST(SingularityScan, WithoutRefinementTheWorstSampleIsReported) {
+  // refine = 0: the figures are the worst samples' own, not the untouched defaults (a condition
+  // number of 0, below its floor of 1, at the all-zero pose).
+  const Robot robot;
+  SingularityScanOptions o = quick(0.25);
+  o.refine = 0;
+  const SingularityScan s = scan_singularities(robot, o);
+  EXPECT_TRUE(s.claim_holds);
+  for (const PoseFigure* f : {&s.worst_condition, &s.min_abs_det}) {
+    EXPECT_TRUE(check_pose(robot, f->pose).inside());
+    EXPECT_LE(rotation_angle(f->pose), 0.25 + 1e-9);
+  }
+  // The figures at their poses, from Phi_q built here: the condition number (>= 1) and |det|.
+  const Matrix6 worst = phi_q_from_bars(robot, s.worst_condition.pose);
+  const Vector6 sv = Eigen::JacobiSVD<Matrix6>(worst).singularValues();
+  EXPECT_GE(s.worst_condition.value, 1.0);
+  EXPECT_NEAR(s.worst_condition.value, sv[0] / sv[5], 1e-9 * s.worst_condition.value);
+  EXPECT_NEAR(s.min_abs_det.value, std::abs(phi_q_from_bars(robot, s.min_abs_det.pose).determinant()), 1e-12);
+  // The reference pose (a column of the grid at the identity orientation) is one of the samples:
+  // the worst are at least as bad as it.
+  const Vector6 ref = Eigen::JacobiSVD<Matrix6>(phi_q_from_bars(robot, reference_pose())).singularValues();
+  EXPECT_GE(s.worst_condition.value, ref[0] / ref[5]);
+  EXPECT_LE(s.min_abs_det.value, std::abs(phi_q_from_bars(robot, reference_pose()).determinant()));
+}
+
+TEST(SingularityScan, BothSignsAtTheIdentityOrientationAreACrossingThere) {
+  // The thesis robot with its short bars' roots 200 mm from the corners: at the identity
+  // orientation det(Phi_q) (built here) takes both signs over the workspace's columns, so a
+  // singular pose lies at that orientation and the scan must find it there, without turning
+  // the platform (the samples of the level orientation are taken before the reference sign is
+  // known, and are checked against it after).
+  RobotParameters p;
+  p.platform.short_bar_position = 200.0;
+  const Robot robot(p);
+  const FixedOrientation level(robot, Vector3::Zero());
+  int positive = 0, negative = 0;
+  for (double x = -600; x <= 600; x += 20)
+    for (double y = -600; y <= 600; y += 20) {
+      const ColumnInterval c = column_interval(level, x, y);
+      if (!c.reachable()) continue;
+      (phi_q_from_bars(robot, level.pose(x, y, c.z_high)).determinant() > 0 ? positive : negative) += 1;
+    }
+  ASSERT_GT(positive, 100);
+  ASSERT_GT(negative, 100);
+
+  const SingularityScan s = scan_singularities(robot, quick(kPi / 6));
+  EXPECT_FALSE(s.claim_holds);
+  ASSERT_TRUE(s.first_singular_angle);
+  EXPECT_EQ(*s.first_singular_angle, 0.0);
+  const Pose& q = s.first_singular_pose;
+  EXPECT_EQ(q.tail<3>(), Vector3::Zero());
+  EXPECT_TRUE(check_pose(robot, q).inside());
+  EXPECT_LT(reciprocal_condition(robot, q), 1e-10);
+  // Found at the level orientation: no turned orientation was sampled (the level one, then
+  // once more to bisect between its positions of opposite signs).
+  EXPECT_LE(s.orientations, 2);
 }
 
 TEST(SingularityScan, RotationAngleIsTheAngleAboutTheAxis) {
