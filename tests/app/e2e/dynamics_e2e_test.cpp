@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "hexaglide/model/robot.hpp"
 #include "run.hpp"
+#include "thesis_values.hpp"
 
 namespace hexaglide::app::testing {
 namespace {
@@ -80,12 +82,25 @@ TEST(FdE2e, ZeroForcesFallFreelyUntilTheFloorAndTheRunSaysWhen) {
   const Table t = table_of(dir / "hexaglide_output/fd_trajectory.csv");
   EXPECT_EQ(t.header, "t,x,y,z,rx,ry,rz,vx,vy,vz,wx,wy,wz,z1,z2,z3,z4,z5,z6");
   ASSERT_EQ(t.rows.size(), 286u);
+  // The platform falls level with C on the z axis, so each slider stays as far above C as at
+  // the reference pose: the bar's rise sqrt(l^2 - d^2) over the joint (d: the joint's
+  // horizontal distance from its rail, from the parameters), which docs/model.md gives as
+  // 1157.6460 - 400 mm (every slider at 1157.6460 mm with C at 400 mm).
+  const Robot robot;
+  std::vector<double> rise;
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3 b = robot.joints_P()[i];
+    const double d = std::hypot(b.x() - robot.rail_feet_W()[i].x(), b.y() - robot.rail_feet_W()[i].y());
+    rise.push_back(b.z() + std::sqrt(robot.bar_length() * robot.bar_length() - d * d));
+    EXPECT_NEAR(rise.back(), thesis::kReferenceHeight - 400.0, 5e-5) << "leg " << i;
+  }
   for (const auto& row : t.rows) {
     ASSERT_EQ(row.size(), 19u);
     const double time = row[0];
     EXPECT_NEAR(row[3], 400.0 - 0.5 * 9810.0 * time * time, 1e-9);
     EXPECT_NEAR(row[9], -9810.0 * time, 1e-9) << "vz, mm/s";
-    EXPECT_NEAR(row[13], row[3] + 757.6459723565927, 1e-9) << "the sliders fall with the platform";
+    for (int i = 0; i < kLegs; ++i)
+      EXPECT_NEAR(row[13 + i], row[3] + rise[i], 1e-9) << "the sliders fall with the platform, leg " << i;
   }
   EXPECT_DOUBLE_EQ(t.rows.back()[0], 0.285);
   EXPECT_DOUBLE_EQ(j["final_pose"][2].get<double>(), t.rows.back()[3]);

@@ -1,6 +1,8 @@
 // Option 5 / `workspace` and `singularities` as users run them: the report, the JSON keys of
 // docs/interface.md, the files (the PLY read back and checked closed, the points CSV), bad input.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
@@ -10,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "hexaglide/workspace/pose_check.hpp"
+#include "hexaglide/workspace/workspace.hpp"
 #include "json_keys.hpp"
 #include "run.hpp"
 
@@ -86,15 +90,57 @@ double enclosed_volume(const Ply& ply) {
   return six_v / 6;
 }
 
+/// The level workspace counted point by point, as the thesis' Workspace.m does: check_pose at
+/// every point (i, j, k) * step of the grid's box (not the program's closed-form columns), and
+/// the box of the points inside.
+struct PointByPoint {
+  long inside = 0;
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+};
+
+PointByPoint level_workspace_point_by_point(const Robot& robot, double step) {
+  const WorkspaceGrid g = workspace_grid(robot, step);
+  PointByPoint p;
+  for (int k = g.k_min; k <= g.k_max; ++k)
+    for (int j = g.j_min; j <= g.j_max; ++j)
+      for (int i = g.i_min; i <= g.i_max; ++i) {
+        const double at[3] = {i * step, j * step, k * step};
+        if (!check_pose(robot, Pose(at[0], at[1], at[2], 0, 0, 0)).inside()) continue;
+        for (int c = 0; c < 3; ++c) {
+          p.lo[c] = p.inside == 0 ? at[c] : std::min(p.lo[c], at[c]);
+          p.hi[c] = p.inside == 0 ? at[c] : std::max(p.hi[c], at[c]);
+        }
+        ++p.inside;
+      }
+  return p;
+}
+
 TEST(WorkspaceE2e, ReportsTheLevelWorkspaceAndWritesItsFiles) {
   TempDir dir;
   const Outcome r = run(dir, "workspace --no-images");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("orientation (rx, ry, rz) = [0.0000, 0.0000, 0.0000] rad"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("grid step = 10 mm"), std::string::npos);
-  EXPECT_NE(r.out.find("points inside = 408992"), std::string::npos);
+  // The count and the box, checked point by point here. The figures written out are
+  // regression goldens (what the program printed when this test was written), kept to show
+  // the report in the test; the point-by-point check is what makes them right.
+  const Robot robot;
+  const PointByPoint p = level_workspace_point_by_point(robot, 10.0);
+  EXPECT_NE(r.out.find("points inside = " + std::to_string(p.inside) + " "), std::string::npos) << r.out;
+  char bounds[160];
+  std::snprintf(bounds, sizeof bounds, "bounds (mm): x %.1f to %.1f, y %.1f to %.1f, z %.1f to %.1f", p.lo[0], p.hi[0],
+                p.lo[1], p.hi[1], p.lo[2], p.hi[2]);
+  EXPECT_NE(r.out.find(bounds), std::string::npos) << bounds << "\n" << r.out;
+  EXPECT_EQ(p.inside, 408992) << "regression golden";
+  EXPECT_NE(r.out.find("bounds (mm): x -470.0 to 340.0, y -400.0 to 400.0, z 10.0 to 1040.0"), std::string::npos)
+      << "regression golden";
+  // The z bounds from the geometry: the level platform's points are at C's height, which the
+  // floor keeps above 0 (strictly: the first level is one step up); at the middle of the base
+  // every slider stands sqrt(l^2 - d^2) = 1157.6460 - 400 mm above C (docs/model.md), so the
+  // rails' top (rail_bottom + rail_length) caps C at 1800 - 757.6460 mm, 1040 on the grid.
+  EXPECT_EQ(p.lo[2], 10.0);
+  EXPECT_EQ(p.hi[2], 10.0 * std::floor((robot.rail_top() - (1157.6460 - 400.0)) / 10.0));
   EXPECT_NE(r.out.find("litres"), std::string::npos);
-  EXPECT_NE(r.out.find("bounds (mm): x -470.0 to 340.0, y -400.0 to 400.0, z 10.0 to 1040.0"), std::string::npos);
   EXPECT_NE(r.out.find("largest condition number = 4.3"), std::string::npos);
   EXPECT_NE(r.out.find("Wrote hexaglide_output/workspace.ply"), std::string::npos);
   EXPECT_EQ(r.out.find("workspace.png"), std::string::npos);  // --no-images
