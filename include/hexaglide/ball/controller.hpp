@@ -32,7 +32,8 @@ struct LqiWeights {
 struct BallControllerOptions {
   double tick = 0.001;  ///< control period, s (1 kHz)
   /// The pose the platform is held at: its centre's position and its yaw stay; only the tilt
-  /// (rx, ry) changes. Default the reference pose.
+  /// (rx, ry) changes, about axes turned with the yaw (world_tilt), so that the controller's
+  /// axes are the plate's at any yaw. Default the reference pose.
   Pose centre = reference_pose();
   /// Largest angle between the plate's normal and the vertical, rad (each of rx, ry is kept
   /// within max_tilt / sqrt(2), which guarantees it).
@@ -68,8 +69,15 @@ struct TiltBoxFault {
 /// Phi_q condition number (analyse_jacobian) exceeds the limit; nothing when the box is sound.
 std::optional<TiltBoxFault> find_tilt_box_fault(const Robot& robot, const BallControllerOptions& options);
 
-/// The pose `centre` with the plate tilted by `angle` (rad): angle.x about the y axis (added to
-/// ry), angle.y about -x (subtracted from rx), the axes of B10 (docs/ball_model.md).
+/// A tilt `angle` about B10's axes (docs/ball_model.md), which are the platform's, as a tilt
+/// about the world's: (the change of ry, minus the change of rx). The two differ by the
+/// centre's yaw; platform_tilt is the inverse.
+Vector2 world_tilt(const Pose& centre, const Vector2& angle);
+Vector2 platform_tilt(const Pose& centre, const Vector2& world);
+
+/// The pose `centre` with the plate tilted by `angle` (rad, B10's axes): world_tilt(centre,
+/// angle).x added to ry, .y subtracted from rx; with no yaw, angle.x is about the y axis and
+/// angle.y about -x.
 Pose tilted_pose(const Pose& centre, const Vector2& angle);
 
 /// What one controller step decided.

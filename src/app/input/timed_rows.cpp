@@ -17,11 +17,13 @@ bool TimedRowReader::next(std::span<double> values) {
     if (rows_ == 0) throw InputError(file().string() + ": no rows (only the header, comments or blank lines)");
     if (rows_ < bounds_.min_rows)
       throw InputError(file().string() + ": " + std::to_string(rows_) + (rows_ == 1 ? " row" : " rows") +
-                       ": at least " + std::to_string(bounds_.min_rows) + " are needed " + std::string(bounds_.min_why));
+                       ": at least " + std::to_string(bounds_.min_rows) + " are needed " +
+                       std::string(bounds_.min_why));
     return false;
   }
   if (rows_ == bounds_.max_rows)
-    throw InputError(where() + "more than " + std::to_string(bounds_.max_rows) + " rows" + std::string(bounds_.max_why));
+    throw InputError(where() + "more than " + std::to_string(bounds_.max_rows) + " rows" +
+                     std::string(bounds_.max_why));
   if (!(values[0] > previous_))
     throw InputError(where() + "t = " + shortest(values[0]) + " s does not come after the previous row's t = " +
                      shortest(previous_) + " s: the times must increase strictly");

@@ -34,14 +34,20 @@ const std::array<double, 5>& smooth_step_peaks() {
   return peaks;
 }
 
-/// d z / d (theta_x, theta_y) at a pose: 6 x 2 (mm/rad), or nothing where Jac is undefined.
-std::optional<Eigen::Matrix<double, 6, 2>> tilt_sensitivity(const Robot& robot, const Pose& q) {
+/// d z / d (theta_x, theta_y) at the pose `centre` tilted by `angle`: 6 x 2 (mm/rad), or
+/// nothing where Jac is undefined.
+std::optional<Eigen::Matrix<double, 6, 2>> tilt_sensitivity(const Robot& robot, const Pose& centre,
+                                                            const Vector2& angle) {
+  const Pose q = tilted_pose(centre, angle);
   const std::optional<Matrix6> jac = inverse_jacobian(robot, q);
   if (!jac) return std::nullopt;
   const Matrix6 dz_dq = slider_height_derivative(*jac, q);
+  // (ry, -rx) change by world_tilt(centre, angle), linear in angle.
   Eigen::Matrix<double, 6, 2> S;
-  S.col(0) = dz_dq.col(4);   // theta_x = ry
-  S.col(1) = -dz_dq.col(3);  // theta_y = -rx
+  for (int a = 0; a < 2; ++a) {
+    const Vector2 w = world_tilt(centre, Vector2::Unit(a));
+    S.col(a) = dz_dq.col(4) * w.x() - dz_dq.col(3) * w.y();
+  }
   return S;
 }
 
@@ -74,10 +80,24 @@ double limited_rate(double angle, double rate, double wanted_rate, double tilt_m
 
 }  // namespace
 
+Vector2 world_tilt(const Pose& centre, const Vector2& angle) {
+  // B10 is written in the platform's axes, which the yaw rz turns about z from the world's; rx
+  // and ry tilt about the world's (R = Rx Ry Rz, docs/model.md), so the plate's in-plane
+  // gravity is Rz(-rz) g (ry, -rx) to first order.
+  const double c = std::cos(centre[5]), s = std::sin(centre[5]);
+  return Vector2(c * angle.x() - s * angle.y(), s * angle.x() + c * angle.y());
+}
+
+Vector2 platform_tilt(const Pose& centre, const Vector2& world) {
+  const double c = std::cos(centre[5]), s = std::sin(centre[5]);
+  return Vector2(c * world.x() + s * world.y(), -s * world.x() + c * world.y());
+}
+
 Pose tilted_pose(const Pose& centre, const Vector2& angle) {
+  const Vector2 w = world_tilt(centre, angle);
   Pose q = centre;
-  q[3] = centre[3] - angle.y();
-  q[4] = centre[4] + angle.x();
+  q[3] = centre[3] - w.y();
+  q[4] = centre[4] + w.x();
   return q;
 }
 
@@ -129,9 +149,9 @@ BallController::BallController(const Robot& robot, const BallControllerOptions& 
   for (int i = 0; i < kBoxGrid; ++i) {
     for (int j = 0; j < kBoxGrid; ++j) {
       const Vector2 angle = box_point(i, j, max_axis_tilt_);
-      const auto S = tilt_sensitivity(robot, tilted_pose(options.centre, angle));
-      const auto Sx = tilt_sensitivity(robot, tilted_pose(options.centre, angle + Vector2(h, 0)));
-      const auto Sy = tilt_sensitivity(robot, tilted_pose(options.centre, angle + Vector2(0, h)));
+      const auto S = tilt_sensitivity(robot, options.centre, angle);
+      const auto Sx = tilt_sensitivity(robot, options.centre, angle + Vector2(h, 0));
+      const auto Sy = tilt_sensitivity(robot, options.centre, angle + Vector2(0, h));
       if (!S || !Sx || !Sy) continue;  // find_tilt_box_fault rules this out
       for (int leg = 0; leg < kLegs; ++leg) {
         s_max = std::max(s_max, S->row(leg).cwiseAbs().sum());

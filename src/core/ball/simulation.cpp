@@ -30,9 +30,9 @@ PlatformMotion with_error(PlatformMotion m, const Matrix3& R_error) {
 /// The tilt (B10's axes) of a pose's rates, for the filter of an uncontrolled run.
 TiltMotion tilt_of(const PoseRates& r, const Pose& centre) {
   TiltMotion t;
-  t.angle = Vector2(r.q[4] - centre[4], -(r.q[3] - centre[3]));
-  t.rate = Vector2(r.q_dot[4], -r.q_dot[3]);
-  t.acceleration = Vector2(r.q_ddot[4], -r.q_ddot[3]);
+  t.angle = platform_tilt(centre, Vector2(r.q[4] - centre[4], -(r.q[3] - centre[3])));
+  t.rate = platform_tilt(centre, Vector2(r.q_dot[4], -r.q_dot[3]));
+  t.acceleration = platform_tilt(centre, Vector2(r.q_ddot[4], -r.q_ddot[3]));
   return t;
 }
 
@@ -48,12 +48,13 @@ PoseRates uncontrolled_pose(const BallScenario& s, double t) {
 
 PlatformMotion tilting_platform(const Pose& centre, const TiltMotion& tilt, double s, const Matrix3& R_error) {
   const Vector2 angle = tilt.angle + tilt.rate * s + tilt.acceleration * (s * s / 2);
-  const Vector2 rate = tilt.rate + tilt.acceleration * s;
+  const Vector2 rate = world_tilt(centre, tilt.rate + tilt.acceleration * s);
+  const Vector2 acceleration = world_tilt(centre, tilt.acceleration);
   Vector6 q_dot = Vector6::Zero(), q_ddot = Vector6::Zero();
   q_dot[3] = -rate.y();
   q_dot[4] = rate.x();
-  q_ddot[3] = -tilt.acceleration.y();
-  q_ddot[4] = tilt.acceleration.x();
+  q_ddot[3] = -acceleration.y();
+  q_ddot[4] = acceleration.x();
   return with_error(platform_motion(tilted_pose(centre, angle), q_dot, q_ddot), R_error);
 }
 

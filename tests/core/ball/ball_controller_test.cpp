@@ -437,6 +437,41 @@ TEST(BallController, RecoversFromAKick) {
   expect_within_limits(run, scenario);
 }
 
+// B10's axes are the plate's: a tilt about them, turned into the world's by the centre's yaw,
+// pulls the ball along that axis of the plate (the in-plane gravity R^T g of the real rotation,
+// to first order in the angle).
+TEST(BallController, ATiltPullsTheBallAlongThePlatesAxisWhateverTheYaw) {
+  const double g = 9810.0, a = 1e-4;
+  for (double yaw : {0.0, 0.4, -0.9, 2.5}) {
+    Pose centre = reference_pose();
+    centre[5] = yaw;
+    for (const Vector2& angle : {Vector2(a, 0), Vector2(0, a), Vector2(-0.6 * a, 0.8 * a)}) {
+      const Pose q = tilted_pose(centre, angle);
+      const Vector3 g_P = rotation_from_rpy(q[3], q[4], q[5]).transpose() * Vector3(0, 0, -g);
+      EXPECT_LT((g_P.head<2>() / g - angle).norm(), 1e-3 * a) << "yaw " << yaw << " angle " << angle.transpose();
+      EXPECT_LT((platform_tilt(centre, world_tilt(centre, angle)) - angle).norm(), 1e-15);
+    }
+  }
+}
+
+TEST(BallController, AStepSettlesAsWellAboutAYawedCentre) {
+  const Robot robot;
+  for (double yaw : {0.25, -0.25}) {
+    BallScenario scenario;
+    scenario.controller.centre[5] = yaw;
+    ASSERT_FALSE(find_tilt_box_fault(robot, scenario.controller)) << yaw;
+    scenario.target = BallPath::point(Vector2(100, 0));
+    const BallRun run = run_ball_scenario(robot, scenario);
+    ASSERT_EQ(run.stop, BallEvent::none) << yaw;
+    const BallFigures f = ball_figures(run, scenario);
+    ASSERT_TRUE(f.settling_time && f.overshoot && f.rms_error) << yaw;
+    EXPECT_LE(*f.settling_time, 1.5) << yaw;
+    EXPECT_LE(*f.overshoot, 10.0) << yaw;
+    EXPECT_LT(*f.rms_error, 1.0) << yaw;
+    expect_within_limits(run, scenario);
+  }
+}
+
 TEST(BallController, TheTiltBoxIsCheckedAgainstTheWorkspaceAndSingularities) {
   const Robot robot;
   EXPECT_FALSE(find_tilt_box_fault(robot, BallControllerOptions{}));
