@@ -14,9 +14,12 @@
 #include <cstdlib>
 #include <cwchar>
 #include <map>
+#include <optional>
 
 #include <sys/ioctl.h>
 #include <sys/stat.h>
+
+#include "output/interrupt_cleanup.hpp"
 
 namespace hexaglide::app {
 namespace {
@@ -74,11 +77,9 @@ class SignalScope {
   std::array<struct sigaction, kPromptSignals.size()> saved_{};
 };
 
-/// libedit's character reader (EL_GETCFN): waits in ppoll() with the prompt's signals
-/// unblocked, so a Ctrl-C ends the edit at once (returns -1: el_gets gives up), and decodes
-/// the bytes as the locale says (UTF-8 file names stay whole).
-int read_char(EditLine* el, wchar_t* wc) {
-  std::mbstate_t state{};
+/// One byte from the terminal, waiting in ppoll() with the prompt's signals unblocked: 1, 0 at
+/// the end (a hang-up), -1 when a signal ends the edit or on an error.
+int read_terminal_byte(EditLine* el, char& byte) {
   for (;;) {
     if (g_signal != 0) {
       errno = EINTR;
@@ -108,22 +109,38 @@ int read_char(EditLine* el, wchar_t* wc) {
           ::ioctl(STDIN_FILENO, FIONREAD, &available) == 0 && available == 0)
         continue;
     }
-    char byte = 0;
     const ssize_t n = ::read(STDIN_FILENO, &byte, 1);
-    if (n == 0) return 0;
-    if (n < 0) {
-      if (errno == EINTR || errno == EAGAIN) continue;
-      return -1;
-    }
-    const std::size_t used = std::mbrtowc(wc, &byte, 1, &state);
-    if (used == static_cast<std::size_t>(-2)) continue;  // more bytes of the same character
-    if (used == static_cast<std::size_t>(-1)) {          // not a character here: keep the byte
-      *wc = static_cast<wchar_t>(static_cast<unsigned char>(byte));
-    } else if (used == 0) {
-      *wc = L'\0';
-    }
-    return 1;
+    if (n >= 0) return static_cast<int>(n);
+    if (errno != EINTR && errno != EAGAIN) return -1;
   }
+}
+
+/// True when `c` ends a line in cooked mode `mode` (newline, VEOL, VEOL2).
+bool ends_line(char c, const termios& mode) {
+  const auto is = [c](cc_t key) { return key != _POSIX_VDISABLE && static_cast<cc_t>(c) == key; };
+  return c == '\n' || is(mode.c_cc[VEOL]) || is(mode.c_cc[VEOL2]);
+}
+
+/// Reads the complete lines that the terminal's cooked mode `cooked` holds (keys typed before
+/// the menu started), each end-of-file mark as the Ctrl-D that was typed. In cooked mode a
+/// Ctrl-D is no byte but a mark that ends a line; Linux keeps it as a NUL, which becomes an
+/// ordinary byte once the terminal is non-canonical, and libedit reads NUL as ed-quoted-insert
+/// (Linux's _POSIX_VDISABLE is NUL): the Ctrl-D was lost and the next one inserted. VEOF is
+/// disabled first, so that a Ctrl-D typed meanwhile stays a byte.
+std::string take_cooked_lines(termios cooked) {
+  cooked.c_cc[VEOF] = _POSIX_VDISABLE;
+  if (::tcsetattr(STDIN_FILENO, TCSANOW, &cooked) != 0) return {};
+  std::string keys;
+  for (int line = 0; line < 4096; ++line) {  // a mark takes a byte of the queue (4096 on Linux)
+    pollfd input{STDIN_FILENO, POLLIN, 0};   // readable in cooked mode: a complete line
+    if (::poll(&input, 1, 0) != 1 || (input.revents & (POLLHUP | POLLERR)) != 0) break;
+    char buffer[8192];  // more than a line can hold: a read ends at its line's end
+    const ssize_t n = ::read(STDIN_FILENO, buffer, sizeof buffer);
+    if (n < 0) break;
+    keys.append(buffer, static_cast<std::size_t>(n));
+    if (n == 0 || !ends_line(buffer[n - 1], cooked)) keys += '\x04';
+  }
+  return keys;
 }
 
 }  // namespace
@@ -134,6 +151,44 @@ struct LineEditor::Impl {
   std::string prompt;
   std::map<std::string, History*, std::less<>> histories;
   bool dir_made = false;
+  std::string typed_ahead;  ///< keys take_cooked_lines() read, given to libedit first
+  std::size_t typed_ahead_used = 0;
+  std::optional<termios> original;  ///< the terminal's settings before the menu, put back after it
+  std::optional<ScopedTerminalSettings> restore_on_interrupt;
+
+  /// Keeps the terminal non-canonical and silent between prompts too, not only while libedit
+  /// edits: libedit's "execute" mode, the one it leaves between prompts (setty -x, editrc(5)).
+  /// A key typed while an option computes then stays a byte in the queue, Ctrl-D included,
+  /// and libedit reads it, and shows it, at the next prompt (docs/interface.md, "The menu").
+  void prepare_terminal(const termios& settings) {
+    original = settings;
+    restore_on_interrupt.emplace(STDIN_FILENO, settings);
+    typed_ahead = take_cooked_lines(settings);
+    if (el_set(el, EL_SETTY, "-x", "-icanon", "-echo", nullptr) != 0)
+      ::tcsetattr(STDIN_FILENO, TCSADRAIN, &settings);  // cooked mode as before, VEOF back
+  }
+
+  /// libedit's character reader (EL_GETCFN): the keys typed before the menu, then the
+  /// terminal's, decoded as the locale says (UTF-8 file names stay whole).
+  int read_char(wchar_t* wc) {
+    std::mbstate_t state{};
+    for (;;) {
+      char byte = 0;
+      if (g_signal == 0 && typed_ahead_used < typed_ahead.size()) {
+        byte = typed_ahead[typed_ahead_used++];
+      } else if (const int n = read_terminal_byte(el, byte); n <= 0) {
+        return n;
+      }
+      const std::size_t used = std::mbrtowc(wc, &byte, 1, &state);
+      if (used == static_cast<std::size_t>(-2)) continue;  // more bytes of the same character
+      if (used == static_cast<std::size_t>(-1)) {          // not a character here: keep the byte
+        *wc = static_cast<wchar_t>(static_cast<unsigned char>(byte));
+      } else if (used == 0) {
+        *wc = L'\0';
+      }
+      return 1;
+    }
+  }
 
   std::filesystem::path file_of(std::string_view kind) const { return dir / (std::string(kind) + ".history"); }
 
@@ -171,6 +226,8 @@ std::unique_ptr<LineEditor> LineEditor::open(std::filesystem::path history_dir) 
   auto impl = std::make_unique<Impl>();
   impl->dir = std::move(history_dir);
   std::setlocale(LC_CTYPE, "");  // libedit edits characters, not bytes
+  termios settings{};
+  const bool terminal = ::tcgetattr(STDIN_FILENO, &settings) == 0;
   EditLine* el = el_init("hexaglide", stdin, stdout, stderr);
   if (el == nullptr) return nullptr;
   impl->el = el;
@@ -182,13 +239,22 @@ std::unique_ptr<LineEditor> LineEditor::open(std::filesystem::path history_dir) 
     return static_cast<Impl*>(data)->prompt.data();
   };
   el_set(el, EL_PROMPT, prompt_of);
-  el_set(el, EL_GETCFN, &read_char);
+  int (*read_char)(EditLine*, wchar_t*) = [](EditLine* e, wchar_t* wc) {
+    void* data = nullptr;
+    el_get(e, EL_CLIENTDATA, &data);
+    return static_cast<Impl*>(data)->read_char(wc);
+  };
+  el_set(el, EL_GETCFN, read_char);
+  if (terminal) impl->prepare_terminal(settings);
   el_source(el, nullptr);  // the user's ~/.editrc, as every libedit program reads it
   return std::unique_ptr<LineEditor>(new LineEditor(std::move(impl)));
 }
 
 LineEditor::~LineEditor() {
   if (impl_->el != nullptr) el_end(impl_->el);
+  // el_end puts back the settings libedit found, but not every libedit version does.
+  if (impl_->original) ::tcsetattr(STDIN_FILENO, TCSADRAIN, &*impl_->original);
+  impl_->restore_on_interrupt.reset();
   for (auto& [kind, h] : impl_->histories) history_end(h);
 }
 

@@ -20,7 +20,10 @@ class LineEditor {
   };
 
   /// Sets libedit up on the process' standard input and output (emacs keys, ~/.editrc read),
-  /// or nothing when it cannot be (the caller reads plain lines then).
+  /// or nothing when it cannot be (the caller reads plain lines then). The terminal stays
+  /// non-canonical and silent until the editor is destroyed, which puts its settings back (so
+  /// does SIGINT, SIGTERM or SIGHUP ending the run): keys typed between prompts wait, as bytes,
+  /// for the next one (docs/interface.md, "The menu").
   /// `history_dir`: where the histories are kept, one file per kind (created on the first
   /// answer, mode 0700); empty: histories live only as long as the editor.
   static std::unique_ptr<LineEditor> open(std::filesystem::path history_dir);

@@ -50,6 +50,10 @@ std::atomic<bool> cleaning{false};
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
+// ScopedTerminalSettings': the settings are written before the descriptor publishes them.
+termios terminal_settings{};
+std::atomic<int> terminal_fd{-1};
+
 void publish(CleanupNode* node) {
   const std::lock_guard lock(registry_mutex);
   node->next.store(registry_head.load());
@@ -70,9 +74,15 @@ void retire(CleanupNode* node) noexcept {
   if (!cleaning.load()) delete node;
 }
 
-// ---- In the signal handler: async-signal-safe calls only (kill, waitpid, nanosleep, open,
-// openat, unlinkat, close, sigaction, raise, and getdents64, a bare Linux system call), no
+// ---- In the signal handler: async-signal-safe calls only (tcsetattr, kill, waitpid, nanosleep,
+// open, openat, unlinkat, close, sigaction, raise, and getdents64, a bare Linux system call), no
 // allocation, no lock.
+
+/// TCSANOW: after a hang-up, output that cannot drain must not hold the handler.
+void restore_terminal() {
+  const int fd = terminal_fd.load();
+  if (fd >= 0) ::tcsetattr(fd, TCSANOW, &terminal_settings);
+}
 
 void sleep_ms(long ms) {
   timespec t{0, ms * 1000000L};
@@ -191,6 +201,7 @@ extern "C" void clean_up_and_end(int sig) {
     for (;;) ::pause();
   }
   const int saved_errno = errno;
+  restore_terminal();
   stop_children();
   remove_temporaries();
   struct sigaction default_action {};
@@ -278,5 +289,12 @@ ScopedChildProcess::~ScopedChildProcess() {
   if (signals_blocked_) started(-1);
   release();
 }
+
+ScopedTerminalSettings::ScopedTerminalSettings(int fd, const termios& settings) noexcept {
+  terminal_settings = settings;
+  terminal_fd.store(fd);
+}
+
+ScopedTerminalSettings::~ScopedTerminalSettings() { terminal_fd.store(-1); }
 
 }  // namespace hexaglide::app

@@ -12,6 +12,7 @@
 /// mutex among its own threads, never frees a node a handler may be reading, and never
 /// changes a node once published.
 #include <signal.h>
+#include <termios.h>
 
 #include <filesystem>
 
@@ -76,6 +77,17 @@ class ScopedChildProcess {
   detail::CleanupNode* node_ = nullptr;
   bool signals_blocked_ = false;
   sigset_t previous_mask_{};
+};
+
+/// Terminal settings to put back on interruption, first of all, while this object lives: the
+/// menu's line editor keeps the terminal prepared for the whole session (input/line_editor.cpp),
+/// and the shell must not be left with it. One at a time (the line editor is one per process).
+class ScopedTerminalSettings {
+ public:
+  ScopedTerminalSettings(int fd, const termios& settings) noexcept;
+  ScopedTerminalSettings(const ScopedTerminalSettings&) = delete;
+  ScopedTerminalSettings& operator=(const ScopedTerminalSettings&) = delete;
+  ~ScopedTerminalSettings();
 };
 
 }  // namespace hexaglide::app

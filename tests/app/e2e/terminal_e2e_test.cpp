@@ -7,8 +7,11 @@
 #include <poll.h>
 #include <pty.h>
 #include <signal.h>
+#include <termios.h>
 #include <unistd.h>
+#include <utmp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -35,27 +38,35 @@ constexpr std::string_view kRotationXPrompt = "Enter the platform x rotation in 
 constexpr std::string_view kRotationYPrompt = "Enter the platform y rotation in radians [0]: ";
 constexpr std::string_view kRotationZPrompt = "Enter the platform z rotation in radians [0]: ";
 constexpr std::string_view kFramesPrompt = "Enter the number of frames [60]: ";
+constexpr std::string_view kStepPrompt = "Enter the grid step in mm [10]: ";
 
 /// hexaglide in a pseudo-terminal of 120 x 40, in `dir`, with the state folder `dir/state`.
-/// Keys are typed as a user types them: an answer a moment after its prompt is on the screen.
-/// (Typed ahead, or the instant the prompt shows, a key can reach the terminal while it is still
-/// in cooked mode, before libedit sets it raw for the line: there Ctrl-D is the line
-/// discipline's end of file, and was seen to be lost.)
+/// Keys are typed the moment they are asked for, or ahead: the program keeps the terminal
+/// prepared for the whole session, so that no key depends on when it is typed (README, "Tests").
+/// `before`: shell commands run first in the terminal, the program not yet started ("sleep 0.5;
+/// ": keys typed meanwhile are typed ahead, into the terminal's cooked mode).
 class Terminal {
  public:
-  Terminal(const TempDir& dir, const std::string& args) {
+  Terminal(const TempDir& dir, const std::string& args, const std::string& before = "") {
     winsize size{};
     size.ws_row = 40;
     size.ws_col = 120;
-    pid_ = ::forkpty(&master_, nullptr, nullptr, &size);
+    int slave = -1;
+    if (::openpty(&master_, &slave, nullptr, nullptr, &size) != 0) return;
+    ::tcgetattr(slave, &initial_);  // before the program can change anything
+    pid_ = ::fork();
     if (pid_ == 0) {
+      ::close(master_);
+      ::login_tty(slave);
       ::chdir(dir.path().c_str());
       ::setenv("XDG_STATE_HOME", (dir.path() / "state").c_str(), 1);
       ::setenv("HOME", dir.path().c_str(), 1);  // no ~/.editrc of the machine's user
       ::setenv("TERM", "xterm", 1);
-      ::execl("/bin/sh", "sh", "-c", ("exec '" HEXAGLIDE_BINARY "' " + args).c_str(), static_cast<char*>(nullptr));
+      const std::string command = before + "exec '" HEXAGLIDE_BINARY "' " + args;
+      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
+    ::close(slave);  // the program's end then reads as EIO on the master
   }
   ~Terminal() {
     if (pid_ > 0 && status_ < 0) {
@@ -74,11 +85,9 @@ class Terminal {
     ASSERT_EQ(::write(master_, keys.data(), keys.size()), static_cast<ssize_t>(keys.size()));
   }
 
-  /// Waits for `prompt`, then, 0.1 s later (a quick typist), types `keys`; false when the
-  /// prompt did not come.
+  /// Waits for `prompt`, then types `keys` at once; false when the prompt did not come.
   bool answer(std::string_view prompt, std::string_view keys) {
     if (!wait_for(prompt)) return false;
-    ::usleep(100000);
     type(keys);
     return true;
   }
@@ -93,28 +102,40 @@ class Terminal {
         seen_ = at + text.size();
         return true;
       }
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-      if (left.count() <= 0 || !read_some(static_cast<int>(left.count()))) return false;
+      const int ms = left(deadline);
+      if (ms == 0 || !read_some(ms)) return false;
     }
   }
 
-  /// Waits for the program to end (reading what it still writes) and returns its exit status;
-  /// -1 when it is still running 20 s after it last wrote (it is then killed: a test fails,
-  /// it never hangs).
-  int exit_status() {
-    while (read_some(20000)) {
+  /// Waits up to `limit` for the program to end (reading what it still writes) and returns its
+  /// exit status; -1 when it is still running then (it is killed: a test fails, it never hangs).
+  int exit_status(std::chrono::milliseconds limit = std::chrono::seconds(20)) {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (read_some(left(deadline))) {
     }
     int raw = 0;
-    for (int i = 0; i < 100 && ::waitpid(pid_, &raw, WNOHANG) == 0; ++i) ::usleep(50000);
-    if (::waitpid(pid_, &raw, WNOHANG) == 0) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-      status_ = -1;
-      return status_;
+    while (::waitpid(pid_, &raw, WNOHANG) == 0) {
+      if (left(deadline) == 0) {
+        ::kill(pid_, SIGKILL);
+        ::waitpid(pid_, nullptr, 0);
+        status_ = -1;
+        return status_;
+      }
+      ::usleep(5000);
     }
     status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
     return status_;
+  }
+
+  /// The terminal's settings before the program started.
+  const termios& initial_settings() const { return initial_; }
+
+  /// The terminal's settings now (those of its program's side: Linux answers a pseudo-terminal
+  /// master's tcgetattr with its slave's).
+  termios settings() const {
+    termios now{};
+    ::tcgetattr(master_, &now);
+    return now;
   }
 
   /// Everything written so far.
@@ -132,8 +153,15 @@ class Terminal {
     return true;
   }
 
+  /// Milliseconds until `deadline`, 0 once it has passed.
+  static int left(std::chrono::steady_clock::time_point deadline) {
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    return static_cast<int>(std::max<std::chrono::milliseconds::rep>(ms.count(), 0));
+  }
+
   pid_t pid_ = -1;
   int master_ = -1;
+  termios initial_{};
   int status_ = -1;
   std::string screen_;
   std::size_t seen_ = 0;
@@ -197,6 +225,73 @@ TEST(TerminalE2e, AnUpArrowRecallsAPoseOfAnEarlierRunToEdit) {
   EXPECT_EQ(jac_rows(second.screen()), jac_rows(reference.out));
 }
 
+/// The terminal is left as the program found it: cooked, echoing, Ctrl-D its end of file (a
+/// shell reads its next command with these; docs/interface.md, "The menu").
+void expect_settings_restored(const Terminal& t) {
+  const termios before = t.initial_settings(), after = t.settings();
+  EXPECT_NE(before.c_lflag & ICANON, 0U) << "a new pseudo-terminal is in cooked mode";
+  EXPECT_EQ(after.c_lflag, before.c_lflag)
+      << "ICANON " << (after.c_lflag & ICANON) << ", ECHO " << (after.c_lflag & ECHO);
+  EXPECT_EQ(after.c_iflag, before.c_iflag);
+  EXPECT_EQ(after.c_oflag, before.c_oflag);
+  EXPECT_EQ(after.c_cc[VEOF], before.c_cc[VEOF]);
+  EXPECT_EQ(after.c_cc[VMIN], before.c_cc[VMIN]);
+}
+
+/// Option 5 at a 3 mm step (1 to 3 s here, more under the sanitizers): the long option during
+/// which keys are typed. Returns once its line has been read, so that what is typed next
+/// reaches the terminal while the option computes.
+void start_option_5(Terminal& t) {
+  ASSERT_TRUE(t.answer(kMenuPrompt, "5\r")) << t.screen();
+  for (const std::string_view prompt : {kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
+    ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kStepPrompt, "3\r")) << t.screen();
+  ASSERT_TRUE(t.wait_for("3\r\n")) << t.screen();  // the line is read; the option starts
+  ::usleep(200000);                                // well inside the option's second or more
+}
+
+TEST(TerminalE2e, ACtrlDTypedBeforeTheFirstPromptLeaves) {
+  TempDir dir;
+  Terminal t(dir, "-o out", "sleep 0.5; ");
+  t.type(kCtrlD);  // typed ahead: the program is not running yet, the terminal is cooked
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  EXPECT_EQ(t.exit_status(std::chrono::seconds(1)), 0) << "Ctrl-D leaves within a second:\n" << t.screen();
+  expect_settings_restored(t);
+}
+
+TEST(TerminalE2e, AnswersAndACtrlDTypedBeforeTheFirstPromptAreTaken) {
+  TempDir dir;
+  Terminal t(dir, "-o out", "sleep 0.5; ");
+  t.type(std::string("4\r[200 100 400]\rpi/6\r\r\r") + kCtrlD);  // option 4, Fig. 5.2's pose, then leave
+  ASSERT_TRUE(t.wait_for("det(Phi_q) = -3.59609e+07")) << t.screen();
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  EXPECT_EQ(t.exit_status(std::chrono::seconds(1)), 0) << t.screen();
+  expect_settings_restored(t);
+}
+
+TEST(TerminalE2e, ACtrlDTypedWhileAnOptionComputesLeavesWhenItEnds) {
+  TempDir dir;
+  Terminal t(dir, "-o out");
+  ASSERT_NO_FATAL_FAILURE(start_option_5(t));
+  t.type(kCtrlD);
+  ASSERT_TRUE(t.wait_for("Wrote out/workspace.ply")) << t.screen();
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  EXPECT_EQ(t.exit_status(std::chrono::seconds(1)), 0) << "Ctrl-D leaves within a second:\n" << t.screen();
+  expect_settings_restored(t);
+}
+
+TEST(TerminalE2e, AnswersTypedWhileAnOptionComputesAreTaken) {
+  TempDir dir;
+  Terminal t(dir, "-o out");
+  ASSERT_NO_FATAL_FAILURE(start_option_5(t));
+  t.type(std::string("4\r[200 100 400]\rpi/6\r\r\r") + kCtrlD);
+  ASSERT_TRUE(t.wait_for("Wrote out/workspace.ply")) << t.screen();
+  ASSERT_TRUE(t.wait_for("det(Phi_q) = -3.59609e+07")) << "option 4 with the typed pose:\n" << t.screen();
+  ASSERT_TRUE(t.wait_for(kMenuPrompt)) << t.screen();
+  EXPECT_EQ(t.exit_status(std::chrono::seconds(1)), 0) << t.screen();
+  EXPECT_EQ(t.screen().find("bad value"), std::string::npos) << t.screen();
+}
+
 TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
   TempDir dir;
   Terminal t(dir, "-o out");
@@ -241,6 +336,7 @@ TEST(TerminalE2e, CtrlCOutsideAPromptStillEndsTheRunAndCleansUp) {
   const int status = t.exit_status();
   if (status == 0) GTEST_SKIP() << "the video finished before the interrupt";
   EXPECT_EQ(status, 128 + SIGINT) << "ended by the interrupt, as before line editing:\n" << t.screen();
+  expect_settings_restored(t);
   std::error_code ec;
   for (fs::directory_iterator it(dir / "out", ec), end; !ec && it != end; it.increment(ec))
     EXPECT_NE(it->path().filename().string().front(), '.') << "a temporary file was left: " << it->path();
