@@ -14,12 +14,8 @@ bash "$root/scripts/format.sh" --check
 
 echo "== tests (Release) =="
 bash "$root/scripts/build.sh" "$root/build/test"
-# The menu in a pseudo-terminal (TerminalE2e) runs apart, after the rest and alone, with up to
-# three tries: a key typed the moment a prompt shows was once lost under load, unexplained
-# (README, "Tests"); every other test has one try.
 run_suite() {
-  ctest --test-dir "$1" --output-on-failure -j"$jobs" -E '^TerminalE2e[.]'
-  ctest --test-dir "$1" --output-on-failure -R '^TerminalE2e[.]' --repeat until-pass:3
+  ctest --test-dir "$1" --output-on-failure -j"$jobs"
 }
 run_suite "$root/build/test"
 
