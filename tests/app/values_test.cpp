@@ -429,7 +429,7 @@ TEST(ForceProfile, NotFiniteAtSomeT) {
 TEST(ForceProfile, ForcesGiveTheNonFiniteValueAndKeepTheFirstFault) {
   ForceProfile profile = ForceProfile::parse("[0 0 1/(t-0.5) 0 sqrt(t-1) 0]");
   EXPECT_FALSE(profile.non_finite_message());
-  Vector6 at_half;
+  Vector6 at_half = Vector6::Zero();
   EXPECT_NO_THROW(at_half = profile.forces(0.5));
   EXPECT_TRUE(std::isinf(at_half[2]));
   EXPECT_TRUE(std::isnan(at_half[4]));

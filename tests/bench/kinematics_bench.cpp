@@ -4,6 +4,7 @@
 
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "thesis_values.hpp"
 
 namespace hexaglide {
@@ -26,6 +27,12 @@ void BM_InverseKinematics(benchmark::State& state) {
   at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return inverse_kinematics(r, q); });
 }
 BENCHMARK(BM_InverseKinematics);
+
+// The pose check that every command and fk_poses.csv's `reachable` column run per pose.
+void BM_CheckPose(benchmark::State& state) {
+  at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return check_pose(r, q); });
+}
+BENCHMARK(BM_CheckPose);
 
 void BM_InverseJacobian(benchmark::State& state) {
   at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return inverse_jacobian(r, q); });

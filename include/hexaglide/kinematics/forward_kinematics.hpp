@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/pose.hpp"
 #include "hexaglide/model/robot.hpp"
 
@@ -86,6 +87,9 @@ struct FkResult {
   /// NaN (+infinity only as the last value of a `diverged` solve); empty for invalid_options,
   /// non_finite_input and unreachable_start.
   std::vector<double> errors;
+  /// The inverse kinematics of `pose` when converged (the solve's last evaluation, kept so that
+  /// a caller's check_pose of the pose need not repeat it); unspecified otherwise.
+  IkResult ik;
 
   bool converged() const { return status == FkStatus::converged; }
 };

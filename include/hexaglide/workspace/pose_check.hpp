@@ -83,5 +83,8 @@ struct PoseCheck {
 /// prism, bounds inclusive, and strictly above the floor), and if not, the first condition it
 /// fails and where. Any q is accepted. No allocation, so 1 kHz safe (its cost: tests/bench/README.md).
 PoseCheck check_pose(const Robot& robot, const Pose& q, const PoseCheckOptions& options = {});
+/// The same with the inverse kinematics of q already computed (a converged FkResult's `ik`).
+/// Precondition: ik is inverse_kinematics(robot, q).
+PoseCheck check_pose(const Robot& robot, const Pose& q, const IkResult& ik, const PoseCheckOptions& options = {});
 
 }  // namespace hexaglide

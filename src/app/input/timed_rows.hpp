@@ -23,9 +23,9 @@ namespace hexaglide::app {
 /// How many rows a command takes, and why it takes no more or no fewer (said in the message).
 struct RowBounds {
   std::size_t min_rows = 1;
-  std::string_view min_why;  ///< after "at least N are needed ", e.g. "to differentiate the motion"
+  std::string_view min_why = {};  ///< after "at least N are needed ", e.g. "to differentiate the motion"
   std::size_t max_rows = std::numeric_limits<std::size_t>::max();
-  std::string_view max_why;  ///< after "more than N rows", e.g. ": a video has at most that many frames"
+  std::string_view max_why = {};  ///< after "more than N rows", e.g. ": a video has at most that many frames"
 };
 
 /// Streams the rows of a CSV file whose header starts with `columns` (the first is t, s):

@@ -196,6 +196,7 @@ void solve_forward_kinematics(const Robot& robot, const SliderHeights& z_target,
     ++out.iterations;
     out.errors.push_back(error);
   }
+  out.ik = ik;
   out.status = FkStatus::converged;
 }
 

@@ -51,8 +51,12 @@ double outside_base_hexagon(const Robot& robot, const Vector3& p_W) {
 }
 
 PoseCheck check_pose(const Robot& robot, const Pose& q, const PoseCheckOptions& options) {
+  return check_pose(robot, q, inverse_kinematics(robot, q), options);
+}
+
+PoseCheck check_pose(const Robot& robot, const Pose& q, const IkResult& ik, const PoseCheckOptions& options) {
   PoseCheck c;
-  c.ik = inverse_kinematics(robot, q);
+  c.ik = ik;
   if (!q.allFinite()) {
     c.fault = PoseFault::non_finite;
     return c;
@@ -86,7 +90,13 @@ PoseCheck check_pose(const Robot& robot, const Pose& q, const PoseCheckOptions& 
     c.p_W = points_W[c.point];
     return true;
   };
-  if (fails(PoseFault::outside_base, false, [&](const Vector3& p) { return outside_base_hexagon(robot, p); })) return c;
+  // A point within the hexagon's inscribed circle (less a margin far above rounding) is inside:
+  // most are, and they skip the six sides (only the excess of a point outside is used).
+  const double inscribed = robot.parameters().base_radius * std::cos(std::numbers::pi / 6.0) * (1.0 - 1e-9);
+  const auto outside_base = [&](const Vector3& p) {
+    return p.x() * p.x() + p.y() * p.y() < inscribed * inscribed ? -1.0 : outside_base_hexagon(robot, p);
+  };
+  if (fails(PoseFault::outside_base, false, outside_base)) return c;
   if (fails(PoseFault::above_base, false, [&](const Vector3& p) { return p.z() - robot.rail_top(); })) return c;
   if (fails(PoseFault::below_floor, true, [](const Vector3& p) { return -p.z(); })) return c;
   if (options.min_bar_angle > 0.0) {

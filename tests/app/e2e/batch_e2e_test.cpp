@@ -58,10 +58,11 @@ TEST(BatchE2e, IkThenFkGivesTheTrajectoryBack) {
   ASSERT_EQ(poses.size(), 401u);
   ASSERT_EQ(solved.size(), poses.size());
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    ASSERT_EQ(solved[k].size(), 9u);
+    ASSERT_EQ(solved[k].size(), 10u);
     EXPECT_EQ(solved[k][0], poses[k][0]) << "t is kept exactly";
     for (int c = 1; c <= 6; ++c) EXPECT_NEAR(solved[k][c], poses[k][c], 1e-8) << "row " << k << " column " << c;
     EXPECT_LE(solved[k][8], 1e-9);
+    EXPECT_EQ(solved[k][9], 1.0) << "the circle's poses are all in the workspace";
   }
 }
 
@@ -144,6 +145,28 @@ TEST(BatchE2e, FkSampleThatFailsIsReportedWrittenAndCounted) {
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_GT(rows[1][8], 1e-9) << "the failed row carries its error";
   EXPECT_LE(rows[2][8], 1e-9) << "the run went on from the last good pose";
+  EXPECT_EQ(rows[0][9], 1.0) << "the reference pose";
+  EXPECT_EQ(rows[1][9], 0.0) << "no pose: not reachable";
+  EXPECT_EQ(rows[2][9], 1.0);
+}
+
+// fk_poses.csv says which poses found the robot can take (docs/interface.md "Files"): heights
+// below the rails converge to a pose under the floor, reachable 0, and the run says so.
+TEST(BatchE2e, FkMarksAConvergedPoseOutsideTheWorkspaceUnreachable) {
+  TempDir dir;
+  dir.write("log.csv",
+            "t,z1,z2,z3,z4,z5,z6\n0,1157.646,1157.646,1157.646,1157.646,1157.646,1157.646\n0.1,1,2,3,4,5,6\n");
+  const Outcome r = run(dir, "fk --actuators-file log.csv");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: 1 poses found are outside the workspace (the first at line 3): reachable is 0 in "
+                       "fk_poses.csv"),
+            std::string::npos)
+      << r.err;
+  const auto rows = rows_of(dir / "hexaglide_output/fk_poses.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0][9], 1.0);
+  EXPECT_LE(rows[1][8], 1e-9) << "converged";
+  EXPECT_EQ(rows[1][9], 0.0);
 }
 
 TEST(BatchE2e, UnwritableOutputIsThreeAndNamesThePath) {

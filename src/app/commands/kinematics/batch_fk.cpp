@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "commands/kinematics/fk.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 #include "input/csv.hpp"
 #include "output/csv_rows.hpp"
 #include "output/report_format.hpp"
@@ -28,16 +29,18 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
   CsvReader in(options.actuators_file, kActuatorColumns);
   AtomicFile file = ctx.output.open("fk_poses.csv");
   BufferedWriter out(file);
-  out.put("t,x,y,z,rx,ry,rz,iterations,error\n");
-  // Formatted on a second thread while the next samples are solved; column 8 (iterations) is a whole number.
-  CsvRowWriter rows(out, 9, std::uint64_t{1} << 7);
+  out.put("t,x,y,z,rx,ry,rz,iterations,error,reachable\n");
+  // Formatted on a second thread while the next samples are solved; columns 8 (iterations) and
+  // 10 (reachable, 0 or 1) are whole numbers.
+  CsvRowWriter rows(out, 10, (std::uint64_t{1} << 7) | (std::uint64_t{1} << 9));
 
   FkOptions solver = options.solver;
   FkResult result;
   // Reserved once: solve_forward_kinematics then allocates nothing per line.
   result.errors.reserve(static_cast<std::size_t>(solver.max_iterations) + 1);
   std::array<double, 7> row{};
-  std::size_t samples = 0, failed = 0, off_rail = 0, first_off_rail_line = 0;
+  std::size_t samples = 0, failed = 0, off_rail = 0, first_off_rail_line = 0, unreachable = 0,
+              first_unreachable_line = 0;
   int max_iterations = 0;
   double max_error = 0.0;
   while (in.next(row)) {
@@ -59,8 +62,13 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
         ctx.err << in.where() << "forward kinematics: " << describe(result.status) << " (error " << format_error(error)
                 << " mm after " << result.iterations << " iterations)\n";
     }
-    rows.add(std::array<double, 9>{row[0], result.pose[0], result.pose[1], result.pose[2], result.pose[3],
-                                   result.pose[4], result.pose[5], static_cast<double>(result.iterations), error});
+    // A converged pose can still be one the robot cannot take (docs/interface.md "fk"): the
+    // pose check says, as fk's JSON does for one pose.
+    const bool reachable = result.converged() && check_pose(ctx.robot, result.pose, result.ik).inside();
+    if (result.converged() && !reachable && unreachable++ == 0) first_unreachable_line = in.line_number();
+    rows.add(std::array<double, 10>{row[0], result.pose[0], result.pose[1], result.pose[2], result.pose[3],
+                                    result.pose[4], result.pose[5], static_cast<double>(result.iterations), error,
+                                    reachable ? 1.0 : 0.0});
   }
   rows.finish();
   out.flush();
@@ -70,6 +78,9 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
   if (off_rail > 0)
     ctx.err << "warning: " << off_rail << " samples have heights outside the rails (the first at line "
             << first_off_rail_line << "); solved anyway\n";
+  if (unreachable > 0)
+    ctx.err << "warning: " << unreachable << " poses found are outside the workspace (the first at line "
+            << first_unreachable_line << "): reachable is 0 in fk_poses.csv\n";
   if (ctx.common.json) {
     ctx.out << nlohmann::json{{"samples", samples},
                               {"max_iterations", max_iterations},
