@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "central_difference.hpp"
+
 namespace hexaglide::app {
 namespace {
 
@@ -16,13 +18,11 @@ TEST(Motion, ThereAndBackEndsAtRest) {
   EXPECT_LE((there_and_back(from, to, 0.5) - to).norm(), 1e-12);
   EXPECT_LE((there_and_back(from, to, 1.0) - from).norm(), 1e-12);
   constexpr double h = 1e-6;
-  for (double tau : {0.0, 0.5, 1.0}) {
-    const Vector6 velocity = (there_and_back(from, to, tau + h) - there_and_back(from, to, tau - h)) / (2 * h);
-    EXPECT_LE(velocity.norm(), 1e-6) << "tau = " << tau;
-  }
-  // At a quarter the speed is the largest: ds/dtau = pi sin(2 pi tau) = pi.
-  const Vector6 v = (there_and_back(from, to, 0.25 + h) - there_and_back(from, to, 0.25 - h)) / (2 * h);
-  EXPECT_NEAR(v.norm(), std::numbers::pi * (to - from).norm(), 1e-4);
+  const auto motion = [&](double tau) { return Vector6(there_and_back(from, to, tau)); };
+  for (double tau : {0.0, 0.5, 1.0})
+    EXPECT_TRUE(hexaglide::testing::matches_central_difference(motion, tau, h, Vector6::Zero(), 1e-6));
+  // At a quarter the speed is the largest: ds/dtau = pi sin(2 pi tau) = pi, along to - from.
+  EXPECT_TRUE(hexaglide::testing::matches_central_difference(motion, 0.25, h, std::numbers::pi * (to - from), 1e-4));
 }
 
 TEST(Motion, FramePhaseSpansZeroToOne) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "central_difference.hpp"
 #include "hexaglide/kinematics/pose.hpp"
 
 namespace hexaglide::testing {
@@ -38,7 +39,7 @@ struct SmoothMotion {
   Vector6 acceleration(double t) const {
     constexpr double h = 1e-5;
     Vector6 a;
-    a << rate2(t).head<3>(), (twist(t + h).tail<3>() - twist(t - h).tail<3>()) / (2.0 * h);
+    a << rate2(t).head<3>(), central_difference([this](double s) { return Vector3(twist(s).tail<3>()); }, t, h);
     return a;
   }
 };

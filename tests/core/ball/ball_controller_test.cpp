@@ -10,12 +10,16 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "central_difference.hpp"
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/lqr.hpp"
 #include "hexaglide/ball/simulation.hpp"
 
 namespace hexaglide {
 namespace {
+
+using testing::matches_central_difference;
+using testing::PerEntry;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -71,11 +75,12 @@ TEST(BallLqr, AxisModelIsTheExactDiscretisationOfTheChain) {
 }
 
 TEST(ReferenceBlend, SmoothStepsDerivativesAreItsDerivativesAndVanishAtTheEnds) {
+  // s and its first three derivatives, against the first four derivatives.
+  const auto values = [](double tau) { return Eigen::Vector4d(Eigen::Vector4d::Map(smooth_step(tau).data())); };
   for (double tau : {0.1, 0.37, 0.5, 0.81}) {
     const double h = 1e-5;
-    const auto s = smooth_step(tau), up = smooth_step(tau + h), down = smooth_step(tau - h);
-    for (int k = 0; k < 4; ++k)
-      EXPECT_NEAR(s[k + 1], (up[k] - down[k]) / (2 * h), 1e-5 * (1 + std::abs(s[k + 1]))) << "k " << k;
+    const Eigen::Vector4d derivatives = Eigen::Vector4d::Map(smooth_step(tau).data() + 1);
+    EXPECT_TRUE(matches_central_difference(values, tau, h, derivatives, PerEntry{1e-5}));
   }
   const auto end = smooth_step(1.0 - 1e-12), start = smooth_step(1e-12);
   for (int k = 1; k < 4; ++k) {
@@ -103,13 +108,15 @@ TEST(ReferenceBlend, StartsAtTheBallAndEndsOnTheRawReference) {
   // reference lies on the segment from the braked ball b = p0 + v0 T (tau - int s) to the raw
   // reference, at the share s(tau) of it.
   const double h = 1e-6;
+  const auto blended = [&](double t) { return blend.applied_to(path.at(t), t); };
   for (double t : {2.05, 2.3, 2.61}) {
-    const BallReference r = blend.applied_to(path.at(t), t);
-    const BallReference up = blend.applied_to(path.at(t + h), t + h), down = blend.applied_to(path.at(t - h), t - h);
-    EXPECT_LT(((up.p - down.p) / (2 * h) - r.v).norm(), 1e-5 * (1 + r.v.norm())) << t;
-    EXPECT_LT(((up.v - down.v) / (2 * h) - r.a).norm(), 1e-5 * (1 + r.a.norm())) << t;
-    EXPECT_LT(((up.a - down.a) / (2 * h) - r.jerk).norm(), 1e-4 * (1 + r.jerk.norm())) << t;
-    EXPECT_LT(((up.jerk - down.jerk) / (2 * h) - r.snap).norm(), 1e-3 * (1 + r.snap.norm())) << t;
+    const BallReference r = blended(t);
+    EXPECT_TRUE(matches_central_difference([&](double u) { return blended(u).p; }, t, h, r.v, 1e-5 * (1 + r.v.norm())));
+    EXPECT_TRUE(matches_central_difference([&](double u) { return blended(u).v; }, t, h, r.a, 1e-5 * (1 + r.a.norm())));
+    EXPECT_TRUE(
+        matches_central_difference([&](double u) { return blended(u).a; }, t, h, r.jerk, 1e-4 * (1 + r.jerk.norm())));
+    EXPECT_TRUE(matches_central_difference([&](double u) { return blended(u).jerk; }, t, h, r.snap,
+                                           1e-3 * (1 + r.snap.norm())));
     const double tau = (t - 2.0) / 0.8, s = smooth_step(tau)[0];
     const Vector2 b = blend.from_position + blend.from_velocity * 0.8 * (tau - smooth_step_integral(tau));
     EXPECT_LT((r.p - ((1 - s) * b + s * path.at(t).p)).norm(), 1e-9) << t;
@@ -184,17 +191,19 @@ TEST(BallPath, ItsDerivativesAreThoseOfItsPosition) {
   for (const BallPath& path : paths) {
     for (double time : {0.3, 1.1, 2.71}) {
       const double h = 1e-4;
-      const BallReference r = path.at(time), up = path.at(time + h), down = path.at(time - h);
-      const Vector2* value[4] = {&r.p, &r.v, &r.a, &r.jerk};
-      const Vector2* next[4] = {&r.v, &r.a, &r.jerk, &r.snap};
-      const Vector2* ups[4] = {&up.p, &up.v, &up.a, &up.jerk};
-      const Vector2* downs[4] = {&down.p, &down.v, &down.a, &down.jerk};
+      const BallReference r = path.at(time);
+      Vector2 BallReference::*const value[4] = {&BallReference::p, &BallReference::v, &BallReference::a,
+                                                &BallReference::jerk};
+      Vector2 BallReference::*const next[4] = {&BallReference::v, &BallReference::a, &BallReference::jerk,
+                                               &BallReference::snap};
       const int orders = path.kind() == BallPath::Kind::sampled ? 2 : 4;  // a cubic's jerk is piecewise constant
       for (int k = 0; k < orders; ++k) {
-        const Vector2 numeric = (*ups[k] - *downs[k]) / (2 * h);
-        EXPECT_LT((numeric - *next[k]).norm(), 1e-5 * (1 + next[k]->norm())) << "order " << k + 1 << " t " << time;
+        const auto kth = [&](double t) { return path.at(t).*value[k]; };
+        const Vector2& derivative = r.*next[k];
+        EXPECT_TRUE(matches_central_difference(kth, time, h, derivative, 1e-5 * (1 + derivative.norm())))
+            << "order " << k + 1;
       }
-      EXPECT_LT((path.position(time) - *value[0]).norm(), 1e-12);
+      EXPECT_LT((path.position(time) - r.p).norm(), 1e-12);
     }
   }
   const BallPath& sampled = paths[2];

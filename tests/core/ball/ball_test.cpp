@@ -10,8 +10,13 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include "central_difference.hpp"
+
 namespace hexaglide {
 namespace {
+
+using testing::central_difference;
+using testing::matches_central_difference;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.81;           // m/s^2
@@ -229,10 +234,9 @@ PlatformMotion wobble(double t) {
 TEST(BallModel, PlatformMotionsAngularAccelerationIsTheDerivativeOfItsAngularVelocity) {
   for (double t : {0.0, 0.3, 1.7}) {
     const double h = 1e-5;
-    const Vector3 numeric = (wobble(t + h).w_W - wobble(t - h).w_W) / (2 * h);
-    EXPECT_LT((wobble(t).alpha_W - numeric).norm(), 1e-7) << "t " << t;
+    EXPECT_TRUE(matches_central_difference([](double s) { return wobble(s).w_W; }, t, h, wobble(t).alpha_W, 1e-7));
     // And w is R_dot R^T.
-    const Matrix3 R_dot = (wobble(t + h).R_WP - wobble(t - h).R_WP) / (2 * h);
+    const Matrix3 R_dot = central_difference([](double s) { return wobble(s).R_WP; }, t, h);
     const Matrix3 W = R_dot * wobble(t).R_WP.transpose();
     EXPECT_LT((Vector3(W(2, 1), W(0, 2), W(1, 0)) - wobble(t).w_W).norm(), 1e-7);
   }

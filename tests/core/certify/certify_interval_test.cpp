@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "central_difference.hpp"
 #include "certify/box_model_detail.hpp"
 #include "certify/determinant.hpp"
 #include "certify_reference.hpp"
@@ -81,16 +82,22 @@ TEST(CertifyInterval, DerivativeEnclosuresContainFiniteDifferences) {
     const Legs<Dual> legs = evaluate_legs(m, x, y, R, true);
     std::fesetround(FE_TONEAREST);
     for (int c = 0; c < 5; ++c) {
-      double plus[5], minus[5];
-      std::copy(p, p + 5, plus);
-      std::copy(p, p + 5, minus);
-      plus[c] += h[c];
-      minus[c] -= h[c];
-      const auto ap = rows_at(plus), am = rows_at(minus);
+      // The rows with coordinate c moved to s, leg by leg.
+      const auto rows_along = [&](double s) {
+        double q[5];
+        std::copy(p, p + 5, q);
+        q[c] = s;
+        const auto a = rows_at(q);
+        Eigen::Matrix<long double, 6, 6> m;
+        for (int i = 0; i < 6; ++i)
+          for (int l = 0; l < 6; ++l) m(i, l) = a[i][l];
+        return m;
+      };
+      const Eigen::Matrix<long double, 6, 6> fd_rows = hexaglide::testing::central_difference(rows_along, p[c], h[c]);
       for (int i = 0; i < 6; ++i) {
         if (legs.decoupled[i]) continue;  // w is a variable of its own there
         for (int l = 0; l < 6; ++l) {
-          const long double fd = (ap[i][l] - am[i][l]) / (2.0L * h[c]);
+          const long double fd = fd_rows(i, l);
           const Interval& d = legs.rows[i][l].d[c];
           // The difference quotient is a derivative at a point of the box (mean-value theorem),
           // up to the rounding of the long-double rows.

@@ -7,11 +7,17 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "central_difference.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "random_poses.hpp"
 
 namespace hexaglide {
 namespace {
+
+using testing::central_difference;
+using testing::matches_central_difference;
+using testing::matches_derivative;
+using testing::PerEntry;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -37,12 +43,11 @@ TEST(Jacobian, MatchesFiniteDifferencesOfSliderHeights) {
     for (int j = 0; j < 6; ++j) {
       const Vector6 e = Vector6::Unit(j);
       const Vector6 fd =
-          -(inverse_kinematics(robot, moved(q, e, h)).z - inverse_kinematics(robot, moved(q, e, -h)).z) / (2 * h);
-      for (int i = 0; i < 6; ++i) {
-        const double err = std::abs(fd[i] - (*jinv)(i, j)) / (1.0 + std::abs((*jinv)(i, j)));
-        worst = std::max(worst, err);
-        ASSERT_LE(err, 1e-4) << "pose " << q.transpose() << " Jac(" << i + 1 << "," << j + 1 << ")";
-      }
+          central_difference([&](double s) { return Vector6(-inverse_kinematics(robot, moved(q, e, s)).z); }, 0.0, h);
+      const auto column = jinv->col(j);
+      worst = std::max(worst, ((fd - column).cwiseAbs().array() / (1.0 + column.cwiseAbs().array())).maxCoeff());
+      ASSERT_TRUE(matches_derivative(fd, column, PerEntry{1e-4}))
+          << "pose " << q.transpose() << " Jac column " << j + 1;
     }
   }
   RecordProperty("worst_relative_error", std::to_string(worst));
@@ -56,12 +61,8 @@ TEST(Jacobian, SliderHeightDerivativeMatchesFiniteDifferences) {
   for (int k = 0; k < 200; ++k) {
     const Pose q = random_reachable_pose(robot, rng, kPi / 6);
     const Matrix6 d = slider_height_derivative(*inverse_jacobian(robot, q), q);
-    for (int j = 0; j < 6; ++j) {
-      const Vector6 e = Vector6::Unit(j) * h;
-      const Vector6 fd =
-          (inverse_kinematics(robot, Pose(q + e)).z - inverse_kinematics(robot, Pose(q - e)).z) / (2 * h);
-      for (int i = 0; i < 6; ++i) ASSERT_NEAR(fd[i], d(i, j), 1e-4 * (1.0 + std::abs(d(i, j))));
-    }
+    const auto heights = [&](const Vector6& p) { return inverse_kinematics(robot, Pose(p)).z; };
+    ASSERT_TRUE(matches_central_difference(heights, q, h, d, PerEntry{1e-4}));
   }
 }
 

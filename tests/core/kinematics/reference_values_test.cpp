@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include "central_difference.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "thesis_geometry_check.hpp"
 #include "thesis_values.hpp"
@@ -76,11 +77,8 @@ TEST(Jacobian, DeterminantAgreesWithFiniteDifferencesOfIk) {
     const IkResult ik = inverse_kinematics(robot, q);
     ASSERT_TRUE(ik.reachable());
     constexpr double h = 1e-5;
-    Matrix6 dz_dq;
-    for (int j = 0; j < 6; ++j) {
-      const Vector6 e = Vector6::Unit(j) * h;
-      dz_dq.col(j) = (inverse_kinematics(robot, Pose(q + e)).z - inverse_kinematics(robot, Pose(q - e)).z) / (2 * h);
-    }
+    const Matrix6 dz_dq =
+        testing::central_difference([&](const Vector6& p) { return inverse_kinematics(robot, Pose(p)).z; }, q, h);
     double prod_n_z = 1.0;
     for (int i = 0; i < kLegs; ++i) prod_n_z *= -(ik.z[i] - ik.p_WB[i].z()) / robot.bar_length();
     const double det_fd = dz_dq.determinant() * prod_n_z / std::cos(q[4]);
