@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
+#include "ball_rig.hpp"
 #include "hexaglide/ball/controller.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
@@ -153,22 +154,19 @@ TEST(NoAllocation, SimulationLoopWithAnObserver) {
 }
 
 TEST(NoAllocation, BallStepAndControllerStep) {
-  const Robot robot;
-  const BallModel model(robot);
-  const CameraOptions camera_options;
-  BallCamera camera(camera_options, 0.001);
-  BallController controller(robot, BallControllerOptions{}, camera_options);
+  testing::BallRig rig;
+  BallController controller = rig.controller();
   const BallPath circle = BallPath::circle(100, 4);
   BallState ball;
   std::size_t allocations = 0;
   for (std::int64_t k = 0; k < 500; ++k) {  // past the first frames, the blend and the filter's start
     const AllocationCounter counter;
-    const std::optional<BallMeasurement> m = camera.tick(k, ball.p_PQ);
-    const BallCommand c = controller.step(k, circle.at(k * 0.001), m);
+    const std::optional<BallMeasurement> m = rig.camera.tick(k, ball.p_PQ);
+    const BallCommand c = controller.step(k, circle.at(k * rig.kTick), m);
     const PlatformMotion start = platform_at_rest(c.pose);
-    const BallRates rates = step_ball(model, ball, start, start, start, 0.001);
+    const BallRates rates = step_ball(rig.model, ball, start, start, start, rig.kTick);
     allocations += counter.count();
-    ASSERT_EQ(ball_event(model, ball, rates.contact), BallEvent::none);
+    ASSERT_EQ(ball_event(rig.model, ball, rates.contact), BallEvent::none);
   }
   EXPECT_EQ(allocations, 0u);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "hexaglide/render/renderer.hpp"
+#include "shared_renderer.hpp"
 
 namespace hr = hexaglide::render;
 using hexaglide::CertifyTile;
@@ -13,10 +14,10 @@ using hexaglide::TileVerdict;
 
 namespace {
 
-hr::Renderer& renderer() {
-  static hr::Renderer r(800, 600);
-  return r;
-}
+using hexaglide::testing::thesis_robot;
+
+/// The certification pictures here are 800 x 600.
+hr::Renderer& renderer() { return hexaglide::testing::shared_renderer(800, 600); }
 
 /// Pixels of (about) colour c, and the mean x of them.
 struct Found {
@@ -54,8 +55,7 @@ hr::CertifyMap sample_map() {
 }
 
 TEST(CertifyMap, TilesAreWhereTheyBelongInTheirColours) {
-  const hexaglide::Robot robot;
-  const hr::Image image = renderer().draw_certify_map(robot, sample_map());
+  const hr::Image image = renderer().draw_certify_map(thesis_robot(), sample_map());
   ASSERT_EQ(image.width, 800);
   ASSERT_EQ(image.height, 600);
   const Found certified = find(image, {120, 196, 120});
@@ -75,8 +75,8 @@ TEST(CertifyMap, TilesAreWhereTheyBelongInTheirColours) {
 }
 
 TEST(CertifyMap, SameInputGivesTheSameBytes) {
-  const hexaglide::Robot robot;
-  EXPECT_EQ(renderer().draw_certify_map(robot, sample_map()), renderer().draw_certify_map(robot, sample_map()));
+  EXPECT_EQ(renderer().draw_certify_map(thesis_robot(), sample_map()),
+            renderer().draw_certify_map(thesis_robot(), sample_map()));
 }
 
 }  // namespace

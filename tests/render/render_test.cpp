@@ -16,25 +16,19 @@
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "hexaglide/render/renderer.hpp"
+#include "shared_renderer.hpp"
 #include "thesis_values.hpp"
 
 namespace hr = hexaglide::render;
 using hexaglide::IkResult;
 using hexaglide::Pose;
-using hexaglide::Robot;
 
 namespace {
 
-/// One renderer for the whole test program (making a context costs about 0.1 s).
-hr::Renderer& renderer() {
-  static hr::Renderer r(640, 480);
-  return r;
-}
+using hexaglide::testing::thesis_robot;
 
-const Robot& robot() {
-  static const Robot r;
-  return r;
-}
+/// The pictures here are 640 x 480.
+hr::Renderer& renderer() { return hexaglide::testing::shared_renderer(640, 480); }
 
 Pose pose(double x, double y, double z, double rx, double ry, double rz) {
   Pose q;
@@ -43,9 +37,9 @@ Pose pose(double x, double y, double z, double rx, double ry, double rz) {
 }
 
 hr::Image draw(const Pose& q, hr::View view, const hr::SceneOptions& options = {}) {
-  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
+  const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
   EXPECT_TRUE(ik.reachable());
-  return renderer().draw_robot(robot(), q, ik, view, options);
+  return renderer().draw_robot(thesis_robot(), q, ik, view, options);
 }
 
 /// The options of a picture with the robot alone (no text, axes, grid or leg tints).
@@ -181,7 +175,7 @@ TEST(Renderer, PlatformCentreHasThePlatformColourInThePlanView) {
   for (const Pose& q :
        {hexaglide::reference_pose(), hexaglide::thesis::fig_5_2_pose(), pose(0, 0, 500, 0.4, -0.35, 0.3)}) {
     const hr::Image image = draw(q, hr::View::plan);
-    const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+    const hr::Camera camera = renderer().camera(thesis_robot(), hr::View::plan);
     const hexaglide::Vector3 c = q.head<3>();
     const hr::Rgb seen = pixel_at(image, camera.project(c));
     EXPECT_EQ(closest_part(seen), "platform")
@@ -191,15 +185,16 @@ TEST(Renderer, PlatformCentreHasThePlatformColourInThePlanView) {
 
 TEST(Renderer, SliderHasTheSliderColourInThePerspectiveView) {
   const Pose q = pose(0, 0, 500, 0.4, -0.35, 0.3);
-  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
-  const hr::Image image = renderer().draw_robot(robot(), q, ik, hr::View::perspective, bare());
-  const hr::Camera camera = renderer().camera(robot(), hr::View::perspective);
+  const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
+  const hr::Image image = renderer().draw_robot(thesis_robot(), q, ik, hr::View::perspective, bare());
+  const hr::Camera camera = renderer().camera(thesis_robot(), hr::View::perspective);
   // The slider nearest the camera, at its outer face (its bar leaves on the inner side).
   int nearest = 0;
   for (int i = 1; i < hexaglide::kLegs; ++i)
-    if ((robot().rail_feet_W()[i] - camera.eye_W).norm() < (robot().rail_feet_W()[nearest] - camera.eye_W).norm())
+    if ((thesis_robot().rail_feet_W()[i] - camera.eye_W).norm() <
+        (thesis_robot().rail_feet_W()[nearest] - camera.eye_W).norm())
       nearest = i;
-  const hexaglide::Vector3 g = robot().rail_feet_W()[nearest];
+  const hexaglide::Vector3 g = thesis_robot().rail_feet_W()[nearest];
   const hexaglide::Vector3 out = hexaglide::Vector3(g.x(), g.y(), 0).normalized();
   const hexaglide::Vector3 face(g.x() + 30 * out.x(), g.y() + 30 * out.y(), ik.z[nearest] - 20);
   const hr::Rgb seen = pixel_at(image, camera.project(face));
@@ -207,7 +202,7 @@ TEST(Renderer, SliderHasTheSliderColourInThePerspectiveView) {
 }
 
 TEST(Renderer, ProjectionPutsTheBaseCentreInThePlanViewCentre) {
-  const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+  const hr::Camera camera = renderer().camera(thesis_robot(), hr::View::plan);
   const Eigen::Vector2d p = camera.project(hexaglide::Vector3(0, 0, 400));
   EXPECT_NEAR(p.x(), camera.viewport_x + camera.viewport_width / 2.0, 1e-6);
   EXPECT_NEAR(p.y(), camera.viewport_y + camera.viewport_height / 2.0, 1e-6);
@@ -215,9 +210,9 @@ TEST(Renderer, ProjectionPutsTheBaseCentreInThePlanViewCentre) {
   EXPECT_GT(camera.project(hexaglide::Vector3(500, 0, 400)).x(), p.x());
   EXPECT_LT(camera.project(hexaglide::Vector3(0, 500, 400)).y(), p.y());
   // The whole base fits in the perspective viewport.
-  const hr::Camera persp = renderer().camera(robot(), hr::View::perspective);
-  for (const auto& v : robot().base_vertices_W())
-    for (double z : {0.0, robot().rail_top()}) {
+  const hr::Camera persp = renderer().camera(thesis_robot(), hr::View::perspective);
+  for (const auto& v : thesis_robot().base_vertices_W())
+    for (double z : {0.0, thesis_robot().rail_top()}) {
       const Eigen::Vector2d q = persp.project(hexaglide::Vector3(v.x(), v.y(), z));
       EXPECT_GT(q.x(), persp.viewport_x);
       EXPECT_LT(q.x(), persp.viewport_x + persp.viewport_width);
@@ -228,9 +223,10 @@ TEST(Renderer, ProjectionPutsTheBaseCentreInThePlanViewCentre) {
 
 TEST(Renderer, PlanViewOfTheReferencePoseHasThreeFoldSymmetry) {
   const hr::Image image = draw(hexaglide::reference_pose(), hr::View::plan, bare());
-  const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+  const hr::Camera camera = renderer().camera(thesis_robot(), hr::View::plan);
   const Eigen::Vector2d c = camera.project(hexaglide::Vector3(0, 0, 400));
-  const double radius = (camera.project(hexaglide::Vector3(robot().parameters().base_radius * 1.02, 0, 0)) - c).norm();
+  const double radius =
+      (camera.project(hexaglide::Vector3(thesis_robot().parameters().base_radius * 1.02, 0, 0)) - c).norm();
   const auto [different, compared] = count_asymmetric(image, c, radius);
   int robot_pixels = 0;
   for (int y = 0; y < image.height; ++y)
@@ -255,8 +251,8 @@ TEST(Renderer, SameInputGivesTheSameBytes) {
   }
   // A second renderer of the same size draws the same picture.
   hr::Renderer other(640, 480);
-  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
-  EXPECT_EQ(other.draw_robot(robot(), q, ik, hr::View::perspective), draw(q, hr::View::perspective));
+  const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
+  EXPECT_EQ(other.draw_robot(thesis_robot(), q, ik, hr::View::perspective), draw(q, hr::View::perspective));
 }
 
 TEST(Plot, CurvePassesThroughItsDataPoints) {
@@ -282,15 +278,15 @@ TEST(Plot, CurvePassesThroughItsDataPoints) {
 
 TEST(BallPictures, TheBallSitsOnThePlateWhereItIs) {
   const Pose q = pose(0, 0, 450, 0.05, -0.04, 0.2);
-  const IkResult ik = hexaglide::inverse_kinematics(robot(), q);
+  const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
   hr::BallScene ball;
   ball.ball_P = Eigen::Vector2d(60, -40);
   ball.radius = 20;
   hr::SceneOptions plain;  // the robot alone, as bare() but keeping the default title
   plain.caption = plain.leg_labels = plain.leg_colours = plain.axes = plain.grid = plain.legend = false;
-  const hr::Image with = renderer().draw_robot_with_ball(robot(), q, ik, ball, hr::View::plan, plain);
-  const hr::Image without = renderer().draw_robot(robot(), q, ik, hr::View::plan, plain);
-  const hr::Camera camera = renderer().camera(robot(), hr::View::plan);
+  const hr::Image with = renderer().draw_robot_with_ball(thesis_robot(), q, ik, ball, hr::View::plan, plain);
+  const hr::Image without = renderer().draw_robot(thesis_robot(), q, ik, hr::View::plan, plain);
+  const hr::Camera camera = renderer().camera(thesis_robot(), hr::View::plan);
   // On the drawn plate (its top 9 mm above the joints' plane), the centre r above the top.
   const hexaglide::Vector3 centre = q.head<3>() + hexaglide::platform_rotation(q) * hexaglide::Vector3(60, -40, 9 + 20);
   const hr::Rgb on_ball = pixel_at(with, camera.project(centre)), plate = pixel_at(without, camera.project(centre));
@@ -362,7 +358,8 @@ hr::PointPath circle_path() {
 
 TEST(PathPicture, TheTimeColoursAndTheMarksAreInTheViewAndTheProjections) {
   const Pose q = pose(0, 0, 400, 0, 0, 0);
-  const hr::Image image = renderer().draw_path(robot(), q, hexaglide::inverse_kinematics(robot(), q), circle_path());
+  const hr::Image image =
+      renderer().draw_path(thesis_robot(), q, hexaglide::inverse_kinematics(thesis_robot(), q), circle_path());
   ASSERT_EQ(image.width, 640);
   const int split = static_cast<int>(0.56 * image.width);
   // Late times (yellow) on the 3-D view's tube and in the projections (not the colour bar:
@@ -379,7 +376,7 @@ TEST(PathPicture, MismatchedPathIsRejectedAndTheColourScaleHasItsEnds) {
   hr::PointPath path = circle_path();
   path.t.pop_back();
   const Pose q = pose(0, 0, 400, 0, 0, 0);
-  EXPECT_THROW(renderer().draw_path(robot(), q, hexaglide::inverse_kinematics(robot(), q), path),
+  EXPECT_THROW(renderer().draw_path(thesis_robot(), q, hexaglide::inverse_kinematics(thesis_robot(), q), path),
                std::invalid_argument);
   EXPECT_EQ(hr::time_colour(0.0), (hr::Rgb{68, 1, 84}));
   EXPECT_EQ(hr::time_colour(1.0), (hr::Rgb{253, 231, 37}));
@@ -412,7 +409,7 @@ TEST(FramePipeline, DeliversEveryFrameInOrder) {
     });
     for (int k = 0; k < 6; ++k) {
       const Pose q(q0 + (k / 5.0) * (q1 - q0));
-      pipeline.submit(robot(), q, hexaglide::inverse_kinematics(robot(), q), hr::View::perspective);
+      pipeline.submit(thesis_robot(), q, hexaglide::inverse_kinematics(thesis_robot(), q), hr::View::perspective);
     }
     pipeline.finish();
   }

@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "ball_rig.hpp"
 #include "central_difference.hpp"
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/lqr.hpp"
@@ -18,6 +19,7 @@
 namespace hexaglide {
 namespace {
 
+using testing::BallRig;
 using testing::matches_central_difference;
 using testing::PerEntry;
 
@@ -42,7 +44,7 @@ TEST(BallLqr, DoublingSolvesTheRiccatiEquationAsPlainIterationDoes) {
 }
 
 TEST(BallLqr, TheControllersAxisDesignIsStableAndSolved) {
-  const Robot robot;
+  const BallRig rig;
   const BallControllerOptions options;
   const double b = 9810 / 1.4, l = 20.0;  // the steel ball on a face at the joints' plane
   const AxisModel m = discrete_axis_model(b, l, options.tick);
@@ -56,7 +58,7 @@ TEST(BallLqr, TheControllersAxisDesignIsStableAndSolved) {
   const Eigen::VectorXcd poles = closed.eigenvalues();
   for (Eigen::Index i = 0; i < poles.size(); ++i) EXPECT_LT(std::abs(poles[i]), 1.0) << poles[i];
   // And it is the controller's own gain.
-  const BallController controller(robot, options, CameraOptions{});
+  const BallController controller = rig.controller(options);
   EXPECT_LT((controller.gain() - lqr.K).cwiseAbs().maxCoeff(), 1e-9 * lqr.K.cwiseAbs().maxCoeff());
 }
 
@@ -241,13 +243,11 @@ TEST(BallEstimator, PredictsOverTheLatencyWithTheTiltHistory) {
   // The ball rolls on a still plate tilted by 0.02 rad about y: x_ddot = b sin(0.02) exactly
   // (B10's b theta up to the sine). A noise-free camera 100 ms late; the estimate at tick k
   // must be the ball at k, not where the camera saw it.
-  const Robot robot;
-  const BallModel model(robot);
   CameraOptions options;
   options.noise = 0;
   options.latency_frames = 6;
-  BallCamera camera(options, 0.001);
-  BallEstimator estimator(model, EstimatorOptions{}, 0.0, 0.001, 200);
+  BallRig rig(options);
+  BallEstimator estimator(rig.model, EstimatorOptions{}, 0.0, rig.kTick, 200);
   const double theta = 0.02;
   const PlatformMotion plate = platform_at_rest(Pose(0, 0, 400, 0, theta, 0));
   BallState ball;
@@ -256,14 +256,14 @@ TEST(BallEstimator, PredictsOverTheLatencyWithTheTiltHistory) {
   tilt.angle = Vector2(theta, 0);
   double error = 0, delay_error = 0;
   for (std::int64_t k = 0; k < 1000; ++k) {
-    const std::optional<BallMeasurement> m = camera.tick(k, ball.p_PQ);
+    const std::optional<BallMeasurement> m = rig.camera.tick(k, ball.p_PQ);
     estimator.correct(k, m);
     if (k >= 900) {
       error = std::max(error, (estimator.estimate().p - ball.p_PQ).norm());
       if (m) delay_error = std::max(delay_error, (m->p_PQ - ball.p_PQ).norm());
     }
     estimator.predict(tilt);
-    step_ball(model, ball, plate, plate, plate, 0.001);
+    step_ball(rig.model, ball, plate, plate, plate, rig.kTick);
   }
   EXPECT_GT(delay_error, 10.0);  // the camera's picture is 100 ms old: the ball was far from it
   EXPECT_LT(error, 0.05);
