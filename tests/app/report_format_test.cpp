@@ -73,6 +73,14 @@ TEST(ReportFormat, ShortestReadsBackExactly) {
   }
 }
 
+TEST(ReportFormat, RateTextIsTheTicksRate) {
+  EXPECT_EQ(rate_text(0.001), "1 kHz");
+  EXPECT_EQ(rate_text(0.002), "500 Hz");
+  EXPECT_EQ(rate_text(0.0004), "2.5 kHz");
+  EXPECT_EQ(rate_text(1.0 / 3.0), "3 Hz");
+  EXPECT_EQ(rate_text(0.3), "3.3333333333333335 Hz");
+}
+
 TEST(ReportFormat, SignificantIsPercentG) {
   EXPECT_EQ(significant(-35960893.6), "-3.59609e+07");  // option 4's det(Phi_q) at Fig. 5.2's pose
   EXPECT_EQ(significant(0.5235987755982988), "0.523599");

@@ -34,6 +34,16 @@ std::string quoted_path(const fs::path& p) {
   throw OutputError("cannot write " + quoted_path(path) + ": " + what + ": " + std::strerror(error));
 }
 
+/// Makes the folder holding `path` durable (the rename in it); a folder that cannot be synced
+/// (some file systems refuse) is left as it is: the file itself is already on the disk.
+void sync_folder_of(const fs::path& path) {
+  const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(OutputDir& owner, fs::path final_path, fs::path temp_path, ScopedTempPath watched, int fd)
@@ -48,7 +58,9 @@ AtomicFile::AtomicFile(AtomicFile&& other) noexcept
       final_path_(std::move(other.final_path_)),
       temp_path_(std::move(other.temp_path_)),
       watched_(std::move(other.watched_)),
-      fd_(std::exchange(other.fd_, -1)) {
+      fd_(std::exchange(other.fd_, -1)),
+      written_(other.written_),
+      flushing_to_(other.flushing_to_) {
   other.owner_ = nullptr;
 }
 
@@ -75,24 +87,45 @@ void AtomicFile::write(const char* data, std::size_t size) {
     }
     data += n;
     size -= static_cast<std::size_t>(n);
+    written_ += static_cast<std::size_t>(n);
+  }
+  // Every few MB, the disk starts writing what came so far (without waiting), so that commit()'s
+  // fsync waits for the tail only: for a 12 MB ik_actuators.csv it adds a few ms, not 40.
+  constexpr std::size_t kWriteBackChunk = std::size_t{4} << 20;
+  if (written_ - flushing_to_ >= kWriteBackChunk) {
+    ::sync_file_range(fd_, static_cast<off_t>(flushing_to_), static_cast<off_t>(written_ - flushing_to_),
+                      SYNC_FILE_RANGE_WRITE);
+    flushing_to_ = written_;
   }
 }
 
 void AtomicFile::commit() {
   if (owner_ == nullptr)
     throw OutputError("cannot write " + quoted_path(final_path_) + ": the file was already closed");
-  // close() reports delayed write errors (e.g. a full disk on NFS); only then rename.
+  // The data reaches the disk before the name does (fsync, then rename, then fsync the folder,
+  // as SQLite does): after a power loss the file is the old one or the whole new one, never a
+  // new name on missing data. close() reports delayed write errors (e.g. a full disk on NFS).
   const int fd = std::exchange(fd_, -1);
-  if (::close(fd) != 0) {
-    const int error = errno;
+  const char* failed = nullptr;
+  int error = 0;
+  if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file that cannot be synced at all
+    failed = "fsync failed";
+    error = errno;
+  }
+  if (::close(fd) != 0 && failed == nullptr) {
+    failed = "close failed";
+    error = errno;
+  }
+  if (failed != nullptr) {
     discard();
-    throw_output_error("close failed", final_path_, error);
+    throw_output_error(failed, final_path_, error);
   }
   if (std::rename(temp_path_.c_str(), final_path_.c_str()) != 0) {
-    const int error = errno;
+    error = errno;
     discard();
     throw_output_error("rename failed", final_path_, error);
   }
+  sync_folder_of(final_path_);
   watched_.release();
   OutputDir& owner = *owner_;
   owner_ = nullptr;
@@ -197,6 +230,9 @@ int AtomicFolder::commit(const std::function<bool(std::string_view)>& replaced, 
   for (const std::string& name : move_after)
     if (std::rename((old / name).c_str(), (final_path_ / name).c_str()) != 0)
       throw_output_error("cannot keep " + quoted_path(old / name) + " in the new folder", final_path_ / name, errno);
+  // The folder's new name is made durable; its frames are not synced one by one (a video of
+  // 100,000 frames would wait on as many disk flushes): they are pictures a run makes again.
+  sync_folder_of(final_path_);
   if (had_folder) {
     fs::remove_all(old, ec);
     if (ec) throw OutputError("cannot remove the earlier folder " + quoted_path(old) + ": " + ec.message());

@@ -37,8 +37,9 @@ class AtomicFile {
   /// The name the file gets on commit().
   const std::filesystem::path& final_path() const { return final_path_; }
 
-  /// Closes the file and renames it to its final path, then announces it. Throws OutputError
-  /// (and removes the temporary file) when that fails.
+  /// Flushes the file to the disk (fsync), closes it, renames it to its final path, flushes the
+  /// folder, then announces it. Throws OutputError (and removes the temporary file) when that
+  /// fails.
   void commit();
 
  private:
@@ -52,6 +53,8 @@ class AtomicFile {
   std::filesystem::path temp_path_;
   ScopedTempPath watched_;  // removed if the run is interrupted before commit()
   int fd_;
+  std::size_t written_ = 0;      // bytes written so far
+  std::size_t flushing_to_ = 0;  // bytes handed to the disk's write-back (sync_file_range)
 };
 
 /// A folder of files written whole or not at all (the frames of an animation): the files go

@@ -17,6 +17,12 @@ std::string shortest(double value) {
   return std::string(text, write_shortest(text, value));
 }
 
+std::string rate_text(double period) {
+  double rate = 1.0 / period;
+  if (const double whole = std::round(rate); std::abs(rate - whole) <= 1e-9 * whole) rate = whole;
+  return rate >= 1000.0 ? shortest(rate / 1000.0) + " kHz" : shortest(rate) + " Hz";
+}
+
 std::string significant(double value, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*g", digits, value);

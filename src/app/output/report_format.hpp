@@ -33,6 +33,9 @@ char* write_shortest(char* out, double value);
 
 /// The same as a string ("30", "0.001", "-4.905"): prompt defaults, ffmpeg's frame rate.
 std::string shortest(double value);
+/// The rate of a tick of `period` s, e.g. "1 kHz" (0.001), "500 Hz" (0.002), "2.5 kHz"
+/// (0.0004); a rate within 1e-9 of a whole number of Hz is that number.
+std::string rate_text(double period);
 
 /// Values as a user would type them, for a prompt's default: "[1410, 1540.9, 931]" (each the
 /// shortest text that reads back exactly).

@@ -6,6 +6,7 @@
 
 #include "hexaglide/ball/lqr.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/model/units.hpp"
 
 namespace hexaglide {
 namespace {
@@ -222,7 +223,7 @@ BallCommand BallController::step(std::int64_t k, const BallReference& target,
   // LQI on the error from the reference trajectory, with the feed-forward that keeps the
   // model B10 on it: b theta_ff - l theta_ff_ddot + bias = r_ddot.
   Vector2 wanted_acceleration;
-  const double t = static_cast<double>(k) * dt;
+  const double t = tick_time(k, dt);
   if (e.valid) {
     // A jump of the target (or the first sight of the ball) is blended in from where the
     // reference was (or the ball is), so that the LQI never sees a step.

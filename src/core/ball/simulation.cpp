@@ -6,6 +6,8 @@
 #include <ctime>
 #include <limits>
 
+#include "hexaglide/model/units.hpp"
+
 namespace hexaglide {
 namespace {
 
@@ -82,7 +84,7 @@ BallRun run_ball_scenario(const Robot& robot, const BallScenario& scenario) {
   ball.v_PQ = scenario.start_velocity;
   bool kicked = false;
   for (std::int64_t k = 0; k <= ticks; ++k) {
-    const double t = static_cast<double>(k) * dt;
+    const double t = tick_time(k, dt);
     if (scenario.kick && !kicked && t >= scenario.kick->time - 1e-9) {
       ball.v_PQ += scenario.kick->velocity;
       kicked = true;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/model/units.hpp"
 
 namespace hexaglide {
 
@@ -91,11 +92,7 @@ long long step_count(const ForwardDynamicsOptions& o) {
 
 double step_time(const ForwardDynamicsOptions& o, long long k, long long n) {
   if (k >= n) return o.duration;
-  // k / (1 / dt) when 1 / dt is a whole number (1000 for 1 ms): then 286 steps of 1 ms end at
-  // the double nearest 0.286, which prints as 0.286, where 286 * 0.001 is 0.28600000000000003.
-  const double rate = 1.0 / o.dt, whole = std::round(rate);
-  if (whole >= 1.0 && std::abs(rate - whole) <= 1e-9 * whole) return static_cast<double>(k) / whole;
-  return static_cast<double>(k) * o.dt;
+  return tick_time(k, o.dt);
 }
 
 ForwardDynamicsSummary simulate_forward_dynamics(const Robot& robot, ActuatorForceProfile& profile,

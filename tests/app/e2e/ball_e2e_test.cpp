@@ -67,7 +67,12 @@ TEST(BallE2e, TheCsvHasThePinnedColumnsOneRowPerMillisecond) {
   EXPECT_EQ(header, "t,xp,yp,xw,yw,zw,xe,ye,x,y,z,rx,ry,rz,z1,z2,z3,z4,z5,z6,normal_force,friction_use");
   std::getline(csv, first);
   int rows = 1;
-  while (std::getline(csv, line)) ++rows;
+  while (std::getline(csv, line)) {
+    // Times are written as fd writes them, the decimal of the tick (9 / 1000, not 9 * 0.001).
+    if (++rows == 10) {
+      EXPECT_EQ(line.rfind("0.009,", 0), 0u) << line;
+    }
+  }
   EXPECT_EQ(rows, 501);
   // t = 0: the ball at its start, 20 mm above the level plate at z = 400; no frame seen yet.
   EXPECT_EQ(first.rfind("0,20,-10,20,-10,420,nan,nan,0,0,400,0,0,0,1157.645972356", 0), 0u) << first;

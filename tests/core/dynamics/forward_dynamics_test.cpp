@@ -6,12 +6,14 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/model/units.hpp"
 #include "smooth_motion.hpp"
 
 namespace hexaglide {
@@ -47,6 +49,17 @@ std::vector<DynamicsSample> simulate(const Robot& robot, ActuatorForceProfile& p
       simulate_forward_dynamics(robot, profile, start, o, [&](const DynamicsSample& x) { samples.push_back(x); });
   if (summary != nullptr) *summary = s;
   return samples;
+}
+
+// Ticks are timed as their decimal when the rate is whole (every sampled run's rows: fd, path,
+// ball), k dt otherwise; exactly the double that k ms reads as.
+TEST(TickTime, IsTheDecimalOfTheTickWhenTheRateIsWhole) {
+  for (std::int64_t k : {0, 1, 9, 286, 1001, 3600000}) {
+    EXPECT_EQ(tick_time(k, 0.001), std::stod(std::to_string(k) + "e-3")) << k;
+    EXPECT_EQ(tick_time(k, 0.0005), static_cast<double>(k) / 2000.0) << k;
+  }
+  EXPECT_NE(9 * 0.001, 0.009) << "why: the product is not the decimal";
+  EXPECT_EQ(tick_time(7, 0.3), 7 * 0.3) << "1 / 0.3 is not whole";
 }
 
 TEST(ForwardDynamics, ZeroForcesAreAFreeFallUntilThePlatformReachesTheFloor) {

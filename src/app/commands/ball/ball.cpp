@@ -172,7 +172,8 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
     out << "No controller: the platform "
         << (o.trajectory.empty() ? "stays at the reference pose" : "follows " + o.trajectory.string()) << ".\n";
   }
-  out << "Ran " << fixed(run.samples.back().t, 3) << " s (" << run.samples.size() << " samples at 1 kHz): ";
+  out << "Ran " << fixed(run.samples.back().t, 3) << " s (" << run.samples.size() << " samples at " << rate_text(c.tick)
+      << "): ";
   if (run.stop == BallEvent::none)
     out << "the ball rolled on the plate throughout.\n";
   else
