@@ -23,6 +23,8 @@ add_library(hexaglide_core STATIC
   dynamics/platform_dynamics.cpp
   dynamics/forward_dynamics.cpp
   dynamics/inverse_dynamics.cpp
+  dynamics/mechanism_dynamics.cpp
+  dynamics/drive.cpp
   ball/ball.cpp
   ball/camera.cpp
   ball/controller.cpp

@@ -79,6 +79,62 @@ TEST(RobotFile, BadBallKeysAreNamed) {
   EXPECT_EQ(error_of(R"({"platform": {"thickness": -5}})"), "robot.json: platform.thickness: must not be negative");
 }
 
+TEST(RobotFile, LegPayloadAndDriveKeysAreRead) {
+  const RobotParameters p = parse_robot_parameters(
+      R"({"sliders": {"mass": 1.2}, "bars": {"mass": 0.35},
+          "rails": {"viscous_friction": 20, "coulomb_friction": 2},
+          "payload": {"mass": 0.5, "position": [10, -20, 30]},
+          "drives": {"screw_lead": 10, "efficiency": 0.9, "rotor_inertia": 1.3e-5, "gear_ratio": 2}})",
+      "robot.json");
+  EXPECT_EQ(p.legs.slider_mass, 1.2);
+  EXPECT_EQ(p.legs.bar_mass, 0.35);
+  EXPECT_EQ(p.legs.viscous_friction, 20.0);
+  EXPECT_EQ(p.legs.coulomb_friction, 2.0);
+  EXPECT_EQ(p.payload.mass, 0.5);
+  EXPECT_EQ(p.payload.position_P, Vector3(10.0, -20.0, 30.0));
+  ASSERT_TRUE(p.drives.screw_lead.has_value());
+  EXPECT_EQ(*p.drives.screw_lead, 10.0);
+  EXPECT_EQ(p.drives.efficiency, 0.9);
+  EXPECT_EQ(p.drives.rotor_inertia, 1.3e-5);
+  EXPECT_EQ(p.drives.gear_ratio, 2.0);
+  // The documented defaults: every mass and friction 0, no drive (a null lead).
+  const RobotParameters d = parse_robot_parameters(
+      R"({"sliders": {"mass": 0}, "bars": {"mass": 0}, "rails": {"viscous_friction": 0, "coulomb_friction": 0},
+          "payload": {"mass": 0, "position": [0, 0, 0]},
+          "drives": {"screw_lead": null, "efficiency": 1, "rotor_inertia": 0, "gear_ratio": 1}})",
+      "robot.json");
+  EXPECT_FALSE(d.has_leg_or_payload_mass());
+  EXPECT_FALSE(d.has_rail_friction());
+  EXPECT_FALSE(d.drives.screw_lead.has_value());
+}
+
+TEST(RobotFile, BadLegPayloadAndDriveKeysAreNamed) {
+  EXPECT_EQ(error_of(R"({"sliders": {"mass": -1}})"), "robot.json: sliders.mass: must not be negative");
+  EXPECT_EQ(error_of(R"({"bars": {"mass": -0.1}})"), "robot.json: bars.mass: must not be negative");
+  EXPECT_EQ(error_of(R"({"rails": {"viscous_friction": -2}})"),
+            "robot.json: rails.viscous_friction: must not be negative");
+  EXPECT_EQ(error_of(R"({"rails": {"coulomb_friction": -2}})"),
+            "robot.json: rails.coulomb_friction: must not be negative");
+  EXPECT_EQ(error_of(R"({"payload": {"mass": -3}})"), "robot.json: payload.mass: must not be negative");
+  EXPECT_EQ(error_of(R"({"payload": {"position": [400, 0, 0]}})"),
+            "robot.json: payload.position: (x, y) must lie on the platform's triangle (platform frame, mm)");
+  // Just outside the side facing 180 deg (x = -h_1 / 2 = -137.74 mm), and just inside it.
+  EXPECT_NE(error_of(R"({"payload": {"position": [-138, 0, 0]}})"), "");
+  EXPECT_EQ(error_of(R"({"payload": {"position": [-137, 0, 0]}})"), "");
+  EXPECT_EQ(error_of(R"({"payload": {"position": [0, 0]}})"),
+            "robot.json: payload.position: expected an array of three numbers (mm)");
+  EXPECT_EQ(error_of(R"({"payload": {"position": [0, "a", 0]}})"),
+            "robot.json: payload.position: expected a number, got string");
+  EXPECT_EQ(error_of(R"({"drives": {"screw_lead": 0}})"), "robot.json: drives.screw_lead: must be positive");
+  EXPECT_EQ(error_of(R"({"drives": {"screw_lead": -10}})"), "robot.json: drives.screw_lead: must be positive");
+  EXPECT_EQ(error_of(R"({"drives": {"efficiency": 0}})"), "robot.json: drives.efficiency: must lie in (0, 1]");
+  EXPECT_EQ(error_of(R"({"drives": {"efficiency": 1.01}})"), "robot.json: drives.efficiency: must lie in (0, 1]");
+  EXPECT_EQ(error_of(R"({"drives": {"rotor_inertia": -1e-5}})"),
+            "robot.json: drives.rotor_inertia: must not be negative");
+  EXPECT_EQ(error_of(R"({"drives": {"gear_ratio": 0}})"), "robot.json: drives.gear_ratio: must be positive");
+  EXPECT_NE(error_of(R"({"drives": {"lead": 10}})").find("unknown key 'drives.lead'"), std::string::npos);
+}
+
 TEST(RobotFile, UnknownKeysAreNamed) {
   EXPECT_NE(error_of(R"({"bar_lenght": 1000})").find("unknown key 'bar_lenght'"), std::string::npos);
   EXPECT_NE(error_of(R"({"platform": {"weight": 3}})").find("unknown key 'platform.weight'"), std::string::npos);

@@ -21,16 +21,29 @@ namespace {
 /// Holding forces plus sinusoids: the platform moves in all six coordinates and stays inside.
 class WobblingForces final : public ActuatorForceProfile {
  public:
+  explicit WobblingForces(double hold) : hold_(hold) {}
   Vector6 forces(double t) override {
     Vector6 tau;
-    for (int i = 0; i < kLegs; ++i) tau[i] = -4.905 + 0.3 * std::sin(5.0 * t + 1.1 * i);
+    for (int i = 0; i < kLegs; ++i) tau[i] = hold_ + 0.3 * std::sin(5.0 * t + 1.1 * i);
     return tau;
   }
+
+ private:
+  double hold_;
 };
 
-void BM_Rk4Step(benchmark::State& state) {
-  const Robot robot;
-  WobblingForces forces;
+/// assets/robots/lab.json's masses and friction (docs/model.md "Dynamics with slider and bar
+/// masses"), with a payload: every term of the mechanism's dynamics at work.
+Robot lab_robot() {
+  RobotParameters p;
+  p.legs = LegParameters{.slider_mass = 1.2, .bar_mass = 0.35, .viscous_friction = 20.0, .coulomb_friction = 2.0};
+  p.payload = PayloadParameters{.mass = 0.4, .position_P = Vector3(30.0, -20.0, 25.0)};
+  return Robot(p);
+}
+
+/// RK4 steps of 1 ms under the robot's holding forces plus sinusoids.
+void rk4_steps(benchmark::State& state, const Robot& robot) {
+  WobblingForces forces(actuator_loads(robot, reference_pose(), Vector6::Zero(), Vector6::Zero())->forces.mean());
   const PlatformState start = PlatformState::at_rest(Pose(20, -10, 420, 0.05, -0.03, 0.1));
   PlatformState s = start;
   double t = 0.0;
@@ -40,12 +53,18 @@ void BM_Rk4Step(benchmark::State& state) {
     benchmark::DoNotOptimize(s);
   }
 }
+
+void BM_Rk4Step(benchmark::State& state) { rk4_steps(state, Robot()); }
 BENCHMARK(BM_Rk4Step);
+
+// The mass matrix, its velocity-product terms and a Cholesky solve in each of the four stages.
+void BM_Rk4StepWithMasses(benchmark::State& state) { rk4_steps(state, lab_robot()); }
+BENCHMARK(BM_Rk4StepWithMasses);
 
 void BM_ForwardDynamics10s(benchmark::State& state) {
   // 10,000 steps of 1 ms, each with the pose check (reject_singular), as fd runs them.
   const Robot robot;
-  WobblingForces forces;
+  WobblingForces forces(-4.905);
   ForwardDynamicsOptions options;
   options.duration = 10.0;
   options.dt = 1e-3;
@@ -73,9 +92,8 @@ struct Samples {
   }
 };
 
-void BM_InverseDynamics10k(benchmark::State& state) {
-  // Differentiation and the forces of every sample, the buffers allocated once outside.
-  const Robot robot;
+/// Differentiation and the forces of every sample, the buffers allocated once outside.
+void inverse_dynamics_10k(benchmark::State& state, const Robot& robot) {
   const Samples samples;
   const std::size_t n = samples.t.size();
   std::vector<Vector6> twist(n), acceleration(n);
@@ -88,7 +106,13 @@ void BM_InverseDynamics10k(benchmark::State& state) {
   }
   state.SetLabel("10,000 samples");
 }
+
+void BM_InverseDynamics10k(benchmark::State& state) { inverse_dynamics_10k(state, Robot()); }
 BENCHMARK(BM_InverseDynamics10k)->Unit(benchmark::kMillisecond);
+
+// The same with lab.json's slider and bar masses, friction and a payload.
+void BM_InverseDynamics10kWithMasses(benchmark::State& state) { inverse_dynamics_10k(state, lab_robot()); }
+BENCHMARK(BM_InverseDynamics10kWithMasses)->Unit(benchmark::kMillisecond);
 
 /// A temporary folder for the commands' files, removed at the end.
 struct Folder {

@@ -10,6 +10,7 @@ add_executable(core_tests
   certify/examine_box_test.cpp
   dynamics/forward_dynamics_test.cpp
   dynamics/inverse_dynamics_test.cpp
+  dynamics/mechanism_dynamics_test.cpp
   dynamics/platform_dynamics_test.cpp
   kinematics/direct_singularity_test.cpp
   kinematics/forward_kinematics_test.cpp

@@ -10,6 +10,7 @@
 #include "hexaglide/ball/controller.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/dynamics/mechanism_dynamics.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
@@ -133,6 +134,30 @@ TEST(NoAllocation, DynamicsStepWrenchAndInverseDynamics) {
   EXPECT_EQ(status, StepStatus::ok);
   ASSERT_TRUE(tau && loads);
   EXPECT_LE((back - *sigma).norm(), 1e-9);
+}
+
+TEST(NoAllocation, DynamicsWithSliderAndBarMasses) {
+  // The same calls with the whole mechanism's mass matrix, friction and a payload.
+  RobotParameters p;
+  p.legs = LegParameters{.slider_mass = 1.2, .bar_mass = 0.35, .viscous_friction = 20.0, .coulomb_friction = 2.0};
+  p.payload = PayloadParameters{.mass = 0.4, .position_P = Vector3(30.0, -20.0, 25.0)};
+  const Robot robot(p);
+  ConstantForces holding(Vector6::Constant(-20.0));
+  PlatformState state = PlatformState::at_rest(thesis::fig_5_2_pose());
+  state.w_W = Vector3(0.1, -0.2, 0.3);
+  const Vector6 a = Vector6::Constant(100.0);
+  const AllocationCounter counter;
+  const StepStatus status = rk4_step(robot, holding, 0.0, 1e-3, state);
+  const std::optional<ActuatorLoads> loads = actuator_loads(robot, state.pose(), state.twist(), a);
+  const std::optional<ForceBreakdown> parts = actuator_force_breakdown(robot, state.pose(), state.twist(), a);
+  const std::optional<MechanismInstant> at = mechanism_instant(robot, state.p_WC, state.R_WP(), state.twist());
+  const Matrix6 m = mass_matrix(robot, *at);
+  const Vector6 back = mechanism_acceleration(robot, *at, loads->forces);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(status, StepStatus::ok);
+  ASSERT_TRUE(loads && parts);
+  EXPECT_GT(m.trace(), 0.0);
+  EXPECT_LE((back - a).norm(), 1e-6);
 }
 
 TEST(NoAllocation, SimulationLoopWithAnObserver) {

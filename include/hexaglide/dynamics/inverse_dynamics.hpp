@@ -49,8 +49,9 @@ void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q
 
 /// What the actuators do at one instant of a motion.
 struct ActuatorLoads {
-  Vector6 forces;           ///< tau (N), positive pushes the slider down
-  Vector6 slider_velocity;  ///< lambda_dot = Jinv twist (mm/s, positive down: -z_i dot)
+  Vector6 forces;               ///< tau (N), positive pushes the slider down
+  Vector6 slider_velocity;      ///< lambda_dot = Jinv twist (mm/s, positive down: -z_i dot)
+  Vector6 slider_acceleration;  ///< lambda_ddot (mm/s^2, positive down: -z_i ddot)
   /// Mechanical power tau_i lambda_dot_i of each actuator (W): positive when it drives.
   Vector6 power() const { return forces.cwiseProduct(slider_velocity) * kWattsPerNewtonMmPerS; }
 };
@@ -64,10 +65,29 @@ enum class InverseDynamicsFault {
 
 std::string_view describe(InverseDynamicsFault fault);
 
-/// The actuator forces for the platform at pose q with `twist` and `acceleration` (thesis
-/// eqs. 8.34-8.39: wrench_for_acceleration, then Jinv^T tau = sigma), and the slider
-/// velocities, or the fault. No allocation.
+/// The actuator forces for the platform at pose q with `twist` and `acceleration`, and the
+/// sliders' velocities and accelerations, or the fault. When only the platform has mass: thesis
+/// eqs. 8.34-8.39 (wrench_for_acceleration, then Jinv^T tau = sigma); when the sliders, bars or
+/// a payload have mass, sigma is the whole mechanism's (mechanism_dynamics.hpp's
+/// motion_forces). Rail friction f is then taken off: tau = Jinv^-T sigma - f. No allocation.
 std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
                                             const Vector6& acceleration, InverseDynamicsFault* fault = nullptr);
+
+/// What an instant's actuator forces are made of, each a share of tau (N): the platform's and
+/// payload's inertia, the sliders', the bars', the rail friction and every body's weight.
+struct ForceBreakdown {
+  Vector6 platform = Vector6::Zero();
+  Vector6 sliders = Vector6::Zero();
+  Vector6 bars = Vector6::Zero();
+  Vector6 friction = Vector6::Zero();
+  Vector6 gravity = Vector6::Zero();
+  /// The actuator forces (equal to actuator_loads' to rounding).
+  Vector6 total() const { return platform + sliders + bars + friction + gravity; }
+};
+
+/// The breakdown of actuator_loads' forces at one instant, or nothing where those are not
+/// defined. No allocation.
+std::optional<ForceBreakdown> actuator_force_breakdown(const Robot& robot, const Pose& q, const Vector6& twist,
+                                                       const Vector6& acceleration);
 
 }  // namespace hexaglide

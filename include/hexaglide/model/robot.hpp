@@ -37,6 +37,32 @@ struct BallParameters {
   double rolling_resistance = 0.0;
 };
 
+/// The masses and the friction of the legs (docs/model.md "Dynamics with slider and bar masses,
+/// and rail friction"). Every default is 0: the thesis' massless legs and frictionless rails.
+struct LegParameters {
+  double slider_mass = 0.0;  ///< m_s, kg: each slider, a point mass on its rail (`sliders.mass`)
+  double bar_mass = 0.0;     ///< m_b, kg: each long bar, a uniform thin rod (`bars.mass`)
+  /// c_v, N s/m: viscous friction of each slider on its rail (`rails.viscous_friction`).
+  double viscous_friction = 0.0;
+  /// F_c, N: Coulomb friction of each slider on its rail (`rails.coulomb_friction`).
+  double coulomb_friction = 0.0;
+};
+
+/// A point mass carried by the platform (`payload`): a tool, a camera, the ball at rest.
+struct PayloadParameters {
+  double mass = 0.0;                     ///< kg
+  Vector3 position_P = Vector3::Zero();  ///< platform frame, mm; (x, y) inside the triangle
+};
+
+/// The drive of each actuator (`drives`): a motor turning a screw through a gear (docs/model.md
+/// "Motors"). Without a lead there is no drive, and `id` reports no motor figures.
+struct DriveParameters {
+  std::optional<double> screw_lead;  ///< mm of slider travel per revolution of the screw (2 pi r: a belt or rack)
+  double efficiency = 1.0;           ///< eta in (0, 1]: of the screw and gear, both ways
+  double rotor_inertia = 0.0;        ///< J_r, kg m^2: the motor's rotor (and anything on its shaft)
+  double gear_ratio = 1.0;           ///< motor revolutions per screw revolution
+};
+
 /// Robot parameters with the thesis' defaults (docs/interface.md "Robot parameters"), mm, kg, m/s^2.
 struct RobotParameters {
   double base_radius = 959.0;   ///< circumradius r_b of the base hexagon
@@ -47,6 +73,17 @@ struct RobotParameters {
   PlatformParameters platform;
   BallParameters ball;
   double gravity = 9.81;  ///< magnitude of g, m/s^2, pointing down (-z)
+  LegParameters legs;
+  PayloadParameters payload;
+  DriveParameters drives;
+
+  /// True when anything but the platform has mass: the dynamics then need the whole
+  /// mechanism's mass matrix (mechanism_dynamics.hpp), not the platform's Newton-Euler alone.
+  bool has_leg_or_payload_mass() const {
+    return legs.slider_mass != 0.0 || legs.bar_mass != 0.0 || payload.mass != 0.0;
+  }
+  /// True when the rails have friction.
+  bool has_rail_friction() const { return legs.viscous_friction != 0.0 || legs.coulomb_friction != 0.0; }
 };
 
 /// What is wrong with a parameter set: the JSON key (dotted, e.g. "platform.mass") and why.
@@ -58,7 +95,10 @@ struct ParameterError {
 /// The first reason why `p` makes no robot (a non-finite or non-positive length, rails off
 /// their hexagon side, short bars off the triangle, a platform wider than the base; a ball
 /// with a non-positive radius or mass, an impossible inertia ratio, or larger than the plate:
-/// its radius must be less than the triangle's inradius), or nothing when it makes one.
+/// its radius must be less than the triangle's inradius; a negative mass or friction, a
+/// payload whose (x, y) lies outside the triangle, a lead that is not positive, an efficiency
+/// outside (0, 1], a negative rotor inertia or a gear ratio that is not positive), or nothing
+/// when it makes one.
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p);
 
 /// The robot: its parameters and the points derived from them, computed once.

@@ -26,6 +26,13 @@ void read_number(const json& value, const std::string& key, std::string_view sou
   target = value.get<double>();
 }
 
+/// Reads an array of three numbers at `key` into `target`, or throws naming the dotted key.
+void read_point(const json& value, const std::string& key, std::string_view source, Vector3& target) {
+  if (!value.is_array() || value.size() != 3)
+    throw InputError(std::string(source) + ": " + key + ": expected an array of three numbers (mm)");
+  for (int k = 0; k < 3; ++k) read_number(value[static_cast<std::size_t>(k)], key, source, target[k]);
+}
+
 using Fields = std::map<std::string, std::function<void(const json&)>, std::less<>>;
 
 /// Applies `fields` to the members of `object`, rejecting a non-object and unknown keys.
@@ -79,6 +86,35 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
       {"friction", number("ball.friction", ball.friction)},
       {"rolling_resistance", number("ball.rolling_resistance", ball.rolling_resistance)},
   };
+  LegParameters& legs = p.legs;
+  const Fields slider_fields{{"mass", number("sliders.mass", legs.slider_mass)}};
+  const Fields bar_fields{{"mass", number("bars.mass", legs.bar_mass)}};
+  const Fields rail_fields{
+      {"viscous_friction", number("rails.viscous_friction", legs.viscous_friction)},
+      {"coulomb_friction", number("rails.coulomb_friction", legs.coulomb_friction)},
+  };
+  PayloadParameters& payload = p.payload;
+  const Fields payload_fields{
+      {"mass", number("payload.mass", payload.mass)},
+      {"position", [&](const json& v) { read_point(v, "payload.position", source, payload.position_P); }},
+  };
+  DriveParameters& drives = p.drives;
+  const Fields drive_fields{
+      // null: no drive (docs/interface.md "Robot parameters").
+      {"screw_lead",
+       [&](const json& v) {
+         if (v.is_null()) {
+           drives.screw_lead.reset();
+           return;
+         }
+         double lead = 0.0;
+         read_number(v, "drives.screw_lead", source, lead);
+         drives.screw_lead = lead;
+       }},
+      {"efficiency", number("drives.efficiency", drives.efficiency)},
+      {"rotor_inertia", number("drives.rotor_inertia", drives.rotor_inertia)},
+      {"gear_ratio", number("drives.gear_ratio", drives.gear_ratio)},
+  };
   const Fields fields{
       {"base_radius", number("base_radius", p.base_radius)},
       {"rail_offset", number("rail_offset", p.rail_offset)},
@@ -88,6 +124,11 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
       {"gravity", number("gravity", p.gravity)},
       {"platform", [&](const json& v) { read_object(v, "platform", source, platform_fields); }},
       {"ball", [&](const json& v) { read_object(v, "ball", source, ball_fields); }},
+      {"sliders", [&](const json& v) { read_object(v, "sliders", source, slider_fields); }},
+      {"bars", [&](const json& v) { read_object(v, "bars", source, bar_fields); }},
+      {"rails", [&](const json& v) { read_object(v, "rails", source, rail_fields); }},
+      {"payload", [&](const json& v) { read_object(v, "payload", source, payload_fields); }},
+      {"drives", [&](const json& v) { read_object(v, "drives", source, drive_fields); }},
   };
   read_object(root, "", source, fields);
   if (const auto error = find_parameter_error(p))

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "hexaglide/dynamics/mechanism_dynamics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/model/units.hpp"
 
@@ -53,12 +54,24 @@ PlatformState unpack(const StateRate& x) {
 StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile, double t, const PlatformState& s,
                                StateRate& rate) {
   const Matrix3 R_WP = s.R_WP();
-  const IkResult ik = inverse_kinematics(robot, s.p_WC, R_WP);
-  const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
-  if (!jinv) return StepStatus::wrench_undefined;
-  const Vector6 tau = profile.forces(t);
-  if (!tau.allFinite()) return StepStatus::non_finite_forces;
-  const Vector6 a = platform_acceleration(robot, R_WP, s.w_W, actuator_wrench(*jinv, tau));
+  Vector6 a;
+  if (robot.parameters().has_leg_or_payload_mass()) {
+    // The whole mechanism's mass matrix (docs/model.md "Dynamics with slider and bar masses").
+    const std::optional<MechanismInstant> at = mechanism_instant(robot, s.p_WC, R_WP, s.twist());
+    if (!at) return StepStatus::wrench_undefined;
+    const Vector6 tau = profile.forces(t);
+    if (!tau.allFinite()) return StepStatus::non_finite_forces;
+    a = mechanism_acceleration(robot, *at, tau);
+  } else {
+    // The platform alone: its Newton-Euler in closed form, the thesis' model.
+    const IkResult ik = inverse_kinematics(robot, s.p_WC, R_WP);
+    const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
+    if (!jinv) return StepStatus::wrench_undefined;
+    Vector6 tau = profile.forces(t);
+    if (!tau.allFinite()) return StepStatus::non_finite_forces;
+    if (robot.parameters().has_rail_friction()) tau += rail_friction(robot, -(*jinv * s.twist()));
+    a = platform_acceleration(robot, R_WP, s.w_W, actuator_wrench(*jinv, tau));
+  }
   // Q_dot = 1/2 (0, w_W) Q (docs/model.md), a quaternion product.
   const Eigen::Quaterniond w(0.0, s.w_W.x(), s.w_W.y(), s.w_W.z());
   rate << s.v_WC, a.head<3>(), 0.5 * (w * s.Q_WP).coeffs(), a.tail<3>();

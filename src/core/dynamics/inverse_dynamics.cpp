@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "hexaglide/dynamics/mechanism_dynamics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 
 namespace hexaglide {
@@ -100,21 +101,52 @@ void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q
   }
 }
 
+namespace {
+
+/// The forces tau with Jinv^T tau = sigma at the instant, or the fault.
+std::optional<Vector6> forces_for(const Robot& robot, const MechanismInstant& at, const Vector6& sigma) {
+  return actuator_forces_for_wrench(robot, at.ik, at.jinv, sigma);
+}
+
+}  // namespace
+
 std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
                                             const Vector6& acceleration, InverseDynamicsFault* fault) {
   const auto fail = [fault](InverseDynamicsFault f) {
     if (fault != nullptr) *fault = f;
     return std::nullopt;
   };
-  const Matrix3 R_WP = platform_rotation(q);
-  const IkResult ik = inverse_kinematics(robot, q.position(), R_WP);
-  const std::optional<Matrix6> jinv = inverse_jacobian(robot, ik);
-  if (!jinv) return fail(InverseDynamicsFault::jacobian_undefined);
-  const Vector6 sigma = wrench_for_acceleration(robot, R_WP, twist.tail<3>(), acceleration);
-  const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, ik, *jinv, sigma);
+  const std::optional<MechanismInstant> at = mechanism_instant(robot, q.position(), platform_rotation(q), twist);
+  if (!at) return fail(InverseDynamicsFault::jacobian_undefined);
+  const RobotParameters& p = robot.parameters();
+  // The platform alone: the thesis' Newton-Euler in closed form (eqs. 8.34-8.35), so that its
+  // figures stay what they were; with leg or payload masses, the whole mechanism.
+  const Vector6 sigma = p.has_leg_or_payload_mass()
+                            ? motion_forces(robot, *at, acceleration).total()
+                            : wrench_for_acceleration(robot, at->R_WP, twist.tail<3>(), acceleration);
+  std::optional<Vector6> tau = forces_for(robot, *at, sigma);
   if (!tau) return fail(InverseDynamicsFault::singular);
+  // Jinv^T (tau + f) supplies the motion, so the actuators give tau = (that) - f.
+  if (p.has_rail_friction()) *tau -= rail_friction(robot, at->slider_velocity);
   if (fault != nullptr) *fault = InverseDynamicsFault::none;
-  return ActuatorLoads{*tau, *jinv * twist};
+  return ActuatorLoads{*tau, -at->slider_velocity, -slider_accelerations(robot, *at, acceleration)};
+}
+
+std::optional<ForceBreakdown> actuator_force_breakdown(const Robot& robot, const Pose& q, const Vector6& twist,
+                                                       const Vector6& acceleration) {
+  const std::optional<MechanismInstant> at = mechanism_instant(robot, q.position(), platform_rotation(q), twist);
+  if (!at) return std::nullopt;
+  const GeneralisedForces g = motion_forces(robot, *at, acceleration);
+  ForceBreakdown b;
+  // tau depends linearly on the generalised force: each part's share is its own solve.
+  for (const auto& [part, share] :
+       {std::pair{&g.platform, &b.platform}, {&g.sliders, &b.sliders}, {&g.bars, &b.bars}, {&g.weight, &b.gravity}}) {
+    const std::optional<Vector6> tau = forces_for(robot, *at, *part);
+    if (!tau) return std::nullopt;
+    *share = *tau;
+  }
+  b.friction = -rail_friction(robot, at->slider_velocity);
+  return b;
 }
 
 }  // namespace hexaglide

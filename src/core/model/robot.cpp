@@ -75,6 +75,35 @@ std::optional<ParameterError> find_ball_error(const RobotParameters& p) {
   return std::nullopt;
 }
 
+/// The legs', the payload's and the drives' keys (docs/model.md "Dynamics with slider and bar
+/// masses, and rail friction", "Motors").
+std::optional<ParameterError> find_mechanism_error(const RobotParameters& p) {
+  for (const auto& [key, value] : {std::pair{"sliders.mass", p.legs.slider_mass},
+                                   {"bars.mass", p.legs.bar_mass},
+                                   {"rails.viscous_friction", p.legs.viscous_friction},
+                                   {"rails.coulomb_friction", p.legs.coulomb_friction},
+                                   {"payload.mass", p.payload.mass},
+                                   {"drives.rotor_inertia", p.drives.rotor_inertia}}) {
+    if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
+    if (value < 0.0) return ParameterError{key, "must not be negative"};
+  }
+  const Vector3& at = p.payload.position_P;
+  if (!at.allFinite()) return ParameterError{"payload.position", "must be three finite numbers"};
+  // Inside the triangle of corners h_1 (cos a, sin a) at a = 0, 120, 240 deg: on the inner side
+  // of each side, whose outward normals point at 60, 180 and 300 deg, h_1 / 2 from C.
+  const double inradius = p.platform.circumradius / 2.0;
+  for (const double a : {std::numbers::pi / 3.0, std::numbers::pi, 5.0 * std::numbers::pi / 3.0}) {
+    if (at.x() * std::cos(a) + at.y() * std::sin(a) > inradius)
+      return ParameterError{"payload.position", "(x, y) must lie on the platform's triangle (platform frame, mm)"};
+  }
+  if (p.drives.screw_lead) {
+    if (auto e = require_positive("drives.screw_lead", *p.drives.screw_lead)) return e;
+  }
+  if (!(p.drives.efficiency > 0.0 && p.drives.efficiency <= 1.0))
+    return ParameterError{"drives.efficiency", "must lie in (0, 1]"};
+  return require_positive("drives.gear_ratio", p.drives.gear_ratio);
+}
+
 }  // namespace
 
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
@@ -113,6 +142,7 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
   if (reach >= p.base_radius * std::sqrt(3.0) / 2.0)
     return ParameterError{"platform.circumradius", "the platform is wider than the base"};
   if (auto e = find_ball_error(p)) return e;
+  if (auto e = find_mechanism_error(p)) return e;
   std::array<Vector3, kLegs> vertices, feet;
   base_points(p, vertices, feet);
   for (int i = 0; i < kLegs; ++i) {

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "function_forces.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/model/units.hpp"
@@ -19,15 +20,7 @@
 namespace hexaglide {
 namespace {
 
-/// Forces from any function of t.
-class FunctionForces final : public ActuatorForceProfile {
- public:
-  explicit FunctionForces(std::function<Vector6(double)> f) : f_(std::move(f)) {}
-  Vector6 forces(double t) override { return f_(t); }
-
- private:
-  std::function<Vector6(double)> f_;
-};
+using testing::FunctionForces;
 
 double hold(const Robot& robot) { return -robot.parameters().platform.mass * robot.parameters().gravity / 6.0; }
 

@@ -151,7 +151,7 @@ TEST(InverseDynamics, PureVerticalSinusoidNeedsTheAnalyticForces) {
 }
 
 TEST(InverseDynamics, SliderPowerIsForceTimesSliderSpeedInWatts) {
-  ActuatorLoads loads{Vector6::Constant(-10.0), Vector6::Constant(200.0)};  // N, mm/s
+  ActuatorLoads loads{Vector6::Constant(-10.0), Vector6::Constant(200.0), Vector6::Zero()};  // N, mm/s, mm/s^2
   EXPECT_NEAR(loads.power()[0], -2.0, 1e-15) << "W: the slider moves down while pushed up";
 }
 

@@ -1,0 +1,21 @@
+#include "hexaglide/dynamics/drive.hpp"
+
+#include <numbers>
+
+#include "hexaglide/model/units.hpp"
+
+namespace hexaglide {
+
+MotorLoad motor_load(const DriveParameters& drive, double tau, double lambda_dot, double lambda_ddot) {
+  const double lead_m = *drive.screw_lead / kMmPerM;
+  const double g = drive.gear_ratio;
+  // Motor radians per metre of slider travel.
+  const double radians_per_m = 2.0 * std::numbers::pi * g / lead_m;
+  const double load = tau / radians_per_m;
+  // The screw and gear lose (1 - eta) of the power that flows through them, whichever way.
+  const double through_drive = tau * lambda_dot >= 0.0 ? load / drive.efficiency : load * drive.efficiency;
+  const double alpha_m = radians_per_m * lambda_ddot / kMmPerM;
+  return MotorLoad{drive.rotor_inertia * alpha_m + through_drive, 60.0 * g * lambda_dot / *drive.screw_lead};
+}
+
+}  // namespace hexaglide
