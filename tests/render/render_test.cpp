@@ -326,6 +326,65 @@ TEST(BallPictures, TheFigurePutsThePlanOnTheLeftAndThePanelsOnTheRight) {
   EXPECT_THROW(renderer().draw_ball_figure(figure), std::invalid_argument);
 }
 
+// The bars are exact colours (no anti-aliasing: axis-aligned rectangles), each group's parts
+// stacked from the zero line: positive up, negative down, heights in proportion to the values.
+TEST(StackedBars, EachGroupStacksItsPartsFromZeroInProportion) {
+  const hr::Rgb blue{31, 119, 180}, orange{255, 127, 14};
+  hr::PlotBesideBars figure;
+  figure.plot.series.push_back({"", {0, 1, 2}, {0, 1, 0}, hr::Rgb{20, 170, 40}, false});
+  figure.bars.groups = {"1", "2"};
+  figure.bars.components = {{"a", blue, {3.0, -1.0}}, {"b", orange, {-5.0, -2.0}}};
+  const hr::Image image = renderer().draw_plot_beside_bars(figure);
+  // Per group (the left and right half of the bars' part) and colour: the rows it fills in the
+  // column where it fills most (a bar's, not a legend swatch's).
+  struct Rows {
+    int top = 1 << 30, bottom = -1;
+    int height() const { return bottom - top + 1; }
+  };
+  Rows rows[2][2];
+  // The bars' columns: the two runs of columns with orange in them, right of the line plot.
+  const int start = static_cast<int>(0.56 * image.width) + 1;
+  const auto has = [&](int x, hr::Rgb want) {
+    for (int y = image.height / 4; y < image.height; ++y) {
+      const hr::Rgb c = image.at(x, y);
+      if (c.r == want.r && c.g == want.g && c.b == want.b) return true;
+    }
+    return false;
+  };
+  int middle = start;
+  while (middle < image.width && !has(middle, orange)) ++middle;
+  while (middle < image.width && has(middle, orange)) ++middle;
+  ASSERT_LT(middle, image.width * 9 / 10) << "the first bar ends before the picture does";
+  for (int k = 0; k < 2; ++k) {
+    const hr::Rgb want = k == 0 ? blue : orange;
+    int most[2] = {0, 0};
+    for (int x = start; x < image.width; ++x) {
+      Rows column;
+      int count = 0;
+      for (int y = 0; y < image.height; ++y) {
+        const hr::Rgb c = image.at(x, y);
+        if (c.r != want.r || c.g != want.g || c.b != want.b) continue;
+        ++count;
+        column.top = std::min(column.top, y);
+        column.bottom = std::max(column.bottom, y);
+      }
+      const int group = x < middle ? 0 : 1;
+      if (count > most[group]) {
+        most[group] = count;
+        rows[group][k] = column;
+      }
+    }
+  }
+  // Group 1: +3 above the zero line, -5 below it; group 2: -1 then -2 below it.
+  EXPECT_LT(rows[0][0].bottom, rows[0][1].top + 3);
+  EXPECT_NEAR(static_cast<double>(rows[0][0].height()) / rows[0][1].height(), 3.0 / 5.0, 0.06);
+  EXPECT_LE(rows[1][0].bottom, rows[1][1].top + 2);
+  EXPECT_NEAR(static_cast<double>(rows[1][0].height()) / rows[1][1].height(), 1.0 / 2.0, 0.08);
+  EXPECT_NEAR(rows[0][0].bottom, rows[1][0].top, 2) << "both start at the zero line";
+  figure.bars.components[1].values.pop_back();
+  EXPECT_THROW(renderer().draw_plot_beside_bars(figure), std::invalid_argument);
+}
+
 TEST(Plot, MismatchedSeriesIsRejected) {
   hr::Plot plot;
   plot.series.push_back({"bad", {0, 1, 2}, {1, 2}, {}, true});

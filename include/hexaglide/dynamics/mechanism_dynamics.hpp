@@ -23,9 +23,9 @@ namespace hexaglide {
 struct MechanismInstant {
   Matrix3 R_WP;
   IkResult ik;
-  Matrix6 jinv;              ///< inverse_jacobian at the pose
-  Vector6 twist;             ///< (v_WC mm/s, w_W rad/s)
-  Vector6 slider_velocity;   ///< z_dot_i (mm/s, up positive) = -Jinv twist
+  Matrix6 jinv;             ///< inverse_jacobian at the pose
+  Vector6 twist;            ///< (v_WC mm/s, w_W rad/s)
+  Vector6 slider_velocity;  ///< z_dot_i (mm/s, up positive) = -Jinv twist
 };
 
 /// The instant at the platform pose (p_WC, R_WP) with `twist`, or nothing where Jinv is

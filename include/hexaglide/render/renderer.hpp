@@ -13,6 +13,7 @@
 #include "hexaglide/render/path_picture.hpp"
 #include "hexaglide/render/plot.hpp"
 #include "hexaglide/render/scene.hpp"
+#include "hexaglide/render/stacked_bars.hpp"
 #include "hexaglide/render/workspace_picture.hpp"
 
 namespace hexaglide::render {
@@ -52,6 +53,10 @@ class Renderer {
 
   /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
   Image draw_plot(const Plot& plot);
+  /// A line plot on the left 56% of the picture, stacked bars on the rest (stacked_bars.hpp).
+  /// Throws std::invalid_argument for a series whose x and y differ in length or a bar
+  /// component without one value per group.
+  Image draw_plot_beside_bars(const PlotBesideBars& figure);
 
   /// The workspace picture (workspace_picture.hpp): the solid inside the base frame with the
   /// robot at picture.pose, the colour bar, and the three sections beside. Preconditions as

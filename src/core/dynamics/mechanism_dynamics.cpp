@@ -162,7 +162,8 @@ Matrix6 mass_matrix(const Robot& robot, const MechanismInstant& at) {
   m.bottomRightCorner<3, 3>() += gamma * (r_outer.trace() * Matrix3::Identity() - r_outer);
   // - (beta^2 / alpha) sum_i b_i^T b_i, nonzero in rows and columns 2, 3, 4 only.
   Matrix3 bz;
-  bz << kLegs, r_sum.y(), -r_sum.x(), r_sum.y(), r_outer(1, 1), -r_outer(0, 1), -r_sum.x(), -r_outer(0, 1), r_outer(0, 0);
+  bz << kLegs, r_sum.y(), -r_sum.x(), r_sum.y(), r_outer(1, 1), -r_outer(0, 1), -r_sum.x(), -r_outer(0, 1),
+      r_outer(0, 0);
   m.block<3, 3>(2, 2) -= (beta * k) * bz;
   return m;
 }

@@ -11,6 +11,7 @@
 #include "pictures/certify_map_detail.hpp"
 #include "pictures/path_picture_detail.hpp"
 #include "pictures/plot_detail.hpp"
+#include "pictures/stacked_bars_detail.hpp"
 #include "pictures/workspace_picture_detail.hpp"
 
 namespace hexaglide::render {
@@ -387,6 +388,18 @@ Image Renderer::draw_plot(const Plot& plot) {
   detail::build_plot_mesh(plot, frame, r.mesh, r.mesh2);
   Image image = r.render_flat();
   detail::annotate_plot(image, r.text, plot, frame);
+  return image;
+}
+
+Image Renderer::draw_plot_beside_bars(const PlotBesideBars& figure) {
+  Impl& r = *impl_;
+  const PlotFrame frame = detail::plot_beside_bars_frame(figure, r.width, r.height);
+  r.mesh.clear();
+  r.mesh2.clear();
+  detail::build_plot_mesh(figure.plot, frame, r.mesh, r.mesh2);
+  Image image = r.render_flat();
+  detail::annotate_plot(image, r.text, figure.plot, frame);
+  detail::draw_stacked_bars(image, r.text, figure.bars, frame);
   return image;
 }
 

@@ -220,6 +220,57 @@ TEST(IdE2e, RoundTripThroughFdReproducesASmoothTrajectory) {
   EXPECT_LT(angle, 1e-3) << "rad";
 }
 
+// assets/robots/lab.json: sliders, bars and friction add to the forces, and its drive gives the
+// motor figures, the speed exactly 60 lambda_dot / lead (a gear ratio of 1).
+TEST(IdE2e, TheLabRobotSizesItsMotors) {
+  TempDir dir;
+  const std::string lab = std::string("--robot '") + HEXAGLIDE_ASSETS_DIR + "/robots/lab.json' ";
+  const Outcome r = run(dir, lab + "id --no-images --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(keys(j),
+            (std::set<std::string>{"samples", "max_abs_force", "rms_force", "max_abs_slider_speed", "max_abs_power",
+                                   "max_abs_motor_torque", "rms_motor_torque", "max_abs_motor_speed", "files"}));
+  const Table f = table_of(dir / "hexaglide_output/id_forces.csv");
+  for (int i = 1; i <= 6; ++i) EXPECT_NEAR(f.rows.front()[i], -(3.0 + 6 * 1.55) * 9.81 / 6, 0.05) << "at rest";
+  const json thesis = json::parse(run(dir, "id --no-images --json").out);
+  EXPECT_FALSE(thesis.contains("max_abs_motor_torque")) << "no drive, no motor figures";
+  for (int i = 0; i < 6; ++i) {
+    const double speed = j["max_abs_slider_speed"][i].get<double>();
+    EXPECT_EQ(speed, thesis["max_abs_slider_speed"][i].get<double>()) << "the same motion";
+    EXPECT_NEAR(j["max_abs_motor_speed"][i].get<double>(), 60.0 * speed / 10.0, 1e-9 * speed);
+    // The weight of the sliders and bars (6 x 1.55 kg) on top of the plate's 3 kg: 20.1 N each.
+    EXPECT_GT(j["rms_force"][i].get<double>(), 17.0);
+    EXPECT_GT(j["max_abs_force"][i].get<double>(), thesis["max_abs_force"][i].get<double>() + 12.0);
+    // The peak force through a 10 mm lead at 90%: F L eta / (2 pi) back-driven, F L / (2 pi eta)
+    // driving, give or take the rotor's inertia (1.3e-5 kg m^2 at the circle's accelerations).
+    const double through_lead = j["max_abs_force"][i].get<double>() * 0.01 / (2 * std::numbers::pi);
+    EXPECT_GE(j["max_abs_motor_torque"][i].get<double>(), 0.95 * through_lead * 0.9);
+    EXPECT_LE(j["max_abs_motor_torque"][i].get<double>(), 1.05 * through_lead / 0.9);
+    EXPECT_LE(j["rms_motor_torque"][i].get<double>(), j["max_abs_motor_torque"][i].get<double>());
+  }
+  const Outcome text = run(dir, lab + "id --no-images");
+  EXPECT_NE(text.out.find("Motors (lead 10 mm, efficiency 0.9, gear ratio 1, rotor 1.3e-05 kg m^2):\n"
+                          "motor  peak |torque| (N m)  RMS torque (N m)  peak speed (rpm)\n"),
+            std::string::npos)
+      << text.out;
+}
+
+TEST(IdE2e, BadMassesFrictionsAndDrivesAreTwoNamingTheKey) {
+  TempDir dir;
+  for (const auto& [body, key] : {std::pair{R"({"sliders": {"mass": -1}})", "sliders.mass"},
+                                  {R"({"rails": {"coulomb_friction": -2}})", "rails.coulomb_friction"},
+                                  {R"({"drives": {"screw_lead": 0}})", "drives.screw_lead"},
+                                  {R"({"drives": {"efficiency": 1.5}})", "drives.efficiency"},
+                                  {R"({"payload": {"mass": 1, "position": [500, 0, 0]}})", "payload.position"}}) {
+    dir.write("robot.json", body);
+    const Outcome r = run(dir, "--robot robot.json id --no-images");
+    EXPECT_EQ(r.status, 2) << body;
+    EXPECT_NE(r.err.find(std::string("robot.json: ") + key + ": "), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "hexaglide_output/id_forces.csv")) << body;
+  }
+}
+
 TEST(IdE2e, SampleTrajectoriesStartAndEndAtRestAndTheTiltIsSymmetric) {
   TempDir dir;
   for (const char* name : {"circle", "tilt", "combined"}) {

@@ -14,12 +14,12 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "function_forces.hpp"
 #include "hexaglide/dynamics/drive.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/dynamics/platform_dynamics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
-#include "function_forces.hpp"
 #include "smooth_motion.hpp"
 #include "thesis_values.hpp"
 
@@ -161,9 +161,9 @@ TEST(MechanismDynamics, MassMatrixIsTheHessianOfTheKineticEnergy) {
     for (int k = 0; k < 6; ++k) {
       for (int l = 0; l < 6; ++l) {
         const Vector6 ek = Vector6::Unit(k) * scale[k], el = Vector6::Unit(l) * scale[l];
-        const double hessian = (energy(twist + ek + el) - energy(twist + ek - el) - energy(twist - ek + el) +
-                                energy(twist - ek - el)) /
-                               (4.0 * scale[k] * scale[l]);
+        const double hessian =
+            (energy(twist + ek + el) - energy(twist + ek - el) - energy(twist - ek + el) + energy(twist - ek - el)) /
+            (4.0 * scale[k] * scale[l]);
         EXPECT_NEAR(hessian, m(k, l), 1e-6 * std::abs(m(k, l)) + 1e-6 * std::sqrt(m(k, k) * m(l, l)))
             << "entry " << k << ", " << l;
       }
@@ -276,7 +276,8 @@ TEST(MechanismDynamics, InverseDynamicsForcesReproduceTheirMotion) {
   double position = 0, angle = 0;
   for (const DynamicsSample& x : s) {
     position = std::max(position, (x.pose.head<3>() - motion.pose(x.t).head<3>()).norm());
-    angle = std::max(angle, Eigen::AngleAxisd(x.state.R_WP() * platform_rotation(motion.pose(x.t)).transpose()).angle());
+    angle =
+        std::max(angle, Eigen::AngleAxisd(x.state.R_WP() * platform_rotation(motion.pose(x.t)).transpose()).angle());
   }
   EXPECT_LT(position, 0.5) << "mm";
   EXPECT_LT(angle, 1e-3) << "rad";

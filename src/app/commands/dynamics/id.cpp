@@ -2,9 +2,13 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <ostream>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
+#include "hexaglide/dynamics/drive.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "input/assets.hpp"
@@ -24,12 +28,27 @@ struct ActuatorSizing {
   double rms_force = 0.0;                          ///< sqrt of the time average of tau_i^2 (N)
   double peak_speed = 0.0;                         ///< max |lambda_dot_i| (mm/s)
   double peak_power = 0.0;                         ///< max |tau_i lambda_dot_i| (W)
+  /// With a drive (docs/model.md "Motors"): the motor's max |torque| (N m), its RMS, max |speed| (rpm).
+  double peak_torque = 0.0, rms_torque = 0.0, peak_rpm = 0.0;
 };
 
-/// The sizing figures; the RMS is weighted by time (trapezoids), so uneven spacing counts right.
-std::array<ActuatorSizing, kLegs> sizing(const std::vector<double>& t, const std::vector<ActuatorLoads>& loads) {
-  std::array<ActuatorSizing, kLegs> s{};
+/// The time integral of the squares of `value(k)` by trapezoids, so uneven spacing counts right.
+template <class Value>
+Vector6 integral_of_squares(const std::vector<double>& t, Value&& value) {
   Vector6 integral = Vector6::Zero();
+  Vector6 previous = value(0).cwiseAbs2();
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const Vector6 current = value(k).cwiseAbs2();
+    integral += 0.5 * (t[k] - t[k - 1]) * (current + previous);
+    previous = current;
+  }
+  return integral;
+}
+
+/// The sizing figures; RMS values are time averages (integral_of_squares).
+std::array<ActuatorSizing, kLegs> sizing(const Robot& robot, const std::vector<double>& t,
+                                         const std::vector<ActuatorLoads>& loads) {
+  std::array<ActuatorSizing, kLegs> s{};
   for (std::size_t k = 0; k < t.size(); ++k) {
     const Vector6& f = loads[k].forces;
     const Vector6 power = loads[k].power();
@@ -41,10 +60,24 @@ std::array<ActuatorSizing, kLegs> sizing(const std::vector<double>& t, const std
       s[i].peak_speed = std::max(s[i].peak_speed, std::abs(loads[k].slider_velocity[i]));
       s[i].peak_power = std::max(s[i].peak_power, std::abs(power[i]));
     }
-    if (k > 0) integral += 0.5 * (t[k] - t[k - 1]) * (f.cwiseAbs2() + loads[k - 1].forces.cwiseAbs2());
   }
   const double duration = t.back() - t.front();
-  for (int i = 0; i < kLegs; ++i) s[i].rms_force = std::sqrt(integral[i] / duration);
+  const Vector6 force_squares = integral_of_squares(t, [&](std::size_t k) { return loads[k].forces; });
+  for (int i = 0; i < kLegs; ++i) s[i].rms_force = std::sqrt(force_squares[i] / duration);
+  const DriveParameters& drive = robot.parameters().drives;
+  if (!drive.screw_lead) return s;
+  std::vector<Vector6> torque(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    for (int i = 0; i < kLegs; ++i) {
+      const MotorLoad m =
+          motor_load(drive, loads[k].forces[i], loads[k].slider_velocity[i], loads[k].slider_acceleration[i]);
+      torque[k][i] = m.torque;
+      s[i].peak_torque = std::max(s[i].peak_torque, std::abs(m.torque));
+      s[i].peak_rpm = std::max(s[i].peak_rpm, std::abs(m.speed));
+    }
+  }
+  const Vector6 torque_squares = integral_of_squares(t, [&](std::size_t k) { return torque[k]; });
+  for (int i = 0; i < kLegs; ++i) s[i].rms_torque = std::sqrt(torque_squares[i] / duration);
   return s;
 }
 
@@ -67,8 +100,39 @@ void write_forces(Context& ctx, const std::vector<double>& t, const std::vector<
   file.commit();
 }
 
+/// What each actuator's force is made of at its peak |force| (actuator_force_breakdown), one
+/// bar per actuator: for a model with more than the platform's mass (docs/model.md "Dynamics
+/// with slider and bar masses, and rail friction").
+render::StackedBars peak_breakdown(const Robot& robot, const PoseTrajectory& tr, const std::vector<Vector6>& twist,
+                                   const std::vector<Vector6>& acceleration, const std::vector<ActuatorLoads>& loads) {
+  render::StackedBars bars;
+  bars.title = "Each peak force, by cause";
+  bars.x_label = "actuator, at its peak |force|";
+  bars.y_label = "share of the force (N)";
+  const std::array<std::pair<const char*, render::Rgb>, 5> kinds{{{"platform and payload inertia", {31, 119, 180}},
+                                                                  {"slider inertia", {255, 127, 14}},
+                                                                  {"bar inertia", {44, 160, 44}},
+                                                                  {"rail friction", {214, 39, 40}},
+                                                                  {"gravity (every body)", {127, 127, 127}}}};
+  for (const auto& [name, colour] : kinds) bars.components.push_back({name, colour, {}});
+  for (int i = 0; i < kLegs; ++i) {
+    std::size_t peak = 0;
+    for (std::size_t k = 1; k < loads.size(); ++k)
+      if (std::abs(loads[k].forces[i]) > std::abs(loads[peak].forces[i])) peak = k;
+    const std::optional<ForceBreakdown> b =
+        actuator_force_breakdown(robot, tr.q[peak], twist[peak], acceleration[peak]);
+    // actuator_loads gave forces at this sample, so its breakdown is defined there too.
+    if (!b) throw std::logic_error("no force breakdown where the forces were computed");
+    bars.groups.push_back(std::to_string(i + 1));
+    bars.group_notes.push_back(rounded(tr.t[peak], 2) + " s");
+    const double shares[5] = {b->platform[i], b->sliders[i], b->bars[i], b->friction[i], b->gravity[i]};
+    for (std::size_t c = 0; c < kinds.size(); ++c) bars.components[c].values.push_back(shares[c]);
+  }
+  return bars;
+}
+
 void write_plot(Context& ctx, const fs::path& file, const std::vector<double>& t,
-                const std::vector<ActuatorLoads>& loads) {
+                const std::vector<ActuatorLoads>& loads, const std::optional<render::StackedBars>& breakdown) {
   render::Plot plot;
   plot.title = "Inverse dynamics: actuator forces for " + file.filename().string();
   plot.x_label = "t (s)";
@@ -85,7 +149,9 @@ void write_plot(Context& ctx, const fs::path& file, const std::vector<double>& t
     series.markers = t.size() <= 60;
     plot.series.push_back(std::move(series));
   }
-  const std::vector<unsigned char> png = render::encode_png(renderer(ctx).draw_plot(plot));
+  const render::Image image =
+      breakdown ? renderer(ctx).draw_plot_beside_bars({std::move(plot), *breakdown}) : renderer(ctx).draw_plot(plot);
+  const std::vector<unsigned char> png = render::encode_png(image);
   ctx.output.write_file("id_forces.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
@@ -125,8 +191,14 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
   }
 
   write_forces(ctx, tr.t, loads);
-  if (!ctx.common.no_images) write_plot(ctx, file, tr.t, loads);
-  const std::array<ActuatorSizing, kLegs> s = sizing(tr.t, loads);
+  if (!ctx.common.no_images) {
+    const RobotParameters& p = ctx.robot.parameters();
+    std::optional<render::StackedBars> breakdown;
+    if (p.has_leg_or_payload_mass() || p.has_rail_friction())
+      breakdown = peak_breakdown(ctx.robot, tr, twist, acceleration, loads);
+    write_plot(ctx, file, tr.t, loads, breakdown);
+  }
+  const std::array<ActuatorSizing, kLegs> s = sizing(ctx.robot, tr.t, loads);
 
   if (ctx.common.json) {
     nlohmann::json j{{"samples", n}};
@@ -139,6 +211,11 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
     j["rms_force"] = column(&ActuatorSizing::rms_force);
     j["max_abs_slider_speed"] = column(&ActuatorSizing::peak_speed);
     j["max_abs_power"] = column(&ActuatorSizing::peak_power);
+    if (ctx.robot.parameters().drives.screw_lead) {
+      j["max_abs_motor_torque"] = column(&ActuatorSizing::peak_torque);
+      j["rms_motor_torque"] = column(&ActuatorSizing::rms_torque);
+      j["max_abs_motor_speed"] = column(&ActuatorSizing::peak_rpm);
+    }
     j["files"] = ctx.output.written();
     ctx.out << j.dump(2) << '\n';
     return ExitStatus::ok;
@@ -146,13 +223,23 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
   ctx.out << "Inverse dynamics of " << n << " poses of " << file.string() << ", t = " << shortest(tr.t.front())
           << " to " << shortest(tr.t.back()) << " s.\n"
           << "actuator  peak |force| (N)  at t (s)  RMS force (N)  peak slider speed (mm/s)  peak power (W)\n";
+  const auto cell = [](const std::string& text, std::size_t width) {
+    return std::string(text.size() < width ? width - text.size() : 0, ' ') + text;
+  };
   for (int i = 0; i < kLegs; ++i) {
-    const auto cell = [](const std::string& text, std::size_t width) {
-      return std::string(text.size() < width ? width - text.size() : 0, ' ') + text;
-    };
     ctx.out << cell(std::to_string(i + 1), 8) << cell(fixed(s[i].peak_force, 4), 18)
             << cell(rounded(s[i].peak_force_time, 4), 10) << cell(fixed(s[i].rms_force, 4), 15)
             << cell(fixed(s[i].peak_speed, 3), 26) << cell(fixed(s[i].peak_power, 4), 16) << '\n';
+  }
+  const DriveParameters& drive = ctx.robot.parameters().drives;
+  if (drive.screw_lead) {
+    ctx.out << "Motors (lead " << shortest(*drive.screw_lead) << " mm, efficiency " << shortest(drive.efficiency)
+            << ", gear ratio " << shortest(drive.gear_ratio) << ", rotor " << shortest(drive.rotor_inertia)
+            << " kg m^2):\n"
+            << "motor  peak |torque| (N m)  RMS torque (N m)  peak speed (rpm)\n";
+    for (int i = 0; i < kLegs; ++i)
+      ctx.out << cell(std::to_string(i + 1), 5) << cell(fixed(s[i].peak_torque, 4), 21)
+              << cell(fixed(s[i].rms_torque, 4), 18) << cell(fixed(s[i].peak_rpm, 1), 18) << '\n';
   }
   return ExitStatus::ok;
 }
