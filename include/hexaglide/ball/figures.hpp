@@ -35,6 +35,20 @@ struct BallFigures {
   double recovery_band = 0.0;             ///< mm, the band recovery_time is measured against
 };
 
+/// The largest actuator force a run asks, and where.
+struct PeakActuatorForce {
+  double force = 0.0;  ///< max |tau_i| (N)
+  double t = 0.0;      ///< s
+  int leg = 1;         ///< 1..6
+};
+
+/// The largest |tau_i| over a run: the platform's motion (its poses differentiated at the tick,
+/// differentiate_trajectory) through the robot's whole dynamics (actuator_loads: leg masses and
+/// friction as the robot file gives them), plus the ball's push on the plate: the contact force
+/// on the ball, reversed, at the contact point, the ball's weight and inertia both in it.
+/// Nothing for a run of fewer than 3 samples or one where the forces are undefined.
+std::optional<PeakActuatorForce> peak_actuator_force(const Robot& robot, const BallRun& run);
+
 /// The band (mm) within which the ball counts as back after a kick: 5% of the peak excursion,
 /// at least this.
 inline constexpr double kMinimumRecoveryBand = 1.0;

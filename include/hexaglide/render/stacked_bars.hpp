@@ -11,7 +11,7 @@
 namespace hexaglide::render {
 
 struct BarComponent {
-  std::string name;            ///< shown in the legend
+  std::string name;  ///< shown in the legend
   Rgb colour;
   std::vector<double> values;  ///< one per group
 };

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
+
 namespace hexaglide {
 namespace {
 
@@ -175,6 +177,40 @@ BallFigures ball_figures(const BallRun& run, const BallScenario& scenario) {
     if (std::abs(lag) < kLagRange - 0.01) f.path_lag = lag;
   }
   return f;
+}
+
+std::optional<PeakActuatorForce> peak_actuator_force(const Robot& robot, const BallRun& run) {
+  const std::vector<BallSample>& s = run.samples;
+  const std::size_t n = s.size();
+  if (n < 3) return std::nullopt;
+  std::vector<double> t(n);
+  std::vector<Pose> q(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    t[k] = s[k].t;
+    q[k] = s[k].pose;
+  }
+  std::vector<Vector6> twist(n), acceleration(n);
+  std::vector<Matrix3> R(n);
+  differentiate_trajectory(t, q, R, TrajectoryMotion{twist, acceleration});
+  const double face = robot.parameters().platform.thickness;
+  PeakActuatorForce peak;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::optional<ActuatorLoads> loads = actuator_loads(robot, q[k], twist[k], acceleration[k]);
+    if (!loads) return std::nullopt;
+    // The plate pushes the ball with F at the contact point; the actuators must supply F there too.
+    const BallContact& c = s[k].contact;
+    const Vector3 F_W = R[k] * Vector3(c.tangential_force_P.x(), c.tangential_force_P.y(), c.normal_force);
+    const Vector3 r_W = R[k] * Vector3(s[k].ball.p_PQ.x(), s[k].ball.p_PQ.y(), face);
+    Vector6 sigma;
+    sigma << F_W, r_W.cross(F_W);
+    const std::optional<Vector6> ball = actuator_forces_for_wrench(robot, inverse_kinematics(robot, q[k]), sigma);
+    if (!ball) return std::nullopt;
+    const Vector6 tau = loads->forces + *ball;
+    Eigen::Index leg = 0;
+    const double largest = tau.cwiseAbs().maxCoeff(&leg);
+    if (largest > peak.force) peak = PeakActuatorForce{largest, t[k], static_cast<int>(leg) + 1};
+  }
+  return peak;
 }
 
 }  // namespace hexaglide

@@ -33,6 +33,7 @@ const std::set<std::string> kControlledKeys{"samples",
                                             "min_normal_force",
                                             "max_friction_use",
                                             "worst_step_time",
+                                            "peak_actuator_force",
                                             "files"};
 
 TEST(BallE2e, AStepOfTheTargetSettlesAndItsJsonHasTheDocumentedKeys) {
@@ -55,6 +56,27 @@ TEST(BallE2e, AStepOfTheTargetSettlesAndItsJsonHasTheDocumentedKeys) {
   EXPECT_LT(j["max_friction_use"].get<double>(), 1.0);
   EXPECT_GT(j["worst_step_time"].get<double>(), 0.0);
   EXPECT_EQ(j["files"], json::array({"hexaglide_output/ball.csv"}));
+}
+
+// The actuators carry the plate and the ball: on a level platform that does not move, with the
+// ball at rest at the centre, (3 + 0.263) kg g / 6 each; with lab.json's sliders and bars
+// (6 x 1.55 kg more) and the same ball, (12.3 + 0.263) kg g / 6.
+TEST(BallE2e, ThePeakActuatorForceCarriesTheBall) {
+  TempDir dir;
+  const Outcome still = run(dir, "ball --json --no-images --controller off --time 0.5");
+  ASSERT_EQ(still.status, 0) << still.err;
+  EXPECT_NEAR(json::parse(still.out)["peak_actuator_force"].get<double>(), 3.263 * 9.81 / 6, 1e-9);
+  const std::string lab = std::string("--robot '") + HEXAGLIDE_ASSETS_DIR + "/robots/lab.json' ";
+  const Outcome heavy = run(dir, lab + "ball --json --no-images --controller off --time 0.5");
+  ASSERT_EQ(heavy.status, 0) << heavy.err;
+  EXPECT_NEAR(json::parse(heavy.out)["peak_actuator_force"].get<double>(), (12.3 + 0.263) * 9.81 / 6, 1e-9);
+  // A controlled step moves the plate: more than holding it, and said in the report.
+  const Outcome step = run(dir, "ball --no-images --target 100,0 --time 2");
+  const std::string key = "Peak actuator force ";
+  const std::size_t at = step.out.find(key);
+  ASSERT_NE(at, std::string::npos) << step.out;
+  EXPECT_GT(std::stod(step.out.substr(at + key.size())), 3.263 * 9.81 / 6);
+  EXPECT_NE(step.out.find("the ball's push on the plate included.\n"), std::string::npos);
 }
 
 TEST(BallE2e, TheCsvHasThePinnedColumnsOneRowPerMillisecond) {
@@ -139,7 +161,8 @@ TEST(BallE2e, UncontrolledTheBallRollsOffAStillPlateAndTheRunSaysWhen) {
   const Outcome r = run(dir, "ball --json --no-images --controller off --start-velocity -200,0 --time 3");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  EXPECT_EQ(keys(j), (std::set<std::string>{"samples", "stopped", "min_normal_force", "max_friction_use", "files"}));
+  EXPECT_EQ(keys(j), (std::set<std::string>{"samples", "stopped", "min_normal_force", "max_friction_use",
+                                            "peak_actuator_force", "files"}));
   EXPECT_EQ(j["stopped"]["reason"], "left the plate");
   EXPECT_NEAR(j["stopped"]["t"].get<double>(), 0.689, 1.5e-3);
   const Outcome text = run(dir, "ball --no-images --controller off --start-velocity -200,0 --time 3");

@@ -161,7 +161,7 @@ std::string figure(const std::optional<double>& v, int decimals, const std::stri
 }
 
 void print_report(const BallOptions& o, const BallScenario& scenario, const BallRun& run, const BallFigures& f,
-                  Context& ctx) {
+                  const std::optional<PeakActuatorForce>& peak, Context& ctx) {
   std::ostream& out = ctx.out;
   const BallControllerOptions& c = scenario.controller;
   out << "Ball: " << describe_ball(ctx.robot) << ".\n";
@@ -210,6 +210,9 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
   out << "Smallest normal force " << fixed(f.min_normal_force, 4) << " N; largest friction use "
       << (std::isfinite(f.max_friction_use) ? fixed(f.max_friction_use, 3) : std::string("infinite"))
       << " (of mu N).\n";
+  if (peak)
+    out << "Peak actuator force " << fixed(peak->force, 2) << " N (actuator " << peak->leg
+        << ", t = " << fixed(peak->t, 3) << " s), the ball's push on the plate included.\n";
   if (o.controlled) {
     out << "Worst controller step " << fixed(f.worst_step_time * 1e6, 1) << " us of CPU time (median "
         << fixed(f.median_step_time * 1e6, 2) << " us)";
@@ -218,7 +221,8 @@ void print_report(const BallOptions& o, const BallScenario& scenario, const Ball
   }
 }
 
-nlohmann::json report_json(const BallScenario& scenario, const BallRun& run, const BallFigures& f, Context& ctx) {
+nlohmann::json report_json(const BallScenario& scenario, const BallRun& run, const BallFigures& f,
+                           const std::optional<PeakActuatorForce>& peak, Context& ctx) {
   nlohmann::json j;
   j["samples"] = run.samples.size();
   j["stopped"] = run.stop == BallEvent::none
@@ -241,6 +245,7 @@ nlohmann::json report_json(const BallScenario& scenario, const BallRun& run, con
   j["min_normal_force"] = finite_or_null(f.min_normal_force);
   j["max_friction_use"] = finite_or_null(f.max_friction_use);
   if (scenario.controlled) j["worst_step_time"] = f.worst_step_time;
+  j["peak_actuator_force"] = peak ? nlohmann::json(peak->force) : nlohmann::json(nullptr);
   j["files"] = ctx.output.written();
   return j;
 }
@@ -318,6 +323,7 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
 
   const BallRun run = run_ball_scenario(ctx.robot, scenario);
   const BallFigures f = ball_figures(run, scenario);
+  const std::optional<PeakActuatorForce> peak = peak_actuator_force(ctx.robot, run);
 
   write_ball_csv(ctx, run);
   int frames = 0;
@@ -328,9 +334,9 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
   }
   const bool mp4_ok = !o.mp4 || encode_mp4(ctx, kBallFrames, frames, o.fps);
   if (ctx.common.json)
-    ctx.out << report_json(scenario, run, f, ctx).dump(2) << '\n';
+    ctx.out << report_json(scenario, run, f, peak, ctx).dump(2) << '\n';
   else
-    print_report(o, scenario, run, f, ctx);
+    print_report(o, scenario, run, f, peak, ctx);
   return mp4_ok ? ExitStatus::ok : ExitStatus::write_failed;
 }
 
