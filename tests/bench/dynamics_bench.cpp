@@ -121,13 +121,13 @@ struct Folder {
   ~Folder() { std::filesystem::remove_all(path); }
 };
 
-app::ExitStatus run_command(const std::filesystem::path& out, auto&& run) {
+app::ExitStatus run_command(const std::filesystem::path& out, auto&& run, const Robot& robot = Robot()) {
   app::CommonOptions common;
   common.output_dir = out;
   common.no_images = true;
   common.json = true;
   std::ostringstream text, errors;
-  app::Context ctx(Robot(), common, text, errors);
+  app::Context ctx(robot, common, text, errors);
   return run(ctx);
 }
 
@@ -147,9 +147,9 @@ void BM_FdCommand10s(benchmark::State& state) {
 }
 BENCHMARK(BM_FdCommand10s)->Unit(benchmark::kMillisecond);
 
-void BM_IdCommand10k(benchmark::State& state) {
-  // `id --trajectory FILE --no-images` in-process on 10,000 poses: the CSV read and checked,
-  // every pose checked, differentiated, solved, id_forces.csv written.
+/// `id --trajectory FILE --no-images` in-process on 10,000 poses: the CSV read and checked,
+/// every pose checked, differentiated, solved, id_forces.csv written.
+void id_command_10k(benchmark::State& state, const Robot& robot) {
   const Folder folder;
   const Samples samples;
   {
@@ -164,12 +164,23 @@ void BM_IdCommand10k(benchmark::State& state) {
   }
   const app::IdOptions options{folder.path / "poses.csv"};
   for (auto _ : state) {
-    if (run_command(folder.path / "out", [&](app::Context& ctx) { return app::run_id(options, ctx); }) !=
+    if (run_command(
+            folder.path / "out", [&](app::Context& ctx) { return app::run_id(options, ctx); }, robot) !=
         app::ExitStatus::ok)
       state.SkipWithError("id failed");
   }
 }
+
+void BM_IdCommand10k(benchmark::State& state) { id_command_10k(state, Robot()); }
 BENCHMARK(BM_IdCommand10k)->Unit(benchmark::kMillisecond);
+
+// With lab.json's masses, friction and drives: the motor figures too.
+void BM_IdCommand10kWithMasses(benchmark::State& state) {
+  RobotParameters p = lab_robot().parameters();
+  p.drives = DriveParameters{.screw_lead = 10.0, .efficiency = 0.9, .rotor_inertia = 1.3e-5, .gear_ratio = 1.0};
+  id_command_10k(state, Robot(p));
+}
+BENCHMARK(BM_IdCommand10kWithMasses)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hexaglide

@@ -73,6 +73,13 @@ std::string_view describe(InverseDynamicsFault fault);
 std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
                                             const Vector6& acceleration, InverseDynamicsFault* fault = nullptr);
 
+/// The same for a platform that carries something pushing on it (a ball, a tool in contact):
+/// `carried_wrench` (N, N mm, about C, world frame) is the wrench the actuators must supply for
+/// it, minus what it applies to the platform, so that Jinv^T (tau + f) = sigma + carried_wrench.
+std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
+                                            const Vector6& acceleration, const Vector6& carried_wrench,
+                                            InverseDynamicsFault* fault = nullptr);
+
 /// What an instant's actuator forces are made of, each a share of tau (N): the platform's and
 /// payload's inertia, the sliders', the bars', the rail friction and every body's weight.
 struct ForceBreakdown {

@@ -195,17 +195,15 @@ std::optional<PeakActuatorForce> peak_actuator_force(const Robot& robot, const B
   const double face = robot.parameters().platform.thickness;
   PeakActuatorForce peak;
   for (std::size_t k = 0; k < n; ++k) {
-    const std::optional<ActuatorLoads> loads = actuator_loads(robot, q[k], twist[k], acceleration[k]);
-    if (!loads) return std::nullopt;
     // The plate pushes the ball with F at the contact point; the actuators must supply F there too.
     const BallContact& c = s[k].contact;
     const Vector3 F_W = R[k] * Vector3(c.tangential_force_P.x(), c.tangential_force_P.y(), c.normal_force);
     const Vector3 r_W = R[k] * Vector3(s[k].ball.p_PQ.x(), s[k].ball.p_PQ.y(), face);
-    Vector6 sigma;
-    sigma << F_W, r_W.cross(F_W);
-    const std::optional<Vector6> ball = actuator_forces_for_wrench(robot, inverse_kinematics(robot, q[k]), sigma);
-    if (!ball) return std::nullopt;
-    const Vector6 tau = loads->forces + *ball;
+    Vector6 ball;
+    ball << F_W, r_W.cross(F_W);
+    const std::optional<ActuatorLoads> loads = actuator_loads(robot, q[k], twist[k], acceleration[k], ball);
+    if (!loads) return std::nullopt;
+    const Vector6& tau = loads->forces;
     Eigen::Index leg = 0;
     const double largest = tau.cwiseAbs().maxCoeff(&leg);
     if (largest > peak.force) peak = PeakActuatorForce{largest, t[k], static_cast<int>(leg) + 1};

@@ -110,8 +110,12 @@ std::optional<Vector6> forces_for(const Robot& robot, const MechanismInstant& at
 
 }  // namespace
 
-std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
-                                            const Vector6& acceleration, InverseDynamicsFault* fault) {
+namespace {
+
+/// actuator_loads, with `carried` (may be null) added to the wrench the actuators supply.
+std::optional<ActuatorLoads> loads_for(const Robot& robot, const Pose& q, const Vector6& twist,
+                                       const Vector6& acceleration, const Vector6* carried,
+                                       InverseDynamicsFault* fault) {
   const auto fail = [fault](InverseDynamicsFault f) {
     if (fault != nullptr) *fault = f;
     return std::nullopt;
@@ -121,15 +125,28 @@ std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, c
   const RobotParameters& p = robot.parameters();
   // The platform alone: the thesis' Newton-Euler in closed form (eqs. 8.34-8.35), so that its
   // figures stay what they were; with leg or payload masses, the whole mechanism.
-  const Vector6 sigma = p.has_leg_or_payload_mass()
-                            ? motion_forces(robot, *at, acceleration).total()
-                            : wrench_for_acceleration(robot, at->R_WP, twist.tail<3>(), acceleration);
+  Vector6 sigma = p.has_leg_or_payload_mass() ? motion_forces(robot, *at, acceleration).total()
+                                              : wrench_for_acceleration(robot, at->R_WP, twist.tail<3>(), acceleration);
+  if (carried != nullptr) sigma += *carried;
   std::optional<Vector6> tau = forces_for(robot, *at, sigma);
   if (!tau) return fail(InverseDynamicsFault::singular);
   // Jinv^T (tau + f) supplies the motion, so the actuators give tau = (that) - f.
   if (p.has_rail_friction()) *tau -= rail_friction(robot, at->slider_velocity);
   if (fault != nullptr) *fault = InverseDynamicsFault::none;
   return ActuatorLoads{*tau, -at->slider_velocity, -slider_accelerations(robot, *at, acceleration)};
+}
+
+}  // namespace
+
+std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
+                                            const Vector6& acceleration, InverseDynamicsFault* fault) {
+  return loads_for(robot, q, twist, acceleration, nullptr, fault);
+}
+
+std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
+                                            const Vector6& acceleration, const Vector6& carried_wrench,
+                                            InverseDynamicsFault* fault) {
+  return loads_for(robot, q, twist, acceleration, &carried_wrench, fault);
 }
 
 std::optional<ForceBreakdown> actuator_force_breakdown(const Robot& robot, const Pose& q, const Vector6& twist,

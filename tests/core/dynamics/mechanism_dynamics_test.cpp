@@ -146,6 +146,25 @@ TEST(MechanismDynamics, ZeroMassesGiveThePlatformModelsForcesExactly) {
   }
 }
 
+// A carried wrench is what the actuators supply on top: at rest, the weight of a mass carried at
+// a point is exactly what a payload of that mass there asks.
+TEST(MechanismDynamics, ACarriedWrenchAtRestIsAPayloadsWeight) {
+  RobotParameters p = lab_parameters();
+  p.payload.mass = 0.0;
+  const Robot bare(p);
+  p.payload.mass = 0.8;
+  const Robot loaded(p);
+  for (const Pose& q : {reference_pose(), kTilted}) {
+    const Vector3 r = platform_rotation(q) * p.payload.position_P;
+    const Vector3 weight(0.0, 0.0, 0.8 * 9.81);  // what holds the mass up (N)
+    Vector6 carried;
+    carried << weight, r.cross(weight);
+    const Vector6 with = actuator_loads(bare, q, Vector6::Zero(), Vector6::Zero(), carried)->forces;
+    const Vector6 payload = actuator_loads(loaded, q, Vector6::Zero(), Vector6::Zero())->forces;
+    EXPECT_LT((with - payload).norm(), 1e-9 * payload.norm());
+  }
+}
+
 // M is symmetric positive definite and is the Hessian of the kinetic energy in the twist, the
 // energy computed body by body (platform, payload, each slider, each bar's centre and spin).
 TEST(MechanismDynamics, MassMatrixIsTheHessianOfTheKineticEnergy) {
