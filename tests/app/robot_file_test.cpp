@@ -133,6 +133,15 @@ TEST(RobotFile, BadLegPayloadAndDriveKeysAreNamed) {
             "robot.json: drives.rotor_inertia: must not be negative");
   EXPECT_EQ(error_of(R"({"drives": {"gear_ratio": 0}})"), "robot.json: drives.gear_ratio: must be positive");
   EXPECT_NE(error_of(R"({"drives": {"lead": 10}})").find("unknown key 'drives.lead'"), std::string::npos);
+  // Bounds far beyond any Hexaglide keep the dynamics inside double's range.
+  EXPECT_EQ(error_of(R"({"sliders": {"mass": 1e308}})"), "robot.json: sliders.mass: must be at most 1e4");
+  EXPECT_EQ(error_of(R"({"drives": {"screw_lead": 1e300}})"),
+            "robot.json: drives.screw_lead: must be at most 1e4 (mm)");
+  EXPECT_EQ(error_of(R"({"drives": {"rotor_inertia": 1e300}})"),
+            "robot.json: drives.rotor_inertia: must be at most 1e4");
+  EXPECT_EQ(error_of(R"({"payload": {"position": [0, 0, 1e308]}})"),
+            "robot.json: payload.position: z must lie within bar_length of the joints' plane (platform frame, mm)");
+  EXPECT_EQ(error_of(R"({"sliders": {"mass": 1e4}, "payload": {"position": [0, 0, -1000]}})"), "");
 }
 
 TEST(RobotFile, UnknownKeysAreNamed) {

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace hexaglide {
 namespace {
@@ -78,17 +79,22 @@ std::optional<ParameterError> find_ball_error(const RobotParameters& p) {
 /// The legs', the payload's and the drives' keys (docs/model.md "Dynamics with slider and bar
 /// masses, and rail friction", "Motors").
 std::optional<ParameterError> find_mechanism_error(const RobotParameters& p) {
-  for (const auto& [key, value] : {std::pair{"sliders.mass", p.legs.slider_mass},
-                                   {"bars.mass", p.legs.bar_mass},
-                                   {"rails.viscous_friction", p.legs.viscous_friction},
-                                   {"rails.coulomb_friction", p.legs.coulomb_friction},
-                                   {"payload.mass", p.payload.mass},
-                                   {"drives.rotor_inertia", p.drives.rotor_inertia}}) {
+  // Upper bounds far beyond any Hexaglide (10 t, a 10 m lead), which keep the dynamics' sums
+  // and squares inside double's range.
+  for (const auto& [key, value, most] : {std::tuple{"sliders.mass", p.legs.slider_mass, "1e4"},
+                                         {"bars.mass", p.legs.bar_mass, "1e4"},
+                                         {"rails.viscous_friction", p.legs.viscous_friction, "1e8"},
+                                         {"rails.coulomb_friction", p.legs.coulomb_friction, "1e8"},
+                                         {"payload.mass", p.payload.mass, "1e4"},
+                                         {"drives.rotor_inertia", p.drives.rotor_inertia, "1e4"}}) {
     if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
     if (value < 0.0) return ParameterError{key, "must not be negative"};
+    if (value > std::stod(most)) return ParameterError{key, std::string("must be at most ") + most};
   }
   const Vector3& at = p.payload.position_P;
   if (!at.allFinite()) return ParameterError{"payload.position", "must be three finite numbers"};
+  if (std::abs(at.z()) > p.bar_length)
+    return ParameterError{"payload.position", "z must lie within bar_length of the joints' plane (platform frame, mm)"};
   // Inside the triangle of corners h_1 (cos a, sin a) at a = 0, 120, 240 deg: on the inner side
   // of each side, whose outward normals point at 60, 180 and 300 deg, h_1 / 2 from C.
   const double inradius = p.platform.circumradius / 2.0;
@@ -98,10 +104,13 @@ std::optional<ParameterError> find_mechanism_error(const RobotParameters& p) {
   }
   if (p.drives.screw_lead) {
     if (auto e = require_positive("drives.screw_lead", *p.drives.screw_lead)) return e;
+    if (*p.drives.screw_lead > 1e4) return ParameterError{"drives.screw_lead", "must be at most 1e4 (mm)"};
   }
   if (!(p.drives.efficiency > 0.0 && p.drives.efficiency <= 1.0))
     return ParameterError{"drives.efficiency", "must lie in (0, 1]"};
-  return require_positive("drives.gear_ratio", p.drives.gear_ratio);
+  if (auto e = require_positive("drives.gear_ratio", p.drives.gear_ratio)) return e;
+  if (p.drives.gear_ratio > 1e4) return ParameterError{"drives.gear_ratio", "must be at most 1e4"};
+  return std::nullopt;
 }
 
 }  // namespace
