@@ -15,7 +15,8 @@ add_executable(app_tests
 target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
 hexaglide_precompile(app_tests <Eigen/Dense> <filesystem> <gtest/gtest.h> <string>)
 target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(app_tests PRIVATE HEXAGLIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(app_tests PRIVATE HEXAGLIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                            HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
 # End-to-end tests: transcripts piped into the binary.
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e.cmake)

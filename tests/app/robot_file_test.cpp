@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "exit_status.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "thesis_geometry_check.hpp"
 
 namespace hexaglide::app {
@@ -142,6 +143,45 @@ TEST(RobotFile, BadLegPayloadAndDriveKeysAreNamed) {
   EXPECT_EQ(error_of(R"({"payload": {"position": [0, 0, 1e308]}})"),
             "robot.json: payload.position: z must lie within bar_length of the joints' plane (platform frame, mm)");
   EXPECT_EQ(error_of(R"({"sliders": {"mass": 1e4}, "payload": {"position": [0, 0, -1000]}})"), "");
+}
+
+TEST(RobotFile, LimitsAreReadAndNullIsNotChecked) {
+  const RobotParameters p = load_robot_parameters(HEXAGLIDE_ASSETS_DIR "/robots/lab.json");
+  EXPECT_EQ(p.limits.max_slider_speed, 500.0);
+  EXPECT_EQ(p.limits.max_slider_acceleration, 10000.0);
+  EXPECT_EQ(p.limits.max_force, 140.0);
+  EXPECT_EQ(p.limits.slider_max_angle, 0.6);
+  EXPECT_EQ(p.limits.platform_max_angle, 0.8);
+  EXPECT_EQ(p.limits.bar_diameter, 20.0);
+  EXPECT_EQ(p.limits.rail_diameter, 40.0);
+  EXPECT_EQ(p.limits.max_condition_number, 100.0);
+  const RobotParameters d = parse_robot_parameters(
+      R"({"actuators": {"max_speed": null, "max_acceleration": null, "max_force": null},
+          "joints": {"slider_max_angle": null, "platform_max_angle": null}, "bars": {"diameter": 0},
+          "rails": {"diameter": 0}, "max_condition_number": 100})",
+      "robot.json");
+  EXPECT_FALSE(d.limits.max_slider_speed || d.limits.max_slider_acceleration || d.limits.max_force ||
+               d.limits.slider_max_angle || d.limits.platform_max_angle);
+  EXPECT_EQ(d.limits.max_condition_number, kNearDirectSingularityCondition);
+}
+
+TEST(RobotFile, BadLimitsAreNamed) {
+  EXPECT_EQ(error_of(R"({"actuators": {"max_speed": 0}})"), "robot.json: actuators.max_speed: must be positive");
+  EXPECT_EQ(error_of(R"({"actuators": {"max_acceleration": -1}})"),
+            "robot.json: actuators.max_acceleration: must be positive");
+  EXPECT_EQ(error_of(R"({"actuators": {"max_force": "a lot"}})"),
+            "robot.json: actuators.max_force: expected a number, got string");
+  EXPECT_EQ(error_of(R"({"joints": {"slider_max_angle": 4}})"),
+            "robot.json: joints.slider_max_angle: must be at most pi (rad)");
+  EXPECT_EQ(error_of(R"({"joints": {"platform_max_angle": -0.1}})"),
+            "robot.json: joints.platform_max_angle: must be positive");
+  EXPECT_EQ(error_of(R"({"bars": {"diameter": -20}})"), "robot.json: bars.diameter: must not be negative");
+  EXPECT_EQ(error_of(R"({"rails": {"diameter": -1}})"), "robot.json: rails.diameter: must not be negative");
+  EXPECT_EQ(error_of(R"({"max_condition_number": 1})"),
+            "robot.json: max_condition_number: must be a finite number above 1 (a condition number is at least 1)");
+  EXPECT_EQ(error_of(R"({"max_condition_number": null})"),
+            "robot.json: max_condition_number: expected a number, got null");
+  EXPECT_NE(error_of(R"({"joints": {"max_angle": 1}})").find("unknown key 'joints.max_angle'"), std::string::npos);
 }
 
 TEST(RobotFile, UnknownKeysAreNamed) {

@@ -34,8 +34,9 @@ struct JacobianAnalysis {
 /// Above this 2-norm condition number of the scaled Phi_q a pose is close to a direct
 /// singularity (option 4 warns): a slider error of 1 mm can move the platform by that many
 /// times more than at a well-conditioned pose (the reference pose has 2.6; 99% of the
-/// workspace at tilts up to 0.8 rad stays below about 130).
-inline constexpr double kNearDirectSingularityCondition = 100.0;
+/// workspace at tilts up to 0.8 rad stays below about 130). The default of the robot file's
+/// `max_condition_number`, which the commands use.
+inline constexpr double kNearDirectSingularityCondition = LimitParameters{}.max_condition_number;
 
 /// Below this reciprocal condition number of the scaled Phi_q a pose counts as a direct
 /// singularity: solving with it would lose more than 10 of double's 16 digits.

@@ -63,6 +63,23 @@ struct DriveParameters {
   double gear_ratio = 1.0;           ///< motor revolutions per screw revolution
 };
 
+/// What the machine allows (docs/interface.md "Robot parameters": `actuators`, `joints`,
+/// `bars.diameter`, `rails.diameter`, `max_condition_number`; docs/model.md "Joints and
+/// collisions"). A limit without a value, or a diameter of 0, is not checked.
+struct LimitParameters {
+  std::optional<double> max_slider_speed;         ///< mm/s (`actuators.max_speed`)
+  std::optional<double> max_slider_acceleration;  ///< mm/s^2 (`actuators.max_acceleration`)
+  std::optional<double> max_force;                ///< N, of |tau_i| (`actuators.max_force`)
+  std::optional<double> slider_max_angle;         ///< rad, the spherical joint on the slider
+  std::optional<double> platform_max_angle;       ///< rad, the cardan joint on the platform
+  double bar_diameter = 0.0;                      ///< mm (`bars.diameter`)
+  double rail_diameter = 0.0;                     ///< mm (`rails.diameter`)
+  /// Above this condition number of the scaled Phi_q a pose is too near a direct singularity:
+  /// `jacobian` warns, `workspace` counts it (jacobian.hpp's kNearDirectSingularityCondition is
+  /// this default; why 100: there).
+  double max_condition_number = 100.0;
+};
+
 /// Robot parameters with the thesis' defaults (docs/interface.md "Robot parameters"), mm, kg, m/s^2.
 struct RobotParameters {
   double base_radius = 959.0;   ///< circumradius r_b of the base hexagon
@@ -76,6 +93,7 @@ struct RobotParameters {
   LegParameters legs;
   PayloadParameters payload;
   DriveParameters drives;
+  LimitParameters limits;
 
   /// True when anything but the platform has mass: the dynamics then need the whole
   /// mechanism's mass matrix (mechanism_dynamics.hpp), not the platform's Newton-Euler alone.
@@ -97,8 +115,9 @@ struct ParameterError {
 /// with a non-positive radius or mass, an impossible inertia ratio, or larger than the plate:
 /// its radius must be less than the triangle's inradius; a negative mass or friction, a
 /// payload whose (x, y) lies outside the triangle, a lead that is not positive, an efficiency
-/// outside (0, 1], a negative rotor inertia or a gear ratio that is not positive), or nothing
-/// when it makes one.
+/// outside (0, 1], a negative rotor inertia or a gear ratio that is not positive; a limit that
+/// is not positive, a joint angle above pi, a negative diameter, a condition-number limit not
+/// above 1), or nothing when it makes one.
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p);
 
 /// The robot: its parameters and the points derived from them, computed once.

@@ -88,10 +88,36 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
   };
   LegParameters& legs = p.legs;
   const Fields slider_fields{{"mass", number("sliders.mass", legs.slider_mass)}};
-  const Fields bar_fields{{"mass", number("bars.mass", legs.bar_mass)}};
+  LimitParameters& limits = p.limits;
+  const Fields bar_fields{
+      {"mass", number("bars.mass", legs.bar_mass)},
+      {"diameter", number("bars.diameter", limits.bar_diameter)},
+  };
   const Fields rail_fields{
       {"viscous_friction", number("rails.viscous_friction", legs.viscous_friction)},
       {"coulomb_friction", number("rails.coulomb_friction", legs.coulomb_friction)},
+      {"diameter", number("rails.diameter", limits.rail_diameter)},
+  };
+  // A limit or the lead may be null: not checked, no drive (docs/interface.md "Robot parameters").
+  auto optional_number = [source](const char* key, std::optional<double>& target) {
+    return [source, key, &target](const json& v) {
+      if (v.is_null()) {
+        target.reset();
+        return;
+      }
+      double value = 0.0;
+      read_number(v, key, source, value);
+      target = value;
+    };
+  };
+  const Fields actuator_fields{
+      {"max_speed", optional_number("actuators.max_speed", limits.max_slider_speed)},
+      {"max_acceleration", optional_number("actuators.max_acceleration", limits.max_slider_acceleration)},
+      {"max_force", optional_number("actuators.max_force", limits.max_force)},
+  };
+  const Fields joint_fields{
+      {"slider_max_angle", optional_number("joints.slider_max_angle", limits.slider_max_angle)},
+      {"platform_max_angle", optional_number("joints.platform_max_angle", limits.platform_max_angle)},
   };
   PayloadParameters& payload = p.payload;
   const Fields payload_fields{
@@ -101,16 +127,7 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
   DriveParameters& drives = p.drives;
   const Fields drive_fields{
       // null: no drive (docs/interface.md "Robot parameters").
-      {"screw_lead",
-       [&](const json& v) {
-         if (v.is_null()) {
-           drives.screw_lead.reset();
-           return;
-         }
-         double lead = 0.0;
-         read_number(v, "drives.screw_lead", source, lead);
-         drives.screw_lead = lead;
-       }},
+      {"screw_lead", optional_number("drives.screw_lead", drives.screw_lead)},
       {"efficiency", number("drives.efficiency", drives.efficiency)},
       {"rotor_inertia", number("drives.rotor_inertia", drives.rotor_inertia)},
       {"gear_ratio", number("drives.gear_ratio", drives.gear_ratio)},
@@ -129,6 +146,9 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
       {"rails", [&](const json& v) { read_object(v, "rails", source, rail_fields); }},
       {"payload", [&](const json& v) { read_object(v, "payload", source, payload_fields); }},
       {"drives", [&](const json& v) { read_object(v, "drives", source, drive_fields); }},
+      {"actuators", [&](const json& v) { read_object(v, "actuators", source, actuator_fields); }},
+      {"joints", [&](const json& v) { read_object(v, "joints", source, joint_fields); }},
+      {"max_condition_number", number("max_condition_number", limits.max_condition_number)},
   };
   read_object(root, "", source, fields);
   if (const auto error = find_parameter_error(p))

@@ -113,6 +113,29 @@ std::optional<ParameterError> find_mechanism_error(const RobotParameters& p) {
   return std::nullopt;
 }
 
+/// The limits' keys (docs/interface.md "Robot parameters").
+std::optional<ParameterError> find_limit_error(const LimitParameters& l) {
+  for (const auto& [key, value] : {std::pair{"actuators.max_speed", l.max_slider_speed},
+                                   {"actuators.max_acceleration", l.max_slider_acceleration},
+                                   {"actuators.max_force", l.max_force},
+                                   {"joints.slider_max_angle", l.slider_max_angle},
+                                   {"joints.platform_max_angle", l.platform_max_angle}}) {
+    if (!value) continue;
+    if (auto e = require_positive(key, *value)) return e;
+  }
+  for (const auto& [key, value] : {std::pair{"joints.slider_max_angle", l.slider_max_angle},
+                                   {"joints.platform_max_angle", l.platform_max_angle}}) {
+    if (value && *value > std::numbers::pi) return ParameterError{key, "must be at most pi (rad)"};
+  }
+  for (const auto& [key, value] : {std::pair{"bars.diameter", l.bar_diameter}, {"rails.diameter", l.rail_diameter}}) {
+    if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
+    if (value < 0.0) return ParameterError{key, "must not be negative"};
+  }
+  if (!std::isfinite(l.max_condition_number) || !(l.max_condition_number > 1.0))
+    return ParameterError{"max_condition_number", "must be a finite number above 1 (a condition number is at least 1)"};
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
@@ -152,6 +175,7 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
     return ParameterError{"platform.circumradius", "the platform is wider than the base"};
   if (auto e = find_ball_error(p)) return e;
   if (auto e = find_mechanism_error(p)) return e;
+  if (auto e = find_limit_error(p.limits)) return e;
   std::array<Vector3, kLegs> vertices, feet;
   base_points(p, vertices, feet);
   for (int i = 0; i < kLegs; ++i) {

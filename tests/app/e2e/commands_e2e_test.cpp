@@ -131,6 +131,14 @@ TEST(WorkspaceChecksE2e, JacobianWarnsCloseToADirectSingularityOnly) {
   EXPECT_EQ(near.err,
             "warning: the pose is close to a direct singularity: the scaled Phi_q has condition number 850.3 "
             "(above 100)\n");
+  // The robot file's max_condition_number moves the warning: Fig. 5.2's pose is above 1.5.
+  dir.write("strict.json", R"({"max_condition_number": 1.5})");
+  const Outcome strict = run(dir, "--robot strict.json jacobian " + kFig5_2Pose);
+  EXPECT_EQ(strict.status, 0);
+  EXPECT_NE(strict.err.find("close to a direct singularity"), std::string::npos) << strict.err;
+  EXPECT_NE(strict.err.find("(above 1.5)\n"), std::string::npos) << strict.err;
+  dir.write("loose.json", R"({"max_condition_number": 1000})");
+  EXPECT_EQ(run(dir, "--robot loose.json jacobian --pose 6,152,466,-0.59,0.8,-0.05").err, "");
 }
 
 TEST(FkE2e, HeightsNoPoseHasAreSaidSoAtOnce) {

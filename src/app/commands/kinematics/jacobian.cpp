@@ -20,11 +20,13 @@ ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
     ctx.err << "Pose unreachable: a bar is horizontal (an inverse singularity), where Jac is undefined\n";
     return ExitStatus::no_solution;
   }
-  if (!(a->phi_q_condition_number <= kNearDirectSingularityCondition))
+  // The robot file's limit (max_condition_number; kNearDirectSingularityCondition by default).
+  const double near = ctx.robot.parameters().limits.max_condition_number;
+  if (!(a->phi_q_condition_number <= near))
     ctx.err << "warning: the pose is close to a direct singularity: the scaled Phi_q has condition number "
             << (std::isfinite(a->phi_q_condition_number) ? fixed(a->phi_q_condition_number, 1)
                                                          : std::string("infinite"))
-            << " (above " << fixed(kNearDirectSingularityCondition, 0) << ")\n";
+            << " (above " << shortest(near) << ")\n";
   if (ctx.common.json) {
     nlohmann::json j{{"pose", to_json(options.pose)},
                      {"jacobian", to_json(a->jinv)},

@@ -80,7 +80,7 @@ void write_picture(Context& ctx, const Workspace& w, const WorkspaceBoundary& bo
   render::WorkspacePicture picture;
   picture.boundary = boundary;
   picture.scale = scale;
-  picture.scale_mark = kNearDirectSingularityCondition;
+  picture.scale_mark = ctx.robot.parameters().limits.max_condition_number;
   picture.scale_clamped = !(w.max_condition.value <= scale.high);
   const Vector3 middle = 0.5 * (w.bounds_min + w.bounds_max);
   // Sections on a finer grid than the mesh: three hundred cells across the base.
@@ -191,7 +191,7 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
   }
   std::int64_t near_singular = 0;
   for (const WorkspaceColumn& c : w.columns)
-    if (c.conditioning.condition > kNearDirectSingularityCondition) near_singular += c.points();
+    if (c.conditioning.condition > ctx.robot.parameters().limits.max_condition_number) near_singular += c.points();
   ctx.out << "Workspace for a fixed orientation\n"
           << "  orientation (rx, ry, rz) = " << format_vector(options.orientation, 4) << " rad\n"
           << "  grid step = " << shortest(options.step) << " mm\n"
@@ -211,7 +211,7 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
   if (near_singular > 0)
     ctx.out << "  " << near_singular << " of the points (" << fixed(100.0 * near_singular / w.points, 1)
             << "%) are close to a direct singularity (condition number above "
-            << fixed(kNearDirectSingularityCondition, 0) << ")\n";
+            << shortest(ctx.robot.parameters().limits.max_condition_number) << ")\n";
   return ExitStatus::ok;
 }
 
