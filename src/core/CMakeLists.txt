@@ -8,6 +8,8 @@ add_library(hexaglide_core STATIC
   kinematics/lu_bounds.cpp
   kinematics/forward_kinematics.cpp
   workspace/pose_check.cpp
+  workspace/joint_angles.cpp
+  workspace/clearances.cpp
   workspace/column_interval.cpp
   workspace/workspace.cpp
   workspace/planar_region.cpp

@@ -19,6 +19,7 @@ add_executable(core_tests
   kinematics/pose_check_test.cpp
   kinematics/reference_values_test.cpp
   kinematics/robot_parameters_test.cpp
+  workspace/joints_and_clearances_test.cpp
   workspace/singularity_scan_test.cpp
   workspace/workspace_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)

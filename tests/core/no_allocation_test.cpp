@@ -13,6 +13,8 @@
 #include "hexaglide/dynamics/mechanism_dynamics.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/clearances.hpp"
+#include "hexaglide/workspace/joint_angles.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 #include "hexaglide/workspace/workspace.hpp"
 #include "thesis_values.hpp"
@@ -158,6 +160,19 @@ TEST(NoAllocation, DynamicsWithSliderAndBarMasses) {
   ASSERT_TRUE(loads && parts);
   EXPECT_GT(m.trace(), 0.0);
   EXPECT_LE((back - a).norm(), 1e-6);
+}
+
+TEST(NoAllocation, JointAnglesAndClearances) {
+  const Robot robot;
+  const Pose q = thesis::fig_5_2_pose();
+  const IkResult ik = inverse_kinematics(robot, q);
+  const Matrix3 R = platform_rotation(q);
+  const AllocationCounter counter;
+  const JointAngles a = joint_angles(robot, ik, R);
+  const Clearances c = clearances(robot, ik);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_GT(a.platform.maxCoeff(), 0.0);
+  EXPECT_GT(c.bar_bar.distance, 0.0);
 }
 
 TEST(NoAllocation, SimulationLoopWithAnObserver) {

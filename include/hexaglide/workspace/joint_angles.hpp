@@ -1,0 +1,21 @@
+#pragma once
+/// The joints' angles at a pose (docs/model.md "Joints and collisions"): how far each bar
+/// turns in its spherical joint on the slider and its cardan joint on the platform, measured
+/// from the bar's direction at the reference pose.
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+
+namespace hexaglide {
+
+/// Each joint's angle (rad, in [0, pi]) between the bar and the joint's mounting axis.
+struct JointAngles {
+  Vector6 slider = Vector6::Zero();    ///< the spherical joints: the axis fixed in the world
+  Vector6 platform = Vector6::Zero();  ///< the cardan joints: the axis turned by R_WP
+};
+
+/// The joints' angles at the pose of `ik` with orientation R_WP: the angle between the bar's
+/// direction u_i = (B_i - S_i) / l and u_i at the reference pose (0, 0, 400, 0, 0, 0) for the
+/// slider's joint, and R_WP times that for the platform's (atan2 of |a x b| and a . b: accurate
+/// near 0 as well). Precondition: ik.intersects(). No allocation.
+JointAngles joint_angles(const Robot& robot, const IkResult& ik, const Matrix3& R_WP);
+
+}  // namespace hexaglide

@@ -1,0 +1,64 @@
+#include "hexaglide/workspace/clearances.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace hexaglide {
+
+double segment_distance(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1) {
+  // The closest points p0 + s d1 and q0 + t d2, s and t clamped to [0, 1] (Ericson, Real-Time
+  // Collision Detection, 2005, section 5.1.9).
+  const Vector3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double tiny = 1e-300;
+  double s = 0.0, t = 0.0;
+  if (a <= tiny && e <= tiny) return r.norm();
+  if (a <= tiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= tiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denominator = a * e - b * b;
+      // Parallel segments (denominator 0): any s will do; take 0 and clamp t from it.
+      s = denominator > 0.0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p0 + s * d1) - (q0 + t * d2)).norm();
+}
+
+Clearances clearances(const Robot& robot, const IkResult& ik) {
+  std::array<Vector3, kLegs> slider, rail_bottom, rail_top;
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    const Vector3& g = robot.rail_feet_W()[i];
+    slider[i] = Vector3(g.x(), g.y(), ik.z[static_cast<int>(i)]);
+    rail_bottom[i] = Vector3(g.x(), g.y(), robot.rail_bottom());
+    rail_top[i] = Vector3(g.x(), g.y(), robot.rail_top());
+  }
+  Clearances c;
+  c.bar_bar.distance = c.bar_rail.distance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < kLegs; ++i) {
+    for (std::size_t j = 0; j < kLegs; ++j) {
+      if (j == i) continue;
+      if (j > i) {
+        const double d = segment_distance(slider[i], ik.p_WB[i], slider[j], ik.p_WB[j]);
+        if (d < c.bar_bar.distance) c.bar_bar = {d, static_cast<int>(i) + 1, static_cast<int>(j) + 1};
+      }
+      const double d = segment_distance(slider[i], ik.p_WB[i], rail_bottom[j], rail_top[j]);
+      if (d < c.bar_rail.distance) c.bar_rail = {d, static_cast<int>(i) + 1, static_cast<int>(j) + 1};
+    }
+  }
+  return c;
+}
+
+}  // namespace hexaglide
