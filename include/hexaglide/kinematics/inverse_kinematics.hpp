@@ -52,4 +52,11 @@ IkResult inverse_kinematics(const Robot& robot, const Pose& q);
 /// angles computed and no trigonometry. A NaN or infinite entry is the fault non_finite_pose.
 IkResult inverse_kinematics(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP);
 
+/// Slider point S_i = (G_i.x, G_i.y, z_i) of leg i (0..5) at the heights of `ik`: the spherical
+/// joint of bar i on rail i, world frame (mm).
+inline Vector3 slider_point_W(const Robot& robot, const IkResult& ik, int i) {
+  const Vector3& g = robot.rail_feet_W()[static_cast<std::size_t>(i)];
+  return Vector3(g.x(), g.y(), ik.z[i]);
+}
+
 }  // namespace hexaglide

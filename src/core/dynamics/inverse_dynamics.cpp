@@ -103,15 +103,6 @@ void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q
 
 namespace {
 
-/// The forces tau with Jinv^T tau = sigma at the instant, or the fault.
-std::optional<Vector6> forces_for(const Robot& robot, const MechanismInstant& at, const Vector6& sigma) {
-  return actuator_forces_for_wrench(robot, at.ik, at.jinv, sigma);
-}
-
-}  // namespace
-
-namespace {
-
 /// actuator_loads, with `carried` (may be null) added to the wrench the actuators supply.
 std::optional<ActuatorLoads> loads_for(const Robot& robot, const Pose& q, const Vector6& twist,
                                        const Vector6& acceleration, const Vector6* carried,
@@ -128,7 +119,7 @@ std::optional<ActuatorLoads> loads_for(const Robot& robot, const Pose& q, const 
   Vector6 sigma = p.has_leg_or_payload_mass() ? motion_forces(robot, *at, acceleration).total()
                                               : wrench_for_acceleration(robot, at->R_WP, twist.tail<3>(), acceleration);
   if (carried != nullptr) sigma += *carried;
-  std::optional<Vector6> tau = forces_for(robot, *at, sigma);
+  std::optional<Vector6> tau = actuator_forces_for_wrench(robot, at->ik, at->jinv, sigma);
   if (!tau) return fail(InverseDynamicsFault::singular);
   // Jinv^T (tau + f) supplies the motion, so the actuators give tau = (that) - f.
   if (p.has_rail_friction()) *tau -= rail_friction(robot, at->slider_velocity);
@@ -158,7 +149,7 @@ std::optional<ForceBreakdown> actuator_force_breakdown(const Robot& robot, const
   // tau depends linearly on the generalised force: each part's share is its own solve.
   for (const auto& [part, share] :
        {std::pair{&g.platform, &b.platform}, {&g.sliders, &b.sliders}, {&g.bars, &b.bars}, {&g.weight, &b.gravity}}) {
-    const std::optional<Vector6> tau = forces_for(robot, *at, *part);
+    const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, at->ik, at->jinv, *part);
     if (!tau) return std::nullopt;
     *share = *tau;
   }

@@ -33,12 +33,6 @@ Vector3 point_acceleration(const Vector6& twist, const Vector6& acceleration, co
   return acceleration.head<3>() + acceleration.tail<3>().cross(r) + w.cross(w.cross(r));
 }
 
-/// The slider point S_i = (G_i.x, G_i.y, z_i).
-Vector3 slider_point(const Robot& robot, const IkResult& ik, int i) {
-  const Vector3& g = robot.rail_feet_W()[static_cast<std::size_t>(i)];
-  return Vector3(g.x(), g.y(), ik.z[i]);
-}
-
 /// Leg i's platform joint offset r = B_i - C, its acceleration a_B and the slider's z_ddot.
 struct LegAcceleration {
   Vector3 r;
@@ -54,7 +48,7 @@ inline LegAcceleration leg_acceleration(const Robot& robot, const MechanismInsta
   leg.r = B - at.ik.p_WC;
   const Vector3 w_x_r = w.cross(leg.r);
   leg.a_B = acceleration.head<3>() + acceleration.tail<3>().cross(leg.r) + w.cross(w_x_r);
-  const Vector3 d = B - slider_point(robot, at.ik, i);
+  const Vector3 d = B - slider_point_W(robot, at.ik, i);
   // |d|^2 = l^2 differentiated twice: d . (a_B - a_S) + |v_B - v_S|^2 = 0, a_S = z_ddot e_z.
   const Vector3 relative = v_C + w_x_r - Vector3(0.0, 0.0, at.slider_velocity[i]);
   leg.z_ddot = (d.dot(leg.a_B) + relative.squaredNorm()) / d.z();
@@ -195,7 +189,7 @@ double mechanism_kinetic_energy(const Robot& robot, const MechanismInstant& at) 
   t += 0.5 * p.payload.mass * (v_C + w.cross(r_p)).squaredNorm();
   const double l = robot.bar_length();
   for (int i = 0; i < kLegs; ++i) {
-    const Vector3 B = at.ik.p_WB[static_cast<std::size_t>(i)], S = slider_point(robot, at.ik, i);
+    const Vector3 B = at.ik.p_WB[static_cast<std::size_t>(i)], S = slider_point_W(robot, at.ik, i);
     const Vector3 v_B = v_C + w.cross(B - at.ik.p_WC), v_S(0.0, 0.0, at.slider_velocity[i]);
     const Vector3 u = (B - S) / l;
     const Vector3 w_bar = u.cross(v_B - v_S) / l;

@@ -60,12 +60,8 @@ std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkRe
   Matrix6 phi_s = a_n.asDiagonal() * jinv;
   phi_s.rightCols<3>() /= s2;
   const Eigen::PartialPivLU<Matrix6> lu(phi_s);
-  // As at_direct_singularity judges: far from a singularity a rigorous bound from the factors
-  // decides without the reciprocal-condition estimate (a third of the solve's time).
-  const double norm = phi_s.cwiseAbs().colwise().sum().maxCoeff();
-  const bool proven_regular =
-      norm * detail::inverse_l1_norm_bound(lu) * detail::kBoundMargin * kDirectSingularityReciprocalCondition <= 1.0;
-  if (!proven_regular && !(lu.rcond() >= kDirectSingularityReciprocalCondition)) return std::nullopt;
+  // Judged as at_direct_singularity judges it.
+  if (detail::lu_says_direct_singularity(phi_s, lu)) return std::nullopt;
   Vector6 rhs = sigma;
   rhs.tail<3>() /= s2;
   const Vector6 d_tau = lu.transpose().solve(rhs);

@@ -98,14 +98,8 @@ double phi_q_reciprocal_condition(const Robot& robot, const IkResult& ik) {
 
 bool at_direct_singularity(const Robot& robot, const IkResult& ik) {
   const Matrix6 a = scaled_phi_q(robot, ik);
-  const Eigen::PartialPivLU<Matrix6> lu(a);
-  // rcond estimate >= true 1-norm reciprocal condition (the estimate of ||A^-1||_1 is a lower
-  // bound of it) >= 1 / (||A||_1 * bound): far above the threshold, no estimate is needed.
-  const double norm = a.cwiseAbs().colwise().sum().maxCoeff();
-  if (norm * detail::inverse_l1_norm_bound(lu) * detail::kBoundMargin * kDirectSingularityReciprocalCondition <= 1.0)
-    return false;
-  const double r = lu.rcond();  // what phi_q_reciprocal_condition computes
-  return !((std::isfinite(r) ? r : 0.0) >= kDirectSingularityReciprocalCondition);
+  // What phi_q_reciprocal_condition's estimate says, without it where a bound decides.
+  return detail::lu_says_direct_singularity(a, Eigen::PartialPivLU<Matrix6>(a));
 }
 
 Matrix6 slider_height_derivative(const Matrix6& jinv, const Pose& q) {

@@ -8,6 +8,13 @@
 
 namespace hexaglide::detail {
 
+bool lu_says_direct_singularity(const Matrix6& a, const Eigen::PartialPivLU<Matrix6>& lu) {
+  const double norm = a.cwiseAbs().colwise().sum().maxCoeff();
+  if (norm * inverse_l1_norm_bound(lu) * kBoundMargin * kDirectSingularityReciprocalCondition <= 1.0) return false;
+  const double r = lu.rcond();
+  return !((std::isfinite(r) ? r : 0.0) >= kDirectSingularityReciprocalCondition);
+}
+
 double inverse_l1_norm_bound(const Eigen::PartialPivLU<Matrix6>& lu) {
   // U on and above the diagonal, L below (unit diagonal), all as magnitudes.
   const Matrix6 f = lu.matrixLU().cwiseAbs();

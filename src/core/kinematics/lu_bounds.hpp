@@ -21,6 +21,13 @@ double inverse_l1_norm_bound(const Eigen::PartialPivLU<Matrix6>& lu);
 /// stands in for.
 inline constexpr double kBoundMargin = 100.0;
 
+/// Whether `a`, factored as `lu`, counts as a direct singularity: its reciprocal-condition
+/// estimate (lu.rcond(), 1-norm) below kDirectSingularityReciprocalCondition, a non-finite
+/// estimate included. Far from a singularity the bound 1 / (||A||_1 inverse_l1_norm_bound)
+/// decides without the estimate (the estimate of ||A^-1||_1 is a lower bound of it, so the
+/// estimated reciprocal condition is at least the bound's): about a third of a solve's time.
+bool lu_says_direct_singularity(const Matrix6& a, const Eigen::PartialPivLU<Matrix6>& lu);
+
 /// Whether the LU of the analytic derivative dz/dq at `ik` (slider_height_derivative of its
 /// Jinv, rotational columns divided by s_2) proves the pose far from a direct singularity, so
 /// that at_direct_singularity(robot, ik) is false: dz/dq = diag(1/n_z) Phi_q blockdiag(I, E),

@@ -41,7 +41,7 @@ Clearances clearances(const Robot& robot, const IkResult& ik) {
   std::array<Vector3, kLegs> slider, rail_bottom, rail_top;
   for (std::size_t i = 0; i < kLegs; ++i) {
     const Vector3& g = robot.rail_feet_W()[i];
-    slider[i] = Vector3(g.x(), g.y(), ik.z[static_cast<int>(i)]);
+    slider[i] = slider_point_W(robot, ik, static_cast<int>(i));
     rail_bottom[i] = Vector3(g.x(), g.y(), robot.rail_bottom());
     rail_top[i] = Vector3(g.x(), g.y(), robot.rail_top());
   }

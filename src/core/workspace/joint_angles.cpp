@@ -10,8 +10,7 @@ double angle_between(const Vector3& a, const Vector3& b) { return std::atan2(a.c
 
 /// Bar i's unit direction from its slider S_i to its platform joint B_i.
 Vector3 bar_direction(const Robot& robot, const IkResult& ik, int i) {
-  const Vector3& g = robot.rail_feet_W()[static_cast<std::size_t>(i)];
-  return (ik.p_WB[static_cast<std::size_t>(i)] - Vector3(g.x(), g.y(), ik.z[i])) / robot.bar_length();
+  return (ik.p_WB[static_cast<std::size_t>(i)] - slider_point_W(robot, ik, i)) / robot.bar_length();
 }
 
 }  // namespace

@@ -192,12 +192,6 @@ Rgb leg_colour(int leg, const SceneOptions& options) {
   return options.leg_colours ? palette().legs[leg] : palette().bar;
 }
 
-/// Slider point S_i: the spherical joint of bar i on rail i.
-Vector3d slider_point(const Robot& robot, const IkResult& ik, int leg) {
-  const Vector3d& g = robot.rail_feet_W()[leg];
-  return {g.x(), g.y(), ik.z[leg]};
-}
-
 }  // namespace
 
 void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options, Mesh& mesh) {
@@ -245,7 +239,7 @@ void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, con
     const Vector3d along = (g - v[i]).normalized();
     Vector3d out = along.cross(z);
     if (out.dot(Vector3d(g.x(), g.y(), 0)) < 0) out = -out;
-    const Vector3d s = slider_point(robot, ik, i);
+    const Vector3d s = slider_point_W(robot, ik, i);
     mesh.box(s, along, out, z, Vector3d(50, 40, 66) * unit, pal.slider);
     // Long bar from the slider to the platform joint B_i.
     mesh.cylinder(s, ik.p_WB[i], 14 * unit, leg_colour(i, options), 18);
