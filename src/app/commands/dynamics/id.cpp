@@ -25,6 +25,7 @@ namespace {
 /// What sizing an actuator needs, over the whole motion.
 struct ActuatorSizing {
   double peak_force = 0.0, peak_force_time = 0.0;  ///< max |tau_i| (N) and when (s)
+  std::size_t peak_force_sample = 0;               ///< the sample of that peak
   double rms_force = 0.0;                          ///< sqrt of the time average of tau_i^2 (N)
   double peak_speed = 0.0;                         ///< max |lambda_dot_i| (mm/s)
   double peak_power = 0.0;                         ///< max |tau_i lambda_dot_i| (W)
@@ -56,6 +57,7 @@ std::array<ActuatorSizing, kLegs> sizing(const Robot& robot, const std::vector<d
       if (std::abs(f[i]) > s[i].peak_force) {
         s[i].peak_force = std::abs(f[i]);
         s[i].peak_force_time = t[k];
+        s[i].peak_force_sample = k;
       }
       s[i].peak_speed = std::max(s[i].peak_speed, std::abs(loads[k].slider_velocity[i]));
       s[i].peak_power = std::max(s[i].peak_power, std::abs(power[i]));
@@ -104,7 +106,8 @@ void write_forces(Context& ctx, const std::vector<double>& t, const std::vector<
 /// bar per actuator: for a model with more than the platform's mass (docs/model.md "Dynamics
 /// with slider and bar masses, and rail friction").
 render::StackedBars peak_breakdown(const Robot& robot, const PoseTrajectory& tr, const std::vector<Vector6>& twist,
-                                   const std::vector<Vector6>& acceleration, const std::vector<ActuatorLoads>& loads) {
+                                   const std::vector<Vector6>& acceleration,
+                                   const std::array<ActuatorSizing, kLegs>& sizing) {
   render::StackedBars bars;
   bars.title = "Each peak force, by cause";
   bars.x_label = "actuator, at its peak |force|";
@@ -116,9 +119,7 @@ render::StackedBars peak_breakdown(const Robot& robot, const PoseTrajectory& tr,
                                                                   {"gravity (every body)", {127, 127, 127}}}};
   for (const auto& [name, colour] : kinds) bars.components.push_back({name, colour, {}});
   for (int i = 0; i < kLegs; ++i) {
-    std::size_t peak = 0;
-    for (std::size_t k = 1; k < loads.size(); ++k)
-      if (std::abs(loads[k].forces[i]) > std::abs(loads[peak].forces[i])) peak = k;
+    const std::size_t peak = sizing[static_cast<std::size_t>(i)].peak_force_sample;
     const std::optional<ForceBreakdown> b =
         actuator_force_breakdown(robot, tr.q[peak], twist[peak], acceleration[peak]);
     // actuator_loads gave forces at this sample, so its breakdown is defined there too.
@@ -191,14 +192,14 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
   }
 
   write_forces(ctx, tr.t, loads);
+  const std::array<ActuatorSizing, kLegs> s = sizing(ctx.robot, tr.t, loads);
   if (!ctx.common.no_images) {
     const RobotParameters& p = ctx.robot.parameters();
     std::optional<render::StackedBars> breakdown;
     if (p.has_leg_or_payload_mass() || p.has_rail_friction())
-      breakdown = peak_breakdown(ctx.robot, tr, twist, acceleration, loads);
+      breakdown = peak_breakdown(ctx.robot, tr, twist, acceleration, s);
     write_plot(ctx, file, tr.t, loads, breakdown);
   }
-  const std::array<ActuatorSizing, kLegs> s = sizing(ctx.robot, tr.t, loads);
 
   if (ctx.common.json) {
     nlohmann::json j{{"samples", n}};
