@@ -27,6 +27,9 @@ add_library(hexaglide_core STATIC
   dynamics/inverse_dynamics.cpp
   dynamics/mechanism_dynamics.cpp
   dynamics/drive.cpp
+  feasibility/limits.cpp
+  feasibility/retime.cpp
+  feasibility/trajectory_check.cpp
   ball/ball.cpp
   ball/camera.cpp
   ball/controller.cpp

@@ -11,3 +11,6 @@ target_link_libraries(ball_bench PRIVATE hexaglide::core benchmark::benchmark he
 # Whole-process start-up (scripts/bench_startup.sh): the baseline program and the timer.
 add_executable(hello_world hello_world.cpp)
 add_executable(process_timer process_timer.cpp)
+add_executable(feasibility_bench feasibility_bench.cpp)
+target_link_libraries(feasibility_bench PRIVATE hexaglide::app benchmark::benchmark hexaglide_warnings)
+target_compile_definitions(feasibility_bench PRIVATE HEXAGLIDE_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

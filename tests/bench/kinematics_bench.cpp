@@ -68,6 +68,19 @@ void BM_AtDirectSingularity(benchmark::State& state) {
 }
 BENCHMARK(BM_AtDirectSingularity);
 
+/// The scaled Phi_q's condition number as the feasibility check takes it at every millisecond
+/// (from the Gram matrix), at the Fig. 5.2 pose and at the symmetric reference pose, where
+/// singular values coincide; BM_JacobianAnalysis takes it by the SVD.
+void BM_PhiQConditionNumber(benchmark::State& state) {
+  const Robot robot;
+  const IkResult ik = inverse_kinematics(robot, state.range(0) == 0 ? thesis::fig_5_2_pose() : reference_pose());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ik);
+    benchmark::DoNotOptimize(phi_q_condition_number(robot, ik));
+  }
+}
+BENCHMARK(BM_PhiQConditionNumber)->Arg(0)->Arg(1);
+
 void solve_thesis_example(benchmark::State& state, FkMethod method) {
   const Robot robot;
   const SliderHeights z = thesis_example_heights();

@@ -1,5 +1,5 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
-# By the core's rooms (kinematics/, workspace/, certify/, dynamics/, ball/); the helpers they
+# By the core's rooms (kinematics/, workspace/, certify/, dynamics/, feasibility/, ball/); the helpers they
 # share (random and singular poses, smooth motions, the allocation counter) at the top.
 add_executable(core_tests
   ball/ball_controller_test.cpp
@@ -12,6 +12,8 @@ add_executable(core_tests
   dynamics/inverse_dynamics_test.cpp
   dynamics/mechanism_dynamics_test.cpp
   dynamics/platform_dynamics_test.cpp
+  feasibility/retime_test.cpp
+  feasibility/trajectory_check_test.cpp
   kinematics/direct_singularity_test.cpp
   kinematics/forward_kinematics_test.cpp
   kinematics/kinematic_identities_test.cpp

@@ -7,10 +7,12 @@
 
 #include "allocation_counter.hpp"
 #include "ball_rig.hpp"
+#include "core/feasibility/limited_robot.hpp"
 #include "hexaglide/ball/controller.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/dynamics/mechanism_dynamics.hpp"
+#include "hexaglide/feasibility/limits.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/clearances.hpp"
@@ -173,6 +175,21 @@ TEST(NoAllocation, JointAnglesAndClearances) {
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_GT(a.platform.maxCoeff(), 0.0);
   EXPECT_GT(c.bar_bar.distance, 0.0);
+}
+
+// The feasibility check's every limit at one instant, with the full dynamics (not the
+// sampler, whose spline allocates once a block).
+TEST(NoAllocation, EveryLimitAtAnInstant) {
+  const Robot robot = testing::limited_robot();
+  const LimitEvaluator evaluator(robot);
+  const Pose q = thesis::fig_5_2_pose();
+  const Vector6 twist = Vector6::Constant(10.0), acceleration = Vector6::Constant(100.0);
+  const AllocationCounter counter;
+  const LimitUses u = evaluator.uses(q, twist, acceleration);
+  const double c = phi_q_condition_number(robot, inverse_kinematics(robot, q));
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_GT(u[static_cast<std::size_t>(Limit::force)].use, 0.0);
+  EXPECT_EQ(u[static_cast<std::size_t>(Limit::condition)].value, c);
 }
 
 TEST(NoAllocation, SimulationLoopWithAnObserver) {

@@ -68,6 +68,14 @@ Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik);
 /// for a singular matrix or one whose singular values leave double's range. No allocation.
 double condition_number(const Matrix6& m);
 
+/// The condition number of scaled_phi_q: analyse_jacobian's phi_q_condition_number, in a
+/// third of its time, for figures at every millisecond of a motion (the feasibility check).
+/// From the extreme eigenvalues of the Gram matrix A^T A (Laguerre's iteration on its
+/// tridiagonal form), whose rounding costs about 1e-16 times the square of the condition number
+/// (relative; 1e-11 where two singular values coincide, as at the symmetric poses); above 1e4,
+/// where that would pass 1e-8, by the SVD as analyse_jacobian. +infinity (never NaN) at a direct singularity.
+/// Precondition: ik.intersects(). No allocation.
+double phi_q_condition_number(const Robot& robot, const IkResult& ik);
 /// An estimate (LU, 1-norm: cheap, no SVD) of the reciprocal condition number of
 /// scaled_phi_q, in [0, 1]; 0 at a direct singularity, and 0 (never NaN) for the result of a
 /// pose that is not finite. Compare it with kDirectSingularityReciprocalCondition.

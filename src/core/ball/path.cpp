@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "natural_spline.hpp"
+#include "numerics/natural_spline.hpp"
 
 namespace hexaglide {
 

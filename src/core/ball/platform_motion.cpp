@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "natural_spline.hpp"
+#include "numerics/natural_spline.hpp"
 
 namespace hexaglide {
 

@@ -37,6 +37,18 @@ double segment_distance(const Vector3& p0, const Vector3& p1, const Vector3& q0,
   return ((p0 + s * d1) - (q0 + t * d2)).norm();
 }
 
+namespace {
+
+/// A lower bound on the distance between segments [p0, p1] and [q0, q1]: the distance between
+/// their bounding boxes. Cheap: it spares the exact distance of the pairs that cannot be the
+/// closest.
+double box_distance(const Vector3& p0, const Vector3& p1, const Vector3& q0, const Vector3& q1) {
+  const Vector3 gap = (p0.cwiseMin(p1) - q0.cwiseMax(q1)).cwiseMax(q0.cwiseMin(q1) - p0.cwiseMax(p1));
+  return gap.cwiseMax(0.0).norm();
+}
+
+}  // namespace
+
 Clearances clearances(const Robot& robot, const IkResult& ik) {
   std::array<Vector3, kLegs> slider, rail_bottom, rail_top;
   for (std::size_t i = 0; i < kLegs; ++i) {
@@ -47,15 +59,21 @@ Clearances clearances(const Robot& robot, const IkResult& ik) {
   }
   Clearances c;
   c.bar_bar.distance = c.bar_rail.distance = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < kLegs; ++i) {
-    for (std::size_t j = 0; j < kLegs; ++j) {
-      if (j == i) continue;
-      if (j > i) {
-        const double d = segment_distance(slider[i], ik.p_WB[i], slider[j], ik.p_WB[j]);
-        if (d < c.bar_bar.distance) c.bar_bar = {d, static_cast<int>(i) + 1, static_cast<int>(j) + 1};
-      }
-      const double d = segment_distance(slider[i], ik.p_WB[i], rail_bottom[j], rail_top[j]);
-      if (d < c.bar_rail.distance) c.bar_rail = {d, static_cast<int>(i) + 1, static_cast<int>(j) + 1};
+  // The closest pair of each kind; a pair whose boxes are no closer than the best so far is
+  // passed over (ties keep the first pair, as the exact distance would).
+  const auto consider = [](ClosestPair& best, std::size_t i, std::size_t j, const Vector3& p0, const Vector3& p1,
+                           const Vector3& q0, const Vector3& q1) {
+    if (box_distance(p0, p1, q0, q1) >= best.distance) return;
+    const double d = segment_distance(p0, p1, q0, q1);
+    if (d < best.distance) best = {d, static_cast<int>(i) + 1, static_cast<int>(j) + 1};
+  };
+  // Neighbours first (the rails stand in leg order round the base): the closest pairs are
+  // found early, and the boxes pass over most of the others.
+  for (std::size_t step : {1u, 5u, 2u, 4u, 3u}) {
+    for (std::size_t i = 0; i < kLegs; ++i) {
+      const std::size_t j = (i + step) % kLegs;
+      if (i < j) consider(c.bar_bar, i, j, slider[i], ik.p_WB[i], slider[j], ik.p_WB[j]);
+      consider(c.bar_rail, i, j, slider[i], ik.p_WB[i], rail_bottom[j], rail_top[j]);
     }
   }
   return c;

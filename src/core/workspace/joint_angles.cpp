@@ -15,17 +15,27 @@ Vector3 bar_direction(const Robot& robot, const IkResult& ik, int i) {
 
 }  // namespace
 
-JointAngles joint_angles(const Robot& robot, const IkResult& ik, const Matrix3& R_WP) {
-  // The mounting axes: the bars' directions at the reference pose (docs/model.md "Joints and
-  // collisions"), where the platform's frame is the world's.
+JointAxes joint_axes(const Robot& robot) {
+  // docs/model.md "Joints and collisions": the bars' directions at the reference pose.
   const IkResult reference = inverse_kinematics(robot, reference_pose());
+  JointAxes axes;
+  for (int i = 0; i < kLegs; ++i) axes.axis[static_cast<std::size_t>(i)] = bar_direction(robot, reference, i);
+  return axes;
+}
+
+JointAngles joint_angles(const Robot& robot, const IkResult& ik, const Matrix3& R_WP, const JointAxes& axes) {
   JointAngles a;
   for (int i = 0; i < kLegs; ++i) {
-    const Vector3 u = bar_direction(robot, ik, i), axis = bar_direction(robot, reference, i);
+    const Vector3 u = bar_direction(robot, ik, i);
+    const Vector3& axis = axes.axis[static_cast<std::size_t>(i)];
     a.slider[i] = angle_between(u, axis);
     a.platform[i] = angle_between(u, R_WP * axis);
   }
   return a;
+}
+
+JointAngles joint_angles(const Robot& robot, const IkResult& ik, const Matrix3& R_WP) {
+  return joint_angles(robot, ik, R_WP, joint_axes(robot));
 }
 
 }  // namespace hexaglide

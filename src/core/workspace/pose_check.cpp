@@ -42,11 +42,18 @@ double outside_base_hexagon(const Robot& robot, const Vector3& p_W) {
   // The vertices stand at 60 i - 90 deg (docs/model.md), so the sides' outward normals point at
   // 0, 60, ..., 300 deg, at the apothem r_b cos 30 deg from the centre.
   const double apothem = robot.parameters().base_radius * std::cos(std::numbers::pi / 6.0);
+  // The normals, computed once (the same values as computing them at each call: the check of
+  // a trajectory asks this fifteen times a millisecond).
+  static const std::array<std::array<double, 2>, 6> normals = [] {
+    std::array<std::array<double, 2>, 6> n;
+    for (int k = 0; k < 6; ++k) {
+      const double a = k * std::numbers::pi / 3.0;
+      n[static_cast<std::size_t>(k)] = {std::cos(a), std::sin(a)};
+    }
+    return n;
+  }();
   double worst = -apothem;
-  for (int k = 0; k < 6; ++k) {
-    const double a = k * std::numbers::pi / 3.0;
-    worst = std::max(worst, p_W.x() * std::cos(a) + p_W.y() * std::sin(a) - apothem);
-  }
+  for (const auto& n : normals) worst = std::max(worst, p_W.x() * n[0] + p_W.y() * n[1] - apothem);
   return worst;
 }
 

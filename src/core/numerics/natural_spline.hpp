@@ -1,8 +1,8 @@
 #pragma once
 // A natural cubic spline through samples of a vector-valued function of time (internal to the
 // core): continuous value, first and second derivatives; zero second derivative at both ends.
-// Vector: a fixed-size Eigen vector. Used for the platform's pose trajectory (platform_motion.hpp) and the ball's
-// sampled path (path.hpp).
+// Vector: a fixed-size Eigen vector. Used for the platform's pose trajectory (platform_motion.hpp), the ball's
+// sampled path (path.hpp) and the feasibility check's trajectory (trajectory_check.hpp).
 #include <algorithm>
 #include <cstddef>
 #include <span>
@@ -38,18 +38,27 @@ std::vector<Vector> natural_spline_second_derivatives(std::span<const double> t,
   return m;
 }
 
-/// The spline's value, first, second and third derivatives at t inside [t.front(), t.back()]
-/// (Numerical Recipes 3.3). Preconditions: t.size() >= 2, t.front() < time < t.back().
+/// The spline's value, first, second and third derivatives at `time` on its piece j, between
+/// samples j and j + 1 (Numerical Recipes 3.3). Preconditions: j + 1 < t.size(),
+/// t[j] <= time <= t[j + 1].
 template <class Vector>
-void natural_spline_at(std::span<const double> t, std::span<const Vector> y, std::span<const Vector> m, double time,
-                       Vector& value, Vector& d1, Vector& d2, Vector& d3) {
-  const std::size_t j = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()) - 1;
+void natural_spline_on_piece(std::span<const double> t, std::span<const Vector> y, std::span<const Vector> m,
+                             std::size_t j, double time, Vector& value, Vector& d1, Vector& d2, Vector& d3) {
   const double h = t[j + 1] - t[j];
   const double a = (t[j + 1] - time) / h, b = (time - t[j]) / h;
   value = a * y[j] + b * y[j + 1] + ((a * a * a - a) * m[j] + (b * b * b - b) * m[j + 1]) * (h * h / 6.0);
   d1 = (y[j + 1] - y[j]) / h - ((3 * a * a - 1) * m[j] - (3 * b * b - 1) * m[j + 1]) * (h / 6.0);
   d2 = a * m[j] + b * m[j + 1];
   d3 = (m[j + 1] - m[j]) / h;
+}
+
+/// The same at t inside [t.front(), t.back()), its piece found by bisection. Preconditions:
+/// t.size() >= 2, t.front() <= time < t.back().
+template <class Vector>
+void natural_spline_at(std::span<const double> t, std::span<const Vector> y, std::span<const Vector> m, double time,
+                       Vector& value, Vector& d1, Vector& d2, Vector& d3) {
+  const std::size_t j = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin()) - 1;
+  natural_spline_on_piece(t, y, m, j, time, value, d1, d2, d3);
 }
 
 }  // namespace hexaglide::detail

@@ -1,0 +1,197 @@
+#include "hexaglide/feasibility/limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+#include "hexaglide/workspace/clearances.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
+
+namespace hexaglide {
+namespace {
+
+/// A lower bound (a distance) as a use: bound over value, so that 1 is the limit as for the
+/// upper bounds; capped where the axes touch (value 0), so that the figure stays finite.
+double lower_bound_use(double value, double bound) {
+  constexpr double kTouching = 1e6;
+  return value * kTouching > bound ? bound / value : kTouching;
+}
+
+/// Per-leg figures against one bound: the largest use, and the legs past it (or the one
+/// nearest when none is).
+LimitUse per_leg_use(Limit limit, const Vector6& value, double bound) {
+  LimitUse u;
+  u.bound = bound;
+  int nearest = 0;
+  for (int i = 1; i < kLegs; ++i)
+    if (value[i] > value[nearest]) nearest = i;
+  u.value = value[nearest];
+  u.use = u.value / bound;
+  for (int i = 0; i < kLegs; ++i)
+    if (exceeds(limit, value[i] / bound)) u.legs.add(i + 1);
+  if (u.legs.count == 0) u.legs.add(nearest + 1);
+  return u;
+}
+
+/// The legs of platform point k (platform_point): its own leg, or the two of a corner.
+Legs point_legs(int k) {
+  const PlatformPoint p = platform_point(k);
+  Legs legs;
+  if (p.kind == PlatformPointKind::corner) {
+    legs.add(2 * p.index + 1);
+    legs.add(2 * p.index + 2);
+  } else {
+    legs.add(p.index + 1);
+  }
+  return legs;
+}
+
+}  // namespace
+
+std::string_view limit_name(Limit limit) {
+  switch (limit) {
+    case Limit::reach: return "reach";
+    case Limit::rail: return "rail";
+    case Limit::prism: return "prism";
+    case Limit::floor: return "floor";
+    case Limit::condition: return "condition";
+    case Limit::slider_speed: return "slider_speed";
+    case Limit::slider_acceleration: return "slider_acceleration";
+    case Limit::force: return "force";
+    case Limit::slider_joint_angle: return "slider_joint_angle";
+    case Limit::platform_joint_angle: return "platform_joint_angle";
+    case Limit::bar_bar_distance: return "bar_bar_distance";
+    case Limit::bar_rail_distance: return "bar_rail_distance";
+  }
+  return "unknown";
+}
+
+std::string_view limit_unit(Limit limit) {
+  switch (limit) {
+    case Limit::condition: return "";
+    case Limit::slider_speed: return "mm/s";
+    case Limit::slider_acceleration: return "mm/s^2";
+    case Limit::force: return "N";
+    case Limit::slider_joint_angle:
+    case Limit::platform_joint_angle: return "rad";
+    default: return "mm";
+  }
+}
+
+CheckedLimits checked_limits(const Robot& robot) {
+  const LimitParameters& l = robot.parameters().limits;
+  CheckedLimits c{};
+  for (Limit always : {Limit::reach, Limit::rail, Limit::prism, Limit::floor, Limit::condition})
+    c[static_cast<std::size_t>(always)] = true;
+  c[static_cast<std::size_t>(Limit::slider_speed)] = l.max_slider_speed.has_value();
+  c[static_cast<std::size_t>(Limit::slider_acceleration)] = l.max_slider_acceleration.has_value();
+  c[static_cast<std::size_t>(Limit::force)] = l.max_force.has_value();
+  c[static_cast<std::size_t>(Limit::slider_joint_angle)] = l.slider_max_angle.has_value();
+  c[static_cast<std::size_t>(Limit::platform_joint_angle)] = l.platform_max_angle.has_value();
+  c[static_cast<std::size_t>(Limit::bar_bar_distance)] = l.bar_diameter > 0.0;
+  c[static_cast<std::size_t>(Limit::bar_rail_distance)] = l.bar_diameter > 0.0 && l.rail_diameter > 0.0;
+  return c;
+}
+
+LimitEvaluator::LimitEvaluator(const Robot& robot)
+    : robot_(robot), checked_(checked_limits(robot)), axes_(joint_axes(robot)) {}
+
+LimitUses LimitEvaluator::pose_uses(const Pose& q) const {
+  IkResult ik;
+  return pose_uses(q, ik);
+}
+
+LimitUses LimitEvaluator::pose_uses(const Pose& q, IkResult& ik) const {
+  const Robot& robot = robot_;
+  const LimitParameters& limits = robot.parameters().limits;
+  const auto at = [](LimitUses& u, Limit l) -> LimitUse& { return u[static_cast<std::size_t>(l)]; };
+  LimitUses u;
+  if (!q.allFinite()) {
+    ik = inverse_kinematics(robot, q);  // every leg's fault non_finite_pose
+    return u;
+  }
+  const Matrix3 R_WP = platform_rotation(q);
+  ik = inverse_kinematics(robot, q.head<3>(), R_WP);
+
+  // docs/model.md "Workspace for a fixed orientation", conditions 1-4, as check_pose applies them.
+  const double l = robot.bar_length();
+  Vector6 reach;
+  for (int i = 0; i < kLegs; ++i) reach[i] = std::sqrt(std::max(0.0, l * l - ik.radicand[i]));
+  at(u, Limit::reach) = per_leg_use(Limit::reach, reach, l);
+  if (!ik.intersects()) return u;
+
+  const double mid = 0.5 * (robot.rail_bottom() + robot.rail_top()), half = 0.5 * robot.parameters().rail_length;
+  LimitUse& rail = at(u, Limit::rail);
+  rail = per_leg_use(Limit::rail, (ik.z.array() - mid).abs().matrix(), half);
+
+  const std::array<Vector3, kPlatformPoints> points_P = platform_points_P(robot);
+  const double apothem = robot.parameters().base_radius * std::cos(std::numbers::pi / 6.0), top = robot.rail_top();
+  LimitUse& prism = at(u, Limit::prism);
+  LimitUse& floor = at(u, Limit::floor);
+  prism.use = floor.use = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < kPlatformPoints; ++k) {
+    const Vector3 p = ik.p_WC + R_WP * points_P[static_cast<std::size_t>(k)];
+    const double sides = 1.0 + outside_base_hexagon(robot, p) / apothem, height = p.z() / top;
+    if (sides > prism.use) prism = {sides, apothem * sides, apothem, point_legs(k)};
+    if (height > prism.use) prism = {height, p.z(), top, point_legs(k)};
+    // The floor is a lower bound at 0: its use is the share of the prism's height below the point.
+    const double below = 1.0 - p.z() / top;
+    if (below > floor.use) floor = {below, p.z(), 0.0, point_legs(k)};
+  }
+
+  LimitUse& condition = at(u, Limit::condition);
+  condition.bound = limits.max_condition_number;
+  condition.value = phi_q_condition_number(robot, ik);
+  condition.use = condition.value / condition.bound;
+
+  if (checked_[static_cast<std::size_t>(Limit::slider_joint_angle)] ||
+      checked_[static_cast<std::size_t>(Limit::platform_joint_angle)]) {
+    const JointAngles angles = joint_angles(robot, ik, R_WP, axes_);
+    if (limits.slider_max_angle)
+      at(u, Limit::slider_joint_angle) =
+          per_leg_use(Limit::slider_joint_angle, angles.slider, *limits.slider_max_angle);
+    if (limits.platform_max_angle)
+      at(u, Limit::platform_joint_angle) =
+          per_leg_use(Limit::platform_joint_angle, angles.platform, *limits.platform_max_angle);
+  }
+
+  if (checked_[static_cast<std::size_t>(Limit::bar_bar_distance)]) {
+    const Clearances c = clearances(robot, ik);
+    const auto pair_use = [](const ClosestPair& pair, double bound) {
+      LimitUse p{lower_bound_use(pair.distance, bound), pair.distance, bound, {}};
+      p.legs.add(pair.first);
+      p.legs.add(pair.second);
+      return p;
+    };
+    at(u, Limit::bar_bar_distance) = pair_use(c.bar_bar, limits.bar_diameter);
+    if (checked_[static_cast<std::size_t>(Limit::bar_rail_distance)])
+      at(u, Limit::bar_rail_distance) = pair_use(c.bar_rail, 0.5 * (limits.bar_diameter + limits.rail_diameter));
+  }
+  return u;
+}
+
+LimitUses LimitEvaluator::uses(const Pose& q, const Vector6& twist, const Vector6& acceleration) const {
+  IkResult ik;
+  LimitUses u = pose_uses(q, ik);
+  const LimitParameters& limits = robot_.parameters().limits;
+  if (!ik.intersects() || !(limits.max_slider_speed || limits.max_slider_acceleration || limits.max_force))
+    return u;
+  // The one inverse dynamics (id's): where it has no answer (a horizontal bar, a direct
+  // singularity) these stay NaN and the condition number says why.
+  const std::optional<ActuatorLoads> loads = actuator_loads(robot_, q, twist, acceleration);
+  if (!loads) return u;
+  const auto at = [&u](Limit l) -> LimitUse& { return u[static_cast<std::size_t>(l)]; };
+  if (limits.max_slider_speed)
+    at(Limit::slider_speed) = per_leg_use(Limit::slider_speed, loads->slider_velocity.cwiseAbs(),
+                                          *limits.max_slider_speed);
+  if (limits.max_slider_acceleration)
+    at(Limit::slider_acceleration) = per_leg_use(Limit::slider_acceleration,
+                                                 loads->slider_acceleration.cwiseAbs(), *limits.max_slider_acceleration);
+  if (limits.max_force)
+    at(Limit::force) = per_leg_use(Limit::force, loads->forces.cwiseAbs(), *limits.max_force);
+  return u;
+}
+
+}  // namespace hexaglide
