@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the sample pose trajectories of assets/trajectories/ (circle, tilt, combined).
+"""Writes the sample pose trajectories of assets/trajectories/ (circle, tilt, combined, quick_circle).
 
 Each starts and ends at rest at the reference pose (0, 0, 400, 0, 0, 0): every coordinate is
 a function of s = t / T whose rate and acceleration vanish at s = 0 and s = 1, so that `id`
@@ -66,3 +66,7 @@ write("combined.csv", ["Sample pose trajectory: an 80 mm circle, a 60 mm rise an
                        "0.2 rad turn about z at once in 10 s, at rest at both ends at the reference pose.",
                        "Columns: t (s), x y z (mm), rx ry rz (rad). Made by scripts/make_sample_trajectories.py."],
       10.0, 0.01, combined)
+write("quick_circle.csv", ["Sample pose trajectory: the 100 mm circle of circle.csv in 1 s instead of 8: too fast for",
+                           "the sliders of assets/robots/lab.json (`check` says where; `check --retime` slows it down).",
+                           "Columns: t (s), x y z (mm), rx ry rz (rad). Made by scripts/make_sample_trajectories.py."],
+      1.0, 0.005, circle)

@@ -7,7 +7,7 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
-# Rooms: commands/ (the subcommands by subject: kinematics/, workspace/, dynamics/, ball/; each
+# Rooms: commands/ (the subcommands by subject: kinematics/, workspace/, dynamics/, feasibility/, ball/; each
 # <name>.cpp its run, <name>_cli.cpp its flags), input/ (what users type and the files they
 # give), output/ (files, pictures, reports); the menu and the command line at the top.
 add_library(hexaglide_app STATIC
@@ -24,6 +24,10 @@ add_library(hexaglide_app STATIC
   commands/dynamics/id_cli.cpp
   commands/dynamics/path.cpp
   commands/dynamics/path_cli.cpp
+  commands/feasibility/check.cpp
+  commands/feasibility/check_cli.cpp
+  commands/feasibility/check_output.cpp
+  commands/feasibility/retime_output.cpp
   commands/flags.cpp
   commands/kinematics/batch_fk.cpp
   commands/kinematics/batch_ik.cpp

@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include "../core/allocation_counter.hpp"
+#include "commands/feasibility/check.hpp"
 #include "commands/kinematics/batch_fk.hpp"
 #include "commands/kinematics/batch_ik.hpp"
+#include "hexaglide/feasibility/trajectory_check.hpp"
 #include "temp_dir.hpp"
 
 namespace hexaglide::app {
@@ -66,6 +68,30 @@ TEST(BatchAllocations, FkAllocatesNothingPerLine) {
   const std::size_t small = allocations_for(10, fk);
   EXPECT_GT(small, 0u) << "the counter sees the file and its buffers";
   EXPECT_EQ(small, allocations_for(2000, fk));
+}
+
+// check streams too: it allocates per block of the spline (kBlockRows rows: a few vectors
+// for each solve), never per row, whatever the file's length.
+TEST(BatchAllocations, CheckAllocatesPerBlockNotPerLine) {
+  const auto allocations = [](int n) {
+    TempDir dir;
+    dir.write("traj.csv", trajectory(n));
+    std::ostringstream out, err;
+    CommonOptions common;
+    common.output_dir = dir / "out";
+    common.no_images = true;
+    Context ctx(Robot(), common, out, err);
+    const hexaglide::testing::AllocationCounter counter;
+    const ExitStatus status = run_check(CheckOptions{dir / "traj.csv", false}, ctx);
+    const std::size_t count = counter.count();
+    EXPECT_EQ(status, ExitStatus::ok) << err.str();
+    return count;
+  };
+  const std::size_t small = allocations(10), large = allocations(50000);
+  const std::size_t blocks = 50000 / TrajectorySampler::kBlockRows + 1;
+  EXPECT_GT(small, 0u) << "the counter sees the file and its buffers";
+  EXPECT_GT(large, small) << "a block solves its spline";
+  EXPECT_LE(large, small + 6 * blocks) << small;
 }
 
 }  // namespace

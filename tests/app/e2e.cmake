@@ -5,6 +5,7 @@ add_executable(app_e2e_tests
   e2e/ball_e2e_test.cpp
   e2e/batch_e2e_test.cpp
   e2e/certify_e2e_test.cpp
+  e2e/check_e2e_test.cpp
   e2e/commands_e2e_test.cpp
   e2e/dynamics_e2e_test.cpp
   e2e/interrupt_e2e_test.cpp

@@ -1,10 +1,10 @@
 // The feasibility check and the retiming (tests/bench/README.md has the targets), with
 // assets/robots/lab.json: slider and bar masses, rail friction, a payload and every limit.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <numbers>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "hexaglide/feasibility/retime.hpp"
 #include "hexaglide/feasibility/trajectory_check.hpp"

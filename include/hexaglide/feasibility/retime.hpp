@@ -25,6 +25,7 @@ enum class RetimeFault : std::uint8_t {
   impassable,  ///< a limit of the pose alone (workspace, condition, joints, distances) is broken
   stuck,       ///< no speed passes there: even at rest the force limit cannot be met
   unresolved,  ///< after max_refinements the re-check still finds a violation (`recheck` says where)
+  too_long,    ///< the result would last longer than RetimeOptions::max_duration (fault_use: s)
 };
 
 struct RetimeOptions {
@@ -32,6 +33,8 @@ struct RetimeOptions {
   int max_refinements = 16;
   /// The time step of the result and its re-check (s).
   double step = kCheckStep;
+  /// The longest result (s) sampled: 10 hours, 36 million rows at 1 ms.
+  double max_duration = 36000.0;
   /// false: the grid's answer and its samples alone (no re-check, no refinement), for timing it.
   bool recheck = true;
 };
@@ -64,7 +67,7 @@ struct Retimed {
   /// The result's (s): that motion averaged over 9 ms (8 ms longer), so that no jump in its
   /// acceleration makes the check's spline overshoot, and slowed where the re-check failed.
   double duration = 0.0;
-  int refinements = 0;    ///< rounds of refinement it took
+  int refinements = 0;  ///< rounds of refinement it took
 
   /// The result every `step` from 0 (and at its end): time, pose.
   std::vector<double> t;

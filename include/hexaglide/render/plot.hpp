@@ -17,6 +17,7 @@ struct Series {
   std::vector<double> y;
   std::optional<Rgb> colour;  ///< default: the k-th colour of plot_colours()
   bool markers = true;        ///< a dot on every data point
+  bool line = true;           ///< the points joined; false: dots only (set markers)
 };
 
 struct Plot {

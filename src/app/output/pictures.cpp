@@ -34,7 +34,11 @@ void write_robot_picture(Context& ctx, const std::string& name, const Pose& q, c
   render::SceneOptions options;
   options.title = title;
   render::Renderer& r = renderer(ctx);
-  const std::vector<unsigned char> png = render::encode_png(r.draw_robot(ctx.robot, q, ik, view, options));
+  write_png(ctx, name, r.draw_robot(ctx.robot, q, ik, view, options));
+}
+
+void write_png(Context& ctx, const std::string& name, const render::Image& image) {
+  const std::vector<unsigned char> png = render::encode_png(image);
   ctx.output.write_file(name, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 

@@ -29,4 +29,7 @@ std::string short_heights(const Vector6& z);
 void write_robot_picture(Context& ctx, const std::string& name, const Pose& q, const IkResult& ik, render::View view,
                          const std::string& title);
 
+/// Writes `image` as the PNG `name` in the output directory.
+void write_png(Context& ctx, const std::string& name, const render::Image& image);
+
 }  // namespace hexaglide::app

@@ -176,21 +176,19 @@ LimitUses LimitEvaluator::uses(const Pose& q, const Vector6& twist, const Vector
   IkResult ik;
   LimitUses u = pose_uses(q, ik);
   const LimitParameters& limits = robot_.parameters().limits;
-  if (!ik.intersects() || !(limits.max_slider_speed || limits.max_slider_acceleration || limits.max_force))
-    return u;
+  if (!ik.intersects() || !(limits.max_slider_speed || limits.max_slider_acceleration || limits.max_force)) return u;
   // The one inverse dynamics (id's): where it has no answer (a horizontal bar, a direct
   // singularity) these stay NaN and the condition number says why.
   const std::optional<ActuatorLoads> loads = actuator_loads(robot_, q, twist, acceleration);
   if (!loads) return u;
   const auto at = [&u](Limit l) -> LimitUse& { return u[static_cast<std::size_t>(l)]; };
   if (limits.max_slider_speed)
-    at(Limit::slider_speed) = per_leg_use(Limit::slider_speed, loads->slider_velocity.cwiseAbs(),
-                                          *limits.max_slider_speed);
+    at(Limit::slider_speed) =
+        per_leg_use(Limit::slider_speed, loads->slider_velocity.cwiseAbs(), *limits.max_slider_speed);
   if (limits.max_slider_acceleration)
-    at(Limit::slider_acceleration) = per_leg_use(Limit::slider_acceleration,
-                                                 loads->slider_acceleration.cwiseAbs(), *limits.max_slider_acceleration);
-  if (limits.max_force)
-    at(Limit::force) = per_leg_use(Limit::force, loads->forces.cwiseAbs(), *limits.max_force);
+    at(Limit::slider_acceleration) =
+        per_leg_use(Limit::slider_acceleration, loads->slider_acceleration.cwiseAbs(), *limits.max_slider_acceleration);
+  if (limits.max_force) at(Limit::force) = per_leg_use(Limit::force, loads->forces.cwiseAbs(), *limits.max_force);
   return u;
 }
 

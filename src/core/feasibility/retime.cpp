@@ -82,8 +82,10 @@ Interval project(const Rows& rows) {
     r.beta /= norm;
     r.gamma /= norm;
     if (std::abs(r.alpha) < 1e-12) {
-      if (r.beta > 0.0) x.hi = std::min(x.hi, r.gamma / r.beta);
-      else x.lo = std::max(x.lo, r.gamma / r.beta);
+      if (r.beta > 0.0)
+        x.hi = std::min(x.hi, r.gamma / r.beta);
+      else
+        x.lo = std::max(x.lo, r.gamma / r.beta);
     } else if (r.alpha > 0.0) {
       upper[uppers++] = r;
     } else {
@@ -97,9 +99,12 @@ Interval project(const Rows& rows) {
       const Row& lo = lower[q];
       const double slope = up.beta / up.alpha - lo.beta / lo.alpha;
       const double bound = up.gamma / up.alpha - lo.gamma / lo.alpha;
-      if (slope > 0.0) x.hi = std::min(x.hi, bound / slope);
-      else if (slope < 0.0) x.lo = std::max(x.lo, bound / slope);
-      else if (bound < 0.0) x.lo = kInf;
+      if (slope > 0.0)
+        x.hi = std::min(x.hi, bound / slope);
+      else if (slope < 0.0)
+        x.lo = std::max(x.lo, bound / slope);
+      else if (bound < 0.0)
+        x.lo = kInf;
     }
   }
   return x;
@@ -274,7 +279,8 @@ bool depends_on_pose_only(Limit limit) {
 std::optional<Limit> broken_pose_limit(const CheckedLimits& checked, const LimitUses& uses) {
   for (int k = 0; k < kLimitCount; ++k) {
     const Limit l = limit_at(k);
-    if (checked[static_cast<std::size_t>(k)] && depends_on_pose_only(l) && exceeds(l, uses[static_cast<std::size_t>(k)].use))
+    if (checked[static_cast<std::size_t>(k)] && depends_on_pose_only(l) &&
+        exceeds(l, uses[static_cast<std::size_t>(k)].use))
       return l;
   }
   return std::nullopt;
@@ -349,7 +355,7 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       const std::size_t i = *profile.stuck_at;
       LimitUse use;
       use.value = std::abs(points[i].c.maxCoeff()) > std::abs(points[i].c.minCoeff()) ? points[i].c.maxCoeff()
-                                                                                    : points[i].c.minCoeff();
+                                                                                      : points[i].c.minCoeff();
       use.value = std::abs(use.value) + pr.coulomb;
       use.bound = pr.max_force;
       use.use = use.value / use.bound;
@@ -365,6 +371,13 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
     }
     if (round == 0) out.grid_duration = times.back();
     out.duration = times.back();
+    if (!(out.duration <= options.max_duration)) {
+      LimitUse use;
+      use.value = out.duration;
+      use.bound = options.max_duration;
+      use.use = use.value / use.bound;
+      return fail(RetimeFault::too_long, grid.front(), Limit::slider_speed, use);
+    }
     out.s = grid;
     out.s_dot.resize(n);
     for (std::size_t j = 0; j < n; ++j) out.s_dot[j] = std::sqrt(profile.x[j]);
@@ -414,7 +427,8 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
     for (std::size_t m = 0; m < rows; ++m) {
       double sum = 0.0;
       for (std::size_t j = 0; j < kSmoothingSteps; ++j) {
-        const std::size_t at = m + j < kSmoothingSteps - 1 ? 0 : std::min(m + j - (kSmoothingSteps - 1), raw.size() - 1);
+        const std::size_t at =
+            m + j < kSmoothingSteps - 1 ? 0 : std::min(m + j - (kSmoothingSteps - 1), raw.size() - 1);
         sum += raw[at];
       }
       smooth_s[m] = m + 1 == rows ? grid.back() : std::min(sum / static_cast<double>(kSmoothingSteps), grid.back());

@@ -164,8 +164,10 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
         continue;
       }
       const Eigen::Vector2d p = f.to_pixel(series.x[j], series.y[j]);
-      if (have_previous) curves.flat_line(at(previous.x(), previous.y()), at(p.x(), p.y()), width, n, colour);
-      curves.flat_disc(at(p.x(), p.y()), width / 2, n, colour, 12);  // round joins
+      if (series.line) {
+        if (have_previous) curves.flat_line(at(previous.x(), previous.y()), at(p.x(), p.y()), width, n, colour);
+        curves.flat_disc(at(p.x(), p.y()), width / 2, n, colour, 12);  // round joins
+      }
       if (series.markers) {
         curves.flat_disc(at(p.x(), p.y()), 5.2 * s, n, Rgb{255, 255, 255}, 24);
         curves.flat_disc(at(p.x(), p.y()), 4.0 * s, n, colour, 24);
@@ -241,7 +243,8 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
     const std::size_t k = named[r];
     const Rgb colour = series_colour(plot, k);
     const double yc = y0 + pad * 0.8 + row * (r + 0.5);
-    fill_rect(image, ix(x0 + pad), ix(yc - 1.3 * s), ix(x0 + pad + sample), ix(yc + 1.3 * s), colour);
+    if (plot.series[k].line)
+      fill_rect(image, ix(x0 + pad), ix(yc - 1.3 * s), ix(x0 + pad + sample), ix(yc + 1.3 * s), colour);
     if (plot.series[k].markers) fill_disc(image, x0 + pad + sample / 2, yc, 4.0 * s, colour);
     text.draw(image, x0 + pad + sample + 8 * s, yc + cap / 2.0, plot.series[k].name, entry);
   }

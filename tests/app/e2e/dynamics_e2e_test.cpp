@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "csv_table.hpp"
 #include "hexaglide/model/robot.hpp"
 #include "run.hpp"
 #include "thesis_values.hpp"
@@ -27,29 +28,6 @@ std::set<std::string> keys(const json& j) {
   std::set<std::string> k;
   for (const auto& [key, value] : j.items()) k.insert(key);
   return k;
-}
-
-/// The header line and the rows of numbers of a CSV (# comments skipped).
-struct Table {
-  std::string header;
-  std::vector<std::vector<double>> rows;
-};
-
-Table table_of(const fs::path& p) {
-  std::istringstream in(read_file(p));
-  Table t;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    if (t.header.empty()) {
-      t.header = line;
-      continue;
-    }
-    std::vector<double> row;
-    std::istringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) row.push_back(std::stod(f));
-    t.rows.push_back(row);
-  }
-  return t;
 }
 
 /// A smooth motion at rest at t = 0 at the reference pose, sampled every `dt` for `duration`:

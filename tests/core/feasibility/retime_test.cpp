@@ -1,5 +1,7 @@
 // Time-optimal retiming (docs/model.md "Retiming"): known answers with one limit at a time,
 // the re-check of every result, and the paths no speed can pass.
+#include "hexaglide/feasibility/retime.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,9 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "hexaglide/ball/platform_motion.hpp"
 #include "feasibility/limited_robot.hpp"
-#include "hexaglide/feasibility/retime.hpp"
+#include "hexaglide/ball/platform_motion.hpp"
 
 namespace hexaglide {
 namespace {
@@ -57,8 +58,8 @@ TEST(Retime, WithOnlyASpeedLimitTakesThePathLengthInTheFastestSlider) {
   const PoseTrajectorySpline path = differentiate_pose_trajectory(t, q);
   const auto rate = [&](double s) {
     const double h = 1e-5;
-    const Vector6 dz = (inverse_kinematics(robot, path.at(s + h).q).z - inverse_kinematics(robot, path.at(s - h).q).z) /
-                       (2 * h);
+    const Vector6 dz =
+        (inverse_kinematics(robot, path.at(s + h).q).z - inverse_kinematics(robot, path.at(s - h).q).z) / (2 * h);
     return dz.cwiseAbs().maxCoeff() / 200.0;
   };
   double integral = 0.0;

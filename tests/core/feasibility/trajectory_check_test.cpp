@@ -1,6 +1,8 @@
 // The feasibility check (docs/model.md "Feasibility of a trajectory"): each limit's use from
 // the function the other commands use, the streamed spline against the whole one, and known
 // violations found where an independent computation finds them.
+#include "hexaglide/feasibility/trajectory_check.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,13 +12,12 @@
 
 #include <gtest/gtest.h>
 
+#include "feasibility/limited_robot.hpp"
 #include "hexaglide/ball/platform_motion.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
-#include "hexaglide/feasibility/trajectory_check.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/clearances.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
-#include "feasibility/limited_robot.hpp"
 #include "random_poses.hpp"
 #include "singular_poses.hpp"
 

@@ -184,8 +184,7 @@ void write_ball_figure(Context& ctx, const BallRun& run, const BallScenario& sce
   for (int leg = 0; leg < kLegs; ++leg) speeds.series.push_back(slider_speeds(run, leg, dt));
   figure.panels.push_back(speeds);
 
-  const std::vector<unsigned char> png = render::encode_png(renderer(ctx).draw_ball_figure(figure));
-  ctx.output.write_file("ball.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png(ctx, "ball.png", renderer(ctx).draw_ball_figure(figure));
 }
 
 int ball_frame_count(double seconds, double fps) { return static_cast<int>(std::floor(seconds * fps + 1e-9)) + 1; }

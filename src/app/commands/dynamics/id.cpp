@@ -152,8 +152,7 @@ void write_plot(Context& ctx, const fs::path& file, const std::vector<double>& t
   }
   const render::Image image =
       breakdown ? renderer(ctx).draw_plot_beside_bars({std::move(plot), *breakdown}) : renderer(ctx).draw_plot(plot);
-  const std::vector<unsigned char> png = render::encode_png(image);
-  ctx.output.write_file("id_forces.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png(ctx, "id_forces.png", image);
 }
 
 }  // namespace

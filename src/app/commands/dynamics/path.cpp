@@ -55,9 +55,7 @@ ExitStatus run_path(const PathOptions& options, Context& ctx) {
     const Pose q = summary.final_state.pose();
     path.title = "Path of the platform point " + short_point(options.point) + " mm, t = 0 to " +
                  rounded(summary.final_time, 4) + " s";
-    const std::vector<unsigned char> png =
-        render::encode_png(renderer(ctx).draw_path(ctx.robot, q, inverse_kinematics(ctx.robot, q), path));
-    ctx.output.write_file("path.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    write_png(ctx, "path.png", renderer(ctx).draw_path(ctx.robot, q, inverse_kinematics(ctx.robot, q), path));
   }
   if (ctx.common.json) {
     nlohmann::json j = simulation_json(summary);

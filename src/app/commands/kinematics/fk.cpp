@@ -100,8 +100,7 @@ void write_fk_pictures(const FkCommandOptions& options, const FkResult& result, 
     plot.series.push_back(tol);
   }
   render::Renderer& r = renderer(ctx);
-  const std::vector<unsigned char> png = render::encode_png(r.draw_plot(plot));
-  ctx.output.write_file("fk_error.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png(ctx, "fk_error.png", r.draw_plot(plot));
 
   // The robot is drawn only where it can be: at a solution inside the workspace.
   if (!result.converged()) {

@@ -101,8 +101,7 @@ void write_picture(Context& ctx, const CertifyResult& r, const std::optional<Cer
   map.region = r.region;
   map.tiles = r.tiles;
   if (witness) map.witness_xy = Vector2(witness->pose[0], witness->pose[1]);
-  const std::vector<unsigned char> png = render::encode_png(renderer(ctx).draw_certify_map(ctx.robot, map));
-  ctx.output.write_file("certify.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png(ctx, "certify.png", renderer(ctx).draw_certify_map(ctx.robot, map));
 }
 
 nlohmann::json witness_json(const std::optional<CertifyWitness>& w) { return w ? to_json(w->pose) : nlohmann::json(); }

@@ -101,8 +101,7 @@ void write_picture(Context& ctx, const Workspace& w, const WorkspaceBoundary& bo
                        position_text(w.max_condition.position) + "; the platform drawn at " +
                        position_text(picture.pose.position()) + "; dashed: where the other sections cut";
   render::Renderer& r = renderer(ctx);
-  const std::vector<unsigned char> png = render::encode_png(r.draw_workspace(ctx.robot, picture));
-  ctx.output.write_file("workspace.png", std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+  write_png(ctx, "workspace.png", r.draw_workspace(ctx.robot, picture));
 }
 
 }  // namespace

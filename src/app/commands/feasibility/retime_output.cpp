@@ -1,0 +1,179 @@
+#include "commands/feasibility/retime_output.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "commands/feasibility/check_output.hpp"
+#include "hexaglide/feasibility/retime.hpp"
+#include "input/timed_rows.hpp"
+#include "output/csv_rows.hpp"
+#include "output/pictures.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::app {
+namespace {
+
+/// Most rows `check --retime` takes: the path and its grid are held in memory.
+constexpr std::size_t kMaxRetimeRows = 100'000;
+
+std::string_view fault_reason(RetimeFault fault) {
+  switch (fault) {
+    case RetimeFault::none: return "none";
+    case RetimeFault::impassable: return "impassable";
+    case RetimeFault::stuck: return "stuck";
+    case RetimeFault::unresolved: return "unresolved";
+    case RetimeFault::too_long: return "too_long";
+  }
+  return "unknown";
+}
+
+nlohmann::json legs_array(const Legs& legs) {
+  nlohmann::json a = nlohmann::json::array();
+  for (std::uint8_t i = 0; i < legs.count; ++i) a.push_back(legs.leg[i]);
+  return a;
+}
+
+/// "1 round", "3 rounds".
+std::string rounds(int n) { return std::to_string(n) + (n == 1 ? " round" : " rounds"); }
+
+std::string binding_text(const CheckedLimits& binding) {
+  std::string text;
+  for (Limit l : kRetimedLimits) {
+    if (!binding[static_cast<std::size_t>(l)]) continue;
+    if (!text.empty()) text += ", ";
+    text += limit_name(l);
+  }
+  return text.empty() ? "none" : text;
+}
+
+void write_retimed(Context& ctx, const Retimed& r) {
+  AtomicFile file = ctx.output.open("retimed.csv");
+  BufferedWriter out(file);
+  out.put("t,x,y,z,rx,ry,rz\n");
+  CsvRowWriter csv(out, 7);
+  std::array<double, 7> row{};
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    row[0] = r.t[k];
+    for (int c = 0; c < 6; ++c) row[static_cast<std::size_t>(c) + 1] = r.q[k][c];
+    csv.add(row);
+  }
+  csv.finish();
+  out.flush();
+  file.commit();
+}
+
+/// check_retime.png: the retimed path speed against s, and the speed each limit alone allows.
+render::Plot retime_plot(const std::string& name, const Retimed& r) {
+  render::Plot plot;
+  plot.title = "Retiming of " + name + ": " + rounded(r.original_duration, 3) + " s to " + rounded(r.duration, 3) +
+               " s";
+  plot.x_label = "s (the time of the original trajectory, s)";
+  plot.y_label = "path speed ds/dt (log scale)";
+  plot.log_y = true;
+  const bool dots = r.s.size() <= 60;
+  double top = 0.0;
+  for (double v : r.s_dot) top = std::max(top, v);
+  for (std::size_t k = 0; k < kRetimedLimits.size(); ++k) {
+    const Limit limit = kRetimedLimits[k];
+    render::Series s;
+    s.name = "allowed by " + std::string(limit_name(limit)) + " alone";
+    s.colour = limit_colour(limit);
+    s.markers = dots;
+    for (std::size_t j = 0; j < r.s.size(); ++j) {
+      // Far above the result a limit does not matter: its curve is cut at 30 times the peak.
+      const double v = r.speed_allowed_by[k][j];
+      if (!std::isfinite(v) || v > 30.0 * top) continue;
+      s.x.push_back(r.s[j]);
+      s.y.push_back(v);
+    }
+    if (!s.x.empty()) plot.series.push_back(std::move(s));
+  }
+  render::Series result{"the retimed motion", r.s, r.s_dot, render::Rgb{20, 20, 20}, dots, true};
+  plot.series.push_back(std::move(result));
+  // Where each limit binds, its colour over the result's curve (NaN between stretches: a gap).
+  for (std::size_t k = 0; k < kRetimedLimits.size(); ++k) {
+    const Limit limit = kRetimedLimits[k];
+    render::Series bound{std::string(limit_name(limit)) + " binds", {}, {}, limit_colour(limit), dots, true};
+    bool was = false;
+    for (std::size_t j = 0; j < r.s.size(); ++j) {
+      const bool binds = (r.binding_at[j] >> static_cast<unsigned>(limit)) & 1u;
+      if (binds && !was && !bound.x.empty()) {
+        bound.x.push_back(r.s[j]);
+        bound.y.push_back(std::numeric_limits<double>::quiet_NaN());
+      }
+      if (binds) {
+        bound.x.push_back(r.s[j]);
+        bound.y.push_back(r.s_dot[j]);
+      }
+      was = binds;
+    }
+    if (!bound.x.empty()) plot.series.push_back(std::move(bound));
+  }
+  return plot;
+}
+
+}  // namespace
+
+RetimeReport retime_and_report(Context& ctx, const std::filesystem::path& file, const LimitEvaluator& evaluator) {
+  const PoseTrajectory tr =
+      read_pose_trajectory(file, {.min_rows = 2,
+                                  .min_why = "to interpolate the motion",
+                                  .max_rows = kMaxRetimeRows,
+                                  .max_why = ": --retime holds the path in memory"});
+  const Retimed r = retime(evaluator, tr.t, tr.q);
+  RetimeReport report;
+  if (!r.retimed()) {
+    const LimitUse& u = r.fault_use;
+    report.retimed = nullptr;
+    report.not_retimed = {{"reason", fault_reason(r.fault)},
+                          {"s", r.fault_s},
+                          {"limit", limit_name(r.fault_limit)},
+                          {"legs", legs_array(u.legs)},
+                          {"value", u.value},
+                          {"bound", u.bound}};
+    const std::string where = "at s = " + rounded(r.fault_s, 4) + " s of the path";
+    const std::string figures = significant(u.value, 6) + " against " + significant(u.bound, 6);
+    switch (r.fault) {
+      case RetimeFault::impassable:
+        report.text = "Not retimed: " + where + " the pose itself breaks " + std::string(limit_name(r.fault_limit)) +
+                      " (" + figures + "), which no speed can pass.\n";
+        break;
+      case RetimeFault::too_long:
+        report.text = "Not retimed: within these limits the motion would last " + significant(u.value, 6) +
+                      " s, longer than " + significant(u.bound, 6) + " s.\n";
+        break;
+      case RetimeFault::stuck:
+        report.text = "Not retimed: " + where + " no speed passes: holding the platform there at rest needs " +
+                      figures + " N of force.\n";
+        break;
+      default:
+        report.text = "Not retimed: after " + rounds(r.refinements) + " of refinement the result still breaks " + std::string(limit_name(r.fault_limit)) + " " + where + " (" + figures +
+                      ").\n";
+    }
+    return report;
+  }
+  write_retimed(ctx, r);
+  if (!ctx.common.no_images) write_png(ctx, "check_retime.png", renderer(ctx).draw_plot(retime_plot(file.filename().string(), r)));
+  nlohmann::json binding = nlohmann::json::array();
+  for (Limit l : kRetimedLimits)
+    if (r.binding[static_cast<std::size_t>(l)]) binding.push_back(limit_name(l));
+  report.retimed = {{"duration", r.duration},
+                    {"original_duration", r.original_duration},
+                    {"grid_duration", r.grid_duration},
+                    {"binding", binding},
+                    {"samples", r.t.size()},
+                    {"grid_points", r.s.size()},
+                    {"refinements", r.refinements}};
+  report.not_retimed = nullptr;
+  report.text = "Retimed from rest to rest: " + rounded(r.original_duration, 4) + " s become " +
+                rounded(r.duration, 4) + " s (the time-optimal answer on the grid: " + rounded(r.grid_duration, 4) +
+                " s, smoothed); binding: " + binding_text(r.binding) + ". Re-checked at its " +
+                std::to_string(r.t.size()) + " rows, 1 ms apart: every limit holds (a grid of " +
+                std::to_string(r.s.size()) + " points after " + rounds(r.refinements) + " of refinement).\n";
+  return report;
+}
+
+}  // namespace hexaglide::app

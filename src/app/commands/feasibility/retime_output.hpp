@@ -1,0 +1,28 @@
+#pragma once
+/// `check --retime`: the retiming of the checked trajectory's path (hexaglide/feasibility/
+/// retime.hpp), its files (retimed.csv, check_retime.png) and what the report and the JSON say
+/// of it (docs/interface.md "Subcommands", "JSON keys").
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "context.hpp"
+#include "hexaglide/feasibility/limits.hpp"
+
+namespace hexaglide::app {
+
+/// What the report prints after the check's verdict, and the JSON key `retimed` (null when the
+/// path was not retimed; then `not_retimed` says why).
+struct RetimeReport {
+  std::string text;
+  nlohmann::json retimed;
+  nlohmann::json not_retimed;
+};
+
+/// Retimes the trajectory in `file` (read whole) within the robot's speed, acceleration and
+/// force limits; writes retimed.csv and check_retime.png when it could. Precondition:
+/// can_retime(ctx.robot).
+RetimeReport retime_and_report(Context& ctx, const std::filesystem::path& file, const LimitEvaluator& evaluator);
+
+}  // namespace hexaglide::app
