@@ -73,6 +73,12 @@ std::string_view describe(InverseDynamicsFault fault);
 std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
                                             const Vector6& acceleration, InverseDynamicsFault* fault = nullptr);
 
+/// The same for the platform centre p_WC (mm) and orientation R_WP, for callers that hold the
+/// rotation (the feasibility check, a controller): no trigonometry.
+std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP,
+                                            const Vector6& twist, const Vector6& acceleration,
+                                            InverseDynamicsFault* fault = nullptr);
+
 /// The same for a platform that carries something pushing on it (a ball, a tool in contact):
 /// `carried_wrench` (N, N mm, about C, world frame) is the wrench the actuators must supply for
 /// it, minus what it applies to the platform, so that Jinv^T (tau + f) = sigma + carried_wrench.

@@ -73,12 +73,15 @@ CheckedLimits checked_limits(const Robot& robot);
 /// several threads.
 class LimitEvaluator {
  public:
+  /// `robot` must outlive the evaluator.
   explicit LimitEvaluator(const Robot& robot);
 
   /// The limits at pose q moving with `twist` (v_WC mm/s, w_W rad/s) and `acceleration`
   /// (a_WC mm/s^2, alpha_W rad/s^2), platform_dynamics.hpp's conventions. The uses of
   /// unchecked limits are NaN. No allocation.
   LimitUses uses(const Pose& q, const Vector6& twist, const Vector6& acceleration) const;
+  /// The same with q's rotation already computed. Precondition: R_WP is platform_rotation(q).
+  LimitUses uses(const Pose& q, const Matrix3& R_WP, const Vector6& twist, const Vector6& acceleration) const;
   /// The limits that depend on the pose alone (workspace, condition, joints, distances), the
   /// others NaN: what no speed can pass. No allocation.
   LimitUses pose_uses(const Pose& q) const;
@@ -87,8 +90,8 @@ class LimitEvaluator {
   const CheckedLimits& checked() const { return checked_; }
 
  private:
-  /// pose_uses' work, leaving the inverse kinematics it computed in `ik`.
-  LimitUses pose_uses(const Pose& q, IkResult& ik) const;
+  /// pose_uses' work with q's rotation R_WP, leaving the inverse kinematics it computed in `ik`.
+  LimitUses pose_uses(const Pose& q, const Matrix3& R_WP, IkResult& ik) const;
 
   const Robot& robot_;
   CheckedLimits checked_;

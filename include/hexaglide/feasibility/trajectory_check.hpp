@@ -118,8 +118,10 @@ class TrajectoryChecker {
   FeasibilityRecord record_;
 };
 
-/// The twist (v_WC, w_W) and acceleration (a_WC, alpha_W) of a sample (platform_motion.hpp).
+/// The rotation, twist (v_WC, w_W) and acceleration (a_WC, alpha_W) of a sample
+/// (platform_motion.hpp).
 struct SampleMotion {
+  Matrix3 R_WP;
   Vector6 twist, acceleration;
 };
 SampleMotion sample_motion(const TrajectorySampler::Sample& sample);

@@ -23,7 +23,7 @@ JointAxes joint_axes(const Robot& robot);
 
 /// The joints' angles at the pose of `ik` with orientation R_WP: the angle between the bar's
 /// direction u_i and its axis for the slider's joint, and R_WP times that axis for the
-/// platform's (atan2 of |a x b| and a . b: accurate near 0 as well). `axes`: joint_axes(robot),
+/// platform's (2 asin of half their chord: accurate near 0 as well). `axes`: joint_axes(robot),
 /// computed once for many poses. Precondition: ik.intersects(). No allocation.
 JointAngles joint_angles(const Robot& robot, const IkResult& ik, const Matrix3& R_WP, const JointAxes& axes);
 /// The same, computing the axes.

@@ -104,14 +104,14 @@ void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q
 namespace {
 
 /// actuator_loads, with `carried` (may be null) added to the wrench the actuators supply.
-std::optional<ActuatorLoads> loads_for(const Robot& robot, const Pose& q, const Vector6& twist,
-                                       const Vector6& acceleration, const Vector6* carried,
+std::optional<ActuatorLoads> loads_for(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP,
+                                       const Vector6& twist, const Vector6& acceleration, const Vector6* carried,
                                        InverseDynamicsFault* fault) {
   const auto fail = [fault](InverseDynamicsFault f) {
     if (fault != nullptr) *fault = f;
     return std::nullopt;
   };
-  const std::optional<MechanismInstant> at = mechanism_instant(robot, q.position(), platform_rotation(q), twist);
+  const std::optional<MechanismInstant> at = mechanism_instant(robot, p_WC, R_WP, twist);
   if (!at) return fail(InverseDynamicsFault::jacobian_undefined);
   const RobotParameters& p = robot.parameters();
   // The platform alone: the thesis' Newton-Euler in closed form (eqs. 8.34-8.35), so that its
@@ -131,13 +131,19 @@ std::optional<ActuatorLoads> loads_for(const Robot& robot, const Pose& q, const 
 
 std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
                                             const Vector6& acceleration, InverseDynamicsFault* fault) {
-  return loads_for(robot, q, twist, acceleration, nullptr, fault);
+  return loads_for(robot, q.position(), platform_rotation(q), twist, acceleration, nullptr, fault);
+}
+
+std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP,
+                                            const Vector6& twist, const Vector6& acceleration,
+                                            InverseDynamicsFault* fault) {
+  return loads_for(robot, p_WC, R_WP, twist, acceleration, nullptr, fault);
 }
 
 std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
                                             const Vector6& acceleration, const Vector6& carried_wrench,
                                             InverseDynamicsFault* fault) {
-  return loads_for(robot, q, twist, acceleration, &carried_wrench, fault);
+  return loads_for(robot, q.position(), platform_rotation(q), twist, acceleration, &carried_wrench, fault);
 }
 
 std::optional<ForceBreakdown> actuator_force_breakdown(const Robot& robot, const Pose& q, const Vector6& twist,

@@ -100,10 +100,10 @@ LimitEvaluator::LimitEvaluator(const Robot& robot)
 
 LimitUses LimitEvaluator::pose_uses(const Pose& q) const {
   IkResult ik;
-  return pose_uses(q, ik);
+  return pose_uses(q, q.allFinite() ? platform_rotation(q) : Matrix3::Identity(), ik);
 }
 
-LimitUses LimitEvaluator::pose_uses(const Pose& q, IkResult& ik) const {
+LimitUses LimitEvaluator::pose_uses(const Pose& q, const Matrix3& R_WP, IkResult& ik) const {
   const Robot& robot = robot_;
   const LimitParameters& limits = robot.parameters().limits;
   const auto at = [](LimitUses& u, Limit l) -> LimitUse& { return u[static_cast<std::size_t>(l)]; };
@@ -112,7 +112,6 @@ LimitUses LimitEvaluator::pose_uses(const Pose& q, IkResult& ik) const {
     ik = inverse_kinematics(robot, q);  // every leg's fault non_finite_pose
     return u;
   }
-  const Matrix3 R_WP = platform_rotation(q);
   ik = inverse_kinematics(robot, q.head<3>(), R_WP);
 
   // docs/model.md "Workspace for a fixed orientation", conditions 1-4, as check_pose applies them.
@@ -173,13 +172,18 @@ LimitUses LimitEvaluator::pose_uses(const Pose& q, IkResult& ik) const {
 }
 
 LimitUses LimitEvaluator::uses(const Pose& q, const Vector6& twist, const Vector6& acceleration) const {
+  return uses(q, q.allFinite() ? platform_rotation(q) : Matrix3::Identity(), twist, acceleration);
+}
+
+LimitUses LimitEvaluator::uses(const Pose& q, const Matrix3& R_WP, const Vector6& twist,
+                               const Vector6& acceleration) const {
   IkResult ik;
-  LimitUses u = pose_uses(q, ik);
+  LimitUses u = pose_uses(q, R_WP, ik);
   const LimitParameters& limits = robot_.parameters().limits;
   if (!ik.intersects() || !(limits.max_slider_speed || limits.max_slider_acceleration || limits.max_force)) return u;
   // The one inverse dynamics (id's): where it has no answer (a horizontal bar, a direct
   // singularity) these stay NaN and the condition number says why.
-  const std::optional<ActuatorLoads> loads = actuator_loads(robot_, q, twist, acceleration);
+  const std::optional<ActuatorLoads> loads = actuator_loads(robot_, q.position(), R_WP, twist, acceleration);
   if (!loads) return u;
   const auto at = [&u](Limit l) -> LimitUse& { return u[static_cast<std::size_t>(l)]; };
   if (limits.max_slider_speed)

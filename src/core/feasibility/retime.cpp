@@ -357,7 +357,7 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       use.value = std::abs(points[i].c.maxCoeff()) > std::abs(points[i].c.minCoeff()) ? points[i].c.maxCoeff()
                                                                                       : points[i].c.minCoeff();
       use.value = std::abs(use.value) + pr.coulomb;
-      use.bound = pr.max_force;
+      use.bound = limits.max_force.value_or(kInf);
       use.use = use.value / use.bound;
       return fail(RetimeFault::stuck, grid[i], Limit::force, use);
     }

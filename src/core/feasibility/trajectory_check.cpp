@@ -109,7 +109,7 @@ TrajectoryChecker::TrajectoryChecker(const LimitEvaluator& evaluator, double max
 bool TrajectoryChecker::next(TrajectorySampler::Sample& sample, LimitUses& uses) {
   if (!sampler_.next(sample)) return false;
   const SampleMotion m = sample_motion(sample);
-  uses = evaluator_.uses(sample.q, m.twist, m.acceleration);
+  uses = evaluator_.uses(sample.q, m.R_WP, m.twist, m.acceleration);
   record_.add(sample.t, uses);
   return true;
 }
@@ -117,6 +117,7 @@ bool TrajectoryChecker::next(TrajectorySampler::Sample& sample, LimitUses& uses)
 SampleMotion sample_motion(const TrajectorySampler::Sample& sample) {
   const PlatformMotion m = platform_motion(sample.q, sample.q_dot, sample.q_ddot);
   SampleMotion out;
+  out.R_WP = m.R_WP;
   out.twist << m.v_WC, m.w_W;
   out.acceleration << m.a_WC, m.alpha_W;
   return out;

@@ -176,24 +176,27 @@ double phi_q_condition_number(const Robot& robot, const IkResult& ik) {
   const Matrix6 a = scaled_phi_q(robot, ik);
   // sigma_max / sigma_min = sqrt(lambda_max / lambda_min) of the Gram matrix A^T A, reduced to
   // a tridiagonal T (Householder), whose extreme eigenvalues Laguerre's iteration finds from
-  // either side: the largest from the Gershgorin bound above, the smallest from 0 below.
+  // outside the spectrum.
   Vector6 d;
   Eigen::Matrix<double, 5, 1> e;
   tridiagonalise(a.transpose() * a, d, e);
   const Eigen::Matrix<double, 5, 1> e2 = e.cwiseAbs2();
   // Split where an off-diagonal is negligible (coinciding singular values, at the symmetric
   // poses, make one): each block's extreme eigenvalues are simple roots, where Laguerre's
-  // iteration is cubic; from its Gershgorin bound above and from 0 below.
+  // iteration is cubic; from its Gershgorin bounds above and below (0 at the least: the Gram
+  // matrix is positive semi-definite).
   double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
   for (int first = 0; first < 6;) {
     int last = first + 1;
     while (last < 6 && std::abs(e[last - 1]) > 1e-15 * (std::abs(d[last - 1]) + std::abs(d[last]))) ++last;
-    double gershgorin = 0.0;
-    for (int i = first; i < last; ++i)
-      gershgorin =
-          std::max(gershgorin, d[i] + (i > first ? std::abs(e[i - 1]) : 0.0) + (i + 1 < last ? std::abs(e[i]) : 0.0));
-    largest = std::max(largest, extreme_eigenvalue(d, e2, first, last, gershgorin));
-    smallest = std::min(smallest, extreme_eigenvalue(d, e2, first, last, 0.0));
+    double above = 0.0, below = std::numeric_limits<double>::infinity();
+    for (int i = first; i < last; ++i) {
+      const double radius = (i > first ? std::abs(e[i - 1]) : 0.0) + (i + 1 < last ? std::abs(e[i]) : 0.0);
+      above = std::max(above, d[i] + radius);
+      below = std::min(below, d[i] - radius);
+    }
+    largest = std::max(largest, extreme_eigenvalue(d, e2, first, last, above));
+    smallest = std::min(smallest, extreme_eigenvalue(d, e2, first, last, std::max(0.0, below)));
     first = last;
   }
   constexpr double kGramLimit = 1e4;

@@ -1,12 +1,17 @@
 #include "hexaglide/workspace/joint_angles.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hexaglide {
 namespace {
 
-/// The angle between two unit vectors, accurate at 0 and at pi.
-double angle_between(const Vector3& a, const Vector3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+/// The angle between two unit vectors from their chord: 2 asin(|a - b| / 2), accurate to
+/// rounding from 0 to well past pi/2 (a bar turns less than that in its joint), with one asin
+/// where atan2 of |a x b| and a . b costs a cross product and more.
+double angle_between(const Vector3& a, const Vector3& b) {
+  return 2.0 * std::asin(std::min(1.0, 0.5 * (a - b).norm()));
+}
 
 /// Bar i's unit direction from its slider S_i to its platform joint B_i.
 Vector3 bar_direction(const Robot& robot, const IkResult& ik, int i) {

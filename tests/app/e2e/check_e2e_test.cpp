@@ -163,8 +163,9 @@ TEST(CheckE2e, RetimeWritesATrajectoryThatChecksFeasible) {
   EXPECT_EQ(retimed.header, "t,x,y,z,rx,ry,rz");
   EXPECT_EQ(retimed.rows.size(), j["retimed"]["samples"].get<std::size_t>());
   EXPECT_TRUE(std::filesystem::exists(dir / "hexaglide_output/check_retime.png"));
-  const Outcome again = run(dir, "--robot slow.json check --json --no-images -o again --trajectory "
-                                 "hexaglide_output/retimed.csv");
+  const Outcome again = run(dir,
+                            "--robot slow.json check --json --no-images -o again --trajectory "
+                            "hexaglide_output/retimed.csv");
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_TRUE(json::parse(again.out)["feasible"].get<bool>()) << again.out;
 }

@@ -61,8 +61,8 @@ void report(Context& ctx, const CheckOptions& options, std::size_t rows, double 
           << shortest(t1) << " s, " << record.samples() << " samples at most 1 ms apart, against " << checked
           << " limits.\n";
   if (const std::optional<Violation>& v = record.first_violation()) {
-    ctx.out << "Not feasible: " << record.violating_samples() << " of the samples break a limit. The first, at t = "
-            << shortest(v->t) << " s: " << against(*v) << ".\n";
+    ctx.out << "Not feasible: " << record.violating_samples()
+            << " of the samples break a limit. The first, at t = " << shortest(v->t) << " s: " << against(*v) << ".\n";
   } else {
     ctx.out << "Feasible: every limit holds at every sample.\n";
   }
@@ -80,7 +80,8 @@ void report(Context& ctx, const CheckOptions& options, std::size_t rows, double 
     std::string use = fixed(w.use, 4), t = fixed(w.t, 3);
     ctx.out << name << std::string(use.size() < 11 ? 11 - use.size() : 0, ' ') << use
             << std::string(t.size() < 11 ? 11 - t.size() : 0, ' ') << t << "  "
-            << (w.at.legs.count == 0 ? "" : legs_text(limit, w.at.legs) + ", ") << with_unit(limit, w.at.value) << " against " << with_unit(limit, w.at.bound) << '\n';
+            << (w.at.legs.count == 0 ? "" : legs_text(limit, w.at.legs) + ", ") << with_unit(limit, w.at.value)
+            << " against " << with_unit(limit, w.at.bound) << '\n';
   }
 }
 
@@ -114,8 +115,9 @@ nlohmann::json record_json(const FeasibilityRecord& record) {
 
 ExitStatus run_check(const CheckOptions& options, Context& ctx) {
   if (options.retime && !can_retime(ctx.robot))
-    throw InputError("check --retime: the robot file sets no limit to retime within: give actuators.max_speed, "
-                     "actuators.max_acceleration or actuators.max_force");
+    throw InputError(
+        "check --retime: the robot file sets no limit to retime within: give actuators.max_speed, "
+        "actuators.max_acceleration or actuators.max_force");
   const LimitEvaluator evaluator(ctx.robot);
   TrajectoryChecker checker(evaluator);
   TimedRowReader in(options.trajectory, kPoseColumns, {.min_rows = 2, .min_why = "to interpolate the motion"});

@@ -68,8 +68,8 @@ void write_retimed(Context& ctx, const Retimed& r) {
 /// check_retime.png: the retimed path speed against s, and the speed each limit alone allows.
 render::Plot retime_plot(const std::string& name, const Retimed& r) {
   render::Plot plot;
-  plot.title = "Retiming of " + name + ": " + rounded(r.original_duration, 3) + " s to " + rounded(r.duration, 3) +
-               " s";
+  plot.title =
+      "Retiming of " + name + ": " + rounded(r.original_duration, 3) + " s to " + rounded(r.duration, 3) + " s";
   plot.x_label = "s (the time of the original trajectory, s)";
   plot.y_label = "path speed ds/dt (log scale)";
   plot.log_y = true;
@@ -118,22 +118,17 @@ render::Plot retime_plot(const std::string& name, const Retimed& r) {
 }  // namespace
 
 RetimeReport retime_and_report(Context& ctx, const std::filesystem::path& file, const LimitEvaluator& evaluator) {
-  const PoseTrajectory tr =
-      read_pose_trajectory(file, {.min_rows = 2,
-                                  .min_why = "to interpolate the motion",
-                                  .max_rows = kMaxRetimeRows,
-                                  .max_why = ": --retime holds the path in memory"});
+  const PoseTrajectory tr = read_pose_trajectory(file, {.min_rows = 2,
+                                                        .min_why = "to interpolate the motion",
+                                                        .max_rows = kMaxRetimeRows,
+                                                        .max_why = ": --retime holds the path in memory"});
   const Retimed r = retime(evaluator, tr.t, tr.q);
   RetimeReport report;
   if (!r.retimed()) {
     const LimitUse& u = r.fault_use;
     report.retimed = nullptr;
-    report.not_retimed = {{"reason", fault_reason(r.fault)},
-                          {"s", r.fault_s},
-                          {"limit", limit_name(r.fault_limit)},
-                          {"legs", legs_array(u.legs)},
-                          {"value", u.value},
-                          {"bound", u.bound}};
+    report.not_retimed = {{"reason", fault_reason(r.fault)}, {"s", r.fault_s},   {"limit", limit_name(r.fault_limit)},
+                          {"legs", legs_array(u.legs)},      {"value", u.value}, {"bound", u.bound}};
     const std::string where = "at s = " + rounded(r.fault_s, 4) + " s of the path";
     const std::string figures = significant(u.value, 6) + " against " + significant(u.bound, 6);
     switch (r.fault) {
@@ -150,13 +145,14 @@ RetimeReport retime_and_report(Context& ctx, const std::filesystem::path& file, 
                       figures + " N of force.\n";
         break;
       default:
-        report.text = "Not retimed: after " + rounds(r.refinements) + " of refinement the result still breaks " + std::string(limit_name(r.fault_limit)) + " " + where + " (" + figures +
-                      ").\n";
+        report.text = "Not retimed: after " + rounds(r.refinements) + " of refinement the result still breaks " +
+                      std::string(limit_name(r.fault_limit)) + " " + where + " (" + figures + ").\n";
     }
     return report;
   }
   write_retimed(ctx, r);
-  if (!ctx.common.no_images) write_png(ctx, "check_retime.png", renderer(ctx).draw_plot(retime_plot(file.filename().string(), r)));
+  if (!ctx.common.no_images)
+    write_png(ctx, "check_retime.png", renderer(ctx).draw_plot(retime_plot(file.filename().string(), r)));
   nlohmann::json binding = nlohmann::json::array();
   for (Limit l : kRetimedLimits)
     if (r.binding[static_cast<std::size_t>(l)]) binding.push_back(limit_name(l));
