@@ -33,8 +33,8 @@ struct RetimeOptions {
   int max_refinements = 16;
   /// The time step of the result and its re-check (s).
   double step = kCheckStep;
-  /// The longest result (s) sampled: 10 hours, 36 million rows at 1 ms.
-  double max_duration = 36000.0;
+  /// The longest result (s) sampled: an hour, 3.6 million rows at 1 ms held in memory (200 MB).
+  double max_duration = 3600.0;
   /// false: the grid's answer and its samples alone (no re-check, no refinement), for timing it.
   bool recheck = true;
 };

@@ -110,25 +110,18 @@ Interval project(const Rows& rows) {
   return x;
 }
 
-/// The largest u the rows allow at x (the smallest upper bound), and its row.
-std::pair<double, std::size_t> largest_u(const Rows& rows, double x) {
+/// The largest u the rows allow at x: the smallest of their upper bounds on it.
+double largest_u(const Rows& rows, double x) {
   double u = kInf;
-  std::size_t which = rows.count;
   for (std::size_t k = 0; k < rows.count; ++k) {
     const Row& r = rows.row[k];
-    if (r.alpha <= 0.0) continue;
-    const double v = (r.gamma - r.beta * x) / r.alpha;
-    if (v < u) {
-      u = v;
-      which = k;
-    }
+    if (r.alpha > 0.0) u = std::min(u, (r.gamma - r.beta * x) / r.alpha);
   }
-  return {u, which};
+  return u;
 }
 
 /// What the retiming needs of the robot, once.
 struct Problem {
-  const LimitEvaluator& evaluator;
   Robot frictionless;
   double max_speed = kInf, max_acceleration = kInf, max_force = kInf;
   double viscous = 0.0, coulomb = 0.0;  ///< N per mm/s, N
@@ -248,7 +241,7 @@ Profile topp(const Problem& pr, const std::vector<double>& s, const std::vector<
     const double delta = s[i + 1] - s[i];
     stage_rows(i, rows);
     rows.add({2.0 * delta, 1.0, controllable[i + 1].hi, Limit::reach});
-    const double u = largest_u(rows, out.x[i]).first;
+    const double u = largest_u(rows, out.x[i]);
     const double next = std::clamp(out.x[i] + 2.0 * delta * u, controllable[i + 1].lo, controllable[i + 1].hi);
     out.u[i] = (next - out.x[i]) / (2.0 * delta);
     out.x[i + 1] = next;
@@ -297,7 +290,7 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
                const RetimeOptions& options) {
   const Robot& robot = evaluator.robot();
   const LimitParameters& limits = robot.parameters().limits;
-  Problem pr{evaluator, without_friction(robot)};
+  Problem pr{without_friction(robot)};
   // Each bound aimed at a millionth inside, so that the re-check's rounding does not find the
   // grid points' exact answer a hair past it.
   constexpr double kInside = 1.0 - 1e-6;
