@@ -372,6 +372,18 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
   r.min_bar_angle = options.min_bar_angle;
   r.region = options.region.value_or(base_region(robot));
 
+  // No proof from a floating-point unit that does not round as the intervals assume (a library
+  // that set flush-to-zero, a mode that did not take): say so rather than certify.
+  {
+    const detail::RoundingUpward guard;
+    if (!detail::interval_rounding_is_sound()) {
+      r.note =
+          "refused: this processor's floating-point unit does not round upward as asked, or flushes "
+          "subnormal numbers to zero, so no enclosure could be trusted";
+      r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      return r;
+    }
+  }
   // The reference sign: det(Phi_q) at the reference pose (any height), enclosed.
   {
     const detail::RoundingUpward guard;

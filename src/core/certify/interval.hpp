@@ -18,6 +18,13 @@
 
 #include <boost/numeric/interval.hpp>
 
+// Outward rounding needs IEEE arithmetic as it is: -ffast-math (or -ffinite-math-only) lets
+// the compiler reassociate, contract and assume away infinities and NaNs, and every enclosure
+// would be a guess.
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__ != 0)
+#error "the certifier's interval arithmetic must not be built with -ffast-math or -ffinite-math-only"
+#endif
+
 namespace hexaglide::detail {
 
 namespace bi = boost::numeric::interval_lib;
@@ -34,6 +41,18 @@ using Interval = bi::unprotect<ProtectedInterval>::type;
 /// Sets the FPU to round upward for its lifetime and restores the previous mode after
 /// (RAII); required around every computation with Interval.
 using RoundingUpward = ProtectedInterval::traits_type::rounding;
+
+/// The square root of v in the current rounding mode (upward inside a RoundingUpward), out of
+/// line (interval.cpp) and fenced by empty volatile asm statements on its argument and result,
+/// so that the compiler can neither fold it nor move it across the change of mode: GCC does
+/// not order floating point around fesetround, even with -frounding-math.
+double sqrt_upward(double v);
+
+/// Whether the floating-point unit computes as the intervals need, checked at run time inside
+/// a RoundingUpward: additions, divisions and square roots round upward, and subnormal
+/// numbers are neither flushed to zero as results (FTZ) nor read as zero (DAZ). The certifier
+/// refuses to certify when it is false.
+bool interval_rounding_is_sound();
 
 /// A point interval [v, v].
 inline Interval point(double v) { return Interval(v, v); }
@@ -136,8 +155,8 @@ inline Dual square(const Dual& a) {
 /// rounded down). The upward root of the lower end minus one ulp is a lower bound.
 inline Interval sqrt_clamped(const Interval& a) {
   if (!(a.upper() >= 0.0)) return Interval(0.0);
-  const double upper = std::sqrt(a.upper());
-  const double lower = a.lower() > 0.0 ? std::nextafter(std::sqrt(a.lower()), 0.0) : 0.0;
+  const double upper = sqrt_upward(a.upper());
+  const double lower = a.lower() > 0.0 ? std::nextafter(sqrt_upward(a.lower()), 0.0) : 0.0;
   return Interval(lower, upper);
 }
 

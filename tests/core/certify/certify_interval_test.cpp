@@ -4,16 +4,65 @@
 #include <cfenv>
 #include <cmath>
 #include <random>
+#include <string>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #include <gtest/gtest.h>
 
 #include "central_difference.hpp"
 #include "certify/box_model_detail.hpp"
 #include "certify/determinant.hpp"
+#include "certify/interval.hpp"
 #include "certify_reference.hpp"
+#include "hexaglide/certify/certify.hpp"
 
 namespace hexaglide::detail {
 namespace {
+
+// Without the guard the same enclosures are wrong: the probe the certifier starts with says so,
+// and 1/3 falls outside the "interval" [nearest, nearest] that rounding to nearest makes.
+TEST(CertifyInterval, WithoutTheRoundingGuardTheEnclosuresFailAndTheProbeSaysSo) {
+  ASSERT_EQ(std::fegetround(), FE_TONEAREST);
+  EXPECT_FALSE(interval_rounding_is_sound());
+  const Interval third = Interval(1.0) / Interval(3.0);
+  EXPECT_FALSE(3.0L * third.lower() <= 1.0L && 3.0L * third.upper() >= 1.0L) << "a point, not an enclosure";
+  {
+    const RoundingUpward guard;
+    EXPECT_TRUE(interval_rounding_is_sound());
+    // sqrt_upward in the upward mode: its square is at least its argument, for every root.
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> u(1e-300, 1e300);
+    for (int k = 0; k < 1000; ++k) {
+      const double v = u(rng), r = sqrt_upward(v);
+      ASSERT_GE(static_cast<long double>(r) * r, static_cast<long double>(v)) << v;
+    }
+  }
+  EXPECT_EQ(std::fegetround(), FE_TONEAREST);
+}
+
+#if defined(__SSE__)
+// Flush-to-zero and denormals-are-zero (MXCSR bits 15 and 6), as a library may leave them:
+// the probe refuses, and so does the certifier.
+TEST(CertifyInterval, FlushToZeroMakesTheCertifierRefuse) {
+  const unsigned saved = _mm_getcsr();
+  for (unsigned bits : {0x8000u, 0x0040u}) {
+    _mm_setcsr(saved | bits);
+    bool sound = true;
+    {
+      const RoundingUpward guard;
+      sound = interval_rounding_is_sound();
+    }
+    const CertifyResult r = certify_no_direct_singularity(Robot(), CertifyOptions{});
+    _mm_setcsr(saved);
+    EXPECT_FALSE(sound) << bits;
+    EXPECT_EQ(r.answer, CertifyAnswer::unknown) << bits;
+    EXPECT_NE(r.note.find("refused"), std::string::npos) << r.note;
+  }
+}
+#endif
 
 TEST(CertifyInterval, RoundsOutwardWhileTheGuardLivesAndRestoresAfter) {
   ASSERT_EQ(std::fegetround(), FE_TONEAREST);
