@@ -191,6 +191,9 @@ TEST(CheckE2e, BadFilesAndLimitsAreTwoNamedAndWriteNothing) {
   TempDir dir;
   dir.write("one.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n");
   dir.write("back.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n1,0,0,400,0,0,0\n0.5,0,0,400,0,0,0\n");
+  std::string many = "t,x,y,z,rx,ry,rz\n";
+  for (int k = 0; k <= 100000; ++k) many += std::to_string(k) + ",0,0,400,0,0,0\n";
+  dir.write("many.csv", many);
   dir.write("gap.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n1e9,0,0,400,0,0,0\n");
   dir.write("neg.json", R"({"actuators": {"max_speed": -5}})");
   dir.write("nan.json", R"({"joints": {"slider_max_angle": "wide"}})");
@@ -206,6 +209,8 @@ TEST(CheckE2e, BadFilesAndLimitsAreTwoNamedAndWriteNothing) {
       {"--robot neg.json check --trajectory " + kCircle, "actuators.max_speed"},
       {"--robot nan.json check --trajectory " + kCircle, "joints.slider_max_angle"},
       {"--robot none.json check --retime --trajectory " + kCircle, "sets no limit to retime within"},
+      // Refused before the check writes anything: --retime reads the whole path first.
+      {kLab + "check --retime --trajectory many.csv", "many.csv:100002: more than 100000 rows"},
   };
   for (const Case& c : cases) {
     const Outcome r = run(dir, c.args);

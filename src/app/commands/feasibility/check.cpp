@@ -120,8 +120,14 @@ ExitStatus run_check(const CheckOptions& options, Context& ctx) {
         "actuators.max_acceleration or actuators.max_force");
   const LimitEvaluator evaluator(ctx.robot);
   TrajectoryChecker checker(evaluator);
-  TimedRowReader in(options.trajectory, kPoseColumns, {.min_rows = 2, .min_why = "to interpolate the motion"});
-
+  // --retime needs the whole path: read (and judge) the file first, so that a file too long
+  // for it is refused before anything is written; without it, the file streams.
+  std::optional<PoseTrajectory> whole;
+  std::optional<TimedRowReader> in;
+  if (options.retime)
+    whole = read_path_to_retime(options.trajectory);
+  else
+    in.emplace(options.trajectory, kPoseColumns, RowBounds{.min_rows = 2, .min_why = "to interpolate the motion"});
   std::vector<std::size_t> columns;  // the checked limits, in order
   for (int k = 0; k < kLimitCount; ++k)
     if (evaluator.checked()[static_cast<std::size_t>(k)]) columns.push_back(static_cast<std::size_t>(k));
@@ -146,16 +152,23 @@ ExitStatus run_check(const CheckOptions& options, Context& ctx) {
       envelope.add(sample.t, uses);
     }
   };
-  std::array<double, 7> row{};
   double t0 = 0.0, t1 = 0.0;
-  while (in.next(row)) {
-    if (in.rows() == 1) t0 = row[0];
-    t1 = row[0];
+  std::size_t rows = 0;
+  const auto push = [&](double t, const Pose& q, const std::string& where) {
+    if (rows++ == 0) t0 = t;
+    t1 = t;
     if (t1 - t0 > kMaxCheckedDuration)
-      throw InputError(in.where() + "the trajectory lasts more than " + shortest(kMaxCheckedDuration) +
+      throw InputError(where + "the trajectory lasts more than " + shortest(kMaxCheckedDuration) +
                        " s (10 hours, 36 million samples at 1 ms, the most check takes); nothing written");
-    checker.push(row[0], Pose(Eigen::Map<const Vector6>(row.data() + 1)));
+    checker.push(t, q);
     drain();
+  };
+  if (whole) {
+    for (std::size_t k = 0; k < whole->t.size(); ++k)
+      push(whole->t[k], whole->q[k], options.trajectory.string() + ":" + std::to_string(whole->lines[k]) + ": ");
+  } else {
+    std::array<double, 7> row{};
+    while (in->next(row)) push(row[0], Pose(Eigen::Map<const Vector6>(row.data() + 1)), in->where());
   }
   checker.finish();
   drain();
@@ -170,7 +183,7 @@ ExitStatus run_check(const CheckOptions& options, Context& ctx) {
   nlohmann::json j = record_json(record);
   std::optional<RetimeReport> retimed;
   if (options.retime) {
-    retimed = retime_and_report(ctx, options.trajectory, evaluator);
+    retimed = retime_and_report(ctx, *whole, evaluator);
     j["retimed"] = retimed->retimed;
     j["not_retimed"] = retimed->not_retimed;
   }
@@ -178,7 +191,7 @@ ExitStatus run_check(const CheckOptions& options, Context& ctx) {
     j["files"] = ctx.output.written();
     ctx.out << j.dump(2) << '\n';
   } else {
-    report(ctx, options, in.rows(), t0, t1, record);
+    report(ctx, options, rows, t0, t1, record);
     if (retimed) ctx.out << retimed->text;
   }
   return ExitStatus::ok;

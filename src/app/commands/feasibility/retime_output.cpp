@@ -117,11 +117,15 @@ render::Plot retime_plot(const std::string& name, const Retimed& r) {
 
 }  // namespace
 
-RetimeReport retime_and_report(Context& ctx, const std::filesystem::path& file, const LimitEvaluator& evaluator) {
-  const PoseTrajectory tr = read_pose_trajectory(file, {.min_rows = 2,
-                                                        .min_why = "to interpolate the motion",
-                                                        .max_rows = kMaxRetimeRows,
-                                                        .max_why = ": --retime holds the path in memory"});
+PoseTrajectory read_path_to_retime(const std::filesystem::path& file) {
+  return read_pose_trajectory(file, {.min_rows = 2,
+                                     .min_why = "to interpolate the motion",
+                                     .max_rows = kMaxRetimeRows,
+                                     .max_why = ": --retime holds the path in memory"});
+}
+
+RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const LimitEvaluator& evaluator) {
+  const std::filesystem::path& file = tr.file;
   const Retimed r = retime(evaluator, tr.t, tr.q);
   RetimeReport report;
   if (!r.retimed()) {

@@ -9,6 +9,7 @@
 
 #include "context.hpp"
 #include "hexaglide/feasibility/limits.hpp"
+#include "input/timed_rows.hpp"
 
 namespace hexaglide::app {
 
@@ -20,9 +21,12 @@ struct RetimeReport {
   nlohmann::json not_retimed;
 };
 
-/// Retimes the trajectory in `file` (read whole) within the robot's speed, acceleration and
-/// force limits; writes retimed.csv and check_retime.png when it could. Precondition:
-/// can_retime(ctx.robot).
-RetimeReport retime_and_report(Context& ctx, const std::filesystem::path& file, const LimitEvaluator& evaluator);
+/// The trajectory `file` read whole, as --retime takes it: 2 to 100,000 rows (the path and its
+/// grid are held in memory), with the one trajectory reader's checks (InputError).
+PoseTrajectory read_path_to_retime(const std::filesystem::path& file);
+
+/// Retimes the path of `trajectory` within the robot's speed, acceleration and force limits;
+/// writes retimed.csv and check_retime.png when it could. Precondition: can_retime(ctx.robot).
+RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& trajectory, const LimitEvaluator& evaluator);
 
 }  // namespace hexaglide::app
