@@ -154,21 +154,23 @@ ExitStatus run_check(const CheckOptions& options, Context& ctx) {
   };
   double t0 = 0.0, t1 = 0.0;
   std::size_t rows = 0;
-  const auto push = [&](double t, const Pose& q, const std::string& where) {
+  // `where` says "FILE:LINE: " only when there is something to say: nothing is allocated per row.
+  const auto push = [&](double t, const Pose& q, const auto& where) {
     if (rows++ == 0) t0 = t;
     t1 = t;
     if (t1 - t0 > kMaxCheckedDuration)
-      throw InputError(where + "the trajectory lasts more than " + shortest(kMaxCheckedDuration) +
+      throw InputError(where() + "the trajectory lasts more than " + shortest(kMaxCheckedDuration) +
                        " s (10 hours, 36 million samples at 1 ms, the most check takes); nothing written");
     checker.push(t, q);
     drain();
   };
   if (whole) {
     for (std::size_t k = 0; k < whole->t.size(); ++k)
-      push(whole->t[k], whole->q[k], options.trajectory.string() + ":" + std::to_string(whole->lines[k]) + ": ");
+      push(whole->t[k], whole->q[k],
+           [&] { return options.trajectory.string() + ":" + std::to_string(whole->lines[k]) + ": "; });
   } else {
     std::array<double, 7> row{};
-    while (in->next(row)) push(row[0], Pose(Eigen::Map<const Vector6>(row.data() + 1)), in->where());
+    while (in->next(row)) push(row[0], Pose(Eigen::Map<const Vector6>(row.data() + 1)), [&] { return in->where(); });
   }
   checker.finish();
   drain();
