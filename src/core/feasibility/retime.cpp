@@ -345,7 +345,14 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       profile = topp(pr, grid, points, x_hat);
     }
     if (profile.stuck_at) {
-      const std::size_t i = *profile.stuck_at;
+      // Said at the first point of the path where holding still takes more than the limit
+      // (the backward pass meets the last one first); else where the pass got stuck.
+      std::size_t i = *profile.stuck_at;
+      for (std::size_t j = 0; j < points.size(); ++j)
+        if (points[j].c.cwiseAbs().maxCoeff() + pr.coulomb > pr.max_force * points[j].scale) {
+          i = j;
+          break;
+        }
       LimitUse use;
       use.value = std::abs(points[i].c.maxCoeff()) > std::abs(points[i].c.minCoeff()) ? points[i].c.maxCoeff()
                                                                                       : points[i].c.minCoeff();

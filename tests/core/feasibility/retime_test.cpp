@@ -173,6 +173,7 @@ TEST(Retime, SaysWhereNoSpeedPassesWhenTheForceLimitCannotHoldTheWeight) {
   ASSERT_EQ(r.fault, RetimeFault::stuck);
   EXPECT_EQ(r.fault_limit, Limit::force);
   EXPECT_GT(r.fault_use.value, 3.0);
+  EXPECT_EQ(r.fault_s, 0.0) << "the weight is too much from the path's first point on";
 }
 
 }  // namespace

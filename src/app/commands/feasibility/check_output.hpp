@@ -24,7 +24,6 @@ class UseEnvelope {
   void add(double t, const LimitUses& uses);
 
   struct Bucket {
-    double t = 0.0;                          ///< the time of the span's largest use of any limit
     std::array<double, kLimitCount> use{};   ///< NaN where no sample defined it
     std::array<double, kLimitCount> t_of{};  ///< when each use was reached
   };

@@ -134,7 +134,8 @@ RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const Lim
     report.not_retimed = {{"reason", fault_reason(r.fault)}, {"s", r.fault_s},   {"limit", limit_name(r.fault_limit)},
                           {"legs", legs_array(u.legs)},      {"value", u.value}, {"bound", u.bound}};
     const std::string where = "at s = " + rounded(r.fault_s, 4) + " s of the path";
-    const std::string figures = significant(u.value, 6) + " against " + significant(u.bound, 6);
+    const std::string unit = limit_unit(r.fault_limit).empty() ? "" : " " + std::string(limit_unit(r.fault_limit));
+    const std::string figures = significant(u.value, 6) + unit + " against " + significant(u.bound, 6) + unit;
     switch (r.fault) {
       case RetimeFault::impassable:
         report.text = "Not retimed: " + where + " the pose itself breaks " + std::string(limit_name(r.fault_limit)) +
@@ -146,7 +147,10 @@ RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const Lim
         break;
       case RetimeFault::stuck:
         report.text = "Not retimed: " + where + " no speed passes: holding the platform there at rest needs " +
-                      figures + " N of force.\n";
+                      significant(u.value, 6) +
+                      " N of an actuator (the rails' Coulomb friction included), more than its "
+                      "max_force of " +
+                      significant(u.bound, 6) + " N.\n";
         break;
       default:
         report.text = "Not retimed: after " + rounds(r.refinements) + " of refinement the result still breaks " +
