@@ -34,18 +34,6 @@ std::string legs_text(Limit limit, const Legs& legs) {
   return text;
 }
 
-nlohmann::json legs_json(const Legs& legs) {
-  nlohmann::json a = nlohmann::json::array();
-  for (std::uint8_t i = 0; i < legs.count; ++i) a.push_back(legs.leg[i]);
-  return a;
-}
-
-/// "612.3 mm/s", "101.7" (a ratio).
-std::string with_unit(Limit limit, double value) {
-  const std::string_view unit = limit_unit(limit);
-  return significant(value, 6) + (unit.empty() ? "" : " " + std::string(unit));
-}
-
 /// What a limit's bound is, in words, for the first violation.
 std::string against(const Violation& v) {
   const std::string name(limit_name(v.limit));

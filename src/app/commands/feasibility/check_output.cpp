@@ -65,6 +65,29 @@ void UseEnvelope::merge_pairs() {
   span_ *= 2.0;
 }
 
+void add_to_stretches(render::Series& stretches, double x, double y, bool on, bool& was_on) {
+  if (on) {
+    if (!was_on && !stretches.x.empty()) {
+      stretches.x.push_back(x);
+      stretches.y.push_back(kNaN);
+    }
+    stretches.x.push_back(x);
+    stretches.y.push_back(y);
+  }
+  was_on = on;
+}
+
+nlohmann::json legs_json(const Legs& legs) {
+  nlohmann::json a = nlohmann::json::array();
+  for (std::uint8_t i = 0; i < legs.count; ++i) a.push_back(legs.leg[i]);
+  return a;
+}
+
+std::string with_unit(Limit limit, double value) {
+  const std::string_view unit = limit_unit(limit);
+  return significant(value, 6) + (unit.empty() ? "" : " " + std::string(unit));
+}
+
 render::Rgb limit_colour(Limit limit) {
   static constexpr std::array<render::Rgb, kLimitCount> colours{{{31, 119, 180},
                                                                  {255, 127, 14},
@@ -107,16 +130,7 @@ render::Plot check_plot(const std::string& file_name, const UseEnvelope& envelop
       s.y.push_back(std::max(u, kLowestUse));
       t_min = std::min(t_min, t);
       t_max = std::max(t_max, t);
-      const bool is_broken = exceeds(limit, u);
-      if (is_broken) {
-        if (!was_broken && !broken.x.empty()) {
-          broken.x.push_back(t);
-          broken.y.push_back(kNaN);
-        }
-        broken.x.push_back(t);
-        broken.y.push_back(u);
-      }
-      was_broken = is_broken;
+      add_to_stretches(broken, t, u, exceeds(limit, u), was_broken);
     }
     plot.series.push_back(std::move(s));
   }

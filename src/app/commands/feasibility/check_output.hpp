@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "hexaglide/feasibility/trajectory_check.hpp"
 #include "hexaglide/render/plot.hpp"
 
@@ -39,6 +41,17 @@ class UseEnvelope {
 /// check.png's plot: each checked limit's use against time (log scale), the limit line at 1,
 /// the spans that break a limit in red, the first violation marked.
 render::Plot check_plot(const std::string& file_name, const UseEnvelope& envelope, const FeasibilityRecord& record);
+
+/// Adds point (x, y) to `stretches` when `on`, a gap (NaN) before it when the last point was
+/// off: the stretches of a curve where something holds, drawn over it. `was_on` carries the
+/// last point's state from call to call (false before the first).
+void add_to_stretches(render::Series& stretches, double x, double y, bool on, bool& was_on);
+
+/// A limit's legs as the JSON keys `legs` give them: [3], [1, 2].
+nlohmann::json legs_json(const Legs& legs);
+
+/// A figure of a limit with its unit, as the reports write it: "612.3 mm/s", "101.7" (a ratio).
+std::string with_unit(Limit limit, double value);
 
 /// The colour of limit k in check.png and check_retime.png.
 render::Rgb limit_colour(Limit limit);

@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 #include "commands/feasibility/check_output.hpp"
@@ -28,12 +27,6 @@ std::string_view fault_reason(RetimeFault fault) {
     case RetimeFault::too_long: return "too_long";
   }
   return "unknown";
-}
-
-nlohmann::json legs_array(const Legs& legs) {
-  nlohmann::json a = nlohmann::json::array();
-  for (std::uint8_t i = 0; i < legs.count; ++i) a.push_back(legs.leg[i]);
-  return a;
 }
 
 /// "1 round", "3 rounds".
@@ -98,18 +91,8 @@ render::Plot retime_plot(const std::string& name, const Retimed& r) {
     const Limit limit = kRetimedLimits[k];
     render::Series bound{std::string(limit_name(limit)) + " binds", {}, {}, limit_colour(limit), dots, true};
     bool was = false;
-    for (std::size_t j = 0; j < r.s.size(); ++j) {
-      const bool binds = (r.binding_at[j] >> static_cast<unsigned>(limit)) & 1u;
-      if (binds && !was && !bound.x.empty()) {
-        bound.x.push_back(r.s[j]);
-        bound.y.push_back(std::numeric_limits<double>::quiet_NaN());
-      }
-      if (binds) {
-        bound.x.push_back(r.s[j]);
-        bound.y.push_back(r.s_dot[j]);
-      }
-      was = binds;
-    }
+    for (std::size_t j = 0; j < r.s.size(); ++j)
+      add_to_stretches(bound, r.s[j], r.s_dot[j], (r.binding_at[j] >> static_cast<unsigned>(limit)) & 1u, was);
     if (!bound.x.empty()) plot.series.push_back(std::move(bound));
   }
   return plot;
@@ -132,10 +115,9 @@ RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const Lim
     const LimitUse& u = r.fault_use;
     report.retimed = nullptr;
     report.not_retimed = {{"reason", fault_reason(r.fault)}, {"s", r.fault_s},   {"limit", limit_name(r.fault_limit)},
-                          {"legs", legs_array(u.legs)},      {"value", u.value}, {"bound", u.bound}};
+                          {"legs", legs_json(u.legs)},       {"value", u.value}, {"bound", u.bound}};
     const std::string where = "at s = " + rounded(r.fault_s, 4) + " s of the path";
-    const std::string unit = limit_unit(r.fault_limit).empty() ? "" : " " + std::string(limit_unit(r.fault_limit));
-    const std::string figures = significant(u.value, 6) + unit + " against " + significant(u.bound, 6) + unit;
+    const std::string figures = with_unit(r.fault_limit, u.value) + " against " + with_unit(r.fault_limit, u.bound);
     switch (r.fault) {
       case RetimeFault::impassable:
         report.text = "Not retimed: " + where + " the pose itself breaks " + std::string(limit_name(r.fault_limit)) +
