@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole `hexaglide certify --find-limit` on the thesis' robot: the interval
-# [certified angle, witness angle] to 0.01 rad over the whole base, both cores. Target: at most
+# [certified angle, singular angle] to 0.01 rad over the whole base, both cores. Target: at most
 # 10 minutes. Prints the machine's load before each run (the figure means little on a busy
 # machine), each run's boxes, wall and CPU time and both angles, and the median wall time.
 # Usage: scripts/bench_certify.sh [RUNS] [extra certify flags, e.g. --min-bar-angle 0.2]
@@ -22,7 +22,7 @@ for run in $(seq 1 "$runs"); do
   ms=$(( ($(date +%s%N) - start) / 1000000 ))
   read -r user sys < "$out/cpu"
   echo "  wall $((ms / 1000)).$(( (ms % 1000) / 100 )) s, CPU $user s user + $sys s system"
-  grep -E "^(  step|Boxes:|Certified angle|Witness angle|Interval)" "$out/report" | sed 's/^/  /'
+  grep -E "^(  step|Boxes:|Certified angle|Singular angle|Interval)" "$out/report" | sed 's/^/  /'
   walls+=("$ms")
 done
 median=$(printf '%s\n' "${walls[@]}" | sort -n | awk '{a[NR]=$1} END {print a[int((NR + 1) / 2)]}')

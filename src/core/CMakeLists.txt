@@ -22,6 +22,7 @@ add_library(hexaglide_core STATIC
   certify/find_limit.cpp
   certify/interval.cpp
   certify/pose_box.cpp
+  certify/singular_segment.cpp
   certify/witness.cpp
   dynamics/platform_dynamics.cpp
   dynamics/forward_dynamics.cpp
@@ -48,7 +49,8 @@ add_library(hexaglide::core ALIAS hexaglide_core)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 set(HEXAGLIDE_CERTIFY_SOURCES certify/box_model.cpp certify/certify.cpp certify/determinant.cpp certify/examine.cpp
-    certify/find_limit.cpp certify/interval.cpp certify/pose_box.cpp certify/witness.cpp)
+    certify/find_limit.cpp certify/interval.cpp certify/pose_box.cpp certify/singular_segment.cpp
+    certify/witness.cpp)
 set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES COMPILE_OPTIONS -frounding-math)
 # (and so without the precompiled headers, which are made without it)
 set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

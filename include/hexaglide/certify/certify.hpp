@@ -20,7 +20,7 @@ namespace hexaglide {
 /// The certifier's three answers.
 enum class CertifyAnswer : std::uint8_t {
   certified,  ///< proven: det(Phi_q) has the reference pose's sign at every pose of the set
-  singular,   ///< a witness pose of the set has the other sign (evaluated rigorously)
+  singular,   ///< proven: a singular pose lies on a segment of the set (CertifySegment)
   unknown,    ///< the budget ran out, or boxes too small to split stayed undecided
 };
 
@@ -102,6 +102,21 @@ struct CertifyWitness {
   bool is_reference = false;
 };
 
+/// The proof of a direct singularity: a straight segment of poses, from `from` to `to` in the
+/// coordinates (x, y, z, Gibbs vector) with z constant, every pose of which is in the workspace
+/// (proven over boxes that cover it, in interval arithmetic, not by checking a few poses), and
+/// whose ends have det(Phi_q) of opposite signs (each proven). det(Phi_q) is continuous on
+/// the segment, so by the intermediate value theorem it vanishes at some pose between them.
+struct CertifySegment {
+  Pose from, to;                 ///< the ends (each also passes check_pose)
+  Vector3 gibbs_from, gibbs_to;  ///< their orientations' Gibbs vectors: the segment is straight in these
+  /// An upper bound on the rotation angle of every pose of the segment (rad): the larger of
+  /// the ends' (|g| is convex along a segment, and the angle is 2 atan |g|), rounded up.
+  double angle = 0.0;
+  Range det_from, det_to;  ///< det(Phi_q) (raw, mm^3) at the ends, enclosed: of opposite signs
+  int boxes = 0;           ///< boxes that cover the segment in the proof that it is inside
+};
+
 /// Counts of the search.
 struct CertifyStatistics {
   std::int64_t boxes = 0;          ///< boxes examined
@@ -126,6 +141,8 @@ struct CertifyResult {
   Range reference_det;
   int reference_sign = 0;
   std::optional<CertifyWitness> witness;
+  /// For a singular answer: the proof (the segment of smallest angle found, near the witness).
+  std::optional<CertifySegment> singular_segment;
   CertifyStatistics stats;
   double seconds = 0.0;
   bool out_of_budget = false;  ///< stopped by max_boxes or time_limit
@@ -140,7 +157,9 @@ struct CertifyResult {
 /// angle at most max_angle, in the workspace (docs/model.md's conditions 1-4 as the interval
 /// tests of box_may_hold_workspace_pose, plus min_bar_angle):
 /// CERTIFIED proves that it cannot (its sign is the reference pose's at every such pose);
-/// SINGULAR gives a witness; UNKNOWN says which boxes stayed open. Throws
+/// SINGULAR proves that it does (a witness of the other sign, and a segment of the set across
+/// the sign change: singular_segment); UNKNOWN says which boxes stayed open, or that a
+/// witness was found but no segment to it could be proven inside the workspace. Throws
 /// std::invalid_argument with find_certify_option_error's message for bad options.
 CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOptions& options);
 

@@ -18,8 +18,11 @@ struct CertifyMap {
   CertifyRegion region;
   /// The boxes' projections, best verdicts first (as CertifyResult::tiles).
   std::vector<CertifyTile> tiles;
-  /// Where the witness' centre C is (mm), when there is one.
+  /// Where the witness' centre C is (mm), when there is one, and what the mark is called
+  /// beside it and in the legend (the proven singular segment, for a singular answer).
   std::optional<Vector2> witness_xy;
+  std::string witness_label = "witness";
+  std::string witness_legend = "witness (other sign)";
 };
 
 }  // namespace hexaglide::render

@@ -27,6 +27,13 @@ double largest_norm(const BoxModel::Vec& v) {
   return std::sqrt(mag(v[0]) * mag(v[0]) + mag(v[1]) * mag(v[1]) + mag(v[2]) * mag(v[2]));
 }
 
+/// The base hexagon's sides' outward unit normals, at 0, 60, ..., 300 deg (each side at the
+/// apothem from the centre), enclosed.
+std::array<std::array<Interval, 2>, 6> hexagon_normals(const BoxModel& m) {
+  const Interval half(0.5), zero(0.0), one(1.0);
+  return {{{one, zero}, {half, m.sqrt3_2}, {-half, m.sqrt3_2}, {-one, zero}, {-half, -m.sqrt3_2}, {half, -m.sqrt3_2}}};
+}
+
 }  // namespace
 
 BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
@@ -37,6 +44,7 @@ BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
   const double t = std::tan(0.5 * max_angle);
   const double t_up = nudged(t, inf, 4), t_lo = nudged(t, 0.0, 4);
   const double s_lo = min_bar_angle > 0.0 ? std::max(0.0, nudged(std::sin(min_bar_angle), 0.0, 4)) : 0.0;
+  const double s_up = min_bar_angle > 0.0 ? nudged(std::sin(min_bar_angle), inf, 4) : 0.0;
   RoundingUpward guard;
   for (int i = 0; i < kLegs; ++i) {
     b_P[i] = r.joints_P()[i];
@@ -48,13 +56,15 @@ BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
   l2_i = square(l);
   l2 = l2_i.upper();
   min_bar_rise2 = Interval(square(Interval(s_lo) * l).lower());
+  min_bar_rise2_upper = square(Interval(s_up) * l).upper();
   gibbs_max2 = square(Interval(t_up)).upper();
   gibbs_inner2 = square(Interval(t_lo)).lower();
   sqrt3_2 = sqrt(Interval(3.0)) / Interval(2.0);
   apothem = Interval(r.parameters().base_radius) * sqrt3_2;
   rail_bottom = r.rail_bottom();
   rail_length = r.parameters().rail_length;
-  rail_top = (Interval(rail_bottom) + Interval(rail_length)).upper();
+  rail_top_i = Interval(rail_bottom) + Interval(rail_length);
+  rail_top = rail_top_i.upper();
   double bb = 0.0, pb = 0.0, pp = 0.0;
   for (int j = 0; j < kLegs; ++j)
     for (int i = 0; i < kLegs; ++i) {
@@ -92,11 +102,8 @@ bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Int
     if (legs.rad[i].upper() < 0.0) return true;
     if (m.min_bar_angle > 0.0 && legs.rad[i].upper() < m.min_bar_rise2.lower()) return true;
   }
-  // Condition 3, horizontally: every platform point inside the base hexagon, whose sides'
-  // outward normals point at 0, 60, ..., 300 deg at the apothem from the centre.
-  const Interval half(0.5), zero(0.0), one(1.0);
-  const std::array<std::array<Interval, 2>, 6> normals{
-      {{one, zero}, {half, m.sqrt3_2}, {-half, m.sqrt3_2}, {-one, zero}, {-half, -m.sqrt3_2}, {half, -m.sqrt3_2}}};
+  // Condition 3, horizontally: every platform point inside the base hexagon.
+  const std::array<std::array<Interval, 2>, 6> normals = hexagon_normals(m);
   for (int k = 0; k < 15; ++k) {
     const Interval px = b.x + rotate_component(R, 0, m.p_P[k]);
     const Interval py = b.y + rotate_component(R, 1, m.p_P[k]);
@@ -128,10 +135,26 @@ bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Int
   return false;
 }
 
+bool surely_inside(const BoxModel& m, const BoxIntervals& b, const Rotation<Interval>& R, const Legs<Interval>& legs) {
+  // Condition 1 with room: the radicand above 0 (above the bar-angle limit's) everywhere.
+  for (int i = 0; i < kLegs; ++i) {
+    if (!(legs.rad[i].lower() > 0.0)) return false;
+    if (m.min_bar_angle > 0.0 && !(legs.rad[i].lower() > m.min_bar_rise2_upper)) return false;
+  }
+  const std::array<std::array<Interval, 2>, 6> normals = hexagon_normals(m);
+  for (int k = 0; k < 15; ++k) {
+    const Interval px = b.x + rotate_component(R, 0, m.p_P[k]);
+    const Interval py = b.y + rotate_component(R, 1, m.p_P[k]);
+    for (const auto& n : normals)
+      if (!((px * n[0] + py * n[1]).upper() < m.apothem.lower())) return false;
+  }
+  return true;
+}
+
 HeightRange height_range(const BoxModel& m, const Rotation<Interval>& R, const Legs<Interval>& legs) {
   // The tightest bounds, each taken on its inner side.
   double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
-  const Interval bottom(m.rail_bottom), top(m.rail_top);
+  const Interval bottom(m.rail_bottom), top = m.rail_top_i;
   for (int i = 0; i < kLegs; ++i) {
     const Interval rise = legs.r[i][2] + legs.w[i];
     lower = std::max(lower, (bottom - rise).upper());

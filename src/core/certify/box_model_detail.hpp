@@ -23,17 +23,19 @@ struct BoxModel {
   const Robot* robot;
   double max_angle;
   double min_bar_angle;
-  std::array<Vector3, kLegs> b_P;    ///< joints B'_i, platform frame
-  std::array<double, kLegs> gx, gy;  ///< rail feet G_i (x, y)
-  std::array<Vector3, 15> p_P;       ///< the fifteen platform points (platform_points_P)
-  double l2;                         ///< bar length squared (rounded up and down: see l2_lo)
-  Interval l2_i;                     ///< bar length squared, enclosed
-  Interval min_bar_rise2;            ///< (l sin(min_bar_angle))^2 enclosed from below: 0 when no limit
-  double gibbs_max2;                 ///< an upper bound on tan(max_angle / 2)^2
-  double gibbs_inner2;               ///< a lower bound on tan(max_angle / 2)^2 (witnesses stay inside)
-  Interval apothem;                  ///< r_b sqrt(3) / 2, enclosed
-  Interval sqrt3_2;                  ///< sqrt(3) / 2, enclosed
-  double rail_bottom, rail_top, rail_length;
+  std::array<Vector3, kLegs> b_P;             ///< joints B'_i, platform frame
+  std::array<double, kLegs> gx, gy;           ///< rail feet G_i (x, y)
+  std::array<Vector3, 15> p_P;                ///< the fifteen platform points (platform_points_P)
+  double l2;                                  ///< bar length squared (rounded up and down: see l2_lo)
+  Interval l2_i;                              ///< bar length squared, enclosed
+  Interval min_bar_rise2;                     ///< (l sin(min_bar_angle))^2 enclosed from below: 0 when no limit
+  double min_bar_rise2_upper;                 ///< an upper bound on it (the inside test's side)
+  double gibbs_max2;                          ///< an upper bound on tan(max_angle / 2)^2
+  double gibbs_inner2;                        ///< a lower bound on tan(max_angle / 2)^2 (witnesses stay inside)
+  Interval apothem;                           ///< r_b sqrt(3) / 2, enclosed
+  Interval sqrt3_2;                           ///< sqrt(3) / 2, enclosed
+  double rail_bottom, rail_top, rail_length;  ///< rail_top rounded up (pruning's side)
+  Interval rail_top_i;                        ///< rail_bottom + rail_length, enclosed
   /// Differences of platform points, enclosed: joint j minus joint i, point k minus joint i,
   /// point k' minus point k (for the height conditions' pairs).
   using Vec = std::array<Interval, 3>;
@@ -138,9 +140,16 @@ BoxIntervals intervals_of(const PoseBox& box);
 /// `legs` and `R` are the box's natural enclosures.
 bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Interval>& R, const Legs<Interval>& legs);
 
-/// The range of heights of C allowed by the conditions linear in z at one point of the box
-/// (x, y, g as thin intervals): sliders on their rails, platform below the prism's top and
-/// above the floor. Empty (lower > upper) when none.
+/// True when every pose of the box, at a height that height_range allows over the whole box,
+/// is in the workspace (the opposite of surely_outside, each test on its inner side): every
+/// bar reaches its rail with room (and keeps min_bar_angle), every platform point is strictly
+/// inside the base hexagon. The rotation-angle limit is not tested.
+bool surely_inside(const BoxModel& m, const BoxIntervals& b, const Rotation<Interval>& R, const Legs<Interval>& legs);
+
+/// The range of heights of C allowed, at every pose of the box, by the conditions linear in
+/// z: sliders on their rails, platform below the prism's top and above the floor, each bound
+/// taken on its inner side. At one point (x, y, g as thin intervals) it is that point's range.
+/// Empty (lower > upper) when none.
 struct HeightRange {
   double lower, upper;
 };

@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "certify/examine_detail.hpp"
+#include "certify/singular_segment.hpp"
 #include "certify/witness.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
@@ -395,11 +396,13 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
   }
   if (r.reference_sign == 0) {
     r.witness = reference_witness(model, r.region, r.reference_det);
-    r.answer = r.witness ? CertifyAnswer::singular : CertifyAnswer::unknown;
-    r.note = r.witness ? "the reference pose itself is a direct singularity to within rounding: its det(Phi_q) "
-                         "cannot be told from 0"
-                       : "the reference pose's det(Phi_q) cannot be told from 0, so there is no reference "
-                         "sign to certify against";
+    if (r.witness) r.singular_segment = detail::segment_near_reference(model, r.region, options.seed);
+    r.answer = r.singular_segment ? CertifyAnswer::singular : CertifyAnswer::unknown;
+    r.note = r.singular_segment
+                 ? "the reference pose itself is a direct singularity to within rounding: its det(Phi_q) cannot be "
+                   "told from 0, and a segment beside it changes sign"
+                 : "the reference pose's det(Phi_q) cannot be told from 0, so there is no reference sign to "
+                   "certify against";
     r.seconds = seconds_since(start);
     return r;
   }
@@ -420,12 +423,28 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
     if (r.witness) found.push_back(*r.witness);
   }
   if (!found.empty()) {
-    r.answer = CertifyAnswer::singular;
+    // Each witness polished, then the proof across its sign change; the smallest angle wins
+    // (a witness without a proven segment only when none has one).
+    r.witness.reset();
     for (std::size_t k = 0; k < found.size(); ++k) {
       const CertifyWitness w = options.polish_witness ? detail::polish_witness(model, r.region, found[k],
                                                                                -r.reference_sign, options.seed + k)
                                                       : found[k];
-      if (k == 0 || w.angle < r.witness->angle) r.witness = w;
+      std::optional<CertifySegment> s = detail::smallest_singular_segment(model, r.region, w, r.reference_sign);
+      const bool better = s ? !r.singular_segment || s->angle < r.singular_segment->angle
+                            : !r.singular_segment && (!r.witness || w.angle < r.witness->angle);
+      if (better) {
+        r.witness = w;
+        if (s) r.singular_segment = s;
+      }
+    }
+    if (r.singular_segment) {
+      r.answer = CertifyAnswer::singular;
+    } else {
+      r.answer = CertifyAnswer::unknown;
+      r.note =
+          "a pose of the other sign was found, but no segment from it across the sign change could be proven "
+          "inside the workspace";
     }
   } else if (r.stats.undecided > 0 || r.stats.unexamined > 0) {
     r.answer = CertifyAnswer::unknown;

@@ -178,9 +178,17 @@ constexpr double kMeanValueReach = 2.0;
 
 }  // namespace
 
-int sign_at(const BoxModel& m, const std::array<double, kBoxDims>& p) {
-  return sign_of(determinant_by_elimination(rows_at(m, p)));
+PointDerivatives derivatives_at(const BoxModel& m, const std::array<double, kBoxDims>& p) {
+  const PoseBox box{{p[0], p[0]}, {p[1], p[1]}, {{{p[2], p[2]}, {p[3], p[3]}, {p[4], p[4]}}}};
+  const Legs<Dual> legs = dual_legs(m, intervals_of(box));
+  return {determinant_by_laplace(legs.rows), legs.rad};
 }
+
+std::optional<Interval> determinant_at(const BoxModel& m, const std::array<double, kBoxDims>& p) {
+  return determinant_by_elimination(rows_at(m, p));
+}
+
+int sign_at(const BoxModel& m, const std::array<double, kBoxDims>& p) { return sign_of(determinant_at(m, p)); }
 
 Examination examine_box(const BoxModel& m, const PoseBox& box, bool mean_value) {
   Examination out;

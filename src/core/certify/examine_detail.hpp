@@ -45,9 +45,22 @@ inline Range& coordinate(PoseBox& b, int k) { return k == 0 ? b.x : k == 1 ? b.y
 /// of the determinant itself. Requires a RoundingUpward in scope.
 Examination examine_box(const BoxModel& m, const PoseBox& box, bool mean_value);
 
-/// The rigorous sign of det(Phi_q) at the point (x, y, g) (0: cannot be told from 0).
-/// Requires a RoundingUpward in scope.
+/// An enclosure of det(Phi_q) * l^6 at the point (x, y, g), by elimination on the thin rows;
+/// nothing when a pivot cannot be told from 0. Requires a RoundingUpward in scope.
+std::optional<Interval> determinant_at(const BoxModel& m, const std::array<double, kBoxDims>& p);
+
+/// The rigorous sign of det(Phi_q) at the point (x, y, g) (0: cannot be told from 0): the sign
+/// of determinant_at. Requires a RoundingUpward in scope.
 int sign_at(const BoxModel& m, const std::array<double, kBoxDims>& p);
+
+/// det(Phi_q) * l^6 and the six radicands l^2 - dx^2 - dy^2 at the point p, with their
+/// gradients in (x, y, g1, g2, g3): duals over the thin box at p. For the searches that move
+/// a point (approximations: the proofs come after). Requires a RoundingUpward.
+struct PointDerivatives {
+  Dual det;
+  std::array<Dual, kLegs> rad;
+};
+PointDerivatives derivatives_at(const BoxModel& m, const std::array<double, kBoxDims>& p);
 
 /// An enclosure of det(Phi_q) * l^6 (the determinant of the rows [d, r x d]) over the box:
 /// the natural enclosure intersected with the mean-value form. Requires a RoundingUpward.

@@ -25,7 +25,7 @@ LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options
 
   const Clock::time_point start = Clock::now();
   LimitResult out;
-  // lo: the largest angle certified; hi: the smallest witness angle; open: the smallest angle
+  // lo: the largest angle certified; hi: the smallest singular angle; open: the smallest angle
   // whose certification stayed undecided (nothing proven either way there).
   double lo = 0.0, hi = std::numbers::pi, open = std::numbers::pi;
   // The thesis' claim (pi/6) first: it is where the question starts.
@@ -45,7 +45,7 @@ LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options
     c.seed = base.seed + static_cast<std::uint64_t>(step);
     CertifyResult r = certify_no_direct_singularity(robot, c);
     out.boxes += r.stats.boxes;
-    LimitStep s{angle, r.answer, r.stats.boxes, r.seconds, r.witness ? r.witness->angle : 0.0};
+    LimitStep s{angle, r.answer, r.stats.boxes, r.seconds, r.singular_segment ? r.singular_segment->angle : 0.0};
     out.steps.push_back(s);
     bool keep = !have_last_certified;
     if (r.answer == CertifyAnswer::certified) {
@@ -56,13 +56,15 @@ LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options
     } else if (r.answer == CertifyAnswer::singular) {
       if (r.witness->is_reference) {
         out.witness = r.witness;
+        out.singular_segment = r.singular_segment;
         out.note = r.note;
         out.last = std::move(r);
         break;
       }
-      if (r.witness->angle < hi) {
-        hi = r.witness->angle;
+      if (r.singular_segment->angle < hi) {
+        hi = r.singular_segment->angle;
         out.witness = r.witness;
+        out.singular_segment = r.singular_segment;
       }
     } else {
       if (r.out_of_budget) {
@@ -73,14 +75,14 @@ LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options
       open = std::min(open, angle);
     }
     if (keep) out.last = std::move(r);
-    if (out.witness && hi - lo <= options.tolerance) {
+    if (out.singular_segment && hi - lo <= options.tolerance) {
       out.converged = true;
       break;
     }
-    // The next limit: just under the witness (so that one more certification closes the
-    // interval), below an undecided limit, or, with no witness yet, halfway to pi.
+    // The next limit: just under the singular angle (so that one more certification closes the
+    // interval), below an undecided limit, or, with no singularity yet, halfway to pi.
     const double upper = std::min(hi, open);
-    double next = out.witness ? hi - 0.9 * options.tolerance : 0.5 * (lo + upper);
+    double next = out.singular_segment ? hi - 0.9 * options.tolerance : 0.5 * (lo + upper);
     if (next >= open || next <= lo) next = 0.5 * (lo + upper);
     if (!(upper - lo > 1e-6)) {
       out.note = "undecided boxes stayed just above the certified angle";

@@ -17,13 +17,12 @@ Vector3 gibbs_of(const Point& p) { return Vector3(p[2], p[3], p[4]); }
 /// Rounds of the polish (each a shrink along the axis and a random walk); more gain little.
 constexpr int kPolishRounds = 4;
 
-/// The rigorous sign of det(Phi_q) at p (rounding switched here).
+}  // namespace
+
 int rigorous_sign_at(const BoxModel& m, const Point& p) {
   const RoundingUpward guard;
   return sign_at(m, p);
 }
-
-}  // namespace
 
 std::optional<Pose> workspace_pose_at(const BoxModel& m, const Point& p) {
   HeightRange h{};

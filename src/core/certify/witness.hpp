@@ -16,6 +16,9 @@ namespace hexaglide::detail {
 
 using Point = std::array<double, kBoxDims>;
 
+/// The rigorous sign of det(Phi_q) at p: +1, -1, or 0 when it cannot be told from 0.
+int rigorous_sign_at(const BoxModel& m, const Point& p);
+
 /// The pose at (x, y, g) with C's height in the middle of the heights the conditions linear
 /// in z allow, when check_pose (with the model's min_bar_angle) accepts it.
 std::optional<Pose> workspace_pose_at(const BoxModel& m, const Point& p);

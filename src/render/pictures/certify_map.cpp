@@ -160,8 +160,8 @@ void annotate_certify_map(Image& image, TextPainter& text, const Robot& robot, c
               std::to_string(i + 1), rail, Align::centre);
   }
   if (map.witness_xy)
-    text.draw(image, f.x_pixel(map.witness_xy->x()) + 13 * s, f.y_pixel(map.witness_xy->y()) - 11 * s, "witness",
-              TextStyle{px(14), Weight::bold, kWitness, 2});
+    text.draw(image, f.x_pixel(map.witness_xy->x()) + 13 * s, f.y_pixel(map.witness_xy->y()) - 11 * s,
+              map.witness_label, TextStyle{px(14), Weight::bold, kWitness, 2});
 
   // Legend on the right: a swatch per verdict present, then the rails and the region.
   bool present[5] = {};
@@ -197,8 +197,8 @@ void annotate_certify_map(Image& image, TextPainter& text, const Robot& robot, c
     y += row;
     fill_disc(image, x0 + box / 2, y + box / 2, 7.0 * s, kWitness);
     fill_disc(image, x0 + box / 2, y + box / 2, 4.6 * s, Rgb{255, 255, 255});
-    text.draw(image, x0 + box + 8 * s, y + box / 2 + text.cap_height(entry.size, entry.weight) / 2,
-              "witness (other sign)", entry);
+    text.draw(image, x0 + box + 8 * s, y + box / 2 + text.cap_height(entry.size, entry.weight) / 2, map.witness_legend,
+              entry);
   }
 }
 

@@ -38,6 +38,7 @@ TEST(CertifyE2e, CertifiedRegionReportJsonAndPicture) {
   EXPECT_EQ(j["max_angle"].get<double>(), 0.3);
   EXPECT_GT(j["boxes"].get<int>(), 0);
   EXPECT_TRUE(j["witness_pose"].is_null());
+  EXPECT_TRUE(j["singular_segment"].is_null());
   EXPECT_EQ(j["files"], json::array({"hexaglide_output/certify.png"}));
 }
 
@@ -49,6 +50,19 @@ TEST(CertifyE2e, SingularWitnessIsInTheWorkspaceWithTheOtherSign) {
   EXPECT_EQ(j["answer"], "singular");
   ASSERT_EQ(j["witness_pose"].size(), 6u);
   EXPECT_TRUE(j["files"].empty());
+  // The proof: a segment whose ends the jacobian command finds in the workspace, of opposite
+  // signs, at one height.
+  const json& segment = j["singular_segment"];
+  ASSERT_TRUE(segment.is_object()) << r.out;
+  ASSERT_EQ(segment["from"].size(), 6u);
+  ASSERT_EQ(segment["to"].size(), 6u);
+  EXPECT_EQ(segment["from"][2], segment["to"][2]);
+  EXPECT_LE(segment["angle"].get<double>(), 0.5);
+  const Outcome from = run(dir, "jacobian --json --pose " + pose_flag(segment["from"]));
+  const Outcome to = run(dir, "jacobian --json --pose " + pose_flag(segment["to"]));
+  ASSERT_EQ(from.status, 0) << from.err;
+  ASSERT_EQ(to.status, 0) << to.err;
+  EXPECT_LT(json::parse(from.out)["det_phi_q"].get<double>() * json::parse(to.out)["det_phi_q"].get<double>(), 0.0);
   // The jacobian command agrees: reachable, det(Phi_q) positive (the reference pose's is negative).
   const Outcome jac = run(dir, "jacobian --json --pose " + pose_flag(j["witness_pose"]));
   ASSERT_EQ(jac.status, 0) << jac.err;
@@ -60,6 +74,7 @@ TEST(CertifyE2e, SingularWitnessIsInTheWorkspaceWithTheOtherSign) {
   EXPECT_NE(text.out.find("Answer: SINGULAR"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("witness pose [x, y, z, rx, ry, rz] = "), std::string::npos);
   EXPECT_NE(text.out.find("every digit, for --pose: ["), std::string::npos);
+  EXPECT_NE(text.out.find("singular segment: every pose on it is inside the workspace"), std::string::npos);
 }
 
 TEST(CertifyE2e, PlantedSingularRobotIsSingularAtItsReferencePose) {
@@ -70,6 +85,7 @@ TEST(CertifyE2e, PlantedSingularRobotIsSingularAtItsReferencePose) {
   const json j = json::parse(r.out);
   EXPECT_EQ(j["answer"], "singular");
   EXPECT_EQ(j["witness_pose"], json::array({0, 0, 400, 0, 0, 0}));
+  EXPECT_TRUE(j["singular_segment"].is_object());
   const Outcome jac = run(dir, "jacobian --json " + robot);
   ASSERT_EQ(jac.status, 0);
   EXPECT_LT(std::abs(json::parse(jac.out)["det_phi_q"].get<double>()), 1e-6);  // the thesis robot's: -4.7e7
@@ -81,8 +97,11 @@ TEST(CertifyE2e, FindLimitBracketsTheLimitOfARegion) {
   const Outcome r = run(dir, "certify --json --find-limit --tolerance 0.15 --region -480,-460,30,50");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  for (const char* key : {"answer", "max_angle", "boxes", "witness_pose", "certified_angle", "witness_angle", "files"})
+  for (const char* key : {"answer", "max_angle", "boxes", "witness_pose", "singular_segment", "certified_angle",
+                          "witness_angle", "files"})
     EXPECT_TRUE(j.contains(key)) << key;
+  // The bracket's upper end is the proven segment's angle.
+  EXPECT_EQ(j["witness_angle"], j["singular_segment"]["angle"]);
   const double certified = j["certified_angle"].get<double>(), witness = j["witness_angle"].get<double>();
   EXPECT_LT(certified, witness);
   EXPECT_LE(witness - certified, 0.15);

@@ -8,6 +8,7 @@
 #include "certify_reference.hpp"
 #include "hexaglide/certify/find_limit.hpp"
 #include "hexaglide/workspace/singularity_scan.hpp"
+#include "singular_segment_check.hpp"
 
 namespace hexaglide {
 namespace {
@@ -35,9 +36,11 @@ TEST(CertifyAgainstScan, TheCertifiedAngleNeverPassesTheScansFirstSingularPose) 
   ASSERT_TRUE(limit.certified_angle.has_value());
   ASSERT_TRUE(limit.witness.has_value());
   EXPECT_LT(*limit.certified_angle, scan_angle);
-  // The scan's pose is singular, so a witness (a pose of the other sign) lies at most the
-  // tolerance above it: the bisection stops once [certified, witness] is that narrow.
-  EXPECT_LE(limit.witness->angle, scan_angle + options.tolerance);
+  // The scan's pose is singular, so a proven singular segment lies at most the tolerance
+  // above it: the bisection stops once [certified, singular angle] is that narrow.
+  ASSERT_TRUE(limit.singular_segment.has_value());
+  EXPECT_LE(limit.singular_segment->angle, scan_angle + options.tolerance);
+  expect_singular_segment(robot, *limit.singular_segment, scan_angle + options.tolerance);
   // The witness' sign, by the long-double determinant (not the certifier's intervals): the
   // opposite of the reference pose's.
   const Vector3& g = limit.witness->gibbs;
@@ -81,6 +84,8 @@ TEST(CertifyAgainstScan, JustAboveTheScansFirstSingularPoseNothingIsCertified) {
   EXPECT_EQ(r.stats.samples, 0);
   if (r.answer == CertifyAnswer::singular) {
     ASSERT_TRUE(r.witness);
+    ASSERT_TRUE(r.singular_segment);
+    expect_singular_segment(robot, *r.singular_segment, o.max_angle);
     EXPECT_LE(r.witness->angle, o.max_angle);
     const Vector3& g = r.witness->gibbs;
     const long double reference = long_det_phi_q(robot, 0.0L, 0.0L, LongVector3::Zero());

@@ -17,6 +17,7 @@
 #include "hexaglide/certify/find_limit.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
+#include "singular_segment_check.hpp"
 
 namespace hexaglide {
 namespace {
@@ -281,6 +282,25 @@ TEST(Certify, FindsAWitnessOfTheOtherSign) {
   // Polished: close to the singularity (the thesis' pi/6 claim fails by a wide margin).
   EXPECT_LT(r.witness->angle, 0.36);
   EXPECT_LT(std::abs(r.witness->scaled_det_phi_q), 0.05);
+  // The proof: a segment of the workspace across the sign change, at no larger an angle.
+  ASSERT_TRUE(r.singular_segment);
+  expect_singular_segment(robot, *r.singular_segment, 0.5);
+  EXPECT_LE(r.singular_segment->angle, r.witness->angle);
+}
+
+TEST(Certify, SingularSegmentLiesBelowTheScansFirstSingularAngle) {
+  // The descent along det = 0 follows the workspace's edge where a bar turns horizontal, to
+  // below the angle of the first singular pose the sampled scan finds (0.3332 rad).
+  const Robot robot;
+  const CertifyResult r = thesis_robot_at(0.5);
+  ASSERT_TRUE(r.singular_segment);
+  EXPECT_LT(r.singular_segment->angle, 0.3332);
+  EXPECT_GT(r.singular_segment->angle, 0.3256);  // certify --find-limit proves everything below free
+  // A bar of the segment is almost horizontal: the edge it was found along.
+  const IkResult ik = inverse_kinematics(robot, r.singular_segment->from);
+  double flattest = 1e9;
+  for (int i = 0; i < kLegs; ++i) flattest = std::min(flattest, ik.z[i] - ik.p_WB[i].z());
+  EXPECT_LT(flattest, 1.0);
 }
 
 TEST(Certify, BranchAndBoundFindsAWitnessWithoutSampling) {
@@ -341,6 +361,10 @@ TEST(Certify, PlantedSingularReferencePoseIsAnsweredSingular) {
   EXPECT_TRUE(r.witness->det_phi_q.contains(0.0));
   EXPECT_TRUE(check_pose(robot, r.witness->pose).inside());
   EXPECT_EQ(r.witness->pose, reference_pose());
+  // The proof: a segment beside it whose ends have opposite signs.
+  ASSERT_TRUE(r.singular_segment);
+  expect_singular_segment(robot, *r.singular_segment, 0.05);
+  EXPECT_LT(std::abs(r.singular_segment->from[0]) + std::abs(r.singular_segment->from[1]), 2.0);
 
   // Without the reference pose in the region there is no sign to certify against.
   o.region = CertifyRegion{{100, 120}, {100, 120}};
@@ -458,9 +482,13 @@ TEST(FindLimit, BracketsTheFirstSingularAngleOfARegion) {
   ASSERT_TRUE(r.converged) << r.note;
   ASSERT_TRUE(r.certified_angle);
   ASSERT_TRUE(r.witness);
-  EXPECT_LT(*r.certified_angle, r.witness->angle);
-  EXPECT_LE(r.witness->angle - *r.certified_angle, 0.08);
+  ASSERT_TRUE(r.singular_segment);
+  EXPECT_LT(*r.certified_angle, r.singular_segment->angle);
+  EXPECT_LE(r.singular_segment->angle - *r.certified_angle, 0.08);
   expect_witness(robot, *r.witness, r.witness->angle + 1e-12);
+  expect_singular_segment(robot, *r.singular_segment, r.singular_segment->angle);
+  EXPECT_TRUE(o.certify.region->x.contains(r.singular_segment->from[0]) &&
+              o.certify.region->y.contains(r.singular_segment->to[1]));
   EXPECT_EQ(r.last.answer, CertifyAnswer::certified);
   EXPECT_EQ(r.last.max_angle, *r.certified_angle);
   EXPECT_THROW(find_certified_limit(robot, LimitOptions{CertifyOptions{}, 0.0}), std::invalid_argument);

@@ -21,6 +21,7 @@
 #include "certify_reference.hpp"
 #include "hexaglide/certify/pose_box.hpp"
 #include "hexaglide/workspace/column_interval.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide::detail {
 namespace {
@@ -184,6 +185,58 @@ TEST(ExamineBox, EachVerdictHoldsAtEverySampledPoseAcrossTheSingularSurfaceAndTh
   EXPECT_GT(singular.straddling, 20);
   EXPECT_GT(edge.outside, 20);
   EXPECT_GT(edge.regularity + edge.mean_value, 50);
+}
+
+TEST(SurelyInside, EveryPoseOfABoxProvenInsideIsInTheWorkspaceAtTheCommonHeights) {
+  // The test a singular segment's proof rests on, against the one pose check: boxes at the edge
+  // where a bar turns horizontal (as above) and at random, each told inside or not; every
+  // sampled pose of a box told inside passes check_pose at the lowest, middle and highest
+  // height of its range.
+  const Robot robot;
+  const BoxModel model(robot, 0.5, 0.0);
+  std::mt19937_64 rng(32);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int inside = 0, refused = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Vector3 g =
+        std::tan(0.25 * unit(rng)) * Vector3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized();
+    const double azimuth = 2 * std::numbers::pi * unit(rng);
+    const Point5 middle{0, 0, g[0], g[1], g[2]};
+    const Point5 far{2000 * std::cos(azimuth), 2000 * std::sin(azimuth), g[0], g[1], g[2]};
+    const Point5 centre = k % 2 ? bisect(far, middle, [&](const Point5& p) { return smallest_radicand(robot, p); })
+                                : Point5{-600 + 1200 * unit(rng), -600 + 1200 * unit(rng), g[0], g[1], g[2]};
+    for (double h : {1e-4, 0.01, 1.0, 20.0}) {
+      const PoseBox box = box_near(centre, h, rng);
+      bool proven = false;
+      HeightRange range{};
+      {
+        const RoundingUpward guard;
+        const BoxIntervals b = intervals_of(box);
+        const Rotation<Interval> R = rotation_from_gibbs(b.g1, b.g2, b.g3);
+        const Legs<Interval> legs = evaluate_legs(model, b.x, b.y, R, false);
+        range = height_range(model, R, legs);
+        proven = surely_inside(model, b, R, legs) && range.lower < range.upper;
+      }
+      if (!proven) {
+        ++refused;
+        continue;
+      }
+      ++inside;
+      for (const Point5& p : points_of(box, rng, 20)) {
+        for (double t : {1e-9, 0.5, 1.0 - 1e-9}) {
+          const double z = range.lower + t * (range.upper - range.lower);
+          const Pose q = hexaglide::pose_from_gibbs(p[0], p[1], z, Vector3(p[2], p[3], p[4]));
+          const PoseCheck c = check_pose(robot, q);
+          ASSERT_TRUE(c.inside()) << describe(c.fault) << " at (" << p[0] << ", " << p[1] << ", " << z << ", " << p[2]
+                                  << ", " << p[3] << ", " << p[4] << ")";
+        }
+      }
+    }
+  }
+  RecordProperty("inside", inside);
+  RecordProperty("refused", refused);
+  EXPECT_GT(inside, 100);
+  EXPECT_GT(refused, 100);
 }
 
 }  // namespace

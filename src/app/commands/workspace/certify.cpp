@@ -58,6 +58,20 @@ void print_witness(std::ostream& out, const CertifyWitness& w, const char* inden
     out << " (" << sign_word(w.det_phi_q.lower) << "), scaled det " << w.scaled_det_phi_q << "\n";
 }
 
+/// The proof of a singular answer: the segment, its ends to every digit, their det ranges.
+void print_segment(std::ostream& out, const CertifySegment& g, const char* indent) {
+  out << indent << "singular segment: every pose on it is inside the workspace (proven over " << g.boxes
+      << (g.boxes == 1 ? " box" : " boxes") << "), and det(Phi_q) has opposite signs at its ends, so it vanishes "
+      << "between them\n"
+      << indent << "  from " << describe_pose(g.from) << ", det(Phi_q) in " << det_range_text(g.det_from) << "\n"
+      << indent << "  to   " << describe_pose(g.to) << ", det(Phi_q) in " << det_range_text(g.det_to) << "\n"
+      << indent << "  every digit, for --pose: " << typed(std::span(g.from.data(), 6)) << " and "
+      << typed(std::span(g.to.data(), 6)) << "\n"
+      << indent << "  (straight in x, y, z and the Gibbs vector, from " << typed(std::span(g.gibbs_from.data(), 3))
+      << " to " << typed(std::span(g.gibbs_to.data(), 3)) << "); largest rotation angle on it " << angle_text(g.angle)
+      << "\n";
+}
+
 void print_answer(std::ostream& out, const CertifyResult& r) {
   out << "Answer: ";
   switch (r.answer) {
@@ -69,24 +83,25 @@ void print_answer(std::ostream& out, const CertifyResult& r) {
       break;
     case CertifyAnswer::singular:
       out << "SINGULAR: "
-          << (r.witness->is_reference
-                  ? r.note
-                  : "a pose of the workspace within the limit has det(Phi_q) of the other sign than "
-                    "the reference pose (another assembly mode: a motion to it inside the "
-                    "workspace crosses a direct singularity)")
+          << (r.witness->is_reference ? r.note
+                                      : "a direct singularity within the limit is proven: a pose of the workspace "
+                                        "has det(Phi_q) of the other sign than the reference pose (another assembly "
+                                        "mode), and on a segment of the workspace det(Phi_q) changes sign")
           << "\n";
       print_witness(out, *r.witness, "  ");
+      print_segment(out, *r.singular_segment, "  ");
       break;
     case CertifyAnswer::unknown:
       out << "UNKNOWN: " << r.note << " (" << r.stats.undecided << " undecided, " << r.stats.unexamined
           << " not examined); raise --time-limit or --max-boxes, or shrink --region\n";
+      if (r.witness) print_witness(out, *r.witness, "  ");
       break;
   }
 }
 
-/// certify.png of `r` (the last certification), the witness marked.
+/// certify.png of `r` (the last certification), the singular segment (else the witness) marked.
 void write_picture(Context& ctx, const CertifyResult& r, const std::optional<CertifyWitness>& witness,
-                   const std::string& title) {
+                   const std::optional<CertifySegment>& segment, const std::string& title) {
   render::CertifyMap map;
   map.title = title;
   map.subtitle = std::string(describe(r.answer)) + " at " + fixed(r.max_angle, 4) + " rad: ";
@@ -100,11 +115,28 @@ void write_picture(Context& ctx, const CertifyResult& r, const std::optional<Cer
                     std::to_string(r.stats.unexamined) + " not examined";
   map.region = r.region;
   map.tiles = r.tiles;
-  if (witness) map.witness_xy = Vector2(witness->pose[0], witness->pose[1]);
+  if (segment) {
+    map.witness_xy = Vector2(segment->from[0], segment->from[1]);
+    map.witness_label = "singular";
+    map.witness_legend = "singular segment (proven)";
+  } else if (witness) {
+    map.witness_xy = Vector2(witness->pose[0], witness->pose[1]);
+  }
   write_png(ctx, "certify.png", renderer(ctx).draw_certify_map(ctx.robot, map));
 }
 
 nlohmann::json witness_json(const std::optional<CertifyWitness>& w) { return w ? to_json(w->pose) : nlohmann::json(); }
+
+nlohmann::json segment_json(const std::optional<CertifySegment>& g) {
+  if (!g) return nlohmann::json();
+  return {{"from", to_json(g->from)},
+          {"to", to_json(g->to)},
+          {"from_gibbs", {g->gibbs_from.x(), g->gibbs_from.y(), g->gibbs_from.z()}},
+          {"to_gibbs", {g->gibbs_to.x(), g->gibbs_to.y(), g->gibbs_to.z()}},
+          {"angle", g->angle},
+          {"det_from", {g->det_from.lower, g->det_from.upper}},
+          {"det_to", {g->det_to.lower, g->det_to.upper}}};
+}
 
 nlohmann::json region_json(const CertifyRegion& r) {
   return {{"x", {r.x.lower, r.x.upper}}, {"y", {r.y.lower, r.y.upper}}};
@@ -121,13 +153,14 @@ ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
     print_answer(ctx.out, r);
   }
   if (!ctx.common.no_images)
-    write_picture(ctx, r, r.witness,
+    write_picture(ctx, r, r.witness, r.singular_segment,
                   "certify: rotation angle up to " + fixed(r.max_angle, 4) + " rad, boxes projected on (x, y)");
   if (ctx.common.json) {
     nlohmann::json j{{"answer", describe(r.answer)},
                      {"max_angle", r.max_angle},
                      {"boxes", r.stats.boxes},
                      {"witness_pose", witness_json(r.witness)},
+                     {"singular_segment", segment_json(r.singular_segment)},
                      {"seconds", r.seconds},
                      {"region", region_json(r.region)},
                      {"min_bar_angle", r.min_bar_angle},
@@ -150,7 +183,8 @@ ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
     int n = 0;
     for (const LimitStep& s : r.steps) {
       ctx.out << "  step " << ++n << ": limit " << angle_text(s.max_angle) << ": " << describe(s.answer);
-      if (s.answer == CertifyAnswer::singular) ctx.out << " (witness at " << fixed(s.witness_angle, 4) << " rad)";
+      if (s.answer == CertifyAnswer::singular)
+        ctx.out << " (a singular segment at " << fixed(s.singular_angle, 4) << " rad)";
       ctx.out << ", " << s.boxes << " boxes, " << fixed(s.seconds, 2) << " s\n";
     }
     ctx.out << "Boxes: " << r.boxes << " examined in " << fixed(r.seconds, 2) << " s\n";
@@ -159,33 +193,38 @@ ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
               << ": every rotation up to it is proven free of direct singularities\n";
     else
       ctx.out << "Certified angle: none\n";
-    if (r.witness) {
-      ctx.out << "Witness angle:   " << angle_text(r.witness->angle)
-              << (r.witness->is_reference ? ": the reference pose itself\n" : ": a pose of the other sign\n");
+    if (r.singular_segment) {
+      ctx.out << "Singular angle:  " << angle_text(r.singular_segment->angle)
+              << (r.witness->is_reference ? ": beside the reference pose itself\n"
+                                          : ": a direct singularity is proven on a segment of the workspace with "
+                                            "rotation angles up to it\n");
       print_witness(ctx.out, *r.witness, "  ");
+      print_segment(ctx.out, *r.singular_segment, "  ");
     } else {
-      ctx.out << "Witness angle:   none found\n";
+      ctx.out << "Singular angle:  none proven\n";
     }
-    if (r.certified_angle && r.witness)
-      ctx.out << "Interval: [" << fixed(*r.certified_angle, 4) << ", " << fixed(r.witness->angle, 4) << "] rad, "
-              << fixed(r.witness->angle - *r.certified_angle, 4) << " rad wide\n";
+    if (r.certified_angle && r.singular_segment)
+      ctx.out << "Interval: [" << fixed(*r.certified_angle, 4) << ", " << fixed(r.singular_segment->angle, 4)
+              << "] rad, " << fixed(r.singular_segment->angle - *r.certified_angle, 4) << " rad wide\n";
     if (!r.note.empty()) ctx.out << "Note: " << r.note << "\n";
   }
   if (!ctx.common.no_images)
-    write_picture(ctx, last, r.witness,
-                  "certify --find-limit: the last certification's boxes on (x, y) and the witness");
+    write_picture(ctx, last, r.witness, r.singular_segment,
+                  "certify --find-limit: the last certification's boxes on (x, y) and the singularity");
   if (ctx.common.json) {
-    nlohmann::json j{{"answer", describe(r.certified_angle ? CertifyAnswer::certified : last.answer)},
-                     {"max_angle", r.certified_angle.value_or(last.max_angle)},
-                     {"boxes", r.boxes},
-                     {"witness_pose", witness_json(r.witness)},
-                     {"certified_angle", r.certified_angle ? nlohmann::json(*r.certified_angle) : nlohmann::json()},
-                     {"witness_angle", r.witness ? nlohmann::json(r.witness->angle) : nlohmann::json()},
-                     {"seconds", r.seconds},
-                     {"converged", r.converged},
-                     {"region", region_json(last.region)},
-                     {"min_bar_angle", last.min_bar_angle},
-                     {"files", ctx.output.written()}};
+    nlohmann::json j{
+        {"answer", describe(r.certified_angle ? CertifyAnswer::certified : last.answer)},
+        {"max_angle", r.certified_angle.value_or(last.max_angle)},
+        {"boxes", r.boxes},
+        {"witness_pose", witness_json(r.witness)},
+        {"certified_angle", r.certified_angle ? nlohmann::json(*r.certified_angle) : nlohmann::json()},
+        {"singular_segment", segment_json(r.singular_segment)},
+        {"witness_angle", r.singular_segment ? nlohmann::json(r.singular_segment->angle) : nlohmann::json()},
+        {"seconds", r.seconds},
+        {"converged", r.converged},
+        {"region", region_json(last.region)},
+        {"min_bar_angle", last.min_bar_angle},
+        {"files", ctx.output.written()}};
     ctx.out << j.dump(2) << '\n';
   }
   return ExitStatus::ok;
