@@ -34,6 +34,7 @@ add_library(hexaglide_app STATIC
   commands/kinematics/draw.cpp
   commands/kinematics/draw_cli.cpp
   commands/kinematics/fk.cpp
+  commands/kinematics/fk_all.cpp
   commands/kinematics/fk_cli.cpp
   commands/kinematics/ik_cli.cpp
   commands/kinematics/jacobian.cpp

@@ -15,6 +15,7 @@ add_library(hexaglide_core STATIC
   workspace/planar_region.cpp
   workspace/workspace_boundary.cpp
   workspace/singularity_scan.cpp
+  certify/assembly_modes.cpp
   certify/box_model.cpp
   certify/certify.cpp
   certify/determinant.cpp
@@ -48,7 +49,7 @@ add_library(hexaglide::core ALIAS hexaglide_core)
 # across the changes of rounding mode. Worker threads: Threads.
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
-set(HEXAGLIDE_CERTIFY_SOURCES certify/box_model.cpp certify/certify.cpp certify/determinant.cpp certify/examine.cpp
+set(HEXAGLIDE_CERTIFY_SOURCES certify/assembly_modes.cpp certify/box_model.cpp certify/certify.cpp certify/determinant.cpp certify/examine.cpp
     certify/find_limit.cpp certify/interval.cpp certify/pose_box.cpp certify/singular_segment.cpp
     certify/witness.cpp)
 set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES COMPILE_OPTIONS -frounding-math)

@@ -1,7 +1,9 @@
-// The 1 kHz hot paths: IK of one pose, Jac of one pose, one FK solve of the thesis' example.
+// The 1 kHz hot paths: IK of one pose, Jac of one pose, one FK solve of the thesis' example;
+// and, offline, every assembly mode of the thesis' example heights (fk --all).
 // See README.md beside this file for what the figures mean.
 #include <benchmark/benchmark.h>
 
+#include "hexaglide/certify/assembly_modes.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
@@ -102,6 +104,20 @@ BENCHMARK(BM_ForwardKinematicsNewton);
 
 void BM_ForwardKinematicsSeed(benchmark::State& state) { solve_thesis_example(state, FkMethod::seed); }
 BENCHMARK(BM_ForwardKinematicsSeed);
+
+/// Every assembly mode, proven complete (target: 10 s). Argument 0: the thesis' example
+/// heights; 1: the reference pose's (all equal: symmetric modes).
+void BM_AllAssemblyModes(benchmark::State& state) {
+  const Robot robot;
+  const SliderHeights z =
+      state.range(0) == 0 ? thesis_example_heights() : inverse_kinematics(robot, reference_pose()).z;
+  AssemblyModes r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = all_assembly_modes(robot, z));
+  state.counters["modes"] = static_cast<double>(r.solutions.size());
+  state.counters["boxes"] = static_cast<double>(r.boxes);
+  state.counters["complete"] = r.complete ? 1 : 0;
+}
+BENCHMARK(BM_AllAssemblyModes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace hexaglide

@@ -12,6 +12,7 @@
 #include "hexaglide/render/image.hpp"
 #include "hexaglide/render/path_picture.hpp"
 #include "hexaglide/render/plot.hpp"
+#include "hexaglide/render/robot_panels.hpp"
 #include "hexaglide/render/scene.hpp"
 #include "hexaglide/render/stacked_bars.hpp"
 #include "hexaglide/render/workspace_picture.hpp"
@@ -50,6 +51,11 @@ class Renderer {
   /// unreachable poses; a leg with a fault is still drawn where ik puts it). Throws RenderError
   /// when the driver fails.
   Image draw_robot(const Robot& robot, const Pose& q, const IkResult& ik, View view, const SceneOptions& options = {});
+
+  /// Several poses side by side (robot_panels.hpp): each drawn as draw_robot's perspective
+  /// view without its labels (the legs told apart by their colours), all at one scale, scaled
+  /// into a grid under the title, the notes below. Same preconditions and errors as draw_robot.
+  Image draw_robot_panels(const Robot& robot, const RobotPanels& figure);
 
   /// A line plot. Throws std::invalid_argument for a series whose x and y differ in length.
   Image draw_plot(const Plot& plot);

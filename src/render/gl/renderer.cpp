@@ -11,6 +11,7 @@
 #include "pictures/certify_map_detail.hpp"
 #include "pictures/path_picture_detail.hpp"
 #include "pictures/plot_detail.hpp"
+#include "pictures/robot_panels_detail.hpp"
 #include "pictures/stacked_bars_detail.hpp"
 #include "pictures/workspace_picture_detail.hpp"
 
@@ -378,6 +379,35 @@ Camera Renderer::camera(const Robot& robot, View view) const {
 Image Renderer::draw_robot(const Robot& robot, const Pose& q, const IkResult& ik, View view,
                            const SceneOptions& options) {
   return impl_->robot_picture(robot, q, ik, view, options, nullptr);
+}
+
+Image Renderer::draw_robot_panels(const Robot& robot, const RobotPanels& figure) {
+  Impl& r = *impl_;
+  const detail::PanelsLayout layout = detail::panels_layout(figure, r.width, r.height);
+  const Camera cam = make_camera(robot, View::perspective, r.width, r.height);
+  SceneOptions scene;
+  scene.caption = false;
+  scene.legend = false;
+  Image out(r.width, r.height, palette().background);
+  for (std::size_t k = 0; k < figure.panels.size(); ++k) {
+    const RobotPanel& panel = figure.panels[k];
+    r.mesh.clear();
+    detail::build_robot_mesh(robot, panel.pose, panel.ik, scene, r.mesh);
+    r.begin(palette().background);
+    r.draw(r.mesh, cam.projection_matrix * cam.view_matrix, detail::lighting_for(cam), false, cam.eye_W,
+           cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height, true);
+    const Image full = r.finish();
+    // The 3-D viewport only (no title or caption band), into the panel's cell under its label.
+    Image view(cam.viewport_width, cam.viewport_height);
+    for (int y = 0; y < view.height; ++y)
+      for (int x = 0; x < view.width; ++x) view.set(x, y, full.at(cam.viewport_x + x, cam.viewport_y + y));
+    const int column = static_cast<int>(k) % layout.columns, row = static_cast<int>(k) / layout.columns;
+    detail::paste_scaled(out, view, column * layout.cell_width,
+                         layout.header + row * layout.cell_height + layout.label_height, layout.cell_width,
+                         layout.cell_height - layout.label_height);
+  }
+  detail::annotate_robot_panels(out, r.text, figure, layout);
+  return out;
 }
 
 Image Renderer::draw_plot(const Plot& plot) {

@@ -4,6 +4,7 @@
 #include "commands/flags.hpp"
 #include "commands/kinematics/batch_fk.hpp"
 #include "commands/kinematics/fk.hpp"
+#include "commands/kinematics/fk_all.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -32,6 +33,7 @@ Command setup_fk(const AddSubcommand& add_subcommand) {
     std::string actuators_file;
     SolverFlags solver;
     bool compare = false;
+    bool all = false;
   };
   auto f = std::make_shared<Flags>();
   const FkOptions defaults;
@@ -56,7 +58,18 @@ Command setup_fk(const AddSubcommand& add_subcommand) {
       add_switch(sub, "--compare", f->compare,
                  "Also run the other method and draw both error curves in fk_error.png (the report is --method's)");
   excludes(compare, file);
+  CLI::Option* all = add_switch(sub, "--all", f->all,
+                                "Every pose with these heights (every assembly mode, upside-down ones included), "
+                                "proven complete by interval branch and prune: writes fk_all.png");
+  excludes(all, file);
+  excludes(all, compare);
   return {sub, [f](Context& ctx) {
+            if (f->all) {
+              if (!f->actuators.given()) throw InputError("fk --all needs --actuators Z6");
+              FkAllOptions o;
+              o.actuators = parsed(f->actuators, [](std::string_view t) { return parse_heights(t); });
+              return run_fk_all(o, ctx);
+            }
             if (!f->actuators_file.empty()) {
               FkBatchOptions o;
               o.actuators_file = f->actuators_file;

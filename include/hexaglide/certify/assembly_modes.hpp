@@ -1,0 +1,90 @@
+#pragma once
+/// Every assembly mode: all poses whose inverse kinematics gives six slider heights, by an
+/// interval branch and prune over every pose the bars allow (upside-down platforms included),
+/// each solution proven by the Krawczyk test and the search proven complete, in the
+/// certifier's outward-rounded interval arithmetic (README "fk --all"). Offline analysis:
+/// allocates, runs up to seconds; no I/O.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/robot.hpp"
+#include "hexaglide/workspace/pose_check.hpp"
+
+namespace hexaglide {
+
+/// The budget of all_assembly_modes.
+struct AssemblyModeOptions {
+  std::int64_t max_boxes = 50'000'000;  ///< boxes examined at most (> 0)
+  double time_limit = 120.0;            ///< seconds at most (> 0)
+  /// A box whose every side moves a joint by less than this (mm) is not split further: it is
+  /// left undecided (> 0).
+  double min_box_width = 1e-9;
+  /// Keep every leaf of the search (AssemblyModes::leaves), for find_completeness_gap: tens of
+  /// megabytes.
+  bool record_leaves = false;
+};
+
+/// A leaf of the search, as it was split off (before it was contracted), and how it ended.
+struct AssemblyLeaf {
+  enum class Kind : std::uint8_t { excluded, solution, undecided };
+  std::array<double, 6> lower, upper;  ///< C's x, y, z (mm), the chart's Gibbs vector
+  int chart = 0;
+  Kind kind = Kind::excluded;
+};
+
+/// One assembly mode.
+struct AssemblyMode {
+  Pose pose;     ///< roll-pitch-yaw (docs/model.md "Pose"), any rotation
+  Matrix3 R_WP;  ///< its orientation
+  /// The largest | |B_i - S_i| - l | of the six bars at `pose` (mm), S_i the slider.
+  double residual = 0.0;
+  /// The side (mm of joint motion) of the box proven by the Krawczyk test to hold this
+  /// solution and no other.
+  double box_width = 0.0;
+  PoseCheck check;  ///< the one pose check at `pose`: reachable or why not
+  /// The scaled Phi_q's condition number (+infinity at a direct singularity).
+  double condition_number = 0.0;
+};
+
+/// The outcome of all_assembly_modes.
+struct AssemblyModes {
+  std::vector<AssemblyMode> solutions;
+  /// Every box of the domain was either excluded or holds one of the solutions (proven): no
+  /// other pose has these heights.
+  bool complete = false;
+  std::int64_t boxes = 0;             ///< boxes examined
+  std::int64_t undecided_boxes = 0;   ///< too small to split, neither excluded nor proven
+  std::int64_t unexamined_boxes = 0;  ///< left when the budget ran out
+  bool out_of_budget = false;
+  double seconds = 0.0;
+  /// Why it is not complete, when it is not (empty otherwise).
+  std::string note;
+  std::vector<AssemblyLeaf> leaves;  ///< with AssemblyModeOptions::record_leaves
+};
+
+/// What is wrong with `z` (not six finite heights) or `options`, or nothing.
+std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, const AssemblyModeOptions& options);
+
+/// Every pose q with inverse_kinematics(robot, q).z = z (each bar of length l from its joint up
+/// to its slider at height z_i), over the domain: C within l + |B'_i| of every slider S_i (so
+/// within the bars' reach), any orientation (four charts of the Gibbs vector, R = D_k R(g)
+/// with D_k the identity or a half turn about x, y or z and g in a cube of half side 17/16:
+/// every rotation has a quaternion whose largest component is the k-th, and then its Gibbs
+/// vector in that chart lies in [-1, 1]^3). Solutions in two charts are told apart by their
+/// poses (1e-7 mm, rad). Throws std::invalid_argument with find_assembly_mode_error's message.
+AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {});
+
+/// The completeness proof checked again from the record of a search run with record_leaves:
+/// the search replayed from the domain's boxes, each box met either split as recorded, or a
+/// recorded leaf whose verdict is proven again (excluded, or holding one zero that is a
+/// reported mode or the other root). The first gap, or nothing when the proof holds: a leaf
+/// removed from the record or recorded with a verdict that cannot be proven is found.
+std::optional<std::string> find_completeness_gap(const Robot& robot, const SliderHeights& z, const AssemblyModes& modes,
+                                                 const AssemblyModeOptions& options);
+
+}  // namespace hexaglide

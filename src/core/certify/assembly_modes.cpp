@@ -1,0 +1,504 @@
+// all_assembly_modes: a branch and prune over boxes of (C, Gibbs vector) in four charts of the
+// rotations. Each box is excluded by the interval enclosures of the six bar equations or by the
+// Krawczyk operator, or proven by it to hold exactly one solution, or split.
+#include "hexaglide/certify/assembly_modes.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/LU>
+
+#include "certify/box_model_detail.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
+
+namespace hexaglide {
+
+namespace {
+
+using detail::Dual;
+using detail::Interval;
+using detail::RoundingUpward;
+
+constexpr int kDims = 6;  // C's x, y, z (mm), the Gibbs vector g1, g2, g3
+
+/// The chart's cube of Gibbs vectors: a little more than [-1, 1]^3, so that a rotation on the
+/// edge between two charts lies inside both (a solution there is found twice and merged).
+constexpr double kChartHalfSide = 17.0 / 16.0;
+
+/// D_k of chart k: the identity, or the half turn about x, y or z (diagonal, exact).
+constexpr std::array<std::array<double, 3>, 4> kChartSigns{{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}};
+
+using Vec = std::array<Interval, kDims>;
+
+struct Box {
+  std::array<double, kDims> lower, upper;
+  int chart = 0;
+};
+
+/// The equations' constants: joints B'_i (platform frame), sliders S_i (world), l^2.
+struct Problem {
+  const Robot* robot = nullptr;
+  SliderHeights z;
+  std::array<Vector3, kLegs> b;
+  std::array<Vector3, kLegs> s;
+  double l = 0.0;
+  Interval l2;                      ///< l^2, enclosed (set inside the search's RoundingUpward)
+  std::array<double, kDims> scale;  ///< mm of joint motion per unit of each coordinate
+};
+
+/// f_i = |C + D_k R(g) B'_i - S_i|^2 - l^2 over the box and its derivatives' enclosures;
+/// `excluded` when some f_i surely is not 0, or some slider surely lies below its joint (the
+/// other root: inverse kinematics puts each slider above its joint). Requires a RoundingUpward.
+struct Evaluation {
+  std::array<Interval, kLegs> f;
+  std::array<std::array<Interval, kDims>, kLegs> jacobian;
+  bool excluded = false;
+};
+
+Evaluation evaluate(const Problem& p, const Vec& x, int chart) {
+  const Dual g1 = Dual::variable(x[3], 0), g2 = Dual::variable(x[4], 1), g3 = Dual::variable(x[5], 2);
+  const detail::Rotation<Dual> R = detail::rotation_from_gibbs(g1, g2, g3);
+  const std::array<double, 3>& sign = kChartSigns[static_cast<std::size_t>(chart)];
+  Evaluation e;
+  for (int i = 0; i < kLegs; ++i) {
+    std::array<Dual, 3> r;
+    std::array<Interval, 3> d;
+    Interval f = -p.l2;
+    for (int c = 0; c < 3; ++c) {
+      r[c] = detail::rotate_component(R, c, p.b[i]) * Interval(sign[c]);
+      d[c] = x[c] + r[c].v - Interval(p.s[i][c]);
+      f += detail::square(d[c]);
+    }
+    if (d[2].lower() > 0.0 || f.lower() > 0.0 || f.upper() < 0.0) e.excluded = true;
+    e.f[i] = f;
+    for (int c = 0; c < 3; ++c) e.jacobian[i][c] = Interval(2.0) * d[c];
+    for (int k = 0; k < 3; ++k) {
+      Interval s(0.0);
+      for (int c = 0; c < 3; ++c) s += d[c] * r[c].d[k];
+      e.jacobian[i][3 + k] = Interval(2.0) * s;
+    }
+  }
+  return e;
+}
+
+/// The box shrunk to the poses that may satisfy every bar equation: for leg i and axis c,
+/// d_c^2 = l^2 - (the other two components squared), so |d_c| is at most the square root of
+/// l^2 less their smallest squares, and d_z <= 0 (the slider above its joint); C's coordinate
+/// c moves with d_c (d = C + r_i - S_i). False when that leaves nothing. Requires a
+/// RoundingUpward.
+bool contracted(const Problem& p, Box& box) {
+  const Interval g1(box.lower[3], box.upper[3]), g2(box.lower[4], box.upper[4]), g3(box.lower[5], box.upper[5]);
+  const detail::Rotation<Interval> R = detail::rotation_from_gibbs(g1, g2, g3);
+  const std::array<double, 3>& sign = kChartSigns[static_cast<std::size_t>(box.chart)];
+  for (int i = 0; i < kLegs; ++i) {
+    std::array<Interval, 3> r, d;
+    for (int c = 0; c < 3; ++c) {
+      r[c] = detail::rotate_component(R, c, p.b[i]) * Interval(sign[c]);
+      d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - Interval(p.s[i][c]);
+    }
+    for (int c = 0; c < 3; ++c) {
+      Interval rest = p.l2;
+      for (int o = 0; o < 3; ++o) {
+        if (o == c) continue;
+        const double mig = d[o].lower() > 0.0 ? d[o].lower() : d[o].upper() < 0.0 ? -d[o].upper() : 0.0;
+        rest -= detail::square(Interval(mig));
+      }
+      if (rest.upper() < 0.0) return false;
+      const double reach = detail::sqrt_upward(rest.upper());
+      // C_c = d_c - r_c + S_ic with d_c in [-reach, reach] (at most 0 for z).
+      const Interval allowed = Interval(-reach, c == 2 ? 0.0 : reach) - r[c] + Interval(p.s[i][c]);
+      box.lower[c] = std::max(box.lower[c], allowed.lower());
+      box.upper[c] = std::min(box.upper[c], allowed.upper());
+      if (!(box.lower[c] <= box.upper[c])) return false;
+      d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - Interval(p.s[i][c]);
+    }
+  }
+  return true;
+}
+
+Vec intervals_of(const Box& b) {
+  Vec x;
+  for (int c = 0; c < kDims; ++c) x[c] = Interval(b.lower[c], b.upper[c]);
+  return x;
+}
+
+std::array<double, kDims> middle_of(const Box& b) {
+  std::array<double, kDims> m;
+  for (int c = 0; c < kDims; ++c) m[c] = std::clamp(0.5 * (b.lower[c] + b.upper[c]), b.lower[c], b.upper[c]);
+  return m;
+}
+
+enum class Verdict { excluded, unique, undecided };
+
+/// The Krawczyk test on the box (contracting it first, while that helps): K(X) = m - Y f(m) +
+/// (I - Y J(X)) (X - m), Y the inverse of J at the box's middle. No zero in X when K misses
+/// X; exactly one when K lies inside X's interior (and then `box` is contracted around it).
+/// Requires a RoundingUpward.
+Verdict krawczyk(const Problem& p, Box& box) {
+  for (int round = 0; round < 4; ++round) {
+    const Evaluation over = evaluate(p, intervals_of(box), box.chart);
+    if (over.excluded) return Verdict::excluded;
+    const std::array<double, kDims> m = middle_of(box);
+    Vec xm;
+    for (int c = 0; c < kDims; ++c) xm[c] = detail::point(m[c]);
+    const Evaluation at = evaluate(p, xm, box.chart);
+    Matrix6 j_mid;
+    for (int i = 0; i < kDims; ++i)
+      for (int c = 0; c < kDims; ++c) j_mid(i, c) = 0.5 * (over.jacobian[i][c].lower() + over.jacobian[i][c].upper());
+    const Matrix6 Y = Eigen::PartialPivLU<Matrix6>(j_mid).inverse();
+    if (!Y.allFinite()) return Verdict::undecided;
+    bool inside = true, shrunk = false;
+    Box next = box;
+    for (int r = 0; r < kDims; ++r) {
+      Interval k = detail::point(m[r]);
+      for (int j = 0; j < kDims; ++j) k -= Interval(Y(r, j)) * at.f[j];
+      for (int c = 0; c < kDims; ++c) {
+        Interval a(r == c ? 1.0 : 0.0);
+        for (int j = 0; j < kDims; ++j) a -= Interval(Y(r, j)) * over.jacobian[j][c];
+        k += a * (Interval(box.lower[c], box.upper[c]) - Interval(m[c]));
+      }
+      if (k.upper() < box.lower[r] || k.lower() > box.upper[r]) return Verdict::excluded;
+      inside = inside && k.lower() > box.lower[r] && k.upper() < box.upper[r];
+      const double lo = std::max(box.lower[r], k.lower()), hi = std::min(box.upper[r], k.upper());
+      if ((hi - lo) < 0.9 * (box.upper[r] - box.lower[r])) shrunk = true;
+      next.lower[r] = lo;
+      next.upper[r] = hi;
+    }
+    if (inside) {
+      box = next;  // K(X) holds the zero too
+      return Verdict::unique;
+    }
+    if (!shrunk) return Verdict::undecided;
+    box = next;
+  }
+  return Verdict::undecided;
+}
+
+/// The solution in a box proven to hold exactly one: Krawczyk steps until the box stops
+/// shrinking, its middle then within rounding of the zero. Requires a RoundingUpward.
+std::array<double, kDims> solution_in(const Problem& p, Box box) {
+  for (int it = 0; it < 60; ++it) {
+    const Box before = box;
+    if (krawczyk(p, box) != Verdict::unique) break;
+    if (box.lower == before.lower && box.upper == before.upper) break;
+  }
+  return middle_of(box);
+}
+
+double motion_width(const Problem& p, const Box& b, int& widest) {
+  double largest = -1.0;
+  for (int c = 0; c < kDims; ++c) {
+    const double w = (b.upper[c] - b.lower[c]) * p.scale[c];
+    if (w > largest) {
+      largest = w;
+      widest = c;
+    }
+  }
+  return largest;
+}
+
+Matrix3 rotation_of(const std::array<double, kDims>& x, int chart) {
+  const std::array<double, 3>& s = kChartSigns[static_cast<std::size_t>(chart)];
+  return Eigen::DiagonalMatrix<double, 3>(s[0], s[1], s[2]) * rotation_from_gibbs(Vector3(x[3], x[4], x[5]));
+}
+
+/// The largest | |B_i - S_i| - l | at `pose` (mm).
+double bar_residual(const Robot& robot, const SliderHeights& z, const Pose& pose) {
+  const Matrix3 R = platform_rotation(pose);
+  double worst = 0.0;
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3 s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
+    const Vector3 b = pose.position() + R * robot.joints_P()[i];
+    worst = std::max(worst, std::abs((b - s).norm() - robot.bar_length()));
+  }
+  return worst;
+}
+
+bool same_pose(const AssemblyMode& a, const Vector3& p, const Matrix3& R) {
+  return (a.pose.position() - p).cwiseAbs().maxCoeff() < 1e-7 && (a.R_WP - R).cwiseAbs().maxCoeff() < 1e-7;
+}
+
+using Clock = std::chrono::steady_clock;
+
+/// Boxes wider than this (mm of joint motion) are not given the Krawczyk test (on the thesis'
+/// heights 50 takes two thirds of the time of none and of 10).
+constexpr double kKrawczykBelow = 50.0;
+
+/// Boxes narrower than this (mm of joint motion) that stay undecided are tried widened.
+constexpr double kInflateBelow = 1.0;
+
+/// Where a box is cut along its widest side (a fraction of it, not 1/2).
+constexpr double kCut = 0.4921875;  // 63/128
+
+/// A zero proven unique in a box of a chart: its point and the box's width (mm of joint motion).
+struct Found {
+  std::array<double, kDims> x;
+  int chart;
+  double width;
+};
+
+/// What one box of the search is: excluded, holding one proven zero (`solution`), too small
+/// to split, or to be split in two (`children`). Deterministic, so that a replay of the search
+/// meets the same boxes. Requires a RoundingUpward.
+struct Decision {
+  enum class Kind : std::uint8_t { excluded, solution, undecided, split } kind = Kind::excluded;
+  Found solution{};
+  std::array<Box, 2> children;
+};
+
+Decision decide(const Problem& p, Box box, const AssemblyModeOptions& options) {
+  Decision d;
+  if (!contracted(p, box)) return d;
+  int widest = 0;
+  const double width = motion_width(p, box, widest);
+  // On wide boxes the Krawczyk operator is wider still: only the enclosures can exclude them.
+  const Verdict v = width > kKrawczykBelow
+                        ? (evaluate(p, intervals_of(box), box.chart).excluded ? Verdict::excluded : Verdict::undecided)
+                        : krawczyk(p, box);
+  if (v == Verdict::excluded) return d;
+  if (v == Verdict::unique) {
+    d.kind = Decision::Kind::solution;
+    d.solution = {solution_in(p, box), box.chart, width};
+    return d;
+  }
+  // A zero on or near the box's boundary (a symmetric pose at g = 0 or x = 0, where
+  // bisections cut) is never inside a box's interior: the box widened by a quarter on each
+  // side may prove it unique there, and then the box holds that zero or none.
+  if (width < kInflateBelow) {
+    Box wider = box;
+    for (int c = 0; c < kDims; ++c) {
+      const double q = 0.25 * (box.upper[c] - box.lower[c]);
+      wider.lower[c] -= q;
+      wider.upper[c] += q;
+    }
+    if (krawczyk(p, wider) == Verdict::unique) {
+      d.kind = Decision::Kind::solution;
+      d.solution = {solution_in(p, wider), box.chart, width};
+      return d;
+    }
+  }
+  if (width < options.min_box_width) {
+    d.kind = Decision::Kind::undecided;
+    return d;
+  }
+  // Cut a little off the middle, so that the cuts do not fall on the symmetric poses.
+  d.kind = Decision::Kind::split;
+  d.children = {box, box};
+  const double mid = box.lower[widest] + kCut * (box.upper[widest] - box.lower[widest]);
+  d.children[0].upper[widest] = d.children[1].lower[widest] = mid;
+  return d;
+}
+
+AssemblyLeaf leaf_of(const Box& b, AssemblyLeaf::Kind kind) { return {b.lower, b.upper, b.chart, kind}; }
+
+/// The branch and prune (depth first, so that memory stays small) from the boxes on `stack`.
+std::vector<Found> search(const Problem& p, std::vector<Box> stack, const AssemblyModeOptions& options,
+                          Clock::time_point start, AssemblyModes& out) {
+  std::vector<Found> found;
+  const RoundingUpward guard;
+  while (!stack.empty()) {
+    if (out.boxes >= options.max_boxes ||
+        std::chrono::duration<double>(Clock::now() - start).count() > options.time_limit) {
+      out.out_of_budget = true;
+      break;
+    }
+    const Box box = stack.back();
+    stack.pop_back();
+    ++out.boxes;
+    const Decision d = decide(p, box, options);
+    switch (d.kind) {
+      case Decision::Kind::excluded:
+        if (options.record_leaves) out.leaves.push_back(leaf_of(box, AssemblyLeaf::Kind::excluded));
+        break;
+      case Decision::Kind::solution:
+        if (options.record_leaves) out.leaves.push_back(leaf_of(box, AssemblyLeaf::Kind::solution));
+        found.push_back(d.solution);
+        break;
+      case Decision::Kind::undecided:
+        if (options.record_leaves) out.leaves.push_back(leaf_of(box, AssemblyLeaf::Kind::undecided));
+        ++out.undecided_boxes;
+        break;
+      case Decision::Kind::split:
+        stack.push_back(d.children[0]);
+        stack.push_back(d.children[1]);
+        break;
+    }
+  }
+  out.unexamined_boxes = static_cast<std::int64_t>(stack.size());
+  return found;
+}
+
+/// The equations of `z` and the root boxes of the domain (none when it is empty).
+std::pair<Problem, std::vector<Box>> problem_of(const Robot& robot, const SliderHeights& z) {
+  Problem p;
+  p.robot = &robot;
+  p.z = z;
+  p.l = robot.bar_length();
+  // The domain of C: within l + |B'_i| of every slider (|C - S_i| <= |B_i - S_i| + |B_i - C|),
+  // and no higher than |B'_i| above it (the slider is above its joint); 1 mm wider for the
+  // rounding of these bounds.
+  std::array<double, 3> lo{-1e300, -1e300, -1e300}, hi{1e300, 1e300, 1e300};
+  for (int i = 0; i < kLegs; ++i) {
+    p.b[i] = robot.joints_P()[i];
+    p.s[i] = Vector3(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
+    const double reach = p.l + p.b[i].norm() + 1.0;
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::max(lo[c], p.s[i][c] - reach);
+      hi[c] = std::min(hi[c], p.s[i][c] + (c == 2 ? p.b[i].norm() + 1.0 : reach));
+    }
+  }
+  const double s2 = 2.0 * robot.joint_radius();
+  p.scale = {1.0, 1.0, 1.0, s2, s2, s2};
+  {
+    const RoundingUpward guard;
+    p.l2 = detail::square(Interval(p.l));
+  }
+  std::vector<Box> roots;
+  if (lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2]) {
+    for (int chart = 3; chart >= 0; --chart) {
+      Box b;
+      b.chart = chart;
+      for (int c = 0; c < 3; ++c) {
+        b.lower[c] = lo[c];
+        b.upper[c] = hi[c];
+        b.lower[3 + c] = -kChartHalfSide;
+        b.upper[3 + c] = kChartHalfSide;
+      }
+      roots.push_back(b);
+    }
+  }
+  return {p, roots};
+}
+
+bool contains(const Box& outer, const AssemblyLeaf& leaf) {
+  if (outer.chart != leaf.chart) return false;
+  for (int c = 0; c < kDims; ++c)
+    if (leaf.lower[c] < outer.lower[c] || leaf.upper[c] > outer.upper[c]) return false;
+  return true;
+}
+
+/// The replay of the search below `box`, given the recorded leaves inside it: the first gap.
+std::optional<std::string> replay(const Problem& p, const Box& box, std::vector<const AssemblyLeaf*> leaves,
+                                  const AssemblyModes& modes, const AssemblyModeOptions& options) {
+  const Decision d = decide(p, box, options);
+  const auto recorded = [&](AssemblyLeaf::Kind kind) {
+    return leaves.size() == 1 && leaves[0]->kind == kind && leaves[0]->lower == box.lower &&
+           leaves[0]->upper == box.upper;
+  };
+  switch (d.kind) {
+    case Decision::Kind::excluded:
+      if (recorded(AssemblyLeaf::Kind::excluded)) return std::nullopt;
+      break;
+    case Decision::Kind::undecided:
+      if (recorded(AssemblyLeaf::Kind::undecided)) return std::nullopt;
+      break;
+    case Decision::Kind::solution: {
+      if (!recorded(AssemblyLeaf::Kind::solution)) break;
+      // Its zero is a reported mode, or the other root (a slider below its joint).
+      const Vector3 c(d.solution.x[0], d.solution.x[1], d.solution.x[2]);
+      const Matrix3 R = rotation_of(d.solution.x, d.solution.chart);
+      const Pose q = pose_from(c, R);
+      if ((inverse_kinematics(*p.robot, q).z - p.z).cwiseAbs().maxCoeff() > 1e-6) return std::nullopt;
+      if (std::any_of(modes.solutions.begin(), modes.solutions.end(),
+                      [&](const AssemblyMode& m) { return same_pose(m, c, R); }))
+        return std::nullopt;
+      return "the zero proven in a box, at " + std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " +
+             std::to_string(c.z()) + " mm, is not among the modes reported";
+    }
+    case Decision::Kind::split: {
+      if (leaves.empty()) break;
+      std::array<std::vector<const AssemblyLeaf*>, 2> part;
+      for (const AssemblyLeaf* l : leaves) {
+        if (contains(d.children[0], *l))
+          part[0].push_back(l);
+        else if (contains(d.children[1], *l))
+          part[1].push_back(l);
+        else
+          return "a recorded box lies in neither half of the box it was split from";
+      }
+      leaves.clear();
+      leaves.shrink_to_fit();
+      for (int k = 0; k < 2; ++k)
+        if (std::optional<std::string> gap = replay(p, d.children[k], std::move(part[k]), modes, options)) return gap;
+      return std::nullopt;
+    }
+  }
+  std::string where = "chart " + std::to_string(box.chart) + ", C in [" + std::to_string(box.lower[0]) + ", " +
+                      std::to_string(box.upper[0]) + "] x [" + std::to_string(box.lower[1]) + ", " +
+                      std::to_string(box.upper[1]) + "] x [" + std::to_string(box.lower[2]) + ", " +
+                      std::to_string(box.upper[2]) + "] mm";
+  return "the box at " + where + " is not decided as the record says (" + std::to_string(leaves.size()) +
+         " recorded boxes in it)";
+}
+
+}  // namespace
+
+std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, const AssemblyModeOptions& o) {
+  for (int i = 0; i < kLegs; ++i)
+    if (!std::isfinite(z[i])) return "the height of slider " + std::to_string(i + 1) + " is not a finite number";
+  if (o.max_boxes <= 0) return "the box budget must be at least 1, got " + std::to_string(o.max_boxes);
+  if (!(o.time_limit > 0.0) || !std::isfinite(o.time_limit))
+    return "the time limit must be a positive number of seconds";
+  if (!(o.min_box_width > 0.0) || !std::isfinite(o.min_box_width)) return "the smallest box width must be positive";
+  return std::nullopt;
+}
+
+AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options) {
+  if (std::optional<std::string> e = find_assembly_mode_error(z, options)) throw std::invalid_argument(*e);
+  const Clock::time_point start = Clock::now();
+  AssemblyModes out;
+  auto [p, roots] = problem_of(robot, z);
+  const std::vector<Found> found = search(p, std::move(roots), options, start, out);
+  // In round-to-nearest again: the poses, merged across charts, their checks and figures.
+  for (const Found& f : found) {
+    const Vector3 c(f.x[0], f.x[1], f.x[2]);
+    const Matrix3 R = rotation_of(f.x, f.chart);
+    if (std::any_of(out.solutions.begin(), out.solutions.end(),
+                    [&](const AssemblyMode& m) { return same_pose(m, c, R); }))
+      continue;
+    AssemblyMode m;
+    m.pose = pose_from(c, R);
+    m.R_WP = R;
+    m.box_width = f.width;
+    const IkResult ik = inverse_kinematics(robot, m.pose);
+    // A zero of the bar equations with a slider below its joint is the other root, not a pose
+    // of these heights (its box could not be excluded beforehand where that bar is nearly
+    // horizontal; there the two roots meet, within the tolerance).
+    if ((ik.z - z).cwiseAbs().maxCoeff() > 1e-7) continue;
+    m.residual = bar_residual(robot, z, m.pose);
+    m.check = check_pose(robot, m.pose, ik);
+    m.condition_number = ik.intersects() ? phi_q_condition_number(robot, ik) : 0.0;
+    out.solutions.push_back(m);
+  }
+  out.complete = !out.out_of_budget && out.undecided_boxes == 0;
+  if (out.out_of_budget)
+    out.note = "the budget ran out with " + std::to_string(out.unexamined_boxes) + " boxes not examined";
+  else if (out.undecided_boxes > 0)
+    out.note = std::to_string(out.undecided_boxes) + " boxes stayed undecided at the smallest width";
+  out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
+std::optional<std::string> find_completeness_gap(const Robot& robot, const SliderHeights& z, const AssemblyModes& modes,
+                                                 const AssemblyModeOptions& options) {
+  if (!options.record_leaves) return "the search did not record its boxes (AssemblyModeOptions::record_leaves)";
+  if (modes.out_of_budget) return "the search stopped before every box was examined";
+  const auto [p, roots] = problem_of(robot, z);
+  std::vector<const AssemblyLeaf*> all;
+  all.reserve(modes.leaves.size());
+  for (const AssemblyLeaf& l : modes.leaves) all.push_back(&l);
+  const RoundingUpward guard;
+  for (const Box& root : roots) {
+    std::vector<const AssemblyLeaf*> mine;
+    for (const AssemblyLeaf* l : all)
+      if (l->chart == root.chart) mine.push_back(l);
+    if (std::optional<std::string> gap = replay(p, root, std::move(mine), modes, options)) return gap;
+  }
+  if (modes.undecided_boxes > 0) return std::to_string(modes.undecided_boxes) + " boxes are undecided";
+  return std::nullopt;
+}
+
+}  // namespace hexaglide

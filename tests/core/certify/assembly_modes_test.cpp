@@ -1,0 +1,156 @@
+// all_assembly_modes: every solution satisfies the bar equations and is a pose of the heights,
+// Newton's pose is among them, the symmetric heights' solutions are closed under the robot's
+// symmetries, heights no pose has give a complete empty answer, bad input is refused.
+#include "hexaglide/certify/assembly_modes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "hexaglide/kinematics/forward_kinematics.hpp"
+
+namespace hexaglide {
+namespace {
+
+/// The largest | |B_i - S_i| - l | at pose q (mm), in long double.
+long double bar_equation_error(const Robot& robot, const SliderHeights& z, const Pose& q) {
+  using V = Eigen::Matrix<long double, 3, 1>;
+  const Eigen::Matrix<long double, 3, 3> R = platform_rotation(q).cast<long double>();
+  long double worst = 0;
+  for (int i = 0; i < kLegs; ++i) {
+    const V b = q.position().cast<long double>() + R * robot.joints_P()[i].cast<long double>();
+    const V s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
+    worst = std::max(worst, std::abs((b - s).norm() - static_cast<long double>(robot.bar_length())));
+  }
+  return worst;
+}
+
+bool has_pose(const AssemblyModes& r, const Vector3& p, const Matrix3& R) {
+  for (const AssemblyMode& m : r.solutions)
+    if ((m.pose.position() - p).norm() < 1e-6 && (m.R_WP - R).norm() < 1e-9) return true;
+  return false;
+}
+
+void expect_solutions_of(const Robot& robot, const SliderHeights& z, const AssemblyModes& r) {
+  for (const AssemblyMode& m : r.solutions) {
+    EXPECT_LE(bar_equation_error(robot, z, m.pose), 1e-9L) << m.pose.transpose();
+    EXPECT_LE((inverse_kinematics(robot, m.pose).z - z).cwiseAbs().maxCoeff(), 1e-9) << m.pose.transpose();
+    EXPECT_LE(m.residual, 1e-9);
+    EXPECT_TRUE(m.R_WP.isApprox(platform_rotation(m.pose), 1e-12));
+  }
+  // Distinct poses.
+  for (std::size_t a = 0; a < r.solutions.size(); ++a)
+    for (std::size_t b = a + 1; b < r.solutions.size(); ++b)
+      EXPECT_GT((r.solutions[a].pose.position() - r.solutions[b].pose.position()).norm() +
+                    (r.solutions[a].R_WP - r.solutions[b].R_WP).norm(),
+                1e-3);
+}
+
+TEST(AssemblyModes, TheThesisHeightsHaveNewtonsPoseAmongProvenModes) {
+  const Robot robot;
+  const SliderHeights z = thesis_example_heights();
+  const AssemblyModes r = all_assembly_modes(robot, z);
+  ASSERT_TRUE(r.complete) << r.note;
+  EXPECT_EQ(r.undecided_boxes, 0);
+  expect_solutions_of(robot, z, r);
+  const FkResult newton = forward_kinematics(robot, z);
+  ASSERT_TRUE(newton.converged());
+  EXPECT_TRUE(has_pose(r, newton.pose.position(), platform_rotation(newton.pose)));
+  // Newton's is not the only one: forward kinematics alone cannot say which mode the robot is in.
+  EXPECT_GE(r.solutions.size(), 2u);
+  RecordProperty("modes", static_cast<int>(r.solutions.size()));
+  RecordProperty("boxes", static_cast<int>(r.boxes));
+}
+
+TEST(AssemblyModes, TheReferencePosesHeightsHaveModesClosedUnderTheRobotsSymmetries) {
+  // At the reference pose all six heights are equal, and the robot is symmetric under a third
+  // of a turn about z and under the mirror y -> -y: the image of a solution under either has
+  // the same heights (its legs permuted), so it is a solution too.
+  const Robot robot;
+  const SliderHeights z = inverse_kinematics(robot, reference_pose()).z;
+  const AssemblyModes r = all_assembly_modes(robot, z);
+  ASSERT_TRUE(r.complete) << r.note;
+  expect_solutions_of(robot, z, r);
+  EXPECT_TRUE(has_pose(r, reference_pose().position(), Matrix3::Identity()));
+  const Matrix3 turn = Eigen::AngleAxisd(2.0 * std::numbers::pi / 3.0, Vector3::UnitZ()).toRotationMatrix();
+  const Matrix3 mirror = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
+  for (const AssemblyMode& m : r.solutions) {
+    const Vector3 p = m.pose.position();
+    EXPECT_TRUE(has_pose(r, turn * p, turn * m.R_WP * turn.transpose())) << m.pose.transpose();
+    EXPECT_TRUE(has_pose(r, turn.transpose() * p, turn.transpose() * m.R_WP * turn)) << m.pose.transpose();
+    EXPECT_TRUE(has_pose(r, mirror * p, mirror * m.R_WP * mirror)) << m.pose.transpose();
+  }
+  // Besides the reference pose (its own image) the modes come in orbits of three.
+  EXPECT_EQ((r.solutions.size() - 1) % 3, 0u);
+  EXPECT_GE(r.solutions.size(), 4u);
+}
+
+TEST(AssemblyModes, HeightsNoPoseHasGiveACompleteEmptyAnswer) {
+  const Robot robot;
+  // Three sliders 800 mm above the other three: no pose reaches both.
+  const AssemblyModes r = all_assembly_modes(robot, SliderHeights(100, 100, 100, 900, 900, 900));
+  EXPECT_TRUE(r.complete) << r.note;
+  EXPECT_TRUE(r.solutions.empty());
+  EXPECT_GT(r.boxes, 0);
+  // So far apart that the domain is empty from the start.
+  const AssemblyModes far = all_assembly_modes(robot, SliderHeights(0, 0, 0, 1e5, 1e5, 1e5));
+  EXPECT_TRUE(far.complete);
+  EXPECT_TRUE(far.solutions.empty());
+}
+
+TEST(AssemblyModes, TheCompletenessProofCatchesASolutionsBoxRemovedFromTheSearch) {
+  const Robot robot;
+  const SliderHeights z = thesis_example_heights();
+  AssemblyModeOptions o;
+  o.record_leaves = true;
+  const AssemblyModes r = all_assembly_modes(robot, z, o);
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(find_completeness_gap(robot, z, r, o), std::nullopt);
+  const auto solution = std::find_if(r.leaves.begin(), r.leaves.end(),
+                                     [](const AssemblyLeaf& l) { return l.kind == AssemblyLeaf::Kind::solution; });
+  ASSERT_NE(solution, r.leaves.end());
+  // The solution's box dropped from the search, as a search that skipped it would have.
+  AssemblyModes dropped = r;
+  dropped.leaves.erase(dropped.leaves.begin() + (solution - r.leaves.begin()));
+  const std::optional<std::string> gap = find_completeness_gap(robot, z, dropped, o);
+  ASSERT_TRUE(gap);
+  EXPECT_NE(gap->find("not decided as the record says"), std::string::npos) << *gap;
+  // Or kept but called excluded: that verdict cannot be proven again.
+  AssemblyModes hidden = r;
+  hidden.leaves[static_cast<std::size_t>(solution - r.leaves.begin())].kind = AssemblyLeaf::Kind::excluded;
+  EXPECT_TRUE(find_completeness_gap(robot, z, hidden, o));
+  // Or its mode left out of the answer.
+  AssemblyModes missing = r;
+  missing.solutions.clear();
+  EXPECT_TRUE(find_completeness_gap(robot, z, missing, o));
+}
+
+TEST(AssemblyModes, ABudgetTooSmallIsNotComplete) {
+  const Robot robot;
+  AssemblyModeOptions o;
+  o.max_boxes = 100;
+  const AssemblyModes r = all_assembly_modes(robot, thesis_example_heights(), o);
+  EXPECT_FALSE(r.complete);
+  EXPECT_TRUE(r.out_of_budget);
+  EXPECT_GT(r.unexamined_boxes, 0);
+  EXPECT_NE(r.note.find("budget"), std::string::npos);
+}
+
+TEST(AssemblyModes, HeightsThatAreNotFiniteAreRefused) {
+  const Robot robot;
+  SliderHeights z = thesis_example_heights();
+  z[3] = std::nan("");
+  EXPECT_THROW(all_assembly_modes(robot, z), std::invalid_argument);
+  ASSERT_TRUE(find_assembly_mode_error(z, {}));
+  EXPECT_NE(find_assembly_mode_error(z, {})->find("slider 4"), std::string::npos);
+  z[3] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(find_assembly_mode_error(z, {}));
+}
+
+}  // namespace
+}  // namespace hexaglide
