@@ -103,8 +103,7 @@ bool contracted(const Problem& p, Box& box) {
       Interval rest = p.l2;
       for (int o = 0; o < 3; ++o) {
         if (o == c) continue;
-        const double mig = d[o].lower() > 0.0 ? d[o].lower() : d[o].upper() < 0.0 ? -d[o].upper() : 0.0;
-        rest -= detail::square(Interval(mig));
+        rest -= detail::square(Interval(detail::mig(d[o])));
       }
       if (rest.upper() < 0.0) return false;
       const double reach = detail::sqrt_upward(rest.upper());
@@ -133,9 +132,10 @@ std::array<double, kDims> middle_of(const Box& b) {
 
 enum class Verdict { excluded, unique, undecided };
 
-/// The Krawczyk test on the box (contracting it first, while that helps): K(X) = m - Y f(m) +
-/// (I - Y J(X)) (X - m), Y the inverse of J at the box's middle. No zero in X when K misses
-/// X; exactly one when K lies inside X's interior (and then `box` is contracted around it).
+/// The Krawczyk test on the box, repeated on X intersected with K(X) while that shrinks it:
+/// K(X) = m - Y f(m) + (I - Y J(X)) (X - m), m the box's middle, J(X) the enclosure of the
+/// Jacobian over the box, Y the inverse of its midpoint matrix. No zero in X when K misses X;
+/// exactly one when K lies inside X's interior (and then `box` is contracted around it).
 /// Requires a RoundingUpward.
 Verdict krawczyk(const Problem& p, Box& box) {
   for (int round = 0; round < 4; ++round) {

@@ -151,6 +151,40 @@ bool surely_inside(const BoxModel& m, const BoxIntervals& b, const Rotation<Inte
   return true;
 }
 
+bool contracted_to_workspace(const BoxModel& m, PoseBox& box) {
+  // The ball |g|^2 <= tan(max_angle / 2)^2: each g_k^2 at most that less the others' smallest.
+  for (int k = 0; k < 3; ++k) {
+    Interval rest(m.gibbs_max2);
+    for (int o = 0; o < 3; ++o)
+      if (o != k) rest -= square(Interval(mig(Interval(box.g[o].lower, box.g[o].upper))));
+    if (rest.upper() < 0.0) return false;
+    const double reach = sqrt_upward(rest.upper());
+    box.g[k].lower = std::max(box.g[k].lower, -reach);
+    box.g[k].upper = std::min(box.g[k].upper, reach);
+    if (!(box.g[k].lower <= box.g[k].upper)) return false;
+  }
+  // Every bar reaches its rail: dx^2 <= l^2 - (the bar-angle limit's rise)^2 - dy^2, and so on.
+  const BoxIntervals b = intervals_of(box);
+  const Rotation<Interval> R = rotation_from_gibbs(b.g1, b.g2, b.g3);
+  for (int i = 0; i < kLegs; ++i) {
+    const Interval rx = rotate_component(R, 0, m.b_P[i]), ry = rotate_component(R, 1, m.b_P[i]);
+    for (int c = 0; c < 2; ++c) {
+      Range& own = c == 0 ? box.x : box.y;
+      const Range& other = c == 0 ? box.y : box.x;
+      const Interval d_other =
+          Interval(other.lower, other.upper) + (c == 0 ? ry : rx) - Interval(c == 0 ? m.gy[i] : m.gx[i]);
+      const Interval rest = m.l2_i - m.min_bar_rise2 - square(Interval(mig(d_other)));
+      if (rest.upper() < 0.0) return false;
+      const double reach = sqrt_upward(rest.upper());
+      const Interval allowed = Interval(-reach, reach) - (c == 0 ? rx : ry) + Interval(c == 0 ? m.gx[i] : m.gy[i]);
+      own.lower = std::max(own.lower, allowed.lower());
+      own.upper = std::min(own.upper, allowed.upper());
+      if (!(own.lower <= own.upper)) return false;
+    }
+  }
+  return true;
+}
+
 HeightRange height_range(const BoxModel& m, const Rotation<Interval>& R, const Legs<Interval>& legs) {
   // The tightest bounds, each taken on its inner side.
   double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();

@@ -146,6 +146,11 @@ bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Int
 /// inside the base hexagon. The rotation-angle limit is not tested.
 bool surely_inside(const BoxModel& m, const BoxIntervals& b, const Rotation<Interval>& R, const Legs<Interval>& legs);
 
+/// The box shrunk to the part that may hold a pose of the workspace within the angle limit
+/// (the ball of Gibbs vectors; every bar reaching its rail, with min_bar_angle's rise): only
+/// points surely outside are removed. False when nothing is left. Requires a RoundingUpward.
+bool contracted_to_workspace(const BoxModel& m, PoseBox& box);
+
 /// The range of heights of C allowed, at every pose of the box, by the conditions linear in
 /// z: sliders on their rails, platform below the prism's top and above the floor, each bound
 /// taken on its inner side. At one point (x, y, g as thin intervals) it is that point's range.

@@ -273,13 +273,23 @@ class Search {
     children.push_back(b);
   }
 
-  void process(const Item& item, Local& local, std::vector<Item>& children) {
+  void process(const Item& whole, Local& local, std::vector<Item>& children) {
     ++local.stats.boxes;
-    local.stats.depth = std::max(local.stats.depth, item.depth);
+    local.stats.depth = std::max(local.stats.depth, whole.depth);
     detail::Examination e;
+    // The box shrunk to what may be in the workspace within the limit first (the tiles keep
+    // the whole box: what was cut off is outside).
+    Item item = whole;
+    bool left = true;
     {
       const detail::RoundingUpward guard;
-      e = detail::examine_box(m_, item.box, true);
+      left = detail::contracted_to_workspace(m_, item.box);
+      if (left) e = detail::examine_box(m_, item.box, true);
+    }
+    if (!left) {
+      ++local.stats.outside;
+      leaf(local, whole.box, TileVerdict::outside);
+      return;
     }
     if (e.decider == detail::Decider::regularity) ++local.stats.by_regularity;
     if (e.decider == detail::Decider::mean_value) ++local.stats.by_mean_value;
@@ -288,24 +298,24 @@ class Search {
     switch (e.finding) {
       case detail::Finding::outside:
         ++local.stats.outside;
-        leaf(local, item.box, TileVerdict::outside);
+        leaf(local, whole.box, TileVerdict::outside);
         return;
       case detail::Finding::sign_known:
         if (e.sign == sign_) {
           ++local.stats.certified;
-          leaf(local, item.box, TileVerdict::certified);
+          leaf(local, whole.box, TileVerdict::certified);
           return;
         }
         // The whole box has the other sign: a witness as soon as one of its poses is in the
         // workspace; else split it where it is widest until the pruning removes it.
         if (box_has_witness(item.box, e.middle)) {
-          leaf(local, item.box, TileVerdict::witness);
+          leaf(local, whole.box, TileVerdict::witness);
           return;
         }
         break;
       case detail::Finding::undecided:
         if (e.middle_sign == -sign_ && found_witness(e.middle)) {
-          leaf(local, item.box, TileVerdict::witness);
+          leaf(local, whole.box, TileVerdict::witness);
           return;
         }
         widest = static_cast<int>(std::max_element(e.weight.begin(), e.weight.end()) - e.weight.begin());
@@ -313,7 +323,7 @@ class Search {
     }
     if (width < o_.min_box_width) {
       ++local.stats.undecided;
-      leaf(local, item.box, TileVerdict::undecided);
+      leaf(local, whole.box, TileVerdict::undecided);
       return;
     }
     split(item, widest, local, children);

@@ -6,13 +6,6 @@ namespace hexaglide::detail {
 
 namespace {
 
-/// Smallest magnitude of an interval (0 when it contains 0).
-double mig(const Interval& a) {
-  if (a.lower() > 0.0) return a.lower();
-  if (a.upper() < 0.0) return -a.upper();
-  return 0.0;
-}
-
 template <class S>
 S det3(const Matrix6Of<S>& a, const std::array<int, 3>& rows, int c) {
   const auto& r0 = a[rows[0]];

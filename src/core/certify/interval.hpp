@@ -60,6 +60,9 @@ inline Interval point(double v) { return Interval(v, v); }
 /// Largest absolute value of the interval (its magnitude).
 inline double mag(const Interval& a) { return std::max(-a.lower(), a.upper()); }
 
+/// Smallest absolute value of the interval (its mignitude): 0 when it contains 0.
+inline double mig(const Interval& a) { return a.lower() > 0.0 ? a.lower() : a.upper() < 0.0 ? -a.upper() : 0.0; }
+
 /// True when every value of `a` is > 0, resp. < 0.
 inline bool positive(const Interval& a) { return a.lower() > 0.0; }
 inline bool negative(const Interval& a) { return a.upper() < 0.0; }

@@ -187,6 +187,65 @@ TEST(ExamineBox, EachVerdictHoldsAtEverySampledPoseAcrossTheSingularSurfaceAndTh
   EXPECT_GT(edge.regularity + edge.mean_value, 50);
 }
 
+TEST(ContractedToWorkspace, KeepsEverySampledWorkspacePoseWithinTheAngle) {
+  // The shrinking the branch and bound does before it examines a box: at the edge where a bar
+  // turns horizontal and at the ball of allowed rotations, every sampled pose of the box that
+  // is in the workspace (the closed-form column interval, independent of the intervals) with
+  // its angle within the limit stays in the shrunk box; and it does shrink.
+  const Robot robot;
+  for (double min_bar_angle : {0.0, 0.2}) {
+    const BoxModel model(robot, 0.4, min_bar_angle);
+    std::mt19937_64 rng(33);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int kept = 0, shrunk = 0, emptied = 0;
+    for (int k = 0; k < 300; ++k) {
+      const double azimuth = 2 * std::numbers::pi * unit(rng);
+      const Vector3 g = std::tan(0.2 * (0.9 + 0.2 * unit(rng))) *
+                        Vector3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized();
+      const Point5 middle{0, 0, g[0], g[1], g[2]};
+      const Point5 far{2000 * std::cos(azimuth), 2000 * std::sin(azimuth), g[0], g[1], g[2]};
+      const Point5 centre = bisect(far, middle, [&](const Point5& p) { return smallest_radicand(robot, p); });
+      for (double h : {0.01, 1.0, 20.0}) {
+        const PoseBox box = box_near(centre, h, rng);
+        PoseBox small = box;
+        bool left = false;
+        {
+          const RoundingUpward guard;
+          left = contracted_to_workspace(model, small);
+        }
+        if (!left) ++emptied;
+        double before = 1, after = 1;
+        for (int c = 0; c < kBoxDims; ++c) {
+          before *= coordinate(box, c).width();
+          after *= left ? coordinate(small, c).width() : 0.0;
+        }
+        if (after < 0.99 * before) ++shrunk;
+        for (const Point5& p : points_of(box, rng, 60)) {
+          if (rotation_angle_of_gibbs(Vector3(p[2], p[3], p[4])) > model.max_angle) continue;
+          bool in_box = true;  // lower + width can round past upper
+          for (int c = 0; c < kBoxDims; ++c) in_box = in_box && coordinate(box, c).contains(p[c]);
+          if (!in_box) continue;
+          const FixedOrientation o(robot, rpy_from_rotation(hexaglide::rotation_from_gibbs(Vector3(p[2], p[3], p[4]))));
+          const double rise = robot.bar_length() * std::sin(min_bar_angle);
+          if (!column_interval(o, p[0], p[1]).reachable() || smallest_radicand(robot, p) < rise * rise) continue;
+          ++kept;
+          ASSERT_TRUE(left) << "a box with a workspace pose was emptied";
+          for (int c = 0; c < kBoxDims; ++c)
+            ASSERT_TRUE(coordinate(small, c).contains(p[c]))
+                << "coordinate " << c << " of a workspace pose was cut off: " << p[c] << " from ["
+                << coordinate(box, c).lower << ", " << coordinate(box, c).upper << "] to ["
+                << coordinate(small, c).lower << ", " << coordinate(small, c).upper << "]";
+        }
+      }
+    }
+    RecordProperty(
+        min_bar_angle > 0 ? "with_bar_angle" : "without_bar_angle",
+        std::to_string(kept) + " kept, " + std::to_string(shrunk) + " shrunk, " + std::to_string(emptied) + " emptied");
+    EXPECT_GT(kept, 500);
+    EXPECT_GT(shrunk, 100);
+  }
+}
+
 TEST(SurelyInside, EveryPoseOfABoxProvenInsideIsInTheWorkspaceAtTheCommonHeights) {
   // The test a singular segment's proof rests on, against the one pose check: boxes at the edge
   // where a bar turns horizontal (as above) and at random, each told inside or not; every
