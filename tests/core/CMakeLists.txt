@@ -39,6 +39,11 @@ set_source_files_properties(certify/certify_interval_test.cpp certify/examine_bo
                             PROPERTIES COMPILE_OPTIONS -frounding-math SKIP_PRECOMPILE_HEADERS ON)
 # direct_singularity_test checks the core's internal LU bounds (src/core/kinematics/lu_bounds.hpp).
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/core/kinematics)
+# Under the sanitizers (ten times slower) the longest searches skip themselves: the shorter
+# ones run the same code (certify/assembly_modes_test.cpp).
+if(HEXAGLIDE_SANITIZE)
+  target_compile_definitions(core_tests PRIVATE HEXAGLIDE_TESTS_SANITIZED)
+endif()
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # The allocation tests interpose malloc, which the sanitizers' own malloc forbids.

@@ -421,7 +421,8 @@ std::optional<std::string> replay(const Problem& p, const Box& box, std::vector<
       }
       leaves.clear();
       leaves.shrink_to_fit();
-      for (int k = 0; k < 2; ++k)
+      // In the search's order (its stack takes the second half first).
+      for (int k = 1; k >= 0; --k)
         if (std::optional<std::string> gap = replay(p, d.children[k], std::move(part[k]), modes, options)) return gap;
       return std::nullopt;
     }

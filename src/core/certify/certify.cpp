@@ -291,6 +291,9 @@ class Search {
       leaf(local, whole.box, TileVerdict::outside);
       return;
     }
+    // What the shrinking cut off in (x, y) is outside: drawn so (under the rest), where it shows.
+    if (item.box.x.width() < 0.98 * whole.box.x.width() || item.box.y.width() < 0.98 * whole.box.y.width())
+      leaf(local, whole.box, TileVerdict::outside);
     if (e.decider == detail::Decider::regularity) ++local.stats.by_regularity;
     if (e.decider == detail::Decider::mean_value) ++local.stats.by_mean_value;
     int widest = 0;

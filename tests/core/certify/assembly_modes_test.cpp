@@ -17,6 +17,14 @@
 namespace hexaglide {
 namespace {
 
+/// Under the sanitizers the searches take ten times as long: the longest two skip themselves
+/// there (the thesis' heights test runs the same code).
+#ifdef HEXAGLIDE_TESTS_SANITIZED
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 /// The largest | |B_i - S_i| - l | at pose q (mm), in long double.
 long double bar_equation_error(const Robot& robot, const SliderHeights& z, const Pose& q) {
   using V = Eigen::Matrix<long double, 3, 1>;
@@ -71,6 +79,7 @@ TEST(AssemblyModes, TheReferencePosesHeightsHaveModesClosedUnderTheRobotsSymmetr
   // At the reference pose all six heights are equal, and the robot is symmetric under a third
   // of a turn about z and under the mirror y -> -y: the image of a solution under either has
   // the same heights (its legs permuted), so it is a solution too.
+  if (kSanitized) GTEST_SKIP() << "50 s under the sanitizers";
   const Robot robot;
   const SliderHeights z = inverse_kinematics(robot, reference_pose()).z;
   const AssemblyModes r = all_assembly_modes(robot, z);
@@ -104,6 +113,7 @@ TEST(AssemblyModes, HeightsNoPoseHasGiveACompleteEmptyAnswer) {
 }
 
 TEST(AssemblyModes, TheCompletenessProofCatchesASolutionsBoxRemovedFromTheSearch) {
+  if (kSanitized) GTEST_SKIP() << "a minute under the sanitizers";
   const Robot robot;
   const SliderHeights z = thesis_example_heights();
   AssemblyModeOptions o;

@@ -295,7 +295,7 @@ TEST(Certify, SingularSegmentLiesBelowTheScansFirstSingularAngle) {
   const CertifyResult r = thesis_robot_at(0.5);
   ASSERT_TRUE(r.singular_segment);
   EXPECT_LT(r.singular_segment->angle, 0.3332);
-  EXPECT_GT(r.singular_segment->angle, 0.3256);  // certify --find-limit proves everything below free
+  EXPECT_GT(r.singular_segment->angle, 0.332);  // certify --find-limit proves everything below free
   // A bar of the segment is almost horizontal: the edge it was found along.
   const IkResult ik = inverse_kinematics(robot, r.singular_segment->from);
   double flattest = 1e9;
