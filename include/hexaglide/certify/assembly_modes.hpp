@@ -67,7 +67,11 @@ struct AssemblyModes {
   std::vector<AssemblyLeaf> leaves;  ///< with AssemblyModeOptions::record_leaves
 };
 
-/// What is wrong with `z` (not six finite heights) or `options`, or nothing.
+/// The largest |height| all_assembly_modes takes (mm): a kilometre, far beyond any rail.
+inline constexpr double kMaxAssemblyModeHeight = 1e6;
+
+/// What is wrong with `z` (not six finite heights within kMaxAssemblyModeHeight) or
+/// `options`, or nothing.
 std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, const AssemblyModeOptions& options);
 
 /// Every pose q with inverse_kinematics(robot, q).z = z (each bar of length l from its joint up

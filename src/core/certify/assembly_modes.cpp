@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -284,10 +285,15 @@ Decision decide(const Problem& p, Box box, const AssemblyModeOptions& options) {
     d.kind = Decision::Kind::undecided;
     return d;
   }
-  // Cut a little off the middle, so that the cuts do not fall on the symmetric poses.
+  // Cut a little off the middle, so that the cuts do not fall on the symmetric poses; a side
+  // down to an ulp cannot be cut.
+  const double mid = box.lower[widest] + kCut * (box.upper[widest] - box.lower[widest]);
+  if (!(mid > box.lower[widest] && mid < box.upper[widest])) {
+    d.kind = Decision::Kind::undecided;
+    return d;
+  }
   d.kind = Decision::Kind::split;
   d.children = {box, box};
-  const double mid = box.lower[widest] + kCut * (box.upper[widest] - box.lower[widest]);
   d.children[0].upper[widest] = d.children[1].lower[widest] = mid;
   return d;
 }
@@ -438,8 +444,16 @@ std::optional<std::string> replay(const Problem& p, const Box& box, std::vector<
 }  // namespace
 
 std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, const AssemblyModeOptions& o) {
-  for (int i = 0; i < kLegs; ++i)
+  for (int i = 0; i < kLegs; ++i) {
     if (!std::isfinite(z[i])) return "the height of slider " + std::to_string(i + 1) + " is not a finite number";
+    // Far beyond that, a millimetre is below the doubles' spacing and no box could be split.
+    if (!(std::abs(z[i]) <= kMaxAssemblyModeHeight)) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", z[i]);
+      return "the height of slider " + std::to_string(i + 1) + " is " + value +
+             " mm: heights must be within 1e6 mm of the floor, either side";
+    }
+  }
   if (o.max_boxes <= 0) return "the box budget must be at least 1, got " + std::to_string(o.max_boxes);
   if (!(o.time_limit > 0.0) || !std::isfinite(o.time_limit))
     return "the time limit must be a positive number of seconds";

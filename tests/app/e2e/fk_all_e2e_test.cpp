@@ -73,6 +73,9 @@ TEST(FkAllE2e, HeightsThatAreNotSixFiniteValuesAreBadInput) {
     EXPECT_NE(r.err.find("--actuators"), std::string::npos) << bad << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << bad;
   }
+  const Outcome far = run(dir, "fk --all --actuators 1e300,1e300,1e300,1e300,1e300,1e300");
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.err.find("heights must be within 1e6 mm"), std::string::npos) << far.err;
   const Outcome none = run(dir, "fk --all");
   EXPECT_EQ(none.status, 2);
   EXPECT_NE(none.err.find("fk --all needs --actuators"), std::string::npos) << none.err;

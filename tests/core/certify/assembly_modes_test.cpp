@@ -160,6 +160,14 @@ TEST(AssemblyModes, HeightsThatAreNotFiniteAreRefused) {
   EXPECT_NE(find_assembly_mode_error(z, {})->find("slider 4"), std::string::npos);
   z[3] = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(find_assembly_mode_error(z, {}));
+  // Finite but so far that a millimetre is below the doubles' spacing.
+  z[3] = 1e300;
+  ASSERT_TRUE(find_assembly_mode_error(z, {}));
+  EXPECT_NE(find_assembly_mode_error(z, {})->find("within 1e6 mm"), std::string::npos);
+  z[3] = -2e6;
+  EXPECT_TRUE(find_assembly_mode_error(z, {}));
+  z[3] = 1e6;
+  EXPECT_FALSE(find_assembly_mode_error(z, {}));
 }
 
 }  // namespace

@@ -69,7 +69,8 @@ void write_picture(Context& ctx, const FkAllOptions& options, const std::vector<
 }  // namespace
 
 ExitStatus run_fk_all(const FkAllOptions& options, Context& ctx) {
-  if (std::optional<std::string> e = find_assembly_mode_error(options.actuators, options.search)) throw InputError(*e);
+  if (std::optional<std::string> e = find_assembly_mode_error(options.actuators, options.search))
+    throw InputError("--actuators: " + *e);
   const FkResult newton = forward_kinematics(ctx.robot, options.actuators, FkOptions{});
   const AssemblyModes modes = all_assembly_modes(ctx.robot, options.actuators, options.search);
   std::vector<Row> rows;
