@@ -11,7 +11,7 @@
 namespace hexaglide::detail {
 
 /// The segment from a to b (points (x, y, g) of opposite proven signs), first shortened by
-/// bisection on the sign to about a micrometre of joint motion around one sign change, then
+/// bisection on the sign to about 1e-5 mm of joint motion around one sign change, then
 /// proven: covered by boxes over which every pose is inside the workspace at one common
 /// height, and both ends accepted by check_pose. Nothing when a part of it fails.
 std::optional<CertifySegment> prove_segment(const BoxModel& m, const Point& a, const Point& b);
