@@ -190,13 +190,17 @@ Point descended(const BoxModel& m, const CertifyRegion& region, Point p) {
   const Scaled s = scales(m);
   Held target{};
   double alpha = 1.0;  // mm of joint motion
+  // h's coefficients on the constraints' gradients (least squares: its part in their span).
+  const auto multipliers = [](const Constraints& c, const Scaled& h) {
+    SmallVector ch(c.count);
+    for (int i = 0; i < c.count; ++i) ch[i] = c.gradient[i].dot(h);
+    return SmallVector(gram(c).ldlt().solve(ch));
+  };
   for (int it = 0; it < 600 && alpha > 1e-6; ++it) {
     Scaled h = Scaled::Zero();  // grad |g|^2, scaled
     for (int k = 2; k < kBoxDims; ++k) h[k] = 2.0 * p[k] / s[k];
     Constraints c = constraints_at(m, p, target);
-    SmallVector ch(c.count);
-    for (int i = 0; i < c.count; ++i) ch[i] = c.gradient[i].dot(h);
-    SmallVector lambda = gram(c).ldlt().solve(ch);
+    SmallVector lambda = multipliers(c, h);
     // An active edge rad_j >= target whose multiplier is negative holds the descent back no
     // more: release it (the one most negative) and project again.
     int release = -1, row = 1;
@@ -212,9 +216,7 @@ Point descended(const BoxModel& m, const CertifyRegion& region, Point p) {
     if (release >= 0) {
       target[release] = 0.0;
       c = constraints_at(m, p, target);
-      ch.resize(c.count);
-      for (int i = 0; i < c.count; ++i) ch[i] = c.gradient[i].dot(h);
-      lambda = gram(c).ldlt().solve(ch);
+      lambda = multipliers(c, h);
     }
     Scaled d = -h;
     for (int i = 0; i < c.count; ++i) d += lambda[i] * c.gradient[i];
@@ -222,10 +224,11 @@ Point descended(const BoxModel& m, const CertifyRegion& region, Point p) {
     d.normalize();
     Point q = p;
     for (int k = 0; k < kBoxDims; ++k) q[k] += alpha * d[k] / s[k];
-    std::optional<Point> r = restored(m, q, target);
+    const std::optional<Point> r = restored(m, q, target);
+    const bool fit = r && usable(m, region, *r);
     // A bar that got too flat joins the constraints, held where it is at p, and the step is
     // tried again.
-    if (r && !usable(m, region, *r)) {
+    if (r && !fit) {
       bool added = false;
       const RoundingUpward guard;
       const PointDerivatives dr = derivatives_at(m, *r), dp = derivatives_at(m, p);
@@ -236,7 +239,7 @@ Point descended(const BoxModel& m, const CertifyRegion& region, Point p) {
         }
       if (added) continue;
     }
-    if (r && usable(m, region, *r) && gibbs_of(*r).norm() < gibbs_of(p).norm()) {
+    if (fit && gibbs_of(*r).norm() < gibbs_of(p).norm()) {
       p = *r;
       alpha = std::min(alpha * 1.5, 20.0);
     } else {

@@ -32,6 +32,8 @@ Distance distance_between(const AssemblyMode& m, const Pose& newton) {
 struct Row {
   AssemblyMode mode;
   std::optional<Distance> from_newton;
+  /// The pose Newton's method reaches (within rounding of the proven one).
+  bool is_newtons() const { return from_newton && from_newton->position < 1e-6; }
 };
 
 std::string condition_text(double c) { return std::isfinite(c) ? significant(c, 4) : std::string("inf"); }
@@ -51,7 +53,7 @@ void write_picture(Context& ctx, const FkAllOptions& options, const std::vector<
     const AssemblyMode& m = rows[k].mode;
     if (m.check.inside()) {
       std::string caption = short_pose(m.pose);
-      if (rows[k].from_newton && rows[k].from_newton->position < 1e-6) caption += ": Newton's";
+      if (rows[k].is_newtons()) caption += ": Newton's";
       figure.panels.push_back({m.pose, m.check.ik, caption});
     } else {
       figure.notes.push_back("mode " + std::to_string(k + 1) + " " + short_pose(m.pose) +
@@ -104,8 +106,7 @@ ExitStatus run_fk_all(const FkAllOptions& options, Context& ctx) {
       }
     }
     if (newton.converged()) {
-      const auto it = std::find_if(rows.begin(), rows.end(),
-                                   [](const Row& r) { return r.from_newton && r.from_newton->position < 1e-6; });
+      const auto it = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.is_newtons(); });
       if (it != rows.end())
         ctx.out << "Newton's solution (fk from the reference pose) is mode " << (it - rows.begin() + 1) << "\n";
     } else {
