@@ -3,6 +3,7 @@
 # share (random and singular poses, smooth motions, the allocation counter) at the top.
 add_executable(core_tests
   ball/ball_controller_test.cpp
+  ball/ball_simulation_test.cpp
   ball/ball_test.cpp
   certify/assembly_modes_test.cpp
   certify/certify_against_scan_test.cpp

@@ -5,7 +5,10 @@
 #include <optional>
 #include <vector>
 
+#include "hexaglide/ball/ball.hpp"
+#include "hexaglide/ball/camera.hpp"
 #include "hexaglide/ball/controller.hpp"
+#include "hexaglide/model/units.hpp"
 
 namespace hexaglide {
 
@@ -53,6 +56,57 @@ struct BallRun {
   BallEvent stop = BallEvent::none;  ///< none: ran the whole duration
   double stop_time = 0.0;            ///< when it stopped (s), for stop != none
   int held_ticks = 0;                ///< ticks the controller refused its pose (check_pose)
+};
+
+/// The plant of a ball scenario, one tick at a time: the ball on the plate, the camera, the
+/// kick and the level error of `scenario`, with the platform's motion over each tick chosen by
+/// the caller: the reference controller's tilt (run_ball_scenario), a controller of one's own
+/// (the Python module's BallSimulation), or a trajectory. It stands at the start of tick k: the
+/// kick due then is applied and the camera has delivered what it delivers at k. No allocation
+/// per tick.
+class BallSimulation {
+ public:
+  /// Uses the scenario's start, kick, level error and camera, and its controller's tick and
+  /// centre pose (the tilt is about it). Preconditions: the camera's (BallCamera).
+  BallSimulation(const Robot& robot, const BallScenario& scenario);
+  std::int64_t tick() const { return k_; }
+  double time() const { return tick_time(k_, dt_); }
+  double tick_period() const { return dt_; }
+  const BallModel& model() const { return model_; }
+  /// The ball at the start of this tick.
+  const BallState& ball() const { return ball_; }
+  /// What the camera delivers at this tick, if anything.
+  const std::optional<BallMeasurement>& measurement() const { return measurement_; }
+  /// The tilt (B10's axes, about the centre pose) the platform has at the start of this tick.
+  const TiltMotion& tilt() const { return tilt_; }
+  /// The first event of the run (none while the ball rolls); the run ends with it.
+  BallEvent event() const { return event_; }
+  /// One tick with the platform moving as `start`, `middle` and `end` (at t, t + dt/2, t + dt;
+  /// the level error is applied here): returns this tick's sample (the state at its start;
+  /// `estimate`, `target`, `z` and `step_time` are the caller's to fill), then stands at the
+  /// next tick. Precondition: event() == none.
+  BallSample advance(const PlatformMotion& start, const PlatformMotion& middle, const PlatformMotion& end);
+  /// One tick with the plate tilted about the centre pose as `tilt` (its angle and rate at the
+  /// tick's start, its acceleration held over the tick), as the reference controller commands.
+  BallSample advance(const TiltMotion& tilt);
+  /// One tick with the tilt's acceleration (rad/s^2, B10's axes) held over it, from the angle
+  /// and rate the last tick ended with: a controller of one's own chooses only this.
+  BallSample advance(const Vector2& tilt_acceleration);
+
+ private:
+  /// The kick due at this tick, and the camera's tick.
+  void begin_tick();
+  BallModel model_;
+  Pose centre_;
+  double dt_;
+  Matrix3 R_error_;
+  std::optional<BallKick> kick_;
+  BallCamera camera_;
+  BallState ball_;
+  TiltMotion tilt_;
+  std::int64_t k_ = 0;
+  std::optional<BallMeasurement> measurement_;
+  BallEvent event_ = BallEvent::none;
 };
 
 /// Simulates `scenario` on `robot` with RK4 at the controller's tick. The ball's rolling is

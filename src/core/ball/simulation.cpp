@@ -60,73 +60,109 @@ PlatformMotion tilting_platform(const Pose& centre, const TiltMotion& tilt, doub
   return with_error(platform_motion(tilted_pose(centre, angle), q_dot, q_ddot), R_error);
 }
 
+BallSimulation::BallSimulation(const Robot& robot, const BallScenario& scenario)
+    : model_(robot),
+      centre_(scenario.controller.centre),
+      dt_(scenario.controller.tick),
+      R_error_(rotation_from_rpy(scenario.level_error.x(), scenario.level_error.y(), 0.0)),
+      kick_(scenario.kick),
+      camera_(scenario.camera, scenario.controller.tick) {
+  ball_.p_PQ = scenario.start_position;
+  ball_.v_PQ = scenario.start_velocity;
+  begin_tick();
+}
+
+void BallSimulation::begin_tick() {
+  if (kick_ && time() >= kick_->time - 1e-9) {
+    ball_.v_PQ += kick_->velocity;
+    kick_.reset();
+  }
+  measurement_ = camera_.tick(k_, ball_.p_PQ);
+}
+
+BallSample BallSimulation::advance(const PlatformMotion& start, const PlatformMotion& middle,
+                                   const PlatformMotion& end) {
+  BallSample sample;
+  sample.t = time();
+  sample.ball = ball_;
+  sample.estimate = sample.target = Vector2(kNaN, kNaN);
+  const PlatformMotion start_W = with_error(start, R_error_);
+  sample.pose = pose_from(start_W.p_WC, start_W.R_WP);
+  sample.p_WB = ball_centre_W(model_, ball_, start_W);
+  sample.tilt = std::acos(std::clamp(start_W.R_WP(2, 2), -1.0, 1.0));
+  const BallRates rates =
+      step_ball(model_, ball_, start_W, with_error(middle, R_error_), with_error(end, R_error_), dt_);
+  sample.contact = rates.contact;
+  event_ = ball_event(model_, sample.ball, rates.contact);
+  ++k_;
+  begin_tick();
+  return sample;
+}
+
+BallSample BallSimulation::advance(const TiltMotion& tilt) {
+  const Matrix3 identity = Matrix3::Identity();
+  BallSample sample =
+      advance(tilting_platform(centre_, tilt, 0.0, identity), tilting_platform(centre_, tilt, dt_ / 2, identity),
+              tilting_platform(centre_, tilt, dt_, identity));
+  tilt_.angle = tilt.angle + tilt.rate * dt_ + tilt.acceleration * (dt_ * dt_ / 2);
+  tilt_.rate = tilt.rate + tilt.acceleration * dt_;
+  tilt_.acceleration = tilt.acceleration;
+  return sample;
+}
+
+BallSample BallSimulation::advance(const Vector2& tilt_acceleration) {
+  TiltMotion tilt = tilt_;
+  tilt.acceleration = tilt_acceleration;
+  return advance(tilt);
+}
+
 BallRun run_ball_scenario(const Robot& robot, const BallScenario& scenario) {
-  const BallModel model(robot);
   const BallControllerOptions& options = scenario.controller;
   const double dt = options.tick;
   const std::int64_t ticks = std::llround(scenario.duration / dt);
-  const Matrix3 R_error = rotation_from_rpy(scenario.level_error.x(), scenario.level_error.y(), 0.0);
 
-  BallCamera camera(scenario.camera, dt);
+  BallSimulation plant(robot, scenario);
   std::optional<BallController> controller;
   std::optional<BallEstimator> estimator;  // uncontrolled runs: what the filter would see
   if (scenario.controlled) {
     controller.emplace(robot, options, scenario.camera);
   } else {
-    estimator.emplace(model, options.estimator, scenario.camera.noise, dt,
+    const BallCamera camera(scenario.camera, dt);
+    estimator.emplace(plant.model(), options.estimator, scenario.camera.noise, dt,
                       camera.latency_ticks() + 3 * camera.frame_ticks() + 4);
   }
 
   BallRun run;
   run.samples.reserve(static_cast<std::size_t>(ticks) + 1);
-  BallState ball;
-  ball.p_PQ = scenario.start_position;
-  ball.v_PQ = scenario.start_velocity;
-  bool kicked = false;
   for (std::int64_t k = 0; k <= ticks; ++k) {
-    const double t = tick_time(k, dt);
-    if (scenario.kick && !kicked && t >= scenario.kick->time - 1e-9) {
-      ball.v_PQ += scenario.kick->velocity;
-      kicked = true;
-    }
+    const double t = plant.time();
     BallSample sample;
-    sample.t = t;
-    sample.ball = ball;
-    const std::optional<BallMeasurement> measurement = camera.tick(k, ball.p_PQ);
-    PlatformMotion start, middle, end;
     if (controller) {
       const BallReference reference = scenario.target.at(t);
-      sample.target = reference.p;
-      sample.z = controller->set_points();
+      const SliderHeights z = controller->set_points();
       const double before = thread_seconds();
-      const BallCommand command = controller->step(k, reference, measurement);
-      sample.step_time = thread_seconds() - before;
+      const BallCommand command = controller->step(k, reference, plant.measurement());
+      const double step_time = thread_seconds() - before;
       run.held_ticks += command.held ? 1 : 0;
-      sample.estimate = command.estimate.valid ? command.estimate.p : Vector2(kNaN, kNaN);
-      start = tilting_platform(options.centre, command.tilt, 0.0, R_error);
-      middle = tilting_platform(options.centre, command.tilt, dt / 2, R_error);
-      end = tilting_platform(options.centre, command.tilt, dt, R_error);
+      sample = plant.advance(command.tilt);
+      sample.target = reference.p;
+      sample.z = z;
+      sample.step_time = step_time;
+      if (command.estimate.valid) sample.estimate = command.estimate.p;
     } else {
       const PoseRates r0 = uncontrolled_pose(scenario, t);
-      estimator->correct(k, measurement);
-      sample.estimate = estimator->estimate().valid ? estimator->estimate().p : Vector2(kNaN, kNaN);
+      estimator->correct(k, plant.measurement());
+      const Vector2 estimate = estimator->estimate().valid ? estimator->estimate().p : Vector2(kNaN, kNaN);
       estimator->predict(tilt_of(r0, options.centre));
-      sample.target = Vector2(kNaN, kNaN);
-      sample.z = inverse_kinematics(robot, r0.q).z;
       const PoseRates r1 = uncontrolled_pose(scenario, t + dt / 2), r2 = uncontrolled_pose(scenario, t + dt);
-      start = with_error(platform_motion(r0.q, r0.q_dot, r0.q_ddot), R_error);
-      middle = with_error(platform_motion(r1.q, r1.q_dot, r1.q_ddot), R_error);
-      end = with_error(platform_motion(r2.q, r2.q_dot, r2.q_ddot), R_error);
+      sample = plant.advance(platform_motion(r0.q, r0.q_dot, r0.q_ddot), platform_motion(r1.q, r1.q_dot, r1.q_ddot),
+                             platform_motion(r2.q, r2.q_dot, r2.q_ddot));
+      sample.estimate = estimate;
+      sample.z = inverse_kinematics(robot, r0.q).z;
     }
-    sample.pose = pose_from(start.p_WC, start.R_WP);
-    sample.p_WB = ball_centre_W(model, ball, start);
-    sample.tilt = std::acos(std::clamp(start.R_WP(2, 2), -1.0, 1.0));
-    const BallRates rates = step_ball(model, ball, start, middle, end, dt);
-    sample.contact = rates.contact;
-    const BallEvent event = ball_event(model, sample.ball, rates.contact);
     run.samples.push_back(sample);
-    if (event != BallEvent::none) {
-      run.stop = event;
+    if (plant.event() != BallEvent::none) {
+      run.stop = plant.event();
       run.stop_time = t;
       break;
     }
