@@ -30,6 +30,7 @@ add_library(hexaglide_core STATIC
   dynamics/inverse_dynamics.cpp
   dynamics/mechanism_dynamics.cpp
   dynamics/drive.cpp
+  dynamics/actuator_sizing.cpp
   feasibility/limits.cpp
   feasibility/retime.cpp
   feasibility/trajectory_check.cpp

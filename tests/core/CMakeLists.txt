@@ -10,6 +10,7 @@ add_executable(core_tests
   certify/certify_interval_test.cpp
   certify/certify_test.cpp
   certify/examine_box_test.cpp
+  dynamics/actuator_sizing_test.cpp
   dynamics/forward_dynamics_test.cpp
   dynamics/inverse_dynamics_test.cpp
   dynamics/mechanism_dynamics_test.cpp

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "hexaglide/dynamics/drive.hpp"
+#include "hexaglide/dynamics/actuator_sizing.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "input/assets.hpp"
@@ -21,67 +21,6 @@ namespace hexaglide::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// What sizing an actuator needs, over the whole motion.
-struct ActuatorSizing {
-  double peak_force = 0.0, peak_force_time = 0.0;  ///< max |tau_i| (N) and when (s)
-  std::size_t peak_force_sample = 0;               ///< the sample of that peak
-  double rms_force = 0.0;                          ///< sqrt of the time average of tau_i^2 (N)
-  double peak_speed = 0.0;                         ///< max |lambda_dot_i| (mm/s)
-  double peak_power = 0.0;                         ///< max |tau_i lambda_dot_i| (W)
-  /// With a drive (docs/model.md "Motors"): the motor's max |torque| (N m), its RMS, max |speed| (rpm).
-  double peak_torque = 0.0, rms_torque = 0.0, peak_rpm = 0.0;
-};
-
-/// The time integral of the squares of `value(k)` by trapezoids, so uneven spacing counts right.
-template <class Value>
-Vector6 integral_of_squares(const std::vector<double>& t, Value&& value) {
-  Vector6 integral = Vector6::Zero();
-  Vector6 previous = value(0).cwiseAbs2();
-  for (std::size_t k = 1; k < t.size(); ++k) {
-    const Vector6 current = value(k).cwiseAbs2();
-    integral += 0.5 * (t[k] - t[k - 1]) * (current + previous);
-    previous = current;
-  }
-  return integral;
-}
-
-/// The sizing figures; RMS values are time averages (integral_of_squares).
-std::array<ActuatorSizing, kLegs> sizing(const Robot& robot, const std::vector<double>& t,
-                                         const std::vector<ActuatorLoads>& loads) {
-  std::array<ActuatorSizing, kLegs> s{};
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const Vector6& f = loads[k].forces;
-    const Vector6 power = loads[k].power();
-    for (int i = 0; i < kLegs; ++i) {
-      if (std::abs(f[i]) > s[i].peak_force) {
-        s[i].peak_force = std::abs(f[i]);
-        s[i].peak_force_time = t[k];
-        s[i].peak_force_sample = k;
-      }
-      s[i].peak_speed = std::max(s[i].peak_speed, std::abs(loads[k].slider_velocity[i]));
-      s[i].peak_power = std::max(s[i].peak_power, std::abs(power[i]));
-    }
-  }
-  const double duration = t.back() - t.front();
-  const Vector6 force_squares = integral_of_squares(t, [&](std::size_t k) { return loads[k].forces; });
-  for (int i = 0; i < kLegs; ++i) s[i].rms_force = std::sqrt(force_squares[i] / duration);
-  const DriveParameters& drive = robot.parameters().drives;
-  if (!drive.screw_lead) return s;
-  std::vector<Vector6> torque(t.size());
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    for (int i = 0; i < kLegs; ++i) {
-      const MotorLoad m =
-          motor_load(drive, loads[k].forces[i], loads[k].slider_velocity[i], loads[k].slider_acceleration[i]);
-      torque[k][i] = m.torque;
-      s[i].peak_torque = std::max(s[i].peak_torque, std::abs(m.torque));
-      s[i].peak_rpm = std::max(s[i].peak_rpm, std::abs(m.speed));
-    }
-  }
-  const Vector6 torque_squares = integral_of_squares(t, [&](std::size_t k) { return torque[k]; });
-  for (int i = 0; i < kLegs; ++i) s[i].rms_torque = std::sqrt(torque_squares[i] / duration);
-  return s;
-}
 
 void write_forces(Context& ctx, const std::vector<double>& t, const std::vector<ActuatorLoads>& loads) {
   AtomicFile file = ctx.output.open("id_forces.csv");
@@ -191,7 +130,7 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
   }
 
   write_forces(ctx, tr.t, loads);
-  const std::array<ActuatorSizing, kLegs> s = sizing(ctx.robot, tr.t, loads);
+  const std::array<ActuatorSizing, kLegs> s = actuator_sizing(ctx.robot, tr.t, loads);
   if (!ctx.common.no_images) {
     const RobotParameters& p = ctx.robot.parameters();
     std::optional<render::StackedBars> breakdown;
