@@ -11,6 +11,7 @@ endif()
 option(HEXAGLIDE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(HEXAGLIDE_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(HEXAGLIDE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HEXAGLIDE_PYTHON "Build the Python module (src/python) when pybind11 and NumPy are found" ON)
 option(HEXAGLIDE_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 
 # Warnings for the project's own targets only (system headers stay quiet).
@@ -50,6 +51,10 @@ endfunction()
 add_subdirectory(src/core)
 add_subdirectory(src/render)
 add_subdirectory(src/app)
+# Not under the sanitizers: the interpreter that loads the module is not instrumented.
+if(HEXAGLIDE_PYTHON AND NOT HEXAGLIDE_SANITIZE AND NOT HEXAGLIDE_FUZZ)
+  add_subdirectory(src/python)
+endif()
 include(cmake/packaging.cmake)
 
 if(HEXAGLIDE_FUZZ)

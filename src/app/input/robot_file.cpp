@@ -66,6 +66,10 @@ RobotParameters parse_robot_parameters(std::string_view json_text, std::string_v
     if (at != std::string::npos) message.erase(0, at + 2);
     throw InputError(std::string(source) + ": not valid JSON: " + message);
   }
+  return robot_parameters_from_json(root, source);
+}
+
+RobotParameters robot_parameters_from_json(const nlohmann::json& root, std::string_view source) {
   RobotParameters p;
   PlatformParameters& pl = p.platform;
   auto number = [source](const char* key, double& target) {

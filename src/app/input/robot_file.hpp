@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <string_view>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "hexaglide/model/robot.hpp"
 
 namespace hexaglide::app {
@@ -12,6 +14,10 @@ namespace hexaglide::app {
 /// (find_parameter_error) throws InputError naming `source` and the key. Text that is not JSON
 /// throws InputError with the parse error's line and column.
 RobotParameters parse_robot_parameters(std::string_view json_text, std::string_view source);
+
+/// The same from a JSON value already parsed (the Python module's dict): a number may be NaN
+/// or infinite here, which find_parameter_error then names.
+RobotParameters robot_parameters_from_json(const nlohmann::json& root, std::string_view source);
 
 /// The same from a file; a missing or unreadable file is an InputError too.
 RobotParameters load_robot_parameters(const std::filesystem::path& file);

@@ -1,0 +1,113 @@
+// certify and fk_all (docs/python.md "Proofs"): the interval certifier and every assembly mode.
+#include <string>
+
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "hexaglide/certify/assembly_modes.hpp"
+#include "hexaglide/certify/certify.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::python {
+namespace {
+
+py::tuple range_tuple(const Range& r) { return py::make_tuple(r.lower, r.upper); }
+
+CertifyResult certify(const Robot& robot, double max_angle, double min_bar_angle, double time_limit,
+                      std::int64_t max_boxes, int threads) {
+  CertifyOptions o;
+  o.max_angle = max_angle;
+  o.min_bar_angle = min_bar_angle;
+  o.time_limit = time_limit;
+  o.max_boxes = max_boxes;
+  o.threads = threads;
+  o.record_tiles = false;
+  if (const std::optional<std::string> error = find_certify_option_error(o)) throw py::value_error(*error);
+  py::gil_scoped_release release;
+  return certify_no_direct_singularity(robot, o);
+}
+
+AssemblyModes fk_all(const Robot& robot, const py::handle& heights, double time_limit, std::int64_t max_boxes) {
+  const std::vector<double> v = vector_argument(heights, 6, "heights", "height");
+  const SliderHeights z(Eigen::Map<const Vector6>(v.data()));
+  AssemblyModeOptions o;
+  o.time_limit = time_limit;
+  o.max_boxes = max_boxes;
+  if (const std::optional<std::string> error = find_assembly_mode_error(z, o)) throw py::value_error(*error);
+  py::gil_scoped_release release;
+  return all_assembly_modes(robot, z, o);
+}
+
+}  // namespace
+
+void bind_certify(py::module_& m) {
+  py::enum_<CertifyAnswer>(m, "CertifyAnswer", "What certify proved.")
+      .value("certified", CertifyAnswer::certified)
+      .value("singular", CertifyAnswer::singular)
+      .value("unknown", CertifyAnswer::unknown);
+  py::class_<CertifyResult>(m, "Certificate", R"(What certify proved (docs/model.md "Certified singularity-free tilt").
+
+answer: CertifyAnswer.certified (no direct singularity at any workspace pose with a rotation
+angle up to max_angle: a proof, in outward-rounded interval arithmetic), .singular (a singular
+pose lies on singular_segment, proven), or .unknown (the budget ran out; see note);
+singular_segment: None or a dict with the ends `from` and `to` (poses), their det(Phi_q)
+enclosures and the angle; boxes: boxes examined; seconds.)")
+      .def_readonly("answer", &CertifyResult::answer)
+      .def_readonly("max_angle", &CertifyResult::max_angle)
+      .def_readonly("note", &CertifyResult::note)
+      .def_readonly("seconds", &CertifyResult::seconds)
+      .def_readonly("out_of_budget", &CertifyResult::out_of_budget)
+      .def_property_readonly("boxes", [](const CertifyResult& r) { return r.stats.boxes; })
+      .def_property_readonly("certified", [](const CertifyResult& r) { return r.answer == CertifyAnswer::certified; })
+      .def_property_readonly("singular_segment", [](const CertifyResult& r) -> py::object {
+        if (!r.singular_segment) return py::none();
+        const CertifySegment& s = *r.singular_segment;
+        py::dict d;
+        d["from"] = six_array(s.from);
+        d["to"] = six_array(s.to);
+        d["angle"] = s.angle;
+        d["det_from"] = range_tuple(s.det_from);
+        d["det_to"] = range_tuple(s.det_to);
+        return d;
+      });
+  const CertifyOptions d;
+  m.def("certify", &certify, py::arg("robot"), py::arg("max_angle") = d.max_angle, py::arg("min_bar_angle") = 0.0,
+        py::arg("time_limit") = d.time_limit, py::arg("max_boxes") = d.max_boxes, py::arg("threads") = 0,
+        R"(Proves that no direct singularity lies in the workspace up to a rotation angle of
+max_angle (rad) about any axis, or finds one (`hexaglide certify`). min_bar_angle (rad) also
+leaves out poses with a bar flatter than that. Stops at time_limit s or max_boxes boxes
+(answer unknown). threads: 0 every core. A Certificate; without the GIL.)");
+
+  py::class_<AssemblyMode>(m, "AssemblyMode", "One pose with the given slider heights.")
+      .def_property_readonly("pose", [](const AssemblyMode& a) { return six_array(a.pose); })
+      .def_readonly("rotation", &AssemblyMode::R_WP)
+      .def_readonly("residual", &AssemblyMode::residual)
+      .def_readonly("condition_number", &AssemblyMode::condition_number)
+      .def_property_readonly("reachable", [](const AssemblyMode& a) { return a.check.inside(); })
+      .def_property_readonly("unreachable_reason", [](const AssemblyMode& a) -> py::object {
+        if (a.check.inside()) return py::none();
+        return py::str(app::unreachable_reason(a.check));
+      });
+  py::class_<AssemblyModes>(m, "AssemblyModes", R"(Every pose with the given heights (fk_all).
+
+solutions: a list of AssemblyMode; complete: True when the search proved there is no other
+(False with a note when boxes stayed undecided or the budget ran out); boxes, seconds.)")
+      .def_readonly("solutions", &AssemblyModes::solutions)
+      .def_readonly("complete", &AssemblyModes::complete)
+      .def_readonly("boxes", &AssemblyModes::boxes)
+      .def_readonly("undecided_boxes", &AssemblyModes::undecided_boxes)
+      .def_readonly("seconds", &AssemblyModes::seconds)
+      .def_readonly("note", &AssemblyModes::note);
+  const AssemblyModeOptions a;
+  m.def("fk_all", &fk_all, py::arg("robot"), py::arg("heights"), py::arg("time_limit") = a.time_limit,
+        py::arg("max_boxes") = a.max_boxes,
+        R"(Every assembly mode: all the poses (any orientation, upside down included) whose slider
+heights are `heights` (mm), found and proven complete by interval search (`hexaglide fk --all`).
+An AssemblyModes; about a second for the thesis' heights; without the GIL.
+
+>>> [m.pose for m in hexaglide.fk_all(hexaglide.Robot(), hexaglide.thesis_heights()).solutions])");
+}
+
+}  // namespace hexaglide::python

@@ -1,0 +1,159 @@
+// hexaglide.Robot: the robot's parameters (docs/interface.md "Robot parameters") and its points.
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "exit_status.hpp"
+#include "input/robot_file.hpp"
+#include "output/report_format.hpp"
+
+namespace hexaglide::python {
+namespace {
+
+/// A dict of robot-file keys as the JSON value the robot file would hold, so that the program's
+/// reader checks it and words its messages (an unknown key, a value that is not a number).
+nlohmann::json json_of(const py::handle& value, const std::string& key) {
+  if (value.is_none()) return nullptr;
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
+  if (py::isinstance<py::dict>(value)) {
+    nlohmann::json object = nlohmann::json::object();
+    for (const auto& [k, v] : value.cast<py::dict>()) {
+      if (!py::isinstance<py::str>(k))
+        throw py::type_error("robot dict: " + (key.empty() ? std::string("the top level") : key) +
+                             ": keys must be strings, got " + py::repr(k).cast<std::string>());
+      const std::string name = k.cast<std::string>();
+      object[name] = json_of(v, key.empty() ? name : key + "." + name);
+    }
+    return object;
+  }
+  if (py::isinstance<py::int_>(value) || py::isinstance(value, py::module_::import("numpy").attr("integer")))
+    return value.cast<double>();
+  if (py::isinstance<py::float_>(value) || py::isinstance(value, py::module_::import("numpy").attr("floating")))
+    return value.cast<double>();
+  if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) || py::isinstance<py::array>(value)) {
+    nlohmann::json array = nlohmann::json::array();
+    for (const py::handle item : py::iter(py::isinstance<py::array>(value) ? value.attr("tolist")() : value))
+      array.push_back(json_of(item, key));
+    return array;
+  }
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  throw py::type_error("robot dict: " + key + ": cannot use a value of type " +
+                       py::str(value.get_type().attr("__name__")).cast<std::string>());
+}
+
+Robot robot_from(const RobotParameters& p) { return Robot(p); }
+
+py::array_t<double> points(const std::array<Vector3, kLegs>& p) {
+  py::array_t<double> a({kLegs, 3});
+  auto r = a.mutable_unchecked<2>();
+  for (int i = 0; i < kLegs; ++i)
+    for (int c = 0; c < 3; ++c) r(i, c) = p[static_cast<std::size_t>(i)][c];
+  return a;
+}
+
+}  // namespace
+
+void bind_robot(py::module_& m) {
+  py::register_exception_translator([](std::exception_ptr e) {
+    try {
+      if (e) std::rethrow_exception(e);
+    } catch (const app::InputError& error) {
+      PyErr_SetString(PyExc_ValueError, error.what());
+    }
+  });
+
+  py::class_<PlatformParameters>(m, "PlatformParameters", "The platform (mm, kg): robot-file keys platform.*.")
+      .def_readonly("circumradius", &PlatformParameters::circumradius)
+      .def_readonly("short_bar_position", &PlatformParameters::short_bar_position)
+      .def_readonly("short_bar_length", &PlatformParameters::short_bar_length)
+      .def_readonly("mass", &PlatformParameters::mass)
+      .def_readonly("thickness", &PlatformParameters::thickness);
+  py::class_<BallParameters>(m, "BallParameters", "The ball (mm, kg): robot-file keys ball.*.")
+      .def_readonly("radius", &BallParameters::radius)
+      .def_readonly("mass", &BallParameters::mass)
+      .def_readonly("inertia_ratio", &BallParameters::inertia_ratio)
+      .def_readonly("friction", &BallParameters::friction)
+      .def_readonly("rolling_resistance", &BallParameters::rolling_resistance);
+  py::class_<LegParameters>(m, "LegParameters",
+                            "Slider and bar masses (kg), rail friction (N s/m, N): sliders.mass, bars.mass, "
+                            "rails.viscous_friction, rails.coulomb_friction.")
+      .def_readonly("slider_mass", &LegParameters::slider_mass)
+      .def_readonly("bar_mass", &LegParameters::bar_mass)
+      .def_readonly("viscous_friction", &LegParameters::viscous_friction)
+      .def_readonly("coulomb_friction", &LegParameters::coulomb_friction);
+  py::class_<PayloadParameters>(m, "PayloadParameters", "A point mass on the platform (kg; mm, platform frame).")
+      .def_readonly("mass", &PayloadParameters::mass)
+      .def_readonly("position", &PayloadParameters::position_P);
+  py::class_<DriveParameters>(m, "DriveParameters", "The motors' drives: drives.* (screw_lead None: no drive).")
+      .def_readonly("screw_lead", &DriveParameters::screw_lead)
+      .def_readonly("efficiency", &DriveParameters::efficiency)
+      .def_readonly("rotor_inertia", &DriveParameters::rotor_inertia)
+      .def_readonly("gear_ratio", &DriveParameters::gear_ratio);
+  py::class_<LimitParameters>(m, "LimitParameters",
+                              "What the machine allows (None: not checked): actuators.*, joints.*, bars.diameter, "
+                              "rails.diameter, max_condition_number.")
+      .def_readonly("max_slider_speed", &LimitParameters::max_slider_speed)
+      .def_readonly("max_slider_acceleration", &LimitParameters::max_slider_acceleration)
+      .def_readonly("max_force", &LimitParameters::max_force)
+      .def_readonly("slider_max_angle", &LimitParameters::slider_max_angle)
+      .def_readonly("platform_max_angle", &LimitParameters::platform_max_angle)
+      .def_readonly("bar_diameter", &LimitParameters::bar_diameter)
+      .def_readonly("rail_diameter", &LimitParameters::rail_diameter)
+      .def_readonly("max_condition_number", &LimitParameters::max_condition_number);
+  py::class_<RobotParameters>(m, "RobotParameters", "The robot's parameters (mm, kg, m/s^2), read-only.")
+      .def_readonly("base_radius", &RobotParameters::base_radius)
+      .def_readonly("rail_offset", &RobotParameters::rail_offset)
+      .def_readonly("rail_bottom", &RobotParameters::rail_bottom)
+      .def_readonly("rail_length", &RobotParameters::rail_length)
+      .def_readonly("bar_length", &RobotParameters::bar_length)
+      .def_readonly("gravity", &RobotParameters::gravity)
+      .def_readonly("platform", &RobotParameters::platform)
+      .def_readonly("ball", &RobotParameters::ball)
+      .def_readonly("legs", &RobotParameters::legs)
+      .def_readonly("payload", &RobotParameters::payload)
+      .def_readonly("drives", &RobotParameters::drives)
+      .def_readonly("limits", &RobotParameters::limits);
+
+  py::class_<Robot>(m, "Robot", R"(The Hexaglide: its parameters, one immutable value, and the points derived from them.
+
+Robot() is the thesis' robot. Robot.from_file(path) reads a robot file, Robot.from_dict(d)
+takes the same keys as a dict (docs/interface.md "Robot parameters"); every key is optional and
+defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
+      .def(py::init<>(), "The thesis' robot.")
+      .def_static(
+          "from_file", [](const std::string& path) { return Robot(app::load_robot_parameters(path)); }, py::arg("path"),
+          "The robot of a robot file (JSON). ValueError names the file and the key that is wrong.")
+      .def_static(
+          "from_dict",
+          [](const py::dict& d) { return robot_from(app::robot_parameters_from_json(json_of(d, ""), "robot dict")); },
+          py::arg("parameters"),
+          "The robot of a dict with the robot file's keys, e.g. {'bar_length': 1100, 'platform': {'mass': 4}}.\n"
+          "ValueError names the key that is wrong (unknown, not a number, or making no robot).")
+      .def_property_readonly("parameters", &Robot::parameters, "The parameters (read-only).")
+      .def_property_readonly("bar_length", &Robot::bar_length, "l, mm.")
+      .def_property_readonly("rail_bottom", &Robot::rail_bottom, "Height of the rails' lower end, mm.")
+      .def_property_readonly("rail_top", &Robot::rail_top, "Height of the rails' upper end, mm.")
+      .def_property_readonly(
+          "joint_radius", &Robot::joint_radius,
+          "s_2, the platform joints' radius about C (mm): the length that makes rotations unit-free.")
+      .def_property_readonly("platform_side", &Robot::platform_side, "Side of the triangular plate, mm.")
+      .def_property_readonly(
+          "rail_feet", [](const Robot& r) { return points(r.rail_feet_W()); },
+          "(6, 3): the foot of each rail at z = rail_bottom, world frame (mm).")
+      .def_property_readonly(
+          "joints", [](const Robot& r) { return points(r.joints_P()); },
+          "(6, 3): the platform joints B'_i, platform frame (mm).")
+      .def_property_readonly(
+          "base_vertices", [](const Robot& r) { return points(r.base_vertices_W()); },
+          "(6, 3): the base hexagon's vertices at floor level (mm).")
+      .def("__repr__", [](const Robot& r) {
+        return "hexaglide.Robot(bar_length=" + app::shortest(r.bar_length()) +
+               ", base_radius=" + app::shortest(r.parameters().base_radius) + ", ...)";
+      });
+}
+
+}  // namespace hexaglide::python
