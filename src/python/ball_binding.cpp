@@ -68,8 +68,8 @@ BallScenario scenario_of(const Robot& robot, const py::handle& start, const py::
   }
   const BallModel model(robot);
   if (!model.on_face(s.start_position))
-    throw py::value_error("start: (" + app::format_vector(std::span<const double>(s.start_position.data(), 2), 4) +
-                          ") mm is not on the plate's face");
+    throw py::value_error("start: " + app::format_vector(std::span<const double>(s.start_position.data(), 2), 4) +
+                          " mm is not on the plate's face");
   return s;
 }
 

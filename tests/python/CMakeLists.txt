@@ -1,0 +1,7 @@
+# The Python module's tests (pytest, python3-pytest): the built module on PYTHONPATH, the
+# program beside it for the comparisons with the batch commands.
+add_test(NAME python_module
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=$<TARGET_FILE_DIR:hexaglide_python>
+          HEXAGLIDE_PROGRAM=$<TARGET_FILE:hexaglide> HEXAGLIDE_ASSETS=${PROJECT_SOURCE_DIR}/assets
+          PYTHONDONTWRITEBYTECODE=1
+          ${HEXAGLIDE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
