@@ -1,8 +1,10 @@
-# Installation and the Debian package, in two components:
+# Installation and the Debian packages, in two components (three with the Python module):
 # - runtime (the package hexaglide): the program, its assets, hexaglide(1), the licence;
 # - development (hexaglide-dev): the core library, its headers and CMake package
-#   (rules in src/core/CMakeLists.txt), for find_package(hexaglide) in a controller.
-#   cmake --install BUILD --prefix PREFIX [--component runtime|development]
+#   (rules in src/core/CMakeLists.txt), for find_package(hexaglide) in a controller;
+# - python (python3-hexaglide): the module `hexaglide` for Debian's python3 (rules in
+#   src/python/CMakeLists.txt), when it is built.
+#   cmake --install BUILD --prefix PREFIX [--component runtime|development|python]
 #   cpack -G DEB (in BUILD; scripts/package.sh does it and checks the result)
 include(GNUInstallDirs)
 
@@ -47,4 +49,17 @@ set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "The core of hexaglide as a static library with its headers and CMake package\n\
 (find_package(hexaglide), target hexaglide::core): inverse kinematics, the Jacobian,\n\
 forward kinematics and the workspace check with no heap allocation, for a controller.")
+if(HEXAGLIDE_HAS_PYTHON)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-hexaglide)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SHLIBDEPS ON)
+  # The module is built for one Python version (its file name says which) against NumPy's ABI.
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+      "python3 (>= ${HEXAGLIDE_PYTHON_VERSION}), python3 (<< ${HEXAGLIDE_PYTHON_NEXT_VERSION}), python3-numpy")
+  set(CPACK_COMPONENT_PYTHON_DESCRIPTION
+      "The core of hexaglide as the Python module `hexaglide`, on NumPy arrays: inverse and\n\
+forward kinematics, the Jacobian, the workspace, singularities and their proofs, forward and\n\
+inverse dynamics, and the ball on the platform with a controller of one's own in the loop.")
+endif()
 include(CPack)

@@ -3,7 +3,8 @@
 #   bash scripts/package.sh [OUTDIR]
 # Makes OUTDIR/hexaglide_<version>_<arch>.deb (the program, its assets, hexaglide(1)) and
 # OUTDIR/hexaglide-dev_<version>_<arch>.deb (the core library for controllers); OUTDIR defaults
-# to build/package/dist. Then it shows the package's fields, unpacks it with dpkg-deb -x into a
+# to build/package/dist; and OUTDIR/python3-hexaglide_<version>_<arch>.deb (the Python module).
+# Then it shows the package's fields, unpacks it with dpkg-deb -x into a
 # temporary folder and runs the program from there (outside the source tree): --version, the
 # thesis' Fig. 5.2, a picture, the sample trajectory it finds beside itself, its manual page.
 # Install it with:  apt install ./build/package/dist/hexaglide_*.deb
@@ -42,4 +43,18 @@ grep -qF "Enter the trajectory file [$sample]" <<<"$menu" || fail "option 8 does
 gzip -dc "$scratch/root/usr/share/man/man1/hexaglide.1.gz" | grep -q '^\.TH HEXAGLIDE 1' || fail "no manual page"
 [ -f "$scratch/root/usr/share/doc/hexaglide/copyright" ] || fail "no copyright file"
 echo "package.sh: $deb unpacked in a temporary folder and run from there: Fig. 5.2, a picture, the sample trajectory and the manual page are right" >&2
+
+python_deb="$(ls "$out"/python3-hexaglide_*.deb)"
+echo "== $python_deb ==" >&2
+dpkg-deb --field "$python_deb" Package Version Architecture Depends Installed-Size >&2
+dpkg-deb -x "$python_deb" "$scratch/python"
+module_dir="$scratch/python/usr/lib/python3/dist-packages"
+jac="$(PYTHONPATH="$module_dir" PYTHONNOUSERSITE=1 /usr/bin/python3 -c "import hexaglide, math
+print(hexaglide.__file__)
+print(' '.join(f'{v:.4f}' for v in hexaglide.jacobian(hexaglide.Robot(), [200, 100, 400, math.pi / 6, 0, 0]).jac[0]))")" ||
+  fail "the Python module does not import from the package"
+grep -qF -- "$module_dir/hexaglide." <<<"$jac" || fail "hexaglide imported from elsewhere: $jac"
+grep -qF -- "-0.1107 0.9838 -1.0000 90.5164 248.3758 234.3241" <<<"$jac" || fail "no Fig. 5.2 through Python: $jac"
+[ -f "$scratch/python/usr/share/doc/python3-hexaglide/copyright" ] || fail "no copyright file in python3-hexaglide"
+echo "package.sh: $python_deb unpacked and imported from there: Fig. 5.2 through Python is right" >&2
 ls "$out"/*.deb

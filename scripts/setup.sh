@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hexaglide needs. Idempotent; silent when all are present.
-#   bash scripts/setup.sh [fuzz] [package]
+#   bash scripts/setup.sh [fuzz] [package] [examples]
 # Without arguments: what building, running and testing need. `fuzz` adds clang and libFuzzer
-# (scripts/fuzz.sh); `package` adds dpkg-dev, whose dpkg-shlibdeps CPack uses (scripts/package.sh).
+# (scripts/fuzz.sh); `package` adds dpkg-dev, whose dpkg-shlibdeps CPack uses (scripts/package.sh);
+# `examples` adds matplotlib, which the Python examples plot with (examples/python).
 set -euo pipefail
 
 packages=(
@@ -11,13 +12,15 @@ packages=(
   libosmesa6-dev libpng-dev libfreetype-dev libstb-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev clang-format-14
   libboost-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   ffmpeg
 )
 for extra in "$@"; do
   case "$extra" in
     fuzz) packages+=(clang libclang-rt-14-dev) ;;
     package) packages+=(dpkg-dev) ;;
-    *) echo "setup.sh: unknown group '$extra' (fuzz, package)" >&2; exit 2 ;;
+    examples) packages+=(python3-matplotlib) ;;
+    *) echo "setup.sh: unknown group '$extra' (fuzz, package, examples)" >&2; exit 2 ;;
   esac
 done
 

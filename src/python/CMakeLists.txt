@@ -14,6 +14,9 @@ endif()
 include(GNUInstallDirs)
 set(HEXAGLIDE_HAS_PYTHON ON PARENT_SCOPE)
 set(HEXAGLIDE_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)
+set(HEXAGLIDE_PYTHON_VERSION ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR} PARENT_SCOPE)
+math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
+set(HEXAGLIDE_PYTHON_NEXT_VERSION ${Python3_VERSION_MAJOR}.${next_minor} PARENT_SCOPE)
 
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 # NO_EXTRAS: no link-time optimisation (its serial link costs more than it gains in a module
@@ -34,12 +37,15 @@ hexaglide_precompile(hexaglide_python <pybind11/pybind11.h> <pybind11/numpy.h> <
 
 # Debian's layout: /usr/lib/python3/dist-packages for the package, and for any other prefix
 # lib/python3.X/dist-packages, which Debian's python3 also searches under /usr/local.
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
-  set(python_dir lib/python3/dist-packages)
-else()
-  set(python_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+# -DHEXAGLIDE_PYTHON_INSTALL_DIR=... (relative to the prefix) chooses another.
+if(NOT DEFINED HEXAGLIDE_PYTHON_INSTALL_DIR)
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(HEXAGLIDE_PYTHON_INSTALL_DIR lib/python3/dist-packages)
+  else()
+    set(HEXAGLIDE_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+  endif()
 endif()
-set(HEXAGLIDE_PYTHON_INSTALL_DIR ${python_dir} CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
+set(HEXAGLIDE_PYTHON_INSTALL_DIR ${HEXAGLIDE_PYTHON_INSTALL_DIR} PARENT_SCOPE)
 install(TARGETS hexaglide_python LIBRARY DESTINATION ${HEXAGLIDE_PYTHON_INSTALL_DIR} COMPONENT python)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/python3-hexaglide
         RENAME copyright COMPONENT python)
