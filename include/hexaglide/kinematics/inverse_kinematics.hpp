@@ -34,6 +34,9 @@ struct IkResult {
   std::array<Vector3, kLegs> p_WB;
   /// Platform centre C in the world (mm).
   Vector3 p_WC;
+  /// The platform's orientation the joints were placed with (NaN for a non-finite pose), kept
+  /// so that check_pose places the other platform points without the trigonometry again.
+  Matrix3 R_WP;
   std::array<LegFault, kLegs> faults{};
 
   /// True when the pose is finite and every leg has a real intersection (rails' limits aside).

@@ -37,6 +37,7 @@ IkResult inverse_kinematics(const Robot& robot, const Pose& q) {
 IkResult inverse_kinematics(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP) {
   IkResult out;
   out.p_WC = p_WC;
+  out.R_WP = R_WP;
   if (!p_WC.allFinite() || !R_WP.allFinite()) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     out.z.setConstant(nan);

@@ -77,7 +77,7 @@ PoseCheck check_pose(const Robot& robot, const Pose& q, const IkResult& ik, cons
   }
   // Conditions 3 and 4 on the fifteen points; the worst offender of the first failing one.
   const std::array<Vector3, kPlatformPoints> points_P = platform_points_P(robot);
-  const Matrix3 R_WP = platform_rotation(q);
+  const Matrix3& R_WP = c.ik.R_WP;
   std::array<Vector3, kPlatformPoints> points_W;
   for (int k = 0; k < kPlatformPoints; ++k) points_W[k] = c.ik.p_WC + R_WP * points_P[k];
   // The point furthest past a bound (excess in mm), when one is past it. The base's bounds
