@@ -20,11 +20,11 @@ namespace {
 using testing::read_file;
 using testing::TempDir;
 
-constexpr std::size_t kColumns = 9;
+constexpr std::size_t kRowColumns = 9;
 constexpr std::uint64_t kIntegerColumns = std::uint64_t{1} << 7;
 
 /// Rows of doubles of every kind: whole, tiny, huge, negative zero, random bits.
-std::vector<std::array<double, kColumns>> sample_rows(int n) {
+std::vector<std::array<double, kRowColumns>> sample_rows(int n) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> uniform(-2000.0, 2000.0);
   const double specials[] = {0.0,
@@ -37,9 +37,9 @@ std::vector<std::array<double, kColumns>> sample_rows(int n) {
                              1157.6460293184947,
                              std::numeric_limits<double>::denorm_min(),
                              123456789012345678.0};
-  std::vector<std::array<double, kColumns>> rows(static_cast<std::size_t>(n));
+  std::vector<std::array<double, kRowColumns>> rows(static_cast<std::size_t>(n));
   for (int r = 0; r < n; ++r) {
-    for (std::size_t c = 0; c < kColumns; ++c) {
+    for (std::size_t c = 0; c < kRowColumns; ++c) {
       const double v = r % 7 == 0 ? specials[(static_cast<std::size_t>(r) + c) % 10] : uniform(rng);
       rows[static_cast<std::size_t>(r)][c] = c == 7 ? std::floor(std::abs(v)) : v;
     }
@@ -55,7 +55,7 @@ TEST(CsvRowWriter, WritesTheBytesOfBufferedWriter) {
     AtomicFile file = out.open("direct.csv");
     BufferedWriter w(file);
     for (const auto& row : rows) {
-      for (std::size_t c = 0; c < kColumns; ++c) {
+      for (std::size_t c = 0; c < kRowColumns; ++c) {
         if (c > 0) w.put(',');
         if (c == 7)
           w.put(static_cast<int>(row[c]));
@@ -70,7 +70,7 @@ TEST(CsvRowWriter, WritesTheBytesOfBufferedWriter) {
   {
     AtomicFile file = out.open("rows.csv");
     BufferedWriter w(file);
-    CsvRowWriter writer(w, kColumns, kIntegerColumns);
+    CsvRowWriter writer(w, kRowColumns, kIntegerColumns);
     for (const auto& row : rows) writer.add(row);
     writer.finish();
     w.flush();
@@ -87,7 +87,7 @@ TEST(CsvRowWriter, ADroppedWriterStopsCleanly) {
   AtomicFile file = out.open("dropped.csv");
   BufferedWriter w(file);
   {
-    CsvRowWriter writer(w, kColumns, kIntegerColumns);
+    CsvRowWriter writer(w, kRowColumns, kIntegerColumns);
     for (const auto& row : sample_rows(9000)) writer.add(row);
   }  // no finish(): the run failed; the destructor joins without writing the rest
   SUCCEED();

@@ -17,7 +17,7 @@ namespace {
 using hexaglide::testing::thesis_robot;
 
 /// The certification pictures here are 800 x 600.
-hr::Renderer& renderer() { return hexaglide::testing::shared_renderer(800, 600); }
+hr::Renderer& map_renderer() { return hexaglide::testing::shared_renderer(800, 600); }
 
 /// Pixels of (about) colour c, and the mean x of them.
 struct Found {
@@ -55,7 +55,7 @@ hr::CertifyMap sample_map() {
 }
 
 TEST(CertifyMap, TilesAreWhereTheyBelongInTheirColours) {
-  const hr::Image image = renderer().draw_certify_map(thesis_robot(), sample_map());
+  const hr::Image image = map_renderer().draw_certify_map(thesis_robot(), sample_map());
   ASSERT_EQ(image.width, 800);
   ASSERT_EQ(image.height, 600);
   const Found certified = find(image, {120, 196, 120});
@@ -75,8 +75,8 @@ TEST(CertifyMap, TilesAreWhereTheyBelongInTheirColours) {
 }
 
 TEST(CertifyMap, SameInputGivesTheSameBytes) {
-  EXPECT_EQ(renderer().draw_certify_map(thesis_robot(), sample_map()),
-            renderer().draw_certify_map(thesis_robot(), sample_map()));
+  EXPECT_EQ(map_renderer().draw_certify_map(thesis_robot(), sample_map()),
+            map_renderer().draw_certify_map(thesis_robot(), sample_map()));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gl/scene_detail.hpp"
+#include "pictures/chart_colours.hpp"
 
 namespace hexaglide::render::detail {
 
@@ -14,8 +15,6 @@ using Eigen::Vector3d;
 
 std::string number(double value, int decimals) { return format_fixed(value, decimals); }
 
-const Rgb kInk{25, 27, 32};
-const Rgb kMuted{85, 90, 100};
 const Rgb kWhite{255, 255, 255};
 
 /// A numbered disc: leg `leg` (0-based) in its colour, the number in white.

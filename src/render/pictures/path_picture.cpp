@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "gl/scene_detail.hpp"
+#include "pictures/chart_colours.hpp"
 #include "pictures/path_picture_detail.hpp"
 #include "pictures/plot_detail.hpp"
 
@@ -27,8 +28,6 @@ using Eigen::Vector3d;
 
 const Rgb kStart{30, 170, 70};
 const Rgb kEnd{215, 35, 35};
-const Rgb kAxis{70, 74, 82};
-const Rgb kGrid{226, 229, 234};
 const char* const kAxisNames[3] = {"x", "y", "z"};
 
 /// Indices of at most `most` samples spread evenly over the path, the first and last included.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gl/scene_detail.hpp"
+#include "pictures/chart_colours.hpp"
 #include "pictures/plot_detail.hpp"
 
 namespace hexaglide::render {
@@ -110,8 +111,6 @@ namespace detail {
 
 namespace {
 
-const Rgb kAxis{70, 74, 82};
-const Rgb kGrid{226, 229, 234};
 const Rgb kMinorGrid{240, 242, 245};
 
 Rgb series_colour(const Plot& plot, std::size_t k) {

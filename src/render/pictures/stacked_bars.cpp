@@ -4,15 +4,12 @@
 #include <stdexcept>
 
 #include "gl/scene_detail.hpp"
+#include "pictures/chart_colours.hpp"
 #include "pictures/plot_detail.hpp"
 #include "pictures/stacked_bars_detail.hpp"
 
 namespace hexaglide::render::detail {
 namespace {
-
-const Rgb kInk{25, 27, 32};
-const Rgb kAxis{70, 74, 82};
-const Rgb kGrid{226, 229, 234};
 
 int ix(double v) { return static_cast<int>(std::lround(v)); }
 

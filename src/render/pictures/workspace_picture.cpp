@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "gl/scene_detail.hpp"
+#include "pictures/chart_colours.hpp"
 #include "pictures/workspace_picture_detail.hpp"
 
 namespace hexaglide::render::detail {
@@ -18,10 +19,7 @@ namespace {
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-const Rgb kInk{25, 27, 32};
-const Rgb kMuted{85, 90, 100};
-const Rgb kAxis{70, 74, 82};
-const Rgb kGrid{232, 234, 238};
+const Rgb kSectionGrid{232, 234, 238};  // lighter than the plots' kGrid
 const Rgb kOutline{40, 42, 48};
 
 /// The box of the boundary's vertices (mm); a unit box about the origin when empty.
@@ -144,12 +142,12 @@ void build_section_panels(const WorkspacePicture& picture, const WorkspaceLayout
     // Grid lines at the ticks.
     for (double u = std::ceil(p.u0 / p.tick) * p.tick; u <= p.u1(); u += p.tick) {
       const double x = p.to_pixel(u, 0).x();
-      mesh.flat_line(Vector3d(x, p.top, 0), Vector3d(x, p.bottom, 0), 1.0 * s, n, kGrid);
+      mesh.flat_line(Vector3d(x, p.top, 0), Vector3d(x, p.bottom, 0), 1.0 * s, n, kSectionGrid);
       mesh.flat_line(Vector3d(x, p.bottom, 0), Vector3d(x, p.bottom + 5 * s, 0), 1.3 * s, n, kAxis);
     }
     for (double v = std::ceil(p.v0 / p.tick) * p.tick; v <= p.v1(); v += p.tick) {
       const double y = p.to_pixel(0, v).y();
-      mesh.flat_line(Vector3d(p.left, y, 0), Vector3d(p.right, y, 0), 1.0 * s, n, kGrid);
+      mesh.flat_line(Vector3d(p.left, y, 0), Vector3d(p.right, y, 0), 1.0 * s, n, kSectionGrid);
       mesh.flat_line(Vector3d(p.left - 5 * s, y, 0), Vector3d(p.left, y, 0), 1.3 * s, n, kAxis);
     }
     // The region, each corner in its colour, then its outline.

@@ -20,7 +20,7 @@ namespace {
 using nlohmann::json;
 
 const std::string kLab = std::string("--robot '") + HEXAGLIDE_ASSETS_DIR + "/robots/lab.json' ";
-const std::string kCircle = std::string("'") + HEXAGLIDE_ASSETS_DIR + "/trajectories/circle.csv'";
+const std::string kQuotedCircle = std::string("'") + HEXAGLIDE_ASSETS_DIR + "/trajectories/circle.csv'";
 const char* kAllLimits =
     "t,reach,rail,prism,floor,condition,slider_speed,slider_acceleration,force,slider_joint_angle,"
     "platform_joint_angle,bar_bar_distance,bar_rail_distance";
@@ -41,7 +41,7 @@ std::string motion(double duration, double speed) {
 
 TEST(CheckE2e, TheSampleCircleIsFeasibleOnTheLabRobot) {
   TempDir dir;
-  const Outcome r = run(dir, kLab + "check --json --trajectory " + kCircle);
+  const Outcome r = run(dir, kLab + "check --json --trajectory " + kQuotedCircle);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(keys(j), (std::set<std::string>{"samples", "feasible", "first_violation", "worst", "files"}));
@@ -59,7 +59,7 @@ TEST(CheckE2e, TheSampleCircleIsFeasibleOnTheLabRobot) {
   EXPECT_EQ(csv.rows.size(), 8001u);
   EXPECT_TRUE(std::filesystem::exists(dir / "hexaglide_output/check.png"));
   // The thesis' robot sets no speed, force, joint or collision limit: those are not checked.
-  const Outcome thesis = run(dir, "check --no-images --trajectory " + kCircle + " -o thesis");
+  const Outcome thesis = run(dir, "check --no-images --trajectory " + kQuotedCircle + " -o thesis");
   ASSERT_EQ(thesis.status, 0) << thesis.err;
   EXPECT_EQ(table_of(dir / "thesis/check.csv").header, "t,reach,rail,prism,floor,condition");
   EXPECT_NE(thesis.out.find("Feasible: every limit holds at every sample."), std::string::npos) << thesis.out;
@@ -146,7 +146,7 @@ TEST(CheckE2e, AFastMotionIsNotFeasibleAndSaysWhereItFirstFails) {
 TEST(CheckE2e, RetimeWritesATrajectoryThatChecksFeasible) {
   TempDir dir;
   dir.write("slow.json", R"({"actuators": {"max_speed": 40, "max_acceleration": 500}})");
-  const Outcome r = run(dir, "--robot slow.json check --json --retime --trajectory " + kCircle);
+  const Outcome r = run(dir, "--robot slow.json check --json --retime --trajectory " + kQuotedCircle);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_FALSE(j["feasible"].get<bool>());
@@ -206,9 +206,9 @@ TEST(CheckE2e, BadFilesAndLimitsAreTwoNamedAndWriteNothing) {
       {"check --trajectory one.csv", "at least 2 are needed to interpolate the motion"},
       {"check --trajectory back.csv", "back.csv:4:"},
       {"check --trajectory gap.csv", "gap.csv:3: the trajectory lasts more than 36000 s"},
-      {"--robot neg.json check --trajectory " + kCircle, "actuators.max_speed"},
-      {"--robot nan.json check --trajectory " + kCircle, "joints.slider_max_angle"},
-      {"--robot none.json check --retime --trajectory " + kCircle, "sets no limit to retime within"},
+      {"--robot neg.json check --trajectory " + kQuotedCircle, "actuators.max_speed"},
+      {"--robot nan.json check --trajectory " + kQuotedCircle, "joints.slider_max_angle"},
+      {"--robot none.json check --retime --trajectory " + kQuotedCircle, "sets no limit to retime within"},
       // Refused before the check writes anything: --retime reads the whole path first.
       {kLab + "check --retime --trajectory many.csv", "many.csv:100002: more than 100000 rows"},
   };

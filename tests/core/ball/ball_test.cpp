@@ -18,15 +18,14 @@ namespace {
 using testing::central_difference;
 using testing::matches_central_difference;
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kG = 9.81;           // m/s^2
 constexpr double kGmm = kG * 1000.0;  // mm/s^2
 
 /// A face far larger than any motion below: the synthetic tests are not about the edges.
 std::array<Vector2, 3> huge_face() {
   const double c = 1e7;
-  return {Vector2(c, 0), Vector2(c * std::cos(2 * kPi / 3), c * std::sin(2 * kPi / 3)),
-          Vector2(c * std::cos(4 * kPi / 3), c * std::sin(4 * kPi / 3))};
+  return {Vector2(c, 0), Vector2(c * std::cos(2 * std::numbers::pi / 3), c * std::sin(2 * std::numbers::pi / 3)),
+          Vector2(c * std::cos(4 * std::numbers::pi / 3), c * std::sin(4 * std::numbers::pi / 3))};
 }
 
 BallParameters steel() { return BallParameters{}; }
@@ -144,12 +143,12 @@ TEST(BallModel, OnATiltedTurntableTheBallDriftsAcrossTheSlopeAtGSinThetaOverKOme
   // perpendicular to the slope, at g sin(theta) / (k Omega).
   for (const BallParameters& b : {steel(), shell()}) {
     const BallModel model = synthetic(b);
-    const double k = b.inertia_ratio, Omega = 4 * kPi, theta = 0.004, dt = 5e-4;
+    const double k = b.inertia_ratio, Omega = 4 * std::numbers::pi, theta = 0.004, dt = 5e-4;
     const Matrix3 tilt = rot(Vector3::UnitX(), theta);
     const auto motion = [&](double t) { return turntable(Omega, t, tilt); };
     BallState s;  // at the centre, at rest in the world
     const double nu = k / (1.0 + k) * Omega;
-    const double period = 2 * kPi / nu;
+    const double period = 2 * std::numbers::pi / nu;
     const Vector3 start = ball_centre_W(model, s, motion(0));
     s = integrate(model, s, motion, 0.0, 2 * period, dt);
     const Vector3 drift = (ball_centre_W(model, s, motion(2 * period)) - start) / (2 * period);

@@ -22,8 +22,6 @@
 namespace hexaglide {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// The thesis robot with the short bars' roots 211.5168... mm from the corners: there the
 /// reference pose is a direct singularity (three singular values of Phi_q vanish at once).
 RobotParameters planted_singular_parameters() {
@@ -374,7 +372,7 @@ TEST(Certify, PlantedSingularReferencePoseIsAnsweredSingular) {
 TEST(Certify, BadOptionsAreRefusedWithTheReason) {
   const Robot robot;
   const auto error_of = [](const CertifyOptions& o) { return find_certify_option_error(o).value_or(""); };
-  for (double angle : {0.0, -0.1, kPi, 4.0, std::nan("")}) {
+  for (double angle : {0.0, -0.1, std::numbers::pi, 4.0, std::nan("")}) {
     CertifyOptions o;
     o.max_angle = angle;
     EXPECT_NE(error_of(o).find("rotation-angle limit"), std::string::npos) << angle;
@@ -394,7 +392,7 @@ TEST(Certify, BadOptionsAreRefusedWithTheReason) {
   o.time_limit = 0;
   EXPECT_NE(error_of(o).find("time limit"), std::string::npos);
   o = CertifyOptions{};
-  o.min_bar_angle = kPi / 2;
+  o.min_bar_angle = std::numbers::pi / 2;
   EXPECT_NE(error_of(o).find("minimum bar angle"), std::string::npos);
   EXPECT_EQ(error_of(CertifyOptions{}), "");
 }

@@ -19,8 +19,6 @@ using testing::matches_central_difference;
 using testing::matches_derivative;
 using testing::PerEntry;
 
-constexpr double kPi = std::numbers::pi;
-
 /// The pose reached from q by the twist (v_C, omega_W) applied for time h (rotation about
 /// the world axis omega through C).
 Pose moved(const Pose& q, const Vector6& twist, double h) {
@@ -37,7 +35,7 @@ TEST(Jacobian, MatchesFiniteDifferencesOfSliderHeights) {
   constexpr double h = 1e-6;
   double worst = 0.0;
   for (int k = 0; k < 1000; ++k) {
-    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    const Pose q = random_reachable_pose(robot, rng, std::numbers::pi / 6);
     const std::optional<Matrix6> jinv = inverse_jacobian(robot, q);
     ASSERT_TRUE(jinv.has_value());
     for (int j = 0; j < 6; ++j) {
@@ -59,7 +57,7 @@ TEST(Jacobian, SliderHeightDerivativeMatchesFiniteDifferences) {
   std::mt19937_64 rng(7);
   constexpr double h = 1e-6;
   for (int k = 0; k < 200; ++k) {
-    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    const Pose q = random_reachable_pose(robot, rng, std::numbers::pi / 6);
     const Matrix6 d = slider_height_derivative(*inverse_jacobian(robot, q), q);
     const auto heights = [&](const Vector6& p) { return inverse_kinematics(robot, Pose(p)).z; };
     ASSERT_TRUE(matches_central_difference(heights, q, h, d, PerEntry{1e-4}));
@@ -68,7 +66,8 @@ TEST(Jacobian, SliderHeightDerivativeMatchesFiniteDifferences) {
 
 TEST(Pose, RpyRoundTrip) {
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> a(-kPi, kPi), b(-kPi / 2 + 1e-3, kPi / 2 - 1e-3);
+  std::uniform_real_distribution<double> a(-std::numbers::pi, std::numbers::pi),
+      b(-std::numbers::pi / 2 + 1e-3, std::numbers::pi / 2 - 1e-3);
   for (int k = 0; k < 10000; ++k) {
     const Vector3 rpy(a(rng), b(rng), a(rng));
     const Matrix3 R = rotation_from_rpy(rpy[0], rpy[1], rpy[2]);
@@ -90,9 +89,9 @@ TEST(Pose, RotationIsRxRyRz) {
 TEST(Symmetry, ThreeFold) {
   const Robot robot;
   std::mt19937_64 rng(11);
-  const Matrix3 Rz = Eigen::AngleAxisd(2 * kPi / 3, Vector3::UnitZ()).toRotationMatrix();
+  const Matrix3 Rz = Eigen::AngleAxisd(2 * std::numbers::pi / 3, Vector3::UnitZ()).toRotationMatrix();
   for (int k = 0; k < 1000; ++k) {
-    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    const Pose q = random_reachable_pose(robot, rng, std::numbers::pi / 6);
     const Pose turned = pose_from(Rz * q.head<3>(), Rz * platform_rotation(q) * Rz.transpose());
     const Vector6 z = inverse_kinematics(robot, q).z, zt = inverse_kinematics(robot, turned).z;
     for (int i = 0; i < 6; ++i) ASSERT_NEAR(zt[(i + 2) % 6], z[i], 1e-9);
@@ -106,7 +105,7 @@ TEST(Symmetry, Mirror) {
   const int mirror[6] = {1, 0, 5, 4, 3, 2};
   std::mt19937_64 rng(13);
   for (int k = 0; k < 1000; ++k) {
-    const Pose q = random_reachable_pose(robot, rng, kPi / 6);
+    const Pose q = random_reachable_pose(robot, rng, std::numbers::pi / 6);
     Pose m = q;
     m[1] = -q[1];
     m[3] = -q[3];

@@ -19,8 +19,6 @@
 namespace hexaglide {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// A robot whose platform joints stand at the same azimuths as its rails (rails 50 mm from the
 /// hexagon's vertices, joints on 353.83 mm short bars of a 400 mm platform): at the level
 /// orientation every bar lies in a vertical plane through one vertical line, and the platform
@@ -91,7 +89,7 @@ TEST(SingularityScan, ThePlantedRobotIsSingularAtItsReferencePose) {
 
 TEST(SingularityScan, FindsThePlantedSingularity) {
   const Robot robot(planted_singular_parameters());
-  const SingularityScan s = scan_singularities(robot, quick(kPi / 6));
+  const SingularityScan s = scan_singularities(robot, quick(std::numbers::pi / 6));
   EXPECT_FALSE(s.claim_holds);
   ASSERT_TRUE(s.first_singular_angle);
   EXPECT_LT(*s.first_singular_angle, 1e-9);
@@ -106,19 +104,19 @@ TEST(SingularityScan, TheThesisRobotMeetsASingularityWithinPiOverSix) {
   // The thesis' claim (section 7.2) does not hold: the scan returns a pose with a rotation of
   // about 0.333 rad at which Phi_q is singular, inside the workspace.
   const Robot robot;
-  const SingularityScan s = scan_singularities(robot, quick(kPi / 6));
+  const SingularityScan s = scan_singularities(robot, quick(std::numbers::pi / 6));
   EXPECT_FALSE(s.claim_holds);
   ASSERT_TRUE(s.first_singular_angle);
   const Pose& q = s.first_singular_pose;
   EXPECT_NEAR(*s.first_singular_angle, rotation_angle(q), 1e-12);
   EXPECT_GT(*s.first_singular_angle, 0.30);
-  EXPECT_LT(*s.first_singular_angle, kPi / 6);
+  EXPECT_LT(*s.first_singular_angle, std::numbers::pi / 6);
   // Independently: inside by the pose check, and Phi_q (built from the bars) has a nil
   // smallest singular value.
   EXPECT_TRUE(check_pose(robot, q).inside());
   EXPECT_LT(reciprocal_condition(robot, q), 1e-10);
   // The worst condition number reported is that of a singular pose of the region too.
-  EXPECT_LE(rotation_angle(s.worst_condition.pose), kPi / 6 + 1e-12);
+  EXPECT_LE(rotation_angle(s.worst_condition.pose), std::numbers::pi / 6 + 1e-12);
   EXPECT_LT(reciprocal_condition(robot, s.worst_condition.pose), 1e-10);
   EXPECT_GT(s.worst_condition.value, 1e10);
   // And the same pose turned about the same axis by 0.99 of its angle is well conditioned:
@@ -152,7 +150,7 @@ TEST(SingularityScan, BelowTheFirstSingularAngleTheClaimHolds) {
   ASSERT_TRUE(s.first_singular_angle);
   EXPECT_GT(*s.first_singular_angle, limit);
   EXPECT_TRUE(is_singular_pose(robot, s.first_singular_pose));
-  EXPECT_NEAR(s.searched_angle, kPi / 2, 1e-12);
+  EXPECT_NEAR(s.searched_angle, std::numbers::pi / 2, 1e-12);
 }
 
 TEST(SingularityScan, WithoutRefinementTheWorstSampleIsReported) {
@@ -200,7 +198,7 @@ TEST(SingularityScan, BothSignsAtTheIdentityOrientationAreACrossingThere) {
   ASSERT_GT(positive, 100);
   ASSERT_GT(negative, 100);
 
-  const SingularityScan s = scan_singularities(robot, quick(kPi / 6));
+  const SingularityScan s = scan_singularities(robot, quick(std::numbers::pi / 6));
   EXPECT_FALSE(s.claim_holds);
   ASSERT_TRUE(s.first_singular_angle);
   EXPECT_EQ(*s.first_singular_angle, 0.0);
@@ -216,13 +214,14 @@ TEST(SingularityScan, BothSignsAtTheIdentityOrientationAreACrossingThere) {
 TEST(SingularityScan, RotationAngleIsTheAngleAboutTheAxis) {
   EXPECT_DOUBLE_EQ(rotation_angle(reference_pose()), 0.0);
   for (const Vector3& axis : {Vector3(1, 0, 0), Vector3(0.3, -0.5, 0.8).normalized()})
-    for (double angle : {1e-7, 0.3, kPi / 2, 3.0}) {
+    for (double angle : {1e-7, 0.3, std::numbers::pi / 2, 3.0}) {
       const Pose q = pose_from(Vector3(0, 0, 400), Eigen::AngleAxisd(angle, axis).toRotationMatrix());
       EXPECT_NEAR(rotation_angle(q), angle, 1e-12 + 1e-9 * angle) << angle;
     }
   // Fig. 6.2's orientation (pi/6, pi/6, 0) turns by acos((cos a + cos b + cos a cos b - 1) / 2).
-  const double c = std::cos(kPi / 6);
-  EXPECT_NEAR(rotation_angle(Pose(0, 0, 400, kPi / 6, kPi / 6, 0)), std::acos((2 * c + c * c - 1) / 2), 1e-12);
+  const double c = std::cos(std::numbers::pi / 6);
+  EXPECT_NEAR(rotation_angle(Pose(0, 0, 400, std::numbers::pi / 6, std::numbers::pi / 6, 0)),
+              std::acos((2 * c + c * c - 1) / 2), 1e-12);
 }
 
 TEST(SingularityScan, BadOptionsAreRefused) {
@@ -234,7 +233,7 @@ TEST(SingularityScan, BadOptionsAreRefused) {
     EXPECT_THROW(scan_singularities(robot, o), std::invalid_argument);
   }
   SingularityScanOptions pi;
-  pi.max_angle = kPi;
+  pi.max_angle = std::numbers::pi;
   EXPECT_FALSE(find_scan_option_error(robot, pi));
   for (double step : {0.0, -5.0, std::nan(""), 1e-4}) {
     SingularityScanOptions o;

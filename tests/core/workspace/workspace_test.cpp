@@ -22,12 +22,10 @@
 namespace hexaglide {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// Orientations of the tests: level, the thesis' Fig. 6.2, and three general ones.
 const std::vector<Vector3>& orientations() {
-  static const std::vector<Vector3> o = {Vector3(0, 0, 0), Vector3(kPi / 6, kPi / 6, 0), Vector3(0.2, -0.1, 0.3),
-                                         Vector3(-0.3, 0.25, -0.4), Vector3(0, 0, 0.4)};
+  static const std::vector<Vector3> o = {Vector3(0, 0, 0), Vector3(std::numbers::pi / 6, std::numbers::pi / 6, 0),
+                                         Vector3(0.2, -0.1, 0.3), Vector3(-0.3, 0.25, -0.4), Vector3(0, 0, 0.4)};
   return o;
 }
 
@@ -99,7 +97,7 @@ TEST(Workspace, TheIntervalEndsAreTheBoundsOfThePoseCheck) {
 
 TEST(Workspace, VolumeAt10MmIsWithinHalfAPercentOfTheVolumeAt2Mm) {
   const Robot robot;
-  for (const Vector3& rpy : {Vector3(0, 0, 0), Vector3(kPi / 6, kPi / 6, 0)}) {
+  for (const Vector3& rpy : {Vector3(0, 0, 0), Vector3(std::numbers::pi / 6, std::numbers::pi / 6, 0)}) {
     const double fine = compute_workspace(robot, rpy, 2.0).volume;
     const double coarse = compute_workspace(robot, rpy, 10.0).volume;
     EXPECT_GT(fine, 1e8) << rpy.transpose();  // hundreds of litres
@@ -129,7 +127,7 @@ TEST(Workspace, LevelWorkspaceHasTheRobotsThreeFoldSymmetry) {
         continue;
       }
       for (int turn : {1, 2}) {
-        const double a = turn * 2.0 * kPi / 3.0;
+        const double a = turn * 2.0 * std::numbers::pi / 3.0;
         EXPECT_TRUE(inside(std::cos(a) * x - std::sin(a) * y, std::sin(a) * x + std::cos(a) * y, z))
             << x << ", " << y << ", " << z << " turned " << turn;
       }
@@ -143,7 +141,7 @@ TEST(Workspace, LevelWorkspaceHasTheRobotsThreeFoldSymmetry) {
   const std::optional<JacobianAnalysis> here = analyse_jacobian(robot, o.pose(p.x(), p.y(), p.z()));
   ASSERT_TRUE(here);
   for (int turn : {1, 2}) {
-    const double a = turn * 2.0 * kPi / 3.0;
+    const double a = turn * 2.0 * std::numbers::pi / 3.0;
     const std::optional<JacobianAnalysis> there = analyse_jacobian(
         robot, o.pose(std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y(), p.z()));
     ASSERT_TRUE(there);
@@ -199,7 +197,7 @@ TEST(Workspace, ConditioningIsTheJacobianAnalysisOfPhiQ) {
   // largest over the columns with points, and its position is one of them.
   const Robot robot;
   const double step = 30.0;
-  for (const Vector3& rpy : {Vector3(0, 0, 0), Vector3(kPi / 6, kPi / 6, 0)}) {
+  for (const Vector3& rpy : {Vector3(0, 0, 0), Vector3(std::numbers::pi / 6, std::numbers::pi / 6, 0)}) {
     const Workspace w = compute_workspace(robot, rpy, step);
     const FixedOrientation o(robot, rpy);
     double largest = 0.0, smallest = 1e300;
@@ -221,7 +219,8 @@ TEST(Workspace, ConditioningIsTheJacobianAnalysisOfPhiQ) {
   }
   // The level workspace is well conditioned everywhere; Fig. 6.2's orientation is not.
   EXPECT_LT(compute_workspace(robot, Vector3::Zero(), step).max_condition.value, 10.0);
-  EXPECT_GT(compute_workspace(robot, Vector3(kPi / 6, kPi / 6, 0), step).max_condition.value, 1000.0);
+  EXPECT_GT(compute_workspace(robot, Vector3(std::numbers::pi / 6, std::numbers::pi / 6, 0), step).max_condition.value,
+            1000.0);
 }
 
 TEST(Workspace, ConditionNumberKeepsItsDigitsNearASingularity) {
@@ -310,7 +309,7 @@ TEST(WorkspaceBoundary, IsClosedAtSeededRandomOrientations) {
     const WorkspaceBoundary b = workspace_boundary(robot, rpy, default_boundary_cell(robot));
     if (b.empty()) continue;
     ++meshes;
-    SCOPED_TRACE(testing::Message() << "orientation " << rpy.transpose());
+    SCOPED_TRACE(::testing::Message() << "orientation " << rpy.transpose());
     expect_closed_and_oriented(b);
     for (const auto& t : b.triangles)
       ASSERT_GT((b.vertices_W[t[1]] - b.vertices_W[t[0]]).cross(b.vertices_W[t[2]] - b.vertices_W[t[0]]).norm(), 0.0);
@@ -331,7 +330,7 @@ TEST(WorkspaceBoundary, IsEmptyWhereNothingIsReachable) {
 TEST(WorkspaceSection, AreaIsTheIntegralOfTheIntervalsAlongItsLine) {
   // The x-z section at y = y0 has the area of the integral over x of the column lengths.
   const Robot robot;
-  for (const Vector3& rpy : {Vector3(0, 0, 0), Vector3(kPi / 6, kPi / 6, 0)}) {
+  for (const Vector3& rpy : {Vector3(0, 0, 0), Vector3(std::numbers::pi / 6, std::numbers::pi / 6, 0)}) {
     const FixedOrientation o(robot, rpy);
     const double y0 = -20.0;
     double integral = 0.0;
