@@ -3,7 +3,7 @@
 # builds and runs the suite, then builds it again with -fsanitize=address,undefined and runs it
 # there too. Both passes include the replay of the fuzzing corpora (tests/fuzz, fuzz_replay_*),
 # the installed program's test (tests/install: Fig. 5.2 from a scratch prefix) and the menu in
-# a pseudo-terminal.
+# a pseudo-terminal; the Release pass also runs the Python module's tests (tests/python, pytest).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -26,5 +26,10 @@ bash "$root/scripts/build.sh" "$root/build/asan" -DCMAKE_BUILD_TYPE=RelWithDebIn
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DHEXAGLIDE_SANITIZE=ON -DHEXAGLIDE_BUILD_BENCHMARKS=OFF
 # Leaks are checked too; the tests that render suppress only libOSMesa's own driver-global
 # allocations (tests/render/lsan.supp, set on those tests in CMake).
-ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+# intercept_tls_get_addr=0: LeakSanitizer takes the dynamic TLS of a dlopen'ed library (Mesa's)
+# for an older glibc's when its address happens to fall on a page boundary plus that header's
+# size, then scans a bogus range and its tracer dies with SIGSEGV (google/sanitizers#1322); the
+# layout of one build hit it in `fk --compare`. Without it LeakSanitizer does not scan dynamic
+# TLS, where a pointer kept only there would be reported as a leak (none is); leaks are found as before.
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
   run_suite "$root/build/asan"
