@@ -31,16 +31,16 @@ void require_nonnegative(const std::string& name, double value, double most) {
           ("a number from 0 to " + app::shortest(most)).c_str());
 }
 
-Vector2 vector2(const py::handle& value, const char* name) {
+Vector2 vector2(const py::object& value, const char* name) {
   const std::vector<double> v = vector_argument(value, 2, name, "coordinate");
   return Vector2(v[0], v[1]);
 }
 
 /// The scenario's plant and camera from the keyword arguments both calls share; checks them as
 /// the ball command does.
-BallScenario scenario_of(const Robot& robot, const py::handle& start, const py::handle& velocity,
-                         const py::handle& centre, const py::handle& level_error, double camera_fps, double latency,
-                         double noise, std::uint64_t seed, const py::handle& kick, double kick_time) {
+BallScenario scenario_of(const Robot& robot, const py::object& start, const py::object& velocity,
+                         const py::object& centre, const py::object& level_error, double camera_fps, double latency,
+                         double noise, std::uint64_t seed, const py::object& kick, double kick_time) {
   BallScenario s;
   s.start_position = vector2(start, "start");
   s.start_velocity = vector2(velocity, "velocity");
@@ -98,10 +98,10 @@ class PythonBallSimulation {
   BallSample last_;
 };
 
-py::dict simulate_ball(const Robot& robot, double duration, const py::handle& start, const py::handle& velocity,
-                       const py::handle& target, const std::string& path, double path_radius, double path_period,
-                       const py::handle& kick, double kick_time, const py::handle& centre,
-                       const py::handle& level_error, double camera_fps, double latency, double noise,
+py::dict simulate_ball(const Robot& robot, double duration, const py::object& start, const py::object& velocity,
+                       const py::object& target, const std::string& path, double path_radius, double path_period,
+                       const py::object& kick, double kick_time, const py::object& centre,
+                       const py::object& level_error, double camera_fps, double latency, double noise,
                        std::uint64_t seed, double max_tilt, double max_slider_speed, double max_slider_acceleration) {
   require_positive("duration", duration, kMaxBallTime);
   BallScenario s =
@@ -204,9 +204,9 @@ model B1-B9). The camera sees the ball `latency` frames late at camera_fps with 
         p, v = sim.position, sim.velocity        # or sim.measurement: the camera's
         sim.step(my_controller(p, v, sim.tilt, sim.tilt_rate))
 )")
-      .def(py::init([](const Robot& robot, const py::handle& start, const py::handle& velocity,
-                       const py::handle& centre, const py::handle& level_error, double tick, double camera_fps,
-                       double latency, double noise, std::uint64_t seed, const py::handle& kick, double kick_time) {
+      .def(py::init([](const Robot& robot, const py::object& start, const py::object& velocity,
+                       const py::object& centre, const py::object& level_error, double tick, double camera_fps,
+                       double latency, double noise, std::uint64_t seed, const py::object& kick, double kick_time) {
              require_positive("tick", tick, 0.1);
              BallScenario s = scenario_of(robot, start, velocity, centre, level_error, camera_fps, latency, noise, seed,
                                           kick, kick_time);

@@ -29,7 +29,7 @@ CertifyResult certify(const Robot& robot, double max_angle, double min_bar_angle
   return certify_no_direct_singularity(robot, o);
 }
 
-AssemblyModes fk_all(const Robot& robot, const py::handle& heights, double time_limit, std::int64_t max_boxes) {
+AssemblyModes fk_all(const Robot& robot, const py::object& heights, double time_limit, std::int64_t max_boxes) {
   const std::vector<double> v = vector_argument(heights, 6, "heights", "height");
   const SliderHeights z(Eigen::Map<const Vector6>(v.data()));
   AssemblyModeOptions o;

@@ -56,7 +56,7 @@ struct ForwardRun {
 };
 
 ForwardRun forward_dynamics(const Robot& robot, const py::object& forces, double t_end, double dt,
-                            const py::handle& initial, bool reject_singular) {
+                            const py::object& initial, bool reject_singular) {
   ForwardDynamicsOptions options;
   options.duration = t_end;
   options.dt = dt;
@@ -65,8 +65,10 @@ ForwardRun forward_dynamics(const Robot& robot, const py::object& forces, double
   if (steps == 0)
     throw py::value_error("t_end " + app::shortest(t_end) + " s and dt " + app::shortest(dt) +
                           " s: both must be positive and finite, dt at most t_end");
-  if (steps > 10'000'000)
-    throw py::value_error("t_end / dt is " + std::to_string(steps) + " steps, more than 10 million");
+  // As `fd`: a million steps at the most (each kept, about 200 bytes).
+  if (steps > 1'000'000)
+    throw py::value_error("t_end " + app::shortest(t_end) + " s at dt " + app::shortest(dt) + " s is " +
+                          std::to_string(steps) + " steps, more than the 1000000 a run may take");
   Pose q0 = reference_pose();
   if (!initial.is_none()) {
     const std::vector<double> v = vector_argument(initial, 6, "initial", "coordinate");
@@ -135,7 +137,7 @@ struct InverseRun {
   py::dict sizing;
 };
 
-InverseRun inverse_dynamics(const Robot& robot, const py::handle& times, const py::handle& poses) {
+InverseRun inverse_dynamics(const Robot& robot, const py::object& times, const py::object& poses) {
   const std::vector<double> t = times_argument(times, 3, "t");
   const Rows q = rows_argument(poses, 6, "poses", "coordinate");
   if (q.count != t.size())

@@ -21,7 +21,7 @@ struct FkSolutions {
   py::object poses, iterations, errors, status, converged, reachable, history;
 };
 
-py::object ik(const Robot& robot, const py::handle& poses, bool check) {
+py::object ik(const Robot& robot, const py::object& poses, bool check) {
   const Rows q = rows_argument(poses, 6, "poses", "coordinate");
   py::array_t<double> z = new_rows(q.count, 6, q.single);
   py::array_t<bool> inside(static_cast<py::ssize_t>(q.count));
@@ -47,7 +47,7 @@ py::object ik(const Robot& robot, const py::handle& poses, bool check) {
   return py::make_tuple(z, inside);
 }
 
-FkSolutions fk(const Robot& robot, const py::handle& heights, const py::handle& initial, const std::string& method,
+FkSolutions fk(const Robot& robot, const py::object& heights, const py::object& initial, const std::string& method,
                double tolerance, int max_iterations) {
   const Rows z = rows_argument(heights, 6, "heights", "height");
   FkOptions options;
@@ -118,7 +118,7 @@ FkSolutions fk(const Robot& robot, const py::handle& heights, const py::handle& 
   return s;
 }
 
-JacobianAnalysis jacobian(const Robot& robot, const py::handle& pose) {
+JacobianAnalysis jacobian(const Robot& robot, const py::object& pose) {
   const std::vector<double> v = vector_argument(pose, 6, "pose", "coordinate");
   const Pose q(Eigen::Map<const Vector6>(v.data()));
   const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);
@@ -126,7 +126,7 @@ JacobianAnalysis jacobian(const Robot& robot, const py::handle& pose) {
   return *a;
 }
 
-PoseCheck check(const Robot& robot, const py::handle& pose, bool reject_singular, double min_bar_angle) {
+PoseCheck check(const Robot& robot, const py::object& pose, bool reject_singular, double min_bar_angle) {
   const std::vector<double> v = vector_argument(pose, 6, "pose", "coordinate");
   if (!(std::isfinite(min_bar_angle) && min_bar_angle >= 0.0 && min_bar_angle < std::numbers::pi / 2))
     throw py::value_error("min_bar_angle: " + app::shortest(min_bar_angle) + " rad is not in [0, pi/2)");

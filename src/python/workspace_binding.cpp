@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "hexaglide/workspace/singularity_scan.hpp"
 #include "hexaglide/workspace/workspace.hpp"
+#include "output/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -20,7 +21,11 @@ struct WorkspaceResult {
   py::array_t<double> condition;  ///< (M,), the scaled Phi_q's condition number there
 };
 
-WorkspaceResult workspace(const Robot& robot, const py::handle& orientation, double step) {
+/// Most grid points workspace returns as arrays (32 bytes each: 640 MB); a finer grid's
+/// figures are still computed, without the points, when keep_points is False.
+constexpr std::int64_t kMaxWorkspacePoints = 20'000'000;
+
+WorkspaceResult workspace(const Robot& robot, const py::object& orientation, double step, bool keep_points) {
   const std::vector<double> rpy = vector_argument(orientation, 3, "orientation", "angle");
   WorkspaceResult r;
   {
@@ -28,6 +33,15 @@ WorkspaceResult workspace(const Robot& robot, const py::handle& orientation, dou
     r.workspace = compute_workspace(robot, Vector3(rpy[0], rpy[1], rpy[2]), step);
   }
   const Workspace& w = r.workspace;
+  if (!keep_points) {
+    r.points = py::array_t<double>(std::vector<py::ssize_t>{0, 3});
+    r.condition = py::array_t<double>(0);
+    return r;
+  }
+  if (w.points > kMaxWorkspacePoints)
+    throw py::value_error("step " + app::shortest(step) + " mm: " + std::to_string(w.points) +
+                          " points inside, more than the " + std::to_string(kMaxWorkspacePoints) +
+                          " returned as arrays; a larger step, or keep_points=False for the figures alone");
   r.points = py::array_t<double>({static_cast<py::ssize_t>(w.points), py::ssize_t{3}});
   r.condition = py::array_t<double>(static_cast<py::ssize_t>(w.points));
   double* p = r.points.mutable_data();
@@ -78,11 +92,12 @@ max_condition_position: the worst of it and where.)")
       .def_property_readonly("max_condition_position",
                              [](const WorkspaceResult& r) { return r.workspace.max_condition.position; });
   m.def("workspace", &workspace, py::arg("robot"), py::arg("orientation") = py::make_tuple(0.0, 0.0, 0.0),
-        py::arg("step") = 10.0,
+        py::arg("step") = 10.0, py::arg("keep_points") = true,
         R"(The workspace for a fixed orientation (thesis chapter 6, option 5), column by column in
 closed form: the grid points (step mm apart) where the platform centre can be with the
-orientation (rx, ry, rz) in rad. A Workspace. ValueError for a step that is not positive or
-gives too fine a grid.
+orientation (rx, ry, rz) in rad. A Workspace; with keep_points=False its points and condition
+arrays are empty (for grids of more than 20 million points inside, which are refused
+otherwise). ValueError for a step that is not positive or gives too fine a grid.
 
 >>> w = hexaglide.workspace(hexaglide.Robot(), (0, 0, 0), 10); w.volume, w.points.shape)");
 

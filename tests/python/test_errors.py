@@ -116,6 +116,12 @@ def test_dynamics_arguments(robot):
     with pytest.raises(ValueError, match="the table covers t = 0 to 0.5 s, not the simulation's 0 to 1 s"):
         hexaglide.forward_dynamics(robot, np.column_stack([t[:6], np.zeros((6, 6))]), t_end=1.0)
 
+    with pytest.raises(ValueError, match="t_end 2000 s at dt 0.001 s is 2000000 steps, more than the 1000000"):
+        hexaglide.forward_dynamics(robot, np.zeros(6), t_end=2000)
+    with pytest.raises(ValueError, match="more than the 20000000 returned as arrays"):
+        hexaglide.workspace(robot, (0, 0, 0), step=2)
+    assert hexaglide.workspace(robot, (0, 0, 0), step=2, keep_points=False).points.shape == (0, 3)
+
     def broken(t):
         raise RuntimeError("my forces broke")
 

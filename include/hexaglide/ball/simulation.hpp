@@ -77,8 +77,10 @@ class BallSimulation {
   const BallState& ball() const { return ball_; }
   /// What the camera delivers at this tick, if anything.
   const std::optional<BallMeasurement>& measurement() const { return measurement_; }
-  /// The tilt (B10's axes, about the centre pose) the platform has at the start of this tick.
+  /// The tilt (B10's axes, about the centre pose) the platform has at the start of this tick,
+  /// as the tilts given to advance made it (a motion given to advance leaves it as it was).
   const TiltMotion& tilt() const { return tilt_; }
+  const BallCamera& camera() const { return camera_; }
   /// The first event of the run (none while the ball rolls); the run ends with it.
   BallEvent event() const { return event_; }
   /// One tick with the platform moving as `start`, `middle` and `end` (at t, t + dt/2, t + dt;

@@ -127,9 +127,8 @@ BallRun run_ball_scenario(const Robot& robot, const BallScenario& scenario) {
   if (scenario.controlled) {
     controller.emplace(robot, options, scenario.camera);
   } else {
-    const BallCamera camera(scenario.camera, dt);
     estimator.emplace(plant.model(), options.estimator, scenario.camera.noise, dt,
-                      camera.latency_ticks() + 3 * camera.frame_ticks() + 4);
+                      plant.camera().latency_ticks() + 3 * plant.camera().frame_ticks() + 4);
   }
 
   BallRun run;
