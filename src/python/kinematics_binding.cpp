@@ -2,6 +2,7 @@
 // poses and heights.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <pybind11/eigen.h>
@@ -60,7 +61,9 @@ FkSolutions fk(const Robot& robot, const py::object& heights, const py::object& 
   }
   if (!(std::isfinite(tolerance) && tolerance >= 0.0))
     throw py::value_error("tolerance: " + app::shortest(tolerance) + " mm is not a finite number >= 0");
-  if (max_iterations < 0) throw py::value_error("max_iterations: " + std::to_string(max_iterations) + " is negative");
+  // The residual history is reserved for every step: a bound keeps a typo from asking gigabytes.
+  if (max_iterations < 0 || max_iterations > 100'000)
+    throw py::value_error("max_iterations: " + std::to_string(max_iterations) + " is not from 0 to 100000");
   options.tolerance = tolerance;
   options.max_iterations = max_iterations;
   if (!initial.is_none()) {
@@ -122,8 +125,11 @@ JacobianAnalysis jacobian(const Robot& robot, const py::object& pose) {
   const std::vector<double> v = vector_argument(pose, 6, "pose", "coordinate");
   const Pose q(Eigen::Map<const Vector6>(v.data()));
   const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);
-  if (!a) raise_unreachable(std::nullopt, v.data(), check_pose(robot, q), "pose");
-  return *a;
+  if (a) return *a;
+  if (const PoseCheck c = check_pose(robot, q); !c.inside()) raise_unreachable(std::nullopt, v.data(), c, "pose");
+  // Inside the workspace and still undefined: a bar exactly horizontal (an inverse singularity).
+  throw py::value_error("pose: " + app::format_vector(q, 4) +
+                        ": Jac is undefined there, a bar is horizontal (an inverse singularity)");
 }
 
 PoseCheck check(const Robot& robot, const py::object& pose, bool reject_singular, double min_bar_angle) {

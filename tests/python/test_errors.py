@@ -97,6 +97,8 @@ def test_fk_arguments(robot):
         hexaglide.fk(robot, z, method="gauss")
     with pytest.raises(ValueError, match="tolerance: -1 mm is not a finite number >= 0"):
         hexaglide.fk(robot, z, tolerance=-1)
+    with pytest.raises(ValueError, match="max_iterations: 1000000000 is not from 0 to 100000"):
+        hexaglide.fk(robot, z, max_iterations=10**9)
     with pytest.raises(hexaglide.Unreachable, match=r"^initial: pose \[2000.0000, .* no real intersection"):
         hexaglide.fk(robot, z, initial=[2000, 0, 400, 0, 0, 0])
 
