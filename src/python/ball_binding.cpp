@@ -79,12 +79,20 @@ class PythonBallSimulation {
   PythonBallSimulation(const Robot& robot, const BallScenario& scenario)
       : robot_(robot), centre_(scenario.controller.centre), plant_(robot, scenario) {}
   bool step(const Vector2& tilt_acceleration) {
-    if (plant_.event() != BallEvent::none)
-      throw py::value_error("the run has ended: the ball " + std::string(describe(plant_.event())) +
-                            " at t = " + app::shortest(last_.t) + " s");
+    if (!event().empty() && event() != "rolling")
+      throw py::value_error("the run has ended: " + event() + " at t = " + app::shortest(last_.t) + " s");
     if (!tilt_acceleration.allFinite()) throw py::value_error("tilt_acceleration: every value must be a finite number");
     last_ = plant_.advance(tilt_acceleration);
-    return plant_.event() == BallEvent::none;
+    // The plant moves the plate as asked; where the robot cannot follow (the reference
+    // controller holds its pose there), the run ends and says why.
+    if (const PoseCheck c = check_pose(robot_, pose(), {.reject_singular = true, .min_bar_angle = 0.0}); !c.inside())
+      left_ = "platform left the workspace (" + app::unreachable_reason(c) + ")";
+    return event() == "rolling";
+  }
+  /// "rolling", what ended the ball's rolling, or why the platform cannot be where it was asked.
+  std::string event() const {
+    if (plant_.event() != BallEvent::none) return std::string(describe(plant_.event()));
+    return left_.empty() ? "rolling" : left_;
   }
   const BallSimulation& plant() const { return plant_; }
   const BallSample& last() const { return last_; }
@@ -96,6 +104,7 @@ class PythonBallSimulation {
   Pose centre_;
   BallSimulation plant_;
   BallSample last_;
+  std::string left_;  // why the platform left the workspace, once it has
 };
 
 py::dict simulate_ball(const Robot& robot, double duration, const py::object& start, const py::object& velocity,
@@ -220,7 +229,8 @@ model B1-B9). The camera sees the ball `latency` frames late at camera_fps with 
            py::arg("kick_time") = 0.0)
       .def("step", &PythonBallSimulation::step, py::arg("tilt_acceleration"),
            "One tick with this tilt acceleration (2,), rad/s^2. True while the ball rolls on the plate;\n"
-           "False once it left it, slipped or lost contact (event says which; further steps raise).")
+           "False once it left it, slipped or lost contact, or the platform left the workspace (event\n"
+           "says which; further steps raise).")
       .def_property_readonly(
           "t", [](const PythonBallSimulation& s) { return s.plant().time(); }, "Time (s).")
       .def_property_readonly(
@@ -243,8 +253,9 @@ model B1-B9). The camera sees the ball `latency` frames late at camera_fps with 
           },
           "What the camera delivers at this tick: (position (2,), the tick it was exposed at), or None.")
       .def_property_readonly(
-          "event", [](const PythonBallSimulation& s) { return std::string(describe(s.plant().event())); },
-          "'rolling', or why the run ended ('left the plate', 'slipped', 'contact lost').")
+          "event", &PythonBallSimulation::event,
+          "'rolling', or why the run ended: the ball's 'left the plate', 'slipped' or 'contact lost',\n"
+          "or 'platform left the workspace (why)' when the tilt asked takes it there.")
       .def_property_readonly(
           "pose", [](const PythonBallSimulation& s) { return Vector6(s.pose()); },
           "The commanded platform pose at this tick (mm, rad).")

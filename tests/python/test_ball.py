@@ -41,7 +41,18 @@ def test_without_a_controller_the_ball_rolls_off(robot):
         sim.step((0.0, 0.0))
         raise AssertionError("a step after the end must raise")
     except ValueError as e:
-        assert str(e).startswith("the run has ended: the ball left the plate at t = ")
+        assert str(e).startswith("the run has ended: left the plate at t = ")
+
+
+def test_a_tilt_the_robot_cannot_follow_ends_the_run(robot):
+    # Held 20 mm below the top of the workspace: a tilt of 0.13 rad lifts two sliders off their rails.
+    sim = hexaglide.BallSimulation(robot, centre=(0, 0, 1020, 0, 0, 0))
+    steps = 0
+    while sim.step((5.0, 0.0)):
+        steps += 1
+    assert sim.event == "platform left the workspace (legs 4, 5: slider above its rail)", sim.event
+    assert 200 < steps < 250 and 0.12 < sim.tilt[0] < 0.14
+    assert not hexaglide.check_pose(robot, sim.pose, reject_singular=True)
 
 
 def test_the_camera_delivers_late_frames(robot):
