@@ -50,9 +50,9 @@ void BM_ControllerStep(benchmark::State& state) {
     command = controller.step(k, target, m);
     benchmark::DoNotOptimize(command);
     state.PauseTiming();
-    const PlatformMotion s0 = tilting_platform(controller.options().centre, command.tilt, 0.0, Matrix3::Identity());
-    const PlatformMotion s1 = tilting_platform(controller.options().centre, command.tilt, 0.0005, Matrix3::Identity());
-    const PlatformMotion s2 = tilting_platform(controller.options().centre, command.tilt, 0.001, Matrix3::Identity());
+    const PlatformMotion s0 = tilting_platform(controller.options().centre, command.tilt, 0.0);
+    const PlatformMotion s1 = tilting_platform(controller.options().centre, command.tilt, 0.0005);
+    const PlatformMotion s2 = tilting_platform(controller.options().centre, command.tilt, 0.001);
     step_ball(model, ball, s0, s1, s2, 0.001);
     ++k;
     state.ResumeTiming();

@@ -118,7 +118,7 @@ class BallSimulation {
 BallRun run_ball_scenario(const Robot& robot, const BallScenario& scenario);
 
 /// The platform's motion over one tick in a controlled run: the centre still, the tilt of
-/// `tilt` after `s` seconds into the tick, the level error applied.
-PlatformMotion tilting_platform(const Pose& centre, const TiltMotion& tilt, double s, const Matrix3& R_error);
+/// `tilt` after `s` seconds into the tick (as commanded: BallSimulation applies the level error).
+PlatformMotion tilting_platform(const Pose& centre, const TiltMotion& tilt, double s);
 
 }  // namespace hexaglide

@@ -48,7 +48,7 @@ PoseRates uncontrolled_pose(const BallScenario& s, double t) {
 
 }  // namespace
 
-PlatformMotion tilting_platform(const Pose& centre, const TiltMotion& tilt, double s, const Matrix3& R_error) {
+PlatformMotion tilting_platform(const Pose& centre, const TiltMotion& tilt, double s) {
   const Vector2 angle = tilt.angle + tilt.rate * s + tilt.acceleration * (s * s / 2);
   const Vector2 rate = world_tilt(centre, tilt.rate + tilt.acceleration * s);
   const Vector2 acceleration = world_tilt(centre, tilt.acceleration);
@@ -57,7 +57,7 @@ PlatformMotion tilting_platform(const Pose& centre, const TiltMotion& tilt, doub
   q_dot[4] = rate.x();
   q_ddot[3] = -acceleration.y();
   q_ddot[4] = acceleration.x();
-  return with_error(platform_motion(tilted_pose(centre, angle), q_dot, q_ddot), R_error);
+  return platform_motion(tilted_pose(centre, angle), q_dot, q_ddot);
 }
 
 BallSimulation::BallSimulation(const Robot& robot, const BallScenario& scenario)
@@ -100,10 +100,8 @@ BallSample BallSimulation::advance(const PlatformMotion& start, const PlatformMo
 }
 
 BallSample BallSimulation::advance(const TiltMotion& tilt) {
-  const Matrix3 identity = Matrix3::Identity();
-  BallSample sample =
-      advance(tilting_platform(centre_, tilt, 0.0, identity), tilting_platform(centre_, tilt, dt_ / 2, identity),
-              tilting_platform(centre_, tilt, dt_, identity));
+  BallSample sample = advance(tilting_platform(centre_, tilt, 0.0), tilting_platform(centre_, tilt, dt_ / 2),
+                              tilting_platform(centre_, tilt, dt_));
   tilt_.angle = tilt.angle + tilt.rate * dt_ + tilt.acceleration * (dt_ * dt_ / 2);
   tilt_.rate = tilt.rate + tilt.acceleration * dt_;
   tilt_.acceleration = tilt.acceleration;
