@@ -11,6 +11,7 @@
 #include "bindings.hpp"
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/simulation.hpp"
+#include "output/ball_columns.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::python {
@@ -147,39 +148,14 @@ py::dict simulate_ball(const Robot& robot, double duration, const py::object& st
   }
   // The columns of ball.csv (docs/interface.md "Files").
   const std::size_t n = run.samples.size();
-  const char* names[] = {"t",  "xp", "yp", "xw", "yw", "zw", "xe", "ye",           "x",           "y", "z", "rx", "ry",
-                         "rz", "z1", "z2", "z3", "z4", "z5", "z6", "normal_force", "friction_use"};
-  constexpr std::size_t kColumns = std::size(names);
-  std::array<py::array_t<double>, kColumns> columns;
+  std::array<py::array_t<double>, app::kBallColumns.size()> columns;
   for (auto& c : columns) c = py::array_t<double>(static_cast<py::ssize_t>(n));
   for (std::size_t k = 0; k < n; ++k) {
-    const BallSample& x = run.samples[k];
-    const double row[kColumns] = {x.t,
-                                  x.ball.p_PQ.x(),
-                                  x.ball.p_PQ.y(),
-                                  x.p_WB.x(),
-                                  x.p_WB.y(),
-                                  x.p_WB.z(),
-                                  x.estimate.x(),
-                                  x.estimate.y(),
-                                  x.pose[0],
-                                  x.pose[1],
-                                  x.pose[2],
-                                  x.pose[3],
-                                  x.pose[4],
-                                  x.pose[5],
-                                  x.z[0],
-                                  x.z[1],
-                                  x.z[2],
-                                  x.z[3],
-                                  x.z[4],
-                                  x.z[5],
-                                  x.contact.normal_force,
-                                  x.contact.friction_use};
-    for (std::size_t c = 0; c < kColumns; ++c) columns[c].mutable_data()[k] = row[c];
+    const auto row = app::ball_csv_row(run.samples[k]);
+    for (std::size_t c = 0; c < row.size(); ++c) columns[c].mutable_data()[k] = row[c];
   }
   py::dict d;
-  for (std::size_t c = 0; c < kColumns; ++c) d[names[c]] = columns[c];
+  for (std::size_t c = 0; c < columns.size(); ++c) d[py::str(std::string(app::kBallColumns[c]))] = columns[c];
   d["stopped"] = run.stop == BallEvent::none ? py::object(py::none()) : py::object(py::str(describe(run.stop)));
   const BallFigures f = ball_figures(run, s);
   py::dict figures;

@@ -6,6 +6,7 @@
 
 #include "commands/ball/ball.hpp"
 #include "hexaglide/render/renderer.hpp"
+#include "output/ball_columns.hpp"
 #include "output/output_files.hpp"
 #include "output/pictures.hpp"
 
@@ -109,30 +110,12 @@ render::Plot plan_plot(const BallRun& run, const BallScenario& scenario, const R
 void write_ball_csv(Context& ctx, const BallRun& run) {
   AtomicFile file = ctx.output.open("ball.csv");
   BufferedWriter out(file);
-  out.put("t,xp,yp,xw,yw,zw,xe,ye,x,y,z,rx,ry,rz,z1,z2,z3,z4,z5,z6,normal_force,friction_use\n");
+  for (std::size_t c = 0; c < kBallColumns.size(); ++c) {
+    out.put(kBallColumns[c]);
+    out.put(c + 1 < kBallColumns.size() ? ',' : '\n');
+  }
   for (const BallSample& s : run.samples) {
-    const double values[] = {s.t,
-                             s.ball.p_PQ.x(),
-                             s.ball.p_PQ.y(),
-                             s.p_WB.x(),
-                             s.p_WB.y(),
-                             s.p_WB.z(),
-                             s.estimate.x(),
-                             s.estimate.y(),
-                             s.pose[0],
-                             s.pose[1],
-                             s.pose[2],
-                             s.pose[3],
-                             s.pose[4],
-                             s.pose[5],
-                             s.z[0],
-                             s.z[1],
-                             s.z[2],
-                             s.z[3],
-                             s.z[4],
-                             s.z[5],
-                             s.contact.normal_force,
-                             s.contact.friction_use};
+    const auto values = ball_csv_row(s);
     bool first = true;
     for (double v : values) {
       if (!first) out.put(',');
