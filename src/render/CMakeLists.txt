@@ -28,8 +28,10 @@ endforeach()
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 add_library(hexaglide_render STATIC
   gl/frame_pipeline.cpp
+  gl/huge_page_heap.cpp
   gl/mesh.cpp
   gl/osmesa_context.cpp
+  gl/pixel_box.cpp
   gl/renderer.cpp
   gl/scene.cpp
   pictures/annotate.cpp

@@ -1,7 +1,7 @@
 # Tests of the renderer, on the pictures themselves; plus two dev programs:
 # render_demo (writes the pictures to look at) and render_bench (the video pipeline's speed).
 find_package(PNG REQUIRED)
-add_executable(render_tests render_test.cpp certify_map_test.cpp)
+add_executable(render_tests render_test.cpp certify_map_test.cpp kept_backdrop_test.cpp)
 target_link_libraries(render_tests PRIVATE hexaglide::render GTest::gtest_main PNG::PNG hexaglide_warnings)
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Under HEXAGLIDE_SANITIZE, LeakSanitizer ignores Mesa's own leaks (lsan.supp), nothing else.

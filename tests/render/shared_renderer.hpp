@@ -11,10 +11,12 @@
 
 namespace hexaglide::testing {
 
-/// The renderer of `width` x `height` pixels, made on first use and kept to the program's end.
+/// The renderer of `width` x `height` pixels, made on first use and never destroyed: at exit,
+/// Mesa's own exit handlers (registered when the first renderer loaded it, so run before a
+/// static's destructor) have torn down what a context's destruction would use.
 inline render::Renderer& shared_renderer(int width, int height) {
-  static std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>> renderers;
-  std::unique_ptr<render::Renderer>& r = renderers[{width, height}];
+  static auto* renderers = new std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>>;
+  std::unique_ptr<render::Renderer>& r = (*renderers)[{width, height}];
   if (!r) r = std::make_unique<render::Renderer>(width, height);
   return *r;
 }

@@ -1,7 +1,9 @@
 #include "gl/mesh.hpp"
 
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -23,6 +25,19 @@ void basis(const Eigen::Vector3d& d, Eigen::Vector3d& u, Eigen::Vector3d& v) {
 }
 
 constexpr double kTau = 2.0 * std::numbers::pi;
+
+/// (cos t_k, sin t_k) at t_k = kTau * k / segments for k = 0 .. segments, computed once per
+/// thread and segment count: a plot's round joins ask for thousands of 12-gons.
+const std::vector<Eigen::Vector2d>& circle_points(int segments) {
+  thread_local std::map<int, std::vector<Eigen::Vector2d>> tables;
+  std::vector<Eigen::Vector2d>& table = tables[segments];
+  if (table.empty())
+    for (int k = 0; k <= segments; ++k) {
+      const double t = kTau * k / segments;
+      table.emplace_back(std::cos(t), std::sin(t));
+    }
+  return table;
+}
 
 /// The unit direction from a to b and two unit vectors across it; false when a == b.
 struct AxisFrame {
@@ -175,20 +190,19 @@ void Mesh::flat_disc(const V3& centre, double radius, const V3& n, Rgb colour, i
   V3 u, v;
   basis(n.normalized(), u, v);
   const V3 zero = V3::Zero();
-  for (int k = 0; k < segments; ++k) {
-    const double t0 = kTau * k / segments, t1 = kTau * (k + 1) / segments;
-    triangle(centre, centre + radius * (std::cos(t0) * u + std::sin(t0) * v),
-             centre + radius * (std::cos(t1) * u + std::sin(t1) * v), zero, colour);
-  }
+  const std::vector<Eigen::Vector2d>& c = circle_points(segments);
+  for (int k = 0; k < segments; ++k)
+    triangle(centre, centre + radius * (c[k].x() * u + c[k].y() * v),
+             centre + radius * (c[k + 1].x() * u + c[k + 1].y() * v), zero, colour);
 }
 
 void Mesh::flat_ring(const V3& centre, double inner, double outer, const V3& n, Rgb colour, int segments) {
   V3 u, v;
   basis(n.normalized(), u, v);
   const V3 zero = V3::Zero();
+  const std::vector<Eigen::Vector2d>& c = circle_points(segments);
   for (int k = 0; k < segments; ++k) {
-    const double t0 = kTau * k / segments, t1 = kTau * (k + 1) / segments;
-    const V3 d0 = std::cos(t0) * u + std::sin(t0) * v, d1 = std::cos(t1) * u + std::sin(t1) * v;
+    const V3 d0 = c[k].x() * u + c[k].y() * v, d1 = c[k + 1].x() * u + c[k + 1].y() * v;
     triangle(centre + inner * d0, centre + outer * d0, centre + outer * d1, zero, colour);
     triangle(centre + inner * d0, centre + outer * d1, centre + inner * d1, zero, colour);
   }

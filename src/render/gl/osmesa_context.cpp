@@ -8,6 +8,7 @@
 
 #include <GL/osmesa.h>
 
+#include "gl/huge_page_heap.hpp"
 #include "hexaglide/render/renderer.hpp"
 
 namespace hexaglide::render::detail {
@@ -73,6 +74,7 @@ const OsMesaLibrary& osmesa_library() {
 }  // namespace
 
 OsMesaContext::OsMesaContext() : buffer_(kBufferSize * kBufferSize * 4) {
+  use_huge_page_heap();  // before Mesa allocates its buffers
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
                             OSMESA_DEPTH_BITS,

@@ -1,11 +1,13 @@
 #include "hexaglide/render/renderer.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 #include <string>
 
 #include "gl/gl_api.hpp"
 #include "gl/osmesa_context.hpp"
+#include "gl/pixel_box.hpp"
 #include "gl/scene_detail.hpp"
 #include "pictures/ball_pictures_detail.hpp"
 #include "pictures/certify_map_detail.hpp"
@@ -87,8 +89,36 @@ struct Renderer::Impl {
   GLint u_mvp = -1, u_orthographic = -1, u_eye = -1, u_view_direction = -1, u_key = -1, u_fill = -1, u_ambient = -1,
         u_key_strength = -1, u_fill_strength = -1, u_specular = -1;
   detail::TextPainter text;
-  detail::Mesh mesh, mesh2;
+  detail::Mesh mesh, mesh2, backdrop;
   std::vector<std::uint8_t> readback;
+  /// One camera's part of a robot picture: the whole 3-D view, or the ball's close-up inset,
+  /// cleared to its own background and drawn inside its viewport only.
+  struct ScenePass {
+    Camera camera;
+    bool orthographic = false;
+    bool inset = false;
+    detail::PixelBox viewport() const {
+      return {camera.viewport_x, camera.viewport_y, camera.viewport_x + camera.viewport_width,
+              camera.viewport_y + camera.viewport_height};
+    }
+  };
+
+  /// The last robot picture's backdrop as drawn by its passes (its samples, colour and depth,
+  /// and its resolved picture), and what was drawn with which cameras. The frames of a video
+  /// restore the samples by a copy instead of drawing the floor, its grid and the base prism
+  /// again, and resolve and read back only the boxes the moving parts cover, the rest being the
+  /// kept picture's: the same pixels for less than half the work (README, "Speed").
+  struct KeptBackdrop {
+    GLuint fbo = 0, colour = 0, depth = 0;
+    std::vector<detail::Vertex> vertices;
+    std::vector<ScenePass> passes;
+    bool valid = false;
+    Image picture;  ///< the backdrop resolved, as finish() reads it
+    /// Whether the multisampled framebuffer holds the backdrop outside `stale`, the boxes the
+    /// last frame drew over it; false once any other picture used the framebuffer.
+    bool in_framebuffer = false;
+    std::vector<detail::PixelBox> stale;
+  } kept;
 
   Impl(int w, int h, int s) : width(w), height(h), samples(s) {
     context.make_current();
@@ -102,8 +132,9 @@ struct Renderer::Impl {
       context.make_current();
       gl.DeleteFramebuffers(1, &msaa_fbo);
       gl.DeleteFramebuffers(1, &resolve_fbo);
-      GLuint rbs[3] = {msaa_colour, msaa_depth, resolve_colour};
-      gl.DeleteRenderbuffers(3, rbs);
+      gl.DeleteFramebuffers(1, &kept.fbo);
+      GLuint rbs[5] = {msaa_colour, msaa_depth, resolve_colour, kept.colour, kept.depth};
+      gl.DeleteRenderbuffers(5, rbs);
       gl.DeleteBuffers(1, &vbo);
       gl.DeleteVertexArrays(1, &vao);
       gl.DeleteProgram(program);
@@ -222,16 +253,113 @@ struct Renderer::Impl {
     readback.resize(static_cast<std::size_t>(width) * height * 4);
   }
 
-  void begin(Rgb background) {
+  /// Makes the multisampled framebuffer current, whole, for the program's drawing.
+  void bind_for_drawing() {
     context.make_current();
     gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
     gl.Viewport(0, 0, width, height);
     gl.Disable(GL_SCISSOR_TEST);
-    gl.ClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.UseProgram(program);
     gl.BindVertexArray(vao);
     gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+  }
+
+  void begin(Rgb background) {
+    bind_for_drawing();
+    kept.in_framebuffer = false;
+    gl.ClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
+  /// Copies the colour and depth of every sample in `box` from framebuffer `from` to `to`
+  /// (same size and sample count: an exact copy), and leaves the multisampled one bound.
+  void copy_samples(GLuint from, GLuint to, const detail::PixelBox& box) {
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    const int y0 = height - box.y1, y1 = height - box.y0;
+    gl.BlitFramebuffer(box.x0, y0, box.x1, y1, box.x0, y0, box.x1, y1, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
+                       GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  }
+
+  detail::PixelBox whole() const { return {0, 0, width, height}; }
+
+  /// The framebuffer the backdrop is kept in, made on first use.
+  void make_backdrop_framebuffer() {
+    if (kept.fbo != 0) return;
+    GLuint rbs[2];
+    gl.GenRenderbuffers(2, rbs);
+    kept.colour = rbs[0];
+    kept.depth = rbs[1];
+    gl.BindRenderbuffer(GL_RENDERBUFFER, kept.colour);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, kept.depth);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    gl.GenFramebuffers(1, &kept.fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, kept.fbo);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, kept.colour);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, kept.depth);
+    if (gl.GetError() != GL_NO_ERROR || gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError("not enough memory for a second " + std::to_string(width) + " x " + std::to_string(height) +
+                        " picture with " + std::to_string(samples) + " samples");
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  }
+
+  static bool same_pass(const ScenePass& a, const ScenePass& b) {
+    const Camera &p = a.camera, &q = b.camera;
+    return a.orthographic == b.orthographic && a.inset == b.inset && p.view_matrix == q.view_matrix &&
+           p.projection_matrix == q.projection_matrix && p.eye_W == q.eye_W &&
+           p.view_direction_W == q.view_direction_W && a.viewport() == b.viewport();
+  }
+
+  /// Whether the kept backdrop is `backdrop` drawn by `passes`, which then give the same samples.
+  bool backdrop_is_kept(const std::vector<ScenePass>& passes) const {
+    const std::vector<detail::Vertex>& v = backdrop.vertices();
+    return kept.valid && kept.passes.size() == passes.size() &&
+           std::equal(passes.begin(), passes.end(), kept.passes.begin(), same_pass) &&
+           kept.vertices.size() == v.size() &&
+           std::memcmp(kept.vertices.data(), v.data(), v.size() * sizeof(detail::Vertex)) == 0;
+  }
+
+  /// Draws `m` as seen by `pass`, inside `scissor` when given (else in the inset's viewport for
+  /// an inset, unclipped for the main view).
+  void draw_pass(const detail::Mesh& m, const ScenePass& pass, const detail::PixelBox* scissor = nullptr) {
+    const Camera& c = pass.camera;
+    const detail::PixelBox clip = scissor != nullptr ? *scissor : pass.viewport();
+    const int box[4] = {clip.x0, clip.y0, clip.width(), clip.height()};
+    draw(m, c.projection_matrix * c.view_matrix, detail::lighting_for(c), pass.orthographic, c.eye_W,
+         c.view_direction_W, c.viewport_x, c.viewport_y, c.viewport_width, c.viewport_height, true,
+         scissor != nullptr || pass.inset ? box : nullptr);
+  }
+
+  /// Starts a robot picture with `backdrop` drawn by `passes` over the background (an inset's
+  /// viewport cleared first): copied from the kept one when it is the same (only where the last
+  /// frame drew over it), else drawn and kept.
+  void begin_with_backdrop(const std::vector<ScenePass>& passes) {
+    if (backdrop_is_kept(passes)) {
+      bind_for_drawing();
+      if (!kept.in_framebuffer) kept.stale = {whole()};
+      for (const detail::PixelBox& box : kept.stale)
+        if (!box.empty()) copy_samples(kept.fbo, msaa_fbo, box);
+      kept.in_framebuffer = true;
+      kept.stale.clear();
+      return;
+    }
+    begin(palette().background);
+    for (const ScenePass& pass : passes) {
+      if (pass.inset) clear_region(pass.viewport(), detail::kInsetBackground);
+      draw_pass(backdrop, pass);
+    }
+    make_backdrop_framebuffer();
+    copy_samples(msaa_fbo, kept.fbo, whole());
+    kept.picture = finish({whole()});
+    kept.vertices = backdrop.vertices();
+    kept.passes = passes;
+    kept.valid = true;
+    kept.in_framebuffer = true;
+    kept.stale.clear();
+    bind_for_drawing();
   }
 
   /// Draws `m` into the viewport (pixels, origin top-left) with the matrix and lights given.
@@ -273,36 +401,56 @@ struct Renderer::Impl {
   }
 
   /// Resolves the samples and reads the picture back, top row first.
-  Image finish() {
+  Image finish() { return finish({whole()}); }
+
+  /// The picture with the samples of `boxes` resolved and read back, and the rest (which must
+  /// be the kept backdrop's, untouched since it was kept) the kept picture's.
+  Image finish(const std::vector<detail::PixelBox>& boxes) {
+    const bool whole_picture = std::find(boxes.begin(), boxes.end(), whole()) != boxes.end();
+    Image image;
+    if (whole_picture || !kept.valid) {
+      image.width = width;
+      image.height = height;
+      image.pixels.resize(static_cast<std::size_t>(width) * height * 3);
+    } else {
+      image = kept.picture;
+    }
+    gl.Disable(GL_SCISSOR_TEST);  // the resolve blit obeys the scissor
+    for (const detail::PixelBox& box : boxes)
+      if (!box.empty()) read_resolved(box, image);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    const GLenum error = gl.GetError();
+    if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
+    return image;
+  }
+
+  /// Resolves the samples of `box` and reads them into the same pixels of `image`.
+  void read_resolved(const detail::PixelBox& box, Image& image) {
+    const int gl_y0 = height - box.y1, gl_y1 = height - box.y0;
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-    gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BlitFramebuffer(box.x0, gl_y0, box.x1, gl_y1, box.x0, gl_y0, box.x1, gl_y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
     gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
-    const GLenum error = gl.GetError();
-    if (error != GL_NO_ERROR) throw RenderError("OpenGL error " + std::to_string(error) + " while drawing");
-    Image image;
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(static_cast<std::size_t>(width) * height * 3);
-    for (int y = 0; y < height; ++y) {
-      const std::uint8_t* src = &readback[static_cast<std::size_t>(height - 1 - y) * width * 4];
-      std::uint8_t* dst = &image.pixels[static_cast<std::size_t>(y) * width * 3];
-      for (int x = 0; x < width; ++x) {
+    gl.ReadPixels(box.x0, gl_y0, box.width(), box.height(), GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+    const int w = box.width();
+    for (int row = 0; row < box.height(); ++row) {
+      // ReadPixels gives the bottom row first.
+      const std::uint8_t* src = &readback[static_cast<std::size_t>(box.height() - 1 - row) * w * 4];
+      std::uint8_t* dst = &image.pixels[(static_cast<std::size_t>(box.y0 + row) * width + box.x0) * 3];
+      for (int x = 0; x < w; ++x) {
         dst[3 * x] = src[4 * x];
         dst[3 * x + 1] = src[4 * x + 1];
         dst[3 * x + 2] = src[4 * x + 2];
       }
     }
-    return image;
   }
 
-  /// Clears colour and depth inside box = {x, y, width, height} (pixels, origin top-left).
-  void clear_region(const int box[4], Rgb colour) {
+  /// Clears colour and depth inside `box`.
+  void clear_region(const detail::PixelBox& box, Rgb colour) {
     gl.Enable(GL_SCISSOR_TEST);
-    gl.Scissor(box[0], height - box[1] - box[3], box[2], box[3]);
+    gl.Scissor(box.x0, height - box.y1, box.width(), box.height());
     gl.ClearColor(colour.r / 255.0f, colour.g / 255.0f, colour.b / 255.0f, 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.Disable(GL_SCISSOR_TEST);
@@ -311,26 +459,40 @@ struct Renderer::Impl {
   /// The robot at pose q seen in `view`, with the ball of `ball` when it is given.
   Image robot_picture(const Robot& robot, const Pose& q, const IkResult& ik, View view, const SceneOptions& options,
                       const BallScene* ball) {
-    const Camera cam = make_camera(robot, view, width, height);
+    std::vector<ScenePass> passes{{make_camera(robot, view, width, height), view == View::plan, false}};
+    // With the ball, the same scene again, close up, in a corner: the ball is small in the
+    // whole robot.
+    if (ball != nullptr) passes.push_back({detail::ball_inset_camera(robot, q, width, height), false, true});
+    backdrop.clear();
+    detail::build_robot_backdrop(robot, options, backdrop);
     mesh.clear();
-    detail::build_robot_mesh(robot, q, ik, options, mesh);
+    detail::build_robot_moving_parts(robot, q, ik, options, mesh);
     if (ball != nullptr) detail::add_ball_mesh(robot, q, *ball, mesh);
-    begin(palette().background);
-    draw(mesh, cam.projection_matrix * cam.view_matrix, detail::lighting_for(cam), view == View::plan, cam.eye_W,
-         cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height, true);
-    std::optional<Camera> inset;
-    if (ball != nullptr) {
-      // The same scene again, close up, in a corner: the ball is small in the whole robot.
-      inset = detail::ball_inset_camera(robot, q, width, height);
-      const int box[4] = {inset->viewport_x, inset->viewport_y, inset->viewport_width, inset->viewport_height};
-      clear_region(box, detail::kInsetBackground);
-      draw(mesh, inset->projection_matrix * inset->view_matrix, detail::lighting_for(*inset), false, inset->eye_W,
-           inset->view_direction_W, box[0], box[1], box[2], box[3], true, box);
-      gl.Disable(GL_SCISSOR_TEST);  // the resolve blit in finish() obeys the scissor too
+
+    // The backdrop first (kept from the last frame when the same), then the moving parts in each
+    // pass. An inset's viewport shows only its own pass: the main view's moving parts are
+    // drawn around it, which gives the samples that drawing them first and clearing the inset
+    // over them gave.
+    begin_with_backdrop(passes);
+    const Camera& cam = passes.front().camera;
+    const detail::PixelBox moving =
+        detail::covered_box(mesh, cam.projection_matrix * cam.view_matrix, cam.viewport_x, cam.viewport_y,
+                            cam.viewport_width, cam.viewport_height, width, height);
+    if (passes.size() == 1) {
+      draw_pass(mesh, passes.front());
+    } else {
+      for (const detail::PixelBox& around : detail::boxes_around(passes.back().viewport(), whole())) {
+        const detail::PixelBox part = around.intersected(moving);
+        if (!part.empty()) draw_pass(mesh, passes.front(), &part);
+      }
+      draw_pass(mesh, passes.back());
     }
-    Image image = finish();
+    std::vector<detail::PixelBox> drawn{moving};
+    if (passes.size() > 1) drawn.push_back(passes.back().viewport());
+    Image image = finish(drawn);
+    kept.stale = std::move(drawn);
     detail::annotate_robot(image, text, cam, robot, q, ik, options);
-    if (inset) detail::frame_ball_inset(image, text, *inset);
+    if (passes.size() > 1) detail::frame_ball_inset(image, text, passes.back().camera);
     return image;
   }
 

@@ -188,17 +188,19 @@ Lighting lighting_for(const Camera& camera) {
 
 namespace {
 
+/// Sizes of the drawn parts follow the robot's size: mm of drawing per mm of the thesis' robot.
+double drawn_unit(const Robot& robot) { return robot.parameters().base_radius / 959.0; }
+
 Rgb leg_colour(int leg, const SceneOptions& options) {
   return options.leg_colours ? palette().legs[leg] : palette().bar;
 }
 
 }  // namespace
 
-void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options, Mesh& mesh) {
+void build_robot_backdrop(const Robot& robot, const SceneOptions& options, Mesh& mesh) {
   const Palette& pal = palette();
   const double top = robot.rail_top();
-  const double rb = robot.parameters().base_radius;
-  const double unit = rb / 959.0;  // sizes of the drawn parts follow the robot's size
+  const double unit = drawn_unit(robot);
   const Vector3d z = Vector3d::UnitZ();
 
   // Floor: a light disc with a 100 mm grid (major lines every 500 mm).
@@ -229,12 +231,22 @@ void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, con
     mesh.sphere(a, 15 * unit, pal.frame, 12, 6);
     mesh.sphere(at, 15 * unit, pal.frame, 12, 6);
   }
-
+  // The rails, drawn before every moving part: one before the sliders and bars of other legs,
+  // which it never touches, gives the samples it gave drawn between them.
   for (int i = 0; i < kLegs; ++i) {
     const Vector3d& g = robot.rail_feet_W()[i];
-    // Rail with end blocks.
-    const Vector3d foot(g.x(), g.y(), robot.rail_bottom()), head(g.x(), g.y(), top);
-    mesh.cylinder(foot, head, 13 * unit, pal.rail, 16);
+    mesh.cylinder(Vector3d(g.x(), g.y(), robot.rail_bottom()), Vector3d(g.x(), g.y(), top), 13 * unit, pal.rail, 16);
+  }
+}
+
+void build_robot_moving_parts(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options,
+                              Mesh& mesh) {
+  const Palette& pal = palette();
+  const double unit = drawn_unit(robot);
+  const Vector3d z = Vector3d::UnitZ();
+  const auto& v = robot.base_vertices_W();
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3d& g = robot.rail_feet_W()[i];
     // Slider: a box on the rail, its long side along the hexagon side.
     const Vector3d along = (g - v[i]).normalized();
     Vector3d out = along.cross(z);
@@ -270,6 +282,11 @@ void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, con
     }
     mesh.sphere(o, 12 * unit, Rgb{60, 60, 60}, 12, 6);
   }
+}
+
+void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options, Mesh& mesh) {
+  build_robot_backdrop(robot, options, mesh);
+  build_robot_moving_parts(robot, q, ik, options, mesh);
 }
 
 }  // namespace detail

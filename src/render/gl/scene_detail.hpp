@@ -37,7 +37,14 @@ double floor_radius(const Robot& robot);
 /// Tip of world axis 0 (x), 1 (y) or 2 (z) as drawn, from the origin (mm).
 Eigen::Vector3d world_axis_tip(const Robot& robot, int axis);
 
-/// Every solid part of the robot at the pose of `ik`, plus the floor, grid and axes of `options`.
+/// The parts no pose moves, drawn first: the floor and grid of `options`, the base prism and
+/// the rails.
+void build_robot_backdrop(const Robot& robot, const SceneOptions& options, Mesh& mesh);
+/// The rest, drawn over the backdrop in this order: sliders and bars, platform, axes.
+void build_robot_moving_parts(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options,
+                              Mesh& mesh);
+/// Every solid part of the robot at the pose of `ik`, plus the floor, grid and axes of `options`:
+/// the backdrop, then the moving parts.
 void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options, Mesh& mesh);
 
 /// Title, leg badges, axis labels, legend and caption, drawn over the read-back picture.

@@ -69,9 +69,10 @@ std::vector<unsigned char> encode_png(const Image& image) {
   png_set_write_fn(png, &sink, write_bytes, flush_bytes);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Pictures are mostly flat background: the Sub filter with zlib level 2 is several times
-  // faster than the defaults for files about 10-20 % larger (measured by render_bench).
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  // Pictures are mostly flat background, which zlib's matches compress best unfiltered: no
+  // filter at level 2 takes 6.1 ms for a 1024 x 768 video frame of 152 kB, against 7.8 ms and
+  // 179 kB with the Sub filter (render_bench; README "Speed" has the table of settings).
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_compression_level(png, 2);
   png_set_rows(png, info, rows.data());
   png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
