@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   std::size_t bytes = 0;
   const Clock::time_point t_video = Clock::now();
   {
-    hr::FramePipeline pipeline(renderer, [&](int frame, std::vector<unsigned char>&& png) {
+    hr::FramePipeline pipeline(renderer, [&](int frame, const hr::Image&, std::vector<unsigned char>&& png) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", frame + 1);
       write_file(dir / name, png);

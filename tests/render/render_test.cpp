@@ -462,7 +462,7 @@ TEST(FramePipeline, DeliversEveryFrameInOrder) {
   std::vector<std::vector<unsigned char>> pngs;
   const Pose q0 = hexaglide::reference_pose(), q1 = pose(100, -50, 500, 0.2, -0.1, 0.25);
   {
-    hr::FramePipeline pipeline(renderer(), [&](int frame, std::vector<unsigned char>&& png) {
+    hr::FramePipeline pipeline(renderer(), [&](int frame, const hr::Image&, std::vector<unsigned char>&& png) {
       order.push_back(frame);
       pngs.push_back(std::move(png));
     });
@@ -486,7 +486,7 @@ TEST(FramePipeline, ASinkErrorDropsTheWaitingFramesExactly) {
   std::mutex mutex;
   std::condition_variable changed;
   bool queued = false;
-  hr::FramePipeline pipeline(renderer(), [&](int frame, std::vector<unsigned char>&&) {
+  hr::FramePipeline pipeline(renderer(), [&](int frame, const hr::Image&, std::vector<unsigned char>&&) {
     delivered.push_back(frame);
     if (frame != 1) return;
     // Fail only once frames 2 and 3 are queued behind this one.

@@ -14,15 +14,18 @@
 namespace hexaglide::render {
 
 /// Renders frames with a Renderer on the calling thread and encodes them on one worker thread,
-/// which hands each frame's PNG bytes to `sink` in submission order (frame 0, 1, ...).
+/// which hands each frame and its PNG bytes to `sink` in submission order (frame 0, 1, ...).
 /// At most `max_pending` rendered frames wait for the encoder (submit blocks beyond).
 class FramePipeline {
  public:
-  /// Called on the worker thread, once per frame, in order. An exception it throws stops the
-  /// pipeline: later frames are dropped, and every later submit() and finish() rethrows it.
-  using Sink = std::function<void(int frame, std::vector<unsigned char>&& png)>;
+  /// Called on the worker thread, once per frame, in order, with the frame's picture and its
+  /// PNG bytes (empty with Encoding::none). An exception it throws stops the pipeline: later
+  /// frames are dropped, and every later submit() and finish() rethrows it.
+  using Sink = std::function<void(int frame, const Image& image, std::vector<unsigned char>&& png)>;
+  /// Whether the worker encodes each frame to PNG before the sink sees it.
+  enum class Encoding { png, none };
 
-  FramePipeline(Renderer& renderer, Sink sink, std::size_t max_pending = 2);
+  FramePipeline(Renderer& renderer, Sink sink, std::size_t max_pending = 2, Encoding encoding = Encoding::png);
   /// Waits for the frames submitted; an error not collected by finish() is swallowed.
   ~FramePipeline();
   FramePipeline(const FramePipeline&) = delete;
@@ -46,6 +49,7 @@ class FramePipeline {
   Renderer& renderer_;
   Sink sink_;
   std::size_t max_pending_;
+  Encoding encoding_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Image> queue_;

@@ -33,6 +33,14 @@ void excludes(CLI::Option* option, CLI::Option* other) { option->excludes(other)
 
 void needs(CLI::Option* option, CLI::Option* other) { option->needs(other); }
 
+void add_mp4_switches(CLI::App* sub, bool& mp4, bool& no_png, const std::string& mp4_name) {
+  CLI::Option* encode = add_switch(sub, "--mp4", mp4,
+                                   "Also encode " + mp4_name +
+                                       " with ffmpeg from PATH, fed the frames as they are rendered (status 3 when "
+                                       "it is missing)");
+  needs(add_switch(sub, "--no-png", no_png, "With --mp4: only " + mp4_name + ", no PNG frames"), encode);
+}
+
 void require(CLI::Option* option) { option->required(); }
 
 Pose pose_flag(const TextFlag& flag, const Pose& fallback) {

@@ -46,6 +46,9 @@ void excludes(CLI::Option* option, CLI::Option* other);
 void needs(CLI::Option* option, CLI::Option* other);
 /// `option` must be given.
 void require(CLI::Option* option);
+/// Adds `--mp4` (also encode `mp4_name` with ffmpeg from PATH) and `--no-png` (only the mp4,
+/// no PNG frames; it needs `--mp4`).
+void add_mp4_switches(CLI::App* sub, bool& mp4, bool& no_png, const std::string& mp4_name);
 
 /// The flag's text parsed by `parse(std::string_view)`, a bad value's message naming the flag
 /// (InputError "--pose: expected 6 values, got 5").

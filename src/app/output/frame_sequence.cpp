@@ -1,7 +1,9 @@
 #include "output/frame_sequence.hpp"
 
+#include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <ostream>
 #include <string_view>
 #include <system_error>
@@ -53,11 +55,37 @@ std::string frames_summary(const AtomicFolder& folder, const FrameSequenceNames&
   return s + " (" + std::to_string(n) + (n == 1 ? " frame)" : " frames)");
 }
 
-/// ffmpeg's image2 pattern for the frames: the directory with '%' doubled, then frame_%0Dd.png.
-std::string frame_pattern(const fs::path& video_dir, int n) {
-  std::string dir;
-  for (char c : video_dir.string()) (dir += c) += c == '%' ? "%" : "";
-  return dir + "/frame_%0" + std::to_string(digits_for(n)) + "d.png";
+/// ffmpeg's arguments: rgb24 frames of width x height on its standard input, at `fps`, encoded
+/// with libx264 (the sides padded to even: yuv420p needs them) into the mp4 `out` (absolute: a
+/// name starting with '-' or containing ':' is never read as an option or a protocol). The same
+/// video, byte for byte, as ffmpeg makes from the PNG files of the same frames.
+std::vector<std::string> ffmpeg_arguments(const fs::path& ffmpeg, int width, int height, double fps,
+                                          const fs::path& out) {
+  return {ffmpeg.string(),
+          "-nostdin",
+          "-hide_banner",
+          "-loglevel",
+          "error",
+          "-y",
+          "-f",
+          "rawvideo",
+          "-pixel_format",
+          "rgb24",
+          "-video_size",
+          std::to_string(width) + "x" + std::to_string(height),
+          "-framerate",
+          shortest(fps),
+          "-i",
+          "pipe:0",
+          "-vf",
+          "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
+          "-c:v",
+          "libx264",
+          "-pix_fmt",
+          "yuv420p",
+          "-f",
+          "mp4",
+          out.string()};
 }
 
 /// The last `lines` lines of a text file, for an error message.
@@ -73,6 +101,44 @@ std::string tail_of(const fs::path& file, int lines) {
   return s;
 }
 
+/// The mp4 being made by ffmpeg as the frames come: its temporary file, ffmpeg's log beside it,
+/// and ffmpeg reading the frames.
+struct Mp4Encoding {
+  Mp4Encoding(Context& ctx, const FrameSequenceNames& names, const fs::path& ffmpeg, int width, int height, double fps)
+      : ffmpeg_path(ffmpeg),
+        file(ctx.output.open(names.mp4)),
+        log(file.temp_path().string() + ".log"),
+        watched_log(log),
+        ffmpeg(ffmpeg, ffmpeg_arguments(ffmpeg, width, height, fps, fs::absolute(file.temp_path())), log) {}
+
+  /// Commits the mp4 when ffmpeg succeeded, else says why on `err`; true when it succeeded.
+  bool finish(std::ostream& err, const FrameSequenceNames& names, const char* kept) {
+    const ProgramResult r = ffmpeg.finish();
+    std::error_code ec;
+    if (r.ok()) {
+      fs::remove(log, ec);
+      file.commit();
+      return true;
+    }
+    err << "ffmpeg (" << ffmpeg_path.string() << ") ";
+    if (!r.started)
+      err << "could not be started: " << std::generic_category().message(r.error);
+    else if (r.exited)
+      err << "failed with exit status " << r.status;
+    else
+      err << "was ended by signal " << r.signal;
+    err << ": " << kept << "no " << names.mp4 << "\n" << tail_of(log, 8);
+    fs::remove(log, ec);
+    return false;
+  }
+
+  fs::path ffmpeg_path;
+  AtomicFile file;
+  fs::path log;
+  ScopedTempPath watched_log;
+  PipedProgram ffmpeg;
+};
+
 }  // namespace
 
 std::string frame_name(const FrameSequenceNames& names, int k, int n) {
@@ -82,21 +148,39 @@ std::string frame_name(const FrameSequenceNames& names, int k, int n) {
   return names.folder + "/frame_" + number + ".png";
 }
 
-void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const std::function<render::Image(int)>& draw) {
+bool write_frames(Context& ctx, const FrameSequenceNames& names, int n, const std::function<render::Image(int)>& draw,
+                  const FrameOutputs& outputs) {
   render::Renderer& r = renderer(ctx);  // before anything is written: a renderer failure changes nothing
+  std::optional<fs::path> ffmpeg;
+  if (outputs.mp4) {
+    ffmpeg = find_on_path("ffmpeg", std::getenv("PATH"));
+    if (!ffmpeg && !outputs.png)
+      throw OutputError("ffmpeg not found on PATH: no " + names.mp4 + ", and with --no-png no frames either");
+  }
+  const char* kept = outputs.png ? "frames written, " : "";
   // The frames go to a temporary folder that replaces the old one only when all are written:
   // a failure at frame k, or an interruption, leaves the earlier animation as it was.
-  AtomicFolder folder = ctx.output.open_folder(names.folder);
+  std::optional<AtomicFolder> folder;
+  if (outputs.png) folder.emplace(ctx.output.open_folder(names.folder));
+  std::optional<Mp4Encoding> mp4;
+  if (ffmpeg) mp4.emplace(ctx, names, *ffmpeg, r.width(), r.height(), outputs.fps);
+  // Whether ffmpeg still reads: once it stops, the frames go on (as PNGs) without it.
+  std::atomic<bool> feeding = mp4.has_value() && mp4->ffmpeg.started();
   const bool progress = ctx.err_is_terminal;
-  render::FramePipeline pipeline(r, [&ctx, &folder, &names, n, progress](int frame, std::vector<unsigned char>&& png) {
-    // Runs on the pipeline's thread; the calling thread touches neither `folder` nor the
-    // streams until finish().
-    folder.write_file(fs::path(frame_name(names, frame + 1, n)).filename().string(),
-                      std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-    if (progress) ctx.err << "\rframe " << frame + 1 << '/' << n << std::flush;
-  });
+  render::FramePipeline pipeline(
+      r,
+      [&](int frame, const render::Image& image, std::vector<unsigned char>&& png) {
+        // Runs on the pipeline's thread; the calling thread touches neither `folder`, `mp4`
+        // nor the streams until finish().
+        if (folder)
+          folder->write_file(fs::path(frame_name(names, frame + 1, n)).filename().string(),
+                             std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        if (feeding && !mp4->ffmpeg.write(image.pixels.data(), image.pixels.size())) feeding = false;
+        if (progress) ctx.err << "\rframe " << frame + 1 << '/' << n << std::flush;
+      },
+      2, outputs.png ? render::FramePipeline::Encoding::png : render::FramePipeline::Encoding::none);
   try {
-    for (int k = 0; k < n; ++k) pipeline.submit(draw(k));
+    for (int k = 0; k < n && (folder || feeding); ++k) pipeline.submit(draw(k));
     pipeline.finish();
   } catch (...) {
     // Let the pipeline's thread stop writing before this one goes on; the first error wins.
@@ -108,64 +192,19 @@ void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const st
     throw;
   }
   if (progress) ctx.err << "\r\033[K" << std::flush;
-  remove_earlier_mp4(ctx.output.dir(), names, ctx.err);
-  const int replaced = folder.commit(is_frame_file, frames_summary(folder, names, n));
-  if (replaced > 0)
-    ctx.err << "note: removed the " << replaced << (replaced == 1 ? " frame" : " frames")
-            << " of an earlier video from " << (ctx.output.dir() / names.folder).string() << '\n';
-}
-
-bool encode_mp4(Context& ctx, const FrameSequenceNames& names, int n, double fps) {
-  const std::optional<fs::path> ffmpeg = find_on_path("ffmpeg", std::getenv("PATH"));
-  if (!ffmpeg) {
+  if (folder) {
+    remove_earlier_mp4(ctx.output.dir(), names, ctx.err);
+    const int replaced = folder->commit(is_frame_file, frames_summary(*folder, names, n));
+    if (replaced > 0)
+      ctx.err << "note: removed the " << replaced << (replaced == 1 ? " frame" : " frames")
+              << " of an earlier video from " << (ctx.output.dir() / names.folder).string() << '\n';
+  }
+  if (!outputs.mp4) return true;
+  if (!mp4) {
     ctx.err << "ffmpeg not found on PATH: frames written, no " << names.mp4 << "\n";
     return false;
   }
-  AtomicFile file = ctx.output.open(names.mp4);
-  std::error_code ec;
-  const fs::path out = fs::absolute(file.temp_path(), ec);
-  const fs::path video_dir = fs::absolute(ctx.output.dir() / names.folder, ec);
-  const fs::path log = file.temp_path().string() + ".log";
-  const ScopedTempPath watched_log(log);
-  // Absolute paths: a name starting with '-' or containing ':' is never read as an option or
-  // a protocol. pad: libx264's yuv420p needs even sides.
-  const std::vector<std::string> argv{ffmpeg->string(),
-                                      "-nostdin",
-                                      "-hide_banner",
-                                      "-loglevel",
-                                      "error",
-                                      "-y",
-                                      "-framerate",
-                                      shortest(fps),
-                                      "-start_number",
-                                      "1",
-                                      "-i",
-                                      frame_pattern(video_dir, n),
-                                      "-vf",
-                                      "pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white",
-                                      "-c:v",
-                                      "libx264",
-                                      "-pix_fmt",
-                                      "yuv420p",
-                                      "-f",
-                                      "mp4",
-                                      out.string()};
-  const ProgramResult r = run_program(*ffmpeg, argv, log);
-  if (!r.ok()) {
-    ctx.err << "ffmpeg (" << ffmpeg->string() << ") ";
-    if (!r.started)
-      ctx.err << "could not be started: " << std::generic_category().message(r.error);
-    else if (r.exited)
-      ctx.err << "failed with exit status " << r.status;
-    else
-      ctx.err << "was ended by signal " << r.signal;
-    ctx.err << ": frames written, no " << names.mp4 << "\n" << tail_of(log, 8);
-    fs::remove(log, ec);
-    return false;
-  }
-  fs::remove(log, ec);
-  file.commit();
-  return true;
+  return mp4->finish(ctx.err, names, kept);
 }
 
 }  // namespace hexaglide::app

@@ -27,6 +27,14 @@ struct FrameSequenceNames {
 /// The name of frame `k` (1-based) of `n`: "FOLDER/frame_0001.png", with more digits when n > 9999.
 std::string frame_name(const FrameSequenceNames& names, int k, int n);
 
+/// What an animation writes: its frames as PNG files (unless `--no-png`), and with `mp4` the
+/// video encoded by ffmpeg from the frames as they are rendered (`--mp4`, at `fps`).
+struct FrameOutputs {
+  bool png = true;
+  bool mp4 = false;
+  double fps = 30.0;
+};
+
 /// Renders and writes `n` frames: `draw(k)` (k = 0 .. n-1, called in order on this thread)
 /// makes frame k's picture, which is encoded to PNG and written on a second thread while the
 /// next one is drawn. The frames go to a hidden temporary folder that takes the place of
@@ -35,14 +43,17 @@ std::string frame_name(const FrameSequenceNames& names, int k, int n);
 /// earlier frames (frame_<digits>.png) and mp4 are gone (said on ctx.err), other files the
 /// user put in FOLDER stay, and the frames are announced in one line,
 /// `Wrote DIR/FOLDER/frame_0001.png ... frame_0060.png (60 frames)` (the JSON `files` lists
-/// each). A progress line goes to ctx.err when it is a terminal. Throws OutputError (or the
-/// renderer's error) on failure.
-void write_frames(Context& ctx, const FrameSequenceNames& names, int n, const std::function<render::Image(int)>& draw);
-
-/// Encodes the `n` frames written by write_frames into names.mp4 at `fps` frames per second
-/// with ffmpeg from PATH (written to a temporary name, renamed when ffmpeg succeeded; an
-/// interruption stops and reaps ffmpeg and removes the temporary). Returns false, with the
-/// reason on ctx.err, when it could not (no ffmpeg, ffmpeg failing: status 3, the frames stay).
-bool encode_mp4(Context& ctx, const FrameSequenceNames& names, int n, double fps);
+/// each). A progress line goes to ctx.err when it is a terminal.
+///
+/// With outputs.mp4, ffmpeg from PATH reads the frames' pixels through a pipe as they are
+/// rendered (no PNG is read back) into a temporary file renamed to names.mp4 once it has
+/// succeeded, after the frames (an interruption stops and reaps ffmpeg and removes the
+/// temporary). Without outputs.png only the mp4 is made, and FOLDER is left as it is.
+/// Returns false, with the reason on ctx.err, when the mp4 was asked and could not be made (no
+/// ffmpeg, ffmpeg failing: the frames are written all the same): the run's status 3.
+/// Throws OutputError (or the renderer's error) on failure, and before anything is rendered when
+/// only the mp4 is asked and there is no ffmpeg on PATH.
+bool write_frames(Context& ctx, const FrameSequenceNames& names, int n, const std::function<render::Image(int)>& draw,
+                  const FrameOutputs& outputs = {});
 
 }  // namespace hexaglide::app

@@ -4,8 +4,11 @@
 
 namespace hexaglide::render {
 
-FramePipeline::FramePipeline(Renderer& renderer, Sink sink, std::size_t max_pending)
-    : renderer_(renderer), sink_(std::move(sink)), max_pending_(max_pending == 0 ? 1 : max_pending) {
+FramePipeline::FramePipeline(Renderer& renderer, Sink sink, std::size_t max_pending, Encoding encoding)
+    : renderer_(renderer),
+      sink_(std::move(sink)),
+      max_pending_(max_pending == 0 ? 1 : max_pending),
+      encoding_(encoding) {
   worker_ = std::thread([this] { run(); });
 }
 
@@ -64,7 +67,7 @@ void FramePipeline::run() {
       if (error_) continue;  // a sink failed: drop the rest
     }
     try {
-      sink_(frame, encode_png(image));
+      sink_(frame, image, encoding_ == Encoding::png ? encode_png(image) : std::vector<unsigned char>{});
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();

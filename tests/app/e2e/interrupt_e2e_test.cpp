@@ -136,9 +136,10 @@ fs::path fake_ffmpeg(const TempDir& dir, bool stubborn) {
   return dir / "bin";
 }
 
-/// `video --mp4` with the fake ffmpeg, sent SIGTERM while ffmpeg runs: ffmpeg is stopped and
-/// reaped before the run ends (no process of that id is left, not even a zombie), and nothing
-/// but the frames, written before ffmpeg started, is left: no mp4, no temporary, no log.
+/// `video --mp4` with the fake ffmpeg, sent SIGTERM while ffmpeg runs (it reads none of the
+/// frames fed to it, so the run waits on it): ffmpeg is stopped and reaped before the run ends
+/// (no process of that id is left, not even a zombie), and nothing is left: not the frames
+/// (not all written), no mp4, no temporary, no log.
 void expect_sigterm_stops_ffmpeg(bool stubborn) {
   TempDir dir;
   const fs::path bin = fake_ffmpeg(dir, stubborn);
@@ -159,8 +160,7 @@ void expect_sigterm_stops_ffmpeg(bool stubborn) {
   EXPECT_EQ(temporaries, 2) << "the mp4 and ffmpeg's log were being written";
   EXPECT_TRUE(WIFSIGNALED(raw) && WTERMSIG(raw) == SIGTERM) << raw;
   EXPECT_FALSE(process_exists(ffmpeg)) << "ffmpeg (" << ffmpeg << ") is still there";
-  EXPECT_EQ(names_in(dir / "out"), (std::set<std::string>{"video"}));
-  EXPECT_EQ(names_in(dir / "out/video"), (std::set<std::string>{"frame_0001.png", "frame_0002.png", "frame_0003.png"}));
+  EXPECT_EQ(names_in(dir / "out"), std::set<std::string>{});
   // An ffmpeg that ignores SIGTERM gets SIGKILL after 2 s; one that obeys ends at once.
   if (stubborn) {
     EXPECT_GE(seconds, 1.9);
@@ -192,8 +192,8 @@ pid_t child_named(pid_t parent, const std::string& name) {
   return -1;
 }
 
-// The same with the real ffmpeg, caught while it encodes: its log file appears when it
-// starts (and not before the frames are all written), then its process is looked for.
+// The same with the real ffmpeg, caught while it encodes the frames fed to it: its log file
+// appears when it starts, then its process is looked for.
 TEST(InterruptE2e, SigtermDuringARealFfmpegStopsIt) {
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not on PATH";
   TempDir dir;
@@ -213,7 +213,7 @@ TEST(InterruptE2e, SigtermDuringARealFfmpegStopsIt) {
   raw = signal_and_wait(pid, SIGTERM);
   EXPECT_TRUE(WIFSIGNALED(raw) && WTERMSIG(raw) == SIGTERM) << raw;
   EXPECT_FALSE(process_exists(ffmpeg));
-  EXPECT_EQ(names_in(dir / "out"), (std::set<std::string>{"video"}));
+  EXPECT_EQ(names_in(dir / "out"), std::set<std::string>{});
 }
 
 // A video whose frame k cannot be written (a folder stands where it must go, planted in the

@@ -179,6 +179,78 @@ TEST(VideoE2e, Mp4WithoutFfmpegSaysSoAndKeepsTheFrames) {
   EXPECT_EQ(run(dir, "video --no-images --mp4 -o out").status, 2);
 }
 
+// The frames reach ffmpeg through a pipe as they are rendered: the mp4 is byte for byte the one
+// ffmpeg makes from the PNG files of the same run, and with --no-png it is the same file and no
+// frame is written (the folder of an earlier video is left as it was).
+TEST(VideoE2e, TheMp4FedThroughAPipeIsTheMp4OfThePngs) {
+  if (!ffmpeg_on_path()) GTEST_SKIP() << "ffmpeg is not on PATH";
+  TempDir dir;
+  const std::string motion = "video --frames 6 --fps 10 --to 100,50,500,0.3,0,0 --mp4 --width 162 --height 121 ";
+  ASSERT_EQ(run(dir, motion + "-o out").status, 0);
+  ASSERT_EQ(
+      std::system(("cd '" + dir.path().string() +
+                   "' && ffmpeg -nostdin -hide_banner -loglevel error -y -framerate 10 -i out/video/frame_%04d.png "
+                   "-vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2:color=white' -c:v libx264 -pix_fmt yuv420p -f mp4 "
+                   "from_pngs.mp4")
+                      .c_str()),
+      0);
+  const std::string mp4 = read_file(dir / "out/video.mp4");
+  EXPECT_GT(mp4.size(), 1000u);
+  EXPECT_EQ(mp4, read_file(dir / "from_pngs.mp4"));
+
+  fs::create_directories(dir / "only/video");
+  dir.write("only/video/notes.txt", "mine");
+  const Outcome r = run(dir, motion + "--no-png -o only");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("frame_"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Wrote only/video.mp4\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(--no-png: video.mp4 only)"), std::string::npos) << r.out;
+  EXPECT_EQ(read_file(dir / "only/video.mp4"), mp4);
+  EXPECT_EQ(names_in(dir / "only"), (std::set<std::string>{"video", "video.mp4"}));
+  EXPECT_EQ(names_in(dir / "only/video"), std::set<std::string>{"notes.txt"});
+}
+
+TEST(VideoE2e, NoPngNeedsTheMp4AndAnFfmpeg) {
+  TempDir dir;
+  const Outcome alone = run(dir, "video --frames 4 --to 0,0,450,0,0,0 --no-png --width 160 --height 120 -o out");
+  EXPECT_EQ(alone.status, 2);
+  EXPECT_NE(alone.err.find("--no-png requires --mp4"), std::string::npos) << alone.err;
+  const Outcome none =
+      run(dir, "video --frames 4 --to 0,0,450,0,0,0 --mp4 --no-png --width 160 --height 120 -o out", "", "PATH=");
+  EXPECT_EQ(none.status, 3);
+  EXPECT_EQ(none.err, "error: ffmpeg not found on PATH: no video.mp4, and with --no-png no frames either\n");
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+/// An `ffmpeg` first on PATH that reads nothing and fails at once, as one with a broken codec.
+fs::path failing_ffmpeg(const TempDir& dir) {
+  fs::create_directories(dir / "bin");
+  const fs::path script = dir.write("bin/ffmpeg", "#!/bin/sh\necho 'Unknown encoder libx264' >&2\nexit 1\n");
+  fs::permissions(script, fs::perms::owner_all);
+  return dir / "bin";
+}
+
+// An ffmpeg that stops reading the frames: the run neither dies of SIGPIPE nor waits; the
+// frames are all written, ffmpeg's reason is shown, status 3, and no mp4, log or temporary is
+// left; with --no-png nothing at all.
+TEST(VideoE2e, AnFfmpegThatStopsReadingLeavesTheFramesAndSaysWhy) {
+  TempDir dir;
+  const std::string path = "PATH=" + failing_ffmpeg(dir).string() + ":/usr/bin:/bin";
+  const Outcome r =
+      run(dir, "video --frames 8 --to 100,50,500,0.3,0,0 --mp4 --width 320 --height 240 -o out", "", path);
+  EXPECT_EQ(r.status, 3);
+  EXPECT_NE(r.err.find("failed with exit status 1: frames written, no video.mp4\n  ffmpeg: Unknown encoder libx264\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(names_in(dir / "out"), std::set<std::string>{"video"});
+  EXPECT_EQ(names_in(dir / "out/video").size(), 8u);
+  const Outcome only =
+      run(dir, "video --frames 8 --to 100,50,500,0.3,0,0 --mp4 --no-png --width 320 --height 240 -o only", "", path);
+  EXPECT_EQ(only.status, 3);
+  EXPECT_NE(only.err.find("failed with exit status 1: no video.mp4\n"), std::string::npos) << only.err;
+  EXPECT_EQ(names_in(dir / "only"), std::set<std::string>{});
+}
+
 TEST(VideoE2e, AMotionThatDoesNotMoveIsNoted) {
   TempDir dir;
   const Outcome r = run(dir, "video --frames 2 --width 160 --height 120 -o out");

@@ -326,13 +326,12 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
   const std::optional<PeakActuatorForce> peak = peak_actuator_force(ctx.robot, run);
 
   write_ball_csv(ctx, run);
-  int frames = 0;
+  bool mp4_ok = true;
   if (!ctx.common.no_images) {
     std::string title = o.controlled ? "ball: " + target_text(o) : std::string("ball: no controller");
     write_ball_figure(ctx, run, scenario, title);
-    frames = write_ball_frames(ctx, run, scenario, o.fps);
+    mp4_ok = write_ball_frames(ctx, run, scenario, {.png = !o.no_png, .mp4 = o.mp4, .fps = o.fps});
   }
-  const bool mp4_ok = !o.mp4 || encode_mp4(ctx, kBallFrames, frames, o.fps);
   if (ctx.common.json)
     ctx.out << report_json(scenario, run, f, peak, ctx).dump(2) << '\n';
   else

@@ -50,6 +50,7 @@ struct BallOptions {
   double time = 10.0;                        ///< `--time` (s)
   double fps = 30.0;                         ///< `--fps`: frames per second of simulated time, and of ball.mp4
   bool mp4 = false;                          ///< `--mp4`
+  bool no_png = false;                       ///< `--no-png` (with `mp4`): ball.mp4 only, no frames
   CameraOptions camera;                      ///< `--camera-fps`, `--latency` (frames), `--noise` (mm)
   Vector2 level_error = Vector2::Zero();     ///< `--level-error RX,RY` (rad): the plate's unknown tilt
   /// `--max-tilt` (rad), `--max-slider-speed` (mm/s), `--max-slider-acceleration` (mm/s^2);

@@ -12,7 +12,7 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
     TextFlag start, start_velocity, target, path_radius, path_period, kick, kick_time, time, fps, camera_fps, latency,
         noise, level_error, max_tilt, max_slider_speed, max_slider_acceleration;
     std::string path, controller = "lqi", trajectory;
-    bool mp4 = false;
+    bool mp4 = false, no_png = false;
   };
   auto f = std::make_shared<Flags>();
   const BallOptions defaults;
@@ -52,7 +52,7 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
   add_text_flag(
       sub, "--fps", f->fps,
       "Frames per second of simulated time in ball_frames/ and ball.mp4; default " + typed_number(defaults.fps));
-  add_switch(sub, "--mp4", f->mp4, "Also encode ball.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  add_mp4_switches(sub, f->mp4, f->no_png, "ball.mp4");
   add_text_flag(sub, "--camera-fps", f->camera_fps,
                 "The camera's frame rate (frames/s); default " + typed_number(defaults.camera.frame_rate));
   add_text_flag(sub, "--latency", f->latency,
@@ -95,6 +95,7 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
             o.time = number_flag(f->time, o.time);
             o.fps = number_flag(f->fps, o.fps);
             o.mp4 = f->mp4;
+            o.no_png = f->no_png;
             o.camera.frame_rate = number_flag(f->camera_fps, o.camera.frame_rate);
             o.camera.latency_frames = number_flag(f->latency, o.camera.latency_frames);
             o.camera.noise = number_flag(f->noise, o.camera.noise);

@@ -172,7 +172,8 @@ void write_ball_figure(Context& ctx, const BallRun& run, const BallScenario& sce
 
 int ball_frame_count(double seconds, double fps) { return static_cast<int>(std::floor(seconds * fps + 1e-9)) + 1; }
 
-int write_ball_frames(Context& ctx, const BallRun& run, const BallScenario& scenario, double fps) {
+bool write_ball_frames(Context& ctx, const BallRun& run, const BallScenario& scenario, const FrameOutputs& outputs) {
+  const double fps = outputs.fps;
   const double dt = scenario.controller.tick;
   const double end = run.samples.back().t;
   const int n = ball_frame_count(end, fps);
@@ -182,21 +183,23 @@ int write_ball_frames(Context& ctx, const BallRun& run, const BallScenario& scen
   scene.face_height = ctx.robot.parameters().platform.thickness;
   if (scenario.controlled && scenario.target.kind() != BallPath::Kind::point) scene.path_P = scenario.target.outline();
   render::Renderer& r = renderer(ctx);
-  write_frames(ctx, kBallFrames, n, [&](int j) {
-    const std::size_t k = std::min(run.samples.size() - 1, static_cast<std::size_t>(std::llround(j / fps / dt)));
-    const BallSample& s = run.samples[k];
-    scene.ball_P = s.ball.p_PQ;
-    if (scenario.controlled) scene.target_P = s.target;
-    render::SceneOptions options;
-    char title[96];
-    std::snprintf(title, sizeof title, "ball: t = %.2f s", s.t);
-    options.title = title;
-    if (k + 1 == run.samples.size() && run.stop != BallEvent::none)
-      options.title += " (" + std::string(describe(run.stop)) + ")";
-    return r.draw_robot_with_ball(ctx.robot, s.pose, inverse_kinematics(ctx.robot, s.pose), scene,
-                                  render::View::perspective, options);
-  });
-  return n;
+  return write_frames(
+      ctx, kBallFrames, n,
+      [&](int j) {
+        const std::size_t k = std::min(run.samples.size() - 1, static_cast<std::size_t>(std::llround(j / fps / dt)));
+        const BallSample& s = run.samples[k];
+        scene.ball_P = s.ball.p_PQ;
+        if (scenario.controlled) scene.target_P = s.target;
+        render::SceneOptions options;
+        char title[96];
+        std::snprintf(title, sizeof title, "ball: t = %.2f s", s.t);
+        options.title = title;
+        if (k + 1 == run.samples.size() && run.stop != BallEvent::none)
+          options.title += " (" + std::string(describe(run.stop)) + ")";
+        return r.draw_robot_with_ball(ctx.robot, s.pose, inverse_kinematics(ctx.robot, s.pose), scene,
+                                      render::View::perspective, options);
+      },
+      outputs);
 }
 
 }  // namespace hexaglide::app

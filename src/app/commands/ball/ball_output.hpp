@@ -4,6 +4,7 @@
 
 #include "context.hpp"
 #include "hexaglide/ball/simulation.hpp"
+#include "output/frame_sequence.hpp"
 
 namespace hexaglide::app {
 
@@ -15,9 +16,10 @@ void write_ball_csv(Context& ctx, const BallRun& run);
 /// the position, uncontrolled), the tilt and the slider speeds against time.
 void write_ball_figure(Context& ctx, const BallRun& run, const BallScenario& scenario, const std::string& title);
 
-/// ball_frames/frame_0001.png ...: the robot with the ball at `fps` frames per second of
-/// simulated time, the first at t = 0, the last at the run's end. Returns how many.
-int write_ball_frames(Context& ctx, const BallRun& run, const BallScenario& scenario, double fps);
+/// ball_frames/frame_0001.png ... (and ball.mp4): the robot with the ball at `outputs.fps`
+/// frames per second of simulated time, the first at t = 0, the last at the run's end.
+/// Returns write_frames()'s: false when the mp4 was asked and could not be made.
+bool write_ball_frames(Context& ctx, const BallRun& run, const BallScenario& scenario, const FrameOutputs& outputs);
 
 /// How many frames write_ball_frames makes of a run of `seconds` at `fps`.
 int ball_frame_count(double seconds, double fps);

@@ -229,17 +229,23 @@ ExitStatus run_fd(const FdOptions& options, Context& ctx) {
     n = static_cast<int>(shown.size());
     render::Renderer& r = renderer(ctx);
     render::SceneOptions scene;
-    write_frames(ctx, kFdFrames, n, [&](int k) {
-      const DynamicsSample& s = shown[static_cast<std::size_t>(k)];
-      scene.title = "Forward dynamics: t = " + seconds(s.t, sim.options.dt);
-      if (k == n - 1 && summary.stop != DynamicsStop::completed)
-        scene.title += " (left the workspace at t = " + seconds(summary.exit_time, sim.options.dt) + ")";
-      return r.draw_robot(ctx.robot, s.pose, inverse_kinematics(ctx.robot, s.pose), render::View::perspective, scene);
-    });
-    if (options.mp4) mp4_ok = encode_mp4(ctx, kFdFrames, n, options.fps);
+    mp4_ok = write_frames(ctx, kFdFrames, n,
+                          [&](int k) {
+                            const DynamicsSample& s = shown[static_cast<std::size_t>(k)];
+                            scene.title = "Forward dynamics: t = " + seconds(s.t, sim.options.dt);
+                            if (k == n - 1 && summary.stop != DynamicsStop::completed)
+                              scene.title +=
+                                  " (left the workspace at t = " + seconds(summary.exit_time, sim.options.dt) + ")";
+                            return r.draw_robot(ctx.robot, s.pose, inverse_kinematics(ctx.robot, s.pose),
+                                                render::View::perspective, scene);
+                          },
+                          {.png = !options.no_png, .mp4 = options.mp4, .fps = options.fps});
     if (!ctx.common.json) {
-      ctx.out << "Frames: " << n << " at " << shortest(options.fps) << " per second of simulated time in "
-              << (ctx.output.dir() / kFdFrames.folder).string() << ".\n";
+      ctx.out << "Frames: " << n << " at " << shortest(options.fps) << " per second of simulated time";
+      if (options.no_png)
+        ctx.out << " (--no-png: " << kFdFrames.mp4 << " only).\n";
+      else
+        ctx.out << " in " << (ctx.output.dir() / kFdFrames.folder).string() << ".\n";
       if (options.mp4 && mp4_ok)
         ctx.out << kFdFrames.mp4 << ": " << n << " frames at " << shortest(options.fps) << " frames/s (real time).\n";
     }

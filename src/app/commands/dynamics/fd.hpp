@@ -39,6 +39,7 @@ struct FdOptions {
   Pose initial_pose = reference_pose();  ///< `--initial-pose`: where it starts, at rest
   double fps = 30.0;                     ///< `--fps`: frames per second of simulated time, at most kMaxFramesPerSecond
   bool mp4 = false;                      ///< `--mp4`: encode fd.mp4 with ffmpeg from PATH
+  bool no_png = false;                   ///< `--no-png` (with `mp4`): fd.mp4 only, no frames
 };
 
 /// What is wrong with `options`: no forces, expressions that do not parse, a time, time step

@@ -33,7 +33,7 @@ Command setup_fd(const AddSubcommand& add_subcommand) {
   struct Flags {
     FdFlags fd;
     TextFlag fps;
-    bool mp4 = false;
+    bool mp4 = false, no_png = false;
   };
   auto f = std::make_shared<Flags>();
   CLI::App* sub = add_subcommand("fd",
@@ -42,11 +42,12 @@ Command setup_fd(const AddSubcommand& add_subcommand) {
   add_fd_flags(sub, f->fd);
   add_text_flag(sub, "--fps", f->fps,
                 "Frames per second of simulated time (and of fd.mp4); default " + typed_number(FdOptions{}.fps));
-  add_switch(sub, "--mp4", f->mp4, "Also encode fd.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  add_mp4_switches(sub, f->mp4, f->no_png, "fd.mp4");
   return {sub, [f](Context& ctx) {
             FdOptions o = fd_options(f->fd);
             o.fps = number_flag(f->fps, o.fps);
             o.mp4 = f->mp4;
+            o.no_png = f->no_png;
             return run_fd(o, ctx);
           }};
 }

@@ -26,9 +26,10 @@ ExitStatus run_draw(const DrawOptions& options, Context& ctx) {
     // The plan view renders while the perspective view is encoded and written.
     render::Renderer& r = renderer(ctx);
     const char* names[2] = {"draw_3d.png", "draw_top.png"};
-    render::FramePipeline pipeline(r, [&ctx, &names](int frame, std::vector<unsigned char>&& png) {
-      ctx.output.write_file(names[frame], std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-    });
+    render::FramePipeline pipeline(
+        r, [&ctx, &names](int frame, const render::Image&, std::vector<unsigned char>&& png) {
+          ctx.output.write_file(names[frame], std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        });
     const std::string pose = short_pose(options.pose);
     render::SceneOptions scene;
     scene.title = "draw: pose " + pose + ", perspective view";

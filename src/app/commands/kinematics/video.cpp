@@ -75,17 +75,20 @@ ExitStatus run_video(const VideoOptions& options, Context& ctx) {
   }
   const int n = static_cast<int>(motion.poses.size());
 
+  bool mp4_ok = true;
   if (!ctx.common.no_images) {
     render::SceneOptions scene;
     scene.title = motion.title;
     render::Renderer& r = renderer(ctx);
-    write_frames(ctx, kVideoFrames, n, [&](int k) {
-      const Pose& q = motion.poses[static_cast<std::size_t>(k)];
-      return r.draw_robot(ctx.robot, q, inverse_kinematics(ctx.robot, q), render::View::perspective, scene);
-    });
+    mp4_ok = write_frames(ctx, kVideoFrames, n,
+                          [&](int k) {
+                            const Pose& q = motion.poses[static_cast<std::size_t>(k)];
+                            return r.draw_robot(ctx.robot, q, inverse_kinematics(ctx.robot, q),
+                                                render::View::perspective, scene);
+                          },
+                          {.png = !options.no_png, .mp4 = options.mp4, .fps = options.fps});
   }
 
-  const bool mp4_ok = !options.mp4 || encode_mp4(ctx, kVideoFrames, n, options.fps);
   if (ctx.common.json) {
     ctx.out << nlohmann::json{{"frames", n}, {"files", ctx.output.written()}}.dump(2) << '\n';
   } else {
@@ -96,6 +99,8 @@ ExitStatus run_video(const VideoOptions& options, Context& ctx) {
       ctx.out << ", reference pose to " << format_vector(options.to, 4) << " and back";
     if (ctx.common.no_images)
       ctx.out << " (all reachable; --no-images: none written)";
+    else if (options.no_png)
+      ctx.out << " (--no-png: video.mp4 only)";
     else
       ctx.out << " in " << (ctx.output.dir() / "video").string();
     ctx.out << ".\n";

@@ -23,6 +23,7 @@ struct VideoOptions {
   std::filesystem::path trajectory;  ///< `--trajectory`; empty: the default motion to `to` and back
   double fps = 30.0;                 ///< `--fps`, for video.mp4, at most kMaxFramesPerSecond
   bool mp4 = false;                  ///< `--mp4`: encode video.mp4 with ffmpeg from PATH
+  bool no_png = false;               ///< `--no-png` (with `mp4`): video.mp4 only, no frames
 };
 
 /// What is wrong with `options` (the number of frames, the frame rate), or nothing.

@@ -11,7 +11,7 @@ Command setup_video(const AddSubcommand& add_subcommand) {
   struct Flags {
     TextFlag to, frames, fps;
     std::string trajectory;
-    bool mp4 = false;
+    bool mp4 = false, no_png = false;
   };
   auto f = std::make_shared<Flags>();
   const VideoOptions defaults;
@@ -29,7 +29,7 @@ Command setup_video(const AddSubcommand& add_subcommand) {
   excludes(trajectory, f->to.option);
   excludes(trajectory, f->frames.option);
   add_text_flag(sub, "--fps", f->fps, "Frames per second of video.mp4; default " + typed_number(defaults.fps));
-  add_switch(sub, "--mp4", f->mp4, "Also encode video.mp4 with ffmpeg from PATH (status 3 when it is missing)");
+  add_mp4_switches(sub, f->mp4, f->no_png, "video.mp4");
   return {sub, [f](Context& ctx) {
             VideoOptions o;
             o.to = pose_flag(f->to, o.to);
@@ -37,6 +37,7 @@ Command setup_video(const AddSubcommand& add_subcommand) {
             o.fps = number_flag(f->fps, o.fps);
             o.trajectory = f->trajectory;
             o.mp4 = f->mp4;
+            o.no_png = f->no_png;
             return run_video(o, ctx);
           }};
 }
