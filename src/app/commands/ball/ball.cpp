@@ -286,13 +286,11 @@ std::optional<OptionError> find_ball_option_error(const BallOptions& o) {
   return std::nullopt;
 }
 
-ExitStatus run_ball(const BallOptions& o, Context& ctx) {
-  throw_if_invalid(find_ball_option_error(o));
-  check_combinations(o, ctx);
-  const BallModel model(ctx.robot);
+BallSetUp ball_scenario(const BallOptions& o, const Robot& robot) {
+  const BallModel model(robot);
   require_on_face(model, o.start, "--start");
-
-  BallScenario scenario;
+  BallSetUp set_up;
+  BallScenario& scenario = set_up.scenario;
   scenario.duration = o.time;
   scenario.start_position = o.start;
   scenario.start_velocity = o.start_velocity;
@@ -303,19 +301,30 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
   scenario.controller = o.controller;
   if (o.controlled) {
     scenario.target = target_path(o, model);
-    if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(ctx.robot, scenario.controller)) {
-      ctx.err << "The controller cannot tilt the platform by up to " << shortest(scenario.controller.max_tilt)
-              << " rad about " << format_vector(scenario.controller.centre, 4) << ": at "
-              << format_vector(fault->pose, 4) << " ";
+    if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(robot, scenario.controller)) {
+      set_up.failure = "The controller cannot tilt the platform by up to " + shortest(scenario.controller.max_tilt) +
+                       " rad about " + format_vector(scenario.controller.centre, 4) + ": at " +
+                       format_vector(fault->pose, 4) + " ";
       if (!fault->check.inside())
-        ctx.err << "the pose is unreachable: " << unreachable_reason(fault->check);
+        set_up.failure += "the pose is unreachable: " + unreachable_reason(fault->check);
       else
-        ctx.err << "the scaled Phi_q has condition number " << fixed(fault->condition, 1) << " (above "
-                << fixed(fault->condition_limit, 1) << ": too close to a direct singularity)";
-      ctx.err << "; nothing written\n";
-      return ExitStatus::no_solution;
+        set_up.failure += "the scaled Phi_q has condition number " + fixed(fault->condition, 1) + " (above " +
+                          fixed(fault->condition_limit, 1) + ": too close to a direct singularity)";
     }
-  } else if (!o.trajectory.empty()) {
+  }
+  return set_up;
+}
+
+ExitStatus run_ball(const BallOptions& o, Context& ctx) {
+  throw_if_invalid(find_ball_option_error(o));
+  check_combinations(o, ctx);
+  BallSetUp set_up = ball_scenario(o, ctx.robot);
+  if (!set_up.failure.empty()) {
+    ctx.err << set_up.failure << "; nothing written\n";
+    return ExitStatus::no_solution;
+  }
+  BallScenario& scenario = set_up.scenario;
+  if (!o.controlled && !o.trajectory.empty()) {
     std::optional<PoseTrajectorySpline> trajectory = read_trajectory(o.trajectory, ctx);
     if (!trajectory) return ExitStatus::no_solution;
     scenario.trajectory = std::move(*trajectory);

@@ -10,6 +10,7 @@
 #include "context.hpp"
 #include "exit_status.hpp"
 #include "hexaglide/ball/controller.hpp"
+#include "hexaglide/ball/simulation.hpp"
 #include "input/value_checks.hpp"
 #include "output/frame_sequence.hpp"
 
@@ -61,6 +62,15 @@ struct BallOptions {
 /// What is wrong with `options` (each value's range; the combinations of flags and what needs
 /// the robot are checked by run_ball), or nothing.
 std::optional<OptionError> find_ball_option_error(const BallOptions& options);
+
+/// The scenario `ball` runs for `options` on `robot` (without a `--trajectory`, which run_ball
+/// reads), or in `failure` why there is none: the controller cannot tilt the platform as far
+/// as asked. Throws InputError for a start or a target off the face, a bad path file.
+struct BallSetUp {
+  BallScenario scenario;
+  std::string failure;
+};
+BallSetUp ball_scenario(const BallOptions& options, const Robot& robot);
 
 /// ball_frames/frame_0001.png ... and ball.mp4.
 inline const FrameSequenceNames kBallFrames{"ball_frames", "ball.mp4"};

@@ -98,36 +98,56 @@ void write_plot(Context& ctx, const fs::path& file, const std::vector<double>& t
 
 std::string sample_trajectory() { return (assets_directory() / "trajectories" / "circle.csv").string(); }
 
-ExitStatus run_id(const IdOptions& options, Context& ctx) {
-  const fs::path file = options.trajectory.empty() ? fs::path(sample_trajectory()) : options.trajectory;
-  const PoseTrajectory tr = read_pose_trajectory(
+PoseTrajectory read_id_trajectory(const fs::path& file) {
+  return read_pose_trajectory(
       file, {.min_rows = 3, .min_why = "to differentiate the motion", .max_rows = kMaxTrajectorySamples});
-  const std::size_t n = tr.t.size();
-  // Every pose in the workspace first, and none at a direct singularity, where no actuator
-  // forces hold the platform; an unreachable pose is "no solution" (status 1), as in every
-  // command that reads a trajectory (docs/interface.md "Exit status"), and nothing is written.
-  if (const auto unreachable = find_unreachable_pose(ctx.robot, tr, {.reject_singular = true, .min_bar_angle = 0.0})) {
-    ctx.err << *unreachable << '\n';
-    return ExitStatus::no_solution;
-  }
+}
 
-  std::vector<Vector6> twist(n), acceleration(n);
+IdLoads id_loads(const Robot& robot, const PoseTrajectory& tr, const fs::path& file) {
+  IdLoads r;
+  // Every pose in the workspace first, and none at a direct singularity, where no actuator
+  // forces hold the platform.
+  if (auto unreachable = find_unreachable_pose(robot, tr, {.reject_singular = true, .min_bar_angle = 0.0})) {
+    r.failure = std::move(*unreachable);
+    r.unreachable = true;
+    return r;
+  }
+  const std::size_t n = tr.t.size();
+  r.twist.resize(n);
+  r.acceleration.resize(n);
   std::vector<Matrix3> rotations(n);
-  differentiate_trajectory(tr.t, tr.q, rotations, TrajectoryMotion{twist, acceleration});
-  std::vector<ActuatorLoads> loads;
-  loads.reserve(n);
+  differentiate_trajectory(tr.t, tr.q, rotations, TrajectoryMotion{r.twist, r.acceleration});
+  r.loads.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     InverseDynamicsFault fault = InverseDynamicsFault::none;
-    const std::optional<ActuatorLoads> l = actuator_loads(ctx.robot, tr.q[k], twist[k], acceleration[k], &fault);
+    const std::optional<ActuatorLoads> l = actuator_loads(robot, tr.q[k], r.twist[k], r.acceleration[k], &fault);
     if (!l) {
-      ctx.err << file.string() << ":" << tr.lines[k] << ": no forces: " << describe(fault) << "; nothing written\n";
-      return ExitStatus::no_solution;
+      r.failure = file.string() + ":" + std::to_string(tr.lines[k]) + ": no forces: " + std::string(describe(fault));
+      r.loads.clear();
+      return r;
     }
     if (!l->forces.allFinite() || !l->slider_velocity.allFinite())
       throw InputError(file.string() + ":" + std::to_string(tr.lines[k]) +
                        ": the forces are not finite there (times too close together for the motion?)");
-    loads.push_back(*l);
+    r.loads.push_back(*l);
   }
+  return r;
+}
+
+ExitStatus run_id(const IdOptions& options, Context& ctx) {
+  const fs::path file = options.trajectory.empty() ? fs::path(sample_trajectory()) : options.trajectory;
+  const PoseTrajectory tr = read_id_trajectory(file);
+  const std::size_t n = tr.t.size();
+  // An unreachable pose is "no solution" (status 1), as in every command that reads a
+  // trajectory (docs/interface.md "Exit status"), and nothing is written.
+  const IdLoads motion = id_loads(ctx.robot, tr, file);
+  if (!motion.failure.empty()) {
+    ctx.err << motion.failure << (motion.unreachable ? "" : "; nothing written") << '\n';
+    return ExitStatus::no_solution;
+  }
+  const std::vector<Vector6>& twist = motion.twist;
+  const std::vector<Vector6>& acceleration = motion.acceleration;
+  const std::vector<ActuatorLoads>& loads = motion.loads;
 
   write_forces(ctx, tr.t, loads);
   const std::array<ActuatorSizing, kLegs> s = actuator_sizing(ctx.robot, tr.t, loads);
