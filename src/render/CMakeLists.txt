@@ -39,6 +39,7 @@ add_library(hexaglide_render STATIC
   pictures/certify_map.cpp
   pictures/path_picture.cpp
   pictures/plot.cpp
+  pictures/plot_panels.cpp
   pictures/robot_panels.cpp
   pictures/stacked_bars.cpp
   pictures/workspace_picture.cpp

@@ -30,6 +30,15 @@ struct Plot {
   std::vector<Series> series;
 };
 
+/// A figure of several plots: `main` on the left half, with equal scales on both axes when
+/// `equal_scales` (a plan in mm), else filling it; `panels` stacked on the right half, each with
+/// its title and ticks. Only the last panel's x label is drawn (under the stack).
+struct PlotWithPanels {
+  Plot main;
+  bool equal_scales = false;
+  std::vector<Plot> panels;
+};
+
 /// The colours given to series 0, 1, ... in turn.
 const std::vector<Rgb>& plot_colours();
 

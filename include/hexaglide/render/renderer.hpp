@@ -86,6 +86,10 @@ class Renderer {
   /// std::invalid_argument for a series whose x and y differ in length.
   Image draw_ball_figure(const BallFigure& figure);
 
+  /// A plot beside a stack of panels (plot.hpp). Throws std::invalid_argument for a series
+  /// whose x and y differ in length.
+  Image draw_plot_with_panels(const PlotWithPanels& figure);
+
   /// The camera draw_robot uses for `view` at this renderer's size (see Camera::project).
   Camera camera(const Robot& robot, View view) const;
 

@@ -13,6 +13,7 @@
 #include "pictures/certify_map_detail.hpp"
 #include "pictures/path_picture_detail.hpp"
 #include "pictures/plot_detail.hpp"
+#include "pictures/plot_panels_detail.hpp"
 #include "pictures/robot_panels_detail.hpp"
 #include "pictures/stacked_bars_detail.hpp"
 #include "pictures/workspace_picture_detail.hpp"
@@ -673,13 +674,17 @@ Image Renderer::draw_robot_with_ball(const Robot& robot, const Pose& q, const Ik
 }
 
 Image Renderer::draw_ball_figure(const BallFigure& figure) {
+  return draw_plot_with_panels({figure.plan, true, figure.panels});
+}
+
+Image Renderer::draw_plot_with_panels(const PlotWithPanels& figure) {
   Impl& r = *impl_;
-  const detail::BallFigureLayout layout = detail::layout_ball_figure(figure, r.width, r.height);
+  const detail::PlotPanelsLayout layout = detail::layout_plot_with_panels(figure, r.width, r.height);
   r.mesh.clear();
   r.mesh2.clear();
-  detail::build_ball_figure_mesh(figure, layout, r.mesh, r.mesh2);
+  detail::build_plot_with_panels_mesh(figure, layout, r.mesh, r.mesh2);
   Image image = r.render_flat();
-  detail::annotate_ball_figure(image, r.text, figure, layout);
+  detail::annotate_plot_with_panels(image, r.text, figure, layout);
   return image;
 }
 

@@ -1,6 +1,5 @@
 #pragma once
-/// How the ball's pictures are put together (internal): the ball in the robot scene, and the
-/// layout of the figure of a run.
+/// How the ball's pictures are put together (internal): the ball in the robot scene.
 #include <vector>
 
 #include "gl/mesh.hpp"
@@ -25,19 +24,5 @@ void frame_ball_inset(Image& image, TextPainter& text, const Camera& inset);
 
 /// The close-up's background.
 inline constexpr Rgb kInsetBackground{244, 246, 250};
-
-/// Where the plan and the panels of a figure go in a width x height picture.
-struct BallFigureLayout {
-  PlotFrame plan;
-  std::vector<PlotFrame> panels;
-};
-/// Throws std::invalid_argument for a series whose x and y differ in length.
-BallFigureLayout layout_ball_figure(const BallFigure& figure, int width, int height);
-
-/// The grids, boxes and curves of every part of the figure (pixel coordinates, unlit).
-void build_ball_figure_mesh(const BallFigure& figure, const BallFigureLayout& layout, Mesh& frames, Mesh& curves);
-
-/// Titles, ticks, labels and legends of every part, over the read-back picture.
-void annotate_ball_figure(Image& image, TextPainter& text, const BallFigure& figure, const BallFigureLayout& layout);
 
 }  // namespace hexaglide::render::detail
