@@ -31,6 +31,12 @@ add_library(hexaglide_app STATIC
   commands/ball/ball.cpp
   commands/ball/ball_cli.cpp
   commands/ball/ball_output.cpp
+  commands/design/sweep.cpp
+  commands/design/sweep_cli.cpp
+  commands/design/sweep_csv.cpp
+  commands/design/sweep_design.cpp
+  commands/design/sweep_picture.cpp
+  commands/design/sweep_spec.cpp
   commands/dynamics/fd.cpp
   commands/dynamics/fd_cli.cpp
   commands/dynamics/id.cpp

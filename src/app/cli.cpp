@@ -10,6 +10,7 @@
 
 #include "commands/ball/ball.hpp"
 #include "commands/command.hpp"
+#include "commands/design/sweep.hpp"
 #include "commands/dynamics/fd.hpp"
 #include "commands/dynamics/id.hpp"
 #include "commands/dynamics/path.hpp"
@@ -94,7 +95,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   std::vector<Command> commands{{add_subcommand("menu", "The interactive menu (the default)"), menu}};
   for (const auto setup :
        {&setup_draw, &setup_fk, &setup_video, &setup_jacobian, &setup_workspace, &setup_singularities, &setup_fd,
-        &setup_path, &setup_id, &setup_ik, &setup_certify, &setup_ball, &setup_check})
+        &setup_path, &setup_id, &setup_ik, &setup_certify, &setup_ball, &setup_check, &setup_sweep})
     commands.push_back(setup(add_subcommand));
 
   try {

@@ -39,14 +39,14 @@ using Fields = std::map<std::string, std::function<void(const json&)>, std::less
 void read_object(const json& object, const std::string& prefix, std::string_view source, const Fields& fields) {
   const std::string where = prefix.empty() ? "the top level" : prefix;
   if (!object.is_object())
-    throw InputError(std::string(source) + ": " + where + ": expected an object, got " + object.type_name());
+    throw RobotKeyError(std::string(source) + ": " + where + ": expected an object, got " + object.type_name());
   for (const auto& [key, value] : object.items()) {
     const auto field = fields.find(key);
     if (field == fields.end()) {
       std::string known;
       for (const auto& [name, unused] : fields) known += (known.empty() ? "" : ", ") + name;
-      throw InputError(std::string(source) + ": unknown key '" + prefix + (prefix.empty() ? "" : ".") + key +
-                       "' (known keys" + (prefix.empty() ? "" : " of " + prefix) + ": " + known + ")");
+      throw RobotKeyError(std::string(source) + ": unknown key '" + prefix + (prefix.empty() ? "" : ".") + key +
+                          "' (known keys" + (prefix.empty() ? "" : " of " + prefix) + ": " + known + ")");
     }
     field->second(value);
   }

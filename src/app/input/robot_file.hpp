@@ -5,9 +5,17 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "exit_status.hpp"
 #include "hexaglide/model/robot.hpp"
 
 namespace hexaglide::app {
+
+/// Robot parameters with a key that is not one of the robot file's (unknown, or a value where
+/// a group of keys belongs): the InputError a design study's `vary` tells its keys apart by.
+class RobotKeyError : public InputError {
+ public:
+  using InputError::InputError;
+};
 
 /// Parameters from JSON text: every key optional (default: the thesis' value); an unknown key,
 /// a value that is not a number (an integer is fine) or a value that makes no robot

@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -122,6 +123,34 @@ TEST(InterruptE2e, SigintRemovesTheUnfinishedOutput) {
   if (WIFEXITED(raw) && WEXITSTATUS(raw) == 0) GTEST_SKIP() << "the run finished before the signal arrived";
   EXPECT_TRUE(WIFSIGNALED(raw) && WTERMSIG(raw) == SIGINT);
   EXPECT_FALSE(has_any_file(dir / "out")) << "a file was left in " << dir / "out";
+}
+
+/// How many threads process `pid` has (/proc/PID/status), 0 when it is gone.
+int threads_of(pid_t pid) {
+  std::istringstream status(read_file(fs::path("/proc") / std::to_string(pid) / "status"));
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("Threads:", 0) == 0) return std::atoi(line.c_str() + 8);
+  return 0;
+}
+
+// Ctrl-C while a study's workers compute (both threads seen running): the run ends by the
+// signal, and the output folder is as it was: the earlier sweep.csv byte for byte, nothing new,
+// no temporary.
+TEST(InterruptE2e, SigintStopsASweepAndLeavesTheEarlierStudy) {
+  TempDir dir;
+  dir.write("study.json", R"({"vary": {"rail_offset": {"from": 300, "to": 400, "step": 5}},
+                              "figures": {"singularities": {}}})");
+  fs::create_directories(dir / "out");
+  dir.write("out/sweep.csv", "design,rail_offset,first_singular_angle,error\n0,300,0,\n");
+  const std::string earlier = read_file(dir / "out/sweep.csv");
+  const pid_t pid = start(dir, {"sweep", "study.json", "--jobs", "2", "-o", "out"});
+  ASSERT_GT(pid, 0);
+  const bool working = wait_for([&] { return threads_of(pid) >= 2; });
+  const int raw = signal_and_wait(pid, SIGINT);
+  ASSERT_TRUE(working) << "the workers never started";
+  EXPECT_TRUE(WIFSIGNALED(raw) && WTERMSIG(raw) == SIGINT) << raw;
+  EXPECT_EQ(names_in(dir / "out"), std::set<std::string>{"sweep.csv"});
+  EXPECT_EQ(read_file(dir / "out/sweep.csv"), earlier);
 }
 
 /// An `ffmpeg` for the tests, first on PATH: it writes into its output file (the last
