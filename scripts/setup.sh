@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hexaglide needs. Idempotent; silent when all are present.
-#   bash scripts/setup.sh [fuzz] [package] [examples]
+#   bash scripts/setup.sh [fuzz] [package] [examples] [cluster]
 # Without arguments: what building, running and testing need. `fuzz` adds clang and libFuzzer
 # (scripts/fuzz.sh); `package` adds dpkg-dev, whose dpkg-shlibdeps CPack uses (scripts/package.sh);
-# `examples` adds matplotlib, which the Python examples plot with (examples/python).
+# `examples` adds matplotlib, which the Python examples plot with (examples/python); `cluster`
+# adds slurm-wlm and munge, the one-node Slurm cluster of tests/slurm/cluster_test.sh.
 set -euo pipefail
 
 packages=(
@@ -20,7 +21,8 @@ for extra in "$@"; do
     fuzz) packages+=(clang libclang-rt-14-dev) ;;
     package) packages+=(dpkg-dev) ;;
     examples) packages+=(python3-matplotlib) ;;
-    *) echo "setup.sh: unknown group '$extra' (fuzz, package, examples)" >&2; exit 2 ;;
+    cluster) packages+=(slurm-wlm munge) ;;
+    *) echo "setup.sh: unknown group '$extra' (fuzz, package, examples, cluster)" >&2; exit 2 ;;
   esac
 done
 

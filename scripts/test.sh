@@ -3,7 +3,8 @@
 # builds and runs the suite, then builds it again with -fsanitize=address,undefined and runs it
 # there too. Both passes include the replay of the fuzzing corpora (tests/fuzz, fuzz_replay_*),
 # the installed program's test (tests/install: Fig. 5.2 from a scratch prefix) and the menu in
-# a pseudo-terminal; the Release pass also runs the Python module's tests (tests/python, pytest).
+# a pseudo-terminal; the Release pass also runs the Python module's tests (tests/python, pytest),
+# and after it a design study runs on a one-node Slurm cluster started here (tests/slurm).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -18,6 +19,9 @@ run_suite() {
   ctest --test-dir "$1" --output-on-failure -j"$jobs"
 }
 run_suite "$root/build/test"
+
+echo "== a design study on a one-node Slurm cluster (tests/slurm) =="
+bash "$root/tests/slurm/cluster_test.sh" "$root/build/test/hexaglide"
 
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer) =="
 # -O1 -g1, as AddressSanitizer's documentation advises: line tables are all its reports need,
