@@ -103,8 +103,6 @@ void fit_panel(ProjectionPanel& p, const PointPath& path, double min_span, doubl
   p.y_ticks = ticks_inside(p.y_min, p.y_max, std::max(2, static_cast<int>(size[1] / 45.0)));
 }
 
-Vector3d at(double x, double y) { return {x, y, 0.0}; }
-
 }  // namespace
 
 PathLayout make_path_layout(const Robot& robot, const PointPath& path, int width, int height) {
@@ -183,19 +181,20 @@ void build_path_panels(const PointPath& path, const PathLayout& layout, Mesh& me
   const std::vector<std::size_t> shown = shown_samples(path.p_W.size(), 4000);
   for (const ProjectionPanel& p : layout.panels) {
     for (double x : p.x_ticks) {
-      mesh.flat_line(at(p.x_pixel(x), p.top), at(p.x_pixel(x), p.bottom), 1.0 * s, n, kGrid);
-      mesh.flat_line(at(p.x_pixel(x), p.bottom), at(p.x_pixel(x), p.bottom + 5 * s), 1.4 * s, n, kAxis);
+      mesh.flat_line(pixel_vertex(p.x_pixel(x), p.top), pixel_vertex(p.x_pixel(x), p.bottom), 1.0 * s, n, kGrid);
+      mesh.flat_line(pixel_vertex(p.x_pixel(x), p.bottom), pixel_vertex(p.x_pixel(x), p.bottom + 5 * s), 1.4 * s, n,
+                     kAxis);
     }
     for (double y : p.y_ticks) {
-      mesh.flat_line(at(p.left, p.y_pixel(y)), at(p.right, p.y_pixel(y)), 1.0 * s, n, kGrid);
-      mesh.flat_line(at(p.left - 5 * s, p.y_pixel(y)), at(p.left, p.y_pixel(y)), 1.4 * s, n, kAxis);
+      mesh.flat_line(pixel_vertex(p.left, p.y_pixel(y)), pixel_vertex(p.right, p.y_pixel(y)), 1.0 * s, n, kGrid);
+      mesh.flat_line(pixel_vertex(p.left - 5 * s, p.y_pixel(y)), pixel_vertex(p.left, p.y_pixel(y)), 1.4 * s, n, kAxis);
     }
     const double w = 1.4 * s, h = w / 2;
-    mesh.flat_line(at(p.left - h, p.top), at(p.right + h, p.top), w, n, kAxis);
-    mesh.flat_line(at(p.left - h, p.bottom), at(p.right + h, p.bottom), w, n, kAxis);
-    mesh.flat_line(at(p.left, p.top), at(p.left, p.bottom), w, n, kAxis);
-    mesh.flat_line(at(p.right, p.top), at(p.right, p.bottom), w, n, kAxis);
-    const auto pixel = [&p](const Vector3d& v) { return at(p.x_pixel(v[p.ax]), p.y_pixel(v[p.ay])); };
+    mesh.flat_line(pixel_vertex(p.left - h, p.top), pixel_vertex(p.right + h, p.top), w, n, kAxis);
+    mesh.flat_line(pixel_vertex(p.left - h, p.bottom), pixel_vertex(p.right + h, p.bottom), w, n, kAxis);
+    mesh.flat_line(pixel_vertex(p.left, p.top), pixel_vertex(p.left, p.bottom), w, n, kAxis);
+    mesh.flat_line(pixel_vertex(p.right, p.top), pixel_vertex(p.right, p.bottom), w, n, kAxis);
+    const auto pixel = [&p](const Vector3d& v) { return pixel_vertex(p.x_pixel(v[p.ax]), p.y_pixel(v[p.ay])); };
     const double line = std::max(1.5, 2.4 * s);
     for (std::size_t i = 0; i + 1 < shown.size(); ++i) {
       const Vector3d a = pixel(path.p_W[shown[i]]), b = pixel(path.p_W[shown[i + 1]]);

@@ -118,7 +118,6 @@ Rgb series_colour(const Plot& plot, std::size_t k) {
 }
 
 using V3 = Eigen::Vector3d;
-V3 at(double x, double y) { return {x, y, 0.0}; }
 
 }  // namespace
 
@@ -128,28 +127,28 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
 
   for (double v : f.y_minor_ticks) {
     const double y = f.y_pixel(v);
-    frame_mesh.flat_line(at(f.left, y), at(f.right, y), 1.0 * s, n, kMinorGrid);
+    frame_mesh.flat_line(pixel_vertex(f.left, y), pixel_vertex(f.right, y), 1.0 * s, n, kMinorGrid);
   }
   for (double v : f.y_ticks) {
     const double y = f.y_pixel(v);
-    frame_mesh.flat_line(at(f.left, y), at(f.right, y), 1.2 * s, n, kGrid);
-    frame_mesh.flat_line(at(f.left - 6 * s, y), at(f.left, y), 1.5 * s, n, kAxis);
+    frame_mesh.flat_line(pixel_vertex(f.left, y), pixel_vertex(f.right, y), 1.2 * s, n, kGrid);
+    frame_mesh.flat_line(pixel_vertex(f.left - 6 * s, y), pixel_vertex(f.left, y), 1.5 * s, n, kAxis);
   }
   for (double v : f.y_minor_ticks) {
     const double y = f.y_pixel(v);
-    frame_mesh.flat_line(at(f.left - 3.5 * s, y), at(f.left, y), 1.2 * s, n, kAxis);
+    frame_mesh.flat_line(pixel_vertex(f.left - 3.5 * s, y), pixel_vertex(f.left, y), 1.2 * s, n, kAxis);
   }
   for (double x : f.x_ticks) {
     const double px = f.x_pixel(x);
-    frame_mesh.flat_line(at(px, f.top), at(px, f.bottom), 1.2 * s, n, kGrid);
-    frame_mesh.flat_line(at(px, f.bottom), at(px, f.bottom + 6 * s), 1.5 * s, n, kAxis);
+    frame_mesh.flat_line(pixel_vertex(px, f.top), pixel_vertex(px, f.bottom), 1.2 * s, n, kGrid);
+    frame_mesh.flat_line(pixel_vertex(px, f.bottom), pixel_vertex(px, f.bottom + 6 * s), 1.5 * s, n, kAxis);
   }
   // The box, its corners closed.
   const double w = 1.5 * s, h = w / 2;
-  frame_mesh.flat_line(at(f.left - h, f.top), at(f.right + h, f.top), w, n, kAxis);
-  frame_mesh.flat_line(at(f.left - h, f.bottom), at(f.right + h, f.bottom), w, n, kAxis);
-  frame_mesh.flat_line(at(f.left, f.top), at(f.left, f.bottom), w, n, kAxis);
-  frame_mesh.flat_line(at(f.right, f.top), at(f.right, f.bottom), w, n, kAxis);
+  frame_mesh.flat_line(pixel_vertex(f.left - h, f.top), pixel_vertex(f.right + h, f.top), w, n, kAxis);
+  frame_mesh.flat_line(pixel_vertex(f.left - h, f.bottom), pixel_vertex(f.right + h, f.bottom), w, n, kAxis);
+  frame_mesh.flat_line(pixel_vertex(f.left, f.top), pixel_vertex(f.left, f.bottom), w, n, kAxis);
+  frame_mesh.flat_line(pixel_vertex(f.right, f.top), pixel_vertex(f.right, f.bottom), w, n, kAxis);
 
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const Series& series = plot.series[k];
@@ -164,12 +163,13 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
       }
       const Eigen::Vector2d p = f.to_pixel(series.x[j], series.y[j]);
       if (series.line) {
-        if (have_previous) curves.flat_line(at(previous.x(), previous.y()), at(p.x(), p.y()), width, n, colour);
-        curves.flat_disc(at(p.x(), p.y()), width / 2, n, colour, 12);  // round joins
+        if (have_previous)
+          curves.flat_line(pixel_vertex(previous.x(), previous.y()), pixel_vertex(p.x(), p.y()), width, n, colour);
+        curves.flat_disc(pixel_vertex(p.x(), p.y()), width / 2, n, colour, 12);  // round joins
       }
       if (series.markers) {
-        curves.flat_disc(at(p.x(), p.y()), 5.2 * s, n, Rgb{255, 255, 255}, 24);
-        curves.flat_disc(at(p.x(), p.y()), 4.0 * s, n, colour, 24);
+        curves.flat_disc(pixel_vertex(p.x(), p.y()), 5.2 * s, n, Rgb{255, 255, 255}, 24);
+        curves.flat_disc(pixel_vertex(p.x(), p.y()), 4.0 * s, n, colour, 24);
       }
       previous = p;
       have_previous = true;

@@ -9,6 +9,9 @@
 
 namespace hexaglide::render::detail {
 
+/// A picture point (pixels, x right, y down) as a vertex of a flat mesh.
+inline Eigen::Vector3d pixel_vertex(double x, double y) { return {x, y, 0.0}; }
+
 /// "Nice" ticks (1, 2, 5 times a power of ten) covering [lo, hi], about `target` of them;
 /// widens [lo, hi] to the outer ticks (and pads an empty range).
 std::vector<double> nice_ticks(double& lo, double& hi, int target);
