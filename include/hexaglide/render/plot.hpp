@@ -28,6 +28,9 @@ struct Plot {
   /// has a gap there), as are non-finite points on a linear axis.
   bool log_y = false;
   std::vector<Series> series;
+  /// The corner of the box the legend goes in (where it hides no data that matters).
+  enum class Corner { top_right, top_left, bottom_left, bottom_right };
+  Corner legend = Corner::top_right;
 };
 
 /// A figure of several plots: `main` on the left half, with equal scales on both axes when

@@ -234,7 +234,10 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
   const double row = 22 * s, sample = 30 * s, pad = 10 * s;
   const double w = pad + sample + 8 * s + widest_name + pad;
   const double h = pad * 0.8 + row * named.size() + pad * 0.4;
-  const double x1 = f.right - 12 * s, y0 = f.top + 12 * s, x0 = x1 - w;
+  const bool left = plot.legend == Plot::Corner::top_left || plot.legend == Plot::Corner::bottom_left;
+  const bool bottom = plot.legend == Plot::Corner::bottom_left || plot.legend == Plot::Corner::bottom_right;
+  const double x0 = left ? f.left + 12 * s : f.right - 12 * s - w, x1 = x0 + w;
+  const double y0 = bottom ? f.bottom - 12 * s - h : f.top + 12 * s;
   const auto ix = [](double v) { return static_cast<int>(std::lround(v)); };
   fill_rect(image, ix(x0) - 1, ix(y0) - 1, ix(x1) + 1, ix(y0 + h) + 1, Rgb{200, 204, 212});
   fill_rect(image, ix(x0), ix(y0), ix(x1), ix(y0 + h), Rgb{255, 255, 255}, 0.94);

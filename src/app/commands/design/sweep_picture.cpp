@@ -68,8 +68,9 @@ render::Plot effect_panel(const std::string& key, const std::vector<double>& par
   render::Plot p;
   const AxisScale scale = axis_scale(unscaled);
   const std::vector<double> values = scaled(unscaled, scale);
-  // The panels are short: the figure in the title, no y label.
-  p.title = figure + scale.note + " by " + key;
+  // The panels are short: the figure in the title, the axis' scale alone as the y label.
+  p.title = figure + " by " + key;
+  p.y_label = scale.note.empty() ? "" : scale.note.substr(2, scale.note.size() - 3);
   render::Series all = dots("", kDesigns);
   std::map<double, std::pair<double, int>> by_value;
   for (std::size_t r = 0; r < values.size(); ++r) {
@@ -133,8 +134,9 @@ render::PlotWithPanels sweep_figure(const std::vector<std::string>& columns, con
     ys = column_values(columns, rows, plot_y);
   }
   const auto x_column = figure_column(plot_x), y_column = figure_column(plot_y);
-  const std::vector<std::size_t> best =
-      pareto_best(xs, ys, x_column ? x_column->larger_is_better : true, y_column ? y_column->larger_is_better : true);
+  const bool x_larger = x_column ? x_column->larger_is_better : true;
+  const bool y_larger = y_column ? y_column->larger_is_better : true;
+  const std::vector<std::size_t> best = pareto_best(xs, ys, x_larger, y_larger);
 
   render::Plot& main = figure.main;
   const AxisScale x_scale = axis_scale(xs), y_scale = axis_scale(ys);
@@ -155,6 +157,9 @@ render::PlotWithPanels sweep_figure(const std::vector<std::string>& columns, con
     front.y.push_back(ys[i] * y_scale.factor);
   }
   main.series = {std::move(all), std::move(front)};
+  // The legend in the corner away from the best designs.
+  main.legend = x_larger ? (y_larger ? render::Plot::Corner::bottom_left : render::Plot::Corner::top_left)
+                         : (y_larger ? render::Plot::Corner::bottom_right : render::Plot::Corner::top_right);
 
   // The varied parameters: the columns between `design` and the first figure.
   std::vector<std::string> keys;
