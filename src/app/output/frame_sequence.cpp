@@ -132,10 +132,21 @@ struct Mp4Encoding {
     return false;
   }
 
+  /// Removes the log when the encoding is abandoned (an exception at a frame), after ffmpeg,
+  /// declared below it, was stopped and reaped; the temporary mp4 goes with `file`.
+  struct LogRemover {
+    const fs::path& log;
+    ~LogRemover() {
+      std::error_code ec;
+      fs::remove(log, ec);
+    }
+  };
+
   fs::path ffmpeg_path;
   AtomicFile file;
   fs::path log;
   ScopedTempPath watched_log;
+  LogRemover log_remover{log};
   PipedProgram ffmpeg;
 };
 

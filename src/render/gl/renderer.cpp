@@ -475,6 +475,9 @@ struct Renderer::Impl {
     // drawn around it, which gives the samples that drawing them first and clearing the inset
     // over them gave.
     begin_with_backdrop(passes);
+    // Until this frame is read back whole, the framebuffer's state is unknown to the next one
+    // (an exception on the way leaves it drawn over where nobody recorded).
+    kept.in_framebuffer = false;
     const Camera& cam = passes.front().camera;
     const detail::PixelBox moving =
         detail::covered_box(mesh, cam.projection_matrix * cam.view_matrix, cam.viewport_x, cam.viewport_y,
@@ -492,6 +495,7 @@ struct Renderer::Impl {
     if (passes.size() > 1) drawn.push_back(passes.back().viewport());
     Image image = finish(drawn);
     kept.stale = std::move(drawn);
+    kept.in_framebuffer = true;
     detail::annotate_robot(image, text, cam, robot, q, ik, options);
     if (passes.size() > 1) detail::frame_ball_inset(image, text, passes.back().camera);
     return image;
