@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Measures the speed targets: Google Benchmark medians of the hot paths; start-up and the
 # batch kinematics as whole processes (scripts/bench_startup.sh, CSV reading and writing
-# included); the dynamics, the pictures, the workspace and the ball (scripts/bench_*.sh).
+# included); the dynamics, the pictures and frames, the workspace, the ball, the check and the
+# design studies (scripts/bench_*.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
@@ -23,6 +24,7 @@ bash "$root/scripts/bench_dynamics.sh" | grep -E "_median|frames/s"
 echo "== pictures =="
 bash "$root/scripts/bench_draw.sh" | tail -n 1
 bash "$root/scripts/bench_render.sh" | grep -E "frames/s|one draw"
+bash "$root/scripts/bench_frames.sh" 5 "$bin/hexaglide"
 
 echo "== workspace and singularities =="
 bash "$root/scripts/bench_workspace.sh" "$bin"
@@ -30,3 +32,5 @@ echo "== ball =="
 bash "$root/scripts/bench_ball.sh" | grep -E "BM_|whole process"
 echo "== feasibility check (scripts/bench_check.sh) =="
 bash "$root/scripts/bench_check.sh" | grep -E "_median|peak memory"
+echo "== design studies (scripts/bench_sweep.sh) =="
+bash "$root/scripts/bench_sweep.sh" 5 "$bin/hexaglide"
