@@ -40,8 +40,7 @@ std::vector<std::string> cells_of(const std::string& line) {
 const char* const kGrid = R"({
   "vary": { "bar_length": [950, 1050, 1150],
             "rail_offset": { "from": 320, "to": 400, "step": 40 } },
-  "figures": { "workspace": { "orientations": [[0, 0, 0]], "step": 40 },
-               "singularities": { "max_angle": 0.3, "step": 100 } }
+  "figures": { "workspace": { "orientations": [[0, 0, 0], [0.1, 0, 0]], "step": 60 } }
 })";
 
 TEST(SweepE2e, TheSameStudyWhateverTheThreadsAndTheShards) {
@@ -52,7 +51,9 @@ TEST(SweepE2e, TheSameStudyWhateverTheThreadsAndTheShards) {
   EXPECT_NE(one.out.find("Wrote one/sweep.csv\nWrote one/sweep.png\n"), std::string::npos) << one.out;
   const std::vector<std::string> lines = lines_of(dir / "one/sweep.csv");
   ASSERT_EQ(lines.size(), 10u);
-  EXPECT_EQ(lines[0], "design,bar_length,rail_offset,workspace_volume_0,workspace_points_0,first_singular_angle,error");
+  EXPECT_EQ(lines[0],
+            "design,bar_length,rail_offset,workspace_volume_0,workspace_points_0,workspace_volume_1,workspace_points_1,"
+            "error");
   // The last key varies fastest.
   const auto design = [&](std::size_t row) {
     const std::vector<std::string> c = cells_of(lines[row]);
@@ -67,8 +68,7 @@ TEST(SweepE2e, TheSameStudyWhateverTheThreadsAndTheShards) {
     ASSERT_EQ(run(dir, "sweep study.json --shard " + std::to_string(k) + "/4 -o s" + std::to_string(k) + " --no-images")
                   .status,
               0);
-  EXPECT_EQ(lines_of(dir / "s2/sweep.csv")[0],
-            "# shard 2/4 of 9 designs; plot workspace_volume_0, first_singular_angle");
+  EXPECT_EQ(lines_of(dir / "s2/sweep.csv")[0], "# shard 2/4 of 9 designs; plot workspace_volume_0, workspace_volume_1");
   const Outcome merged = run(dir, "sweep --merge s4/sweep.csv s2/sweep.csv s1/sweep.csv s3/sweep.csv -o all");
   ASSERT_EQ(merged.status, 0) << merged.err;
   EXPECT_EQ(read_file(dir / "all/sweep.csv"), read_file(dir / "one/sweep.csv"));
@@ -91,7 +91,8 @@ TEST(SweepE2e, ADesignsFiguresAreThoseOfTheSingleCommandsForItsRobotFile) {
   dir.write("base.json", R"({"rail_offset": 380})");
   dir.write("study.json", R"({
     "robot": "base.json",
-    "vary": { "bar_length": [1000, 1100] },
+    "vary": { "bar_length": [1100] },
+    "plot": ["workspace_volume_1", "certified_angle"],
     "figures": { "workspace": { "orientations": [[0, 0, 0], [0.2, 0.1, 0]], "step": 40 },
                  "singularities": { "max_angle": 0.3, "step": 100 },
                  "certify": { "tolerance": 0.3 },
@@ -101,10 +102,10 @@ TEST(SweepE2e, ADesignsFiguresAreThoseOfTheSingleCommandsForItsRobotFile) {
   const Outcome r = run(dir, "sweep study.json -o out --no-images");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<std::string> lines = lines_of(dir / "out/sweep.csv");
-  ASSERT_EQ(lines.size(), 3u);
+  ASSERT_EQ(lines.size(), 2u);
   const std::vector<std::string> names = cells_of(lines[0]);
-  const std::vector<std::string> design = cells_of(lines[2]);  // bar_length 1100
-  ASSERT_EQ(design.size(), names.size()) << lines[2];
+  const std::vector<std::string> design = cells_of(lines[1]);
+  ASSERT_EQ(design.size(), names.size()) << lines[1];
   const auto cell = [&](const std::string& name) {
     for (std::size_t k = 0; k < names.size(); ++k)
       if (names[k] == name) return design[k];

@@ -85,8 +85,8 @@ std::vector<DesignRow> compute_designs(const SweepSpec& spec, const std::vector<
 
 /// The report; `timing` (seconds of the whole run, and of the designs' figures alone, summed
 /// over the threads) for a study computed here, not merged.
-void report(Context& ctx, const Study& study, const std::string& what,
-            const std::optional<std::pair<double, double>>& timing = std::nullopt) {
+void report_study(Context& ctx, const Study& study, const std::string& what,
+                  const std::optional<std::pair<double, double>>& timing = std::nullopt) {
   const std::size_t failed = failed_rows(study);
   if (ctx.common.json) {
     nlohmann::json j{{"designs", study.rows.size()}, {"failed", failed}};
@@ -145,7 +145,7 @@ ExitStatus run_merge(const SweepOptions& options, Context& ctx) {
     study.rows.push_back(std::move(*by_design[d]));
   }
   write_study(ctx, study, std::nullopt);
-  report(ctx, study, "Merged " + std::to_string(shards.size()) + " shards");
+  report_study(ctx, study, "Merged " + std::to_string(shards.size()) + " shards");
   return ExitStatus::ok;
 }
 
@@ -202,7 +202,7 @@ ExitStatus run_sweep(const SweepOptions& options, Context& ctx) {
           (jobs == 1 ? " thread)" : " threads)");
   double figure_seconds = 0;
   for (const DesignRow& r : computed) figure_seconds += r.figure_seconds;
-  report(ctx, study, what, std::pair{seconds, figure_seconds});
+  report_study(ctx, study, what, std::pair{seconds, figure_seconds});
   return ExitStatus::ok;
 }
 

@@ -11,7 +11,7 @@ namespace hexaglide::app {
 namespace {
 
 /// The fields of one CSV line (quoted fields as csv_field writes them).
-std::optional<std::vector<std::string>> split_fields(const std::string& line) {
+std::optional<std::vector<std::string>> quoted_fields(const std::string& line) {
   std::vector<std::string> fields(1);
   bool quoted = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
@@ -87,14 +87,14 @@ ShardCsv read_shard_csv(const std::filesystem::path& file) {
   }
   if (!std::getline(in, line)) fail(2, "no header line");
   ++number;
-  const auto columns = split_fields(line);
+  const auto columns = quoted_fields(line);
   if (!columns || columns->size() < 2 || columns->front() != "design" || columns->back() != "error")
     fail(number, "expected the header 'design,...,error'");
   csv.columns = *columns;
   while (std::getline(in, line)) {
     ++number;
     if (line.empty() || line[0] == '#') continue;
-    auto fields = split_fields(line);
+    auto fields = quoted_fields(line);
     if (!fields || fields->size() != csv.columns.size())
       fail(number, "expected " + std::to_string(csv.columns.size()) + " fields");
     SweepCsvRow row;

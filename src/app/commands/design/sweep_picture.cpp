@@ -12,22 +12,22 @@
 namespace hexaglide::app {
 namespace {
 
-constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 const render::Rgb kDesigns{150, 156, 168};
 const render::Rgb kBest{214, 39, 40};
 const render::Rgb kMean{31, 119, 180};
 
 double value_of(const std::string& text) {
-  double v = kNone;
+  double v = kNoValue;
   const auto [at, error] = std::from_chars(text.data(), text.data() + text.size(), v);
-  return error == std::errc() && at == text.data() + text.size() ? v : kNone;
+  return error == std::errc() && at == text.data() + text.size() ? v : kNoValue;
 }
 
 /// The column's values, one per row (NaN where empty).
 std::vector<double> column_values(const std::vector<std::string>& columns, const std::vector<SweepCsvRow>& rows,
                                   const std::string& name) {
   const auto at = std::find(columns.begin(), columns.end(), name);
-  std::vector<double> v(rows.size(), kNone);
+  std::vector<double> v(rows.size(), kNoValue);
   if (at == columns.end()) return v;
   const auto k = static_cast<std::size_t>(at - columns.begin()) - 1;  // cells start after `design`
   for (std::size_t r = 0; r < rows.size(); ++r) v[r] = value_of(rows[r].cells[k]);

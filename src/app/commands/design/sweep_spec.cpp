@@ -279,9 +279,9 @@ nlohmann::json design_json(const SweepSpec& spec, const std::vector<double>& val
 
 namespace {
 
-const std::vector<std::string> kIdColumns{"id_max_abs_force", "id_rms_force", "id_max_abs_slider_speed"};
-const std::vector<std::string> kBallColumns{"ball_settling_time", "ball_rms_error", "ball_path_rms_error",
-                                            "ball_peak_tilt", "ball_peak_slider_speed"};
+const std::vector<std::string> kIdFigureColumns{"id_max_abs_force", "id_rms_force", "id_max_abs_slider_speed"};
+const std::vector<std::string> kBallFigureColumns{"ball_settling_time", "ball_rms_error", "ball_path_rms_error",
+                                                  "ball_peak_tilt", "ball_peak_slider_speed"};
 
 }  // namespace
 
@@ -292,7 +292,7 @@ std::optional<FigureColumn> figure_column(const std::string& name) {
         name.find_first_not_of("0123456789", std::strlen(prefix)) == std::string::npos)
       return FigureColumn{name, true};
   if (name == "first_singular_angle" || name == "certified_angle") return FigureColumn{name, true};
-  for (const auto* names : {&kIdColumns, &kBallColumns})
+  for (const auto* names : {&kIdFigureColumns, &kBallFigureColumns})
     if (std::find(names->begin(), names->end(), name) != names->end()) return FigureColumn{name, false};
   return std::nullopt;
 }
@@ -306,8 +306,8 @@ std::vector<FigureColumn> figure_columns(const SweepSpec& spec) {
     }
   if (spec.singularities) names.emplace_back("first_singular_angle");
   if (spec.certify) names.emplace_back("certified_angle");
-  if (spec.id) names.insert(names.end(), kIdColumns.begin(), kIdColumns.end());
-  if (spec.ball) names.insert(names.end(), kBallColumns.begin(), kBallColumns.end());
+  if (spec.id) names.insert(names.end(), kIdFigureColumns.begin(), kIdFigureColumns.end());
+  if (spec.ball) names.insert(names.end(), kBallFigureColumns.begin(), kBallFigureColumns.end());
   std::vector<FigureColumn> columns;
   for (const std::string& n : names) columns.push_back(*figure_column(n));
   return columns;
