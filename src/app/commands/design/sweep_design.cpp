@@ -23,12 +23,6 @@ std::string cell(const std::optional<double>& value) { return value ? shortest(*
 /// Appends `why` to the row's error, "; " between reasons.
 void add_error(DesignRow& row, const std::string& why) { row.error += (row.error.empty() ? "" : "; ") + why; }
 
-/// The text after "SOURCE: " of a robot-file message.
-std::string after_source(const std::string& message) {
-  const std::size_t at = message.find(": ");
-  return at == std::string::npos ? message : message.substr(at + 2);
-}
-
 void workspace_cells(const Robot& robot, const WorkspaceFigures& w, DesignRow& row) {
   try {
     check_grid_step(robot, w.step);
@@ -121,7 +115,7 @@ DesignRow compute_design(const SweepSpec& spec, std::size_t index) {
     robot.emplace(robot_parameters_from_json(design_json(spec, spec.designs[index]), "robot"));
   } catch (const InputError& e) {
     row.cells.resize(figure_columns(spec).size());
-    row.error = "no robot: " + after_source(e.what());
+    row.error = "no robot: " + without_source(e.what());
     return row;
   }
   const auto start = std::chrono::steady_clock::now();

@@ -96,12 +96,6 @@ void set_dotted(nlohmann::json& root, const std::string& key, double value) {
   (*node)[key.substr(start)] = value;
 }
 
-/// The text after "SOURCE: " of a robot-file message.
-std::string without_source(const std::string& message) {
-  const std::size_t at = message.find(": ");
-  return at == std::string::npos ? message : message.substr(at + 2);
-}
-
 struct Varied {
   std::string key;
   std::vector<double> values;  ///< a list's, or a range's points
@@ -270,6 +264,11 @@ Json parse_json(const std::string& text, const std::string& source) {
 }
 
 }  // namespace
+
+std::string without_source(const std::string& message) {
+  const std::size_t at = message.find(": ");
+  return at == std::string::npos ? message : message.substr(at + 2);
+}
 
 nlohmann::json design_json(const SweepSpec& spec, const std::vector<double>& values) {
   nlohmann::json j = spec.base;

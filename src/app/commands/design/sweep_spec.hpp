@@ -68,6 +68,9 @@ SweepSpec read_sweep_spec(const std::filesystem::path& file, const std::filesyst
 /// The figure columns of sweep.csv, in order (docs/interface.md "Design studies").
 std::vector<FigureColumn> figure_columns(const SweepSpec& spec);
 
+/// The text after "SOURCE: " of a robot-file message (robot_file.hpp names its source first).
+std::string without_source(const std::string& message);
+
 /// The robot-file JSON of design `values` (spec.keys set on spec.base).
 nlohmann::json design_json(const SweepSpec& spec, const std::vector<double>& values);
 
