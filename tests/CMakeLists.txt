@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(property)
 add_subdirectory(app)
 add_subdirectory(render)
 add_subdirectory(fuzz)
