@@ -2,9 +2,11 @@
 // input/text.hpp): shortest round-trip text, %g figures, rounded titles, trimming.
 #include "output/report_format.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <numbers>
@@ -96,6 +98,70 @@ TEST(ReportFormat, RoundedDropsTrailingZerosAndMinusZero) {
   EXPECT_EQ(rounded(-0.00001, 2), "0");
   EXPECT_EQ(rounded(-12.5, 0), "-12");  // %.0f rounds half to even
   EXPECT_EQ(rounded(1e300, 2), "1e+300") << "not cut at the buffer's end";
+}
+
+// A proven bound is printed on its side of the value (certify's certified and singular angles):
+// where the nearest rounding would cross the value, the text goes one unit the other way.
+TEST(ReportFormat, ProvenBoundsAreRoundedToTheirSide) {
+  constexpr BoundSide lower = BoundSide::lower, upper = BoundSide::upper;
+  EXPECT_EQ(fixed(0.32389, 4), "0.3239") << "the nearest rounding, which is above the value";
+  EXPECT_EQ(fixed_bound(0.32389, 4, lower), "0.3238");
+  EXPECT_EQ(fixed_bound(0.32389, 4, upper), "0.3239");
+  EXPECT_EQ(fixed_bound(0.33199, 4, lower), "0.3319");
+  EXPECT_EQ(fixed_bound(0.33199, 4, upper), "0.3320");
+  EXPECT_EQ(fixed_bound(0.33291, 4, upper), "0.3330");
+  EXPECT_EQ(fixed_bound(0.33291, 4, lower), "0.3329");
+  // Exact decimals are printed as they are, on either side.
+  for (const BoundSide side : {lower, upper}) {
+    EXPECT_EQ(fixed_bound(0.5, 4, side), "0.5000");
+    EXPECT_EQ(fixed_bound(0.125, 3, side), "0.125");
+    EXPECT_EQ(fixed_bound(-2.25, 2, side), "-2.25");
+    EXPECT_EQ(fixed_bound(19.0, 2, side), "19.00");
+    EXPECT_EQ(fixed_bound(7.0, 0, side), "7");
+    EXPECT_EQ(fixed_bound(0.0, 4, side), "0.0000");
+    EXPECT_EQ(fixed_bound(-0.0, 4, side), "0.0000");
+  }
+  // Negative values: down is away from 0.
+  EXPECT_EQ(fixed_bound(-0.32389, 4, lower), "-0.3239");
+  EXPECT_EQ(fixed_bound(-0.32389, 4, upper), "-0.3238");
+  EXPECT_EQ(fixed_bound(-0.00001, 4, lower), "-0.0001");
+  EXPECT_EQ(fixed_bound(-0.00001, 4, upper), "0.0000") << "no minus zero";
+  EXPECT_EQ(fixed_bound(0.00001, 4, lower), "0.0000");
+  // The carry runs through the point and adds a digit.
+  EXPECT_EQ(fixed_bound(0.99991, 4, upper), "1.0000");
+  EXPECT_EQ(fixed_bound(9.99991, 4, upper), "10.0000");
+  EXPECT_EQ(fixed_bound(-9.99991, 4, lower), "-10.0000");
+  EXPECT_EQ(fixed_bound(99.5, 0, upper), "100");
+  EXPECT_EQ(fixed_bound(99.5, 0, lower), "99");
+  // From the double's exact value, not its shortest text: 0.3 is stored just below 0.3, 0.1
+  // just above 0.1, and the double before 0.5 is below it by 5.6e-17.
+  EXPECT_EQ(fixed_bound(0.3, 4, lower), "0.2999");
+  EXPECT_EQ(fixed_bound(0.3, 4, upper), "0.3000");
+  EXPECT_EQ(fixed_bound(0.1, 4, lower), "0.1000");
+  EXPECT_EQ(fixed_bound(0.1, 4, upper), "0.1001");
+  EXPECT_EQ(fixed_bound(std::nextafter(0.5, 0.0), 4, lower), "0.4999");
+  EXPECT_EQ(fixed_bound(std::nextafter(0.5, 0.0), 4, upper), "0.5000");
+  EXPECT_EQ(fixed_bound(std::numeric_limits<double>::denorm_min(), 2, upper), "0.01");
+  EXPECT_EQ(fixed_bound(1e300, 0, lower).size(), 301u) << "every digit of a large double";
+  EXPECT_EQ(fixed_bound(std::numeric_limits<double>::infinity(), 4, lower), "inf");
+  // Seeded random values: lower <= value <= upper, one unit apart at most, one of them the
+  // nearest rounding.
+  std::mt19937_64 rng(30);
+  std::uniform_real_distribution<double> value(-20.0, 20.0);
+  for (int k = 0; k < 10000; ++k) {
+    const double v = value(rng);
+    const int decimals = k % 7;
+    const std::string lo = fixed_bound(v, decimals, lower), up = fixed_bound(v, decimals, upper);
+    ASSERT_LE(std::strtod(lo.c_str(), nullptr), v) << lo;
+    ASSERT_GE(std::strtod(up.c_str(), nullptr), v) << up;
+    const auto units = [](std::string t) {
+      t.erase(std::remove(t.begin(), t.end(), '.'), t.end());
+      return std::stoll(t);
+    };
+    ASSERT_EQ(units(up) - units(lo), 1) << v << ": " << lo << ", " << up;  // no random double is a decimal
+    const std::string nearest = fixed(v, decimals);
+    ASSERT_TRUE(nearest == lo || nearest == up || nearest == "-" + up) << nearest;  // "-0.0000" is 0
+  }
 }
 
 TEST(ReportFormat, FaultsOfANonFinitePoseAreNamed) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace hexaglide::app {
@@ -65,6 +66,40 @@ std::string typed_angle(double value) {
   for (int d : {1, 2, 3, 4, 6, 12})
     if (value == std::numbers::pi / d) return d == 1 ? std::string("pi") : "pi/" + std::to_string(d);
   return typed_number(value);
+}
+
+std::string fixed_bound(double value, int decimals, BoundSide side) {
+  // The exact expansion: a double's fraction has at most 1074 decimals (2^-1074), its integer
+  // part at most 309 digits.
+  constexpr int kExact = 1074;
+  decimals = std::clamp(decimals, 0, kExact);
+  if (!std::isfinite(value)) return fixed(value, decimals);
+  char text[kExact + 320];
+  const auto [end, error] = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, kExact);
+  if (error != std::errc()) return fixed(value, decimals);  // cannot happen: the buffer fits any double
+  std::string_view all(text, static_cast<std::size_t>(end - text));
+  bool negative = all.front() == '-';
+  if (negative) all.remove_prefix(1);
+  const std::size_t point = all.find('.');
+  const bool inexact = all.find_first_not_of('0', point + 1 + static_cast<std::size_t>(decimals)) != all.npos;
+  std::string digits(all.substr(0, decimals == 0 ? point : point + 1 + static_cast<std::size_t>(decimals)));
+  // Cutting the digits moved the value towards 0; a lower bound of a negative value and an upper
+  // bound of a positive one go one unit of the last decimal away from 0 instead.
+  if (inexact && negative == (side == BoundSide::lower)) {
+    std::size_t k = digits.size();
+    for (; k > 0; --k) {
+      char& c = digits[k - 1];
+      if (c == '.') continue;
+      if (c != '9') {
+        ++c;
+        break;
+      }
+      c = '0';
+    }
+    if (k == 0) digits.insert(digits.begin(), '1');
+  }
+  if (digits.find_first_not_of("0.") == std::string::npos) negative = false;  // no "-0.0000"
+  return negative ? "-" + digits : digits;
 }
 
 std::string fixed(double value, int decimals) {

@@ -16,6 +16,17 @@ namespace hexaglide::app {
 /// `value` with `decimals` digits after the point ("%.*f").
 std::string fixed(double value, int decimals);
 
+/// Which side of the quantity a proven bound lies on (fixed_bound).
+enum class BoundSide { lower, upper };
+
+/// A proven bound with `decimals` digits after the point, rounded so that the text
+/// stays on its side of the value: a lower bound towards -infinity, an upper bound towards
+/// +infinity, from the value's exact decimal expansion ("%.*f" rounds to nearest, which puts
+/// half of them on the wrong side). 0.32389 -> "0.3238" as a lower bound, 0.33291 -> "0.3330"
+/// as an upper bound, -0.32389 -> "-0.3239" as a lower bound; a value with no more decimals
+/// than that prints as fixed() does; never "-0.0000". Not finite: as fixed().
+std::string fixed_bound(double value, int decimals, BoundSide side);
+
 /// `value` with at most `decimals` decimals, trailing zeros (and a trailing point) dropped, -0
 /// as 0: for picture titles, "(200, 100, 400, 0.5236, 0, 0)".
 std::string rounded(double value, int decimals);
