@@ -84,6 +84,55 @@ TEST(SweepE2e, TheSameStudyWhateverTheThreadsAndTheShards) {
   EXPECT_NE(other.err.find("is not a shard of the same study"), std::string::npos) << other.err;
 }
 
+// Issue 30: a shard draws no picture (the merge draws the study's; a cluster node may have no
+// OSMesa), and a picture that cannot be made or written never takes back the CSV: status 3,
+// the CSV written, announced and listed.
+TEST(SweepE2e, AShardDrawsNoPictureAndAFailedPictureKeepsTheCsv) {
+  TempDir dir;
+  dir.write("study.json", kGrid);
+  const std::string no_osmesa = "HEXAGLIDE_OSMESA=/nonexistent/libOSMesa.so.8";
+  // A shard without --no-images, on a machine without OSMesa: nothing drawn, nothing missing.
+  for (int k = 1; k <= 2; ++k) {
+    const std::string out = "s" + std::to_string(k);
+    const Outcome shard = run(dir, "sweep study.json --shard " + std::to_string(k) + "/2 -o " + out, "", no_osmesa);
+    ASSERT_EQ(shard.status, 0) << shard.err;
+    EXPECT_EQ(count(shard.out, "Wrote "), 1) << shard.out;
+    EXPECT_NE(shard.out.find("Wrote " + out + "/sweep.csv\n"), std::string::npos) << shard.out;
+    EXPECT_FALSE(fs::exists(dir / out / "sweep.png"));
+    EXPECT_EQ(shard.err, "");
+  }
+  // The merge without OSMesa: status 3, its CSV kept and announced, the report printed.
+  const Outcome merged = run(dir, "sweep --merge s1/sweep.csv s2/sweep.csv -o merged", "", no_osmesa);
+  EXPECT_EQ(merged.status, 3);
+  EXPECT_NE(merged.err.find("error: cannot make the pictures: cannot load the off-screen OpenGL library"),
+            std::string::npos)
+      << merged.err;
+  EXPECT_NE(merged.err.find("merged/sweep.csv is written and kept; only sweep.png is missing"), std::string::npos)
+      << merged.err;
+  EXPECT_NE(merged.out.find("Wrote merged/sweep.csv\n"), std::string::npos) << merged.out;
+  EXPECT_NE(merged.out.find("Merged 2 shards: 9 designs."), std::string::npos) << merged.out;
+  EXPECT_FALSE(fs::exists(dir / "merged/sweep.png"));
+  ASSERT_EQ(run(dir, "sweep study.json -o one --no-images").status, 0);
+  EXPECT_EQ(read_file(dir / "merged/sweep.csv"), read_file(dir / "one/sweep.csv"));
+  // A study whose sweep.png cannot be written (a folder is in its way): the CSV stays, and
+  // with --json the files list it.
+  fs::create_directories(dir / "blocked/sweep.png");
+  const Outcome blocked = run(dir, "--json sweep study.json -o blocked --width 320 --height 240");
+  EXPECT_EQ(blocked.status, 3) << blocked.err;
+  EXPECT_NE(blocked.err.find("sweep.png"), std::string::npos) << blocked.err;
+  EXPECT_NE(blocked.err.find("blocked/sweep.csv is written and kept"), std::string::npos) << blocked.err;
+  EXPECT_EQ(read_file(dir / "blocked/sweep.csv"), read_file(dir / "one/sweep.csv"));
+  EXPECT_TRUE(fs::is_directory(dir / "blocked/sweep.png"));
+  const json j = json::parse(blocked.out);
+  EXPECT_EQ(j["designs"], 9);
+  EXPECT_EQ(j["files"], json::array({"blocked/sweep.csv"}));
+  // An unsharded study without OSMesa: the same.
+  const Outcome alone = run(dir, "sweep study.json -o alone", "", no_osmesa);
+  EXPECT_EQ(alone.status, 3);
+  EXPECT_EQ(read_file(dir / "alone/sweep.csv"), read_file(dir / "one/sweep.csv"));
+  EXPECT_NE(alone.out.find("Wrote alone/sweep.csv\n"), std::string::npos) << alone.out;
+}
+
 double number_in(const std::string& cell) { return cell.empty() ? std::nan("") : std::stod(cell); }
 
 TEST(SweepE2e, ADesignsFiguresAreThoseOfTheSingleCommandsForItsRobotFile) {

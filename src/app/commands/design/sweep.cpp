@@ -43,7 +43,11 @@ std::size_t failed_rows(const Study& s) {
   return n;
 }
 
-void write_study(Context& ctx, const Study& study, const std::optional<ShardHeader>& shard) {
+/// Writes sweep.csv, then sweep.png unless --no-images or `shard` (a shard draws nothing: the
+/// merge draws the study's picture, and a cluster node need not have OSMesa). The CSV is the
+/// result: a picture that cannot be made or written leaves it in place, written and announced;
+/// its error is said on ctx.err and its status (3) returned, for after the report.
+ExitStatus write_study(Context& ctx, const Study& study, const std::optional<ShardHeader>& shard) {
   AtomicFile file = ctx.output.open("sweep.csv");
   std::string text;
   if (shard) text += shard_comment(*shard) + '\n';
@@ -51,9 +55,17 @@ void write_study(Context& ctx, const Study& study, const std::optional<ShardHead
   for (const SweepCsvRow& r : study.rows) text += csv_line(r);
   file.write(text);
   file.commit();
-  if (!ctx.common.no_images)
+  if (shard || ctx.common.no_images) return ExitStatus::ok;
+  try {
     write_png(ctx, "sweep.png",
               renderer(ctx).draw_plot_with_panels(sweep_figure(study.columns, study.rows, study.plot_x, study.plot_y)));
+  } catch (...) {
+    const ExitStatus status = status_of_current_exception(ctx.err);
+    ctx.err << "sweep: " << (ctx.output.dir() / "sweep.csv").string()
+            << " is written and kept; only sweep.png is missing\n";
+    return status;
+  }
+  return ExitStatus::ok;
 }
 
 /// The designs of the shard, computed on `jobs` threads taking the next design in turn; a
@@ -144,9 +156,9 @@ ExitStatus run_merge(const SweepOptions& options, Context& ctx) {
                        std::to_string(d % static_cast<std::size_t>(first.header.shards) + 1) + "'s is cut short?)");
     study.rows.push_back(std::move(*by_design[d]));
   }
-  write_study(ctx, study, std::nullopt);
+  const ExitStatus pictured = write_study(ctx, study, std::nullopt);
   report_study(ctx, study, "Merged " + std::to_string(shards.size()) + " shards");
-  return ExitStatus::ok;
+  return pictured;
 }
 
 }  // namespace
@@ -191,7 +203,7 @@ ExitStatus run_sweep(const SweepOptions& options, Context& ctx) {
   std::optional<ShardHeader> shard;
   if (options.sharded)
     shard = ShardHeader{options.shard, options.shards, spec.designs.size(), spec.plot[0], spec.plot[1]};
-  write_study(ctx, study, shard);
+  const ExitStatus pictured = write_study(ctx, study, shard);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::string what = "Sweep of " + options.spec.string();
   if (shard)
@@ -203,7 +215,7 @@ ExitStatus run_sweep(const SweepOptions& options, Context& ctx) {
   double figure_seconds = 0;
   for (const DesignRow& r : computed) figure_seconds += r.figure_seconds;
   report_study(ctx, study, what, std::pair{seconds, figure_seconds});
-  return ExitStatus::ok;
+  return pictured;
 }
 
 }  // namespace hexaglide::app

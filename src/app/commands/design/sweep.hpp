@@ -28,9 +28,11 @@ std::optional<OptionError> find_sweep_option_error(const SweepOptions& options);
 
 /// Reads SPEC, computes every design of the shard (design d belongs to shard d mod N + 1) on
 /// `jobs` threads, writes sweep.csv (a shard's starts with its comment line) and sweep.png
-/// (unless --no-images), and reports the designs and how many failed. With `merge`, joins the
-/// shards' CSVs instead: every shard 1..N once, each design once, into the sweep.csv a single
-/// run writes (a missing shard, or CSVs of different studies: status 2, named), and its picture.
+/// (unless --no-images; never for a shard, whose picture the merge draws), and reports the
+/// designs and how many failed. With `merge`, joins the shards' CSVs instead: every shard 1..N
+/// once, each design once, into the sweep.csv a single run writes (a missing shard, or CSVs of
+/// different studies: status 2, named), and its picture. A picture that cannot be made or
+/// written is status 3 after the report, the CSV written and kept.
 ExitStatus run_sweep(const SweepOptions& options, Context& ctx);
 
 /// `hexaglide sweep`'s flags (commands/design/sweep_cli.cpp).

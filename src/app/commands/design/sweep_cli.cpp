@@ -38,9 +38,11 @@ Command setup_sweep(const AddSubcommand& add_subcommand) {
   CLI::Option* spec = sub->add_option("SPEC", f->spec, "The study's JSON file (docs/interface.md \"Design studies\")");
   add_text_flag(sub, "--jobs", f->jobs,
                 "Worker threads, 1 to " + std::to_string(kMaxSweepJobs) + "; default one per core");
-  CLI::Option* shard = add_text_option(sub, "--shard", f->shard,
-                                       "K/N: only the K-th of N disjoint parts of the designs (design d is part "
-                                       "d mod N + 1); its sweep.csv starts with '# shard K/N'");
+  CLI::Option* shard =
+      add_text_option(sub, "--shard", f->shard,
+                      "K/N: only the K-th of N disjoint parts of the designs (design d is part "
+                      "d mod N + 1); its sweep.csv starts with '# shard K/N', and it draws no sweep.png (the "
+                      "merge does)");
   CLI::Option* merge = sub->add_option("--merge", f->merge,
                                        "CSV...: join the sweep.csv of every shard into the sweep.csv one run writes");
   excludes(merge, spec);
