@@ -4,13 +4,14 @@
 # (afterany: it runs even when a task failed, and then names the missing shard) and joins their
 # CSVs with `hexaglide sweep --merge` into OUT/sweep.csv and OUT/sweep.png. Then it exits; it
 # waits only with --wait, and resubmits nothing by itself. See docs/cluster.md.
-#   bash scripts/sweep_slurm.sh [-o DIR] [--wait] SPEC N [sbatch options...]
+#   bash scripts/sweep_slurm.sh [-o DIR] [--wait] SPEC N [sbatch options...] [-- hexaglide options...]
 # e.g.  bash scripts/sweep_slurm.sh study.json 20 --partition=short --time=02:00:00 --cpus-per-task=4
+#       bash scripts/sweep_slurm.sh study.json 20 --partition=short -- --robot lab.json --no-images
 set -euo pipefail
 
 usage() {
   cat <<'EOF'
-Usage: sweep_slurm.sh [-o DIR] [--wait] SPEC N [sbatch options...]
+Usage: sweep_slurm.sh [-o DIR] [--wait] SPEC N [sbatch options...] [-- hexaglide options...]
 
 Submits `hexaglide sweep SPEC` to Slurm as a job array of N tasks (task K runs shard K/N) and a
 merge job that runs after all of them, even when some failed, and joins their CSVs.
@@ -19,6 +20,10 @@ merge job that runs after all of them, even when some failed, and joins their CS
   N                     the number of array tasks (shards), a positive integer
   sbatch options        passed to both sbatch calls, e.g. --partition=short --time=02:00:00
                         --cpus-per-task=4 (each task runs hexaglide with --jobs = its CPUs)
+  -- hexaglide options  after a '--': passed to hexaglide in every task and in the merge, e.g.
+                        -- --robot base.json --jobs 8 --no-images --width 1600 --height 1200
+                        (--jobs to the tasks only, instead of their CPUs; --robot FILE made an
+                        absolute path; -o, --shard and --merge are the script's own)
   -o, --output-dir DIR  the output folder, default hexaglide_output in the current folder; it
                         must be on a file system that the compute nodes share
   --wait                wait for the merge job and exit with its status (0: the study is merged)
@@ -28,7 +33,7 @@ Environment: HEXAGLIDE  the program to run (default: hexaglide on PATH); it must
                         path on the compute nodes.
 
 Writes, under DIR:   sweep.csv, sweep.png     the merged study (by the merge job)
-                     shards/shard_K/          task K's sweep.csv and sweep.png
+                     shards/shard_K/          task K's sweep.csv (the tasks draw no picture)
                      logs/shard_K.log         task K's output;  logs/merge.log  the merge's
                      jobs/shard.sh, merge.sh  the two batch scripts, to resubmit one task by hand
 Exit status: 0 submitted (with --wait: merged); 1 Slurm refused; 2 bad input; 3 DIR not writable;
@@ -53,7 +58,13 @@ while [ $# -gt 0 ]; do
 done
 [ $# -ge 2 ] || { usage >&2; exit 2; }
 spec="$1"; n="$2"; shift 2
-sbatch_options=("$@")
+# sbatch's options up to a '--', hexaglide's after it.
+sbatch_options=()
+program_options=()
+while [ $# -gt 0 ]; do
+  if [ "$1" = "--" ]; then shift; program_options=("$@"); break; fi
+  sbatch_options+=("$1"); shift
+done
 
 [ -f "$spec" ] || die "no such SPEC file: $spec"
 [ -r "$spec" ] || die "SPEC file is not readable: $spec"
@@ -70,6 +81,39 @@ fi
   die "the program '$program' is not an executable file${HEXAGLIDE:+ (from HEXAGLIDE)}"
 program="$(cd "$(dirname "$program")" && pwd)/$(basename "$program")"
 spec="$(cd "$(dirname "$spec")" && pwd)/$(basename "$spec")"
+
+# hexaglide's options: the tasks' and the merge's (no --jobs: it computes nothing). A robot file
+# is made absolute, as SPEC is, for the nodes and for a resubmission from another folder.
+absolute_file() {  # absolute_file FLAG FILE: FILE as an absolute path, or die naming FLAG
+  [ -f "$2" ] && [ -r "$2" ] || die "$1: no such readable file: $2"
+  printf '%s/%s' "$(cd "$(dirname "$2")" && pwd)" "$(basename "$2")"
+}
+task_options=()
+merge_options=()
+user_jobs=0
+set -- "${program_options[@]}"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -o|--output-dir|--output-dir=*|--shard|--shard=*|--merge|--merge=*)
+      die "$1 after '--' is the script's own: choose the folder with -o DIR before SPEC" ;;
+    --robot)
+      [ $# -ge 2 ] || die "--robot needs a file"
+      file="$(absolute_file --robot "$2")" || exit 2
+      task_options+=(--robot "$file"); merge_options+=(--robot "$file"); shift 2 ;;
+    --robot=*)
+      file="$(absolute_file --robot "${1#*=}")" || exit 2
+      task_options+=(--robot "$file"); merge_options+=(--robot "$file"); shift ;;
+    --jobs)
+      [ $# -ge 2 ] || die "--jobs needs a number"
+      task_options+=(--jobs "$2"); user_jobs=1; shift 2 ;;
+    --jobs=*) task_options+=("$1"); user_jobs=1; shift ;;
+    *) task_options+=("$1"); merge_options+=("$1"); shift ;;
+  esac
+done
+# Without --jobs, each task takes the CPUs Slurm gave it.
+jobs_option=' --jobs "${SLURM_CPUS_PER_TASK:-1}"'
+[ "$user_jobs" = 0 ] || jobs_option=""
+quoted() { [ $# -eq 0 ] || printf ' %q' "$@"; }
 command -v sbatch >/dev/null || die "sbatch is not on PATH: run this on a Slurm login node"
 
 mkdir -p "$out" || die "cannot create the output folder $out" 3
@@ -81,8 +125,10 @@ fi
 mkdir -p "$out/shards" "$out/logs" "$out/jobs" || die "cannot write to $out" 3
 
 q() { printf '%q' "$1"; }
-# Task K: its shard into shards/shard_K. A task that fails keeps no CSV there, so that the merge
-# names its shard as missing instead of joining a partial or older one.
+# Task K: its shard into shards/shard_K (emptied first, so that no older CSV can pass for this
+# run's). hexaglide writes its files whole or not at all, so a CSV there is this run's complete
+# result: a task that fails after writing it keeps it; one that fails before leaves none, and the
+# merge names its shard as missing.
 cat > "$out/jobs/shard.sh" <<EOF
 #!/usr/bin/env bash
 # Written by scripts/sweep_slurm.sh: task K of the study's job array, shard K/$n of $(q "$spec").
@@ -94,10 +140,13 @@ dir=$(q "$out/shards")/shard_\$k
 echo "sweep_slurm: shard \$k/$n on \$(hostname) with \${SLURM_CPUS_PER_TASK:-1} CPU(s), job \${SLURM_JOB_ID:-?}, \$(date '+%F %T')"
 rm -rf "\$dir"
 status=0
-$(q "$program") sweep $(q "$spec") --shard "\$k/$n" --jobs "\${SLURM_CPUS_PER_TASK:-1}" -o "\$dir" || status=\$?
+$(q "$program") sweep $(q "$spec") --shard "\$k/$n"$jobs_option$(quoted "${task_options[@]}") -o "\$dir" || status=\$?
 if [ "\$status" -ne 0 ]; then
-  rm -f "\$dir/sweep.csv"
-  echo "sweep_slurm: task \$k failed with exit status \$status; it leaves no CSV" >&2
+  if [ -f "\$dir/sweep.csv" ]; then
+    echo "sweep_slurm: task \$k failed with exit status \$status after writing its CSV, which is complete and kept" >&2
+  else
+    echo "sweep_slurm: task \$k failed with exit status \$status; it leaves no CSV" >&2
+  fi
 fi
 exit "\$status"
 EOF
@@ -124,7 +173,7 @@ if [ \${#csvs[@]} -eq 0 ]; then
   echo "sweep_slurm: no task of the array left a CSV; nothing to merge" >&2
   exit 2
 fi
-exec $(q "$program") sweep --merge "\${csvs[@]}" -o "\$out"
+exec $(q "$program") sweep --merge "\${csvs[@]}"$(quoted "${merge_options[@]}") -o "\$out"
 EOF
 chmod +x "$out/jobs/shard.sh" "$out/jobs/merge.sh"
 

@@ -7,7 +7,11 @@
 #      the 4 shard logs must be there;
 #   2. the same with a program that fails for shard 3 only: the merge must fail, logs/shard_3.log
 #      must be there and logs/merge.log must name shard 3;
-#   3. task 3 resubmitted by hand and merged again (docs/cluster.md): now the single run's bytes.
+#   3. task 3 resubmitted by hand and merged again (docs/cluster.md): now the single run's bytes;
+#   4. hexaglide's options after '--' (--robot, --jobs) on a cluster without OSMesa: the tasks
+#      draw nothing and succeed with 2 threads each, the merge's picture fails (exit status 3)
+#      and its sweep.csv stays, that of a single run with that robot;
+#   5. the same with --no-images after '--': the merge succeeds and draws nothing.
 # Then it stops every daemon it started and removes its folder, also when it fails.
 #   bash tests/slurm/cluster_test.sh HEXAGLIDE_BINARY   (as root; e.g. build/test/hexaglide)
 # Prints SKIPPED and exits 0 only when slurm-wlm and munge are missing and cannot be installed
@@ -189,10 +193,11 @@ done
 echo "cluster_test: Slurm $(slurm scontrol --version | cut -d' ' -f2) up on localhost:$port ($cpus CPUs) after $(elapsed) s"
 
 cd "$tmp/work"
+hexaglide_options=()  # what submit passes to hexaglide after '--'
 submit() {  # submit LOG HEXAGLIDE [sweep_slurm.sh args...]: with --wait, at most 90 s
   # In the background, so that a signal to this test ends the wait at once (then the trap).
   HEXAGLIDE="$2" SLURM_CONF="$conf" timeout 90 bash "$root/scripts/sweep_slurm.sh" --wait "${@:3}" \
-    --time=00:05:00 --cpus-per-task=1 > "$1" 2>&1 &
+    --time=00:05:00 --cpus-per-task=1 ${hexaglide_options[@]+-- "${hexaglide_options[@]}"} > "$1" 2>&1 &
   submit_pid=$!
   wait "$submit_pid"
 }
@@ -208,6 +213,7 @@ for k in 1 2 3 4; do
   [ -f "$out/logs/shard_$k.log" ] || fail "no log of task $k: $out/logs/shard_$k.log"
   head -n 1 "$out/shards/shard_$k/sweep.csv" | grep -q "^# shard $k/4" ||
     fail "$out/shards/shard_$k/sweep.csv does not start with '# shard $k/4'"
+  [ ! -e "$out/shards/shard_$k/sweep.png" ] || fail "task $k drew $out/shards/shard_$k/sweep.png: only the merge draws"
 done
 [ -f "$out/logs/merge.log" ] || fail "no merge log"
 "$program" sweep "$spec" -o singledir > single.txt 2>&1 || { cat single.txt >&2; fail "the single run failed"; }
@@ -216,8 +222,8 @@ done
 cmp "$out/sweep.csv" singledir/sweep.csv ||
   { diff "$out/sweep.csv" singledir/sweep.csv | head -n 20 >&2; fail "the merged sweep.csv differs from the single run's"; }
 echo "cluster_test: merged sweep.csv of 4 Slurm tasks = the single run's ($(wc -l < singledir/sweep.csv) lines," \
-     "$(wc -c < singledir/sweep.csv) bytes, cmp); shards/shard_{1..4}/sweep.csv start with '# shard K/4';" \
-     "logs/shard_{1..4}.log and logs/merge.log there"
+     "$(wc -c < singledir/sweep.csv) bytes, cmp); shards/shard_{1..4}/sweep.csv start with '# shard K/4'" \
+     "and no task drew a picture; logs/shard_{1..4}.log and logs/merge.log there"
 
 # 2. Shard 3 fails: the merge fails and names it.
 cat > "$tmp/failing_hexaglide" <<EOF
@@ -260,5 +266,44 @@ state=$(wait_job "$merge")
 cmp "$out/sweep.csv" singledir/sweep.csv || fail "the merge after task 3 again differs from the single run's"
 echo "cluster_test: task 3 resubmitted by hand with jobs/shard.sh and merged again with jobs/merge.sh: sweep.csv" \
      "= the single run's (cmp)"
+
+# 4. hexaglide's options after '--', on nodes without OSMesa (HEXAGLIDE_OSMESA reaches the jobs
+# through sbatch's --export=ALL): a robot file given relative to here, and 2 threads per task
+# although each has 1 CPU.
+echo '{"rail_length": 1400}' > robot.json
+"$program" --robot robot.json sweep "$spec" -o singlerobot > single_robot.txt 2>&1 ||
+  { cat single_robot.txt >&2; fail "the single run with --robot failed"; }
+! cmp -s singlerobot/sweep.csv singledir/sweep.csv || fail "--robot robot.json changes nothing: a useless check"
+no_osmesa=/nonexistent/libOSMesa.so.8
+hexaglide_options=(--robot robot.json --jobs 2)
+status=0
+HEXAGLIDE_OSMESA="$no_osmesa" submit submit_flags.txt "$program" -o flags "$spec" 4 || status=$?
+out="$tmp/work/flags"
+[ "$status" -eq 3 ] || { study_logs submit_flags.txt "$out"; fail "the merge without OSMesa ended with $status, not 3"; }
+for k in 1 2 3 4; do
+  grep -q "shard $k/4 of 24 designs (.* on 2 threads)" "$out/logs/shard_$k.log" ||
+    { study_logs submit_flags.txt "$out"; fail "task $k did not run on 2 threads (--jobs 2 after '--')"; }
+  [ ! -e "$out/shards/shard_$k/sweep.png" ] || fail "task $k drew a picture"
+done
+grep -q -- "--robot $(printf %q "$tmp/work/robot.json")" "$out/jobs/shard.sh" ||
+  fail "jobs/shard.sh does not pass the robot file as an absolute path"
+grep -q -- "--jobs" "$out/jobs/merge.sh" && fail "jobs/merge.sh passes --jobs to the merge"
+grep -q "cannot make the pictures" "$out/logs/merge.log" || { cat "$out/logs/merge.log" >&2; fail "merge.log does not say why there is no picture"; }
+grep -q "is written and kept" "$out/logs/merge.log" || { cat "$out/logs/merge.log" >&2; fail "merge.log does not say the CSV is kept"; }
+cmp "$out/sweep.csv" singlerobot/sweep.csv || fail "the merge without a picture lost or changed sweep.csv"
+[ ! -e "$out/sweep.png" ] || fail "the merge without OSMesa left a sweep.png"
+echo "cluster_test: with '-- --robot robot.json --jobs 2' and no OSMesa, the 4 tasks ran on 2 threads each and drew" \
+     "nothing; the merge ended with status 3 (no picture) and kept sweep.csv = a single run with that robot (cmp)"
+
+# 5. The same with --no-images after '--': the merge draws nothing and succeeds.
+hexaglide_options=(--robot robot.json --no-images)
+HEXAGLIDE_OSMESA="$no_osmesa" submit submit_no_images.txt "$program" -o no_images "$spec" 4 ||
+  { study_logs submit_no_images.txt "$tmp/work/no_images"; fail "the study with '-- --no-images' failed"; }
+hexaglide_options=()
+out="$tmp/work/no_images"
+grep -q -- "--no-images" "$out/jobs/merge.sh" || fail "jobs/merge.sh does not pass --no-images"
+cmp "$out/sweep.csv" singlerobot/sweep.csv || fail "the study with '-- --no-images' differs from the single run's"
+[ ! -e "$out/sweep.png" ] || fail "the merge drew sweep.png despite --no-images"
+echo "cluster_test: with '-- --robot robot.json --no-images' and no OSMesa the study merged (status 0), no picture"
 
 echo "cluster_test: passed in $(elapsed) s"
