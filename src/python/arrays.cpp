@@ -109,8 +109,12 @@ void for_each_row(std::size_t count, const std::function<void(std::size_t, std::
 
 void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
                        const char* name) {
+  raise_unreachable(row, pose, check, name, app::unreachable_reason(check));
+}
+
+void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
+                       const char* name, const std::string& reason) {
   const Pose q{Vector6(Eigen::Map<const Vector6>(pose))};
-  const std::string reason = app::unreachable_reason(check);
   py::list legs;
   if (check.fault == PoseFault::leg) {
     for (int i = 0; i < kLegs; ++i)

@@ -53,6 +53,10 @@ void for_each_row(std::size_t count, const std::function<void(std::size_t begin,
 /// legs at fault; empty when the fault is not a leg's), reason and pose.
 [[noreturn]] void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
                                     const char* name);
+/// The same with the reason given: the program's words for a pose that passes `check` and is
+/// still refused (app::PoseJacobian::unreachable: a bar horizontal, where Jac is undefined).
+[[noreturn]] void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
+                                    const char* name, const std::string& reason);
 
 /// Creates hexaglide.Unreachable in `m`.
 void define_exceptions(py::module_& m);

@@ -121,15 +121,13 @@ FkSolutions fk(const Robot& robot, const py::object& heights, const py::object& 
   return s;
 }
 
+/// `hexaglide jacobian`'s rule (app::jacobian_at_pose): a pose outside the workspace, or one
+/// where a bar is horizontal, raises Unreachable with the command's reason.
 JacobianAnalysis jacobian(const Robot& robot, const py::object& pose) {
   const std::vector<double> v = vector_argument(pose, 6, "pose", "coordinate");
-  const Pose q(Eigen::Map<const Vector6>(v.data()));
-  const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, q);
-  if (a) return *a;
-  if (const PoseCheck c = check_pose(robot, q); !c.inside()) raise_unreachable(std::nullopt, v.data(), c, "pose");
-  // Inside the workspace and still undefined: a bar exactly horizontal (an inverse singularity).
-  throw py::value_error("pose: " + app::format_vector(q, 4) +
-                        ": Jac is undefined there, a bar is horizontal (an inverse singularity)");
+  app::PoseJacobian j = app::jacobian_at_pose(robot, Pose(Eigen::Map<const Vector6>(v.data())));
+  if (!j.analysis) raise_unreachable(std::nullopt, v.data(), j.check, "pose", j.unreachable);
+  return *j.analysis;
 }
 
 PoseCheck check(const Robot& robot, const py::object& pose, bool reject_singular, double min_bar_angle) {
@@ -226,8 +224,10 @@ direct singularity (infinite at one).)")
       .def_readonly("condition_number", &JacobianAnalysis::condition_number)
       .def_readonly("phi_q_condition_number", &JacobianAnalysis::phi_q_condition_number);
   m.def("jacobian", &jacobian, py::arg("robot"), py::arg("pose"),
-        R"(The Jacobian analysis at one pose (mm, rad): a Jacobian. Raises hexaglide.Unreachable
-where it is undefined (a bar that does not reach its rail, or is horizontal).
+        R"(The Jacobian analysis at one pose (mm, rad): a Jacobian. As `hexaglide jacobian`, raises
+hexaglide.Unreachable with its reason for a pose outside the workspace (docs/model.md: a bar
+that does not reach its rail, a slider off its rail, the platform outside the base prism or
+below the floor) or where Jac is undefined (a bar horizontal).
 
 >>> hexaglide.jacobian(hexaglide.Robot(), [200, 100, 400, math.pi / 6, 0, 0]).det_phi_q
 -35960900.4...)");

@@ -1,6 +1,7 @@
 """Every exception path: the right exception, with the program's own message."""
 import json
 import math
+import subprocess
 
 import numpy as np
 import pytest
@@ -29,9 +30,67 @@ def test_a_pose_outside_the_base_is_named_by_its_point(robot):
 
 
 def test_where_the_jacobian_is_undefined(robot):
-    # A bar that cannot reach its rail (a slider off its rail still has a Jacobian).
+    # A bar that cannot reach its rail.
     with pytest.raises(hexaglide.Unreachable, match=r"^pose: pose \[1500.0000, .* no real intersection"):
         hexaglide.jacobian(robot, [1500, 0, 400, 0, 0, 0])
+
+
+def jacobian_command(program, pose):
+    """`hexaglide jacobian --pose POSE`: (its status, its standard error)."""
+    done = subprocess.run([program, "jacobian", "--no-images", "--pose", ",".join(repr(float(v)) for v in pose)],
+                          capture_output=True, text=True)
+    return done.returncode, done.stderr
+
+
+def test_jacobian_refuses_the_poses_the_jacobian_command_refuses(robot, program):
+    # Issue 30: every bar reaches its rail, every slider is above its rail's top: Jac exists as
+    # a matrix, and the command still refuses the pose (status 1).
+    q = [0, 0, 2000, 0, 0, 0]
+    with pytest.raises(hexaglide.Unreachable) as e:
+        hexaglide.jacobian(robot, q)
+    assert e.value.reason == "legs 1, 2, 3, 4, 5, 6: slider above its rail"
+    assert str(e.value) == ("pose: pose [0.0000, 0.0000, 2000.0000, 0.0000, 0.0000, 0.0000] unreachable: "
+                            "legs 1, 2, 3, 4, 5, 6: slider above its rail")
+    assert e.value.row is None and e.value.legs == [1, 2, 3, 4, 5, 6]
+    np.testing.assert_array_equal(e.value.pose, q)
+    assert jacobian_command(program, q) == (1, "Pose unreachable: " + e.value.reason + "\n")
+    # The other ways out of the workspace, each with the command's reason; and a steep tilt that
+    # both accept.
+    for q, fault in (([1500, 0, 400, 0, 0, 0], hexaglide.PoseFault.leg), ([800, 0, 400, 0, 0, 0], hexaglide.PoseFault.leg),
+                     ([0, 0, 200, 0, 1.0, 0], hexaglide.PoseFault.below_floor),
+                     ([0, 0, 1200, 0, 0, 0], hexaglide.PoseFault.leg), ([0, 0, 400, 0.9, 0, 0], None)):
+        status, message = jacobian_command(program, q)
+        if fault is None:
+            assert (status, message) == (0, "")
+            assert hexaglide.jacobian(robot, q).jac.shape == (6, 6)
+            continue
+        assert status == 1, message
+        with pytest.raises(hexaglide.Unreachable) as e:
+            hexaglide.jacobian(robot, q)
+        assert message == "Pose unreachable: " + e.value.reason + "\n"
+        check = hexaglide.check_pose(robot, q)
+        assert check.fault == fault and check.reason == e.value.reason
+    # A reachable pose still gives the thesis' Fig. 5.2.
+    j = hexaglide.jacobian(robot, [200, 100, 400, math.pi / 6, 0, 0])
+    assert jacobian_command(program, [200, 100, 400, math.pi / 6, 0, 0])[0] == 0
+    np.testing.assert_array_equal(np.round(j.jac[0], 4), [-0.1107, 0.9838, -1.0000, 90.5164, 248.3758, 234.3241])
+
+
+def test_jacobian_accepts_exactly_the_poses_in_the_workspace(robot):
+    rng = np.random.default_rng(30)
+    q = np.column_stack([rng.uniform(-500, 500, 400), rng.uniform(-500, 500, 400), rng.uniform(0, 1600, 400),
+                         rng.uniform(-0.6, 0.6, 400), rng.uniform(-0.6, 0.6, 400), rng.uniform(-0.6, 0.6, 400)])
+    refused = 0
+    for pose in q:
+        check = hexaglide.check_pose(robot, pose)
+        if check:
+            assert hexaglide.jacobian(robot, pose).jac.shape == (6, 6)
+            continue
+        refused += 1
+        with pytest.raises(hexaglide.Unreachable) as e:
+            hexaglide.jacobian(robot, pose)
+        assert e.value.reason == check.reason
+    assert 0 < refused < len(q)
 
 
 @pytest.mark.parametrize("bad, message", [

@@ -198,6 +198,17 @@ std::string unreachable_reason(const PoseCheck& check) {
   }
 }
 
+PoseJacobian jacobian_at_pose(const Robot& robot, const Pose& q) {
+  PoseJacobian j{check_pose(robot, q), std::nullopt, {}};
+  if (!j.check.inside()) {
+    j.unreachable = unreachable_reason(j.check);
+    return j;
+  }
+  j.analysis = analyse_jacobian(robot, j.check.ik);
+  if (!j.analysis) j.unreachable = "a bar is horizontal (an inverse singularity), where Jac is undefined";
+  return j;
+}
+
 std::string describe_pose(const Pose& q) { return "[x, y, z, rx, ry, rz] = " + format_vector(q, 4) + " (mm, rad)"; }
 
 nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }

@@ -1,13 +1,16 @@
 #pragma once
 /// Text formatting of the reports (numbers, vectors, the `Jac` matrix) and JSON helpers: every
-/// way the app writes a number is here, one function a way.
+/// way the app writes a number is here, one function a way; and why a pose is refused, in the
+/// words (and by the rule, for the Jacobian) that the program and the Python module share.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
+#include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/model/types.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
@@ -81,6 +84,19 @@ std::string describe_faults(const IkResult& ik);
 /// e.g. "a platform point is below the floor (the joint of leg 3 at z = -12.5000 mm)".
 /// Precondition: !check.inside().
 std::string unreachable_reason(const PoseCheck& check);
+
+/// The Jacobian at a pose under the one rule of `hexaglide jacobian` (option 4) and Python's
+/// `jacobian`: the pose must pass check_pose (docs/model.md's workspace) and Jac must be defined
+/// there (no bar horizontal: an inverse singularity). Exactly one of `analysis` and
+/// `unreachable` is set.
+struct PoseJacobian {
+  PoseCheck check;                           ///< the pose check (its IK is the analysis')
+  std::optional<JacobianAnalysis> analysis;  ///< the matrices, where the pose is accepted
+  /// Else why not, in the program's words (after "Pose unreachable: "): unreachable_reason, or
+  /// "a bar is horizontal (an inverse singularity), where Jac is undefined".
+  std::string unreachable;
+};
+PoseJacobian jacobian_at_pose(const Robot& robot, const Pose& q);
 
 /// "[x, y, z, rx, ry, rz] = [...] (mm, rad)" with 4 decimals, for reports.
 std::string describe_pose(const Pose& q);

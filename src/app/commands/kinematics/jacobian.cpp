@@ -10,16 +10,13 @@
 namespace hexaglide::app {
 
 ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
-  const PoseCheck check = check_pose(ctx.robot, options.pose);
-  if (!check.inside()) {
-    ctx.err << "Pose unreachable: " << unreachable_reason(check) << '\n';
+  // The rule Python's jacobian shares (output/report_format.hpp).
+  const PoseJacobian j = jacobian_at_pose(ctx.robot, options.pose);
+  if (!j.analysis) {
+    ctx.err << "Pose unreachable: " << j.unreachable << '\n';
     return ExitStatus::no_solution;
   }
-  const std::optional<JacobianAnalysis> a = analyse_jacobian(ctx.robot, check.ik);
-  if (!a) {
-    ctx.err << "Pose unreachable: a bar is horizontal (an inverse singularity), where Jac is undefined\n";
-    return ExitStatus::no_solution;
-  }
+  const std::optional<JacobianAnalysis>& a = j.analysis;
   // The robot file's limit (max_condition_number; kNearDirectSingularityCondition by default).
   const double near = ctx.robot.parameters().limits.max_condition_number;
   if (!(a->phi_q_condition_number <= near))
