@@ -1,8 +1,13 @@
 // `hexaglide certify`: answers, JSON keys, the picture, witnesses that the other
 // commands confirm, a planted singular robot, bad input.
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <numbers>
 #include <set>
+#include <string>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -24,6 +29,9 @@ TEST(CertifyE2e, CertifiedRegionReportJsonAndPicture) {
   const Outcome text = run(dir, "certify --max-angle 0.3 --region 100,200,-50,50");
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("Answer: CERTIFIED: no direct singularity"), std::string::npos) << text.out;
+  // The limit as given, not rounded: the text reads back as the very double certified.
+  EXPECT_NE(text.out.find("with the rotation angle at most 0.3 rad, C in"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("a rotation angle of at most 0.3 rad (proof"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("Boxes: "), std::string::npos);
   EXPECT_NE(text.out.find(" examined in "), std::string::npos);
   EXPECT_NE(text.out.find("Wrote hexaglide_output/certify.png"), std::string::npos);
@@ -109,6 +117,74 @@ TEST(CertifyE2e, FindLimitBracketsTheLimitOfARegion) {
   EXPECT_EQ(j["max_angle"].get<double>(), certified);
   EXPECT_EQ(j["witness_pose"].size(), 6u);
   EXPECT_EQ(j["files"], json::array({"hexaglide_output/certify.png"}));
+}
+
+/// The first number after `label` in `text` (NaN when there is none), and what follows it.
+double number_after(const std::string& text, const std::string& label, std::size_t* end = nullptr) {
+  const std::size_t at = text.find(label);
+  if (at == std::string::npos) return std::nan("");
+  char* stop = nullptr;
+  const double v = std::strtod(text.c_str() + at + label.size(), &stop);
+  if (end) *end = static_cast<std::size_t>(stop - text.c_str());
+  return v;
+}
+
+/// The rotation angle of the roll-pitch-yaw pose q (rad): that of R = Rx Ry Rz.
+double rotation_angle(const json& q) {
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(q[3].get<double>(), Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(q[4].get<double>(), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(q[5].get<double>(), Eigen::Vector3d::UnitZ()))
+                                .toRotationMatrix();
+  return Eigen::AngleAxisd(R).angle();
+}
+
+// Issue 30: the printed bounds lie on their side of the proven values (a certified angle
+// rounded down, a singular one up, in rad and in degrees), and the witness pose's own angle is
+// told apart from the segment's.
+TEST(CertifyE2e, PrintedBoundsAreOnTheirSideOfTheJsonsValues) {
+  TempDir dir;
+  const std::string args = "certify --find-limit --tolerance 0.15 --region -480,-460,30,50 --threads 1 --no-images";
+  const Outcome r = run(dir, args + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  const double certified = j["certified_angle"].get<double>(), singular = j["witness_angle"].get<double>();
+  const Outcome text = run(dir, args);
+  ASSERT_EQ(text.status, 0) << text.err;
+  std::size_t at = 0;
+  const double printed_certified = number_after(text.out, "Certified angle: ", &at);
+  const double printed_certified_deg = number_after(text.out.substr(at), " rad (");
+  const double printed_singular = number_after(text.out, "Singular angle:  ", &at);
+  const double printed_singular_deg = number_after(text.out.substr(at), " rad (");
+  EXPECT_LE(printed_certified, certified) << text.out;
+  EXPECT_GT(printed_certified, certified - 1e-4) << text.out;
+  EXPECT_GE(printed_singular, singular) << text.out;
+  EXPECT_LT(printed_singular, singular + 1e-4) << text.out;
+  const double degree = std::numbers::pi / 180.0;
+  EXPECT_LE(printed_certified_deg, certified / degree) << text.out;
+  EXPECT_GE(printed_singular_deg, singular / degree) << text.out;
+  EXPECT_LE(number_after(text.out, "Interval: ["), certified) << text.out;
+  EXPECT_GE(number_after(text.out.substr(text.out.find("Interval: [")), ", "), singular) << text.out;
+  EXPECT_GE(number_after(text.out, "largest rotation angle on it at most "), singular) << text.out;
+  // Each certified step's limit is a lower bound, each singular step's an upper one.
+  for (std::size_t line = text.out.find("  step "); line != std::string::npos;
+       line = text.out.find("  step ", line + 1)) {
+    const std::string step = text.out.substr(line, text.out.find('\n', line) - line);
+    const double limit = number_after(step, ": limit ");
+    ASSERT_FALSE(std::isnan(limit)) << step;
+    // The steps' limits are not in the JSON: the certified angle is the largest certified one,
+    // and a singular step's limit bounds its segment's angle.
+    if (step.find(": certified") != std::string::npos) EXPECT_LE(limit, certified) << step;
+    if (step.find(": singular") != std::string::npos)
+      EXPECT_GE(limit, number_after(step, "(a singular segment at angles up to ")) << step;
+  }
+  // The witness pose's own angle: its own key, and said to be its own.
+  ASSERT_TRUE(j.contains("witness_pose_angle"));
+  EXPECT_NEAR(j["witness_pose_angle"].get<double>(), rotation_angle(j["witness_pose"]), 1e-12);
+  EXPECT_NE(text.out.find("the witness pose's own rotation angle "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("(the segment's angle, JSON witness_angle; the witness pose's own is JSON "
+                          "witness_pose_angle)"),
+            std::string::npos)
+      << text.out;
 }
 
 TEST(CertifyE2e, ABudgetTooSmallIsUnknown) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <span>
 #include <string>
@@ -17,8 +18,55 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-/// "0.3261 rad (18.68 deg)".
+/// "0.3261 rad (18.68 deg)": an angle that bounds nothing (a pose's own), to nearest.
 std::string angle_text(double rad) { return fixed(rad, 4) + " rad (" + fixed(rad / kDegree, 2) + " deg)"; }
+
+/// `rad` in degrees, as a double on `side` of the exact value: computed in long double (x86-64's
+/// 64-bit significand: three roundings of 2^-64 relative, for pi, 180 / pi and the product),
+/// widened by 4 of its ulps towards that side, then rounded to a double towards it.
+double degrees_bound(double rad, BoundSide side) {
+  const bool down = side == BoundSide::lower;
+  long double deg = static_cast<long double>(rad) * (180.0L / std::numbers::pi_v<long double>);
+  for (int k = 0; k < 4; ++k) deg = std::nextafter(deg, down ? -HUGE_VALL : HUGE_VALL);
+  double d = static_cast<double>(deg);
+  if (down ? d > deg : d < deg) d = std::nextafter(d, down ? -HUGE_VAL : HUGE_VAL);
+  return d;
+}
+
+/// A proven bound on a rotation angle, "0.3238 rad (18.55 deg)", each figure rounded to its
+/// side (fixed_bound).
+std::string bound_text(double rad, BoundSide side) {
+  return fixed_bound(rad, 4, side) + " rad (" + fixed_bound(degrees_bound(rad, side), 2, side) + " deg)";
+}
+
+/// The side of the first singular angle that a limit certified at with `answer` is proven to
+/// lie on: CERTIFIED, every angle up to it is free (a lower bound); SINGULAR, a singularity
+/// lies at an angle up to it (an upper bound); UNKNOWN proves nothing.
+std::optional<BoundSide> proven_side(CertifyAnswer answer) {
+  switch (answer) {
+    case CertifyAnswer::certified: return BoundSide::lower;
+    case CertifyAnswer::singular: return BoundSide::upper;
+    case CertifyAnswer::unknown: break;
+  }
+  return std::nullopt;
+}
+
+/// A limit found by --find-limit's bisection, with the degrees: rounded to its proven side,
+/// else to nearest.
+std::string limit_text(double rad, CertifyAnswer answer) {
+  const std::optional<BoundSide> side = proven_side(answer);
+  return side ? bound_text(rad, *side) : angle_text(rad);
+}
+
+/// The same in rad alone, for the picture's subtitle: "0.3238 rad".
+std::string limit_rad(double rad, CertifyAnswer answer) {
+  const std::optional<BoundSide> side = proven_side(answer);
+  return (side ? fixed_bound(rad, 4, *side) : fixed(rad, 4)) + " rad";
+}
+
+/// A limit the user gave (`--max-angle`, `--min-bar-angle`) as typed: the shortest text that
+/// reads back as exactly the limit certified ("0.3", "pi/6"), so that nothing is rounded.
+std::string given_text(double rad) { return typed_angle(rad) + " rad"; }
 
 /// A length as typed when it is short (100, -12.5), else to 2 decimals (830.52).
 std::string length_text(double mm) {
@@ -51,7 +99,8 @@ void print_counts(std::ostream& out, const CertifyResult& r) {
 void print_witness(std::ostream& out, const CertifyWitness& w, const char* indent) {
   out << indent << "witness pose " << describe_pose(w.pose) << "\n"
       << indent << "every digit, for --pose: " << typed(std::span(w.pose.data(), 6)) << "\n"
-      << indent << "rotation angle " << angle_text(w.angle) << "; det(Phi_q) in " << det_range_text(w.det_phi_q);
+      << indent << "the witness pose's own rotation angle " << angle_text(w.angle) << "; det(Phi_q) in "
+      << det_range_text(w.det_phi_q);
   if (w.is_reference)
     out << " (contains 0)\n";
   else
@@ -68,18 +117,19 @@ void print_segment(std::ostream& out, const CertifySegment& g, const char* inden
       << indent << "  every digit, for --pose: " << typed(std::span(g.from.data(), 6)) << " and "
       << typed(std::span(g.to.data(), 6)) << "\n"
       << indent << "  (straight in x, y, z and the Gibbs vector, from " << typed(std::span(g.gibbs_from.data(), 3))
-      << " to " << typed(std::span(g.gibbs_to.data(), 3)) << "); largest rotation angle on it " << angle_text(g.angle)
-      << "\n";
+      << " to " << typed(std::span(g.gibbs_to.data(), 3)) << "); largest rotation angle on it at most "
+      << bound_text(g.angle, BoundSide::upper) << " (the proven bound; the witness pose's own angle is not)\n";
 }
 
-void print_answer(std::ostream& out, const CertifyResult& r) {
+/// `limit`: how the certification's limit is printed (given_text or limit_text).
+void print_answer(std::ostream& out, const CertifyResult& r, const std::string& limit) {
   out << "Answer: ";
   switch (r.answer) {
     case CertifyAnswer::certified:
       out << "CERTIFIED: no direct singularity. det(Phi_q) is " << sign_word(r.reference_det.lower)
           << ", as at the reference pose, at every pose of the workspace with C in the region and a rotation angle "
              "of at most "
-          << angle_text(r.max_angle) << " (proof, README \"certify\")\n";
+          << limit << " (proof, README \"certify\")\n";
       break;
     case CertifyAnswer::singular:
       out << "SINGULAR: "
@@ -99,12 +149,13 @@ void print_answer(std::ostream& out, const CertifyResult& r) {
   }
 }
 
-/// certify.png of `r` (the last certification), the singular segment (else the witness) marked.
+/// certify.png of `r` (the last certification), the singular segment (else the witness) marked;
+/// `limit` is r.max_angle as the report prints it (rad).
 void write_picture(Context& ctx, const CertifyResult& r, const std::optional<CertifyWitness>& witness,
-                   const std::optional<CertifySegment>& segment, const std::string& title) {
+                   const std::optional<CertifySegment>& segment, const std::string& title, const std::string& limit) {
   render::CertifyMap map;
   map.title = title;
-  map.subtitle = std::string(describe(r.answer)) + " at " + fixed(r.max_angle, 4) + " rad: ";
+  map.subtitle = std::string(describe(r.answer)) + " at " + limit + ": ";
   if (r.stats.boxes == 0 && r.witness && !r.witness->is_reference)
     map.subtitle += "witness found among the " + std::to_string(r.stats.samples) + " random poses tried first, " +
                     fixed(r.seconds, 1) + " s (no box examined)";
@@ -117,7 +168,7 @@ void write_picture(Context& ctx, const CertifyResult& r, const std::optional<Cer
   map.tiles = r.tiles;
   if (segment) {
     map.witness_xy = Vector2(segment->from[0], segment->from[1]);
-    map.witness_label = "singular";
+    map.witness_label = "singular, angles <= " + fixed_bound(segment->angle, 4, BoundSide::upper) + " rad";
     map.witness_legend = "singular segment (proven)";
   } else if (witness) {
     map.witness_xy = Vector2(witness->pose[0], witness->pose[1]);
@@ -126,6 +177,12 @@ void write_picture(Context& ctx, const CertifyResult& r, const std::optional<Cer
 }
 
 nlohmann::json witness_json(const std::optional<CertifyWitness>& w) { return w ? to_json(w->pose) : nlohmann::json(); }
+
+/// The witness pose's own rotation angle (JSON `witness_pose_angle`): not `witness_angle`, the
+/// segment's, which is the bound.
+nlohmann::json witness_pose_angle_json(const std::optional<CertifyWitness>& w) {
+  return w ? nlohmann::json(w->angle) : nlohmann::json();
+}
 
 nlohmann::json segment_json(const std::optional<CertifySegment>& g) {
   if (!g) return nlohmann::json();
@@ -144,22 +201,24 @@ nlohmann::json region_json(const CertifyRegion& r) {
 
 ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
   const CertifyResult r = certify_no_direct_singularity(ctx.robot, options.limit.certify);
+  const std::string limit = given_text(r.max_angle);
   if (!ctx.common.json) {
-    ctx.out << "Certifying that det(Phi_q) does not vanish in the workspace with the rotation angle at most "
-            << angle_text(r.max_angle) << ", C in " << region_text(r.region);
-    if (r.min_bar_angle > 0) ctx.out << ", every bar at least " << angle_text(r.min_bar_angle) << " from horizontal";
+    ctx.out << "Certifying that det(Phi_q) does not vanish in the workspace with the rotation angle at most " << limit
+            << ", C in " << region_text(r.region);
+    if (r.min_bar_angle > 0) ctx.out << ", every bar at least " << given_text(r.min_bar_angle) << " from horizontal";
     ctx.out << "\nReference pose: det(Phi_q) in " << det_range_text(r.reference_det) << "\n";
     print_counts(ctx.out, r);
-    print_answer(ctx.out, r);
+    print_answer(ctx.out, r, limit);
   }
   if (!ctx.common.no_images)
     write_picture(ctx, r, r.witness, r.singular_segment,
-                  "certify: rotation angle up to " + fixed(r.max_angle, 4) + " rad, boxes projected on (x, y)");
+                  "certify: rotation angle up to " + limit + ", boxes projected on (x, y)", limit);
   if (ctx.common.json) {
     nlohmann::json j{{"answer", describe(r.answer)},
                      {"max_angle", r.max_angle},
                      {"boxes", r.stats.boxes},
                      {"witness_pose", witness_json(r.witness)},
+                     {"witness_pose_angle", witness_pose_angle_json(r.witness)},
                      {"singular_segment", segment_json(r.singular_segment)},
                      {"seconds", r.seconds},
                      {"region", region_json(r.region)},
@@ -178,45 +237,52 @@ ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
   if (!ctx.common.json) {
     ctx.out << "Searching the largest rotation angle free of direct singularities, C in " << region_text(last.region);
     if (last.min_bar_angle > 0)
-      ctx.out << ", every bar at least " << angle_text(last.min_bar_angle) << " from horizontal";
+      ctx.out << ", every bar at least " << given_text(last.min_bar_angle) << " from horizontal";
     ctx.out << " (to " << fixed(options.limit.tolerance, 4) << " rad)\n";
     int n = 0;
     for (const LimitStep& s : r.steps) {
-      ctx.out << "  step " << ++n << ": limit " << angle_text(s.max_angle) << ": " << describe(s.answer);
+      ctx.out << "  step " << ++n << ": limit " << limit_text(s.max_angle, s.answer) << ": " << describe(s.answer);
       if (s.answer == CertifyAnswer::singular)
-        ctx.out << " (a singular segment at " << fixed(s.singular_angle, 4) << " rad)";
+        ctx.out << " (a singular segment at angles up to " << fixed_bound(s.singular_angle, 4, BoundSide::upper)
+                << " rad)";
       ctx.out << ", " << s.boxes << " boxes, " << fixed(s.seconds, 2) << " s\n";
     }
     ctx.out << "Boxes: " << r.boxes << " examined in " << fixed(r.seconds, 2) << " s\n";
     if (r.certified_angle)
-      ctx.out << "Certified angle: " << angle_text(*r.certified_angle)
+      ctx.out << "Certified angle: " << bound_text(*r.certified_angle, BoundSide::lower)
               << ": every rotation up to it is proven free of direct singularities\n";
     else
       ctx.out << "Certified angle: none\n";
     if (r.singular_segment) {
-      ctx.out << "Singular angle:  " << angle_text(r.singular_segment->angle)
+      ctx.out << "Singular angle:  " << bound_text(r.singular_segment->angle, BoundSide::upper)
               << (r.witness->is_reference ? ": beside the reference pose itself\n"
                                           : ": a direct singularity is proven on a segment of the workspace with "
-                                            "rotation angles up to it\n");
+                                            "rotation angles up to it (the segment's angle, JSON witness_angle; the "
+                                            "witness pose's own is JSON witness_pose_angle)\n");
       print_witness(ctx.out, *r.witness, "  ");
       print_segment(ctx.out, *r.singular_segment, "  ");
     } else {
       ctx.out << "Singular angle:  none proven\n";
     }
     if (r.certified_angle && r.singular_segment)
-      ctx.out << "Interval: [" << fixed(*r.certified_angle, 4) << ", " << fixed(r.singular_segment->angle, 4)
-              << "] rad, " << fixed(r.singular_segment->angle - *r.certified_angle, 4) << " rad wide\n";
+      ctx.out << "Interval: [" << fixed_bound(*r.certified_angle, 4, BoundSide::lower) << ", "
+              << fixed_bound(r.singular_segment->angle, 4, BoundSide::upper) << "] rad, at most "
+              << fixed_bound(std::nextafter(r.singular_segment->angle - *r.certified_angle, HUGE_VAL), 4,
+                             BoundSide::upper)
+              << " rad wide\n";
     if (!r.note.empty()) ctx.out << "Note: " << r.note << "\n";
   }
   if (!ctx.common.no_images)
     write_picture(ctx, last, r.witness, r.singular_segment,
-                  "certify --find-limit: the last certification's boxes on (x, y) and the singularity");
+                  "certify --find-limit: the last certification's boxes on (x, y) and the singularity",
+                  limit_rad(last.max_angle, last.answer));
   if (ctx.common.json) {
     nlohmann::json j{
         {"answer", describe(r.certified_angle ? CertifyAnswer::certified : last.answer)},
         {"max_angle", r.certified_angle.value_or(last.max_angle)},
         {"boxes", r.boxes},
         {"witness_pose", witness_json(r.witness)},
+        {"witness_pose_angle", witness_pose_angle_json(r.witness)},
         {"certified_angle", r.certified_angle ? nlohmann::json(*r.certified_angle) : nlohmann::json()},
         {"singular_segment", segment_json(r.singular_segment)},
         {"witness_angle", r.singular_segment ? nlohmann::json(r.singular_segment->angle) : nlohmann::json()},
