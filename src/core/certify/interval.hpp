@@ -18,11 +18,24 @@
 
 #include <boost/numeric/interval.hpp>
 
-// Outward rounding needs IEEE arithmetic as it is: -ffast-math (or -ffinite-math-only) lets
-// the compiler reassociate, contract and assume away infinities and NaNs, and every enclosure
-// would be a guess.
+// Outward rounding needs IEEE arithmetic as it is. -ffast-math and -ffinite-math-only let the
+// compiler assume away infinities and NaNs. -fassociative-math (GCC defines
+// __ASSOCIATIVE_MATH__; it comes with -funsafe-math-optimizations, with -ffast-math even under
+// -fno-finite-math-only, or given with -fno-signed-zeros -fno-trapping-math) lets it
+// reassociate: a lower bound -((-a) - b) becomes a + b, rounded up like the upper one, and every
+// interval sum collapses to a point. -freciprocal-math (__RECIPROCAL_MATH__) turns a / b into
+// a * (1 / b), rounded twice. -fno-signed-zeros (__NO_SIGNED_ZEROS__) and -fno-trapping-math
+// (__NO_TRAPPING_MATH__) give up what code that depends on the rounding mode relies on (-(a - b)
+// is not b - a when rounding upward; operations stay where they are written). With any of them
+// every enclosure would be a guess.
 #if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__ != 0)
 #error "the certifier's interval arithmetic must not be built with -ffast-math or -ffinite-math-only"
+#endif
+#if defined(__ASSOCIATIVE_MATH__) || defined(__RECIPROCAL_MATH__)
+#error "the certifier's intervals must not be built with -fassociative-math or -freciprocal-math"
+#endif
+#if defined(__NO_SIGNED_ZEROS__) || defined(__NO_TRAPPING_MATH__)
+#error "the certifier's intervals must not be built with -fno-signed-zeros or -fno-trapping-math"
 #endif
 
 namespace hexaglide::detail {
