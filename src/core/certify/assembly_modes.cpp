@@ -85,21 +85,49 @@ Evaluation evaluate(const Problem& p, const Vec& x, int chart) {
   return e;
 }
 
-/// The box shrunk to the poses that may satisfy every bar equation: for leg i and axis c,
-/// d_c^2 = l^2 - (the other two components squared), so |d_c| is at most the square root of
-/// l^2 less their smallest squares, and d_z <= 0 (the slider above its joint); C's coordinate
-/// c moves with d_c (d = C + r_i - S_i). False when that leaves nothing. Requires a
-/// RoundingUpward.
-bool contracted(const Problem& p, Box& box) {
+/// D_k R(g) B'_i over a box's Gibbs vectors, enclosed: each joint's offset from C. It depends on
+/// the box's orientation alone, which `contracted` leaves as it is. Requires a RoundingUpward.
+using Arms = std::array<std::array<Interval, 3>, kLegs>;
+
+Arms arms_of(const Problem& p, const Box& box) {
   const Interval g1(box.lower[3], box.upper[3]), g2(box.lower[4], box.upper[4]), g3(box.lower[5], box.upper[5]);
   const detail::Rotation<Interval> R = detail::rotation_from_gibbs(g1, g2, g3);
   const std::array<double, 3>& sign = kChartSigns[static_cast<std::size_t>(box.chart)];
+  Arms r;
+  for (int i = 0; i < kLegs; ++i)
+    for (int c = 0; c < 3; ++c) r[i][c] = detail::rotate_component(R, c, p.b[i]) * Interval(sign[c]);
+  return r;
+}
+
+/// evaluate without the derivatives: the same enclosures of the f_i (the rotation over
+/// intervals, not duals; `arms` the box's) and the same `excluded`, at a fraction of the cost:
+/// what the wide boxes, which never get the Krawczyk test, need, and the Krawczyk operator at
+/// the box's middle. Requires a RoundingUpward.
+Evaluation values_over(const Problem& p, const Box& box, const Arms& arms) {
+  Evaluation e;
   for (int i = 0; i < kLegs; ++i) {
-    std::array<Interval, 3> r, d;
+    std::array<Interval, 3> d;
+    Interval f = -p.l2;
     for (int c = 0; c < 3; ++c) {
-      r[c] = detail::rotate_component(R, c, p.b[i]) * Interval(sign[c]);
-      d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - Interval(p.s[i][c]);
+      d[c] = Interval(box.lower[c], box.upper[c]) + arms[i][c] - Interval(p.s[i][c]);
+      f += detail::square(d[c]);
     }
+    if (d[2].lower() > 0.0 || f.lower() > 0.0 || f.upper() < 0.0) e.excluded = true;
+    e.f[i] = f;
+  }
+  return e;
+}
+
+/// The box shrunk to the poses that may satisfy every bar equation: for leg i and axis c,
+/// d_c^2 = l^2 - (the other two components squared), so |d_c| is at most the square root of
+/// l^2 less their smallest squares, and d_z <= 0 (the slider above its joint); C's coordinate
+/// c moves with d_c (d = C + r_i - S_i, r_i = arms[i], the box's). False when that leaves
+/// nothing. Requires a RoundingUpward.
+bool contracted(const Problem& p, Box& box, const Arms& arms) {
+  for (int i = 0; i < kLegs; ++i) {
+    const std::array<Interval, 3>& r = arms[i];
+    std::array<Interval, 3> d;
+    for (int c = 0; c < 3; ++c) d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - Interval(p.s[i][c]);
     for (int c = 0; c < 3; ++c) {
       Interval rest = p.l2;
       for (int o = 0; o < 3; ++o) {
@@ -143,9 +171,8 @@ Verdict krawczyk(const Problem& p, Box& box) {
     const Evaluation over = evaluate(p, intervals_of(box), box.chart);
     if (over.excluded) return Verdict::excluded;
     const std::array<double, kDims> m = middle_of(box);
-    Vec xm;
-    for (int c = 0; c < kDims; ++c) xm[c] = detail::point(m[c]);
-    const Evaluation at = evaluate(p, xm, box.chart);
+    const Box middle{m, m, box.chart};
+    const Evaluation at = values_over(p, middle, arms_of(p, middle));
     Matrix6 j_mid;
     for (int i = 0; i < kDims; ++i)
       for (int c = 0; c < kDims; ++c) j_mid(i, c) = 0.5 * (over.jacobian[i][c].lower() + over.jacobian[i][c].upper());
@@ -252,13 +279,16 @@ struct Decision {
 
 Decision decide(const Problem& p, Box box, const AssemblyModeOptions& options) {
   Decision d;
-  if (!contracted(p, box)) return d;
+  const Arms arms = arms_of(p, box);
+  if (!contracted(p, box, arms)) return d;
   int widest = 0;
   const double width = motion_width(p, box, widest);
-  // On wide boxes the Krawczyk operator is wider still: only the enclosures can exclude them.
-  const Verdict v = width > kKrawczykBelow
-                        ? (evaluate(p, intervals_of(box), box.chart).excluded ? Verdict::excluded : Verdict::undecided)
-                        : krawczyk(p, box);
+  // The values' enclosures first: they exclude most boxes, at a fraction of the Krawczyk
+  // test's cost (derivatives, an inverse). On wide boxes the Krawczyk operator is wider still:
+  // only the enclosures can exclude them.
+  const Verdict v = values_over(p, box, arms).excluded ? Verdict::excluded
+                    : width > kKrawczykBelow           ? Verdict::undecided
+                                                       : krawczyk(p, box);
   if (v == Verdict::excluded) return d;
   if (v == Verdict::unique) {
     d.kind = Decision::Kind::solution;
