@@ -39,9 +39,11 @@ struct AssemblyLeaf {
 
 /// One assembly mode.
 struct AssemblyMode {
-  Pose pose;     ///< roll-pitch-yaw (docs/model.md "Pose"), any rotation
+  /// Roll-pitch-yaw (docs/model.md "Pose"), any rotation. Near ry = +-pi/2 the angles are
+  /// ill-conditioned: R_WP is the orientation, and poses are compared by it.
+  Pose pose;
   Matrix3 R_WP;  ///< its orientation
-  /// The largest | |B_i - S_i| - l | of the six bars at `pose` (mm), S_i the slider.
+  /// The largest | |B_i - S_i| - l | of the six bars at (C, R_WP) (mm), S_i the slider.
   double residual = 0.0;
   /// The side (mm of joint motion) of the box proven by the Krawczyk test to hold this
   /// solution and no other.
@@ -54,13 +56,23 @@ struct AssemblyMode {
 /// The outcome of all_assembly_modes.
 struct AssemblyModes {
   std::vector<AssemblyMode> solutions;
-  /// Every box of the domain was either excluded or holds one of the solutions (proven): no
-  /// other pose has these heights.
+  /// Zeros of the bar equations, each proven unique in its box, with a bar horizontal to within
+  /// rounding: the enclosure of some B_i,z - S_i,z over the box holds 0, so whether the slider
+  /// is above its joint (a mode) or below it (the other root) is not proven. Each makes the
+  /// answer not complete; none is dropped silently.
+  std::vector<AssemblyMode> undecided_zeros;
+  /// Every box of the domain was either excluded or holds one zero of the bar equations,
+  /// proven to be one of the solutions or the other root (a slider below its joint): no other
+  /// pose has these heights. False when a box or a zero stayed undecided, the budget ran out,
+  /// or the floating-point unit failed the rounding probe.
   bool complete = false;
   std::int64_t boxes = 0;             ///< boxes examined
   std::int64_t undecided_boxes = 0;   ///< too small to split, neither excluded nor proven
-  std::int64_t unexamined_boxes = 0;  ///< left when the budget ran out
+  std::int64_t unexamined_boxes = 0;  ///< left when the budget ran out (or nothing was searched)
   bool out_of_budget = false;
+  /// The rounding probe (the certifier's: upward rounding, no flush-to-zero, no
+  /// denormals-are-zero) failed in the search's rounding mode: nothing was searched.
+  bool unsound_arithmetic = false;
   double seconds = 0.0;
   /// Why it is not complete, when it is not (empty otherwise).
   std::string note;
@@ -79,15 +91,19 @@ std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, cons
 /// within the bars' reach), any orientation (four charts of the Gibbs vector, R = D_k R(g)
 /// with D_k the identity or a half turn about x, y or z and g in a cube of half side 17/16:
 /// every rotation has a quaternion whose largest component is the k-th, and then its Gibbs
-/// vector in that chart lies in [-1, 1]^3). Solutions in two charts are told apart by their
-/// poses (1e-7 mm, rad). Throws std::invalid_argument with find_assembly_mode_error's message.
+/// vector in that chart lies in [-1, 1]^3). A zero of the bar equations proven in a box is a
+/// mode when every B_i,z - S_i,z is proven <= 0 over that box, the other root when one is
+/// proven > 0, else undecided (AssemblyModes::undecided_zeros). Solutions in two charts are
+/// told apart by their positions and rotation matrices (1e-7 mm, 1e-7 in each entry), never by
+/// angles. Refuses (nothing searched, not complete, a note) when the floating-point unit fails
+/// the rounding probe. Throws std::invalid_argument with find_assembly_mode_error's message.
 AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {});
 
 /// The completeness proof checked again from the record of a search run with record_leaves:
 /// the search replayed from the domain's boxes, each box met either split as recorded, or a
-/// recorded leaf whose verdict is proven again (excluded, or holding one zero that is a
-/// reported mode or the other root). The first gap, or nothing when the proof holds: a leaf
-/// removed from the record or recorded with a verdict that cannot be proven is found.
+/// recorded leaf whose verdict is proven again (excluded, or holding one zero that is proven
+/// again the other root, or is a reported mode or undecided zero). The first gap, or nothing when the proof holds: a
+/// leaf removed from the record or recorded with a verdict that cannot be proven is found.
 std::optional<std::string> find_completeness_gap(const Robot& robot, const SliderHeights& z, const AssemblyModes& modes,
                                                  const AssemblyModeOptions& options);
 

@@ -1,6 +1,7 @@
 // all_assembly_modes: a branch and prune over boxes of (C, Gibbs vector) in four charts of the
 // rotations. Each box is excluded by the interval enclosures of the six bar equations or by the
-// Krawczyk operator, or proven by it to hold exactly one solution, or split.
+// Krawczyk operator, or proven by it to hold exactly one zero of them, or split. A proven zero
+// is a mode or the other root (a slider below its joint), told apart on its own box.
 #include "hexaglide/certify/assembly_modes.hpp"
 
 #include <algorithm>
@@ -205,15 +206,44 @@ Verdict krawczyk(const Problem& p, Box& box) {
   return Verdict::undecided;
 }
 
-/// The solution in a box proven to hold exactly one: Krawczyk steps until the box stops
-/// shrinking, its middle then within rounding of the zero. Requires a RoundingUpward.
-std::array<double, kDims> solution_in(const Problem& p, Box box) {
+/// The box proven to hold exactly one zero, contracted around it: Krawczyk steps until the box
+/// stops shrinking (each step's X intersected with K(X) still holds the zero), its middle then
+/// within rounding of the zero. Requires a RoundingUpward.
+Box contracted_to_zero(const Problem& p, Box box) {
   for (int it = 0; it < 60; ++it) {
     const Box before = box;
     if (krawczyk(p, box) != Verdict::unique) break;
     if (box.lower == before.lower && box.upper == before.upper) break;
   }
-  return middle_of(box);
+  return box;
+}
+
+/// What a zero of the bar equations is. The equations |B_i - S_i|^2 = l^2 do not say on which
+/// side of its joint a slider is; inverse kinematics puts each slider above (or level with) its
+/// joint (docs/model.md "Inverse kinematics"), so a zero is a pose of the heights exactly when
+/// d_z = B_i,z - S_i,z <= 0 for every leg.
+enum class Root : std::uint8_t {
+  mode,       ///< d_z <= 0 for every leg over the zero's box: a pose of these heights
+  other,      ///< d_z > 0 for some leg over the box: a slider below its joint
+  undecided,  ///< some d_z's enclosure holds 0 (a bar horizontal to within rounding)
+};
+
+/// The root of the one zero in `box` (a box that holds it), by the interval signs of the six
+/// d_z over the box: never by a round trip through angles and inverse kinematics, which loses
+/// up to the square root of the rounding where a bar is nearly horizontal or the pitch is near
+/// +-pi/2. Requires a RoundingUpward.
+Root root_in(const Problem& p, const Box& box) {
+  const Interval g1(box.lower[3], box.upper[3]), g2(box.lower[4], box.upper[4]), g3(box.lower[5], box.upper[5]);
+  const detail::Rotation<Interval> R = detail::rotation_from_gibbs(g1, g2, g3);
+  const double sign = kChartSigns[static_cast<std::size_t>(box.chart)][2];
+  bool all_below = true;
+  for (int i = 0; i < kLegs; ++i) {
+    const Interval d_z = Interval(box.lower[2], box.upper[2]) +
+                         detail::rotate_component(R, 2, p.b[i]) * Interval(sign) - Interval(p.s[i][2]);
+    if (d_z.lower() > 0.0) return Root::other;
+    all_below = all_below && d_z.upper() <= 0.0;
+  }
+  return all_below ? Root::mode : Root::undecided;
 }
 
 double motion_width(const Problem& p, const Box& b, int& widest) {
@@ -233,20 +263,42 @@ Matrix3 rotation_of(const std::array<double, kDims>& x, int chart) {
   return Eigen::DiagonalMatrix<double, 3>(s[0], s[1], s[2]) * rotation_from_gibbs(Vector3(x[3], x[4], x[5]));
 }
 
-/// The largest | |B_i - S_i| - l | at `pose` (mm).
-double bar_residual(const Robot& robot, const SliderHeights& z, const Pose& pose) {
-  const Matrix3 R = platform_rotation(pose);
+/// The largest | |B_i - S_i| - l | at the pose (c, R) (mm).
+double bar_residual(const Robot& robot, const SliderHeights& z, const Vector3& c, const Matrix3& R) {
   double worst = 0.0;
   for (int i = 0; i < kLegs; ++i) {
     const Vector3 s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
-    const Vector3 b = pose.position() + R * robot.joints_P()[i];
+    const Vector3 b = c + R * robot.joints_P()[i];
     worst = std::max(worst, std::abs((b - s).norm() - robot.bar_length()));
   }
   return worst;
 }
 
+/// The pose (C, roll-pitch-yaw) of a mode, with angles whose rotation is R to rounding at every
+/// pitch. pose_from's asin and its atan2 of two entries that vanish at ry = +-pi/2 lose digits
+/// there, up to all of them at pi/2 itself (0.35 mm of bar length at the pose (-23.83, -1.55,
+/// 500, -0.0194, pi/2, 0)).
+/// Here ry = atan2(R02, hypot(R00, R01)) and rz = atan2(-R01, R00) as there, and rx is read off
+/// R (Ry(ry) Rz(rz))^T, which is Rx(rx) up to the rounding of ry and rz: at ry = +-pi/2 it
+/// takes up whatever rz made of rx + rz (or rx - rz), so that the three angles give R back.
+Pose mode_pose(const Vector3& c, const Matrix3& R) {
+  const double ry = std::atan2(R(0, 2), std::hypot(R(0, 0), R(0, 1)));
+  const double rz = std::atan2(-R(0, 1), R(0, 0));
+  const Matrix3 Rx = R * rotation_from_rpy(0.0, ry, rz).transpose();
+  const double rx = std::atan2(Rx(2, 1) - Rx(1, 2), Rx(1, 1) + Rx(2, 2));
+  Pose q;
+  q << c, rx, ry, rz;
+  return q;
+}
+
+/// Two proven zeros (of two charts, or two neighbouring boxes) are one when their positions and
+/// rotation matrices agree (each is within rounding of its zero); never compared by angles.
+bool same_zero(const Vector3& p, const Matrix3& R, const Vector3& q, const Matrix3& S) {
+  return (p - q).cwiseAbs().maxCoeff() < 1e-7 && (R - S).cwiseAbs().maxCoeff() < 1e-7;
+}
+
 bool same_pose(const AssemblyMode& a, const Vector3& p, const Matrix3& R) {
-  return (a.pose.position() - p).cwiseAbs().maxCoeff() < 1e-7 && (a.R_WP - R).cwiseAbs().maxCoeff() < 1e-7;
+  return same_zero(a.pose.position(), a.R_WP, p, R);
 }
 
 using Clock = std::chrono::steady_clock;
@@ -261,12 +313,21 @@ constexpr double kInflateBelow = 1.0;
 /// Where a box is cut along its widest side (a fraction of it, not 1/2).
 constexpr double kCut = 0.4921875;  // 63/128
 
-/// A zero proven unique in a box of a chart: its point and the box's width (mm of joint motion).
+/// A zero proven unique in a box of a chart: its point, the box's width (mm of joint motion)
+/// and what the zero is.
 struct Found {
   std::array<double, kDims> x;
   int chart;
   double width;
+  Root root;
 };
+
+/// The zero in `proven` (a box that the Krawczyk test proved to hold exactly one), found from
+/// a box of `width`. Requires a RoundingUpward.
+Found found_in(const Problem& p, const Box& proven, double width) {
+  const Box zero = contracted_to_zero(p, proven);
+  return {middle_of(zero), zero.chart, width, root_in(p, zero)};
+}
 
 /// What one box of the search is: excluded, holding one proven zero (`solution`), too small
 /// to split, or to be split in two (`children`). Deterministic, so that a replay of the search
@@ -292,7 +353,7 @@ Decision decide(const Problem& p, Box box, const AssemblyModeOptions& options) {
   if (v == Verdict::excluded) return d;
   if (v == Verdict::unique) {
     d.kind = Decision::Kind::solution;
-    d.solution = {solution_in(p, box), box.chart, width};
+    d.solution = found_in(p, box, width);
     return d;
   }
   // A zero on or near the box's boundary (a symmetric pose at g = 0 or x = 0, where
@@ -307,7 +368,7 @@ Decision decide(const Problem& p, Box box, const AssemblyModeOptions& options) {
     }
     if (krawczyk(p, wider) == Verdict::unique) {
       d.kind = Decision::Kind::solution;
-      d.solution = {solution_in(p, wider), box.chart, width};
+      d.solution = found_in(p, wider, width);
       return d;
     }
   }
@@ -335,6 +396,14 @@ std::vector<Found> search(const Problem& p, std::vector<Box> stack, const Assemb
                           Clock::time_point start, AssemblyModes& out) {
   std::vector<Found> found;
   const RoundingUpward guard;
+  // No proof from a floating-point unit that does not compute as the intervals assume (a
+  // library that set flush-to-zero or denormals-are-zero, a rounding mode that did not take):
+  // nothing is searched, and the answer says why (as the certifier refuses).
+  if (!detail::interval_rounding_is_sound()) {
+    out.unsound_arithmetic = true;
+    out.unexamined_boxes = static_cast<std::int64_t>(stack.size());
+    return found;
+  }
   while (!stack.empty()) {
     if (out.boxes >= options.max_boxes ||
         std::chrono::duration<double>(Clock::now() - start).count() > options.time_limit) {
@@ -433,13 +502,15 @@ std::optional<std::string> replay(const Problem& p, const Box& box, std::vector<
       break;
     case Decision::Kind::solution: {
       if (!recorded(AssemblyLeaf::Kind::solution)) break;
-      // Its zero is a reported mode, or the other root (a slider below its joint).
+      // Its zero is proven again to be the other root (a slider below its joint), or it is a
+      // reported mode, or a reported zero whose root is undecided.
+      if (d.solution.root == Root::other) return std::nullopt;
       const Vector3 c(d.solution.x[0], d.solution.x[1], d.solution.x[2]);
       const Matrix3 R = rotation_of(d.solution.x, d.solution.chart);
-      const Pose q = pose_from(c, R);
-      if ((inverse_kinematics(*p.robot, q).z - p.z).cwiseAbs().maxCoeff() > 1e-6) return std::nullopt;
-      if (std::any_of(modes.solutions.begin(), modes.solutions.end(),
-                      [&](const AssemblyMode& m) { return same_pose(m, c, R); }))
+      const auto same = [&](const AssemblyMode& m) { return same_pose(m, c, R); };
+      if (std::any_of(modes.solutions.begin(), modes.solutions.end(), same)) return std::nullopt;
+      if (d.solution.root == Root::undecided &&
+          std::any_of(modes.undecided_zeros.begin(), modes.undecided_zeros.end(), same))
         return std::nullopt;
       return "the zero proven in a box, at " + std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " +
              std::to_string(c.z()) + " mm, is not among the modes reported";
@@ -497,32 +568,62 @@ AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, con
   AssemblyModes out;
   auto [p, roots] = problem_of(robot, z);
   const std::vector<Found> found = search(p, std::move(roots), options, start, out);
-  // In round-to-nearest again: the poses, merged across charts, their checks and figures.
-  for (const Found& f : found) {
-    const Vector3 c(f.x[0], f.x[1], f.x[2]);
-    const Matrix3 R = rotation_of(f.x, f.chart);
-    if (std::any_of(out.solutions.begin(), out.solutions.end(),
-                    [&](const AssemblyMode& m) { return same_pose(m, c, R); }))
-      continue;
-    AssemblyMode m;
-    m.pose = pose_from(c, R);
-    m.R_WP = R;
-    m.box_width = f.width;
-    const IkResult ik = inverse_kinematics(robot, m.pose);
-    // A zero of the bar equations with a slider below its joint is the other root, not a pose
-    // of these heights (its box could not be excluded beforehand where that bar is nearly
-    // horizontal; there the two roots meet, within the tolerance).
-    if ((ik.z - z).cwiseAbs().maxCoeff() > 1e-7) continue;
-    m.residual = bar_residual(robot, z, m.pose);
-    m.check = check_pose(robot, m.pose, ik);
-    m.condition_number = ik.intersects() ? phi_q_condition_number(robot, ik) : 0.0;
-    out.solutions.push_back(m);
+  // In round-to-nearest again: the zeros, merged across charts (the same zero found in two
+  // charts, or from two neighbouring boxes, is one), their checks and figures. The modes and
+  // the other roots first: a zero whose root one box leaves undecided and another proves is
+  // proven.
+  std::vector<std::pair<Vector3, Matrix3>> other_roots;
+  for (const Root kind : {Root::mode, Root::other, Root::undecided}) {
+    for (const Found& f : found) {
+      if (f.root != kind) continue;
+      const Vector3 c(f.x[0], f.x[1], f.x[2]);
+      const Matrix3 R = rotation_of(f.x, f.chart);
+      const auto same = [&](const AssemblyMode& m) { return same_pose(m, c, R); };
+      if (std::any_of(out.solutions.begin(), out.solutions.end(), same) ||
+          std::any_of(out.undecided_zeros.begin(), out.undecided_zeros.end(), same))
+        continue;
+      if (kind == Root::other) {
+        other_roots.emplace_back(c, R);
+        continue;
+      }
+      if (kind == Root::undecided && std::any_of(other_roots.begin(), other_roots.end(),
+                                                 [&](const auto& o) { return same_zero(o.first, o.second, c, R); }))
+        continue;
+      AssemblyMode m;
+      m.pose = mode_pose(c, R);
+      m.R_WP = R;
+      m.box_width = f.width;
+      const IkResult ik = inverse_kinematics(robot, c, R);
+      m.residual = bar_residual(robot, z, c, R);
+      m.check = check_pose(robot, m.pose, ik);
+      m.condition_number = ik.intersects() ? phi_q_condition_number(robot, ik) : 0.0;
+      (kind == Root::mode ? out.solutions : out.undecided_zeros).push_back(m);
+    }
   }
-  out.complete = !out.out_of_budget && out.undecided_boxes == 0;
-  if (out.out_of_budget)
+  out.complete =
+      !out.unsound_arithmetic && !out.out_of_budget && out.undecided_boxes == 0 && out.undecided_zeros.empty();
+  if (out.unsound_arithmetic)
+    out.note =
+        "refused: this processor's floating-point unit does not round upward as asked, or flushes subnormal "
+        "numbers to zero (FTZ/DAZ), so no enclosure could be trusted and nothing was searched";
+  else if (out.out_of_budget)
     out.note = "the budget ran out with " + std::to_string(out.unexamined_boxes) + " boxes not examined";
   else if (out.undecided_boxes > 0)
     out.note = std::to_string(out.undecided_boxes) + " boxes stayed undecided at the smallest width";
+  if (!out.unsound_arithmetic && !out.undecided_zeros.empty()) {
+    std::string where;
+    for (const AssemblyMode& m : out.undecided_zeros) {
+      char pose[160];
+      std::snprintf(pose, sizeof pose, "%s[%.4f, %.4f, %.4f, %.4f, %.4f, %.4f]", where.empty() ? "" : ", ", m.pose[0],
+                    m.pose[1], m.pose[2], m.pose[3], m.pose[4], m.pose[5]);
+      where += pose;
+    }
+    out.note += std::string(out.note.empty() ? "" : "; ") + std::to_string(out.undecided_zeros.size()) +
+                (out.undecided_zeros.size() == 1 ? " proven zero" : " proven zeros") +
+                " of the bar equations with a bar horizontal to within rounding, whose slider cannot be told above "
+                "its joint (a mode) or below it (the other root): " +
+                where;
+  }
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
 }
@@ -530,12 +631,14 @@ AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, con
 std::optional<std::string> find_completeness_gap(const Robot& robot, const SliderHeights& z, const AssemblyModes& modes,
                                                  const AssemblyModeOptions& options) {
   if (!options.record_leaves) return "the search did not record its boxes (AssemblyModeOptions::record_leaves)";
+  if (modes.unsound_arithmetic) return "the search refused: the floating-point unit failed the rounding probe";
   if (modes.out_of_budget) return "the search stopped before every box was examined";
   const auto [p, roots] = problem_of(robot, z);
   std::vector<const AssemblyLeaf*> all;
   all.reserve(modes.leaves.size());
   for (const AssemblyLeaf& l : modes.leaves) all.push_back(&l);
   const RoundingUpward guard;
+  if (!detail::interval_rounding_is_sound()) return "the floating-point unit fails the rounding probe: no replay";
   for (const Box& root : roots) {
     std::vector<const AssemblyLeaf*> mine;
     for (const AssemblyLeaf* l : all)
@@ -543,6 +646,7 @@ std::optional<std::string> find_completeness_gap(const Robot& robot, const Slide
     if (std::optional<std::string> gap = replay(p, root, std::move(mine), modes, options)) return gap;
   }
   if (modes.undecided_boxes > 0) return std::to_string(modes.undecided_boxes) + " boxes are undecided";
+  if (!modes.undecided_zeros.empty()) return std::to_string(modes.undecided_zeros.size()) + " zeros are undecided";
   return std::nullopt;
 }
 

@@ -1,10 +1,18 @@
 // `hexaglide fk --all`: every assembly mode of the thesis' example heights, proven complete,
-// Newton's pose among them; JSON keys; the picture; heights no pose has; bad input.
+// Newton's pose among them; JSON keys; the picture; heights no pose has; bad input; a pose
+// with the pitch at pi/2 among its heights' three modes; a zero whose bar is horizontal to
+// within rounding makes the answer not complete, and it says why.
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <numbers>
+#include <string>
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/singular_poses.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
@@ -19,7 +27,7 @@ TEST(FkAllE2e, TheThesisHeightsModesAreCompleteWithNewtonsAmongThem) {
   const Outcome r = run(dir, std::string("fk --all --json ") + kThesisHeights);
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  for (const char* key : {"solutions", "complete", "undecided_boxes", "boxes", "files"})
+  for (const char* key : {"solutions", "complete", "note", "undecided_boxes", "boxes", "files"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j["complete"].get<bool>());
   EXPECT_EQ(j["undecided_boxes"], 0);
@@ -52,6 +60,72 @@ TEST(FkAllE2e, TheThesisHeightsModesAreCompleteWithNewtonsAmongThem) {
   ASSERT_EQ(text.status, 0);
   EXPECT_NE(text.out.find("Complete: every other box of the domain is excluded"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("Newton's solution (fk from the reference pose) is mode 1"), std::string::npos);
+}
+
+/// Rx(rx) Ry(ry) Rz(rz) (docs/model.md "Pose") in long double, rounded once.
+Eigen::Matrix3d rpy_rotation(long double rx, long double ry, long double rz) {
+  using M = Eigen::Matrix<long double, 3, 3>;
+  M x = M::Identity(), y = M::Identity(), z = M::Identity();
+  x(1, 1) = x(2, 2) = std::cos(rx);
+  x(2, 1) = std::sin(rx);
+  x(1, 2) = -x(2, 1);
+  y(0, 0) = y(2, 2) = std::cos(ry);
+  y(0, 2) = std::sin(ry);
+  y(2, 0) = -y(0, 2);
+  z(0, 0) = z(1, 1) = std::cos(rz);
+  z(1, 0) = std::sin(rz);
+  z(0, 1) = -z(1, 0);
+  return (x * y * z).cast<double>();
+}
+
+// The heights of the reachable pose (-23.8288417, -1.54708918, 500, -0.0194159985, pi/2, 0):
+// three modes, proven complete, the generating pose among them (compared by rotation matrix:
+// its roll and yaw alone are not defined at ry = pi/2, only their sum).
+TEST(FkAllE2e, APoseWithThePitchAtHalfPiIsAmongItsHeightsThreeModes) {
+  TempDir dir;
+  const Outcome r = run(dir,
+                        "fk --all --json --no-images --actuators 856.370572112266,841.2559572784212,1335.9402312068883,"
+                        "1264.9164170971535,1272.2063819748091,1345.866982534507");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["complete"].get<bool>());
+  EXPECT_TRUE(j["note"].is_null());
+  ASSERT_EQ(j["solutions"].size(), 3u) << r.out;
+  const Eigen::Vector3d c(-23.8288417, -1.54708918, 500);
+  const Eigen::Matrix3d R = rpy_rotation(-0.0194159985L, std::numbers::pi_v<long double> / 2, 0);
+  int found = 0;
+  for (const json& s : j["solutions"]) {
+    const std::vector<double> q = s["pose"].get<std::vector<double>>();
+    const Eigen::Matrix3d Rq = rpy_rotation(q[3], q[4], q[5]);
+    if ((Eigen::Vector3d(q[0], q[1], q[2]) - c).norm() < 1e-5 && (Rq - R).norm() < 1e-7) ++found;
+  }
+  EXPECT_EQ(found, 1) << r.out;
+}
+
+// Heights where bar 4 is exactly horizontal (its radicand exactly 0) at the level pose: the
+// zero's box cannot tell the slider above its joint from below it, so the answer is not
+// complete, and the report and the JSON say why.
+TEST(FkAllE2e, AZeroWithABarHorizontalToWithinRoundingIsNotComplete) {
+  const Robot robot;
+  const std::optional<Pose> q = hexaglide::testing::horizontal_bar_pose(robot);
+  ASSERT_TRUE(q);
+  const SliderHeights z = inverse_kinematics(robot, *q).z;
+  std::string heights;
+  for (int i = 0; i < kLegs; ++i) {
+    char v[32];
+    std::snprintf(v, sizeof v, "%s%.17g", i ? "," : "", z[i]);
+    heights += v;
+  }
+  TempDir dir;
+  const Outcome r = run(dir, "fk --all --json --no-images --actuators " + heights);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_FALSE(j["complete"].get<bool>()) << r.out;
+  ASSERT_TRUE(j["note"].is_string()) << r.out;
+  EXPECT_NE(j["note"].get<std::string>().find("horizontal to within rounding"), std::string::npos) << r.out;
+  const Outcome text = run(dir, "fk --all --no-images --actuators " + heights);
+  EXPECT_NE(text.out.find("NOT complete: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("other poses may have these heights"), std::string::npos) << text.out;
 }
 
 TEST(FkAllE2e, HeightsNoPoseHasAreProvenEmptyWithStatusOne) {

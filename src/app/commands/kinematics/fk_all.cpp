@@ -131,6 +131,7 @@ ExitStatus run_fk_all(const FkAllOptions& options, Context& ctx) {
     nlohmann::json j{{"actuators", to_json(options.actuators)},
                      {"solutions", solutions},
                      {"complete", modes.complete},
+                     {"note", modes.note.empty() ? nlohmann::json() : nlohmann::json(modes.note)},
                      {"undecided_boxes", modes.undecided_boxes},
                      {"boxes", modes.boxes},
                      {"seconds", modes.seconds},
