@@ -5,6 +5,8 @@
 # Listed one by one, as in tests/core.
 find_package(rapidcheck REQUIRED)
 add_executable(property_tests
+  certify_property_test.cpp
+  fk_all_property_test.cpp
   property_main.cpp)
 target_link_libraries(property_tests PRIVATE hexaglide::core rapidcheck rapidcheck_gtest GTest::gtest hexaglide_warnings)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
