@@ -29,12 +29,13 @@ enum class Limit : std::uint8_t {
   platform_joint_angle,  ///< over joints.platform_max_angle
   bar_bar_distance,      ///< bars.diameter over the distance between two bars' axes
   bar_rail_distance,     ///< the mean diameter over the distance between a bar and a rail
+  motor_torque,          ///< |motor torque| (drive.hpp's motor_load) over drives.max_torque
 };
-inline constexpr int kLimitCount = 12;
+inline constexpr int kLimitCount = 13;
 
 /// The limit's name in reports, CSV headers and JSON keys (docs/interface.md), e.g. "slider_speed".
 std::string_view limit_name(Limit limit);
-/// The unit of the limit's value and bound ("mm/s", "N", "rad", "" for a ratio).
+/// The unit of the limit's value and bound ("mm/s", "N", "N m", "rad", "" for a ratio).
 std::string_view limit_unit(Limit limit);
 /// Limit number k (0 .. kLimitCount - 1).
 inline Limit limit_at(int k) { return static_cast<Limit>(k); }

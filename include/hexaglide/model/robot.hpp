@@ -70,10 +70,13 @@ struct LimitParameters {
   std::optional<double> max_slider_speed;         ///< mm/s (`actuators.max_speed`)
   std::optional<double> max_slider_acceleration;  ///< mm/s^2 (`actuators.max_acceleration`)
   std::optional<double> max_force;                ///< N, of |tau_i| (`actuators.max_force`)
-  std::optional<double> slider_max_angle;         ///< rad, the spherical joint on the slider
-  std::optional<double> platform_max_angle;       ///< rad, the cardan joint on the platform
-  double bar_diameter = 0.0;                      ///< mm (`bars.diameter`)
-  double rail_diameter = 0.0;                     ///< mm (`rails.diameter`)
+  /// N m, of each motor's torque with its rotor's inertia (`drives.max_torque`; needs a drive:
+  /// drives.screw_lead).
+  std::optional<double> max_motor_torque;
+  std::optional<double> slider_max_angle;    ///< rad, the spherical joint on the slider
+  std::optional<double> platform_max_angle;  ///< rad, the cardan joint on the platform
+  double bar_diameter = 0.0;                 ///< mm (`bars.diameter`)
+  double rail_diameter = 0.0;                ///< mm (`rails.diameter`)
   /// Above this condition number of the scaled Phi_q a pose is too near a direct singularity:
   /// `jacobian` warns, `workspace` counts it (jacobian.hpp's kNearDirectSingularityCondition is
   /// this default; why 100: there).

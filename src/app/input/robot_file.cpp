@@ -135,6 +135,7 @@ RobotParameters robot_parameters_from_json(const nlohmann::json& root, std::stri
       {"efficiency", number("drives.efficiency", drives.efficiency)},
       {"rotor_inertia", number("drives.rotor_inertia", drives.rotor_inertia)},
       {"gear_ratio", number("drives.gear_ratio", drives.gear_ratio)},
+      {"max_torque", optional_number("drives.max_torque", limits.max_motor_torque)},
   };
   const Fields fields{
       {"base_radius", number("base_radius", p.base_radius)},

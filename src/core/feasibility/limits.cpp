@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "hexaglide/dynamics/drive.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/clearances.hpp"
@@ -64,6 +65,7 @@ std::string_view limit_name(Limit limit) {
     case Limit::platform_joint_angle: return "platform_joint_angle";
     case Limit::bar_bar_distance: return "bar_bar_distance";
     case Limit::bar_rail_distance: return "bar_rail_distance";
+    case Limit::motor_torque: return "motor_torque";
   }
   return "unknown";
 }
@@ -74,6 +76,7 @@ std::string_view limit_unit(Limit limit) {
     case Limit::slider_speed: return "mm/s";
     case Limit::slider_acceleration: return "mm/s^2";
     case Limit::force: return "N";
+    case Limit::motor_torque: return "N m";
     case Limit::slider_joint_angle:
     case Limit::platform_joint_angle: return "rad";
     default: return "mm";
@@ -88,6 +91,7 @@ CheckedLimits checked_limits(const Robot& robot) {
   c[static_cast<std::size_t>(Limit::slider_speed)] = l.max_slider_speed.has_value();
   c[static_cast<std::size_t>(Limit::slider_acceleration)] = l.max_slider_acceleration.has_value();
   c[static_cast<std::size_t>(Limit::force)] = l.max_force.has_value();
+  c[static_cast<std::size_t>(Limit::motor_torque)] = l.max_motor_torque.has_value();
   c[static_cast<std::size_t>(Limit::slider_joint_angle)] = l.slider_max_angle.has_value();
   c[static_cast<std::size_t>(Limit::platform_joint_angle)] = l.platform_max_angle.has_value();
   c[static_cast<std::size_t>(Limit::bar_bar_distance)] = l.bar_diameter > 0.0;
@@ -180,7 +184,9 @@ LimitUses LimitEvaluator::uses(const Pose& q, const Matrix3& R_WP, const Vector6
   IkResult ik;
   LimitUses u = pose_uses(q, R_WP, ik);
   const LimitParameters& limits = robot_.parameters().limits;
-  if (!ik.intersects() || !(limits.max_slider_speed || limits.max_slider_acceleration || limits.max_force)) return u;
+  if (!ik.intersects() ||
+      !(limits.max_slider_speed || limits.max_slider_acceleration || limits.max_force || limits.max_motor_torque))
+    return u;
   // The one inverse dynamics (id's): where it has no answer (a horizontal bar, a direct
   // singularity) these stay NaN and the condition number says why.
   const std::optional<ActuatorLoads> loads = actuator_loads(robot_, q.position(), R_WP, twist, acceleration);
@@ -193,6 +199,14 @@ LimitUses LimitEvaluator::uses(const Pose& q, const Matrix3& R_WP, const Vector6
     at(Limit::slider_acceleration) =
         per_leg_use(Limit::slider_acceleration, loads->slider_acceleration.cwiseAbs(), *limits.max_slider_acceleration);
   if (limits.max_force) at(Limit::force) = per_leg_use(Limit::force, loads->forces.cwiseAbs(), *limits.max_force);
+  if (limits.max_motor_torque) {
+    Vector6 torque;
+    for (int i = 0; i < kLegs; ++i)
+      torque[i] = std::abs(motor_load(robot_.parameters().drives, loads->forces[i], loads->slider_velocity[i],
+                                      loads->slider_acceleration[i])
+                               .torque);
+    at(Limit::motor_torque) = per_leg_use(Limit::motor_torque, torque, *limits.max_motor_torque);
+  }
   return u;
 }
 

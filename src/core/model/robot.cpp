@@ -118,6 +118,7 @@ std::optional<ParameterError> find_limit_error(const LimitParameters& l) {
   for (const auto& [key, value] : {std::pair{"actuators.max_speed", l.max_slider_speed},
                                    {"actuators.max_acceleration", l.max_slider_acceleration},
                                    {"actuators.max_force", l.max_force},
+                                   {"drives.max_torque", l.max_motor_torque},
                                    {"joints.slider_max_angle", l.slider_max_angle},
                                    {"joints.platform_max_angle", l.platform_max_angle}}) {
     if (!value) continue;
@@ -176,6 +177,8 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
   if (auto e = find_ball_error(p)) return e;
   if (auto e = find_mechanism_error(p)) return e;
   if (auto e = find_limit_error(p.limits)) return e;
+  if (p.limits.max_motor_torque && !p.drives.screw_lead)
+    return ParameterError{"drives.max_torque", "needs drives.screw_lead: without a lead there is no motor"};
   std::array<Vector3, kLegs> vertices, feet;
   base_points(p, vertices, feet);
   for (int i = 0; i < kLegs; ++i) {

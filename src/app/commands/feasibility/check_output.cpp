@@ -100,7 +100,8 @@ render::Rgb limit_colour(Limit limit) {
                                                                  {127, 127, 127},
                                                                  {57, 59, 121},
                                                                  {99, 121, 57},
-                                                                 {140, 109, 49}}};
+                                                                 {140, 109, 49},
+                                                                 {0, 128, 128}}};
   return colours[static_cast<std::size_t>(limit)];
 }
 
