@@ -70,9 +70,9 @@ TEST(BatchAllocations, FkAllocatesNothingPerLine) {
   EXPECT_EQ(small, allocations_for(2000, fk));
 }
 
-// check streams too: it allocates per block of the spline (kBlockRows rows: a few vectors
-// for each solve), never per row, whatever the file's length.
-TEST(BatchAllocations, CheckAllocatesPerBlockNotPerLine) {
+// check streams too: its estimates need a few rows about each (trajectory_check.hpp), kept in a
+// window allocated once, so nothing is allocated per line whatever the file's length.
+TEST(BatchAllocations, CheckAllocatesNothingPerLine) {
   const auto allocations = [](int n) {
     TempDir dir;
     dir.write("traj.csv", trajectory(n));
@@ -87,11 +87,11 @@ TEST(BatchAllocations, CheckAllocatesPerBlockNotPerLine) {
     EXPECT_EQ(status, ExitStatus::ok) << err.str();
     return count;
   };
-  const std::size_t small = allocations(10), large = allocations(50000);
-  const std::size_t blocks = 50000 / TrajectorySampler::kBlockRows + 1;
+  // From 20,000 rows on the file's buffers have all been made (check.csv's writer, the
+  // picture's envelope of uses).
+  const std::size_t small = allocations(20000), large = allocations(100000);
   EXPECT_GT(small, 0u) << "the counter sees the file and its buffers";
-  EXPECT_GT(large, small) << "a block solves its spline";
-  EXPECT_LE(large, small + 6 * blocks) << small;
+  EXPECT_EQ(large, small);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 find_package(rapidcheck REQUIRED)
 add_executable(property_tests
   certify_property_test.cpp
+  check_property_test.cpp
   fk_all_property_test.cpp
   property_main.cpp)
 target_link_libraries(property_tests PRIVATE hexaglide::core rapidcheck rapidcheck_gtest GTest::gtest hexaglide_warnings)

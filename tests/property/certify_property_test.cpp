@@ -19,16 +19,13 @@
 #include <gtest/gtest.h>
 
 #include "hexaglide/certify/certify.hpp"
+#include "generated_values.hpp"
 #include "property_cases.hpp"
 
 namespace hexaglide {
 namespace {
 
-#ifdef HEXAGLIDE_TESTS_SANITIZED
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+using property::kSanitized;
 
 using LVector3 = Eigen::Matrix<long double, 3, 1>;
 using LMatrix3 = Eigen::Matrix<long double, 3, 3>;
@@ -129,16 +126,12 @@ TEST(CertifyProperty, TheKnownSingularSegmentAndItsTwinsAreSingularByTheTestsOwn
   }
 }
 
-/// A number in [0, 1) that shrinks towards 0 (RapidCheck's size held at its largest).
-double unit() {
-  return *rc::gen::map(rc::gen::resize(100, rc::gen::inRange<int>(0, 1 << 24)),
-                       [](int k) { return k / static_cast<double>(1 << 24); });
-}
+using property::unit;
 
 TEST(CertifyProperty, ARegionAroundAKnownSingularityJustAboveTheLimitIsNeverCertified) {
   const Robot robot;
   property::check_cases(kSanitized ? 2 : 16, [&] {
-    const int twin = *rc::gen::resize(100, rc::gen::inRange(0, 6));
+    const int twin = property::pick(6);
     const GibbsPose from = twin_of(kFrom, twin), to = twin_of(kTo, twin);
     // A square of side 2w, w from 0.005 to 0.05 mm, with the segment 20 to 80 % of the way
     // across; the limit 0.8 to 1.4e-3 rad above the certified angle of the README (0.33199 rad),
@@ -148,7 +141,7 @@ TEST(CertifyProperty, ARegionAroundAKnownSingularityJustAboveTheLimitIsNeverCert
     const double max_angle = 0.3328 + 6e-4 * unit();
     // Without the random witnesses first, half the time: the branch and bound alone must not
     // certify either.
-    const bool sampled = *rc::gen::resize(100, rc::gen::inRange(0, 2)) == 0;
+    const bool sampled = property::pick(2) == 0;
     const double x = static_cast<double>(from.c.x()), y = static_cast<double>(from.c.y());
     CertifyOptions o;
     o.max_angle = max_angle;

@@ -22,16 +22,13 @@
 #include <gtest/gtest.h>
 
 #include "hexaglide/certify/assembly_modes.hpp"
+#include "generated_values.hpp"
 #include "property_cases.hpp"
 
 namespace hexaglide {
 namespace {
 
-#ifdef HEXAGLIDE_TESTS_SANITIZED
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+using property::kSanitized;
 
 using LVector3 = Eigen::Matrix<long double, 3, 1>;
 using LMatrix3 = Eigen::Matrix<long double, 3, 3>;
@@ -242,19 +239,11 @@ std::vector<OracleMode> newton_modes(const Geometry& g, const SliderHeights& z, 
 
 // --- The property ---------------------------------------------------------------------------
 
-/// A number in [0, 1) that shrinks towards 0 (RapidCheck's size held at its largest, so that
-/// the first cases cover the whole range too).
-rc::Gen<double> unit() {
-  return rc::gen::map(rc::gen::resize(100, rc::gen::inRange<int>(0, 1 << 24)),
-                      [](int k) { return k / static_cast<double>(1 << 24); });
-}
+using property::pick;
+using property::unit;
+using property::within;
 
-double within(double lo, double hi) { return lo + *unit() * (hi - lo); }
-
-/// One of 0 .. n - 1, shrinking towards 0 (the size held at its largest, as unit's).
-int pick(int n) { return *rc::gen::resize(100, rc::gen::inRange(0, n)); }
-
-Vector3 cell_offset() { return Vector3(*unit(), *unit(), *unit()); }
+Vector3 cell_offset() { return Vector3(unit(), unit(), unit()); }
 
 /// The pose of a case of `family`, or nothing (the case is discarded) when no position of the
 /// grid reaches.
@@ -262,15 +251,15 @@ std::optional<Generated> generate(const Geometry& g, int family) {
   switch (family) {
     case 0: {  // the reachable set: tilted up to 0.45 rad about each axis, every slider on its rail
       const LMatrix3 R = rotation(within(-0.45, 0.45), within(-0.45, 0.45), within(-0.45, 0.45));
-      std::optional<Generated> h = place(g, R, *unit(), cell_offset(), true);
+      std::optional<Generated> h = place(g, R, unit(), cell_offset(), true);
       if (h) h->family = "reachable";
       return h;
     }
     case 1: {  // the pitch within 1e-9 .. 1e-5 rad of +-pi/2 (either side), any roll and yaw
       const long double sign = pick(2) ? -1 : 1, side = pick(2) ? -1 : 1;
-      const long double eps = std::pow(10.0L, -9.0L + 4.0L * *unit());
+      const long double eps = std::pow(10.0L, -9.0L + 4.0L * unit());
       const LMatrix3 R = rotation(within(-3.14159, 3.14159), sign * (kPi / 2 + side * eps), within(-3.14159, 3.14159));
-      const double start = *unit();
+      const double start = unit();
       const Vector3 offset = cell_offset();
       std::optional<Generated> h = place(g, R, start, offset, true);
       if (!h) h = place(g, R, start, offset, false);
@@ -279,10 +268,10 @@ std::optional<Generated> generate(const Geometry& g, int family) {
     }
     case 2: {  // a bar within 1e-5 .. 1e-2 mm of horizontal
       const LMatrix3 R = rotation(within(-0.3, 0.3), within(-0.3, 0.3), within(-0.3, 0.3));
-      std::optional<Generated> h = place(g, R, *unit(), cell_offset(), true, 20.0);
+      std::optional<Generated> h = place(g, R, unit(), cell_offset(), true, 20.0);
       if (!h) return h;
       const int leg = pick(kLegs);
-      const long double target = std::pow(10.0L, -5.0L + 3.0L * *unit());
+      const long double target = std::pow(10.0L, -5.0L + 3.0L * unit());
       // Move C horizontally, away from rail `leg`, until that bar's horizontal reach is
       // sqrt(l^2 - target^2); then step x by units in the last place until the rise (in long
       // double) is within a factor of 2 of the target (a double position resolves it coarsely).
@@ -319,7 +308,7 @@ std::optional<Generated> generate(const Geometry& g, int family) {
       if (kind == 1) R = rotation(0, 0, within(-0.6, 0.6));        // (0, 0, z, 0, 0, rz)
       if (kind == 2) R = rotation(0, kPi + within(-0.3, 0.3), 0);  // (x, 0, z, 0, pi + a, 0)
       std::optional<Generated> h =
-          place(g, R, *unit(), Vector3(0.5, 0.5, *unit()), kind != 2, 1.0, kind != 1, kind == 1);
+          place(g, R, unit(), Vector3(0.5, 0.5, unit()), kind != 2, 1.0, kind != 1, kind == 1);
       if (h) h->family = kind == 0 ? "mirror-symmetric" : kind == 1 ? "three-fold symmetric" : "upside-down mirror";
       return h;
     }
@@ -327,7 +316,7 @@ std::optional<Generated> generate(const Geometry& g, int family) {
       const bool about_x = pick(2) == 0;
       const LMatrix3 flip = rotation(about_x ? kPi : 0, about_x ? 0 : kPi, 0);
       const LMatrix3 R = flip * rotation(within(-0.6, 0.6), within(-0.6, 0.6), within(-kPi, kPi));
-      std::optional<Generated> h = place(g, R, *unit(), cell_offset(), false);
+      std::optional<Generated> h = place(g, R, unit(), cell_offset(), false);
       if (h) h->family = "upside down";
       return h;
     }

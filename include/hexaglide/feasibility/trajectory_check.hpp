@@ -1,9 +1,11 @@
 #pragma once
 /// The feasibility check of a pose trajectory (docs/model.md "Feasibility of a trajectory"):
-/// every limit of limits.hpp at every row and between rows, on the trajectory interpolated as
-/// the ball command interpolates it (a natural cubic spline of each pose coordinate), at most
-/// kCheckStep apart. Streams: rows go in, judged samples come out, in constant memory
-/// whatever the trajectory's length.
+/// every limit of limits.hpp at every row and between rows, at most kCheckStep apart, on the
+/// motion the rows stand for: at each row the velocity and acceleration are divided differences
+/// of the rows about it (means of the motion's own, so that they never exceed what the motion
+/// does: no ringing, no invented zero at the ends), and between rows the cubic whose
+/// acceleration runs linearly from one row's to the next's. Streams: rows go in, judged samples
+/// come out, in constant memory whatever the trajectory's length.
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -18,16 +20,13 @@ namespace hexaglide {
 inline constexpr double kCheckStep = 1e-3;
 
 /// The samples of a trajectory given row by row: each row, and between two rows t_k, t_k+1
-/// the ceil((t_k+1 - t_k) / max_step) - 1 equally spaced times, with the spline's pose and
-/// its first and second time derivatives there. The spline through all rows is solved in
-/// blocks of kBlockRows rows overlapping by kMarginRows on each side: a natural spline's
-/// second derivatives feel a change kMarginRows rows away by (2 - sqrt 3)^64 ~ 1e-37 of it, so
-/// the blocks give the whole spline's values to rounding.
+/// the ceil((t_k+1 - t_k) / max_step) - 1 equally spaced times, with the motion's pose and its
+/// first and second time derivatives there (docs/model.md "Feasibility of a trajectory"). A
+/// row's estimates need the rows next to it (the first and last, the four next to them), so a
+/// sample comes out a few rows after its own. No allocation when the samples are taken as
+/// they become ready (rows kept wait for them otherwise).
 class TrajectorySampler {
  public:
-  static constexpr std::size_t kBlockRows = 4096;
-  static constexpr std::size_t kMarginRows = 64;
-
   /// One instant of the trajectory.
   struct Sample {
     double t = 0.0;
@@ -39,8 +38,8 @@ class TrajectorySampler {
   };
 
   explicit TrajectorySampler(double max_step = kCheckStep);
-  /// Adds the next row. Preconditions: t after the previous row's; q finite (a NaN would
-  /// spread through its block's spline); no push after finish().
+  /// Adds the next row. Preconditions: t after the previous row's; q finite; no push after
+  /// finish().
   void push(double t, const Pose& q);
   /// No more rows: the samples up to the last row become ready. Precondition: at least 2
   /// rows pushed.
@@ -51,17 +50,27 @@ class TrajectorySampler {
   std::size_t samples() const { return samples_; }
 
  private:
-  void solve();
+  /// Rows kept when the samples are taken as they come: enough for the estimates of an end
+  /// row and of the interval being sampled.
+  static constexpr std::size_t kWindow = 12;
+  /// A row's velocity and acceleration (docs/model.md "Feasibility of a trajectory").
+  struct Estimate {
+    Vector6 velocity = Vector6::Zero(), acceleration = Vector6::Zero();
+  };
+  /// The estimate at local row k, computed from the rows kept. Precondition: ready(k).
+  Estimate estimate(std::size_t k) const;
+  /// Whether every row the estimate at local row k needs has come.
+  bool ready(std::size_t k) const;
   void drop_done_rows();
 
   double max_step_;
   std::vector<double> t_;
-  std::vector<Vector6> q_, m_;
-  std::size_t first_row_ = 0;  ///< the global number of row t_[0]
-  std::size_t piece_ = 0;      ///< the next piece (local) to sample
-  std::size_t step_ = 0;       ///< the next sample on that piece
-  std::size_t ready_ = 0;      ///< pieces [0, ready_) have their final spline
-  bool solved_ = false, finished_ = false, last_given_ = false;
+  std::vector<Vector6> q_;
+  std::size_t first_row_ = 0;  ///< the global number of local row 0
+  std::size_t piece_ = 0;      ///< the next interval (local) to sample
+  std::size_t step_ = 0;       ///< the next sample on that interval
+  Estimate start_, end_;       ///< the row estimates of the interval being sampled
+  bool finished_ = false, last_given_ = false;
   std::size_t samples_ = 0;
 };
 
@@ -107,8 +116,7 @@ class TrajectoryChecker {
   explicit TrajectoryChecker(const LimitEvaluator& evaluator, double max_step = kCheckStep);
   void push(double t, const Pose& q) { sampler_.push(t, q); }
   void finish() { sampler_.finish(); }
-  /// Judges the next ready sample into the record; false when none is ready. Allocates only
-  /// when a block of the spline is solved.
+  /// Judges the next ready sample into the record; false when none is ready. No allocation.
   bool next(TrajectorySampler::Sample& sample, LimitUses& uses);
   const FeasibilityRecord& record() const { return record_; }
 

@@ -3,39 +3,79 @@
 #include <cmath>
 
 #include "hexaglide/ball/platform_motion.hpp"
-#include "numerics/natural_spline.hpp"
+#include "numerics/row_estimates.hpp"
 
 namespace hexaglide {
 
 TrajectorySampler::TrajectorySampler(double max_step) : max_step_(max_step) {
-  t_.reserve(kBlockRows + 2 * kMarginRows + 1);
-  q_.reserve(kBlockRows + 2 * kMarginRows + 1);
+  t_.reserve(kWindow);
+  q_.reserve(kWindow);
 }
 
 void TrajectorySampler::push(double t, const Pose& q) {
+  drop_done_rows();
   t_.push_back(t);
   q_.push_back(q);
-  // Enough rows after the next piece for its spline to be the whole trajectory's.
-  if (!solved_ && t_.size() >= piece_ + kBlockRows + kMarginRows) {
-    solve();
-    ready_ = t_.size() - kMarginRows;
+}
+
+void TrajectorySampler::finish() { finished_ = true; }
+
+bool TrajectorySampler::ready(std::size_t k) const {
+  if (finished_) return true;
+  // The first row's velocity follows the trend of the three inner rows after it.
+  if (first_row_ + k == 0) return t_.size() >= 5;
+  return k + 1 < t_.size();
+}
+
+TrajectorySampler::Estimate TrajectorySampler::estimate(std::size_t k) const {
+  const std::size_t n = first_row_ + t_.size();  // every row, once finished
+  const auto inner = [&](std::size_t j) {
+    Estimate e;
+    e.velocity = detail::inner_velocity<Vector6>(t_[j - 1], t_[j], t_[j + 1], q_[j - 1], q_[j], q_[j + 1]);
+    e.acceleration = detail::inner_acceleration<Vector6>(t_[j - 1], t_[j], t_[j + 1], q_[j - 1], q_[j], q_[j + 1]);
+    return e;
+  };
+  Estimate e;
+  if (finished_ && n == 2) {
+    e.velocity = (q_[1] - q_[0]) / (t_[1] - t_[0]);
+    return e;
   }
-}
-
-void TrajectorySampler::finish() {
-  finished_ = true;
-  solve();
-  ready_ = t_.size() - 1;
-}
-
-void TrajectorySampler::solve() {
-  m_ = detail::natural_spline_second_derivatives<Vector6>(t_, q_);
-  solved_ = true;
+  // The end rows take the nearest inner row's acceleration; their velocity follows its trend
+  // (row_estimates.hpp, docs/model.md).
+  const bool few = finished_ && n < 5;
+  if (first_row_ + k == 0) {
+    const Vector6 m1 = inner(1).acceleration;
+    e.acceleration = m1;
+    const Vector6 trend = few ? m1
+                              : detail::acceleration_trend<Vector6>(t_[0], t_[1], t_[2], t_[3], m1,
+                                                                    inner(2).acceleration, inner(3).acceleration);
+    const double h = t_[1] - t_[0];
+    const Vector6 mean = (q_[1] - q_[0]) / h;
+    e.velocity = detail::end_velocity<Vector6>(mean - (2.0 * trend + m1) * (h / 6.0), mean, inner(1).velocity,
+                                               detail::EndSpeed::no_faster_than_rows);
+    return e;
+  }
+  if (finished_ && first_row_ + k + 1 == n) {
+    const Vector6 m1 = inner(k - 1).acceleration;
+    e.acceleration = m1;
+    const Vector6 trend =
+        few ? m1
+            : detail::acceleration_trend<Vector6>(t_[k], t_[k - 1], t_[k - 2], t_[k - 3], m1, inner(k - 2).acceleration,
+                                                  inner(k - 3).acceleration);
+    const double h = t_[k] - t_[k - 1];
+    const Vector6 mean = (q_[k] - q_[k - 1]) / h;
+    e.velocity = detail::end_velocity<Vector6>(mean + (m1 + 2.0 * trend) * (h / 6.0), mean, inner(k - 1).velocity,
+                                               detail::EndSpeed::no_faster_than_rows);
+    return e;
+  }
+  return inner(k);
 }
 
 void TrajectorySampler::drop_done_rows() {
-  if (piece_ <= kMarginRows) return;
-  const std::size_t done = piece_ - kMarginRows;
+  // The interval being sampled keeps its start estimate; the rows before it are needed only
+  // by the estimates of the rows up to three after (and the last row's, four back).
+  if (piece_ <= 4) return;
+  const std::size_t done = piece_ - 4;
   t_.erase(t_.begin(), t_.begin() + static_cast<std::ptrdiff_t>(done));
   q_.erase(q_.begin(), q_.begin() + static_cast<std::ptrdiff_t>(done));
   first_row_ += done;
@@ -43,17 +83,30 @@ void TrajectorySampler::drop_done_rows() {
 }
 
 bool TrajectorySampler::next(Sample& s) {
-  if (!solved_) return false;
-  Vector6 third;
-  if (piece_ < ready_) {
-    const double h = t_[piece_ + 1] - t_[piece_];
+  if (piece_ + 1 < t_.size()) {
+    if (step_ == 0) {
+      if (!ready(piece_) || !ready(piece_ + 1)) return false;
+      start_ = estimate(piece_);
+      end_ = estimate(piece_ + 1);
+    }
+    const double t0 = t_[piece_], t1 = t_[piece_ + 1], h = t1 - t0;
     // The pieces of this interval: at most max_step long (the 1e-9 keeps a row spacing of
     // exactly max_step, in rounding, from getting a second sample).
     const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(h / max_step_ - 1e-9)));
-    s.t = step_ == 0 ? t_[piece_] : t_[piece_] + static_cast<double>(step_) * (h / static_cast<double>(pieces));
-    detail::natural_spline_on_piece<Vector6>(t_, q_, m_, piece_, s.t, s.q, s.q_dot, s.q_ddot, third);
     s.row = first_row_ + piece_;
     s.at_row = step_ == 0;
+    if (s.at_row) {
+      s.t = t0;
+      s.q = Pose(q_[piece_]);
+      s.q_dot = start_.velocity;
+      s.q_ddot = start_.acceleration;
+    } else {
+      s.t = t0 + static_cast<double>(step_) * (h / static_cast<double>(pieces));
+      Vector6 value;
+      detail::motion_between_rows<Vector6>(t0, t1, q_[piece_], q_[piece_ + 1], start_, end_, s.t, value, s.q_dot,
+                                           s.q_ddot);
+      s.q = Pose(value);
+    }
     if (++step_ == pieces) {
       step_ = 0;
       ++piece_;
@@ -61,26 +114,18 @@ bool TrajectorySampler::next(Sample& s) {
     ++samples_;
     return true;
   }
-  if (finished_) {
-    if (last_given_) return false;
-    const std::size_t last = t_.size() - 1;
-    s.t = t_[last];
-    detail::natural_spline_on_piece<Vector6>(t_, q_, m_, last - 1, s.t, s.q, s.q_dot, s.q_ddot, third);
-    s.q = Pose(q_[last]);  // the row itself, not its value through the spline's rounding
-    s.row = first_row_ + last;
-    s.at_row = true;
-    last_given_ = true;
-    ++samples_;
-    return true;
-  }
-  drop_done_rows();
-  solved_ = false;
-  if (t_.size() >= piece_ + kBlockRows + kMarginRows) {
-    solve();
-    ready_ = t_.size() - kMarginRows;
-    return next(s);
-  }
-  return false;
+  if (!finished_ || last_given_ || t_.empty()) return false;
+  const std::size_t last = t_.size() - 1;
+  const Estimate e = estimate(last);
+  s.t = t_[last];
+  s.q = Pose(q_[last]);
+  s.q_dot = e.velocity;
+  s.q_ddot = e.acceleration;
+  s.row = first_row_ + last;
+  s.at_row = true;
+  last_given_ = true;
+  ++samples_;
+  return true;
 }
 
 void FeasibilityRecord::add(double t, const LimitUses& uses) {

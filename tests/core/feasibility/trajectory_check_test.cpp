@@ -176,27 +176,46 @@ void smooth_motion(int rows, double duration, std::vector<double>& t, std::vecto
   }
 }
 
-// Past one block of rows, the streamed spline is the whole trajectory's spline (the ball's).
-TEST(TrajectorySampler, StreamsTheWholeSplineAtMostOneMillisecondApart) {
-  std::vector<double> t;
-  std::vector<Pose> q;
-  smooth_motion(3 * static_cast<int>(TrajectorySampler::kBlockRows) + 500, 60.0, t, q);
-  // Uneven rows: every seventh one 3.5 ms after the one before.
-  for (std::size_t k = 1; k < t.size(); ++k) t[k] = t[k - 1] + (k % 7 == 0 ? 3.5e-3 : 60.0 / (t.size() - 1));
-  const PoseTrajectorySpline whole = differentiate_pose_trajectory(t, q);
+/// The samples of rows (t, q) as the sampler gives them, pushed one at a time and drained as
+/// they come, or all pushed first.
+std::vector<TrajectorySampler::Sample> sampled(const std::vector<double>& t, const std::vector<Pose>& q,
+                                               bool drain_as_they_come = true) {
   TrajectorySampler sampler;
   TrajectorySampler::Sample s;
   std::vector<TrajectorySampler::Sample> samples;
   for (std::size_t k = 0; k < t.size(); ++k) {
     sampler.push(t[k], q[k]);
-    while (sampler.next(s)) samples.push_back(s);
+    if (drain_as_they_come)
+      while (sampler.next(s)) samples.push_back(s);
   }
   sampler.finish();
   while (sampler.next(s)) samples.push_back(s);
+  return samples;
+}
+
+// Every row at its own time with its own pose, at most 1 ms between samples, the same samples
+// whether taken as they come or all at the end; on a parabola in every coordinate (uneven
+// rows) each sample's pose, velocity and acceleration are the parabola's, to rounding, but in
+// the end intervals, where a row's speed reads no faster than the rows next to it (here the
+// parabola speeds up into its last row): there it reads between those.
+TEST(TrajectorySampler, GivesEveryRowAndIsExactOnAParabola) {
+  std::vector<double> t{0.0};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> gap(0.2e-3, 7e-3);
+  while (t.size() < 3000) t.push_back(t.back() + gap(rng));
+  const Vector6 a = (Vector6() << 1.0, -2.0, 400.0, 0.01, -0.02, 0.03).finished();
+  const Vector6 b = (Vector6() << 30.0, 10.0, -5.0, 0.05, 0.02, -0.01).finished();
+  const Vector6 c = (Vector6() << 20.0, -15.0, 12.0, -0.04, 0.03, 0.02).finished();
+  std::vector<Pose> q;
+  for (double x : t) q.emplace_back(a + b * x + c * x * x);
+  const std::vector<TrajectorySampler::Sample> samples = sampled(t, q), later = sampled(t, q, false);
+  ASSERT_EQ(samples.size(), later.size());
   std::size_t rows = 0;
-  double worst = 0.0;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const TrajectorySampler::Sample& x = samples[k];
+    ASSERT_EQ(x.t, later[k].t);
+    ASSERT_EQ(x.q, later[k].q);
+    ASSERT_EQ(x.q_ddot, later[k].q_ddot);
     if (k > 0) {
       ASSERT_GT(x.t, samples[k - 1].t);
       ASSERT_LE(x.t - samples[k - 1].t, kCheckStep * (1 + 1e-9));
@@ -206,13 +225,72 @@ TEST(TrajectorySampler, StreamsTheWholeSplineAtMostOneMillisecondApart) {
       ASSERT_EQ(x.q, q[x.row]);
       ++rows;
     }
-    if (k == 0 || k + 1 == samples.size()) continue;  // the ball's spline rests beyond the ends
-    const PoseRates r = whole.at(x.t);
-    worst = std::max({worst, (r.q - x.q).cwiseAbs().maxCoeff(), (r.q_dot - x.q_dot).cwiseAbs().maxCoeff(),
-                      1e-3 * (r.q_ddot - x.q_ddot).cwiseAbs().maxCoeff()});
+    const Vector6 pose = a + b * x.t + c * x.t * x.t, rate = b + 2.0 * c * x.t, rate2 = 2.0 * c;
+    ASSERT_LT((x.q - pose).cwiseAbs().maxCoeff(), 1e-9) << x.t;
+    ASSERT_LT((x.q_ddot - rate2).cwiseAbs().maxCoeff(), 1e-3) << x.t;
+    if (x.row == 0 || x.row + 2 >= t.size()) continue;  // the end intervals
+    ASSERT_LT((x.q_dot - rate).cwiseAbs().maxCoeff(), 1e-6) << x.t;
   }
   EXPECT_EQ(rows, t.size());
-  EXPECT_LT(worst, 1e-9);
+}
+
+// A sampled bang-bang motion (accelerate at A, then brake at A, the switch anywhere between
+// two rows 10 ms apart) reads at most A: its velocity and acceleration at every sample are
+// means of the motion's own (docs/model.md "Feasibility of a trajectory"), where a natural
+// spline through the same rows rang to 114% of it; and a motion that starts at 150% of A reads
+// 150% at its first row, not the natural spline's 0.
+TEST(TrajectorySampler, ReadsASampledBangBangMotionAtItsOwnAcceleration) {
+  const double A = 900.0;
+  double worst = 0.0, worst_speed = 0.0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const double tau = 0.5 + 0.01 * trial / 40.0;  // the switch
+    const auto z = [&](double x) {
+      return x <= tau ? 0.5 * A * x * x : 0.5 * A * tau * tau + A * tau * (x - tau) - 0.5 * A * (x - tau) * (x - tau);
+    };
+    std::vector<double> t;
+    std::vector<Pose> q;
+    for (int k = 0; k <= 100; ++k) {
+      t.push_back(0.01 * k);
+      q.emplace_back(0, 0, 400 + z(0.01 * k), 0, 0, 0);
+    }
+    for (const TrajectorySampler::Sample& s : sampled(t, q)) {
+      worst = std::max(worst, std::abs(s.q_ddot[2]));
+      const double true_speed = s.t <= tau ? A * s.t : A * tau - A * (s.t - tau);
+      worst_speed = std::max(worst_speed, std::abs(s.q_dot[2]) - std::abs(true_speed));
+    }
+  }
+  EXPECT_LE(worst, A * (1 + 1e-9));
+  EXPECT_GE(worst, A * (1 - 1e-9));
+  // Between rows the velocity is the cubic's, off by at most h A / 12 where the acceleration jumps.
+  EXPECT_LE(worst_speed, 0.01 * A / 12 * 1.01);
+
+  // 150% of 1000 mm/s^2 for 0.2 s, then coasting.
+  std::vector<double> t;
+  std::vector<Pose> q;
+  for (int k = 0; k <= 50; ++k) {
+    const double x = 0.01 * k;
+    t.push_back(x);
+    q.emplace_back(0, 0, 400 + (x < 0.2 ? 750 * x * x : 30 + 300 * (x - 0.2)), 0, 0, 0);
+  }
+  const std::vector<TrajectorySampler::Sample> s = sampled(t, q);
+  EXPECT_NEAR(s.front().q_ddot[2], 1500.0, 1e-6);
+  EXPECT_NEAR(s.front().q_dot[2], 0.0, 1e-9);
+  EXPECT_NEAR(s.back().q_ddot[2], 0.0, 1e-6);
+  EXPECT_NEAR(s.back().q_dot[2], 300.0, 1e-9);
+}
+
+// Two rows: the straight line between them, its velocity at every sample, no acceleration.
+TEST(TrajectorySampler, TwoRowsAreAStraightLine) {
+  const std::vector<double> t{1.0, 1.0123};
+  const std::vector<Pose> q{Pose(0, 0, 400, 0, 0, 0), Pose(10, 0, 420, 0, 0.01, 0)};
+  const std::vector<TrajectorySampler::Sample> s = sampled(t, q);
+  ASSERT_EQ(s.size(), 14u);
+  for (const TrajectorySampler::Sample& x : s) {
+    const Vector6 rate = (q[1] - q[0]) / (t[1] - t[0]);
+    EXPECT_LT((x.q_dot - rate).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_EQ(x.q_ddot, Vector6::Zero());
+    EXPECT_LT((x.q - (q[0] + rate * (x.t - t[0]))).cwiseAbs().maxCoeff(), 1e-9);
+  }
 }
 
 // A vertical oscillation z = 420 + A sin(w t): every slider moves with z, so its speed is
@@ -241,9 +319,12 @@ TEST(TrajectoryChecker, FindsASliderSpeedViolationAtTheSampleItHappens) {
   EXPECT_DOUBLE_EQ(v.t, t[first]);
   EXPECT_EQ(v.use.legs.count, 6);
   EXPECT_NEAR(v.use.value, std::abs(z_dot(t[first])), 1e-3);
-  // Away from the ends (the spline's natural ends) each sample's speed is the analytic one.
-  for (std::size_t k = 20; k + 20 < c.samples.size(); ++k)
-    ASSERT_NEAR(c.uses[k][at(Limit::slider_speed)].value, std::abs(z_dot(c.samples[k].t)), 1e-4);
+  // Each sample's speed is the analytic one (the rows' parabolas: second order, h^2 z''' / 6 =
+  // 1e-3 mm/s here), but the last, which reads no faster than the rows before it.
+  for (std::size_t k = 0; k + 1 < c.samples.size(); ++k)
+    ASSERT_NEAR(c.uses[k][at(Limit::slider_speed)].value, std::abs(z_dot(c.samples[k].t)), 2e-3);
+  const double last_mean = std::abs(z(t.back()) - z(t[t.size() - 2])) / (t.back() - t[t.size() - 2]);
+  EXPECT_LE(c.uses.back()[at(Limit::slider_speed)].value, std::max(last_mean, std::abs(z_dot(t[t.size() - 2]))) + 2e-3);
 }
 
 // A yaw that turns bars 2 and 3 into each other (x offset: that pair, not its symmetric ones).
@@ -345,6 +426,7 @@ TEST(FeasibilityRecord, KeepsEachLimitsWorstUseAndWhere) {
   EXPECT_TRUE(c.record.feasible()) << limit_name(c.record.first_violation()->limit);
   EXPECT_EQ(c.record.samples(), 10001u);
   for (int k = 0; k < kLimitCount; ++k) {
+    if (!evaluator.checked()[static_cast<std::size_t>(k)]) continue;
     double worst = -1.0, when = 0.0;
     for (std::size_t j = 0; j < c.uses.size(); ++j)
       if (c.uses[j][static_cast<std::size_t>(k)].use > worst) {
