@@ -33,6 +33,8 @@ add_library(hexaglide_core STATIC
   dynamics/actuator_sizing.cpp
   feasibility/limits.cpp
   feasibility/retime.cpp
+  feasibility/retime_path.cpp
+  feasibility/speed_bounds.cpp
   feasibility/trajectory_check.cpp
   ball/ball.cpp
   ball/camera.cpp

@@ -8,7 +8,8 @@ add_executable(property_tests
   certify_property_test.cpp
   check_property_test.cpp
   fk_all_property_test.cpp
-  property_main.cpp)
+  property_main.cpp
+  retime_property_test.cpp)
 target_link_libraries(property_tests PRIVATE hexaglide::core rapidcheck rapidcheck_gtest GTest::gtest hexaglide_warnings)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 hexaglide_precompile(property_tests <Eigen/Dense> <gtest/gtest.h> <rapidcheck.h>)

@@ -71,6 +71,10 @@ inline constexpr double kCoulombSmoothingSpeed = 1.0;
 /// for slider velocities z_dot (mm/s, up positive): it opposes the slider's motion.
 Vector6 rail_friction(const Robot& robot, const Vector6& slider_velocity);
 
+/// The derivative of each slider's rail_friction with respect to its velocity (N per mm/s):
+/// c_v + F_c / v_s sech^2(z_dot / v_s), for the retiming's bounds (retime.hpp).
+Vector6 rail_friction_slope(const Robot& robot, const Vector6& slider_velocity);
+
 /// Forward dynamics of the mechanism: the acceleration (a_WC, alpha_W) under actuator forces
 /// tau (N), solving M nu_dot = Jinv^T (tau + f) - h - W by Cholesky. No allocation.
 Vector6 mechanism_acceleration(const Robot& robot, const MechanismInstant& at, const Vector6& tau);

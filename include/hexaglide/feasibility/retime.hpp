@@ -1,11 +1,13 @@
 #pragma once
 /// Time-optimal retiming of a pose trajectory's path (docs/model.md "Retiming"): the fastest
-/// motion along the same geometric path, from rest to rest, within the slider speed,
-/// acceleration and force limits, by reachability analysis (TOPP-RA: Pham and Pham, "A new
-/// approach to time-optimal path parameterization based on reachability analysis", IEEE
-/// T-RO 2018), then re-checked: the result's rows every millisecond go through the feasibility
-/// check exactly as `check` reads them from retimed.csv, and where a sample fails the grid is
-/// refined and the bounds near it lowered, until every sample holds.
+/// motion along the same geometric path within the slider speed, acceleration, force and
+/// motor torque limits, starting and ending no faster than the input (at rest where it is at
+/// rest), by reachability analysis (TOPP-RA: Pham and Pham, "A new approach to time-optimal
+/// path parameterization based on reachability analysis", IEEE T-RO 2018) on a grid of at
+/// least kMinRetimeIntervals intervals, every limit holding at both ends of every interval.
+/// The result's rows (each input row's pose, and between them at most a millisecond apart) then
+/// go through the feasibility check exactly as `check` reads them from retimed.csv; where a
+/// sample fails, the grid is refined there and the motion computed again.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -19,28 +21,35 @@ namespace hexaglide {
 /// The largest path speed ds/dt a retiming gives (the original motion a million times faster).
 inline constexpr double kMaxPathSpeed = 1e6;
 
+/// The fewest intervals of the retiming's grid: a path of a few rows is cut finer, so that the
+/// grid's answer is within a fraction of a per cent of the continuous optimum.
+inline constexpr std::size_t kMinRetimeIntervals = 1000;
+
 /// Why a path was not retimed.
 enum class RetimeFault : std::uint8_t {
   none,
   impassable,  ///< a limit of the pose alone (workspace, condition, joints, distances) is broken
-  stuck,       ///< no speed passes there: even at rest the force limit cannot be met
+  stuck,       ///< no speed passes there: even at rest a force or torque limit cannot be met
   unresolved,  ///< after max_refinements the re-check still finds a violation (`recheck` says where)
   too_long,    ///< the result would last longer than RetimeOptions::max_duration (fault_use: s)
 };
 
 struct RetimeOptions {
   /// Rounds of refinement after a failed re-check.
-  int max_refinements = 16;
-  /// The time step of the result and its re-check (s).
+  int max_refinements = 8;
+  /// The longest step between the result's rows (s).
   double step = kCheckStep;
   /// The longest result (s) sampled: an hour, 3.6 million rows at 1 ms held in memory (200 MB).
   double max_duration = 3600.0;
-  /// false: the grid's answer and its samples alone (no re-check, no refinement), for timing it.
+  /// false: the grid's answer and its rows alone (no re-check, no refinement), for timing it.
   bool recheck = true;
+  /// Fill Retimed::speed_allowed_by (for a picture of the result).
+  bool speeds_allowed = false;
 };
 
 /// The limits a retiming enforces on the path speed, in the order of `speed_allowed_by`.
-inline constexpr std::array<Limit, 3> kRetimedLimits{Limit::slider_speed, Limit::slider_acceleration, Limit::force};
+inline constexpr std::array<Limit, 4> kRetimedLimits{Limit::slider_speed, Limit::slider_acceleration, Limit::force,
+                                                     Limit::motor_torque};
 
 /// The result of retime().
 struct Retimed {
@@ -52,8 +61,9 @@ struct Retimed {
 
   /// The grid (s, the original time) and the path speed ds/dt the result has at it.
   std::vector<double> s, s_dot;
-  /// At each grid point, the largest path speed each of kRetimedLimits alone allows there
-  /// (+infinity where it allows any, or is not set).
+  /// With RetimeOptions::speeds_allowed, at each grid point the largest path speed each of
+  /// kRetimedLimits alone allows there (+infinity where it allows any, or is not set; on a grid
+  /// of more than 1,000 points only at about 500 of them, NaN at the others); else NaN.
   std::array<std::vector<double>, kRetimedLimits.size()> speed_allowed_by;
   /// At each grid point, a bit per Limit (1 << Limit) that is active in the result there.
   std::vector<std::uint16_t> binding_at;
@@ -61,15 +71,17 @@ struct Retimed {
   CheckedLimits binding{};
 
   double original_duration = 0.0;
-  /// The time-optimal answer on the rows' grid (s), before the re-check: the motion at the
-  /// bounds, its acceleration jumping where the binding limit changes.
+  /// The time-optimal answer on the grid (s).
   double grid_duration = 0.0;
-  /// The result's (s): that motion averaged over 9 ms (8 ms longer), so that no jump in its
-  /// acceleration makes the check's spline overshoot, and slowed where the re-check failed.
+  /// The result's duration (s): the grid's answer, sampled exactly (equal to it to rounding).
   double duration = 0.0;
+  /// Whether the input is at rest at its start and end (no slider moving faster than 1e-6
+  /// mm/s): the result then starts (ends) at rest too; else no faster than the input there.
+  bool starts_at_rest = false, ends_at_rest = false;
   int refinements = 0;  ///< rounds of refinement it took
 
-  /// The result every `step` from 0 (and at its end): time, pose.
+  /// The result's rows: time and pose, the first and last the path's ends, and every input row
+  /// among them (at the time the result passes it).
   std::vector<double> t;
   std::vector<Pose> q;
   /// The feasibility check of those rows (what `check` finds in the file they are written to).
@@ -83,13 +95,11 @@ struct Retimed {
 bool can_retime(const Robot& robot);
 
 /// Retimes the path of the pose trajectory (t, q) (at least 2 rows, t strictly increasing,
-/// finite), interpolated as the feasibility check interpolates it (s is the original time),
-/// within `evaluator`'s robot's limits. Precondition: can_retime(evaluator.robot()). Where no
-/// limit bounds the path speed (the path stands still), the speed is capped at kMaxPathSpeed.
-/// The forces use the robot's full
-/// dynamics, rail friction included: viscous friction through a tangent bound of sqrt(x) and
-/// Coulomb friction at its full value, both on the side where they make the force larger, so
-/// that every grid point's answer is a true bound.
+/// finite), within `evaluator`'s robot's limits. The path q(s), s the original time, is the C1
+/// cubic through the rows with the check's row velocities (docs/model.md "Retiming"). Where
+/// no limit bounds the path speed (the path stands still), the speed is capped at
+/// kMaxPathSpeed. The forces use the robot's full dynamics, rail friction included, evaluated
+/// at each grid point's own speed. Precondition: can_retime(evaluator.robot()).
 Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::span<const Pose> q,
                const RetimeOptions& options = {});
 

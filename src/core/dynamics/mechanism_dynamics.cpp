@@ -174,6 +174,19 @@ Vector6 rail_friction(const Robot& robot, const Vector6& slider_velocity) {
   return f;
 }
 
+Vector6 rail_friction_slope(const Robot& robot, const Vector6& slider_velocity) {
+  const LegParameters& legs = robot.parameters().legs;
+  Vector6 d;
+  for (int i = 0; i < kLegs; ++i) {
+    d[i] = legs.viscous_friction / kMmPerM;
+    if (legs.coulomb_friction != 0.0) {
+      const double c = std::cosh(slider_velocity[i] / kCoulombSmoothingSpeed);
+      d[i] += legs.coulomb_friction / (kCoulombSmoothingSpeed * c * c);
+    }
+  }
+  return d;
+}
+
 Vector6 mechanism_acceleration(const Robot& robot, const MechanismInstant& at, const Vector6& tau) {
   const Vector6 applied = at.jinv.transpose() * (tau + rail_friction(robot, at.slider_velocity)) * kKgMmPerS2PerNewton;
   const Vector6 rhs = applied - motion_forces_kg_mm(robot, at, Vector6::Zero()).total();

@@ -5,267 +5,166 @@
 #include <limits>
 #include <optional>
 
-#include "hexaglide/ball/platform_motion.hpp"
-#include "hexaglide/dynamics/inverse_dynamics.hpp"
-#include "hexaglide/model/units.hpp"
-#include "numerics/natural_spline.hpp"
+#include "feasibility/retime_path.hpp"
+#include "feasibility/speed_bounds.hpp"
 
 namespace hexaglide {
 namespace {
 
+using detail::LimitMask;
+using detail::PathPoint;
+using detail::SpeedAt;
+using detail::SpeedLimits;
+using detail::UBounds;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// x = (ds/dt)^2 is capped here (kMaxPathSpeed squared).
-constexpr double kMaxX = kMaxPathSpeed * kMaxPathSpeed;
+/// x = (d sigma/dt)^2 at p is capped where ds/dt is kMaxPathSpeed.
+double max_x(const PathPoint& p) { return kMaxPathSpeed * kMaxPathSpeed * p.rate * p.rate; }
 
-/// The path q(s) through the rows, s the original time: the check's spline, with its
-/// one-sided derivatives at the ends (PoseTrajectorySpline rests there, for the ball).
-struct PathSpline {
-  std::vector<double> s;
-  std::vector<Vector6> q, m;
+/// An input end is at rest when no slider moves faster than this there (mm/s), or than this
+/// share of the fastest any slider moves on the path.
+constexpr double kAtRest = 1e-6, kAtRestShare = 1e-4;
 
-  PoseRates at(double time) const {
-    const auto found = std::upper_bound(s.begin(), s.end(), time) - s.begin() - 1;
-    const auto piece = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(found, 0, std::ssize(s) - 2));
-    PoseRates r;
-    Vector6 value, third;
-    detail::natural_spline_on_piece<Vector6>(s, q, m, piece, std::clamp(time, s.front(), s.back()), value, r.q_dot,
-                                             r.q_ddot, third);
-    r.q = Pose(value);
-    return r;
-  }
+/// The controllable speeds at a grid point: the x from which the path's end can be reached.
+struct Range {
+  double lo = 0.0, hi = 0.0;
 };
 
-/// The motion along the path at one grid point, as functions of u = s_ddot and x = s_dot^2:
-/// slider velocity lambda' sqrt(x), slider acceleration lambda' u + lambda'' x, and
-/// friction-free actuator force a u + b x + c (docs/model.md "Retiming").
-struct PathPoint {
-  Vector6 lambda1 = Vector6::Zero(), lambda2 = Vector6::Zero();
-  Vector6 a = Vector6::Zero(), b = Vector6::Zero(), c = Vector6::Zero();
-  /// The share of each bound the point may use: 1, lowered where the re-check failed.
-  double scale = 1.0;
-};
-
-/// A constraint alpha u + beta x <= gamma, and the limit it comes from.
-struct Row {
-  double alpha = 0.0, beta = 0.0, gamma = 0.0;
-  Limit limit = Limit::reach;
-};
-
-/// The rows of one stage (a point's own and its interval's end), at most this many.
-constexpr std::size_t kMaxRows = 2 * (6 + 12 + 12) + 3;
-
-struct Rows {
-  std::array<Row, kMaxRows> row;
-  std::size_t count = 0;
-  void add(const Row& r) { row[count++] = r; }
-};
-
-/// The feasible x of a set of rows with u free, by eliminating u (Fourier-Motzkin): every pair
-/// of an upper and a lower bound on u gives one bound on x. Empty when lo > hi.
-struct Interval {
-  double lo = 0.0, hi = kMaxX;
-  bool empty() const { return !(lo <= hi); }
-};
-
-Interval project(const Rows& rows) {
-  Interval x;
-  std::array<Row, kMaxRows> upper, lower;
-  std::size_t uppers = 0, lowers = 0;
-  for (std::size_t k = 0; k < rows.count; ++k) {
-    Row r = rows.row[k];
-    const double norm = std::hypot(r.alpha, r.beta);
-    if (norm == 0.0) {
-      if (r.gamma < 0.0) x.lo = kInf;
-      continue;
-    }
-    r.alpha /= norm;
-    r.beta /= norm;
-    r.gamma /= norm;
-    if (std::abs(r.alpha) < 1e-12) {
-      if (r.beta > 0.0)
-        x.hi = std::min(x.hi, r.gamma / r.beta);
-      else
-        x.lo = std::max(x.lo, r.gamma / r.beta);
-    } else if (r.alpha > 0.0) {
-      upper[uppers++] = r;
-    } else {
-      lower[lowers++] = r;
-    }
-  }
-  for (std::size_t p = 0; p < uppers; ++p) {
-    for (std::size_t q = 0; q < lowers; ++q) {
-      // (gamma_q - beta_q x) / alpha_q <= u <= (gamma_p - beta_p x) / alpha_p.
-      const Row& up = upper[p];
-      const Row& lo = lower[q];
-      const double slope = up.beta / up.alpha - lo.beta / lo.alpha;
-      const double bound = up.gamma / up.alpha - lo.gamma / lo.alpha;
-      if (slope > 0.0)
-        x.hi = std::min(x.hi, bound / slope);
-      else if (slope < 0.0)
-        x.lo = std::max(x.lo, bound / slope);
-      else if (bound < 0.0)
-        x.lo = kInf;
-    }
-  }
-  return x;
-}
-
-/// The largest u the rows allow at x: the smallest of their upper bounds on it.
-double largest_u(const Rows& rows, double x) {
-  double u = kInf;
-  for (std::size_t k = 0; k < rows.count; ++k) {
-    const Row& r = rows.row[k];
-    if (r.alpha > 0.0) u = std::min(u, (r.gamma - r.beta * x) / r.alpha);
-  }
-  return u;
-}
-
-/// What the retiming needs of the robot, once.
-struct Problem {
-  Robot frictionless;
-  double max_speed = kInf, max_acceleration = kInf, max_force = kInf;
-  double viscous = 0.0, coulomb = 0.0;  ///< N per mm/s, N
-};
-
-Robot without_friction(const Robot& robot) {
-  RobotParameters p = robot.parameters();
-  p.legs.viscous_friction = p.legs.coulomb_friction = 0.0;
-  return Robot(p);
-}
-
-/// The coefficients at path point s, or nothing where the dynamics have no answer (the
-/// pose check has already refused such a point).
-std::optional<PathPoint> path_point(const Problem& problem, const PathSpline& path, double s) {
-  const PoseRates r = path.at(s);
-  // At s_dot = 1, s_ddot = 0 the motion is (T1, T2); at s_dot = 0, s_ddot = 1 it is (0, T1).
-  const PlatformMotion moving = platform_motion(r.q, r.q_dot, r.q_ddot);
-  Vector6 t1, t2;
-  t1 << moving.v_WC, moving.w_W;
-  t2 << moving.a_WC, moving.alpha_W;
-  const Vector6 zero = Vector6::Zero();
-  const auto rest = actuator_loads(problem.frictionless, r.q, zero, zero);
-  const auto coasting = actuator_loads(problem.frictionless, r.q, t1, t2);
-  const auto pushed = actuator_loads(problem.frictionless, r.q, zero, t1);
-  if (!rest || !coasting || !pushed) return std::nullopt;
-  PathPoint p;
-  p.c = rest->forces;
-  p.b = coasting->forces - p.c;
-  p.a = pushed->forces - p.c;
-  p.lambda1 = coasting->slider_velocity;
-  p.lambda2 = coasting->slider_acceleration;
-  return p;
-}
-
-/// Adds point p's rows with u its acceleration and x_here + shift u its x, for a stage at
-/// which x = x_here: shift 0 for the point itself, 2 delta for its interval's end (x there is
-/// x + 2 delta u). x_hat: where sqrt(x) is bounded by its tangent (viscous friction); 0: no
-/// viscous friction counted (the first pass).
-void add_rows(const Problem& pr, const PathPoint& p, double shift, double x_hat, Rows& rows) {
-  // alpha u + beta (x + shift u) <= gamma.
-  const auto add = [&](double alpha, double beta, double gamma, Limit limit) {
-    rows.add({alpha + shift * beta, beta, gamma, limit});
-  };
-  const double speed = p.scale * pr.max_speed, acceleration = p.scale * pr.max_acceleration;
-  const double force = p.scale * pr.max_force;
-  for (int i = 0; i < kLegs; ++i) {
-    const double l1 = p.lambda1[i], l2 = p.lambda2[i];
-    if (std::isfinite(speed) && l1 != 0.0) add(0.0, l1 * l1, speed * speed, Limit::slider_speed);
-    if (std::isfinite(acceleration)) {
-      add(l1, l2, acceleration, Limit::slider_acceleration);
-      add(-l1, -l2, acceleration, Limit::slider_acceleration);
-    }
-    if (std::isfinite(force)) {
-      // Friction phi = sign(lambda') (k |lambda'| s_dot + F_c |tanh|) makes |tau| larger on
-      // one side only; there, |tanh| <= 1 and sqrt(x) <= (x + x_hat) / (2 sqrt x_hat).
-      double slope = 0.0, constant = 0.0;
-      if (l1 != 0.0) {
-        constant = pr.coulomb;
-        if (pr.viscous != 0.0 && x_hat > 0.0) {
-          const double k = pr.viscous * std::abs(l1), root = std::sqrt(x_hat);
-          slope = k / (2.0 * root);
-          constant += k * root / 2.0;
-        }
+/// The bounds on u over interval i (grid points i and i + 1, delta apart) from x at point i:
+/// every limit at point i at x exactly, at point i + 1 at x + 2 delta u, and x + 2 delta u
+/// within `next` (the controllable speeds there). Friction at point i + 1 is bounded on the
+/// range of x + 2 delta u that the rest allows (speed_bounds.hpp).
+UBounds interval_bounds(const SpeedLimits& limits, const PathPoint& from, const PathPoint& to,
+                        const detail::IntervalInside& inside, double delta, double x, const Range& next,
+                        LimitMask mask = detail::kAllRetimedLimits) {
+  UBounds b;
+  detail::clip_limits(limits, from, from.right, SpeedAt{x, 0.0, x, x}, mask, b);
+  if ((mask & limits.set & detail::kSpeedBit)) {
+    const double v = limits.max_speed * std::min(from.scale, to.scale);
+    for (std::size_t k = 0; k < inside.lambda1.size(); ++k)
+      for (int i = 0; i < kLegs; ++i) {
+        const double l2 = inside.lambda1[k][i] * inside.lambda1[k][i];
+        b.clip(l2 * x, l2 * 2.0 * inside.at[k] * delta, v * v);
       }
-      const bool pushes_up = l1 > 0.0, pushes_down = l1 < 0.0;
-      add(p.a[i], p.b[i] + (pushes_up ? slope : 0.0), force - p.c[i] - (pushes_up ? constant : 0.0), Limit::force);
-      add(-p.a[i], -p.b[i] + (pushes_down ? slope : 0.0), force + p.c[i] - (pushes_down ? constant : 0.0),
-          Limit::force);
+  }
+  b.clip(x, 2.0 * delta, next.hi);
+  b.clip(-x, -2.0 * delta, -next.lo);
+  if (b.empty()) return b;
+  const SpeedAt far{x, 2.0 * delta, std::max(next.lo, x + 2.0 * delta * b.lo),
+                    std::min(next.hi, x + 2.0 * delta * b.hi)};
+  detail::clip_limits(limits, to, to.left, far, mask, b);
+  return b;
+}
+
+/// How much room the interval leaves for u at x: hi - lo, negative when there is none.
+double room(const UBounds& b) {
+  if (!b.feasible) return -1.0;
+  return std::min(b.hi - b.lo, 1e300);
+}
+
+/// sup {x in [a, b] : f(x) >= 0} for f(a) >= 0 > f(b), f continuous but where a limit of x
+/// alone makes it jump: regula falsi with the Illinois modification, bisecting every fourth
+/// step so that the bracket at least halves.
+template <class F>
+double last_with_room(const F& f, double a, double fa, double b, double fb) {
+  const double tolerance = 1e-8 * std::max(b, 1e-300);
+  int side = 0;
+  for (int it = 0; it < 200 && b - a > tolerance; ++it) {
+    double c = 0.5 * (a + b);
+    if (it % 4 != 3 && fa > fb) {
+      const double secant = (a * fb - b * fa) / (fb - fa);
+      if (secant > a && secant < b) c = secant;
     }
+    const double fc = f(c);
+    if (fc >= 0.0) {
+      a = c;
+      fa = fc;
+      if (side == 1) fb *= 0.5;
+      side = 1;
+    } else {
+      b = c;
+      fb = fc;
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    }
+  }
+  return a;
+}
+
+/// inf {x in [a, b] : f(x) >= 0} for f(a) < 0 <= f(b).
+template <class F>
+double first_with_room(const F& f, double a, double fa, double b, double fb) {
+  const auto g = [&](double y) { return f(b - y); };
+  return b - last_with_room(g, 0.0, fb, b - a, fa);
+}
+
+/// The largest x in [0, cap] with f(x) >= 0 (the top of the interval of such x that holds the
+/// guess or lies below it), looked for first about the guess; -1 when none is found.
+template <class F>
+double highest_with_room(const F& f, double cap, double guess) {
+  const double f_cap = f(cap);
+  if (f_cap >= 0.0) return cap;
+  {
+    // A point with room: the guess, or geometrically below it down to 0.
+    double a = std::clamp(guess, 0.0, cap), fa = f(a);
+    double b = cap, fb = f_cap;
+    if (fa >= 0.0) {
+      // The smallest cap-ward point without room, by doubling.
+      for (double x = std::max(2.0 * a, 1e-300); x < cap; x *= 2.0) {
+        const double fx = f(x);
+        if (fx < 0.0) {
+          b = x;
+          fb = fx;
+          break;
+        }
+        a = x;
+        fa = fx;
+      }
+    } else {
+      b = a;
+      fb = fa;
+      bool found = false;
+      for (double x = 0.5 * a; x > 1e-12 * std::max(guess, 1.0); x *= 0.5) {
+        const double fx = f(x);
+        if (fx >= 0.0) {
+          a = x;
+          fa = fx;
+          found = true;
+          break;
+        }
+        b = x;
+        fb = fx;
+      }
+      if (!found) {
+        a = 0.0;
+        fa = f(0.0);
+        if (fa < 0.0) return -1.0;
+      }
+    }
+    return last_with_room(f, a, fa, b, fb);
   }
 }
 
-/// One pass of TOPP-RA on the grid: the controllable sets backwards from rest at the end,
-/// then the greedy forward pass from rest at the start. x_hat: the tangent points (empty: no
-/// viscous friction). Returns x at each grid point and u on each interval, or the index of
-/// the grid point where no speed passes.
-struct Profile {
-  std::vector<double> x, u;
-  std::optional<std::size_t> stuck_at;
-};
-
-Profile topp(const Problem& pr, const std::vector<double>& s, const std::vector<PathPoint>& points,
-             const std::vector<double>& x_hat) {
-  const std::size_t n = s.size();
-  const auto hat = [&](std::size_t i) { return x_hat.empty() ? 0.0 : x_hat[i]; };
-  const auto stage_rows = [&](std::size_t i, Rows& rows) {
-    const double delta = s[i + 1] - s[i];
-    rows.count = 0;
-    add_rows(pr, points[i], 0.0, hat(i), rows);
-    add_rows(pr, points[i + 1], 2.0 * delta, hat(i + 1), rows);
-  };
-  Profile out;
-  std::vector<Interval> controllable(n);
-  controllable[n - 1] = {0.0, 0.0};
-  Rows rows;
-  for (std::size_t i = n - 1; i-- > 0;) {
-    const double delta = s[i + 1] - s[i];
-    stage_rows(i, rows);
-    rows.add({2.0 * delta, 1.0, controllable[i + 1].hi, Limit::reach});
-    rows.add({-2.0 * delta, -1.0, -controllable[i + 1].lo, Limit::reach});
-    Interval k = project(rows);
-    k.lo = std::max(k.lo, 0.0);
-    if (k.empty() && k.lo <= k.hi * (1.0 + 1e-9) + 1e-12) k.lo = k.hi;  // rounding
-    if (k.empty()) {
-      out.stuck_at = i;
-      return out;
-    }
-    controllable[i] = k;
+/// The speeds at point i from which the interval's end reaches `next`, within [0, cap]; the
+/// guess is where to look first (the neighbour's answer). Empty (lo > hi) when none is found.
+template <class F>
+Range controllable(const F& f, double cap, double guess) {
+  Range r{1.0, 0.0};
+  r.hi = highest_with_room(f, cap, guess);
+  if (r.hi < 0.0) return Range{1.0, 0.0};
+  const double f0 = f(0.0);
+  if (f0 >= 0.0) {
+    r.lo = 0.0;
+  } else {
+    const double top = r.hi, f_top = f(top);
+    if (f_top < 0.0) return Range{1.0, 0.0};
+    r.lo = first_with_room(f, 0.0, f0, top, f_top);
   }
-  if (controllable[0].lo > 1e-12 * std::max(1.0, controllable[0].hi)) {
-    out.stuck_at = 0;
-    return out;
-  }
-  out.x.assign(n, 0.0);
-  out.u.assign(n - 1, 0.0);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    const double delta = s[i + 1] - s[i];
-    stage_rows(i, rows);
-    rows.add({2.0 * delta, 1.0, controllable[i + 1].hi, Limit::reach});
-    const double u = largest_u(rows, out.x[i]);
-    const double next = std::clamp(out.x[i] + 2.0 * delta * u, controllable[i + 1].lo, controllable[i + 1].hi);
-    out.u[i] = (next - out.x[i]) / (2.0 * delta);
-    out.x[i + 1] = next;
-  }
-  return out;
-}
-
-/// The largest path speed each of kRetimedLimits alone allows at point p (tangent at x_hat).
-std::array<double, kRetimedLimits.size()> speeds_allowed(const Problem& pr, const PathPoint& p, double x_hat) {
-  Rows all;
-  add_rows(pr, p, 0.0, x_hat, all);
-  std::array<double, kRetimedLimits.size()> speed{};
-  for (std::size_t k = 0; k < kRetimedLimits.size(); ++k) {
-    Rows alone;
-    for (std::size_t r = 0; r < all.count; ++r)
-      if (all.row[r].limit == kRetimedLimits[k]) alone.add(all.row[r]);
-    const Interval x = project(alone);
-    speed[k] = alone.count == 0 || x.hi >= kMaxX ? kInf : std::sqrt(std::max(0.0, x.hi));
-  }
-  return speed;
+  return r;
 }
 
 bool depends_on_pose_only(Limit limit) {
-  return limit != Limit::slider_speed && limit != Limit::slider_acceleration && limit != Limit::force;
+  return std::find(kRetimedLimits.begin(), kRetimedLimits.end(), limit) == kRetimedLimits.end();
 }
 
 /// The first limit of the pose alone that `uses` breaks, if any.
@@ -279,31 +178,122 @@ std::optional<Limit> broken_pose_limit(const CheckedLimits& checked, const Limit
   return std::nullopt;
 }
 
+Robot without_friction(const Robot& robot) {
+  RobotParameters p = robot.parameters();
+  p.legs.viscous_friction = p.legs.coulomb_friction = 0.0;
+  return Robot(p);
+}
+
+/// A grid point: s, sigma there, and whether it is an input row.
+struct GridPlace {
+  double s, sigma;
+  bool row;
+};
+
+/// The grid: every row, and between rows points about equally spaced in sigma, so that the whole
+/// has at least kMinRetimeIntervals intervals of about equal sigma. Within a row interval sigma
+/// is summed over small equal steps of s (three-point Gauss-Legendre each) and a point placed at
+/// the step nearest each share of it; its sigma is then the exact one from the point before.
+std::vector<GridPlace> grid_of(const detail::RetimePath& path) {
+  const std::vector<double>& t = path.rows_t();
+  const std::vector<double>& sigma = path.rows_sigma();
+  const double target = (sigma.back() - sigma.front()) / static_cast<double>(kMinRetimeIntervals);
+  constexpr int kSteps = 8;  // small steps per grid interval
+  constexpr std::array<double, 3> kNodes{-0.7745966692414834, 0.0, 0.7745966692414834};
+  constexpr std::array<double, 3> kWeights{5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  std::vector<GridPlace> grid;
+  for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+    grid.push_back({t[k], sigma[k], true});
+    const auto parts = std::max<long>(1, std::lround((sigma[k + 1] - sigma[k]) / target));
+    if (parts == 1) continue;
+    const long steps = parts * kSteps;
+    const double h = (t[k + 1] - t[k]) / static_cast<double>(steps);
+    double at = sigma[k];
+    long next = 1;
+    for (long m = 0; m < steps && next < parts; ++m) {
+      const double a = t[k] + h * static_cast<double>(m), middle = a + 0.5 * h;
+      double sum = 0.0;
+      for (std::size_t j = 0; j < kNodes.size(); ++j)
+        sum += kWeights[j] * path.rate_at(k, middle + 0.5 * h * kNodes[j]);
+      at += 0.5 * h * sum;
+      if (at >= sigma[k] + (sigma[k + 1] - sigma[k]) * static_cast<double>(next) / static_cast<double>(parts)) {
+        const GridPlace& before = grid.back();
+        grid.push_back({a + h, before.sigma + path.sigma_between(k, before.s, a + h), false});
+        at = grid.back().sigma;
+        ++next;
+      }
+    }
+  }
+  grid.push_back({t.back(), sigma.back(), true});
+  return grid;
+}
+
+/// The time-optimal profile on one grid: x at each point, u on each interval, or where it is
+/// stuck.
+struct Profile {
+  std::vector<double> x, u;
+  std::optional<std::size_t> stuck_at;
+};
+
+/// `k` holds the controllable speeds of the points from `valid_from` on (from an earlier solve
+/// on the same intervals there: the backward pass starts below them), and gets all of them.
+Profile time_optimal(const SpeedLimits& limits, const std::vector<PathPoint>& points,
+                     const std::vector<detail::IntervalInside>& inside, double start_cap, double end_cap,
+                     std::vector<Range>& k, std::size_t valid_from) {
+  const std::size_t n = points.size();
+  Profile out;
+  k.resize(n);
+  if (valid_from >= n) {
+    valid_from = n - 1;
+    k[n - 1] = {0.0, std::min({max_x(points[n - 1]), end_cap,
+                               detail::speed_cap(limits, points[n - 1], detail::kAllRetimedLimits)})};
+  }
+  // Backwards: the speeds from which the end can be reached (TOPP-RA's controllable sets).
+  for (std::size_t i = valid_from; i-- > 0;) {
+    const double delta = points[i + 1].sigma - points[i].sigma;
+    const double cap = std::min(
+        {max_x(points[i]), i == 0 ? start_cap : kInf, detail::speed_cap(limits, points[i], detail::kAllRetimedLimits)});
+    const auto f = [&](double x) {
+      return room(interval_bounds(limits, points[i], points[i + 1], inside[i], delta, x, k[i + 1]));
+    };
+    k[i] = controllable(f, cap, k[i + 1].hi);
+    if (!(k[i].lo <= k[i].hi)) {
+      out.stuck_at = i;
+      return out;
+    }
+  }
+  // Forwards: the fastest speed each time, within the controllable speeds.
+  out.x.assign(n, 0.0);
+  out.u.assign(n - 1, 0.0);
+  out.x[0] = k[0].hi;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double delta = points[i + 1].sigma - points[i].sigma, x = out.x[i];
+    const UBounds b = interval_bounds(limits, points[i], points[i + 1], inside[i], delta, x, k[i + 1]);
+    const double u = b.empty() ? (k[i + 1].lo - x) / (2.0 * delta) : b.hi;
+    const double next = std::clamp(x + 2.0 * delta * u, k[i + 1].lo, k[i + 1].hi);
+    out.u[i] = (next - x) / (2.0 * delta);
+    out.x[i + 1] = next;
+    if (x == 0.0 && next == 0.0) {
+      out.stuck_at = i;
+      return out;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 bool can_retime(const Robot& robot) {
   const LimitParameters& l = robot.parameters().limits;
-  return l.max_slider_speed || l.max_slider_acceleration || l.max_force;
+  return l.max_slider_speed || l.max_slider_acceleration || l.max_force || l.max_motor_torque;
 }
 
 Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::span<const Pose> q,
                const RetimeOptions& options) {
   const Robot& robot = evaluator.robot();
-  const LimitParameters& limits = robot.parameters().limits;
-  Problem pr{without_friction(robot)};
-  // Each bound aimed at a millionth inside, so that the re-check's rounding does not find the
-  // grid points' exact answer a hair past it.
-  constexpr double kInside = 1.0 - 1e-6;
-  pr.max_speed = limits.max_slider_speed.value_or(kInf) * kInside;
-  pr.max_acceleration = limits.max_slider_acceleration.value_or(kInf) * kInside;
-  pr.max_force = limits.max_force.value_or(kInf) * kInside;
-  pr.viscous = robot.parameters().legs.viscous_friction / kMmPerM;
-  pr.coulomb = robot.parameters().legs.coulomb_friction;
-
-  PathSpline path;
-  path.s.assign(t.begin(), t.end());
-  path.q.assign(q.begin(), q.end());
-  path.m = detail::natural_spline_second_derivatives<Vector6>(path.s, path.q);
+  const Robot frictionless = without_friction(robot);
+  const SpeedLimits limits(robot);
+  const detail::RetimePath path(t, q, robot.joint_radius());
 
   Retimed out;
   out.original_duration = t.back() - t.front();
@@ -315,141 +305,313 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
     return out;
   };
 
-  // The grid points: every limit of the pose first (what no speed can pass), then the
-  // coefficients of the motion; `scale` from the neighbours a new point is put between.
-  std::vector<double> grid;
+  // The grid points: at the rows every limit of the pose first (what no speed can pass; between
+  // rows the re-check finds one broken), then the coefficients of the motion.
+  const std::vector<GridPlace> grid = grid_of(path);
   std::vector<PathPoint> points;
-  const auto add_point = [&](double s, double scale) -> std::optional<Retimed> {
-    const LimitUses uses = evaluator.pose_uses(path.at(s).q);
-    if (const auto broken = broken_pose_limit(evaluator.checked(), uses))
-      return fail(RetimeFault::impassable, s, *broken, uses[static_cast<std::size_t>(*broken)]);
-    std::optional<PathPoint> p = path_point(pr, path, s);
-    if (!p) return fail(RetimeFault::impassable, s, Limit::condition, uses[static_cast<std::size_t>(Limit::condition)]);
-    p->scale = scale;
-    grid.push_back(s);
-    points.push_back(*p);
-    return std::nullopt;
+  std::vector<char> is_row;  // the point is an input row
+  const auto point_at = [&](double s, double sigma, bool at_row) -> std::optional<PathPoint> {
+    std::optional<PathPoint> p = detail::path_point(frictionless, path, s, sigma);
+    if (p && !at_row) return p;
+    Vector6 pose, q1, q2;
+    path.at(path.piece_of(s), s, pose, q1, q2);
+    const LimitUses uses = evaluator.pose_uses(Pose(pose));
+    if (const auto broken = broken_pose_limit(evaluator.checked(), uses)) {
+      fail(RetimeFault::impassable, s, *broken, uses[static_cast<std::size_t>(*broken)]);
+      return std::nullopt;
+    }
+    if (!p) fail(RetimeFault::impassable, s, Limit::condition, uses[static_cast<std::size_t>(Limit::condition)]);
+    return p;
   };
-  grid.reserve(t.size());
-  points.reserve(t.size());
-  for (double s : t)
-    if (auto refused = add_point(s, 1.0)) return *refused;
+  points.reserve(grid.size());
+  {
+    for (const GridPlace& g : grid) {
+      std::optional<PathPoint> p = point_at(g.s, g.sigma, g.row);
+      if (!p) return out;
+      points.push_back(*p);
+      is_row.push_back(g.row ? 1 : 0);
+    }
+  }
+  // No faster than the input at its ends: at rest where it rests (its sliders there at most a
+  // ten-thousandth of their fastest: a file's last digits move a resting slider a little).
+  double fastest = 0.0;
+  for (const PathPoint& p : points) fastest = std::max(fastest, p.rate * p.lambda1.cwiseAbs().maxCoeff());
+  // The input's own speed there: s_dot = 1, sigma_dot = rho.
+  const auto end_cap = [&](const PathPoint& p) {
+    return p.rate * p.lambda1.cwiseAbs().maxCoeff() <= std::max(kAtRest, kAtRestShare * fastest) ? kInf
+                                                                                                 : p.rate * p.rate;
+  };
+  const double start_cap = end_cap(points.front()), finish_cap = end_cap(points.back());
+  out.starts_at_rest = start_cap == kInf;
+  out.ends_at_rest = finish_cap == kInf;
 
-  for (int round = 0;; ++round) {
-    // TOPP-RA, then again with viscous friction bounded by tangents at the last answer.
-    Profile profile = topp(pr, grid, points, {});
-    for (int pass = 0; pass < 2 && pr.viscous != 0.0 && !profile.stuck_at; ++pass) {
-      std::vector<double> x_hat = profile.x;
-      const double top = *std::max_element(x_hat.begin(), x_hat.end());
-      for (double& x : x_hat) x = std::max(x, std::max(1e-6 * top, 1e-12));
-      profile = topp(pr, grid, points, x_hat);
+  // The speed limit held inside each interval too, and the controllable speeds of the last
+  // solve with the first point from which they still hold (the grid unchanged after it).
+  std::vector<detail::IntervalInside> inside;
+  const auto inside_of = [&](const PathPoint& a, const PathPoint& b) {
+    return limits.set & detail::kSpeedBit ? detail::interval_inside(frictionless, path, a, b)
+                                          : detail::IntervalInside{};
+  };
+  std::vector<Range> controllable_speeds;
+  std::size_t valid_from = std::numeric_limits<std::size_t>::max();
+  // Cuts each interval j into parts[j] equal parts of sigma (a new point's share of its limits
+  // the lower of its neighbours'), keeping the controllable speeds of the points from old
+  // point `still_valid` on (the grid is unchanged after it); false when a new point refuses the
+  // path (`out` says why).
+  const auto split_intervals = [&](const std::vector<int>& parts, std::size_t still_valid) {
+    std::vector<PathPoint> old_points = std::move(points);
+    std::vector<char> old_rows = std::move(is_row);
+    std::vector<detail::IntervalInside> old_inside = std::move(inside);
+    std::vector<Range> old_k = std::move(controllable_speeds);
+    points.clear();
+    is_row.clear();
+    inside.clear();
+    controllable_speeds.clear();
+    valid_from = std::numeric_limits<std::size_t>::max();
+    for (std::size_t j = 0; j < old_points.size(); ++j) {
+      if (j == still_valid) valid_from = points.size();
+      points.push_back(old_points[j]);
+      is_row.push_back(old_rows[j]);
+      controllable_speeds.push_back(j < old_k.size() ? old_k[j] : Range{});
+      if (j + 1 == old_points.size()) break;
+      const PathPoint &a = old_points[j], &b = old_points[j + 1];
+      if (parts[j] <= 1) {
+        inside.push_back(j < old_inside.size() ? old_inside[j] : inside_of(a, b));
+        continue;
+      }
+      for (int m = 1; m < parts[j]; ++m) {
+        // The s at that share of sigma on the cubic of sigma(s), then its own sigma exactly.
+        const double target = a.sigma + (b.sigma - a.sigma) * m / parts[j];
+        double lo = a.s, hi = b.s;
+        for (int it = 0; it < 40; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (detail::sigma_between_points(mid, a.s, a.sigma, a.rate, b.s, b.sigma, b.rate) < target ? lo : hi) = mid;
+        }
+        const double s = 0.5 * (lo + hi);
+        std::optional<PathPoint> p = point_at(s, a.sigma + path.sigma_between(a.right_piece, a.s, s), false);
+        if (!p) return false;
+        p->scale = std::min(a.scale, b.scale);
+        inside.push_back(inside_of(points.back(), *p));
+        points.push_back(*p);
+        is_row.push_back(0);
+        controllable_speeds.push_back(Range{});
+      }
+      inside.push_back(inside_of(points.back(), b));
+    }
+    return true;
+  };
+
+  // Where the u that the limits allow at one end of an interval and at the other hardly
+  // overlap (the limits' own figures turn quickly there: the path turns back or nearly stops,
+  // a slider's friction turns round), one u for the whole interval costs time: such an interval
+  // is cut into as many parts as the shift of those ranges asks (four per range's width it
+  // moves by, at most 64) and the grid solved again from its last cut backwards, up to
+  // kAdaptiveRounds times.
+  constexpr int kAdaptiveRounds = 3;
+  int adaptive = 0;
+  // Where rho changes quickly (the path turns back, nearly stops, or comes to rest at an end),
+  // the motion's figures per unit of sigma turn quickly too (where the path turns back, the
+  // largest speed the limits allow goes as rho^4): an interval over which rho changes by more
+  // than 2% (at its ends or its middle, where a turn between two points shows) is cut into as
+  // many parts as that takes, at most 64, twice over.
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<int> parts(points.size() - 1, 1);
+    bool any = false;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      const double a = points[i].rate, b = points[i + 1].rate;
+      const double m = path.rate_at(points[i].right_piece, 0.5 * (points[i].s + points[i + 1].s));
+      const double change = std::max({std::abs(std::log(b / a)), std::abs(std::log(m / a)), std::abs(std::log(m / b))});
+      if (change > 0.1) {
+        parts[i] = static_cast<int>(std::min(64.0, std::ceil(change / 0.1)));
+        any = true;
+      }
+    }
+    if (!any) break;
+    if (!split_intervals(parts, std::numeric_limits<std::size_t>::max())) return out;
+  }
+  if (inside.size() + 1 != points.size()) {
+    inside.clear();
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) inside.push_back(inside_of(points[i], points[i + 1]));
+  }
+  for (int round = 0;;) {
+    const Profile profile =
+        time_optimal(limits, points, inside, start_cap, finish_cap, controllable_speeds, valid_from);
+    const std::size_t n = points.size();
+    if (!profile.stuck_at && adaptive < kAdaptiveRounds) {
+      std::vector<int> parts(n - 1, 1);
+      bool any = false;
+      std::size_t last = 0;
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        UBounds near, far;
+        detail::clip_limits(limits, points[i], points[i].right, SpeedAt{profile.x[i], 0.0, profile.x[i], profile.x[i]},
+                            detail::kAllRetimedLimits, near);
+        detail::clip_limits(limits, points[i + 1], points[i + 1].left,
+                            SpeedAt{profile.x[i + 1], 0.0, profile.x[i + 1], profile.x[i + 1]},
+                            detail::kAllRetimedLimits, far);
+        if (near.empty() || far.empty()) continue;
+        const double overlap = std::min(near.hi, far.hi) - std::max(near.lo, far.lo);
+        const double width = std::min(near.hi - near.lo, far.hi - far.lo);
+        if (std::isfinite(width) && width > 0.0 && overlap < 0.5 * width) {
+          const double shift = (width - overlap) / width;  // in widths
+          parts[i] = static_cast<int>(std::min(64.0, std::ceil(4.0 * shift) + 1.0));
+          any = true;
+          last = i;
+        }
+      }
+      ++adaptive;
+      if (any) {
+        if (!split_intervals(parts, last + 1)) return out;
+        continue;
+      }
+      adaptive = kAdaptiveRounds;
     }
     if (profile.stuck_at) {
-      // Said at the first point of the path where holding still takes more than the limit
-      // (the backward pass meets the last one first); else where the pass got stuck.
-      std::size_t i = *profile.stuck_at;
-      for (std::size_t j = 0; j < points.size(); ++j)
-        if (points[j].c.cwiseAbs().maxCoeff() + pr.coulomb > pr.max_force * points[j].scale) {
-          i = j;
-          break;
-        }
-      LimitUse use;
-      use.value = std::abs(points[i].c.maxCoeff()) > std::abs(points[i].c.minCoeff()) ? points[i].c.maxCoeff()
-                                                                                      : points[i].c.minCoeff();
-      use.value = std::abs(use.value) + pr.coulomb;
-      use.bound = limits.max_force.value_or(kInf);
-      use.use = use.value / use.bound;
-      return fail(RetimeFault::stuck, grid[i], Limit::force, use);
+      // Said at the first point of the path where holding still breaks a force or torque
+      // limit (the backward pass meets the last one first), else where the pass got stuck.
+      std::size_t at = *profile.stuck_at;
+      Limit limit = limits.set & detail::kForceBit ? Limit::force : Limit::motor_torque;
+      LimitUses held;
+      bool found = false;
+      for (std::size_t j = 0; j < n && !found; ++j) {
+        held = evaluator.uses(points[j].q, Vector6::Zero(), Vector6::Zero());
+        for (Limit l : {Limit::force, Limit::motor_torque})
+          if (evaluator.checked()[static_cast<std::size_t>(l)] && exceeds(l, held[static_cast<std::size_t>(l)].use)) {
+            at = j;
+            limit = l;
+            found = true;
+            break;
+          }
+      }
+      if (!found) held = evaluator.uses(points[at].q, Vector6::Zero(), Vector6::Zero());
+      return fail(RetimeFault::stuck, points[at].s, limit, held[static_cast<std::size_t>(limit)]);
     }
 
     // The time at each grid point.
-    const std::size_t n = grid.size();
     std::vector<double> times(n, 0.0);
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const double speeds = std::sqrt(profile.x[i]) + std::sqrt(profile.x[i + 1]);
-      times[i + 1] = times[i] + (speeds > 0.0 ? 2.0 * (grid[i + 1] - grid[i]) / speeds : 0.0);
+      times[i + 1] = times[i] + 2.0 * (points[i + 1].sigma - points[i].sigma) / speeds;
     }
-    if (round == 0) out.grid_duration = times.back();
-    out.duration = times.back();
+    out.grid_duration = out.duration = times.back();
     if (!(out.duration <= options.max_duration)) {
       LimitUse use;
       use.value = out.duration;
       use.bound = options.max_duration;
       use.use = use.value / use.bound;
-      return fail(RetimeFault::too_long, grid.front(), Limit::slider_speed, use);
-    }
-    out.s = grid;
-    out.s_dot.resize(n);
-    for (std::size_t j = 0; j < n; ++j) out.s_dot[j] = std::sqrt(profile.x[j]);
-    for (auto& v : out.speed_allowed_by) v.resize(n);
-    out.binding_at.assign(n, 0);
-    out.binding = {};
-    for (std::size_t j = 0; j < n; ++j) {
-      const double x_hat = std::max(profile.x[j], 1e-12);
-      const auto speeds = speeds_allowed(pr, points[j], pr.viscous != 0.0 ? x_hat : 0.0);
-      for (std::size_t k = 0; k < speeds.size(); ++k) out.speed_allowed_by[k][j] = speeds[k];
-      Rows own;
-      add_rows(pr, points[j], 0.0, pr.viscous != 0.0 ? x_hat : 0.0, own);
-      const double u = profile.u[std::min(j, n - 2)];
-      for (std::size_t r = 0; r < own.count; ++r) {
-        const Row& row = own.row[r];
-        const double slack = row.gamma - (row.alpha * u + row.beta * profile.x[j]);
-        if (slack <= 1e-6 * (std::abs(row.gamma) + 1e-9)) {
-          out.binding_at[j] |= static_cast<std::uint16_t>(1u << static_cast<unsigned>(row.limit));
-          out.binding[static_cast<std::size_t>(row.limit)] = true;
-        }
-      }
+      return fail(RetimeFault::too_long, points.front().s, Limit::slider_speed, use);
     }
     out.refinements = round;
-
-    // The result every step of its time: s from s_dot and s_ddot = u on the interval it is in,
-    // then averaged over kSmoothingSteps steps, so that its acceleration has no jump: through
-    // a jump, the natural spline `check` lays through the rows overshoots by up to 13% of it
-    // (its ringing), and the bang-bang answer of the grid jumps at every switch. The motion
-    // takes (kSmoothingSteps - 1) steps longer, at rest at both ends as before.
-    constexpr std::size_t kSmoothingSteps = 9;
-    std::vector<double> raw;
-    std::size_t i = 0;
-    for (std::size_t k = 0;; ++k) {
-      const double tau = static_cast<double>(k) * options.step;
-      if (tau >= out.duration) {
-        raw.push_back(grid.back());
-        break;
-      }
-      while (i + 2 < n && times[i + 1] <= tau) ++i;
-      const double local = tau - times[i], root = std::sqrt(profile.x[i]), u = profile.u[i];
-      raw.push_back(std::min(grid[i] + root * local + 0.5 * u * local * local, grid[i + 1]));
+    out.s.resize(n);
+    out.s_dot.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      out.s[j] = points[j].s;
+      out.s_dot[j] = std::sqrt(profile.x[j]) / points[j].rate;
     }
-    const std::size_t rows = raw.size() + kSmoothingSteps - 1;
-    out.t.resize(rows);
-    out.q.resize(rows);
-    std::vector<double> smooth_s(rows);
-    for (std::size_t m = 0; m < rows; ++m) {
-      double sum = 0.0;
-      for (std::size_t j = 0; j < kSmoothingSteps; ++j) {
-        const std::size_t at =
-            m + j < kSmoothingSteps - 1 ? 0 : std::min(m + j - (kSmoothingSteps - 1), raw.size() - 1);
-        sum += raw[at];
+
+    // The rows: every input row at the time the motion passes it, and between two of them
+    // equal steps of at most options.step.
+    out.t.clear();
+    out.q.clear();
+    std::vector<double> row_s;
+    std::size_t interval = 0, row = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!is_row[j]) continue;
+      if (j == 0) {
+        out.t.push_back(0.0);
+        out.q.push_back(q[row++]);
+        row_s.push_back(points[0].s);
+        continue;
       }
-      smooth_s[m] = m + 1 == rows ? grid.back() : std::min(sum / static_cast<double>(kSmoothingSteps), grid.back());
-      out.t[m] = static_cast<double>(m) * options.step;
-      out.q[m] = path.at(smooth_s[m]).q;
+      const double from = out.t.back(), span = times[j] - from;
+      const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(span / options.step - 1e-9)));
+      for (std::size_t m = 1; m < steps; ++m) {
+        const double tau = from + span * static_cast<double>(m) / static_cast<double>(steps);
+        while (interval + 2 < n && times[interval + 1] <= tau) ++interval;
+        const double local = tau - times[interval];
+        const PathPoint &a = points[interval], &b = points[interval + 1];
+        const double sigma =
+            std::clamp(a.sigma + std::sqrt(profile.x[interval]) * local + 0.5 * profile.u[interval] * local * local,
+                       a.sigma, b.sigma);
+        // s at sigma: the cubic with ds/dsigma = 1/rho at both ends (its error the fourth power
+        // of the interval).
+        const double h = b.sigma - a.sigma, v = (sigma - a.sigma) / h, v2 = v * v, v3 = v2 * v;
+        const double s = std::clamp((2 * v3 - 3 * v2 + 1) * a.s + (v3 - 2 * v2 + v) * h / a.rate +
+                                        (-2 * v3 + 3 * v2) * b.s + (v3 - v2) * h / b.rate,
+                                    a.s, b.s);
+        Vector6 pose, q1, q2;
+        path.at(path.piece_of(s), s, pose, q1, q2);
+        out.t.push_back(tau);
+        out.q.emplace_back(pose);
+        row_s.push_back(s);
+      }
+      out.t.push_back(times[j]);
+      out.q.push_back(q[row++]);
+      row_s.push_back(points[j].s);
     }
     out.duration = out.t.back();
-    // The grid interval each row's s lies in, for the re-check's failures.
-    std::vector<std::size_t> interval_of(rows);
-    for (std::size_t m = 0; m < rows; ++m) {
-      const auto found = std::upper_bound(grid.begin(), grid.end(), smooth_s[m]) - grid.begin() - 1;
-      interval_of[m] = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(found, 0, std::ssize(grid) - 2));
+
+    // Which limits are active at each grid point: the one whose rows bound u where the
+    // result's u is (at the point's own x, both sides), or the speed limit where x is at its cap.
+    for (auto& v : out.speed_allowed_by) v.assign(n, std::numeric_limits<double>::quiet_NaN());
+    out.binding_at.assign(n, 0);
+    out.binding = {};
+    const auto mark = [&](std::size_t j, LimitMask bits) {
+      for (std::size_t k = 0; k < kRetimedLimits.size(); ++k)
+        if (bits & (1u << k)) {
+          const Limit limit = kRetimedLimits[k];
+          out.binding_at[j] |= static_cast<std::uint16_t>(1u << static_cast<unsigned>(limit));
+          out.binding[static_cast<std::size_t>(limit)] = true;
+        }
+    };
+    for (std::size_t j = 0; j < n; ++j) {
+      const PathPoint& p = points[j];
+      const double x = profile.x[j];
+      for (const auto& [side, u] :
+           {std::pair{&p.right, profile.u[std::min(j, n - 2)]}, std::pair{&p.left, profile.u[j > 0 ? j - 1 : 0]}}) {
+        UBounds own;
+        detail::clip_limits(limits, p, *side, SpeedAt{x, 0.0, x, x}, detail::kAllRetimedLimits, own);
+        const double tolerance = 1e-6 * (1.0 + std::abs(u));
+        if (std::abs(u - own.hi) <= tolerance) mark(j, own.hi_by);
+        if (std::abs(u - own.lo) <= tolerance) mark(j, own.lo_by);
+      }
+      if (x >= (1.0 - 1e-6) * detail::speed_cap(limits, p, detail::kSpeedBit)) mark(j, detail::kSpeedBit);
+    }
+    // The speed each limit allows alone, for the picture: at about 500 points.
+    const std::size_t stride = std::max<std::size_t>(1, n / 500);
+    std::array<double, kRetimedLimits.size()> previous;
+    previous.fill(1.0);
+    for (std::size_t j = 0; options.speeds_allowed; j = std::min(j + stride, n - 1)) {
+      const PathPoint& p = points[j];
+      for (std::size_t k = 0; k < kRetimedLimits.size(); ++k) {
+        const auto bit = static_cast<LimitMask>(1u << k);
+        if (!(limits.set & bit)) {
+          out.speed_allowed_by[k][j] = kInf;
+          continue;
+        }
+        // The largest x with room for some u at this point's own sides: the speed limit's in
+        // closed form, the others looked for about the previous point's.
+        const auto alone = [&](double xx) {
+          UBounds b;
+          detail::clip_limits(limits, p, p.right, SpeedAt{xx, 0.0, xx, xx}, bit, b);
+          detail::clip_limits(limits, p, p.left, SpeedAt{xx, 0.0, xx, xx}, bit, b);
+          return room(b);
+        };
+        const double cap = max_x(p);
+        const double top = bit == detail::kSpeedBit ? std::min(cap, detail::speed_cap(limits, p, bit))
+                                                    : highest_with_room(alone, cap, previous[k]);
+        if (top > 0.0 && top < cap) previous[k] = top;
+        out.speed_allowed_by[k][j] = top >= 0.0 && top < cap ? std::sqrt(top) / p.rate : kInf;
+      }
+      if (j + 1 == n) break;
     }
     if (!options.recheck) return out;
+
     // The re-check is the feasibility check of those rows, exactly what `check` finds in the
-    // file they are written to. Its spline through them rounds the corners of the result's
-    // acceleration (a jump in it overshoots by up to 13% of the jump, the natural spline's
-    // ringing), so a failure there lowers the bounds near it, as well as refining the grid.
+    // file they are written to. Where a sample fails, its grid interval and the ones next to it
+    // are halved.
     TrajectoryChecker checker(evaluator, options.step);
-    std::vector<double> scale_to(n, 1.0);
     std::vector<char> refine(n - 1, 0);
+    std::vector<double> scale_to(n, 1.0);
     std::optional<double> pose_fault_s, first_broken_s;
     LimitUses pose_fault_uses;
     Limit pose_fault_limit = Limit::reach;
@@ -457,9 +619,8 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
     LimitUses uses;
     const auto judge = [&] {
       while (checker.next(sample, uses)) {
-        const std::size_t j = interval_of[sample.row];
-        double worst = 0.0;
         bool broken = false;
+        double worst = 1.0;
         for (int l = 0; l < kLimitCount; ++l) {
           const auto li = static_cast<std::size_t>(l);
           if (!evaluator.checked()[li] || !exceeds(limit_at(l), uses[li].use)) continue;
@@ -467,20 +628,31 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
           if (!depends_on_pose_only(limit_at(l))) worst = std::max(worst, uses[li].use);
         }
         if (!broken) continue;
-        const double s = grid[j];
+        const double s = row_s[sample.row];
         if (!first_broken_s) first_broken_s = s;
         if (const auto p = broken_pose_limit(evaluator.checked(), uses); p && !pose_fault_s) {
           pose_fault_s = s;
           pose_fault_uses = uses;
           pose_fault_limit = *p;
         }
-        // Refine where it failed, and lower the bounds over the averaging's reach around it.
-        refine[j] = 1;
-        const double lower = std::min(0.98, 0.995 / worst);
-        const std::size_t from = sample.row >= 2 * kSmoothingSteps ? sample.row - 2 * kSmoothingSteps : 0;
-        const std::size_t to = std::min(sample.row + 2 * kSmoothingSteps, rows - 1);
-        for (std::size_t m = interval_of[from]; m <= std::min(interval_of[to] + 1, n - 1); ++m)
-          scale_to[m] = std::min(scale_to[m], lower);
+        const auto interval_of = [&](double at) {
+          const auto g = static_cast<std::size_t>(std::upper_bound(out.s.begin(), out.s.end(), at) - out.s.begin());
+          return std::min(g > 0 ? g - 1 : 0, n - 2);
+        };
+        refine[interval_of(s)] = 1;
+        // A sample at most a thousandth past (or any, from the third round on): the limits are
+        // lowered by that and a ten-thousandth more, as well, over the grid intervals its
+        // estimates read (the rows either side of it): the rows' velocities and
+        // accelerations are means of the pose's, a slider's a nonlinear function of the pose,
+        // and near a slider's reversal its Coulomb friction turns with the sign of a velocity a
+        // fraction of a mm/s, so that a little past can remain however fine the grid. Further
+        // past, the grid missed something between its points (a bend of a limit's curve, a
+        // slider reversing): refining it is what helps, first.
+        const std::size_t from = interval_of(row_s[sample.row > 0 ? sample.row - 1 : 0]);
+        const std::size_t to = interval_of(row_s[std::min(sample.row + 1, row_s.size() - 1)]) + 1;
+        if (worst <= 1.001 || round >= 2)
+          for (std::size_t m = from > 0 ? from - 1 : 0; m <= std::min(to + 1, n - 1); ++m)
+            scale_to[m] = std::min(scale_to[m], points[m].scale * (1.0 / worst - 1e-4));
       }
     };
     for (std::size_t k = 0; k < out.t.size(); ++k) {
@@ -493,7 +665,6 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
     if (pose_fault_s)
       return fail(RetimeFault::impassable, *pose_fault_s, pose_fault_limit,
                   pose_fault_uses[static_cast<std::size_t>(pose_fault_limit)]);
-
     if (out.recheck.feasible()) return out;
     if (round >= options.max_refinements) {
       out.fault = RetimeFault::unresolved;
@@ -503,21 +674,15 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       out.fault_use = v.use;
       return out;
     }
-    // Halve every interval that failed, and its neighbours; lower the bounds near each failure.
-    std::vector<double> old_grid = std::move(grid);
-    std::vector<PathPoint> old_points = std::move(points);
-    grid.clear();
-    points.clear();
-    for (std::size_t j = 0; j < n; ++j) {
-      grid.push_back(old_grid[j]);
-      points.push_back(old_points[j]);
-      points.back().scale *= scale_to[j];
-      if (j + 1 == n) break;
-      const bool near = refine[j] || (j > 0 && refine[j - 1]) || (j + 2 < n && refine[j + 1]);
-      if (!near) continue;
-      const double scale = std::min(old_points[j].scale * scale_to[j], old_points[j + 1].scale * scale_to[j + 1]);
-      if (auto refused = add_point(0.5 * (old_grid[j] + old_grid[j + 1]), scale)) return *refused;
-    }
+    // Halve every interval that failed, and its neighbours, with their limits lowered.
+    std::vector<int> parts(n - 1, 1);
+    std::size_t last = 0;
+    for (std::size_t j = 0; j + 1 < n; ++j)
+      if (refine[j] || (j > 0 && refine[j - 1]) || (j + 2 < n && refine[j + 1])) parts[j] = 2, last = j + 1;
+    for (std::size_t j = 0; j < n; ++j)
+      if (scale_to[j] < points[j].scale) points[j].scale = scale_to[j], last = std::max(last, std::min(j + 1, n - 1));
+    if (!split_intervals(parts, last + 1)) return out;
+    ++round;
   }
 }
 

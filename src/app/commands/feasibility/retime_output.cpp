@@ -109,7 +109,9 @@ PoseTrajectory read_path_to_retime(const std::filesystem::path& file) {
 
 RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const LimitEvaluator& evaluator) {
   const std::filesystem::path& file = tr.file;
-  const Retimed r = retime(evaluator, tr.t, tr.q);
+  RetimeOptions options;
+  options.speeds_allowed = !ctx.common.no_images;
+  const Retimed r = retime(evaluator, tr.t, tr.q, options);
   RetimeReport report;
   if (!r.retimed()) {
     const LimitUse& u = r.fault_use;
@@ -129,10 +131,9 @@ RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const Lim
         break;
       case RetimeFault::stuck:
         report.text = "Not retimed: " + where + " no speed passes: holding the platform there at rest needs " +
-                      significant(u.value, 6) +
-                      " N of an actuator (the rails' Coulomb friction included), more than its "
-                      "max_force of " +
-                      significant(u.bound, 6) + " N.\n";
+                      figures + (r.fault_limit == Limit::motor_torque ? " of a motor" : " of an actuator") +
+                      " (at rest the rails' friction is 0), more than its " +
+                      (r.fault_limit == Limit::motor_torque ? "drives.max_torque" : "max_force") + ".\n";
         break;
       default:
         report.text = "Not retimed: after " + rounds(r.refinements) + " of refinement the result still breaks " +
@@ -154,11 +155,13 @@ RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const Lim
                     {"grid_points", r.s.size()},
                     {"refinements", r.refinements}};
   report.not_retimed = nullptr;
-  report.text = "Retimed from rest to rest: " + rounded(r.original_duration, 4) + " s become " +
-                rounded(r.duration, 4) + " s (the time-optimal answer on the grid: " + rounded(r.grid_duration, 4) +
-                " s, smoothed); binding: " + binding_text(r.binding) + ". Re-checked at its " +
-                std::to_string(r.t.size()) + " rows, 1 ms apart: every limit holds (a grid of " +
-                std::to_string(r.s.size()) + " points after " + rounds(r.refinements) + " of refinement).\n";
+  report.text = std::string(r.starts_at_rest && r.ends_at_rest ? "Retimed from rest to rest: "
+                                                               : "Retimed, no faster than the input at its ends: ") +
+                rounded(r.original_duration, 4) + " s become " + rounded(r.duration, 4) +
+                " s (time-optimal on a grid of " + std::to_string(r.s.size()) + " points, " + rounds(r.refinements) +
+                " of refinement); binding: " + binding_text(r.binding) + ". Re-checked at its " +
+                std::to_string(r.t.size()) +
+                " rows, every input row among them, at most 1 ms apart: every limit holds.\n";
   return report;
 }
 
