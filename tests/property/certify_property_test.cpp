@@ -18,8 +18,8 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "hexaglide/certify/certify.hpp"
 #include "generated_values.hpp"
+#include "hexaglide/certify/certify.hpp"
 #include "property_cases.hpp"
 
 namespace hexaglide {

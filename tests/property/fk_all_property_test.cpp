@@ -21,8 +21,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "hexaglide/certify/assembly_modes.hpp"
 #include "generated_values.hpp"
+#include "hexaglide/certify/assembly_modes.hpp"
 #include "property_cases.hpp"
 
 namespace hexaglide {
@@ -307,8 +307,7 @@ std::optional<Generated> generate(const Geometry& g, int family) {
       if (kind == 0) R = rotation(0, within(-0.4, 0.4), 0);        // (x, 0, z, 0, ry, 0)
       if (kind == 1) R = rotation(0, 0, within(-0.6, 0.6));        // (0, 0, z, 0, 0, rz)
       if (kind == 2) R = rotation(0, kPi + within(-0.3, 0.3), 0);  // (x, 0, z, 0, pi + a, 0)
-      std::optional<Generated> h =
-          place(g, R, unit(), Vector3(0.5, 0.5, unit()), kind != 2, 1.0, kind != 1, kind == 1);
+      std::optional<Generated> h = place(g, R, unit(), Vector3(0.5, 0.5, unit()), kind != 2, 1.0, kind != 1, kind == 1);
       if (h) h->family = kind == 0 ? "mirror-symmetric" : kind == 1 ? "three-fold symmetric" : "upside-down mirror";
       return h;
     }

@@ -173,9 +173,12 @@ TEST(CertifyE2e, PrintedBoundsAreOnTheirSideOfTheJsonsValues) {
     ASSERT_FALSE(std::isnan(limit)) << step;
     // The steps' limits are not in the JSON: the certified angle is the largest certified one,
     // and a singular step's limit bounds its segment's angle.
-    if (step.find(": certified") != std::string::npos) EXPECT_LE(limit, certified) << step;
-    if (step.find(": singular") != std::string::npos)
+    if (step.find(": certified") != std::string::npos) {
+      EXPECT_LE(limit, certified) << step;
+    }
+    if (step.find(": singular") != std::string::npos) {
       EXPECT_GE(limit, number_after(step, "(a singular segment at angles up to ")) << step;
+    }
   }
   // The witness pose's own angle: its own key, and said to be its own.
   ASSERT_TRUE(j.contains("witness_pose_angle"));
