@@ -18,6 +18,13 @@ struct Series {
   std::optional<Rgb> colour;  ///< default: the k-th colour of plot_colours()
   bool markers = true;        ///< a dot on every data point
   bool line = true;           ///< the points joined; false: dots only (set markers)
+  double width = 1.0;         ///< the line's width, a multiple of the plots' own
+};
+
+/// A band across the plot between two values of y (data units), drawn under the curves.
+struct Band {
+  double from = 0.0, to = 0.0;
+  Rgb colour{255, 228, 228};
 };
 
 struct Plot {
@@ -28,9 +35,12 @@ struct Plot {
   /// has a gap there), as are non-finite points on a linear axis.
   bool log_y = false;
   std::vector<Series> series;
-  /// The corner of the box the legend goes in (where it hides no data that matters).
-  enum class Corner { top_right, top_left, bottom_left, bottom_right };
+  /// The corner of the box the legend goes in (where it hides no data that matters), or beside
+  /// the box on its right, which then leaves room for it (where the data fill the box).
+  enum class Corner { top_right, top_left, bottom_left, bottom_right, outside_right };
   Corner legend = Corner::top_right;
+  /// Bands drawn under the curves (e.g. the region past a limit), clipped to the box.
+  std::vector<Band> bands;
 };
 
 /// A figure of several plots: `main` on the left half, with equal scales on both axes when

@@ -57,7 +57,11 @@ PlotFrame make_plot_frame(const Plot& plot, int width, int height) {
   f.log_y = plot.log_y;
   const double s = detail::picture_layout(width, height).scale;
   f.left = 96 * s;
-  f.right = width - 34 * s;
+  // Beside the box: room for the legend's longest name (at most about 8.2 px a character at
+  // the legend's 14 px).
+  std::size_t longest = 0;
+  for (const Series& series : plot.series) longest = std::max(longest, series.name.size());
+  f.right = width - (plot.legend == Plot::Corner::outside_right ? 66.0 + 8.2 * static_cast<double>(longest) : 34.0) * s;
   f.top = 58 * s;
   f.bottom = height - 70 * s;
 
@@ -125,6 +129,18 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
   const double s = picture_layout(f.width, f.height).scale;
   const V3 n = V3::UnitZ();
 
+  for (const Band& band : plot.bands) {
+    const auto row = [&](double y) {
+      const double v = f.log_y ? (y > 0.0 ? std::log10(y) : f.y_min) : y;
+      return std::clamp(f.y_pixel(std::clamp(v, f.y_min, f.y_max)), f.top, f.bottom);
+    };
+    const double y0 = row(band.from), y1 = row(band.to);
+    if (std::abs(y1 - y0) < 0.5) continue;
+    const double middle = 0.5 * (y0 + y1);
+    frame_mesh.flat_line(pixel_vertex(f.left, middle), pixel_vertex(f.right, middle), std::abs(y1 - y0), n,
+                         band.colour);
+  }
+
   for (double v : f.y_minor_ticks) {
     const double y = f.y_pixel(v);
     frame_mesh.flat_line(pixel_vertex(f.left, y), pixel_vertex(f.right, y), 1.0 * s, n, kMinorGrid);
@@ -153,7 +169,7 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const Series& series = plot.series[k];
     const Rgb colour = series_colour(plot, k);
-    const double width = std::max(2.0, 2.6 * s);
+    const double width = std::max(2.0, 2.6 * s) * series.width;
     bool have_previous = false;
     Eigen::Vector2d previous;
     for (std::size_t j = 0; j < series.x.size(); ++j) {
@@ -223,7 +239,7 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
     text.draw(image, 0.5 * (f.left + f.right), f.top - 20 * s, plot.title, TextStyle{px(19), Weight::bold, ink},
               Align::centre);
 
-  // Legend at the top right inside the box.
+  // The legend in its corner of the box, or beside it.
   std::vector<std::size_t> named;
   for (std::size_t k = 0; k < plot.series.size(); ++k)
     if (!plot.series[k].name.empty()) named.push_back(k);
@@ -236,8 +252,9 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
   const double h = pad * 0.8 + row * named.size() + pad * 0.4;
   const bool left = plot.legend == Plot::Corner::top_left || plot.legend == Plot::Corner::bottom_left;
   const bool bottom = plot.legend == Plot::Corner::bottom_left || plot.legend == Plot::Corner::bottom_right;
-  const double x0 = left ? f.left + 12 * s : f.right - 12 * s - w, x1 = x0 + w;
-  const double y0 = bottom ? f.bottom - 12 * s - h : f.top + 12 * s;
+  const bool outside = plot.legend == Plot::Corner::outside_right;
+  const double x0 = outside ? f.right + 14 * s : left ? f.left + 12 * s : f.right - 12 * s - w, x1 = x0 + w;
+  const double y0 = bottom ? f.bottom - 12 * s - h : f.top + (outside ? 0.0 : 12 * s);
   const auto ix = [](double v) { return static_cast<int>(std::lround(v)); };
   fill_rect(image, ix(x0) - 1, ix(y0) - 1, ix(x1) + 1, ix(y0 + h) + 1, Rgb{200, 204, 212});
   fill_rect(image, ix(x0), ix(y0), ix(x1), ix(y0 + h), Rgb{255, 255, 255}, 0.94);
@@ -245,8 +262,10 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
     const std::size_t k = named[r];
     const Rgb colour = series_colour(plot, k);
     const double yc = y0 + pad * 0.8 + row * (r + 0.5);
-    if (plot.series[k].line)
-      fill_rect(image, ix(x0 + pad), ix(yc - 1.3 * s), ix(x0 + pad + sample), ix(yc + 1.3 * s), colour);
+    if (plot.series[k].line) {
+      const double half = 1.3 * s * std::max(1.0, plot.series[k].width);
+      fill_rect(image, ix(x0 + pad), ix(yc - half), ix(x0 + pad + sample), ix(yc + half), colour);
+    }
     if (plot.series[k].markers) fill_disc(image, x0 + pad + sample / 2, yc, 4.0 * s, colour);
     text.draw(image, x0 + pad + sample + 8 * s, yc + cap / 2.0, plot.series[k].name, entry);
   }

@@ -152,9 +152,13 @@ TEST(CheckE2e, RetimeWritesATrajectoryThatChecksFeasible) {
   EXPECT_FALSE(j["feasible"].get<bool>());
   ASSERT_TRUE(j["retimed"].is_object()) << r.out;
   EXPECT_TRUE(j["not_retimed"].is_null());
-  EXPECT_EQ(keys(j["retimed"]), (std::set<std::string>{"duration", "original_duration", "grid_duration", "binding",
-                                                       "samples", "grid_points", "refinements"}));
+  EXPECT_EQ(keys(j["retimed"]),
+            (std::set<std::string>{"duration", "original_duration", "grid_duration", "binding", "samples",
+                                   "grid_points", "refinements", "starts_at_rest", "ends_at_rest"}));
   EXPECT_EQ(j["retimed"]["original_duration"], 8.0);
+  // The sample circle starts and ends at rest: so does its retiming.
+  EXPECT_TRUE(j["retimed"]["starts_at_rest"].get<bool>());
+  EXPECT_TRUE(j["retimed"]["ends_at_rest"].get<bool>());
   EXPECT_GT(j["retimed"]["duration"].get<double>(), 8.0);
   EXPECT_NE(std::find(j["retimed"]["binding"].begin(), j["retimed"]["binding"].end(), "slider_speed"),
             j["retimed"]["binding"].end());
@@ -168,6 +172,32 @@ TEST(CheckE2e, RetimeWritesATrajectoryThatChecksFeasible) {
                             "hexaglide_output/retimed.csv");
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_TRUE(json::parse(again.out)["feasible"].get<bool>()) << again.out;
+}
+
+// The reproduction of issue 30: a path of two rows (100 mm up in 1 s) was retimed to 0.008 s
+// and lost its start. Its retimed file begins and ends at the two input poses, moves there at
+// no more than the input's 100 mm/s, and the report says it does not start from rest.
+TEST(CheckE2e, ATwoRowPathIsRetimedFromItsFirstRowToItsLast) {
+  TempDir dir;
+  dir.write("two.csv", "t,x,y,z,rx,ry,rz\n0,0,0,400,0,0,0\n1,0,0,500,0,0,0\n");
+  const Outcome r = run(dir, kLab + "check --retime --no-images --trajectory two.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Retimed, no faster than the input at its ends: 1 s become "), std::string::npos) << r.out;
+  const Table retimed = table_of(dir / "hexaglide_output/retimed.csv");
+  ASSERT_GE(retimed.rows.size(), 3u);
+  const std::vector<double> first{0, 0, 0, 400, 0, 0, 0};
+  EXPECT_EQ(retimed.rows.front(), first);
+  const std::vector<double>& last = retimed.rows.back();
+  for (std::size_t c = 1; c < last.size(); ++c) EXPECT_NEAR(last[c], c == 3 ? 500.0 : 0.0, 1e-9) << c;
+  // At its ends at most the input's 100 mm/s: over the first and last intervals of the file
+  // (a pure rise moves every slider as z), at most that plus half of lab.json's 10,000 mm/s^2
+  // over the interval's time; the 0.008 s retiming moved at 12,500 mm/s.
+  const auto& a = retimed.rows;
+  const std::size_t n = a.size();
+  const auto chord_at_most = [](double dz, double dt) { return dz / dt <= (100.0 + 5000.0 * dt) * (1 + 1e-9); };
+  EXPECT_TRUE(chord_at_most(a[1][3] - a[0][3], a[1][0] - a[0][0]));
+  EXPECT_TRUE(chord_at_most(a[n - 1][3] - a[n - 2][3], a[n - 1][0] - a[n - 2][0]));
+  EXPECT_LT(a[n - 1][0], 0.3);  // 0.232 s as fast as lab.json allows (tests/core/feasibility)
 }
 
 TEST(CheckE2e, APathOutsideTheWorkspaceIsReportedNotRetimed) {

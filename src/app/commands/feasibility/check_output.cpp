@@ -101,7 +101,7 @@ render::Rgb limit_colour(Limit limit) {
                                                                  {57, 59, 121},
                                                                  {99, 121, 57},
                                                                  {140, 109, 49},
-                                                                 {0, 128, 128}}};
+                                                                 {214, 39, 40}}};
   return colours[static_cast<std::size_t>(limit)];
 }
 
@@ -111,11 +111,13 @@ render::Plot check_plot(const std::string& file_name, const UseEnvelope& envelop
   plot.x_label = "t (s)";
   plot.y_label = "use of each limit (value / bound; 1 is the limit)";
   plot.log_y = true;
+  plot.legend = render::Plot::Corner::outside_right;
   const std::vector<UseEnvelope::Bucket>& buckets = envelope.buckets();
   const bool dots = buckets.size() <= 60;
-  // The stretches past a limit, redrawn in red over their curve (NaN between stretches: a gap).
-  render::Series broken{"breaks a limit", {}, {}, render::Rgb{220, 20, 20}, dots, true};
   double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+  // Each limit its own colour; where it is broken, the same colour drawn thick (NaN between
+  // stretches: a gap), after every curve so that no other covers it.
+  std::vector<render::Series> broken;
   for (int k = 0; k < kLimitCount; ++k) {
     const Limit limit = limit_at(k);
     if (!record.checked()[static_cast<std::size_t>(k)]) continue;
@@ -123,6 +125,7 @@ render::Plot check_plot(const std::string& file_name, const UseEnvelope& envelop
     s.name = std::string(limit_name(limit));
     s.colour = limit_colour(limit);
     s.markers = dots;
+    render::Series past{"", {}, {}, s.colour, dots, true, 2.2};
     bool was_broken = false;
     for (const UseEnvelope::Bucket& b : buckets) {
       const double u = b.use[static_cast<std::size_t>(k)], t = b.t_of[static_cast<std::size_t>(k)];
@@ -131,7 +134,11 @@ render::Plot check_plot(const std::string& file_name, const UseEnvelope& envelop
       s.y.push_back(std::max(u, kLowestUse));
       t_min = std::min(t_min, t);
       t_max = std::max(t_max, t);
-      add_to_stretches(broken, t, u, exceeds(limit, u), was_broken);
+      add_to_stretches(past, t, u, exceeds(limit, u), was_broken);
+    }
+    if (!past.x.empty()) {
+      s.name += ": broken (thick)";
+      broken.push_back(std::move(past));
     }
     plot.series.push_back(std::move(s));
   }
@@ -141,13 +148,14 @@ render::Plot check_plot(const std::string& file_name, const UseEnvelope& envelop
     // is not lost in the frame's top edge.
     plot.series.push_back({"", {t_min}, {2.0}, std::nullopt, false, false});
   }
-  if (!broken.x.empty()) plot.series.push_back(std::move(broken));
+  plot.bands.push_back({1.0, 1e300, render::Rgb{253, 232, 232}});
+  for (render::Series& s : broken) plot.series.push_back(std::move(s));
   if (const std::optional<Violation>& first = record.first_violation()) {
     render::Series mark;
     mark.name = "first: " + std::string(limit_name(first->limit)) + " at " + rounded(first->t, 4) + " s";
     mark.x = {first->t};
     mark.y = {std::max(first->use.use, kLowestUse)};
-    mark.colour = render::Rgb{120, 0, 0};
+    mark.colour = render::Rgb{0, 0, 0};
     mark.line = false;
     plot.series.push_back(std::move(mark));
   }

@@ -1,5 +1,6 @@
 #include "commands/feasibility/retime_output.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -58,43 +59,58 @@ void write_retimed(Context& ctx, const Retimed& r) {
   file.commit();
 }
 
-/// check_retime.png: the retimed path speed against s, and the speed each limit alone allows.
+/// check_retime.png: the retimed path speed against s, in black over the speed each limit alone
+/// allows (in the limit's colour), and under the axis a row per limit marking where it binds.
+/// Cut at 2.5 times the result's speed at its 90th percentile: where the path rests the path
+/// speed soars (its sliders barely move), and a curve's peak there would flatten the rest.
 render::Plot retime_plot(const std::string& name, const Retimed& r) {
   render::Plot plot;
   plot.title =
       "Retiming of " + name + ": " + rounded(r.original_duration, 3) + " s to " + rounded(r.duration, 3) + " s";
   plot.x_label = "s (the time of the original trajectory, s)";
-  plot.y_label = "path speed ds/dt (log scale)";
-  plot.log_y = true;
+  plot.y_label = "path speed ds/dt (1: the original's)";
+  plot.legend = render::Plot::Corner::outside_right;
   const bool dots = r.s.size() <= 60;
-  double top = 0.0;
-  for (double v : r.s_dot) top = std::max(top, v);
+  std::vector<double> speeds(r.s_dot);
+  std::sort(speeds.begin(), speeds.end());
+  const double typical = speeds.empty() ? 1.0 : speeds[speeds.size() * 9 / 10];
+  const double cut = typical > 0.0 ? 2.5 * typical : 1.0;
+  const auto clipped = [cut](double v) { return v <= cut ? v : std::numeric_limits<double>::quiet_NaN(); };
   for (std::size_t k = 0; k < kRetimedLimits.size(); ++k) {
     const Limit limit = kRetimedLimits[k];
     render::Series s;
     s.name = "allowed by " + std::string(limit_name(limit)) + " alone";
     s.colour = limit_colour(limit);
     s.markers = dots;
+    bool any = false;
     for (std::size_t j = 0; j < r.s.size(); ++j) {
-      // Far above the result a limit does not matter: its curve is cut at 30 times the peak.
       const double v = r.speed_allowed_by[k][j];
-      if (!std::isfinite(v) || v > 30.0 * top) continue;
+      if (std::isnan(v)) continue;
       s.x.push_back(r.s[j]);
-      s.y.push_back(v);
+      // Past the cut a gap (NaN), so that the curve leaves the picture where it goes up.
+      s.y.push_back(clipped(v));
+      any = any || v <= cut;
     }
-    if (!s.x.empty()) plot.series.push_back(std::move(s));
+    if (any) plot.series.push_back(std::move(s));
   }
-  render::Series result{"the retimed motion", r.s, r.s_dot, render::Rgb{20, 20, 20}, dots, true};
-  plot.series.push_back(std::move(result));
-  // Where each limit binds, its colour over the result's curve (NaN between stretches: a gap).
+  // Where each limit binds: a row of its own under the axis's 0.
+  double row = -0.04 * cut;
   for (std::size_t k = 0; k < kRetimedLimits.size(); ++k) {
     const Limit limit = kRetimedLimits[k];
-    render::Series bound{std::string(limit_name(limit)) + " binds", {}, {}, limit_colour(limit), dots, true};
+    if (!r.binding[static_cast<std::size_t>(limit)]) continue;
+    render::Series bound{
+        std::string(limit_name(limit)) + " binds (its row below 0)", {}, {}, limit_colour(limit), false, true, 2.5};
     bool was = false;
     for (std::size_t j = 0; j < r.s.size(); ++j)
-      add_to_stretches(bound, r.s[j], r.s_dot[j], (r.binding_at[j] >> static_cast<unsigned>(limit)) & 1u, was);
-    if (!bound.x.empty()) plot.series.push_back(std::move(bound));
+      add_to_stretches(bound, r.s[j], row, (r.binding_at[j] >> static_cast<unsigned>(limit)) & 1u, was);
+    plot.series.push_back(std::move(bound));
+    row -= 0.04 * cut;
   }
+  render::Series result{"the retimed motion", r.s, {}, render::Rgb{20, 20, 20}, dots, true, 1.6};
+  for (double v : r.s_dot) result.y.push_back(clipped(v));
+  plot.series.push_back(std::move(result));
+  // Not drawn: takes the axis to the cut.
+  plot.series.push_back({"", {r.s.front()}, {cut}, std::nullopt, false, false});
   return plot;
 }
 
@@ -153,7 +169,9 @@ RetimeReport retime_and_report(Context& ctx, const PoseTrajectory& tr, const Lim
                     {"binding", binding},
                     {"samples", r.t.size()},
                     {"grid_points", r.s.size()},
-                    {"refinements", r.refinements}};
+                    {"refinements", r.refinements},
+                    {"starts_at_rest", r.starts_at_rest},
+                    {"ends_at_rest", r.ends_at_rest}};
   report.not_retimed = nullptr;
   report.text = std::string(r.starts_at_rest && r.ends_at_rest ? "Retimed from rest to rest: "
                                                                : "Retimed, no faster than the input at its ends: ") +
