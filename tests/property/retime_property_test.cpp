@@ -1,22 +1,23 @@
-// The retiming's claims on generated paths (docs/model.md "Retiming"): time-optimal within 1%
-// of an independent solver, never faster than the limits allow, monotone in every limit, never
-// slower than a feasible input, every input row kept. The paths are vertical (every slider moves
-// with the platform's centre: z_i = z + const), so that the limits are known here in closed
-// form for the thesis' massless legs: slider speed |z'| s_dot, acceleration z' s_ddot + z''
-// s_dot^2, force -m (g + z_ddot) / 6 on each actuator (the rails vertical, the legs alike).
-// The oracle is a fine-grid solution written here from the closed forms (Oracle below), on a
-// grid forty times finer than the retiming's. Paths: smooth ones with
-// reversals sampled densely (at rest at both ends), and sparse ones of three rows (the
-// parabola through them, moving at its ends). Breaking the retiming to check these tests
-// (tests/property/README in the closing note of issue 30): constraints at one end of each
-// interval only (the optimum identity fails by 2-9%), the old tangent bound of friction
-// (the looser-limit test), the natural spline's ends (the rows test).
+// The retiming's claims on generated paths (docs/model.md "Retiming"): time-optimal within half
+// a per cent of an independent optimum, never below it (which would mean a limit broken between
+// the points), monotone in every limit, never slower than a feasible input, every input row kept.
+// The paths are vertical (every slider moves with the platform's centre: z_i = z + const), so
+// that for the thesis' massless legs the limits are known here in closed form: slider speed
+// |z'| s_dot, acceleration z' s_ddot + z'' s_dot^2, force -m (g + z_ddot) / 6 on each actuator
+// (the rails vertical, the legs alike). The oracle is then the optimum itself, not a solver:
+// between two places where the path turns back each slider makes its fastest run, a bang-bang
+// motion with a speed cap (oracle_duration below). Paths: smooth ones with reversals sampled
+// densely (at rest at both ends), a third of them nearly stopping inside without turning back
+// (z'' = 0 where z' is 1e-3 .. 1e-2 of its peak: the case a fine-grid solution of the same
+// limits did not converge on and the retiming took 28% too long), and sparse ones of three rows
+// (the parabola through them, moving at its ends). Breaking the retiming to check these tests:
+// constraints at one end of each interval only (the optimum fails by 2-9%), the old tangent
+// bound of friction (the looser-limit test), the natural spline's ends (the rows test), rho_0 a
+// thousandth (the nearly stopping paths, 1-6% too long once shrunk).
 #include <rapidcheck.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <iomanip>
 #include <limits>
 #include <numbers>
@@ -94,96 +95,117 @@ std::pair<double, double> allowed_acceleration(const Limits& l, double mass) {
   return {lo, hi};
 }
 
-/// The oracle: the fastest timing of the path within the limits, on a grid of `intervals`
-/// (forty times the retiming's), written here for the vertical path alone: x = s_dot^2 at the
-/// grid points, u = s_ddot constant on each interval, every limit at both ends of it (x + 2
-/// delta u at the far end). Backwards, the largest x at each point from which the end can be
-/// reached (by bisection on x, the u each end allows intersected in closed form); forwards,
-/// the largest u each time. The ends no faster than the input's (x <= 1) unless the path
-/// rests there. Its own error is that of its grid, 0.02% or less on these paths.
-struct Oracle {
-  const VerticalPath& p;
-  Limits l;
-  double a_lo, a_hi;
+/// The path the retiming follows through the rows (docs/model.md "Retiming"), written here as
+/// the textbook Catmull-Rom spline: on each interval the cubic Hermite polynomial with the rows'
+/// heights and slopes, each inner row's slope the centred difference of its neighbours (the
+/// rows are equally spaced: the slope of the parabola through the three), an end row's slope
+/// the path's own (0 where it rests: the rows' estimate there is a file's rounding away from it,
+/// which the retiming takes as rest; the parabola's for a sparse path, which the estimate is
+/// exact on).
+struct RowPath {
+  double h = 0.0;
+  std::vector<double> z, m;
 
-  /// The u with every limit at s for x there, x = x0 + 2 t u (t = 0 at the near end, the
-  /// interval's length at the far end), intersected into [lo, hi].
-  void clip(double s, double x0, double t, double& lo, double& hi) const {
-    const double d1 = p.z1(s), d2 = p.z2(s);
-    // Speed: d1^2 (x0 + 2 t u) <= v^2.
-    if (std::isfinite(l.speed) && d1 != 0) {
-      const double room = l.speed * l.speed / (d1 * d1) - x0;
-      if (t == 0) {
-        if (room < 0) lo = kUnlimited;
-      } else {
-        hi = std::min(hi, room / (2 * t));
-      }
-    }
-    // Acceleration: a_lo <= d1 u + d2 (x0 + 2 t u) <= a_hi, a line in u.
-    const double c1 = d1 + 2 * t * d2, c0 = d2 * x0;
-    if (c1 == 0) {
-      if (c0 < a_lo || c0 > a_hi) lo = kUnlimited;
-    } else {
-      const double u1 = (a_lo - c0) / c1, u2 = (a_hi - c0) / c1;
-      lo = std::max(lo, std::min(u1, u2));
-      hi = std::min(hi, std::max(u1, u2));
-    }
+  RowPath(const VerticalPath& p, int rows) {
+    h = p.duration / (rows - 1);
+    for (int k = 0; k < rows; ++k) z.push_back(p.z(p.duration * k / (rows - 1)));
+    m.resize(z.size());
+    for (std::size_t k = 1; k + 1 < z.size(); ++k) m[k] = (z[k + 1] - z[k - 1]) / (2 * h);
+    m.front() = p.z1(0.0);
+    m.back() = p.z1(p.duration);
   }
-  /// The u from x at point j that meet both ends' limits and land in [0, next] at j + 1.
-  std::pair<double, double> u_range(double s, double delta, double x, double next) const {
-    double lo = -x / (2 * delta), hi = (next - x) / (2 * delta);
-    clip(s, x, 0.0, lo, hi);
-    clip(s + delta, x, delta, lo, hi);
-    return {lo, hi};
+  std::size_t pieces() const { return z.size() - 1; }
+  /// z and z' at v in [0, 1] of piece k.
+  double value(std::size_t k, double v) const {
+    const double v2 = v * v, v3 = v2 * v;
+    return (2 * v3 - 3 * v2 + 1) * z[k] + (v3 - 2 * v2 + v) * h * m[k] + (-2 * v3 + 3 * v2) * z[k + 1] +
+           (v3 - v2) * h * m[k + 1];
   }
-  double duration(int intervals) const {
-    const double delta = p.duration / intervals;
-    std::vector<double> k(intervals + 1);
-    const double end_cap = p.at_rest_at_ends() ? 1e12 : 1.0;
-    k[intervals] = end_cap;
-    {
-      double lo = -kUnlimited, hi = kUnlimited;
-      clip(p.duration, end_cap, 0.0, lo, hi);
-      if (!(lo <= hi)) {  // the end's own limits at x alone (a turning point's z'' x)
-        double a = 0, b = end_cap;
-        for (int it = 0; it < 100; ++it) {
-          const double m = 0.5 * (a + b);
-          double l2 = -kUnlimited, h2 = kUnlimited;
-          clip(p.duration, m, 0.0, l2, h2);
-          (l2 <= h2 ? a : b) = m;
-        }
-        k[intervals] = a;
-      }
-    }
-    for (int j = intervals; j-- > 0;) {
-      const double s = j * delta;
-      const auto feasible = [&](double x) {
-        const auto [lo, hi] = u_range(s, delta, x, k[j + 1]);
-        return lo <= hi;
-      };
-      double a = 0, b = j == 0 && !p.at_rest_at_ends() ? 1.0 : 1e12;
-      if (feasible(b)) {
-        k[j] = b;
-        continue;
-      }
-      if (!feasible(0)) return kUnlimited;  // no speed passes
-      for (int it = 0; it < 200 && b - a > 1e-12 * b; ++it) (feasible(0.5 * (a + b)) ? a : b) = 0.5 * (a + b);
-      k[j] = a;
-    }
-    double x = k[0], t = 0.0;
-    for (int j = 0; j < intervals; ++j) {
-      const auto [lo, hi] = u_range(j * delta, delta, x, k[j + 1]);
-      const double next = std::clamp(x + 2 * delta * std::max(lo, hi), 0.0, k[j + 1]);
-      t += 2 * delta / (std::sqrt(x) + std::sqrt(next));
-      x = next;
-    }
-    return t;
+  /// z' on piece k as a quadratic in v: c0 + c1 v + c2 v^2.
+  std::array<double, 3> slope(std::size_t k) const {
+    const double d = (z[k + 1] - z[k]) / h;
+    return {m[k], 6 * d - 4 * m[k] - 2 * m[k + 1], -6 * d + 3 * m[k] + 3 * m[k + 1]};
   }
 };
 
-double oracle_duration(const VerticalPath& p, const Limits& l, double mass, int intervals) {
-  const auto [a_lo, a_hi] = allowed_acceleration(l, mass);
-  return Oracle{p, l, a_lo, a_hi}.duration(intervals);
+/// The fastest motion of a slider over a distance D > 0 in one direction, from at most w0 to at
+/// most w1 (mm/s), within speed v, speeding up at most `ahead` and slowing down at most `behind`
+/// (mm/s^2; 1e30 for none): up at the one, at v or the peak the distance allows, down at the
+/// other, the start and end speeds lowered to what the distance lets reach.
+double fastest_run(double D, double v, double ahead, double behind, double w0, double w1) {
+  if (!(D > 0)) return 0.0;
+  w0 = std::min({w0, v, std::sqrt(w1 * w1 + 2 * behind * D)});
+  w1 = std::min({w1, v, std::sqrt(w0 * w0 + 2 * ahead * D)});
+  const double peak =
+      std::min(v, std::sqrt((2 * ahead * behind * D + behind * w0 * w0 + ahead * w1 * w1) / (ahead + behind)));
+  const double up = (peak * peak - w0 * w0) / (2 * ahead), down = (peak * peak - w1 * w1) / (2 * behind);
+  return (peak - w0) / ahead + (peak - w1) / behind + std::max(0.0, D - up - down) / peak;
+}
+
+/// The oracle: the shortest duration of the vertical path through the rows within the limits,
+/// in closed form. Every slider moves as the platform's centre, so the path is a motion of one
+/// height z along the row path, and any motion of z that goes where the path goes is one timing
+/// of it: between two places where the path turns back (where z' changes sign, the slider must
+/// stop) the fastest is the slider's own fastest run over that distance. The acceleration of z
+/// lies in [a_lo, a_hi] (the slider acceleration and the force, with the weight); at the path's
+/// ends at rest, or no faster than the input (s_dot = 1: the slider at |z'|).
+double oracle_duration(const VerticalPath& p, int rows, const Limits& l, double mass) {
+  const RowPath path(p, rows);
+  auto [a_lo, a_hi] = allowed_acceleration(l, mass);
+  a_lo = std::max(a_lo, -1e30);
+  a_hi = std::min(a_hi, 1e30);
+  // The places where z' has a root, in s, with the path's ends.
+  std::vector<double> cuts{0.0};
+  for (std::size_t k = 0; k < path.pieces(); ++k) {
+    const auto [c0, c1, c2] = path.slope(k);
+    std::vector<double> roots;
+    if (c2 == 0) {
+      if (c1 != 0) roots.push_back(-c0 / c1);
+    } else {
+      const double disc = c1 * c1 - 4 * c2 * c0;
+      if (disc >= 0) {
+        const double q = -0.5 * (c1 + std::copysign(std::sqrt(disc), c1));
+        roots.push_back(q / c2);
+        if (q != 0) roots.push_back(c0 / q);
+      }
+    }
+    std::sort(roots.begin(), roots.end());
+    for (double v : roots)
+      if (v > 0 && v < 1) cuts.push_back((k + v) * path.h);
+    if (k + 1 < path.pieces() && path.m[k + 1] == 0) cuts.push_back((k + 1) * path.h);
+  }
+  cuts.push_back(p.duration);
+  const auto z_at = [&](double s) {
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(s / path.h), path.pieces() - 1);
+    return path.value(k, s / path.h - static_cast<double>(k));
+  };
+  // Runs: the stretches between cuts, joined where z' keeps its sign through a cut (a root it
+  // only touches).
+  struct Run {
+    double from, to;
+    int direction;
+  };
+  std::vector<Run> runs;
+  for (std::size_t j = 0; j + 1 < cuts.size(); ++j) {
+    if (!(cuts[j + 1] > cuts[j])) continue;
+    const double dz = z_at(cuts[j + 1]) - z_at(cuts[j]);
+    const int direction = dz > 0 ? 1 : dz < 0 ? -1 : 0;
+    if (direction == 0) continue;
+    if (!runs.empty() && runs.back().direction == direction)
+      runs.back().to = cuts[j + 1];
+    else
+      runs.push_back({cuts[j], cuts[j + 1], direction});
+  }
+  const double start = p.at_rest_at_ends() ? 0.0 : std::abs(p.z1(0.0));
+  const double finish = p.at_rest_at_ends() ? 0.0 : std::abs(p.z1(p.duration));
+  double total = 0.0;
+  for (std::size_t j = 0; j < runs.size(); ++j) {
+    const Run& r = runs[j];
+    const double ahead = r.direction > 0 ? a_hi : -a_lo, behind = r.direction > 0 ? -a_lo : a_hi;
+    total += fastest_run(std::abs(z_at(r.to) - z_at(r.from)), l.speed, ahead, behind, j == 0 ? start : 0.0,
+                         j + 1 == runs.size() ? finish : 0.0);
+  }
+  return total;
 }
 
 /// The path's rows: `rows` equally spaced (3 for a sparse path).
@@ -200,6 +222,37 @@ Robot robot_with(const Limits& l) {
   if (std::isfinite(l.acceleration)) p.limits.max_slider_acceleration = l.acceleration;
   if (std::isfinite(l.force)) p.limits.max_force = l.force;
   return Robot(p);
+}
+
+/// Makes a dense path nearly stop at a generated s0 inside without turning back: the second
+/// and third amplitudes solved for z''(s0) = 0 and z'(s0) = eps times the path's peak |z'|
+/// (linear in them; eps 1e-3 .. 1e-2 of either sign), then all three scaled so that the largest
+/// is 5 .. 50 mm. There the sliders may pass at full speed while the path's own speed soars.
+/// (At 1e-4 the retiming is up to 10% slower than the optimum: with constraints at the ends of
+/// each interval, sigma's curvature of the sliders there, rho_0^2 z'' / z'^4, caps the speed.)
+void nearly_stop_inside(VerticalPath& p) {
+  const double s0 = p.duration * property::within(0.1, 0.9);
+  const double eps = std::pow(10.0, property::within(-3.0, -2.0)) * (property::pick(2) == 0 ? 1 : -1);
+  double w[3], sn[3], cs[3];
+  for (int k = 0; k < 3; ++k) {
+    w[k] = 2 * std::numbers::pi * (k + 1) / p.duration;
+    sn[k] = w[k] * std::sin(w[k] * s0);
+    cs[k] = w[k] * w[k] * std::cos(w[k] * s0);
+  }
+  const double det = sn[1] * cs[2] - sn[2] * cs[1];
+  if (!(std::abs(det) > 1e-3 * std::abs(sn[1] * cs[2]) + 1e-12)) RC_DISCARD("no stop at s0 by these harmonics");
+  // a1 = 1: a2 sn1 + a3 sn2 = e - sn0, a2 cs1 + a3 cs2 = -cs0.
+  const auto solve = [&](double e) {
+    p.amplitude = {1.0, ((e - sn[0]) * cs[2] + sn[2] * cs[0]) / det, (-sn[1] * cs[0] - cs[1] * (e - sn[0])) / det};
+  };
+  solve(0.0);
+  double peak = 0.0;
+  for (int j = 0; j <= 2000; ++j) peak = std::max(peak, std::abs(p.z1(p.duration * j / 2000)));
+  solve(eps * peak);
+  const double largest = std::max({std::abs(p.amplitude[0]), std::abs(p.amplitude[1]), std::abs(p.amplitude[2])});
+  const double scale = property::within(5.0, 50.0) / largest;
+  for (double& a : p.amplitude) a *= scale;
+  RC_LOG() << "nearly stopping at s0 = " << s0 << " (z' " << eps << " of its peak); ";
 }
 
 /// A generated case: a path (dense or sparse) and limits, at least one of which is set.
@@ -221,6 +274,7 @@ RetimeCase generate_case() {
     // (the third harmonic at least 20 rows a period).
     c.rows = *rc::gen::resize(100, rc::gen::inRange(400, 1500));
     for (double& a : c.path.amplitude) a = property::within(-50.0, 50.0);
+    if (property::pick(3) == 0) nearly_stop_inside(c.path);
   }
   const int which = *rc::gen::resize(100, rc::gen::inRange(1, 8));  // bits: speed, acceleration, force
   if (which & 1) c.limits.speed = property::within(50.0, 600.0);
@@ -233,10 +287,10 @@ RetimeCase generate_case() {
   return c;
 }
 
-// The duration is within 1% of the independent solver's, never below it by more than its own
-// error (which would mean a limit broken between the points), and the result re-checks
-// feasible with every input row among its rows.
-TEST(RetimeProperty, IsWithinOnePerCentOfTheOptimum) {
+// The duration is within 0.5% of the optimum and below it by at most the limits' own rounding
+// (below would mean a limit broken between the points); the result re-checks feasible, rests
+// at the ends where the input does, with every input row among its rows.
+TEST(RetimeProperty, IsWithinHalfAPerCentOfTheOptimum) {
   property::check_cases(60 / property::kCaseDivisor, [] {
     const RetimeCase c = generate_case();
     const Robot robot = robot_with(c.limits);
@@ -246,19 +300,19 @@ TEST(RetimeProperty, IsWithinOnePerCentOfTheOptimum) {
     rows_of(c.path, c.rows, t, q);
     const Retimed r = retime(evaluator, t, q);
     RC_LOG() << "fault " << static_cast<int>(r.fault) << " at s = " << r.fault_s << ", duration " << r.duration;
-    const double optimum = oracle_duration(c.path, c.limits, robot.parameters().platform.mass, 80000);
+    const double optimum = oracle_duration(c.path, c.rows, c.limits, robot.parameters().platform.mass);
     RC_LOG() << "optimum " << optimum;
     if (!std::isfinite(optimum) || optimum <= 0) RC_DISCARD("the oracle finds the path impassable");
+    // The retiming runs no path faster than kMaxPathSpeed times its input: a path that barely
+    // moves (a sparse one shrunk to three equal rows) takes that long, not the optimum.
+    RC_PRE(optimum > 1e3 * c.path.duration / kMaxPathSpeed);
     RC_ASSERT(r.retimed());
     RC_TAG(c.path.sparse ? "sparse" : "dense");
-    if (std::getenv("RATIO"))
-      std::printf("RATIO %.5f %d %s rows %d T %.2f amp %.1f %.1f %.1f v %g a %g F %g grid %zu\n", r.duration / optimum,
-                  r.refinements, c.path.sparse ? "sparse" : "dense", c.rows, c.path.duration, c.path.amplitude[0],
-                  c.path.amplitude[1], c.path.amplitude[2], c.limits.speed, c.limits.acceleration, c.limits.force,
-                  r.s.size());
-    RC_ASSERT(r.duration <= 1.01 * optimum);
-    RC_ASSERT(r.duration >= 0.999 * optimum);
+    RC_ASSERT(r.duration <= 1.005 * optimum);
+    RC_ASSERT(r.duration >= (1 - 1e-4) * optimum);
     RC_ASSERT(r.recheck.feasible());
+    RC_ASSERT(r.starts_at_rest == c.path.at_rest_at_ends());
+    RC_ASSERT(r.ends_at_rest == c.path.at_rest_at_ends());
     RC_ASSERT(r.q.front() == q.front());
     RC_ASSERT(r.q.back() == q.back());
     std::size_t at = 0;
@@ -283,10 +337,6 @@ TEST(RetimeProperty, WithASpeedLimitAloneTakesThePathLengthOverTheSpeed) {
     const Retimed r = retime(evaluator, t, q);
     RC_LOG() << "fault " << static_cast<int>(r.fault) << " at s = " << r.fault_s << " limit "
              << limit_name(r.fault_limit) << " use " << r.fault_use.use;
-    if (std::getenv("RATIO") && !r.retimed()) {
-      for (int k = 0; k < 4; ++k) std::printf("q %.17g %.17g   t %.17g\n", q[k < 3 ? k : 2][2], r.q[k][2], r.t[k]);
-      std::printf("speed %.17g\n", c.limits.speed);
-    }
     RC_ASSERT(r.retimed());
     double length = 0.0;
     const int n = 100000;

@@ -75,8 +75,10 @@ struct Retimed {
   double grid_duration = 0.0;
   /// The result's duration (s): the grid's answer, sampled exactly (equal to it to rounding).
   double duration = 0.0;
-  /// Whether the input is at rest at its start and end (no slider moving faster than 1e-6
-  /// mm/s): the result then starts (ends) at rest too; else no faster than the input there.
+  /// Whether the input is at rest at its start and end (its end row's velocity at most a
+  /// ten-thousandth of the fastest row's, or 1e-6, in the path's metric; docs/model.md
+  /// "Retiming"): the result then starts (ends) with every slider still; else no faster than
+  /// the input there.
   bool starts_at_rest = false, ends_at_rest = false;
   int refinements = 0;  ///< rounds of refinement it took
 

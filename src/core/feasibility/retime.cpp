@@ -21,10 +21,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// x = (d sigma/dt)^2 at p is capped where ds/dt is kMaxPathSpeed.
 double max_x(const PathPoint& p) { return kMaxPathSpeed * kMaxPathSpeed * p.rate * p.rate; }
 
-/// An input end is at rest when no slider moves faster than this there (mm/s), or than this
-/// share of the fastest any slider moves on the path.
-constexpr double kAtRest = 1e-6, kAtRestShare = 1e-4;
-
 /// The controllable speeds at a grid point: the x from which the path's end can be reached.
 struct Range {
   double lo = 0.0, hi = 0.0;
@@ -190,6 +186,45 @@ struct GridPlace {
   bool row;
 };
 
+/// Where the path turns back, rho falls to rho_0 within a scale of s far below a row interval
+/// (RetimePath::Turn), and the motion per unit of sigma turns there as fast: the grid gets the
+/// turn itself and points at twice, four times, ... that scale on either side, within its
+/// piece, so that every scale between has points (an equal share of sigma puts its nearest a
+/// 64th of the interval away, where rho is thousands of times rho_0). Each new place's sigma
+/// is summed from the place before it, and kept only where it lies more than a 1e-10th of the
+/// path's sigma from its neighbours': closer, sigma's rounding (a 1e-16th of it) would be a
+/// visible share of the interval, or make it empty (delta = 0).
+void add_turn_places(const detail::RetimePath& path, std::vector<GridPlace>& grid) {
+  const std::vector<double>& t = path.rows_t();
+  std::vector<double> extra;
+  for (const detail::RetimePath::Turn& turn : path.turns()) {
+    // Up to the rows on either side (beyond its own where the turn is at a row).
+    const auto above = std::upper_bound(t.begin(), t.end(), turn.s);
+    const auto below = std::lower_bound(t.begin(), t.end(), turn.s);
+    const double lo = below == t.begin() ? turn.s : *(below - 1), hi = above == t.end() ? turn.s : *above;
+    if (*below != turn.s) extra.push_back(turn.s);
+    if (!(turn.scale > 0.0)) continue;
+    for (double d = turn.scale; turn.s - d > lo; d *= 2.0) extra.push_back(turn.s - d);
+    for (double d = turn.scale; turn.s + d < hi; d *= 2.0) extra.push_back(turn.s + d);
+  }
+  if (extra.empty()) return;
+  std::sort(extra.begin(), extra.end());
+  const double min_gap = 1e-10 * grid.back().sigma;
+  std::vector<GridPlace> merged;
+  merged.reserve(grid.size() + extra.size());
+  std::size_t e = 0;
+  for (std::size_t g = 0; g < grid.size(); ++g) {
+    for (; e < extra.size() && extra[e] < grid[g].s; ++e) {
+      const GridPlace& before = merged.back();
+      if (extra[e] <= before.s) continue;
+      const double sigma = before.sigma + path.sigma_between(path.piece_of(before.s), before.s, extra[e]);
+      if (sigma - before.sigma > min_gap && grid[g].sigma - sigma > min_gap) merged.push_back({extra[e], sigma, false});
+    }
+    merged.push_back(grid[g]);
+  }
+  grid = std::move(merged);
+}
+
 /// The grid: every row, and between rows points about equally spaced in sigma, so that the whole
 /// has at least kMinRetimeIntervals intervals of about equal sigma. Within a row interval sigma
 /// is summed over small equal steps of s (three-point Gauss-Legendre each) and a point placed at
@@ -225,6 +260,7 @@ std::vector<GridPlace> grid_of(const detail::RetimePath& path) {
     }
   }
   grid.push_back({t.back(), sigma.back(), true});
+  add_turn_places(path, grid);
   return grid;
 }
 
@@ -332,18 +368,13 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       is_row.push_back(g.row ? 1 : 0);
     }
   }
-  // No faster than the input at its ends: at rest where it rests (its sliders there at most a
-  // ten-thousandth of their fastest: a file's last digits move a resting slider a little).
-  double fastest = 0.0;
-  for (const PathPoint& p : points) fastest = std::max(fastest, p.rate * p.lambda1.cwiseAbs().maxCoeff());
-  // The input's own speed there: s_dot = 1, sigma_dot = rho.
-  const auto end_cap = [&](const PathPoint& p) {
-    return p.rate * p.lambda1.cwiseAbs().maxCoeff() <= std::max(kAtRest, kAtRestShare * fastest) ? kInf
-                                                                                                 : p.rate * p.rate;
-  };
-  const double start_cap = end_cap(points.front()), finish_cap = end_cap(points.back());
-  out.starts_at_rest = start_cap == kInf;
-  out.ends_at_rest = finish_cap == kInf;
+  // No faster than the input at its ends: its own speed there (s_dot = 1, sigma_dot = rho), or
+  // from rest where it rests (RetimePath: every slider still there, whatever the path speed).
+  const auto end_cap = [&](const PathPoint& p, bool rests) { return rests ? kInf : p.rate * p.rate; };
+  const double start_cap = end_cap(points.front(), path.rests_at_start()),
+               finish_cap = end_cap(points.back(), path.rests_at_end());
+  out.starts_at_rest = path.rests_at_start();
+  out.ends_at_rest = path.rests_at_end();
 
   // The speed limit held inside each interval too, and the controllable speeds of the last
   // solve with the first point from which they still hold (the grid unchanged after it).

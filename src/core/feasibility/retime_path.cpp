@@ -22,8 +22,15 @@ constexpr std::array<double, 8> kWeights{0.1012285362903763, 0.2223810344533745,
                                          0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
                                          0.2223810344533745, 0.1012285362903763};
 
-/// rho_0 as a share of the largest |q'| at the rows.
-constexpr double kRateFloor = 1e-3;
+/// rho_0 as a share of the largest |q'| at the rows: small, so that where the path nearly stops
+/// without turning back (|q'| a thousandth of its largest, or less) sigma is still its length
+/// and the sliders may pass at full speed, as they can; only where |q'| is below rho_0 (at rest)
+/// does sigma's rate stay at rho_0.
+constexpr double kRateFloor = 1e-6;
+
+/// An end row is at rest when its velocity is at most this share of the fastest row's (a
+/// file's last digits move a resting pose a little), or kAtRest (mm/s in the path's metric).
+constexpr double kAtRestShare = 1e-4, kAtRest = 1e-6;
 
 }  // namespace
 
@@ -32,10 +39,71 @@ RetimePath::RetimePath(std::span<const double> t, std::span<const Pose> q, doubl
   estimate_rows<Vector6, Estimate>(t_, q_, e_, EndSpeed::free);
   double fastest = 0.0;
   for (const Estimate& e : e_) fastest = std::max(fastest, square_norm(e.velocity));
+  // At rest at an end: exactly, so that the retimed motion starts (or ends) with every slider
+  // still, as the input does; the rows' estimate leaves a trace of the file's rounding there.
+  const double still = std::max(kAtRest * kAtRest, kAtRestShare * kAtRestShare * fastest);
+  for (const std::size_t end : {std::size_t{0}, t_.size() - 1}) {
+    if (square_norm(e_[end].velocity) > still) continue;
+    e_[end].velocity.setZero();
+    (end == 0 ? rests_at_start_ : rests_at_end_) = true;
+  }
   // A path that stands still: any rate will do.
   rho0_squared_ = fastest > 0.0 ? kRateFloor * kRateFloor * fastest : 1.0;
+  fastest_rate_ = std::sqrt(fastest);
   sigma_.assign(t_.size(), 0.0);
   for (std::size_t k = 0; k + 1 < t_.size(); ++k) sigma_[k + 1] = sigma_[k] + sigma_between(k, t_[k], t_[k + 1]);
+  if (rests_at_start_) turns_.push_back(turn_at(0, t_.front()));
+  for (std::size_t k = 0; k + 1 < t_.size(); ++k) add_turns(k);
+  if (rests_at_end_) turns_.push_back(turn_at(t_.size() - 2, t_.back()));
+}
+
+RetimePath::Turn RetimePath::turn_at(std::size_t piece, double s) const {
+  Vector6 q, q1, q2;
+  at(piece, s, q, q1, q2);
+  const double curvature = std::sqrt(square_norm(q2));
+  return {s, piece, curvature > 0.0 ? rate(q1) / curvature : 0.0};
+}
+
+void RetimePath::add_turns(std::size_t piece) {
+  // q' on the piece is a quadratic in v = (s - t_k) / h: q'(v) = A + B v + C v^2, from its
+  // values at v = 0, 1/2, 1; then d|q'|^2/dv / 2 = q'.(B + 2 C v) = c0 + c1 v + c2 v^2 + c3 v^3.
+  const double t0 = t_[piece], h = t_[piece + 1] - t0;
+  Vector6 q, q2, v0, vm, v1;
+  at(piece, t0, q, v0, q2);
+  at(piece, t0 + 0.5 * h, q, vm, q2);
+  at(piece, t0 + h, q, v1, q2);
+  const Vector6 A = v0, C = 2.0 * (v0 - 2.0 * vm + v1), B = v1 - v0 - C;
+  const auto dot = [&](const Vector6& a, const Vector6& b) {
+    return a.head<3>().dot(b.head<3>()) + joint_radius_ * joint_radius_ * a.tail<3>().dot(b.tail<3>());
+  };
+  const double c0 = dot(A, B), c1 = dot(B, B) + 2.0 * dot(A, C), c2 = 3.0 * dot(B, C), c3 = 2.0 * dot(C, C);
+  const auto slope = [&](double v) { return c0 + v * (c1 + v * (c2 + v * c3)); };
+  // The cubic is monotone between the roots of its derivative: a minimum of |q'|^2 is where it
+  // goes from - to + on one of those stretches.
+  std::array<double, 4> cuts{0.0, 1.0, 1.0, 1.0};
+  std::size_t n = 1;
+  const double a = 3.0 * c3, b = 2.0 * c2, c = c1, disc = b * b - 4.0 * a * c;
+  if (a != 0.0 && disc > 0.0) {
+    const double r = std::sqrt(disc), q0 = -0.5 * (b + std::copysign(r, b));
+    for (const double root : {q0 / a, q0 != 0.0 ? c / q0 : 2.0})
+      if (root > 0.0 && root < 1.0) cuts[n++] = root;
+  }
+  cuts[n++] = 1.0;
+  std::sort(cuts.begin(), cuts.begin() + static_cast<std::ptrdiff_t>(n));
+  // A turn well below both rows of the piece, or at a row (where a parabola's vertex often is)
+  // well below the piece's other row.
+  const double f0 = square_norm(v0), f1 = square_norm(v1);
+  if (slope(0.0) >= 0.0 && f0 < 0.25 * f1) turns_.push_back(turn_at(piece, t0));
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    double lo = cuts[j], hi = cuts[j + 1];
+    if (!(slope(lo) < 0.0 && slope(hi) > 0.0)) continue;
+    for (int it = 0; it < 100 && hi - lo > 1e-16; ++it) (slope(0.5 * (lo + hi)) < 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    const double s = t0 + 0.5 * (lo + hi) * h;
+    Vector6 q1;
+    at(piece, s, q, q1, q2);
+    if (square_norm(q1) < 0.25 * std::min(f0, f1)) turns_.push_back(turn_at(piece, s));
+  }
+  if (slope(1.0) <= 0.0 && f1 < 0.25 * f0) turns_.push_back(turn_at(piece, t0 + h));
 }
 
 std::size_t RetimePath::piece_of(double s) const {
@@ -73,7 +141,10 @@ double RetimePath::sigma_between(std::size_t piece, double a, double b) const {
     for (std::size_t j = 0; j < kNodes.size(); ++j) sum += kWeights[j] * rate_at(piece, middle + half * kNodes[j]);
     return half * sum;
   };
-  const double tolerance = 1e-13 * std::max(rule(a, b), 1e-300);
+  // ... to a 1e-13th of the integral, or to a hundred times rho's own rounding: near a turn |q'|
+  // is a difference of terms the size of the fastest |q'|, a 1e-16th of it noise, which no
+  // halving removes (asked for less, the halving went on to its limits: 40,000 rules a call).
+  const double tolerance = std::max(1e-13 * rule(a, b), 1e-14 * fastest_rate_ * (b - a));
   struct Part {
     double lo, hi, whole;
     int depth;

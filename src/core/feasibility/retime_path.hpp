@@ -20,11 +20,13 @@ namespace hexaglide::detail {
 ///
 /// The retiming parametrises it by sigma, a length along it: d sigma / ds = rho(s) =
 /// sqrt(|p'|^2 + (s_2 |r'|)^2 + rho_0^2), p the centre's position, r the roll-pitch-yaw angles
-/// scaled by the joint radius s_2, rho_0 a thousandth of the largest |q'| of the rows. Where
+/// scaled by the joint radius s_2, rho_0 a millionth of the largest |q'| of the rows. Where
 /// the input nearly stops without turning back (every slider almost still at once), s_dot
-/// would have to spike a thousandfold; sigma_dot does not, so that a grid uniform in sigma
-/// and a constant sigma_ddot on each interval can follow the fastest motion there. rho_0 keeps
-/// rho away from 0 where the path truly stops (at rest at an end).
+/// would have to spike a thousandfold; sigma_dot does not, and the path's direction per unit
+/// sigma hardly turns, so that a grid uniform in sigma and a constant sigma_ddot on each
+/// interval can follow the fastest motion there, the sliders at full speed (with rho_0 a
+/// thousandth, the direction turned within a row's interval and the sliders slowed to a
+/// sixteenth). rho_0 keeps rho away from 0 where the path truly stops (at rest at an end).
 class RetimePath {
  public:
   /// Preconditions: at least 2 rows, t strictly increasing, q finite; `joint_radius` > 0.
@@ -36,6 +38,10 @@ class RetimePath {
   /// The interval that holds s, the later one at a row (the last at the path's end).
   std::size_t piece_of(double s) const;
   const std::vector<double>& rows_t() const { return t_; }
+  /// Whether the path rests at its first (last) row: that row's velocity at most a
+  /// ten-thousandth of the fastest row's, or 1e-6 (then exactly 0 on the path).
+  bool rests_at_start() const { return rests_at_start_; }
+  bool rests_at_end() const { return rests_at_end_; }
   std::size_t rows() const { return t_.size(); }
 
   /// rho and d rho / ds for q' and q'' (one side of a row).
@@ -48,6 +54,17 @@ class RetimePath {
   /// sigma at each row.
   const std::vector<double>& rows_sigma() const { return sigma_; }
 
+  /// Where the path turns back or nearly stops: a local minimum of |q'| inside a piece, below
+  /// half of |q'| at both its rows, or an end where it rests. Within about `scale` of it (in s:
+  /// the rate there over |q''|) rho doubles; where the path turns back that is rho_0's scale,
+  /// far below a row interval, and the grid needs points there at every scale (grid_of).
+  struct Turn {
+    double s;
+    std::size_t piece;
+    double scale;
+  };
+  const std::vector<Turn>& turns() const { return turns_; }
+
  private:
   struct Estimate {
     Vector6 velocity = Vector6::Zero(), acceleration = Vector6::Zero();
@@ -59,7 +76,13 @@ class RetimePath {
   std::vector<Estimate> e_;
   double joint_radius_;
   double rho0_squared_ = 1.0;
+  double fastest_rate_ = 0.0;  ///< the largest |q'| of the rows
+  bool rests_at_start_ = false, rests_at_end_ = false;
   std::vector<double> sigma_;  ///< at the rows
+  std::vector<Turn> turns_;
+  /// The local minima of |q'| inside `piece` (the roots of d|q'|^2/ds, a cubic) into turns_.
+  void add_turns(std::size_t piece);
+  Turn turn_at(std::size_t piece, double s) const;
 };
 
 /// The motion's cost on one side of a path point (the second derivative of the path differs
