@@ -20,6 +20,7 @@
 
 #include "generated_values.hpp"
 #include "hexaglide/certify/certify.hpp"
+#include "long_rotation.hpp"
 #include "property_cases.hpp"
 
 namespace hexaglide {
@@ -27,28 +28,16 @@ namespace {
 
 using property::kSanitized;
 
-using LVector3 = Eigen::Matrix<long double, 3, 1>;
-using LMatrix3 = Eigen::Matrix<long double, 3, 3>;
-
 /// A pose in the certifier's coordinates: C and the Gibbs vector g = tan(theta/2) u.
 struct GibbsPose {
-  LVector3 c, g;
+  LongVector3 c, g;
 };
 
-/// Cayley's formula: the rotation by 2 atan |g| about g (pose_box.hpp states it; this is the
-/// test's own, in long double).
-LMatrix3 rotation(const LVector3& g) {
-  LMatrix3 cross;
-  cross << 0, -g.z(), g.y(), g.z(), 0, -g.x(), -g.y(), g.x(), 0;
-  const long double gg = g.squaredNorm();
-  return ((1 - gg) * LMatrix3::Identity() + 2 * g * g.transpose() + 2 * cross) / (1 + gg);
+LongVector3 gibbs_of(const LongMatrix3& R) {
+  return LongVector3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)) / (1 + R.trace());
 }
 
-LVector3 gibbs_of(const LMatrix3& R) {
-  return LVector3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1)) / (1 + R.trace());
-}
-
-long double angle_of(const LVector3& g) { return 2 * std::atan(g.norm()); }
+long double angle_of(const LongVector3& g) { return 2 * std::atan(g.norm()); }
 
 /// What the test computes at a pose, by its own formulas (docs/model.md "Inverse kinematics",
 /// "Workspace for a fixed orientation", "Singularities").
@@ -58,19 +47,19 @@ struct Figures {
 };
 
 Figures figures_at(const Robot& robot, const GibbsPose& q) {
-  const LMatrix3 R = rotation(q.g);
+  const LongMatrix3 R = long_rotation_from_gibbs(q.g);
   const long double l = robot.bar_length();
   Figures out;
   out.in_workspace = true;
   Eigen::Matrix<long double, 6, 6> phi;
   for (int i = 0; i < kLegs; ++i) {
-    const LVector3 b = q.c + R * robot.joints_P()[i].cast<long double>();
+    const LongVector3 b = q.c + R * robot.joints_P()[i].cast<long double>();
     const long double dx = robot.rail_feet_W()[i].x() - b.x(), dy = robot.rail_feet_W()[i].y() - b.y();
     const long double radicand = l * l - dx * dx - dy * dy;
     if (radicand < 0) return {};  // the bar does not reach its rail
-    const LVector3 s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), b.z() + std::sqrt(radicand));
+    const LongVector3 s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), b.z() + std::sqrt(radicand));
     out.in_workspace = out.in_workspace && s.z() >= robot.rail_bottom() && s.z() <= robot.rail_top();
-    const LVector3 n = (b - s) / l;
+    const LongVector3 n = (b - s) / l;
     phi.block<1, 3>(i, 0) = n.transpose();
     phi.block<1, 3>(i, 3) = n.cross(q.c - b).transpose();
   }
@@ -81,7 +70,7 @@ Figures figures_at(const Robot& robot, const GibbsPose& q) {
   points.insert(points.end(), robot.joints_P().begin(), robot.joints_P().end());
   const auto& v = robot.base_vertices_W();
   for (const Vector3& p : points) {
-    const LVector3 w = q.c + R * p.cast<long double>();
+    const LongVector3 w = q.c + R * p.cast<long double>();
     out.in_workspace = out.in_workspace && w.z() > 0 && w.z() <= robot.rail_top();
     for (int k = 0; k < kLegs; ++k) {
       const Vector3 &a = v[k], &b = v[(k + 1) % kLegs];
@@ -107,11 +96,11 @@ constexpr std::array<long double, 6> kTo{-470.6325316476653L,     41.87539984968
 /// the legs permuted), so the image is a singular segment too (checked, not assumed).
 GibbsPose twin_of(const std::array<long double, 6>& end, int twin) {
   const long double a = 2 * std::numbers::pi_v<long double> / 3 * (twin % 3);
-  LMatrix3 T;
+  LongMatrix3 T;
   T << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
-  if (twin >= 3) T = LVector3(1, -1, 1).asDiagonal() * T;
-  const LVector3 c(end[0], end[1], end[2]), g(end[3], end[4], end[5]);
-  return {T * c, gibbs_of(T * rotation(g) * T.transpose())};
+  if (twin >= 3) T = LongVector3(1, -1, 1).asDiagonal() * T;
+  const LongVector3 c(end[0], end[1], end[2]), g(end[3], end[4], end[5]);
+  return {T * c, gibbs_of(T * long_rotation_from_gibbs(g) * T.transpose())};
 }
 
 TEST(CertifyProperty, TheKnownSingularSegmentAndItsTwinsAreSingularByTheTestsOwnFormulas) {

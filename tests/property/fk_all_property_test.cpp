@@ -23,6 +23,7 @@
 
 #include "generated_values.hpp"
 #include "hexaglide/certify/assembly_modes.hpp"
+#include "long_rotation.hpp"
 #include "property_cases.hpp"
 
 namespace hexaglide {
@@ -30,8 +31,6 @@ namespace {
 
 using property::kSanitized;
 
-using LVector3 = Eigen::Matrix<long double, 3, 1>;
-using LMatrix3 = Eigen::Matrix<long double, 3, 3>;
 constexpr long double kPi = std::numbers::pi_v<long double>;
 
 /// The robot's points as the oracle uses them: rail i the vertical line through (G_i,x, G_i,y),
@@ -47,20 +46,6 @@ struct Geometry {
   }
 };
 
-/// Rx(rx) Ry(ry) Rz(rz) (docs/model.md "Pose"), in long double.
-LMatrix3 rotation(long double rx, long double ry, long double rz) {
-  const auto axis = [](long double a, int k) {
-    LMatrix3 m = LMatrix3::Identity();
-    const int i = (k + 1) % 3, j = (k + 2) % 3;
-    m(i, i) = std::cos(a);
-    m(j, j) = std::cos(a);
-    m(i, j) = -std::sin(a);
-    m(j, i) = std::sin(a);
-    return m;
-  };
-  return axis(rx, 0) * axis(ry, 1) * axis(rz, 2);
-}
-
 /// A generating pose: C and R (as doubles: the pose the heights are computed from), the six
 /// heights, and how far each bar rises from its joint up to its slider (mm).
 struct Generated {
@@ -74,12 +59,12 @@ struct Generated {
 /// The heights of (c, R): each slider on its rail at the upper intersection of the bar's sphere
 /// (docs/model.md "Inverse kinematics"), in long double and rounded once; nothing when a bar
 /// does not reach its rail.
-std::optional<Generated> heights_of(const Geometry& g, const Vector3& c, const LMatrix3& R_long) {
+std::optional<Generated> heights_of(const Geometry& g, const Vector3& c, const LongMatrix3& R_long) {
   Generated out;
   out.c = c;
   out.R = R_long.cast<double>();
   for (int i = 0; i < kLegs; ++i) {
-    const LVector3 b = c.cast<long double>() + R_long * g.joint[i].cast<long double>();
+    const LongVector3 b = c.cast<long double>() + R_long * g.joint[i].cast<long double>();
     const long double dx = g.rail[i].x() - b.x(), dy = g.rail[i].y() - b.y();
     const long double l = g.l;
     const long double radicand = (l - std::hypot(dx, dy)) * (l + std::hypot(dx, dy));
@@ -95,8 +80,8 @@ std::optional<Generated> heights_of(const Geometry& g, const Vector3& c, const L
 /// at which every bar reaches its rail rising at least `min_rise` mm and, with `on_rails`,
 /// every slider is on its rail (z from 300 to 1800 mm). `keep_y0`: y = 0 only; `keep_axis`:
 /// x = y = 0 only (the symmetric families).
-std::optional<Generated> place(const Geometry& g, const LMatrix3& R, double start, const Vector3& offset, bool on_rails,
-                               double min_rise = 1.0, bool keep_y0 = false, bool keep_axis = false) {
+std::optional<Generated> place(const Geometry& g, const LongMatrix3& R, double start, const Vector3& offset,
+                               bool on_rails, double min_rise = 1.0, bool keep_y0 = false, bool keep_axis = false) {
   constexpr int nx = 41, ny = 41, nz = 38;
   constexpr double step = 20.0, zstep = 40.0;
   const int cells = nx * ny * nz;
@@ -250,7 +235,7 @@ Vector3 cell_offset() { return Vector3(unit(), unit(), unit()); }
 std::optional<Generated> generate(const Geometry& g, int family) {
   switch (family) {
     case 0: {  // the reachable set: tilted up to 0.45 rad about each axis, every slider on its rail
-      const LMatrix3 R = rotation(within(-0.45, 0.45), within(-0.45, 0.45), within(-0.45, 0.45));
+      const LongMatrix3 R = long_rpy_rotation(within(-0.45, 0.45), within(-0.45, 0.45), within(-0.45, 0.45));
       std::optional<Generated> h = place(g, R, unit(), cell_offset(), true);
       if (h) h->family = "reachable";
       return h;
@@ -258,7 +243,8 @@ std::optional<Generated> generate(const Geometry& g, int family) {
     case 1: {  // the pitch within 1e-9 .. 1e-5 rad of +-pi/2 (either side), any roll and yaw
       const long double sign = pick(2) ? -1 : 1, side = pick(2) ? -1 : 1;
       const long double eps = std::pow(10.0L, -9.0L + 4.0L * unit());
-      const LMatrix3 R = rotation(within(-3.14159, 3.14159), sign * (kPi / 2 + side * eps), within(-3.14159, 3.14159));
+      const LongMatrix3 R =
+          long_rpy_rotation(within(-3.14159, 3.14159), sign * (kPi / 2 + side * eps), within(-3.14159, 3.14159));
       const double start = unit();
       const Vector3 offset = cell_offset();
       std::optional<Generated> h = place(g, R, start, offset, true);
@@ -267,7 +253,7 @@ std::optional<Generated> generate(const Geometry& g, int family) {
       return h;
     }
     case 2: {  // a bar within 1e-5 .. 1e-2 mm of horizontal
-      const LMatrix3 R = rotation(within(-0.3, 0.3), within(-0.3, 0.3), within(-0.3, 0.3));
+      const LongMatrix3 R = long_rpy_rotation(within(-0.3, 0.3), within(-0.3, 0.3), within(-0.3, 0.3));
       std::optional<Generated> h = place(g, R, unit(), cell_offset(), true, 20.0);
       if (!h) return h;
       const int leg = pick(kLegs);
@@ -275,8 +261,8 @@ std::optional<Generated> generate(const Geometry& g, int family) {
       // Move C horizontally, away from rail `leg`, until that bar's horizontal reach is
       // sqrt(l^2 - target^2); then step x by units in the last place until the rise (in long
       // double) is within a factor of 2 of the target (a double position resolves it coarsely).
-      const LVector3 b = h->c.cast<long double>() + R * g.joint[leg].cast<long double>();
-      LVector3 away(b.x() - g.rail[leg].x(), b.y() - g.rail[leg].y(), 0);
+      const LongVector3 b = h->c.cast<long double>() + R * g.joint[leg].cast<long double>();
+      LongVector3 away(b.x() - g.rail[leg].x(), b.y() - g.rail[leg].y(), 0);
       const long double reach = away.norm();
       away /= reach;
       const long double l = g.l;
@@ -303,18 +289,18 @@ std::optional<Generated> generate(const Geometry& g, int family) {
     case 4:
     case 5: {  // symmetric: under the mirror y -> -y, the third of a turn about z, or upside down and mirrored
       const int kind = family - 3;
-      LMatrix3 R;
-      if (kind == 0) R = rotation(0, within(-0.4, 0.4), 0);        // (x, 0, z, 0, ry, 0)
-      if (kind == 1) R = rotation(0, 0, within(-0.6, 0.6));        // (0, 0, z, 0, 0, rz)
-      if (kind == 2) R = rotation(0, kPi + within(-0.3, 0.3), 0);  // (x, 0, z, 0, pi + a, 0)
+      LongMatrix3 R;
+      if (kind == 0) R = long_rpy_rotation(0, within(-0.4, 0.4), 0);        // (x, 0, z, 0, ry, 0)
+      if (kind == 1) R = long_rpy_rotation(0, 0, within(-0.6, 0.6));        // (0, 0, z, 0, 0, rz)
+      if (kind == 2) R = long_rpy_rotation(0, kPi + within(-0.3, 0.3), 0);  // (x, 0, z, 0, pi + a, 0)
       std::optional<Generated> h = place(g, R, unit(), Vector3(0.5, 0.5, unit()), kind != 2, 1.0, kind != 1, kind == 1);
       if (h) h->family = kind == 0 ? "mirror-symmetric" : kind == 1 ? "three-fold symmetric" : "upside-down mirror";
       return h;
     }
     default: {  // upside down: a half turn about x or y, tilted up to 0.6 rad more
       const bool about_x = pick(2) == 0;
-      const LMatrix3 flip = rotation(about_x ? kPi : 0, about_x ? 0 : kPi, 0);
-      const LMatrix3 R = flip * rotation(within(-0.6, 0.6), within(-0.6, 0.6), within(-kPi, kPi));
+      const LongMatrix3 flip = long_rpy_rotation(about_x ? kPi : 0, about_x ? 0 : kPi, 0);
+      const LongMatrix3 R = flip * long_rpy_rotation(within(-0.6, 0.6), within(-0.6, 0.6), within(-kPi, kPi));
       std::optional<Generated> h = place(g, R, unit(), cell_offset(), false);
       if (h) h->family = "upside down";
       return h;

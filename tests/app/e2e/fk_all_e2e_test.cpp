@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/singular_poses.hpp"
+#include "long_rotation.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
@@ -62,22 +63,6 @@ TEST(FkAllE2e, TheThesisHeightsModesAreCompleteWithNewtonsAmongThem) {
   EXPECT_NE(text.out.find("Newton's solution (fk from the reference pose) is mode 1"), std::string::npos);
 }
 
-/// Rx(rx) Ry(ry) Rz(rz) (docs/model.md "Pose") in long double, rounded once.
-Eigen::Matrix3d rpy_rotation(long double rx, long double ry, long double rz) {
-  using M = Eigen::Matrix<long double, 3, 3>;
-  M x = M::Identity(), y = M::Identity(), z = M::Identity();
-  x(1, 1) = x(2, 2) = std::cos(rx);
-  x(2, 1) = std::sin(rx);
-  x(1, 2) = -x(2, 1);
-  y(0, 0) = y(2, 2) = std::cos(ry);
-  y(0, 2) = std::sin(ry);
-  y(2, 0) = -y(0, 2);
-  z(0, 0) = z(1, 1) = std::cos(rz);
-  z(1, 0) = std::sin(rz);
-  z(0, 1) = -z(1, 0);
-  return (x * y * z).cast<double>();
-}
-
 // The heights of the reachable pose (-23.8288417, -1.54708918, 500, -0.0194159985, pi/2, 0):
 // three modes, proven complete, the generating pose among them (compared by rotation matrix:
 // its roll and yaw alone are not defined at ry = pi/2, only their sum).
@@ -92,11 +77,11 @@ TEST(FkAllE2e, APoseWithThePitchAtHalfPiIsAmongItsHeightsThreeModes) {
   EXPECT_TRUE(j["note"].is_null());
   ASSERT_EQ(j["solutions"].size(), 3u) << r.out;
   const Eigen::Vector3d c(-23.8288417, -1.54708918, 500);
-  const Eigen::Matrix3d R = rpy_rotation(-0.0194159985L, std::numbers::pi_v<long double> / 2, 0);
+  const Eigen::Matrix3d R = long_rpy_rotation(-0.0194159985L, std::numbers::pi_v<long double> / 2, 0).cast<double>();
   int found = 0;
   for (const json& s : j["solutions"]) {
     const std::vector<double> q = s["pose"].get<std::vector<double>>();
-    const Eigen::Matrix3d Rq = rpy_rotation(q[3], q[4], q[5]);
+    const Eigen::Matrix3d Rq = long_rpy_rotation(q[3], q[4], q[5]).cast<double>();
     if ((Eigen::Vector3d(q[0], q[1], q[2]) - c).norm() < 1e-5 && (Rq - R).norm() < 1e-7) ++found;
   }
   EXPECT_EQ(found, 1) << r.out;

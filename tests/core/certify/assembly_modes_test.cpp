@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "long_rotation.hpp"
 #include "singular_poses.hpp"
 
 namespace hexaglide {
@@ -53,23 +54,6 @@ bool has_pose(const AssemblyModes& r, const Vector3& p, const Matrix3& R) {
   for (const AssemblyMode& m : r.solutions)
     if ((m.pose.position() - p).norm() < 1e-6 && (m.R_WP - R).norm() < 1e-9) return true;
   return false;
-}
-
-/// Rx(rx) Ry(ry) Rz(rz) in long double (docs/model.md "Pose"), rounded once: the test's own,
-/// exact to the last bit at ry = pi/2 too.
-Matrix3 rpy_rotation(long double rx, long double ry, long double rz) {
-  using M = Eigen::Matrix<long double, 3, 3>;
-  M x = M::Identity(), y = M::Identity(), z = M::Identity();
-  x(1, 1) = x(2, 2) = std::cos(rx);
-  x(2, 1) = std::sin(rx);
-  x(1, 2) = -x(2, 1);
-  y(0, 0) = y(2, 2) = std::cos(ry);
-  y(0, 2) = std::sin(ry);
-  y(2, 0) = -y(0, 2);
-  z(0, 0) = z(1, 1) = std::cos(rz);
-  z(1, 0) = std::sin(rz);
-  z(0, 1) = -z(1, 0);
-  return (x * y * z).cast<double>();
 }
 
 /// Each solution is a pose of the heights: its six bars are l long, each slider above its joint
@@ -186,7 +170,7 @@ TEST(AssemblyModes, APoseWithThePitchAtHalfPiIsAmongItsHeightsModes) {
   EXPECT_EQ(r.solutions.size(), 3u);
   // By rotation matrix (the angles of the mode found are ill-conditioned there).
   const Vector3 c(-23.8288417, -1.54708918, 500);
-  const Matrix3 R = rpy_rotation(-0.0194159985L, std::numbers::pi_v<long double> / 2, 0);
+  const Matrix3 R = long_rpy_rotation(-0.0194159985L, std::numbers::pi_v<long double> / 2, 0).cast<double>();
   bool found = false;
   for (const AssemblyMode& m : r.solutions)
     found = found || ((m.pose.position() - c).norm() < 1e-5 && (m.R_WP - R).norm() < 1e-7);

@@ -8,18 +8,9 @@
 #include <Eigen/LU>
 
 #include "hexaglide/model/robot.hpp"
+#include "long_rotation.hpp"
 
 namespace hexaglide {
-
-using LongVector3 = Eigen::Matrix<long double, 3, 1>;
-using LongMatrix3 = Eigen::Matrix<long double, 3, 3>;
-
-inline LongMatrix3 long_rotation_from_gibbs(const LongVector3& g) {
-  LongMatrix3 cross;
-  cross << 0, -g.z(), g.y(), g.z(), 0, -g.x(), -g.y(), g.x(), 0;
-  const long double s = g.squaredNorm();
-  return ((1 - s) * LongMatrix3::Identity() + 2 * g * g.transpose() + 2 * cross) / (1 + s);
-}
 
 /// det(Phi_q) (raw, mm^3) with C at (x, y, any height) and orientation of Gibbs vector g;
 /// a bar that cannot reach its rail is taken as horizontal (radicand clamped to 0).
