@@ -63,7 +63,9 @@ void expect_solutions_of(const Robot& robot, const SliderHeights& z, const Assem
   for (const AssemblyMode& m : r.solutions) {
     EXPECT_LE(bar_equation_error(robot, z, m.pose), 1e-9L) << m.pose.transpose();
     const IkResult ik = inverse_kinematics(robot, m.pose);
-    if (ik.radicand.minCoeff() > 1.0) EXPECT_LE((ik.z - z).cwiseAbs().maxCoeff(), 1e-9) << m.pose.transpose();
+    if (ik.radicand.minCoeff() > 1.0) {
+      EXPECT_LE((ik.z - z).cwiseAbs().maxCoeff(), 1e-9) << m.pose.transpose();
+    }
     EXPECT_LE(m.residual, 1e-9);
     EXPECT_TRUE(m.R_WP.isApprox(platform_rotation(m.pose), 1e-12));
   }
