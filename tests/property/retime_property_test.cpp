@@ -43,36 +43,29 @@ struct VerticalPath {
   bool sparse = false;
   std::array<double, 3> rows{};  // z at 0, T/2, T for a sparse path
 
-  double z(double s) const {
-    if (sparse) return parabola(s, 0);
-    double v = 400.0;
-    for (int k = 0; k < 3; ++k) v += amplitude[k] * (1 - std::cos(2 * std::numbers::pi * (k + 1) * s / duration));
+  double z(double s) const { return derivative(s, 0); }
+  double z1(double s) const { return derivative(s, 1); }
+  double z2(double s) const { return derivative(s, 2); }
+  /// z or its first or second derivative at s.
+  double derivative(double s, int order) const {
+    if (sparse) return parabola(s, order);
+    double v = order == 0 ? 400.0 : 0.0;
+    for (int k = 0; k < 3; ++k) v += amplitude[k] * harmonic(k, s, order);
     return v;
   }
-  double z1(double s) const {
-    if (sparse) return parabola(s, 1);
-    double v = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double w = 2 * std::numbers::pi * (k + 1) / duration;
-      v += amplitude[k] * w * std::sin(w * s);
-    }
-    return v;
-  }
-  double z2(double s) const {
-    if (sparse) return parabola(s, 2);
-    double v = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double w = 2 * std::numbers::pi * (k + 1) / duration;
-      v += amplitude[k] * w * w * std::cos(w * s);
-    }
-    return v;
+  /// The k-th term of the sum (k = 0, 1, 2) for a unit amplitude, or its derivative.
+  double harmonic(int k, double s, int order) const {
+    const double w = 2 * std::numbers::pi * (k + 1) / duration;
+    if (order == 0) return 1 - std::cos(w * s);
+    if (order == 1) return w * std::sin(w * s);
+    return w * w * std::cos(w * s);
   }
   /// The parabola through (0, rows[0]), (T/2, rows[1]), (T, rows[2]) or its derivative.
-  double parabola(double s, int derivative) const {
+  double parabola(double s, int order) const {
     const double h = duration / 2, c = (rows[2] - 2 * rows[1] + rows[0]) / (2 * h * h);
     const double b = (rows[1] - rows[0]) / h - c * h;
-    if (derivative == 0) return rows[0] + b * s + c * s * s;
-    if (derivative == 1) return b + 2 * c * s;
+    if (order == 0) return rows[0] + b * s + c * s * s;
+    if (order == 1) return b + 2 * c * s;
     return 2 * c;
   }
   bool at_rest_at_ends() const { return !sparse; }
@@ -233,11 +226,10 @@ Robot robot_with(const Limits& l) {
 void nearly_stop_inside(VerticalPath& p) {
   const double s0 = p.duration * property::within(0.1, 0.9);
   const double eps = std::pow(10.0, property::within(-3.0, -2.0)) * (property::pick(2) == 0 ? 1 : -1);
-  double w[3], sn[3], cs[3];
+  double sn[3], cs[3];
   for (int k = 0; k < 3; ++k) {
-    w[k] = 2 * std::numbers::pi * (k + 1) / p.duration;
-    sn[k] = w[k] * std::sin(w[k] * s0);
-    cs[k] = w[k] * w[k] * std::cos(w[k] * s0);
+    sn[k] = p.harmonic(k, s0, 1);
+    cs[k] = p.harmonic(k, s0, 2);
   }
   const double det = sn[1] * cs[2] - sn[2] * cs[1];
   if (!(std::abs(det) > 1e-3 * std::abs(sn[1] * cs[2]) + 1e-12)) RC_DISCARD("no stop at s0 by these harmonics");
