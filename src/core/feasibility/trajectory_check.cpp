@@ -49,10 +49,8 @@ TrajectorySampler::Estimate TrajectorySampler::estimate(std::size_t k) const {
     const Vector6 trend = few ? m1
                               : detail::acceleration_trend<Vector6>(t_[0], t_[1], t_[2], t_[3], m1,
                                                                     inner(2).acceleration, inner(3).acceleration);
-    const double h = t_[1] - t_[0];
-    const Vector6 mean = (q_[1] - q_[0]) / h;
-    e.velocity = detail::end_velocity<Vector6>(mean - (2.0 * trend + m1) * (h / 6.0), mean, inner(1).velocity,
-                                               detail::EndSpeed::no_faster_than_rows);
+    e.velocity = detail::end_row_velocity<Vector6>(t_[0], t_[1], q_[0], q_[1], trend, m1, inner(1).velocity,
+                                                   detail::EndSpeed::no_faster_than_rows);
     return e;
   }
   if (finished_ && first_row_ + k + 1 == n) {
@@ -62,10 +60,8 @@ TrajectorySampler::Estimate TrajectorySampler::estimate(std::size_t k) const {
         few ? m1
             : detail::acceleration_trend<Vector6>(t_[k], t_[k - 1], t_[k - 2], t_[k - 3], m1, inner(k - 2).acceleration,
                                                   inner(k - 3).acceleration);
-    const double h = t_[k] - t_[k - 1];
-    const Vector6 mean = (q_[k] - q_[k - 1]) / h;
-    e.velocity = detail::end_velocity<Vector6>(mean + (m1 + 2.0 * trend) * (h / 6.0), mean, inner(k - 1).velocity,
-                                               detail::EndSpeed::no_faster_than_rows);
+    e.velocity = detail::end_row_velocity<Vector6>(t_[k], t_[k - 1], q_[k], q_[k - 1], trend, m1, inner(k - 1).velocity,
+                                                   detail::EndSpeed::no_faster_than_rows);
     return e;
   }
   return inner(k);

@@ -84,6 +84,18 @@ Vector end_velocity(const Vector& cubic, const Vector& mean, const Vector& next,
   return v;
 }
 
+/// The velocity at an end row (t0, y0) from the row next to it (t1, y1; t1 < t0 at the last
+/// row): the end interval's cubic's, its acceleration running from `trend` (the inner rows'
+/// trend carried to the end row) to `m1` (the next row's), kept by end_velocity about the
+/// interval's mean velocity and `next`, the next row's velocity.
+template <class Vector>
+Vector end_row_velocity(double t0, double t1, const Vector& y0, const Vector& y1, const Vector& trend, const Vector& m1,
+                        const Vector& next, EndSpeed end) {
+  const double h = t1 - t0;
+  const Vector mean = (y1 - y0) / h;
+  return end_velocity<Vector>(mean - (2.0 * trend + m1) * (h / 6.0), mean, next, end);
+}
+
 /// The estimates at every row of (t, y) into `out` (each with members `velocity` and
 /// `acceleration`): n >= 2 rows, t strictly increasing. With 2 rows the motion is the straight
 /// line between them (no acceleration is known).
@@ -110,12 +122,10 @@ void estimate_rows(std::span<const double> t, std::span<const Vector> y, std::sp
   const Vector last_trend = n >= 5 ? acceleration_trend(t[n - 1], t[n - 2], t[n - 3], t[n - 4], out[n - 2].acceleration,
                                                         out[n - 3].acceleration, out[n - 4].acceleration)
                                    : out[n - 2].acceleration;
-  const double h0 = t[1] - t[0], h1 = t[n - 1] - t[n - 2];
-  const Vector first_mean = (y[1] - y[0]) / h0, last_mean = (y[n - 1] - y[n - 2]) / h1;
-  out[0].velocity = end_velocity<Vector>(first_mean - (2.0 * first_trend + out[1].acceleration) * (h0 / 6.0),
-                                         first_mean, out[1].velocity, end);
-  out[n - 1].velocity = end_velocity<Vector>(last_mean + (out[n - 2].acceleration + 2.0 * last_trend) * (h1 / 6.0),
-                                             last_mean, out[n - 2].velocity, end);
+  out[0].velocity =
+      end_row_velocity<Vector>(t[0], t[1], y[0], y[1], first_trend, out[1].acceleration, out[1].velocity, end);
+  out[n - 1].velocity = end_row_velocity<Vector>(t[n - 1], t[n - 2], y[n - 1], y[n - 2], last_trend,
+                                                 out[n - 2].acceleration, out[n - 2].velocity, end);
 }
 
 /// The motion at `time` in the interval between rows (t0, y0, e0) and (t1, y1, e1): the cubic
