@@ -19,4 +19,8 @@ struct MotorLoad {
 /// Precondition: drive.screw_lead holds a value.
 MotorLoad motor_load(const DriveParameters& drive, double tau, double lambda_dot, double lambda_ddot);
 
+/// The motor's radians per metre of slider travel, 2 pi G / L (L in m). Precondition:
+/// drive.screw_lead holds a value.
+double motor_radians_per_metre(const DriveParameters& drive);
+
 }  // namespace hexaglide

@@ -6,11 +6,13 @@
 
 namespace hexaglide {
 
+double motor_radians_per_metre(const DriveParameters& drive) {
+  return 2.0 * std::numbers::pi * drive.gear_ratio / (*drive.screw_lead / kMmPerM);
+}
+
 MotorLoad motor_load(const DriveParameters& drive, double tau, double lambda_dot, double lambda_ddot) {
-  const double lead_m = *drive.screw_lead / kMmPerM;
   const double g = drive.gear_ratio;
-  // Motor radians per metre of slider travel.
-  const double radians_per_m = 2.0 * std::numbers::pi * g / lead_m;
+  const double radians_per_m = motor_radians_per_metre(drive);
   const double load = tau / radians_per_m;
   // The screw and gear lose (1 - eta) of the power that flows through them, whichever way.
   const double through_drive = tau * lambda_dot >= 0.0 ? load / drive.efficiency : load * drive.efficiency;

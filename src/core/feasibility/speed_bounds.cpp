@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "hexaglide/dynamics/drive.hpp"
 #include "hexaglide/dynamics/mechanism_dynamics.hpp"
 #include "hexaglide/model/units.hpp"
 
@@ -101,8 +101,8 @@ SpeedLimits::SpeedLimits(const Robot& r) : robot(r) {
         (l.max_force ? kForceBit : 0) | (l.max_motor_torque ? kTorqueBit : 0);
   const DriveParameters& d = r.parameters().drives;
   if (d.screw_lead) {
-    // drive.hpp's motor_load: the motor turns 2 pi G / L radians per metre of slider travel.
-    const double radians_per_m = 2.0 * std::numbers::pi * d.gear_ratio / (*d.screw_lead / kMmPerM);
+    // drive.hpp's motor_load, its torque split into the rotor's and the load's.
+    const double radians_per_m = motor_radians_per_metre(d);
     inertia = d.rotor_inertia * radians_per_m / kMmPerM;  // N m per mm/s^2
     load = 1.0 / radians_per_m;                           // N m per N
     efficiency = d.efficiency;
