@@ -50,19 +50,13 @@ void clip_either(UBounds& b, double c0a, double c1a, double c0b, double c1b, dou
     b.feasible = false;
     return;
   }
-  const auto lower_hi = [&b](double at) {
-    if (at < b.hi) b.hi = at, b.hi_by = b.by;
-  };
-  const auto raise_lo = [&b](double at) {
-    if (at > b.lo) b.lo = at, b.lo_by = b.by;
-  };
   if (x.none || y.none) {
     const HalfLine& h = x.none ? y : x;
-    h.upper ? lower_hi(h.at) : raise_lo(h.at);
+    h.upper ? b.lower_hi(h.at) : b.raise_lo(h.at);
     return;
   }
   if (x.upper == y.upper) {
-    x.upper ? lower_hi(std::max(x.at, y.at)) : raise_lo(std::min(x.at, y.at));
+    x.upper ? b.lower_hi(std::max(x.at, y.at)) : b.raise_lo(std::min(x.at, y.at));
     return;
   }
   // u <= below or u >= above: nothing excluded when they overlap, else the gap between.
@@ -70,9 +64,9 @@ void clip_either(UBounds& b, double c0a, double c1a, double c0b, double c1b, dou
   if (above <= below) return;
   if (b.hi <= below || b.lo >= above) return;
   if (b.hi >= above)
-    raise_lo(above);
+    b.raise_lo(above);
   else if (b.lo <= below)
-    lower_hi(below);
+    b.lower_hi(below);
   else
     b.feasible = false;  // b lies inside the gap
 }

@@ -46,17 +46,21 @@ struct UBounds {
   /// and hi last (0: none, or a bound given otherwise).
   LimitMask by = 0, lo_by = 0, hi_by = 0;
   bool empty() const { return !feasible || !(lo <= hi); }
+  /// Narrows to u <= at (u >= at), the limit `by` setting it where it narrows.
+  void lower_hi(double at) {
+    if (at < hi) hi = at, hi_by = by;
+  }
+  void raise_lo(double at) {
+    if (at > lo) lo = at, lo_by = by;
+  }
   /// Narrows to c0 + c1 u <= bound.
   void clip(double c0, double c1, double bound) {
-    if (c1 > 0.0) {
-      const double at = (bound - c0) / c1;
-      if (at < hi) hi = at, hi_by = by;
-    } else if (c1 < 0.0) {
-      const double at = (bound - c0) / c1;
-      if (at > lo) lo = at, lo_by = by;
-    } else if (!(c0 <= bound)) {
+    if (c1 > 0.0)
+      lower_hi((bound - c0) / c1);
+    else if (c1 < 0.0)
+      raise_lo((bound - c0) / c1);
+    else if (!(c0 <= bound))
       feasible = false;
-    }
   }
 };
 
