@@ -81,6 +81,10 @@ struct LimitParameters {
   /// `jacobian` warns, `workspace` counts it (jacobian.hpp's kNearDirectSingularityCondition is
   /// this default; why 100: there).
   double max_condition_number = 100.0;
+
+  /// Whether a limit of the motion is set (slider speed, acceleration, force or motor torque):
+  /// those the inverse dynamics gives and the retiming retimes within.
+  bool limits_motion() const { return max_slider_speed || max_slider_acceleration || max_force || max_motor_torque; }
 };
 
 /// Robot parameters with the thesis' defaults (docs/interface.md "Robot parameters"), mm, kg, m/s^2.

@@ -184,9 +184,7 @@ LimitUses LimitEvaluator::uses(const Pose& q, const Matrix3& R_WP, const Vector6
   IkResult ik;
   LimitUses u = pose_uses(q, R_WP, ik);
   const LimitParameters& limits = robot_.parameters().limits;
-  if (!ik.intersects() ||
-      !(limits.max_slider_speed || limits.max_slider_acceleration || limits.max_force || limits.max_motor_torque))
-    return u;
+  if (!ik.intersects() || !limits.limits_motion()) return u;
   // The one inverse dynamics (id's): where it has no answer (a horizontal bar, a direct
   // singularity) these stay NaN and the condition number says why.
   const std::optional<ActuatorLoads> loads = actuator_loads(robot_, q.position(), R_WP, twist, acceleration);

@@ -319,10 +319,7 @@ Profile time_optimal(const SpeedLimits& limits, const std::vector<PathPoint>& po
 
 }  // namespace
 
-bool can_retime(const Robot& robot) {
-  const LimitParameters& l = robot.parameters().limits;
-  return l.max_slider_speed || l.max_slider_acceleration || l.max_force || l.max_motor_torque;
-}
+bool can_retime(const Robot& robot) { return robot.parameters().limits.limits_motion(); }
 
 Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::span<const Pose> q,
                const RetimeOptions& options) {
