@@ -100,45 +100,43 @@ template <class F>
 double highest_with_room(const F& f, double cap, double guess) {
   const double f_cap = f(cap);
   if (f_cap >= 0.0) return cap;
-  {
-    // A point with room: the guess, or geometrically below it down to 0.
-    double a = std::clamp(guess, 0.0, cap), fa = f(a);
-    double b = cap, fb = f_cap;
-    if (fa >= 0.0) {
-      // The smallest cap-ward point without room, by doubling.
-      for (double x = std::max(2.0 * a, 1e-300); x < cap; x *= 2.0) {
-        const double fx = f(x);
-        if (fx < 0.0) {
-          b = x;
-          fb = fx;
-          break;
-        }
-        a = x;
-        fa = fx;
-      }
-    } else {
-      b = a;
-      fb = fa;
-      bool found = false;
-      for (double x = 0.5 * a; x > 1e-12 * std::max(guess, 1.0); x *= 0.5) {
-        const double fx = f(x);
-        if (fx >= 0.0) {
-          a = x;
-          fa = fx;
-          found = true;
-          break;
-        }
+  // A point with room: the guess, or geometrically below it down to 0.
+  double a = std::clamp(guess, 0.0, cap), fa = f(a);
+  double b = cap, fb = f_cap;
+  if (fa >= 0.0) {
+    // The smallest cap-ward point without room, by doubling.
+    for (double x = std::max(2.0 * a, 1e-300); x < cap; x *= 2.0) {
+      const double fx = f(x);
+      if (fx < 0.0) {
         b = x;
         fb = fx;
+        break;
       }
-      if (!found) {
-        a = 0.0;
-        fa = f(0.0);
-        if (fa < 0.0) return -1.0;
-      }
+      a = x;
+      fa = fx;
     }
-    return last_with_room(f, a, fa, b, fb);
+  } else {
+    b = a;
+    fb = fa;
+    bool found = false;
+    for (double x = 0.5 * a; x > 1e-12 * std::max(guess, 1.0); x *= 0.5) {
+      const double fx = f(x);
+      if (fx >= 0.0) {
+        a = x;
+        fa = fx;
+        found = true;
+        break;
+      }
+      b = x;
+      fb = fx;
+    }
+    if (!found) {
+      a = 0.0;
+      fa = f(0.0);
+      if (fa < 0.0) return -1.0;
+    }
   }
+  return last_with_room(f, a, fa, b, fb);
 }
 
 /// The speeds at point i from which the interval's end reaches `next`, within [0, cap]; the
@@ -357,13 +355,11 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
     return p;
   };
   points.reserve(grid.size());
-  {
-    for (const GridPlace& g : grid) {
-      std::optional<PathPoint> p = point_at(g.s, g.sigma, g.row);
-      if (!p) return out;
-      points.push_back(*p);
-      is_row.push_back(g.row ? 1 : 0);
-    }
+  for (const GridPlace& g : grid) {
+    std::optional<PathPoint> p = point_at(g.s, g.sigma, g.row);
+    if (!p) return out;
+    points.push_back(*p);
+    is_row.push_back(g.row ? 1 : 0);
   }
   // No faster than the input at its ends: its own speed there (s_dot = 1, sigma_dot = rho), or
   // from rest where it rests (RetimePath: every slider still there, whatever the path speed).
@@ -439,9 +435,9 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
   int adaptive = 0;
   // Where rho changes quickly (the path turns back, nearly stops, or comes to rest at an end),
   // the motion's figures per unit of sigma turn quickly too (where the path turns back, the
-  // largest speed the limits allow goes as rho^4): an interval over which rho changes by more
-  // than 2% (at its ends or its middle, where a turn between two points shows) is cut into as
-  // many parts as that takes, at most 64, twice over.
+  // largest speed the limits allow goes as rho^4): an interval over which log rho changes by
+  // more than 0.1 (about 10%, at its ends or its middle, where a turn between two points shows)
+  // is cut into as many parts as that takes, at most 64, twice over.
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<int> parts(points.size() - 1, 1);
     bool any = false;
