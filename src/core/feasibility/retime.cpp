@@ -378,13 +378,17 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
   };
   std::vector<Range> controllable_speeds;
   std::size_t valid_from = std::numeric_limits<std::size_t>::max();
+  // Per interval: a part of one the adaptive rule below cut, which it does not cut again.
+  std::vector<char> cut_by_overlap;
   // Cuts each interval j into parts[j] equal parts of sigma (a new point's share of its limits
   // the lower of its neighbours'), keeping the controllable speeds of the points from old
   // point `still_valid` on (the grid is unchanged after it); false when a new point refuses the
-  // path (`out` says why).
-  const auto split_intervals = [&](const std::vector<int>& parts, std::size_t still_valid) {
+  // path (`out` says why). `by_overlap`: the adaptive rule's cut.
+  const auto split_intervals = [&](const std::vector<int>& parts, std::size_t still_valid, bool by_overlap) {
     std::vector<PathPoint> old_points = std::move(points);
     std::vector<char> old_rows = std::move(is_row);
+    std::vector<char> old_cut = std::move(cut_by_overlap);
+    cut_by_overlap.clear();
     std::vector<detail::IntervalInside> old_inside = std::move(inside);
     std::vector<Range> old_k = std::move(controllable_speeds);
     points.clear();
@@ -399,6 +403,8 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       controllable_speeds.push_back(j < old_k.size() ? old_k[j] : Range{});
       if (j + 1 == old_points.size()) break;
       const PathPoint &a = old_points[j], &b = old_points[j + 1];
+      const char cut = (j < old_cut.size() && old_cut[j]) || (by_overlap && parts[j] > 1);
+      cut_by_overlap.insert(cut_by_overlap.end(), static_cast<std::size_t>(std::max(parts[j], 1)), cut);
       if (parts[j] <= 1) {
         inside.push_back(j < old_inside.size() ? old_inside[j] : inside_of(a, b));
         continue;
@@ -451,7 +457,7 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       }
     }
     if (!any) break;
-    if (!split_intervals(parts, std::numeric_limits<std::size_t>::max())) return out;
+    if (!split_intervals(parts, std::numeric_limits<std::size_t>::max(), false)) return out;
   }
   if (inside.size() + 1 != points.size()) {
     inside.clear();
@@ -466,6 +472,7 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       bool any = false;
       std::size_t last = 0;
       for (std::size_t i = 0; i + 1 < n; ++i) {
+        if (i < cut_by_overlap.size() && cut_by_overlap[i]) continue;
         UBounds near, far;
         detail::clip_limits(limits, points[i], points[i].right, SpeedAt{profile.x[i], 0.0, profile.x[i], profile.x[i]},
                             detail::kAllRetimedLimits, near);
@@ -484,7 +491,7 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       }
       ++adaptive;
       if (any) {
-        if (!split_intervals(parts, last + 1)) return out;
+        if (!split_intervals(parts, last + 1, true)) return out;
         continue;
       }
       adaptive = kAdaptiveRounds;
@@ -705,7 +712,7 @@ Retimed retime(const LimitEvaluator& evaluator, std::span<const double> t, std::
       if (refine[j] || (j > 0 && refine[j - 1]) || (j + 2 < n && refine[j + 1])) parts[j] = 2, last = j + 1;
     for (std::size_t j = 0; j < n; ++j)
       if (scale_to[j] < points[j].scale) points[j].scale = scale_to[j], last = std::max(last, std::min(j + 1, n - 1));
-    if (!split_intervals(parts, last + 1)) return out;
+    if (!split_intervals(parts, last + 1, false)) return out;
     ++round;
   }
 }
