@@ -11,8 +11,10 @@
 // - floor: the level platform's points at the centre's height;
 // - reach: a horizontal move in x, each bar's horizontal span from the spec's tables of the
 //   joints B'_i and the rails' feet G_i.
-// Breaking the check to see these fail: the natural spline's ringing (bang-bang read at 114%)
-// and its zero accelerations at the ends (a motion starting beyond the limit read within).
+// Breaking the check to see these fail: the natural spline's accelerations (its ringing: a
+// sampled bang-bang read past its own acceleration). A zero acceleration at the end rows alone
+// is not caught here (at 25 rows a period the second row reads within 5% of a peak at the
+// first); trajectory_check_test's parabola and bang-bang tests catch it.
 #include <rapidcheck.h>
 
 #include <algorithm>
