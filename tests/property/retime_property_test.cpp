@@ -11,9 +11,9 @@
 // (z'' = 0 where z' is 1e-3 .. 1e-2 of its peak: the case a fine-grid solution of the same
 // limits did not converge on and the retiming took 28% too long), and sparse ones of three rows
 // (the parabola through them, moving at its ends). Breaking the retiming to check these tests:
-// constraints at one end of each interval only (the optimum fails by 2-9%), the old tangent
-// bound of friction (the looser-limit test), the natural spline's ends (the rows test), rho_0 a
-// thousandth (the nearly stopping paths, 1-6% too long once shrunk).
+// the far end of each interval's limits not held (5% faster than the optimum, which only a
+// broken limit allows: the lower bound fails), rho_0 a thousandth (the nearly stopping paths,
+// 1-6% too long once shrunk).
 #include <rapidcheck.h>
 
 #include <algorithm>
