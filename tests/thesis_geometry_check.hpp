@@ -35,7 +35,7 @@ inline void expect_thesis_geometry(const Robot& robot) {
   }
   EXPECT_EQ(robot.rail_bottom(), 300.0);
   EXPECT_EQ(robot.rail_top(), 1800.0);
-  EXPECT_EQ(robot.bar_length(), 1000.0);
+  EXPECT_EQ(robot.bar_length(0), 1000.0);
   EXPECT_NEAR(robot.joint_radius(), kJointRadius, 5e-5);
   EXPECT_NEAR(robot.platform_side(), kPlatformSide, 5e-5);
   EXPECT_NEAR(robot.parameters().platform.circumradius, kCircumradius, 1e-6);

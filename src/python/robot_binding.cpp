@@ -134,7 +134,9 @@ defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
           "The robot of a dict with the robot file's keys, e.g. {'bar_length': 1100, 'platform': {'mass': 4}}.\n"
           "ValueError names the key that is wrong (unknown, not a number, or making no robot).")
       .def_property_readonly("parameters", &Robot::parameters, "The parameters (read-only).")
-      .def_property_readonly("bar_length", &Robot::bar_length, "l, mm.")
+      .def_property_readonly(
+          "bar_length", [](const Robot& r) { return r.parameters().bar_length; },
+          "l, mm: the symmetric robot's bar (the key bar_length; a leg's own is in legs).")
       .def_property_readonly("rail_bottom", &Robot::rail_bottom, "Height of the rails' lower end, mm.")
       .def_property_readonly("rail_top", &Robot::rail_top, "Height of the rails' upper end, mm.")
       .def_property_readonly(
@@ -151,7 +153,7 @@ defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
           "base_vertices", [](const Robot& r) { return points(r.base_vertices_W()); },
           "(6, 3): the base hexagon's vertices at floor level (mm).")
       .def("__repr__", [](const Robot& r) {
-        return "hexaglide.Robot(bar_length=" + app::shortest(r.bar_length()) +
+        return "hexaglide.Robot(bar_length=" + app::shortest(r.parameters().bar_length) +
                ", base_radius=" + app::shortest(r.parameters().base_radius) + ", ...)";
       });
 }

@@ -104,8 +104,8 @@ TEST(RobotFile, LegPayloadAndDriveKeysAreRead) {
           "payload": {"mass": 0, "position": [0, 0, 0]},
           "drives": {"screw_lead": null, "efficiency": 1, "rotor_inertia": 0, "gear_ratio": 1}})",
       "robot.json");
-  EXPECT_FALSE(d.has_leg_or_payload_mass());
-  EXPECT_FALSE(d.has_rail_friction());
+  EXPECT_FALSE(Robot(d).has_leg_or_payload_mass());
+  EXPECT_FALSE(Robot(d).has_rail_friction());
   EXPECT_FALSE(d.drives.screw_lead.has_value());
 }
 

@@ -29,7 +29,7 @@ inline Pose direct_singular_pose(const Robot& robot) {
 inline std::optional<Pose> horizontal_bar_pose(const Robot& robot) {
   const Vector3 &g4 = robot.rail_feet_W()[3], &b4 = robot.joints_P()[3];
   const Vector3 &g5 = robot.rail_feet_W()[4], &b5 = robot.joints_P()[4];
-  const double l = robot.bar_length();
+  const double l = robot.bar_length(0);
   double y = g5.y() - b5.y();
   for (int j = 0; j < 1024; ++j, y = std::nextafter(y, 1e300)) {
     const double dy4 = g4.y() - (y + b4.y());

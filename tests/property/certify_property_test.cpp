@@ -48,7 +48,7 @@ struct Figures {
 
 Figures figures_at(const Robot& robot, const GibbsPose& q) {
   const LongMatrix3 R = long_rotation_from_gibbs(q.g);
-  const long double l = robot.bar_length();
+  const long double l = robot.bar_length(0);
   Figures out;
   out.in_workspace = true;
   Eigen::Matrix<long double, 6, 6> phi;

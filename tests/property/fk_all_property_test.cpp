@@ -38,7 +38,7 @@ constexpr long double kPi = std::numbers::pi_v<long double>;
 struct Geometry {
   std::array<Vector3, kLegs> rail, joint;
   double l = 0.0;
-  explicit Geometry(const Robot& robot) : l(robot.bar_length()) {
+  explicit Geometry(const Robot& robot) : l(robot.bar_length(0)) {
     for (int i = 0; i < kLegs; ++i) {
       rail[i] = robot.rail_feet_W()[i];
       joint[i] = robot.joints_P()[i];

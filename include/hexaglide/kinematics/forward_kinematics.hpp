@@ -57,7 +57,7 @@ double fk_precision_floor(const Robot& robot, const SliderHeights& z_target);
 struct SliderConflict {
   int leg_a = 0, leg_b = 0;  ///< 0-based legs
   double distance = 0.0;     ///< |S_a - S_b| (mm), the sliders on their rails at the heights
-  double span = 0.0;         ///< 2 l + |B'_a - B'_b| (mm), the most two bars and the plate reach
+  double span = 0.0;         ///< l_a + l_b + |B'_a - B'_b| (mm), the most two bars and the plate reach
 };
 
 /// A proof that no pose has the heights `z`, when a pair of sliders is farther apart than two

@@ -23,12 +23,14 @@ std::string_view describe(LegFault fault);
 
 /// The slider heights of one pose and the points they come from.
 struct IkResult {
-  /// Slider heights z_i (mm, world). For a leg with no_intersection the radicand is clamped to
-  /// 0, so z_i is the height of B_i: finite, but not a solution (see `faults`). For a
+  /// Slider readings z_i (mm: the heights of the sliders of a symmetric robot; docs/model.md "The
+  /// machine as built"). For a leg with no_intersection the radicand is clamped to 0, so z_i is
+  /// the reading of the nearest point of the rail: finite, but not a solution (see `faults`). For a
   /// non-finite pose every z_i is NaN and every fault non_finite_pose.
   SliderHeights z;
-  /// Radicand l^2 - (G_x - B_x)^2 - (G_y - B_y)^2 per leg (mm^2): < 0 means no intersection,
-  /// 0 a horizontal bar (an inverse singularity, docs/model.md).
+  /// Radicand l_i^2 - |a_i x (B_i - P_i)|^2 per leg (mm^2; l^2 - (G_x - B_x)^2 - (G_y - B_y)^2
+  /// for a vertical rail): < 0 means no intersection, 0 a bar perpendicular to its rail (an
+  /// inverse singularity, docs/model.md).
   Vector6 radicand;
   /// Platform joints B_i in the world (mm).
   std::array<Vector3, kLegs> p_WB;
@@ -55,11 +57,10 @@ IkResult inverse_kinematics(const Robot& robot, const Pose& q);
 /// angles computed and no trigonometry. A NaN or infinite entry is the fault non_finite_pose.
 IkResult inverse_kinematics(const Robot& robot, const Vector3& p_WC, const Matrix3& R_WP);
 
-/// Slider point S_i = (G_i.x, G_i.y, z_i) of leg i (0..5) at the heights of `ik`: the spherical
-/// joint of bar i on rail i, world frame (mm).
+/// Slider point S_i of leg i (0..5) at the readings of `ik`: the spherical joint of bar i on
+/// rail i, world frame (mm); (G_i.x, G_i.y, z_i) for the symmetric robot (Leg::slider_point_W).
 inline Vector3 slider_point_W(const Robot& robot, const IkResult& ik, int i) {
-  const Vector3& g = robot.rail_feet_W()[static_cast<std::size_t>(i)];
-  return Vector3(g.x(), g.y(), ik.z[i]);
+  return robot.leg(i).slider_point_W(ik.z[i]);
 }
 
 }  // namespace hexaglide

@@ -7,14 +7,17 @@
 namespace hexaglide {
 
 /// The matrices of docs/model.md "The actuator coordinate and the Jacobian" at one pose.
-/// n_i is the unit vector from slider i to joint B_i; a_i = (0, 0, -1) points down the rail.
+/// n_i is the unit vector from slider i to joint B_i; the actuator's a_i points down the rail:
+/// (0, 0, -1) for a vertical one, minus the rail's direction of docs/model.md "The machine as
+/// built" for any.
 struct JacobianAnalysis {
   /// The inverse Jacobian Jinv, printed as `Jac` (and the JSON key `jacobian`, docs/interface.md):
   /// lambda_dot = Jinv (v_C, omega_W); rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i).
   Matrix6 jinv;
   /// Phi_q = rows [n_i^T, (n_i x B_iC)^T]; singular at direct singularities.
   Matrix6 phi_q;
-  /// Diagonal of Phi_Lambda = -diag(a_i^T n_i) = diag(n_i,z); zero when a bar is horizontal.
+  /// Diagonal of Phi_Lambda = -diag(a_i^T n_i): the rail's upward direction times n_i (n_i,z for
+  /// a vertical rail); zero when a bar is perpendicular to its rail.
   Vector6 phi_lambda;
   /// det(Phi_q), raw (mm^3): what option 4 prints.
   double det_phi_q = 0.0;

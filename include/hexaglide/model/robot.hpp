@@ -22,6 +22,12 @@ struct PlatformParameters {
   /// Height of the plate's top face (where a ball rolls) above the joints' plane, in which C
   /// and the joints B'_i lie (docs/interface.md "Robot parameters": `platform.thickness`).
   double thickness = 0.0;
+  /// c', the platform's centre of mass in the platform frame (mm; `platform.centre_of_mass`).
+  /// Without a value, C: the thesis' plate.
+  std::optional<Vector3> centre_of_mass;
+  /// The platform's inertia tensor about C in the platform frame (kg m^2; `platform.inertia`,
+  /// given as Ixx, Iyy, Izz, Ixy, Ixz, Iyz). Without a value, the thesis' thin plate of `mass`.
+  std::optional<Matrix3> inertia;
 };
 
 /// The ball that rolls on the platform's top face (docs/ball_model.md; docs/interface.md "Robot
@@ -46,6 +52,23 @@ struct LegParameters {
   double viscous_friction = 0.0;
   /// F_c, N: Coulomb friction of each slider on its rail (`rails.coulomb_friction`).
   double coulomb_friction = 0.0;
+};
+
+/// One leg's own geometry and dynamics, as a robot file's `legs` gives them (docs/model.md "The
+/// machine as built"; docs/interface.md "Robot parameters"). A field without a value keeps the
+/// symmetric robot's.
+struct LegOverrides {
+  std::optional<Vector3> rail_point;       ///< P_i: a point of the rail's axis, its lower end (world, mm)
+  std::optional<Vector3> rail_direction;   ///< a_i: the rail's upward direction, any length, positive z
+  std::optional<double> bar_length;        ///< l_i, mm
+  std::optional<Vector3> platform_joint;   ///< B'_i, platform frame, mm
+  std::optional<double> encoder_offset;    ///< o_i, mm: the slider's reading minus its true position
+  std::optional<double> slider_mass;       ///< kg
+  std::optional<double> bar_mass;          ///< kg
+  std::optional<double> viscous_friction;  ///< N s/m
+  std::optional<double> coulomb_friction;  ///< N
+
+  bool operator==(const LegOverrides&) const = default;
 };
 
 /// A point mass carried by the platform (`payload`): a tool, a camera, the ball at rest.
@@ -101,14 +124,8 @@ struct RobotParameters {
   PayloadParameters payload;
   DriveParameters drives;
   LimitParameters limits;
-
-  /// True when anything but the platform has mass: the dynamics then need the whole
-  /// mechanism's mass matrix (mechanism_dynamics.hpp), not the platform's Newton-Euler alone.
-  bool has_leg_or_payload_mass() const {
-    return legs.slider_mass != 0.0 || legs.bar_mass != 0.0 || payload.mass != 0.0;
-  }
-  /// True when the rails have friction.
-  bool has_rail_friction() const { return legs.viscous_friction != 0.0 || legs.coulomb_friction != 0.0; }
+  /// Each leg's own values (`legs`, leg 1 first); by default none: the symmetric robot.
+  std::array<LegOverrides, kLegs> leg_overrides{};
 };
 
 /// What is wrong with a parameter set: the JSON key (dotted, e.g. "platform.mass") and why.
@@ -127,6 +144,31 @@ struct ParameterError {
 /// above 1), or nothing when it makes one.
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p);
 
+/// One leg of the machine as built, resolved: the robot file's `legs` where they give a value,
+/// the symmetric robot's where not (docs/model.md "The machine as built").
+struct Leg {
+  Vector3 rail_point_W;         ///< P_i: the rail axis' lower end (world, mm)
+  Vector3 rail_direction_W;     ///< a_i: the rail's upward unit direction
+  double bar_length = 0.0;      ///< l_i, mm
+  Vector3 joint_P;              ///< B'_i: the platform joint (platform frame, mm)
+  double encoder_offset = 0.0;  ///< o_i, mm: the slider's reading minus its true position
+  /// The readings of a slider at the rail's ends: P_i,z + o_i and P_i,z + o_i + h_g (mm).
+  double lowest_reading = 0.0;
+  double highest_reading = 0.0;
+  LegParameters dynamics;  ///< this leg's slider and bar masses and its rail's friction
+
+  /// True when a reading z (mm) puts the slider on its rail (inclusive, docs/model.md
+  /// "Workspace for a fixed orientation", bound 2).
+  bool on_rail(double z) const { return z >= lowest_reading && z <= highest_reading; }
+  /// The slider's joint centre S_i = P_i + (z - o_i - P_i,z) a_i at reading z (world, mm),
+  /// written so that a vertical rail gives (P_x, P_y, z - o_i) to the last bit.
+  Vector3 slider_point_W(double z) const {
+    const double travel = z - encoder_offset - rail_point_W.z();
+    return Vector3(rail_point_W.x() + travel * rail_direction_W.x(), rail_point_W.y() + travel * rail_direction_W.y(),
+                   (z - encoder_offset) + travel * (rail_direction_W.z() - 1.0));
+  }
+};
+
 /// The robot: its parameters and the points derived from them, computed once.
 /// Immutable and cheap to copy; every kinematic and dynamic function takes it by const&.
 /// Frames: W is the world (origin at floor level in the base centre, z up), P the platform
@@ -140,36 +182,57 @@ class Robot {
 
   const RobotParameters& parameters() const { return parameters_; }
 
+  /// Each leg as built (its own geometry, masses and friction), leg 1 at [0].
+  const std::array<Leg, kLegs>& legs() const { return legs_; }
+  const Leg& leg(int i) const { return legs_[static_cast<std::size_t>(i)]; }
+
   /// Base hexagon vertices V_i at floor level (docs/model.md), i = 1..6 stored at [i-1].
   const std::array<Vector3, kLegs>& base_vertices_W() const { return p_WV_; }
-  /// Foot G_i of rail i at z = rail_bottom; the rail is the vertical segment above it.
+  /// The rails' lower ends P_i (by default the symmetric feet G_i at z = rail_bottom).
   const std::array<Vector3, kLegs>& rail_feet_W() const { return p_WG_; }
-  /// Platform joints B'_i (ends of the short bars), platform frame.
+  /// Platform joints B'_i (by default the ends of the short bars), platform frame.
   const std::array<Vector3, kLegs>& joints_P() const { return p_PB_; }
   /// Roots of the short bars on the triangle's sides, platform frame.
   const std::array<Vector3, kLegs>& short_bar_roots_P() const { return p_PR_; }
   /// Triangle corners at 0, 120, 240 deg, platform frame.
   const std::array<Vector3, 3>& corners_P() const { return p_PK_; }
 
+  /// The base structure's floor and the symmetric rails' ends (`rail_bottom`, `rail_bottom +
+  /// rail_length`): the base prism's top is rail_top. A leg's own rail ends are its Leg's.
   double rail_bottom() const { return parameters_.rail_bottom; }
   double rail_top() const { return parameters_.rail_bottom + parameters_.rail_length; }
-  /// True when a slider height z (mm) lies on the rail: rail_bottom <= z <= rail_top
-  /// (docs/model.md "Workspace for a fixed orientation", bound 2, inclusive).
-  bool on_rail(double z) const { return z >= rail_bottom() && z <= rail_top(); }
-  double bar_length() const { return parameters_.bar_length; }
+  /// l_i of leg i (0..5), mm.
+  double bar_length(int i) const { return legs_[static_cast<std::size_t>(i)].bar_length; }
+  /// The longest of the six bars, mm: for bounds that hold for every leg.
+  double longest_bar_length() const { return longest_bar_; }
   /// Side b = sqrt(3) h_1 of the triangular plate.
   double platform_side() const;
   /// Radius s_2 of the platform joints about C: the length used to make rotations unit-free.
   double joint_radius() const { return joint_radius_; }
 
+  /// True when every rail is exactly vertical, a_i = (0, 0, 1).
+  bool has_vertical_rails() const { return vertical_rails_; }
+  /// True when every leg's geometry (rail point and direction, bar length, platform joint,
+  /// encoder offset) is exactly the symmetric robot's, whether or not the file spells it out.
+  bool has_symmetric_legs() const { return symmetric_legs_; }
+  /// True when anything but the platform has mass: the dynamics then need the whole
+  /// mechanism's mass matrix (mechanism_dynamics.hpp), not the platform's Newton-Euler alone.
+  bool has_leg_or_payload_mass() const;
+  /// True when a rail has friction.
+  bool has_rail_friction() const;
+
  private:
   RobotParameters parameters_;
+  std::array<Leg, kLegs> legs_;
   std::array<Vector3, kLegs> p_WV_;
   std::array<Vector3, kLegs> p_WG_;
   std::array<Vector3, kLegs> p_PB_;
   std::array<Vector3, kLegs> p_PR_;
   std::array<Vector3, 3> p_PK_;
   double joint_radius_ = 0.0;
+  double longest_bar_ = 0.0;
+  bool vertical_rails_ = true;
+  bool symmetric_legs_ = true;
 };
 
 }  // namespace hexaglide

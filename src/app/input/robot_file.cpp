@@ -1,5 +1,6 @@
 #include "input/robot_file.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -31,6 +32,16 @@ void read_point(const json& value, const std::string& key, std::string_view sour
   if (!value.is_array() || value.size() != 3)
     throw InputError(std::string(source) + ": " + key + ": expected an array of three numbers (mm)");
   for (int k = 0; k < 3; ++k) read_number(value[static_cast<std::size_t>(k)], key, source, target[k]);
+}
+
+/// Reads an array of six numbers Ixx, Iyy, Izz, Ixy, Ixz, Iyz at `key` into a symmetric tensor.
+void read_inertia(const json& value, const std::string& key, std::string_view source, Matrix3& target) {
+  if (!value.is_array() || value.size() != 6)
+    throw InputError(std::string(source) + ": " + key +
+                     ": expected an array of six numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)");
+  std::array<double, 6> v{};
+  for (std::size_t k = 0; k < v.size(); ++k) read_number(value[k], key, source, v[k]);
+  target << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
 }
 
 using Fields = std::map<std::string, std::function<void(const json&)>, std::less<>>;
@@ -81,6 +92,9 @@ RobotParameters robot_parameters_from_json(const nlohmann::json& root, std::stri
       {"short_bar_length", number("platform.short_bar_length", pl.short_bar_length)},
       {"mass", number("platform.mass", pl.mass)},
       {"thickness", number("platform.thickness", pl.thickness)},
+      {"centre_of_mass",
+       [&](const json& v) { read_point(v, "platform.centre_of_mass", source, pl.centre_of_mass.emplace()); }},
+      {"inertia", [&](const json& v) { read_inertia(v, "platform.inertia", source, pl.inertia.emplace()); }},
   };
   BallParameters& ball = p.ball;
   const Fields ball_fields{
@@ -137,7 +151,36 @@ RobotParameters robot_parameters_from_json(const nlohmann::json& root, std::stri
       {"gear_ratio", number("drives.gear_ratio", drives.gear_ratio)},
       {"max_torque", optional_number("drives.max_torque", limits.max_motor_torque)},
   };
+  // Each leg's own values (docs/interface.md "Robot parameters": `legs`), keyed "legs.3.bar_length".
+  auto read_legs = [&](const json& v) {
+    if (!v.is_array() || v.size() != static_cast<std::size_t>(kLegs))
+      throw InputError(std::string(source) + ": legs: expected an array of six objects, leg 1 first" +
+                       (v.is_array() ? ", got " + std::to_string(v.size()) : std::string(", got ") + v.type_name()));
+    for (int i = 0; i < kLegs; ++i) {
+      LegOverrides& o = p.leg_overrides[static_cast<std::size_t>(i)];
+      const std::string prefix = "legs." + std::to_string(i + 1);
+      auto point_of = [&](const char* field, std::optional<Vector3>& target) {
+        return [&, field](const json& value) { read_point(value, prefix + "." + field, source, target.emplace()); };
+      };
+      auto number_of = [&](const char* field, std::optional<double>& target) {
+        return [&, field](const json& value) { read_number(value, prefix + "." + field, source, target.emplace()); };
+      };
+      const Fields leg_fields{
+          {"rail_point", point_of("rail_point", o.rail_point)},
+          {"rail_direction", point_of("rail_direction", o.rail_direction)},
+          {"bar_length", number_of("bar_length", o.bar_length)},
+          {"platform_joint", point_of("platform_joint", o.platform_joint)},
+          {"encoder_offset", number_of("encoder_offset", o.encoder_offset)},
+          {"slider_mass", number_of("slider_mass", o.slider_mass)},
+          {"bar_mass", number_of("bar_mass", o.bar_mass)},
+          {"viscous_friction", number_of("viscous_friction", o.viscous_friction)},
+          {"coulomb_friction", number_of("coulomb_friction", o.coulomb_friction)},
+      };
+      read_object(v[static_cast<std::size_t>(i)], prefix, source, leg_fields);
+    }
+  };
   const Fields fields{
+      {"legs", read_legs},
       {"base_radius", number("base_radius", p.base_radius)},
       {"rail_offset", number("rail_offset", p.rail_offset)},
       {"rail_bottom", number("rail_bottom", p.rail_bottom)},

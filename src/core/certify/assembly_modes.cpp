@@ -269,7 +269,7 @@ double bar_residual(const Robot& robot, const SliderHeights& z, const Vector3& c
   for (int i = 0; i < kLegs; ++i) {
     const Vector3 s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
     const Vector3 b = c + R * robot.joints_P()[i];
-    worst = std::max(worst, std::abs((b - s).norm() - robot.bar_length()));
+    worst = std::max(worst, std::abs((b - s).norm() - robot.parameters().bar_length));
   }
   return worst;
 }
@@ -441,7 +441,7 @@ std::pair<Problem, std::vector<Box>> problem_of(const Robot& robot, const Slider
   Problem p;
   p.robot = &robot;
   p.z = z;
-  p.l = robot.bar_length();
+  p.l = robot.parameters().bar_length;
   // The domain of C: within l + |B'_i| of every slider (|C - S_i| <= |B_i - S_i| + |B_i - C|),
   // and no higher than |B'_i| above it (the slider is above its joint); 1 mm wider for the
   // rounding of these bounds.

@@ -52,7 +52,7 @@ BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
     gy[i] = r.rail_feet_W()[i].y();
   }
   p_P = platform_points_P(r);
-  const Interval l(r.bar_length());
+  const Interval l(r.parameters().bar_length);
   l2_i = square(l);
   l2 = l2_i.upper();
   min_bar_rise2 = Interval(square(Interval(s_lo) * l).lower());
@@ -84,7 +84,7 @@ BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
   // |(R v)_z| <= |v| and 0 <= w <= l: a pair whose terms can never conflict is skipped.
   const double z_top = rail_bottom + rail_length;
   slider_vs_top = pb > 0.999 * rail_length;
-  floor_vs_slider = pb + r.bar_length() > 0.999 * z_top;
+  floor_vs_slider = pb + r.parameters().bar_length > 0.999 * z_top;
   floor_vs_top = pp > 0.999 * z_top;
 }
 

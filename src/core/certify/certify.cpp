@@ -402,7 +402,7 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
   {
     const detail::RoundingUpward guard;
     const PoseBox reference{{0, 0}, {0, 0}, {{{0, 0}, {0, 0}, {0, 0}}}};
-    const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.bar_length()), 6);
+    const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.parameters().bar_length), 6);
     const detail::Interval det = detail::scaled_determinant_enclosure(model, reference) / l6;
     r.reference_det = {det.lower(), det.upper()};
     r.reference_sign = detail::sign_at(model, {0, 0, 0, 0, 0});

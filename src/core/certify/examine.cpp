@@ -240,7 +240,7 @@ namespace hexaglide {
 Range det_phi_q_enclosure(const Robot& robot, const PoseBox& box) {
   const detail::BoxModel model(robot, std::numbers::pi / 2.0, 0.0);
   const detail::RoundingUpward guard;
-  const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.bar_length()), 6);
+  const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.parameters().bar_length), 6);
   const detail::Interval det = detail::scaled_determinant_enclosure(model, box) / l6;
   return {det.lower(), det.upper()};
 }

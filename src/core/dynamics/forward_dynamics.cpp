@@ -55,7 +55,7 @@ StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile
                                StateRate& rate) {
   const Matrix3 R_WP = s.R_WP();
   Vector6 a;
-  if (robot.parameters().has_leg_or_payload_mass()) {
+  if (robot.has_leg_or_payload_mass()) {
     // The whole mechanism's mass matrix (docs/model.md "Dynamics with slider and bar masses").
     const std::optional<MechanismInstant> at = mechanism_instant(robot, s.p_WC, R_WP, s.twist());
     if (!at) return StepStatus::wrench_undefined;
@@ -69,7 +69,7 @@ StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile
     if (!jinv) return StepStatus::wrench_undefined;
     Vector6 tau = profile.forces(t);
     if (!tau.allFinite()) return StepStatus::non_finite_forces;
-    if (robot.parameters().has_rail_friction()) tau += rail_friction(robot, -(*jinv * s.twist()));
+    if (robot.has_rail_friction()) tau += rail_friction(robot, -(*jinv * s.twist()));
     a = platform_acceleration(robot, R_WP, s.w_W, actuator_wrench(*jinv, tau));
   }
   // Q_dot = 1/2 (0, w_W) Q (docs/model.md), a quaternion product.

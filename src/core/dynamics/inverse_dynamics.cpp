@@ -116,13 +116,14 @@ std::optional<ActuatorLoads> loads_for(const Robot& robot, const Vector3& p_WC, 
   const RobotParameters& p = robot.parameters();
   // The platform alone: the thesis' Newton-Euler in closed form (eqs. 8.34-8.35), so that its
   // figures stay what they were; with leg or payload masses, the whole mechanism.
-  Vector6 sigma = p.has_leg_or_payload_mass() ? motion_forces(robot, *at, acceleration).total()
-                                              : wrench_for_acceleration(robot, at->R_WP, twist.tail<3>(), acceleration);
+  Vector6 sigma = robot.has_leg_or_payload_mass()
+                      ? motion_forces(robot, *at, acceleration).total()
+                      : wrench_for_acceleration(robot, at->R_WP, twist.tail<3>(), acceleration);
   if (carried != nullptr) sigma += *carried;
   std::optional<Vector6> tau = actuator_forces_for_wrench(robot, at->ik, at->jinv, sigma);
   if (!tau) return fail(InverseDynamicsFault::singular);
   // Jinv^T (tau + f) supplies the motion, so the actuators give tau = (that) - f.
-  if (p.has_rail_friction()) *tau -= rail_friction(robot, at->slider_velocity);
+  if (robot.has_rail_friction()) *tau -= rail_friction(robot, at->slider_velocity);
   if (fault != nullptr) *fault = InverseDynamicsFault::none;
   return ActuatorLoads{*tau, -at->slider_velocity, -slider_accelerations(robot, *at, acceleration)};
 }

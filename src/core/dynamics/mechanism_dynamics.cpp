@@ -163,9 +163,9 @@ Matrix6 mass_matrix(const Robot& robot, const MechanismInstant& at) {
 }
 
 Vector6 rail_friction(const Robot& robot, const Vector6& slider_velocity) {
-  const LegParameters& legs = robot.parameters().legs;
   Vector6 f;
   for (int i = 0; i < kLegs; ++i) {
+    const LegParameters& legs = robot.leg(i).dynamics;
     const double v = slider_velocity[i];
     // c_v in N s/m on a speed in mm/s.
     f[i] = legs.viscous_friction * v / kMmPerM;
@@ -175,9 +175,9 @@ Vector6 rail_friction(const Robot& robot, const Vector6& slider_velocity) {
 }
 
 Vector6 rail_friction_slope(const Robot& robot, const Vector6& slider_velocity) {
-  const LegParameters& legs = robot.parameters().legs;
   Vector6 d;
   for (int i = 0; i < kLegs; ++i) {
+    const LegParameters& legs = robot.leg(i).dynamics;
     d[i] = legs.viscous_friction / kMmPerM;
     if (legs.coulomb_friction != 0.0) {
       const double c = std::cosh(slider_velocity[i] / kCoulombSmoothingSpeed);
@@ -200,14 +200,15 @@ double mechanism_kinetic_energy(const Robot& robot, const MechanismInstant& at) 
   double t = 0.5 * (p.platform.mass * v_C.squaredNorm() + w_P.dot(platform_inertia_P(robot).cwiseProduct(w_P)));
   const Vector3 r_p = payload_offset(robot, at.R_WP);
   t += 0.5 * p.payload.mass * (v_C + w.cross(r_p)).squaredNorm();
-  const double l = robot.bar_length();
   for (int i = 0; i < kLegs; ++i) {
+    const LegParameters& leg = robot.leg(i).dynamics;
+    const double l = robot.bar_length(i);
     const Vector3 B = at.ik.p_WB[static_cast<std::size_t>(i)], S = slider_point_W(robot, at.ik, i);
     const Vector3 v_B = v_C + w.cross(B - at.ik.p_WC), v_S(0.0, 0.0, at.slider_velocity[i]);
     const Vector3 u = (B - S) / l;
     const Vector3 w_bar = u.cross(v_B - v_S) / l;
-    t += 0.5 * p.legs.slider_mass * v_S.squaredNorm();
-    t += 0.5 * p.legs.bar_mass * (0.25 * (v_S + v_B).squaredNorm() + l * l / 12.0 * w_bar.squaredNorm());
+    t += 0.5 * leg.slider_mass * v_S.squaredNorm();
+    t += 0.5 * leg.bar_mass * (0.25 * (v_S + v_B).squaredNorm() + l * l / 12.0 * w_bar.squaredNorm());
   }
   return t * kJoulesPerKgMm2PerS2;
 }
@@ -218,8 +219,9 @@ double mechanism_potential_energy(const Robot& robot, const MechanismInstant& at
   double height_mass = p.platform.mass * at.ik.p_WC.z();
   height_mass += p.payload.mass * (at.ik.p_WC + payload_offset(robot, at.R_WP)).z();
   for (int i = 0; i < kLegs; ++i) {
-    height_mass += p.legs.slider_mass * at.ik.z[i];
-    height_mass += p.legs.bar_mass * 0.5 * (at.ik.z[i] + at.ik.p_WB[static_cast<std::size_t>(i)].z());
+    const LegParameters& leg = robot.leg(i).dynamics;
+    height_mass += leg.slider_mass * at.ik.z[i];
+    height_mass += leg.bar_mass * 0.5 * (at.ik.z[i] + at.ik.p_WB[static_cast<std::size_t>(i)].z());
   }
   return g * height_mass * kJoulesPerKgMm2PerS2;
 }

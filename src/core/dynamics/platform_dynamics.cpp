@@ -1,5 +1,8 @@
 #include "hexaglide/dynamics/platform_dynamics.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/LU>
 
 #include "hexaglide/kinematics/jacobian.hpp"
@@ -55,8 +58,8 @@ std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkRe
   // Jinv^T tau = sigma is Phi_s^T (D tau) = C^-1 sigma: one LU of Phi_s judges the singularity
   // as check_pose does (its reciprocal condition) and solves.
   const double s2 = robot.joint_radius();
-  Vector6 a_n;  // a_i^T n_i = -n_z,i
-  for (int i = 0; i < kLegs; ++i) a_n[i] = (ik.z[i] - ik.p_WB[i].z()) / robot.bar_length();
+  Vector6 a_n;  // a_i^T n_i = sqrt(radicand) / l_i (jacobian.cpp), minus the rail's direction's
+  for (int i = 0; i < kLegs; ++i) a_n[i] = std::sqrt(std::max(ik.radicand[i], 0.0)) / robot.bar_length(i);
   Matrix6 phi_s = a_n.asDiagonal() * jinv;
   phi_s.rightCols<3>() /= s2;
   const Eigen::PartialPivLU<Matrix6> lu(phi_s);

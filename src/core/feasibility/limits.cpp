@@ -36,6 +36,23 @@ LimitUse per_leg_use(Limit limit, const Vector6& value, double bound) {
   return u;
 }
 
+/// The same with each leg its own bound (docs/model.md "The machine as built"); the one bound of
+/// a symmetric robot is judged as above, to the last bit.
+LimitUse per_leg_use(Limit limit, const Vector6& value, const Vector6& bound) {
+  if ((bound.array() == bound[0]).all()) return per_leg_use(limit, value, bound[0]);
+  LimitUse u;
+  int nearest = 0;
+  for (int i = 1; i < kLegs; ++i)
+    if (value[i] / bound[i] > value[nearest] / bound[nearest]) nearest = i;
+  u.value = value[nearest];
+  u.bound = bound[nearest];
+  u.use = u.value / u.bound;
+  for (int i = 0; i < kLegs; ++i)
+    if (exceeds(limit, value[i] / bound[i])) u.legs.add(i + 1);
+  if (u.legs.count == 0) u.legs.add(nearest + 1);
+  return u;
+}
+
 /// The legs of platform point k (platform_point): its own leg, or the two of a corner.
 Legs point_legs(int k) {
   const PlatformPoint p = platform_point(k);
@@ -119,15 +136,21 @@ LimitUses LimitEvaluator::pose_uses(const Pose& q, const Matrix3& R_WP, IkResult
   ik = inverse_kinematics(robot, q.head<3>(), R_WP);
 
   // docs/model.md "Workspace for a fixed orientation", conditions 1-4, as check_pose applies them.
-  const double l = robot.bar_length();
-  Vector6 reach;
-  for (int i = 0; i < kLegs; ++i) reach[i] = std::sqrt(std::max(0.0, l * l - ik.radicand[i]));
-  at(u, Limit::reach) = per_leg_use(Limit::reach, reach, l);
+  // The joint's distance from the rail's axis against the bar's length, and the reading's from
+  // the rail's middle against half the rail (each leg its own, docs/model.md "The machine as built").
+  Vector6 reach, length, from_middle;
+  for (int i = 0; i < kLegs; ++i) {
+    const Leg& leg = robot.leg(i);
+    const double l = leg.bar_length;
+    length[i] = l;
+    reach[i] = std::sqrt(std::max(0.0, l * l - ik.radicand[i]));
+    from_middle[i] = std::abs(ik.z[i] - 0.5 * (leg.lowest_reading + leg.highest_reading));
+  }
+  at(u, Limit::reach) = per_leg_use(Limit::reach, reach, length);
   if (!ik.intersects()) return u;
 
-  const double mid = 0.5 * (robot.rail_bottom() + robot.rail_top()), half = 0.5 * robot.parameters().rail_length;
   LimitUse& rail = at(u, Limit::rail);
-  rail = per_leg_use(Limit::rail, (ik.z.array() - mid).abs().matrix(), half);
+  rail = per_leg_use(Limit::rail, from_middle, 0.5 * robot.parameters().rail_length);
 
   const std::array<Vector3, kPlatformPoints> points_P = platform_points_P(robot);
   const double apothem = robot.parameters().base_radius * std::cos(std::numbers::pi / 6.0), top = robot.rail_top();

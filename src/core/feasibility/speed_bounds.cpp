@@ -89,7 +89,7 @@ SpeedLimits::SpeedLimits(const Robot& r) : robot(r) {
   max_acceleration = l.max_slider_acceleration.value_or(kInf) * kInside;
   max_force = l.max_force.value_or(kInf) * kInside;
   max_torque = l.max_motor_torque.value_or(kInf) * kInside;
-  friction = r.parameters().has_rail_friction();
+  friction = r.has_rail_friction();
   coulomb = r.parameters().legs.coulomb_friction;
   set = (l.max_slider_speed ? kSpeedBit : 0) | (l.max_slider_acceleration ? kAccelerationBit : 0) |
         (l.max_force ? kForceBit : 0) | (l.max_motor_torque ? kTorqueBit : 0);

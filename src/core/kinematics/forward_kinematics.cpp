@@ -38,16 +38,17 @@ std::string_view describe(FkStatus status) {
 double fk_precision_floor(const Robot& robot, const SliderHeights& z_target) {
   // Each height is a sum of terms of the size of the bar and the heights themselves; a few
   // units in their last place per leg, and sqrt(6) legs in the norm.
-  const double scale = robot.bar_length() + z_target.cwiseAbs().maxCoeff();
+  const double scale = robot.longest_bar_length() + z_target.cwiseAbs().maxCoeff();
   return 16.0 * std::numeric_limits<double>::epsilon() * scale * std::sqrt(6.0);
 }
 
 std::optional<SliderConflict> find_slider_conflict(const Robot& robot, const SliderHeights& z) {
-  const auto slider = [&](int i) { return Vector3(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]); };
+  const auto slider = [&](int i) { return robot.leg(i).slider_point_W(z[i]); };
   for (int a = 0; a < kLegs; ++a)
     for (int b = a + 1; b < kLegs; ++b) {
       const double distance = (slider(a) - slider(b)).norm();
-      const double span = 2.0 * robot.bar_length() + (robot.joints_P()[a] - robot.joints_P()[b]).norm();
+      const double span =
+          robot.bar_length(a) + robot.bar_length(b) + (robot.joints_P()[a] - robot.joints_P()[b]).norm();
       if (!(distance <= span)) return SliderConflict{a, b, distance, span};
     }
   return std::nullopt;

@@ -46,22 +46,28 @@ IkResult inverse_kinematics(const Robot& robot, const Vector3& p_WC, const Matri
     out.faults.fill(LegFault::non_finite_pose);
     return out;
   }
-  const double l2 = robot.bar_length() * robot.bar_length();
   for (int i = 0; i < kLegs; ++i) {
-    const Vector3 p_WB = out.p_WC + R_WP * robot.joints_P()[i];
-    const Vector3& p_WG = robot.rail_feet_W()[i];
-    const double dx = p_WG.x() - p_WB.x();
-    const double dy = p_WG.y() - p_WB.y();
-    const double radicand = l2 - dx * dx - dy * dy;  // thesis eq. 4.4
-    const double z = p_WB.z() + std::sqrt(std::max(radicand, 0.0));
+    const Leg& leg = robot.leg(i);
+    const Vector3 p_WB = out.p_WC + R_WP * leg.joint_P;
+    // docs/model.md "The machine as built": with d = B - P, the travel along a is
+    // u = a.d + sqrt(l^2 - |a x d|^2), the reading z = P_z + u + o. Written as
+    // B_z + sqrt(...) + (a.d - d_z) + o, so that a vertical rail (a x d = (-d_y, d_x, 0),
+    // a.d - d_z = 0) gives the thesis' eq. 4.4 to the last bit.
+    const Vector3& a = leg.rail_direction_W;
+    const Vector3 d = p_WB - leg.rail_point_W;
+    const Vector3 across = a.cross(d);
+    const double l = leg.bar_length;
+    const double radicand = l * l - across.y() * across.y() - across.x() * across.x() - across.z() * across.z();
+    const double along_minus_dz = a.x() * d.x() + a.y() * d.y() + (a.z() - 1.0) * d.z();
+    const double z = p_WB.z() + std::sqrt(std::max(radicand, 0.0)) + along_minus_dz + leg.encoder_offset;
     out.p_WB[i] = p_WB;
     out.radicand[i] = radicand;
     out.z[i] = z;
     // Written so that a NaN (a coordinate near the largest double overflowing) fails.
-    out.faults[i] = !(radicand >= 0.0)        ? LegFault::no_intersection
-                    : robot.on_rail(z)        ? LegFault::none
-                    : z < robot.rail_bottom() ? LegFault::below_rail
-                                              : LegFault::above_rail;
+    out.faults[i] = !(radicand >= 0.0)       ? LegFault::no_intersection
+                    : leg.on_rail(z)         ? LegFault::none
+                    : z < leg.lowest_reading ? LegFault::below_rail
+                                             : LegFault::above_rail;
   }
   return out;
 }

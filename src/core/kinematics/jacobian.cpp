@@ -15,22 +15,26 @@ namespace hexaglide {
 
 namespace {
 
-/// Phi_q = rows [n_i^T, (n_i x B_iC)^T] and the diagonal n_i,z of Phi_Lambda, with n_i from
-/// slider S_i = (G_x, G_y, z_i) to joint B_i (docs/model.md).
-void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q, Vector6& n_z) {
-  const double inv_l = 1.0 / robot.bar_length();
+/// Phi_q = rows [n_i^T, (n_i x B_iC)^T] and the diagonal a_i^T n_i of Phi_Lambda (a_i the rail's
+/// upward direction; n_i,z for a vertical rail), with n_i from slider S_i to joint B_i
+/// (docs/model.md "The machine as built").
+void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q, Vector6& a_n) {
   for (int i = 0; i < kLegs; ++i) {
-    const Vector3& p_WG = robot.rail_feet_W()[i];
-    // B_z - z_i = -sqrt(radicand) (eq. 4.4), taken from the radicand rather than by subtracting
-    // two heights: n_z is then nonzero whenever the radicand is positive, however small, and
-    // Jinv stays finite wherever it is defined.
-    const Vector3 n =
-        Vector3(ik.p_WB[i].x() - p_WG.x(), ik.p_WB[i].y() - p_WG.y(), -std::sqrt(std::max(ik.radicand[i], 0.0))) *
-        inv_l;
+    const Leg& leg = robot.leg(i);
+    const Vector3& a = leg.rail_direction_W;
+    const double inv_l = 1.0 / leg.bar_length;
+    // B - S = d_perp - sqrt(radicand) a with d = B - P and d_perp its part across the rail
+    // (eq. 4.4 generalised), taken from the radicand rather than by subtracting two points:
+    // a^T n = -sqrt(radicand) / l is then nonzero whenever the radicand is positive, however
+    // small, and Jinv stays finite wherever it is defined. For a vertical rail d_perp =
+    // (B_x - G_x, B_y - G_y, 0) to the last bit.
+    const Vector3 d = ik.p_WB[i] - leg.rail_point_W;
+    const double root = std::sqrt(std::max(ik.radicand[i], 0.0));
+    const Vector3 n = (d - a.dot(d) * a - root * a) * inv_l;
     const Vector3 p_BC = ik.p_WC - ik.p_WB[i];
     phi_q.block<1, 3>(i, 0) = n.transpose();
     phi_q.block<1, 3>(i, 3) = n.cross(p_BC).transpose();
-    n_z[i] = n.z();
+    a_n[i] = -root * inv_l;
   }
 }
 
@@ -41,21 +45,21 @@ Matrix6 unit_free(Matrix6 m, double s2) {
   return m;
 }
 
-/// Jinv is defined where every bar reaches its rail and none is horizontal (n_z != 0).
+/// Jinv is defined where every bar reaches its rail and none is perpendicular to it (a^T n != 0).
 bool jacobian_defined(const IkResult& ik) { return ik.intersects() && (ik.radicand.array() > 0.0).all(); }
 
-/// Jinv = rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i) with a_i^T n_i = -n_z: the thesis'
-/// eq. 5.12 divides by it (its eq. 5.13 misprints a product).
-Matrix6 jinv_from(const Matrix6& phi_q, const Vector6& n_z) { return (-n_z.cwiseInverse()).asDiagonal() * phi_q; }
+/// Jinv = rows [n_i^T, (n_i x B_iC)^T] / (a_i^T n_i) with the actuator's direction a_i = -rail's:
+/// the thesis' eq. 5.12 divides by it (its eq. 5.13 misprints a product).
+Matrix6 jinv_from(const Matrix6& phi_q, const Vector6& a_n) { return (-a_n.cwiseInverse()).asDiagonal() * phi_q; }
 
 }  // namespace
 
 std::optional<Matrix6> inverse_jacobian(const Robot& robot, const IkResult& ik) {
   if (!jacobian_defined(ik)) return std::nullopt;
   Matrix6 phi_q;
-  Vector6 n_z;
-  constraint_matrices(robot, ik, phi_q, n_z);
-  return jinv_from(phi_q, n_z);
+  Vector6 a_n;
+  constraint_matrices(robot, ik, phi_q, a_n);
+  return jinv_from(phi_q, a_n);
 }
 
 std::optional<Matrix6> inverse_jacobian(const Robot& robot, const Pose& q) {
@@ -81,8 +85,8 @@ std::optional<JacobianAnalysis> analyse_jacobian(const Robot& robot, const IkRes
 
 Matrix6 scaled_phi_q(const Robot& robot, const IkResult& ik) {
   Matrix6 phi_q;
-  Vector6 n_z;
-  constraint_matrices(robot, ik, phi_q, n_z);
+  Vector6 a_n;
+  constraint_matrices(robot, ik, phi_q, a_n);
   return unit_free(phi_q, robot.joint_radius());
 }
 

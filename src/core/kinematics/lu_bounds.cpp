@@ -39,17 +39,17 @@ double inverse_l1_norm_bound(const Eigen::PartialPivLU<Matrix6>& lu) {
 
 bool derivative_proves_regular(const Robot& robot, const IkResult& ik,
                                const Eigen::PartialPivLU<Matrix6>& derivative_lu) {
-  double min_rise = std::numeric_limits<double>::infinity(), max_reach_sq = 0.0;
+  double inverse_n_z = 0.0, max_reach_sq = 0.0;
   for (int i = 0; i < kLegs; ++i) {
-    min_rise = std::min(min_rise, std::abs(ik.p_WB[i].z() - ik.z[i]));         // |n_z| * bar length
+    // |a_i^T n_i| l_i = sqrt(radicand) (jacobian.cpp), the bar's extent along its rail.
+    inverse_n_z = std::max(inverse_n_z, robot.bar_length(i) / std::sqrt(std::max(ik.radicand[i], 0.0)));
     max_reach_sq = std::max(max_reach_sq, robot.joints_P()[i].squaredNorm());  // |p_BC|^2
   }
-  const double inverse_n_z = robot.bar_length() / min_rise;                                     // max 1 / |n_z|
   const double phi_norm = 6.0 * std::max(1.0, std::sqrt(max_reach_sq) / robot.joint_radius());  // >= ||Phi_q S||_1
   // The columns of E are unit vectors (x, Rx y, Rx Ry z), so ||blockdiag(I, E)||_1 <= sqrt(3).
   const double inverse_norm =
       std::sqrt(3.0) * inverse_l1_norm_bound(derivative_lu) * inverse_n_z;  // >= ||(Phi_q S)^-1||_1
-  // NaN (a zero pivot) compares false: the estimate decides. A horizontal bar (min_rise = 0)
+  // NaN (a zero pivot) compares false: the estimate decides. A horizontal bar (a zero radicand)
   // makes the product infinite: the same.
   return phi_norm * inverse_norm * kBoundMargin * kDirectSingularityReciprocalCondition <= 1.0;
 }

@@ -7,10 +7,14 @@
 #include <string>
 #include <tuple>
 
+#include <Eigen/Eigenvalues>
+
 namespace hexaglide {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+/// The largest angle of a rail from vertical (docs/model.md "The machine as built").
+constexpr double kMaxRailTilt = 0.2;
 
 std::optional<ParameterError> require_positive(const char* key, double value) {
   if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
@@ -137,6 +141,96 @@ std::optional<ParameterError> find_limit_error(const LimitParameters& l) {
   return std::nullopt;
 }
 
+/// The key of leg i's field, e.g. "legs.3.bar_length" (i = 0..5).
+std::string leg_key(int i, const char* field) { return "legs." + std::to_string(i + 1) + "." + field; }
+
+/// The platform's own centre of mass and inertia (docs/interface.md "Robot parameters").
+std::optional<ParameterError> find_platform_mass_error(const PlatformParameters& pl) {
+  if (pl.centre_of_mass && !pl.centre_of_mass->allFinite())
+    return ParameterError{"platform.centre_of_mass", "must be three finite numbers (platform frame, mm)"};
+  if (pl.inertia) {
+    const Matrix3& I = *pl.inertia;
+    if (!I.allFinite()) return ParameterError{"platform.inertia", "must be six finite numbers (kg m^2)"};
+    // A tensor of a body: symmetric (it is given so), positive definite, and each principal
+    // moment at most the sum of the other two (the triangle inequality of any mass distribution).
+    const Eigen::SelfAdjointEigenSolver<Matrix3> eig(I, Eigen::EigenvaluesOnly);
+    const Vector3 m = eig.eigenvalues();
+    if (!(m[0] > 0.0))
+      return ParameterError{"platform.inertia", "is not positive definite (its smallest principal moment is " +
+                                                    std::to_string(m[0]) + " kg m^2)"};
+    if (m[2] > (m[0] + m[1]) * (1.0 + 1e-12))
+      return ParameterError{"platform.inertia",
+                            "has a principal moment larger than the sum of the other two: no body has it"};
+  }
+  return std::nullopt;
+}
+
+/// The keys of each leg's own values (docs/model.md "The machine as built"). Precondition: the
+/// symmetric robot's keys are valid.
+std::optional<ParameterError> find_leg_override_error(const RobotParameters& p) {
+  for (int i = 0; i < kLegs; ++i) {
+    const LegOverrides& o = p.leg_overrides[static_cast<std::size_t>(i)];
+    for (const auto& [field, point] : {std::pair{"rail_point", o.rail_point}, {"platform_joint", o.platform_joint}}) {
+      if (point && !point->allFinite()) return ParameterError{leg_key(i, field), "must be three finite numbers (mm)"};
+    }
+    if (o.platform_joint && o.platform_joint->norm() >= p.base_radius * std::sqrt(3.0) / 2.0)
+      return ParameterError{leg_key(i, "platform_joint"), "lies outside the base: the platform would be wider than it"};
+    if (o.rail_direction) {
+      const Vector3& a = *o.rail_direction;
+      if (!a.allFinite()) return ParameterError{leg_key(i, "rail_direction"), "must be three finite numbers"};
+      if (!(a.z() > 0.0))
+        return ParameterError{leg_key(i, "rail_direction"),
+                              "must point up (a positive z): it is the rail's upward direction"};
+      const double tilt = std::atan2(a.head<2>().norm(), a.z());
+      if (tilt > kMaxRailTilt)
+        return ParameterError{leg_key(i, "rail_direction"), "is " + std::to_string(tilt) + " rad (" +
+                                                                std::to_string(tilt / kDeg) +
+                                                                " deg) from vertical: at most 0.2 rad"};
+    }
+    if (o.bar_length) {
+      if (auto e = require_positive(leg_key(i, "bar_length").c_str(), *o.bar_length)) return e;
+    }
+    if (o.encoder_offset) {
+      if (!std::isfinite(*o.encoder_offset))
+        return ParameterError{leg_key(i, "encoder_offset"), "must be a finite number"};
+      if (std::abs(*o.encoder_offset) > p.rail_length)
+        return ParameterError{leg_key(i, "encoder_offset"), "must be at most rail_length in size"};
+    }
+    for (const auto& [field, value, most] : {std::tuple{"slider_mass", o.slider_mass, 1e4},
+                                             {"bar_mass", o.bar_mass, 1e4},
+                                             {"viscous_friction", o.viscous_friction, 1e8},
+                                             {"coulomb_friction", o.coulomb_friction, 1e8}}) {
+      if (!value) continue;
+      if (!std::isfinite(*value)) return ParameterError{leg_key(i, field), "must be a finite number"};
+      if (*value < 0.0) return ParameterError{leg_key(i, field), "must not be negative"};
+      if (*value > most) return ParameterError{leg_key(i, field), "must be at most " + std::to_string(most)};
+    }
+  }
+  return std::nullopt;
+}
+
+/// Each leg resolved: its own values where `p` gives them, the symmetric ones where not.
+std::array<Leg, kLegs> resolved_legs(const RobotParameters& p, const std::array<Vector3, kLegs>& feet,
+                                     const std::array<Vector3, kLegs>& joints) {
+  std::array<Leg, kLegs> legs;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const LegOverrides& o = p.leg_overrides[i];
+    Leg& leg = legs[i];
+    leg.rail_point_W = o.rail_point.value_or(feet[i]);
+    leg.rail_direction_W = o.rail_direction ? o.rail_direction->normalized() : Vector3::UnitZ();
+    leg.bar_length = o.bar_length.value_or(p.bar_length);
+    leg.joint_P = o.platform_joint.value_or(joints[i]);
+    leg.encoder_offset = o.encoder_offset.value_or(0.0);
+    leg.lowest_reading = leg.rail_point_W.z() + leg.encoder_offset;
+    leg.highest_reading = leg.rail_point_W.z() + p.rail_length + leg.encoder_offset;
+    leg.dynamics.slider_mass = o.slider_mass.value_or(p.legs.slider_mass);
+    leg.dynamics.bar_mass = o.bar_mass.value_or(p.legs.bar_mass);
+    leg.dynamics.viscous_friction = o.viscous_friction.value_or(p.legs.viscous_friction);
+    leg.dynamics.coulomb_friction = o.coulomb_friction.value_or(p.legs.coulomb_friction);
+  }
+  return legs;
+}
+
 }  // namespace
 
 std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
@@ -179,14 +273,22 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
   if (auto e = find_limit_error(p.limits)) return e;
   if (p.limits.max_motor_torque && !p.drives.screw_lead)
     return ParameterError{"drives.max_torque", "needs drives.screw_lead: without a lead there is no motor"};
+  if (auto e = find_platform_mass_error(pl)) return e;
+  if (auto e = find_leg_override_error(p)) return e;
   std::array<Vector3, kLegs> vertices, feet;
   base_points(p, vertices, feet);
+  const std::array<Leg, kLegs> legs = resolved_legs(p, feet, joints);
   for (int i = 0; i < kLegs; ++i) {
-    const double gap = (feet[i] - joints[i]).head<2>().norm();
-    if (p.bar_length <= gap)
+    // The distance from the centred, level platform's joint to the rail's axis.
+    const Leg& leg = legs[static_cast<std::size_t>(i)];
+    const Vector3 d = leg.joint_P - leg.rail_point_W;
+    const double gap = leg.rail_direction_W.cross(d).norm();
+    if (leg.bar_length <= gap) {
+      const bool own = p.leg_overrides[static_cast<std::size_t>(i)].bar_length.has_value();
       return ParameterError{
-          "bar_length",
+          own ? leg_key(i, "bar_length") : "bar_length",
           "is too short to reach the rails from the centred platform (needs more than " + std::to_string(gap) + " mm)"};
+    }
   }
   return std::nullopt;
 }
@@ -196,9 +298,34 @@ Robot::Robot() : Robot(RobotParameters{}) {}
 Robot::Robot(const RobotParameters& p) : parameters_(p) {
   if (auto e = find_parameter_error(p)) throw std::invalid_argument(e->key + ": " + e->message);
 
-  base_points(p, p_WV_, p_WG_);
-  platform_points(p.platform, p_PK_, p_PR_, p_PB_);
-  joint_radius_ = p_PB_[0].norm();
+  std::array<Vector3, kLegs> feet, joints;
+  base_points(p, p_WV_, feet);
+  platform_points(p.platform, p_PK_, p_PR_, joints);
+  // s_2 stays the symmetric joints' radius: a length that makes rotations unit-free, the same
+  // for a machine as built as for its drawing.
+  joint_radius_ = joints[0].norm();
+  legs_ = resolved_legs(p, feet, joints);
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    const Leg& leg = legs_[i];
+    p_WG_[i] = leg.rail_point_W;
+    p_PB_[i] = leg.joint_P;
+    longest_bar_ = std::max(longest_bar_, leg.bar_length);
+    vertical_rails_ = vertical_rails_ && leg.rail_direction_W == Vector3::UnitZ();
+    symmetric_legs_ = symmetric_legs_ && leg.rail_point_W == feet[i] && leg.rail_direction_W == Vector3::UnitZ() &&
+                      leg.bar_length == p.bar_length && leg.joint_P == joints[i] && leg.encoder_offset == 0.0;
+  }
+}
+
+bool Robot::has_leg_or_payload_mass() const {
+  return parameters_.payload.mass != 0.0 || std::any_of(legs_.begin(), legs_.end(), [](const Leg& leg) {
+           return leg.dynamics.slider_mass != 0.0 || leg.dynamics.bar_mass != 0.0;
+         });
+}
+
+bool Robot::has_rail_friction() const {
+  return std::any_of(legs_.begin(), legs_.end(), [](const Leg& leg) {
+    return leg.dynamics.viscous_friction != 0.0 || leg.dynamics.coulomb_friction != 0.0;
+  });
 }
 
 double Robot::platform_side() const { return std::sqrt(3.0) * parameters_.platform.circumradius; }

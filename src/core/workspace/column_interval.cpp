@@ -32,8 +32,6 @@ double ColumnInterval::footprint_margin() const { return std::min(xy_margin, z_h
 
 ColumnInterval column_interval(const FixedOrientation& o, double x, double y) {
   const Robot& robot = o.robot();
-  const double l = robot.bar_length();
-  const double l2 = l * l;
   ColumnInterval c;
   double xy = std::numeric_limits<double>::infinity();
   double low = -xy, high = xy;
@@ -42,20 +40,24 @@ ColumnInterval column_interval(const FixedOrientation& o, double x, double y) {
     // The same arithmetic as inverse_kinematics (thesis eq. 4.4): B_i = C + R B'_i and the
     // radicand of the upper intersection of bar and rail. Slider i is then at
     // z + (R B'_i)_z + sqrt(radicand): linear in z, on its rail (condition 2) for z between
-    // rail_bottom and rail_top minus that offset.
+    // the rail's ends minus that offset. Precondition: vertical rails (workspace.hpp).
+    const Leg& leg = robot.leg(i);
+    const double l = leg.bar_length;
+    const double l2 = l * l;
     const Vector3& b = o.joint_offsets_W()[i];
-    const Vector3& g = robot.rail_feet_W()[i];
+    const Vector3& g = leg.rail_point_W;
     const double dx = g.x() - (x + b.x());
     const double dy = g.y() - (y + b.y());
     const double radicand = l2 - dx * dx - dy * dy;
     xy = std::min(xy, radicand / (2.0 * l));  // condition 1
     const double slider_above_C = b.z() + std::sqrt(std::max(radicand, 0.0));
-    if (robot.rail_bottom() - slider_above_C > low) {
-      low = robot.rail_bottom() - slider_above_C;
+    const double bottom = g.z(), top = g.z() + robot.parameters().rail_length;
+    if (bottom - slider_above_C > low) {
+      low = bottom - slider_above_C;
       low_leg = i;
     }
-    if (robot.rail_top() - slider_above_C < high) {
-      high = robot.rail_top() - slider_above_C;
+    if (top - slider_above_C < high) {
+      high = top - slider_above_C;
       high_leg = i;
     }
   }

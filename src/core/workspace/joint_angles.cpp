@@ -15,7 +15,7 @@ double angle_between(const Vector3& a, const Vector3& b) {
 
 /// Bar i's unit direction from its slider S_i to its platform joint B_i.
 Vector3 bar_direction(const Robot& robot, const IkResult& ik, int i) {
-  return (ik.p_WB[static_cast<std::size_t>(i)] - slider_point_W(robot, ik, i)) / robot.bar_length();
+  return (ik.p_WB[static_cast<std::size_t>(i)] - slider_point_W(robot, ik, i)) / robot.bar_length(i);
 }
 
 }  // namespace

@@ -107,10 +107,11 @@ PoseCheck check_pose(const Robot& robot, const Pose& q, const IkResult& ik, cons
   if (fails(PoseFault::above_base, false, [&](const Vector3& p) { return p.z() - robot.rail_top(); })) return c;
   if (fails(PoseFault::below_floor, true, [](const Vector3& p) { return -p.z(); })) return c;
   if (options.min_bar_angle > 0.0) {
-    // The bar's angle above horizontal: its vertical extent over its length.
+    // The bar's angle from perpendicular to its rail (above horizontal for a vertical one): its
+    // extent along the rail, sqrt(radicand) (jacobian.cpp), over its length.
     const double min_sin = std::sin(options.min_bar_angle);
     for (int i = 0; i < kLegs; ++i) {
-      if (std::abs(c.ik.z[i] - c.ik.p_WB[i].z()) < min_sin * robot.bar_length()) {
+      if (std::sqrt(std::max(c.ik.radicand[i], 0.0)) < min_sin * robot.bar_length(i)) {
         c.fault = PoseFault::bar_too_flat;
         c.leg = i;
         return c;

@@ -69,7 +69,7 @@ TEST(FdE2e, ZeroForcesFallFreelyUntilTheFloorAndTheRunSaysWhen) {
   for (int i = 0; i < kLegs; ++i) {
     const Vector3 b = robot.joints_P()[i];
     const double d = std::hypot(b.x() - robot.rail_feet_W()[i].x(), b.y() - robot.rail_feet_W()[i].y());
-    rise.push_back(b.z() + std::sqrt(robot.bar_length() * robot.bar_length() - d * d));
+    rise.push_back(b.z() + std::sqrt(robot.bar_length(0) * robot.bar_length(0) - d * d));
     EXPECT_NEAR(rise.back(), thesis::kReferenceHeight - 400.0, 5e-5) << "leg " << i;
   }
   for (const auto& row : t.rows) {

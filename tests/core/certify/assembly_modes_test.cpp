@@ -45,7 +45,7 @@ long double bar_equation_error(const Robot& robot, const SliderHeights& z, const
     const V b = q.position().cast<long double>() + R * robot.joints_P()[i].cast<long double>();
     const V s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
     if (s.z() < b.z()) return std::numeric_limits<long double>::infinity();
-    worst = std::max(worst, std::abs((b - s).norm() - static_cast<long double>(robot.bar_length())));
+    worst = std::max(worst, std::abs((b - s).norm() - static_cast<long double>(robot.bar_length(0))));
   }
   return worst;
 }

@@ -114,7 +114,7 @@ TEST(CertifyInterval, DerivativeEnclosuresContainFiniteDifferences) {
         const LongVector3 r = R * robot.joints_P()[i].cast<long double>();
         const long double dx = q[0] + r.x() - robot.rail_feet_W()[i].x(),
                           dy = q[1] + r.y() - robot.rail_feet_W()[i].y();
-        const long double rad = robot.bar_length() * robot.bar_length() - dx * dx - dy * dy;
+        const long double rad = robot.bar_length(0) * robot.bar_length(0) - dx * dx - dy * dy;
         const LongVector3 d(dx, dy, -std::sqrt(std::max(rad, 0.0L)));
         const LongVector3 mom = r.cross(d);
         a[i] = {d.x(), d.y(), d.z(), mom.x(), mom.y(), mom.z()};

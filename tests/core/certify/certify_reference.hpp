@@ -16,7 +16,7 @@ namespace hexaglide {
 /// a bar that cannot reach its rail is taken as horizontal (radicand clamped to 0).
 inline long double long_det_phi_q(const Robot& robot, long double x, long double y, const LongVector3& g) {
   const LongMatrix3 R = long_rotation_from_gibbs(g);
-  const long double l = robot.bar_length();
+  const long double l = robot.bar_length(0);
   Eigen::Matrix<long double, 6, 6> phi;
   for (int i = 0; i < kLegs; ++i) {
     const LongVector3 r = R * robot.joints_P()[i].cast<long double>();

@@ -40,7 +40,7 @@ double smallest_radicand(const Robot& robot, const Point5& p) {
   for (int i = 0; i < kLegs; ++i) {
     const Vector3 b = R * robot.joints_P()[i];
     const double dx = p[0] + b.x() - robot.rail_feet_W()[i].x(), dy = p[1] + b.y() - robot.rail_feet_W()[i].y();
-    smallest = std::min(smallest, robot.bar_length() * robot.bar_length() - dx * dx - dy * dy);
+    smallest = std::min(smallest, robot.bar_length(0) * robot.bar_length(0) - dx * dx - dy * dy);
   }
   return smallest;
 }
@@ -226,7 +226,7 @@ TEST(ContractedToWorkspace, KeepsEverySampledWorkspacePoseWithinTheAngle) {
           for (int c = 0; c < kBoxDims; ++c) in_box = in_box && coordinate(box, c).contains(p[c]);
           if (!in_box) continue;
           const FixedOrientation o(robot, rpy_from_rotation(hexaglide::rotation_from_gibbs(Vector3(p[2], p[3], p[4]))));
-          const double rise = robot.bar_length() * std::sin(min_bar_angle);
+          const double rise = robot.bar_length(0) * std::sin(min_bar_angle);
           if (!column_interval(o, p[0], p[1]).reachable() || smallest_radicand(robot, p) < rise * rise) continue;
           ++kept;
           ASSERT_TRUE(left) << "a box with a workspace pose was emptied";

@@ -86,7 +86,7 @@ TEST(MechanismDynamics, AtRestTheActuatorsCarryTheWholeWeightAsStaticsShares) {
     std::array<Vector3, kLegs> u;
     for (int i = 0; i < kLegs; ++i) {
       const Vector3 S(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), ik.z[i]);
-      u[i] = (ik.p_WB[i] - S) / robot.bar_length();
+      u[i] = (ik.p_WB[i] - S) / robot.bar_length(0);
       const Vector3 r = ik.p_WB[i] - ik.p_WC;
       a.col(i) << u[i], r.cross(u[i]);
       rhs.tail<3>() += r.cross(W_b / 2.0);

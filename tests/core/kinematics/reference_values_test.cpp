@@ -80,7 +80,7 @@ TEST(Jacobian, DeterminantAgreesWithFiniteDifferencesOfIk) {
     const Matrix6 dz_dq =
         testing::central_difference([&](const Vector6& p) { return inverse_kinematics(robot, Pose(p)).z; }, q, h);
     double prod_n_z = 1.0;
-    for (int i = 0; i < kLegs; ++i) prod_n_z *= -(ik.z[i] - ik.p_WB[i].z()) / robot.bar_length();
+    for (int i = 0; i < kLegs; ++i) prod_n_z *= -(ik.z[i] - ik.p_WB[i].z()) / robot.bar_length(0);
     const double det_fd = dz_dq.determinant() * prod_n_z / std::cos(q[4]);
     const std::optional<JacobianAnalysis> a = analyse_jacobian(robot, ik);
     ASSERT_TRUE(a.has_value());
@@ -97,7 +97,7 @@ TEST(Jacobian, PhiLambdaIsTheBarsVerticalComponent) {
   ASSERT_TRUE(a.has_value());
   for (int i = 0; i < kLegs; ++i) {
     // n_i points from the slider down to its joint: n_z = (B_z - z_i) / l < 0.
-    EXPECT_NEAR(a->phi_lambda[i], (ik.p_WB[i].z() - ik.z[i]) / robot.bar_length(), 1e-12) << "leg " << i + 1;
+    EXPECT_NEAR(a->phi_lambda[i], (ik.p_WB[i].z() - ik.z[i]) / robot.bar_length(0), 1e-12) << "leg " << i + 1;
     // Each row of Jac is that of Phi_q divided by a_i^T n_i = -n_z (docs/model.md).
     EXPECT_LE((a->jinv.row(i) * -a->phi_lambda[i] - a->phi_q.row(i)).norm(), 1e-12 * a->phi_q.row(i).norm());
   }

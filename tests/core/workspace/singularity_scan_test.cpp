@@ -52,7 +52,7 @@ Matrix6 phi_q_from_bars(const Robot& robot, const Pose& q) {
                      Eigen::AngleAxisd(q[5], Vector3::UnitZ()))
                         .toRotationMatrix();
   const Vector3 C = q.head<3>();
-  const double l = robot.bar_length();
+  const double l = robot.bar_length(0);
   Matrix6 phi;
   for (int i = 0; i < kLegs; ++i) {
     const Vector3 B = C + R * robot.joints_P()[i];

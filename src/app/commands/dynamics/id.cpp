@@ -152,9 +152,8 @@ ExitStatus run_id(const IdOptions& options, Context& ctx) {
   write_forces(ctx, tr.t, loads);
   const std::array<ActuatorSizing, kLegs> s = actuator_sizing(ctx.robot, tr.t, loads);
   if (!ctx.common.no_images) {
-    const RobotParameters& p = ctx.robot.parameters();
     std::optional<render::StackedBars> breakdown;
-    if (p.has_leg_or_payload_mass() || p.has_rail_friction())
+    if (ctx.robot.has_leg_or_payload_mass() || ctx.robot.has_rail_friction())
       breakdown = peak_breakdown(ctx.robot, tr, twist, acceleration, s);
     write_plot(ctx, file, tr.t, loads, breakdown);
   }

@@ -45,7 +45,9 @@ ExitStatus run_fk_batch(const FkBatchOptions& options, Context& ctx) {
   double max_error = 0.0;
   while (in.next(row)) {
     const SliderHeights z(Eigen::Map<const Vector6>(row.data() + 1));
-    if (!std::all_of(z.begin(), z.end(), [&ctx](double zi) { return ctx.robot.on_rail(zi); })) {
+    bool on_rails = true;
+    for (int i = 0; i < kLegs; ++i) on_rails = on_rails && ctx.robot.leg(i).on_rail(z[i]);
+    if (!on_rails) {
       if (off_rail++ == 0) first_off_rail_line = in.line_number();
     }
     solve_forward_kinematics(ctx.robot, z, solver, result);

@@ -34,18 +34,32 @@ void check_initial_pose(const Robot& robot, const FkOptions& solver) {
 
 namespace {
 
+/// The readings on the rails, "300.0 to 1800.0 mm", or leg by leg where the legs' differ.
+std::string rail_range_text(const Robot& robot) {
+  const auto range = [](const Leg& leg) {
+    return fixed(leg.lowest_reading, 1) + " to " + fixed(leg.highest_reading, 1) + " mm";
+  };
+  const std::string first = range(robot.leg(0));
+  std::string each;
+  bool differ = false;
+  for (int i = 0; i < kLegs; ++i) {
+    differ = differ || range(robot.leg(i)) != first;
+    each += (i == 0 ? "" : ", ") + std::to_string(i + 1) + ": " + range(robot.leg(i));
+  }
+  return differ ? each : first;
+}
+
 /// Warns, in one line, about heights outside the rails: the solve goes on, the user should know.
 void warn_off_rail(const Robot& robot, const SliderHeights& z, std::ostream& err) {
   std::string off;
   int count = 0;
   for (int i = 0; i < kLegs; ++i) {
-    if (robot.on_rail(z[i])) continue;
+    if (robot.leg(i).on_rail(z[i])) continue;
     (off += count++ == 0 ? "" : ", ") += std::to_string(i + 1) + " (" + fixed(z[i], 4) + " mm)";
   }
   if (count > 0)
     err << "warning: " << (count == 1 ? "actuator " : "actuators ") << off << (count == 1 ? " is" : " are")
-        << " outside the rails (" << fixed(robot.rail_bottom(), 1) << " to " << fixed(robot.rail_top(), 1)
-        << " mm); solving anyway\n";
+        << " outside the rails (" << rail_range_text(robot) << "); solving anyway\n";
 }
 
 const char* method_name(FkMethod m) { return m == FkMethod::newton ? "Newton" : "seed (the thesis' method)"; }
@@ -124,9 +138,9 @@ std::string no_pose_reason(const Robot& robot, const SliderHeights& z) {
     return "sliders " + std::to_string(c->leg_a + 1) + " and " + std::to_string(c->leg_b + 1) + " are " +
            fixed(c->distance, 1) + " mm apart, more than the " + fixed(c->span, 1) +
            " mm two bars and the platform between their joints can span";
-  if (std::none_of(z.begin(), z.end(), [&robot](double zi) { return robot.on_rail(zi); }))
-    return "every slider is outside its rail (" + fixed(robot.rail_bottom(), 1) + " to " + fixed(robot.rail_top(), 1) +
-           " mm)";
+  bool none_on_rail = true;
+  for (int i = 0; i < kLegs; ++i) none_on_rail = none_on_rail && !robot.leg(i).on_rail(z[i]);
+  if (none_on_rail) return "every slider is outside its rail (" + rail_range_text(robot) + ")";
   return {};
 }
 
