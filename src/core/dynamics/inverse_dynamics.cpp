@@ -113,7 +113,6 @@ std::optional<ActuatorLoads> loads_for(const Robot& robot, const Vector3& p_WC, 
   };
   const std::optional<MechanismInstant> at = mechanism_instant(robot, p_WC, R_WP, twist);
   if (!at) return fail(InverseDynamicsFault::jacobian_undefined);
-  const RobotParameters& p = robot.parameters();
   // The platform alone: the thesis' Newton-Euler in closed form (eqs. 8.34-8.35), so that its
   // figures stay what they were; with leg or payload masses, the whole mechanism.
   Vector6 sigma = robot.has_leg_or_payload_mass()
