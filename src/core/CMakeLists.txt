@@ -2,6 +2,7 @@
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 add_library(hexaglide_core STATIC
   model/robot.cpp
+  calibration/geometry_parameters.cpp
   kinematics/pose.cpp
   kinematics/inverse_kinematics.cpp
   kinematics/jacobian.cpp
