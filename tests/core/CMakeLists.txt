@@ -18,6 +18,7 @@ add_executable(core_tests
   dynamics/platform_dynamics_test.cpp
   feasibility/retime_test.cpp
   feasibility/trajectory_check_test.cpp
+  kinematics/as_built_kinematics_test.cpp
   kinematics/direct_singularity_test.cpp
   kinematics/forward_kinematics_test.cpp
   kinematics/kinematic_identities_test.cpp

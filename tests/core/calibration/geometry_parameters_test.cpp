@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "central_difference.hpp"
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "perturbed_robot.hpp"
 
@@ -71,12 +72,12 @@ TEST(GeometryParameters, ReadingSensitivityIsTheCentralDifferenceOfInverseKinema
       const Eigen::Matrix<double, 6, Eigen::Dynamic> analytic = reading_sensitivity(robot, q, all);
       for (std::size_t k = 0; k < all.size(); ++k) {
         const double h = all[k].group == GeometryGroup::rail_direction ? 1e-6 : 1e-4;
-        RobotParameters up = base, down = base;
-        const double v = parameter_value(robot, all[k]);
-        set_parameter(up, robot, all[k], v + h);
-        set_parameter(down, robot, all[k], v - h);
-        const Vector6 difference =
-            (inverse_kinematics(Robot(up), q).z - inverse_kinematics(Robot(down), q).z) / (2.0 * h);
+        const auto readings = [&](double value) {
+          RobotParameters changed = base;
+          set_parameter(changed, robot, all[k], value);
+          return Vector6(inverse_kinematics(Robot(changed), q).z);
+        };
+        const Vector6 difference = testing::central_difference(readings, parameter_value(robot, all[k]), h);
         for (int i = 0; i < kLegs; ++i)
           EXPECT_NEAR(analytic(i, static_cast<Eigen::Index>(k)), difference[i], 2e-6 * (1.0 + std::abs(difference[i])))
               << parameter_name(all[k]) << ", reading " << i + 1 << ", seed " << seed;
