@@ -7,6 +7,7 @@
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
+#include "perturbed_robot.hpp"
 #include "thesis_values.hpp"
 
 namespace hexaglide {
@@ -30,6 +31,24 @@ void BM_InverseKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseKinematics);
 
+/// The same on a machine as built: every leg's geometry its own, every rail a few mrad off
+/// vertical (docs/model.md "The machine as built"): the general formulas.
+template <class F>
+void at_fig_5_2_pose_as_built(benchmark::State& state, F f) {
+  const Robot robot(test::perturbed_robot_parameters(1));
+  Pose q = thesis::fig_5_2_pose();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(q);
+    auto result = f(robot, q);
+    benchmark::DoNotOptimize(result);
+  }
+}
+
+void BM_InverseKinematicsAsBuilt(benchmark::State& state) {
+  at_fig_5_2_pose_as_built(state, [](const Robot& r, const Pose& q) { return inverse_kinematics(r, q); });
+}
+BENCHMARK(BM_InverseKinematicsAsBuilt);
+
 // The pose check that every command and fk_poses.csv's `reachable` column run per pose.
 void BM_CheckPose(benchmark::State& state) {
   at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return check_pose(r, q); });
@@ -40,6 +59,11 @@ void BM_InverseJacobian(benchmark::State& state) {
   at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return inverse_jacobian(r, q); });
 }
 BENCHMARK(BM_InverseJacobian);
+
+void BM_InverseJacobianAsBuilt(benchmark::State& state) {
+  at_fig_5_2_pose_as_built(state, [](const Robot& r, const Pose& q) { return inverse_jacobian(r, q); });
+}
+BENCHMARK(BM_InverseJacobianAsBuilt);
 
 void BM_JacobianAnalysis(benchmark::State& state) {
   at_fig_5_2_pose(state, [](const Robot& r, const Pose& q) { return analyse_jacobian(r, q); });

@@ -155,6 +155,9 @@ struct Leg {
   /// The readings of a slider at the rail's ends: P_i,z + o_i and P_i,z + o_i + h_g (mm).
   double lowest_reading = 0.0;
   double highest_reading = 0.0;
+  /// True when the rail is exactly vertical, a_i = (0, 0, 1): IK and the Jacobian then take the
+  /// thesis' shorter formulas.
+  bool vertical = true;
   LegParameters dynamics;  ///< this leg's slider and bar masses and its rail's friction
 
   /// True when a reading z (mm) puts the slider on its rail (inclusive, docs/model.md

@@ -30,7 +30,8 @@ void constraint_matrices(const Robot& robot, const IkResult& ik, Matrix6& phi_q,
     // (B_x - G_x, B_y - G_y, 0) to the last bit.
     const Vector3 d = ik.p_WB[i] - leg.rail_point_W;
     const double root = std::sqrt(std::max(ik.radicand[i], 0.0));
-    const Vector3 n = (d - a.dot(d) * a - root * a) * inv_l;
+    const Vector3 n =
+        leg.vertical ? Vector3(Vector3(d.x(), d.y(), -root) * inv_l) : Vector3((d - a.dot(d) * a - root * a) * inv_l);
     const Vector3 p_BC = ik.p_WC - ik.p_WB[i];
     phi_q.block<1, 3>(i, 0) = n.transpose();
     phi_q.block<1, 3>(i, 3) = n.cross(p_BC).transpose();

@@ -221,6 +221,7 @@ std::array<Leg, kLegs> resolved_legs(const RobotParameters& p, const std::array<
     leg.bar_length = o.bar_length.value_or(p.bar_length);
     leg.joint_P = o.platform_joint.value_or(joints[i]);
     leg.encoder_offset = o.encoder_offset.value_or(0.0);
+    leg.vertical = leg.rail_direction_W == Vector3::UnitZ();
     leg.lowest_reading = leg.rail_point_W.z() + leg.encoder_offset;
     leg.highest_reading = leg.rail_point_W.z() + p.rail_length + leg.encoder_offset;
     leg.dynamics.slider_mass = o.slider_mass.value_or(p.legs.slider_mass);
@@ -310,7 +311,7 @@ Robot::Robot(const RobotParameters& p) : parameters_(p) {
     p_WG_[i] = leg.rail_point_W;
     p_PB_[i] = leg.joint_P;
     longest_bar_ = std::max(longest_bar_, leg.bar_length);
-    vertical_rails_ = vertical_rails_ && leg.rail_direction_W == Vector3::UnitZ();
+    vertical_rails_ = vertical_rails_ && leg.vertical;
     symmetric_legs_ = symmetric_legs_ && leg.rail_point_W == feet[i] && leg.rail_direction_W == Vector3::UnitZ() &&
                       leg.bar_length == p.bar_length && leg.joint_P == joints[i] && leg.encoder_offset == 0.0;
   }
