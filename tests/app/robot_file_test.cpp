@@ -1,9 +1,12 @@
 // Robot parameter files (docs/interface.md "Robot parameters"): defaults, and every way to be wrong.
 #include "input/robot_file.hpp"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "exit_status.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
@@ -143,6 +146,137 @@ TEST(RobotFile, BadLegPayloadAndDriveKeysAreNamed) {
   EXPECT_EQ(error_of(R"({"payload": {"position": [0, 0, 1e308]}})"),
             "robot.json: payload.position: z must lie within bar_length of the joints' plane (platform frame, mm)");
   EXPECT_EQ(error_of(R"({"sliders": {"mass": 1e4}, "payload": {"position": [0, 0, -1000]}})"), "");
+}
+
+// docs/interface.md "Robot parameters": `legs`, six objects, each key optional.
+TEST(RobotFile, EachLegsKeysAreReadAndAnAbsentKeyKeepsTheSymmetricValue) {
+  const RobotParameters p = parse_robot_parameters(
+      R"({"legs": [{}, {"bar_length": 1000.25}, {"rail_point": [523.5, -656.75, 301], "rail_direction": [0.01, -0.02, 2],
+          "bar_length": 999.5, "platform_joint": [244.5, -66.5, 0.25], "encoder_offset": -0.125, "slider_mass": 1.5,
+          "bar_mass": 0.25, "viscous_friction": 21, "coulomb_friction": 2.5}, {}, {"encoder_offset": 0.5}, {}],
+          "platform": {"centre_of_mass": [1, -2, 3], "inertia": [0.03, 0.04, 0.06, 0.001, -0.002, 0.003]}})",
+      "robot.json");
+  const LegOverrides& o = p.leg_overrides[2];
+  EXPECT_EQ(o.rail_point, Vector3(523.5, -656.75, 301.0));
+  EXPECT_EQ(o.rail_direction, Vector3(0.01, -0.02, 2.0));  // as given: the Robot normalises it
+  EXPECT_EQ(o.bar_length, 999.5);
+  EXPECT_EQ(o.platform_joint, Vector3(244.5, -66.5, 0.25));
+  EXPECT_EQ(o.encoder_offset, -0.125);
+  EXPECT_EQ(o.slider_mass, 1.5);
+  EXPECT_EQ(o.bar_mass, 0.25);
+  EXPECT_EQ(o.viscous_friction, 21.0);
+  EXPECT_EQ(o.coulomb_friction, 2.5);
+  LegOverrides bar, offset;
+  bar.bar_length = 1000.25;
+  offset.encoder_offset = 0.5;
+  EXPECT_EQ(p.leg_overrides[1], bar);
+  EXPECT_EQ(p.leg_overrides[4], offset);
+  for (const std::size_t i : {0, 3, 5}) EXPECT_EQ(p.leg_overrides[i], LegOverrides{}) << "leg " << i + 1;
+  EXPECT_EQ(p.platform.centre_of_mass, Vector3(1.0, -2.0, 3.0));
+  ASSERT_TRUE(p.platform.inertia.has_value());
+  Matrix3 inertia;
+  inertia << 0.03, 0.001, -0.002, 0.001, 0.04, 0.003, -0.002, 0.003, 0.06;
+  EXPECT_EQ(*p.platform.inertia, inertia);
+  // The robot: leg 3's direction normalised (|(0.01, -0.02, 2)| = sqrt(4.0005)), the other legs
+  // as the file without `legs` gives them.
+  const Robot robot(p);
+  const Robot symmetric;
+  EXPECT_NEAR((robot.leg(2).rail_direction_W - Vector3(0.01, -0.02, 2.0) / std::sqrt(4.0005)).norm(), 0.0, 1e-16);
+  EXPECT_EQ(robot.leg(2).lowest_reading, 301.0 - 0.125);
+  EXPECT_EQ(robot.leg(2).dynamics.coulomb_friction, 2.5);
+  EXPECT_EQ(robot.leg(1).bar_length, 1000.25);
+  EXPECT_EQ(robot.leg(1).rail_point_W, symmetric.leg(1).rail_point_W);
+  EXPECT_EQ(robot.leg(4).highest_reading, 300.0 + 1500.0 + 0.5);
+  EXPECT_EQ(robot.leg(0).joint_P, symmetric.leg(0).joint_P);
+  EXPECT_FALSE(robot.has_vertical_rails());
+  // Six empty objects are the symmetric robot.
+  EXPECT_TRUE(
+      Robot(parse_robot_parameters(R"({"legs": [{}, {}, {}, {}, {}, {}]})", "robot.json")).has_symmetric_legs());
+}
+
+TEST(RobotFile, BadLegsAreNamedWithTheKeyAndTheFile) {
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {}]})"),
+            "robot.json: legs: expected an array of six objects, one per leg, leg 1 first; got an array of 5");
+  EXPECT_EQ(error_of(R"({"legs": {"3": {"bar_length": 1000}}})"),
+            "robot.json: legs: expected an array of six objects, one per leg, leg 1 first; got object");
+  EXPECT_EQ(error_of(R"({"legs": [{}, 1000, {}, {}, {}, {}]})"), "robot.json: legs.2: expected an object, got number");
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {"bar_lenght": 1000}, {}, {}, {}]})"),
+            "robot.json: unknown key 'legs.3.bar_lenght' (known keys of legs.3: bar_length, bar_mass, "
+            "coulomb_friction, encoder_offset, platform_joint, rail_direction, rail_point, slider_mass, "
+            "viscous_friction)");
+  // 30 degrees off vertical: tan 30 deg = 0.57735 over a unit z.
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {"rail_direction": [0.5773502691896257, 0, 1]}, {}]})"),
+            "robot.json: legs.5.rail_direction: is 0.5236 rad (30 deg) from vertical: a rail leans at most 0.2 rad "
+            "(11.46 deg)");
+  // Just within the limit: tan 0.2 = 0.20271.
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {"rail_direction": [0, 0.2027, 1]}, {}]})"), "");
+  EXPECT_EQ(error_of(R"({"legs": [{"rail_direction": [0, 0, -1]}, {}, {}, {}, {}, {}]})"),
+            "robot.json: legs.1.rail_direction: must point up (a positive z, got -1): it is the rail's upward "
+            "direction");
+  EXPECT_EQ(error_of(R"({"legs": [{"rail_direction": [0.1, 0, 0]}, {}, {}, {}, {}, {}]})"),
+            "robot.json: legs.1.rail_direction: must point up (a positive z, got 0): it is the rail's upward "
+            "direction");
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {}, {"bar_length": -1}]})"),
+            "robot.json: legs.6.bar_length: must be positive");
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {"slider_mass": -0.5}, {}, {}]})"),
+            "robot.json: legs.4.slider_mass: must not be negative");
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {"coulomb_friction": 1e9}, {}, {}]})"),
+            "robot.json: legs.4.coulomb_friction: must be at most 1e8");
+  EXPECT_EQ(error_of(R"({"legs": [{}, {"encoder_offset": "zero"}, {}, {}, {}, {}]})"),
+            "robot.json: legs.2.encoder_offset: expected a number, got string");
+  EXPECT_EQ(error_of(R"({"legs": [{}, {"rail_point": [1, 2]}, {}, {}, {}, {}]})"),
+            "robot.json: legs.2.rail_point: expected an array of three numbers (mm)");
+  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {}, {"bar_length": 100}]})")
+                .rfind("robot.json: legs.6.bar_length: is too short to reach the rails from the centred platform", 0),
+            0u);
+}
+
+// Values no JSON text can hold (NaN, infinity) reach find_parameter_error from the Python
+// module's dict: each is named.
+TEST(RobotFile, NonFiniteLegValuesAreNamed) {
+  const auto error_of_json = [](const nlohmann::json& j) -> std::string {
+    try {
+      robot_parameters_from_json(j, "robot");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  nlohmann::json j = {{"legs", nlohmann::json::array()}};
+  for (int i = 0; i < kLegs; ++i) j["legs"].push_back(nlohmann::json::object());
+  j["legs"][2]["bar_length"] = nan;
+  EXPECT_EQ(error_of_json(j), "robot: legs.3.bar_length: must be a finite number");
+  j["legs"][2] = {{"encoder_offset", inf}};
+  EXPECT_EQ(error_of_json(j), "robot: legs.3.encoder_offset: must be a finite number");
+  j["legs"][2] = {{"rail_point", {0.0, nan, 300.0}}};
+  EXPECT_EQ(error_of_json(j), "robot: legs.3.rail_point: must be three finite numbers (mm)");
+  j["legs"][2] = {{"rail_direction", {0.0, 0.0, inf}}};
+  EXPECT_EQ(error_of_json(j), "robot: legs.3.rail_direction: must be three finite numbers");
+  j["legs"][2] = {{"bar_mass", -inf}};
+  EXPECT_EQ(error_of_json(j), "robot: legs.3.bar_mass: must be a finite number");
+}
+
+TEST(RobotFile, BadPlatformMassKeysAreNamed) {
+  // [[0.01, 0.02, 0], [0.02, 0.01, 0], [0, 0, 0.06]]: the 2 x 2 block's eigenvalues are 0.01 -+ 0.02.
+  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.01, 0.06, 0.02, 0, 0]}})"),
+            "robot.json: platform.inertia: is not positive definite (its smallest principal moment is -0.01 kg m^2)");
+  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0, 0, 0, 0, 0, 0]}})"),
+            "robot.json: platform.inertia: is not positive definite (its smallest principal moment is 0 kg m^2)");
+  // 0.01 + 0.02 < 0.04: no mass distribution has it (a thin plate has Izz = Ixx + Iyy exactly).
+  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.04, 0, 0, 0]}})"),
+            "robot.json: platform.inertia: has a principal moment (0.04 kg m^2) larger than the sum of the other "
+            "two (0.01 + 0.02): no body has it");
+  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.03, 0, 0, 0]}})"), "");
+  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.03]}})"),
+            "robot.json: platform.inertia: expected an array of six numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)");
+  EXPECT_EQ(error_of(R"({"platform": {"centre_of_mass": [0, 0]}})"),
+            "robot.json: platform.centre_of_mass: expected an array of three numbers (mm)");
+  EXPECT_EQ(error_of(R"({"platform": {"centre_of_mass": [0, 0, "up"]}})"),
+            "robot.json: platform.centre_of_mass: expected a number, got string");
+  EXPECT_EQ(error_of(R"({"platform": {"centre_of_mass": 5}})"),
+            "robot.json: platform.centre_of_mass: expected an array of three numbers (mm)");
 }
 
 TEST(RobotFile, LimitsAreReadAndNullIsNotChecked) {

@@ -154,8 +154,9 @@ RobotParameters robot_parameters_from_json(const nlohmann::json& root, std::stri
   // Each leg's own values (docs/interface.md "Robot parameters": `legs`), keyed "legs.3.bar_length".
   auto read_legs = [&](const json& v) {
     if (!v.is_array() || v.size() != static_cast<std::size_t>(kLegs))
-      throw InputError(std::string(source) + ": legs: expected an array of six objects, leg 1 first" +
-                       (v.is_array() ? ", got " + std::to_string(v.size()) : std::string(", got ") + v.type_name()));
+      throw InputError(std::string(source) +
+                       ": legs: expected an array of six objects, one per leg, leg 1 first; got " +
+                       (v.is_array() ? "an array of " + std::to_string(v.size()) : std::string(v.type_name())));
     for (int i = 0; i < kLegs; ++i) {
       LegOverrides& o = p.leg_overrides[static_cast<std::size_t>(i)];
       const std::string prefix = "legs." + std::to_string(i + 1);

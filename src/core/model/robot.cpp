@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,14 @@ std::optional<ParameterError> require_positive(const char* key, double value) {
   if (!std::isfinite(value)) return ParameterError{key, "must be a finite number"};
   if (value <= 0.0) return ParameterError{key, "must be positive"};
   return std::nullopt;
+}
+
+/// A value in a message: four significant digits ("0.5236", "1e-05"), not std::to_string's six
+/// decimals, which print a small moment as 0.000000.
+std::string short_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
 }
 
 Vector3 planar(double radius, double angle) { return Vector3(radius * std::cos(angle), radius * std::sin(angle), 0.0); }
@@ -157,10 +166,11 @@ std::optional<ParameterError> find_platform_mass_error(const PlatformParameters&
     const Vector3 m = eig.eigenvalues();
     if (!(m[0] > 0.0))
       return ParameterError{"platform.inertia", "is not positive definite (its smallest principal moment is " +
-                                                    std::to_string(m[0]) + " kg m^2)"};
+                                                    short_text(m[0]) + " kg m^2)"};
     if (m[2] > (m[0] + m[1]) * (1.0 + 1e-12))
-      return ParameterError{"platform.inertia",
-                            "has a principal moment larger than the sum of the other two: no body has it"};
+      return ParameterError{"platform.inertia", "has a principal moment (" + short_text(m[2]) +
+                                                    " kg m^2) larger than the sum of the other two (" +
+                                                    short_text(m[0]) + " + " + short_text(m[1]) + "): no body has it"};
   }
   return std::nullopt;
 }
@@ -179,13 +189,14 @@ std::optional<ParameterError> find_leg_override_error(const RobotParameters& p) 
       const Vector3& a = *o.rail_direction;
       if (!a.allFinite()) return ParameterError{leg_key(i, "rail_direction"), "must be three finite numbers"};
       if (!(a.z() > 0.0))
-        return ParameterError{leg_key(i, "rail_direction"),
-                              "must point up (a positive z): it is the rail's upward direction"};
+        return ParameterError{leg_key(i, "rail_direction"), "must point up (a positive z, got " + short_text(a.z()) +
+                                                                "): it is the rail's upward direction"};
       const double tilt = std::atan2(a.head<2>().norm(), a.z());
       if (tilt > kMaxRailTilt)
-        return ParameterError{leg_key(i, "rail_direction"), "is " + std::to_string(tilt) + " rad (" +
-                                                                std::to_string(tilt / kDeg) +
-                                                                " deg) from vertical: at most 0.2 rad"};
+        return ParameterError{leg_key(i, "rail_direction"), "is " + short_text(tilt) + " rad (" +
+                                                                short_text(tilt / kDeg) +
+                                                                " deg) from vertical: a rail leans at most 0.2 rad (" +
+                                                                short_text(kMaxRailTilt / kDeg) + " deg)"};
     }
     if (o.bar_length) {
       if (auto e = require_positive(leg_key(i, "bar_length").c_str(), *o.bar_length)) return e;
@@ -196,14 +207,15 @@ std::optional<ParameterError> find_leg_override_error(const RobotParameters& p) 
       if (std::abs(*o.encoder_offset) > p.rail_length)
         return ParameterError{leg_key(i, "encoder_offset"), "must be at most rail_length in size"};
     }
-    for (const auto& [field, value, most] : {std::tuple{"slider_mass", o.slider_mass, 1e4},
-                                             {"bar_mass", o.bar_mass, 1e4},
-                                             {"viscous_friction", o.viscous_friction, 1e8},
-                                             {"coulomb_friction", o.coulomb_friction, 1e8}}) {
+    // The bounds of the group keys (find_mechanism_error).
+    for (const auto& [field, value, most] : {std::tuple{"slider_mass", o.slider_mass, "1e4"},
+                                             {"bar_mass", o.bar_mass, "1e4"},
+                                             {"viscous_friction", o.viscous_friction, "1e8"},
+                                             {"coulomb_friction", o.coulomb_friction, "1e8"}}) {
       if (!value) continue;
       if (!std::isfinite(*value)) return ParameterError{leg_key(i, field), "must be a finite number"};
       if (*value < 0.0) return ParameterError{leg_key(i, field), "must not be negative"};
-      if (*value > most) return ParameterError{leg_key(i, field), "must be at most " + std::to_string(most)};
+      if (*value > std::stod(most)) return ParameterError{leg_key(i, field), std::string("must be at most ") + most};
     }
   }
   return std::nullopt;
@@ -287,7 +299,7 @@ std::optional<ParameterError> find_parameter_error(const RobotParameters& p) {
       const bool own = p.leg_overrides[static_cast<std::size_t>(i)].bar_length.has_value();
       return ParameterError{
           own ? leg_key(i, "bar_length") : "bar_length",
-          "is too short to reach the rails from the centred platform (needs more than " + std::to_string(gap) + " mm)"};
+          "is too short to reach the rails from the centred platform (needs more than " + short_text(gap) + " mm)"};
     }
   }
   return std::nullopt;
