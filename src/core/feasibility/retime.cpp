@@ -175,6 +175,9 @@ std::optional<Limit> broken_pose_limit(const CheckedLimits& checked, const Limit
 Robot without_friction(const Robot& robot) {
   RobotParameters p = robot.parameters();
   p.legs.viscous_friction = p.legs.coulomb_friction = 0.0;
+  // A leg's own friction too (docs/interface.md "Robot parameters": legs), else a robot file
+  // that gives it leg by leg would keep it here.
+  for (LegOverrides& o : p.leg_overrides) o.viscous_friction = o.coulomb_friction = 0.0;
   return Robot(p);
 }
 
