@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "hexaglide/model/robot.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
@@ -241,6 +242,80 @@ TEST(SweepE2e, BadSpecsAndShardsAreRefusedByName) {
           "--shard: must be K/N with 1 <= K <= N, got 5/4");
   refused(R"({"vary": {"rail_offset": [300]}, )" + figures + "}", "--shard 0/4", "--shard: must be K/N");
   refused(R"({"vary": {"rail_offset": [300]}, )" + figures + "}", "--shard 2", "--shard: expected K/N");
+}
+
+// docs/interface.md "Design studies": a leg's own value is varied by its dotted key, a point's
+// component by calibrate's name for it; each design's workspace is the single command's for the
+// robot file that gives that leg that value.
+TEST(SweepE2e, ALegsOwnValuesAreVariedByTheirKeys) {
+  TempDir dir;
+  const Robot nominal;
+  const Vector3 foot = nominal.leg(1).rail_point_W;  // the symmetric foot: its y and z are kept
+  // Leg 2's rail at its foot (every digit) and 30 mm further out.
+  dir.write(
+      "study.json",
+      nlohmann::ordered_json{
+          {"vary", {{"legs.3.bar_length", {990, 1000, 1010.5}}, {"legs.2.rail_point.x", {foot.x(), foot.x() + 30}}}},
+          {"figures", {{"workspace", {{"step", 60}}}}}}
+          .dump());
+  const Outcome r = run(dir, "sweep study.json -o out --no-images");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> lines = lines_of(dir / "out/sweep.csv");
+  ASSERT_EQ(lines.size(), 7u);
+  EXPECT_EQ(lines[0], "design,legs.3.bar_length,legs.2.rail_point.x,workspace_volume_0,workspace_points_0,error");
+  const auto volume = [&](const std::string& robot_file) {
+    dir.write("design.json", robot_file);
+    const Outcome o = run(dir, "--robot design.json --json workspace --no-images --step 60 -o single");
+    EXPECT_EQ(o.status, 0) << o.err;
+    return json::parse(o.out)["volume"].get<double>();
+  };
+  const double symmetric = volume("{}");
+  std::set<double> volumes;
+  for (std::size_t row = 1; row < lines.size(); ++row) {
+    const std::vector<std::string> c = cells_of(lines[row]);
+    ASSERT_EQ(c.size(), 6u) << lines[row];
+    EXPECT_EQ(c[5], "") << lines[row];
+    json legs =
+        json::array({json::object(), json::object(), json::object(), json::object(), json::object(), json::object()});
+    legs[2]["bar_length"] = std::stod(c[1]);
+    legs[1]["rail_point"] = {std::stod(c[2]), foot.y(), foot.z()};
+    const double expected = volume(json{{"legs", legs}}.dump());
+    EXPECT_EQ(number_in(c[3]), expected) << lines[row];
+    volumes.insert(expected);
+    // Leg 3's bar at its symmetric length and leg 2's rail where it stands: the default robot.
+    if (c[1] == "1000" && std::stod(c[2]) == foot.x()) {
+      EXPECT_EQ(expected, symmetric) << lines[row];
+    }
+  }
+  // Every design a different workspace: a bar or a rail of its own changes it.
+  EXPECT_EQ(volumes.size(), 6u);
+  EXPECT_EQ(volumes.count(symmetric), 1u);
+}
+
+TEST(SweepE2e, ALegKeyNoRobotFileHasIsNamed) {
+  TempDir dir;
+  for (const auto& [key, why] :
+       {std::pair{"legs.7.bar_length",
+                  "'legs.7.bar_length' is not a robot-file key (legs.7: a leg is named by its "
+                  "number, 1 to 6)"},
+        {"legs.0.bar_length", "'legs.0.bar_length' is not a robot-file key (legs.0: a leg is named by its number"},
+        {"legs.3.nope",
+         "'legs.3.nope' is not a robot-file key (unknown key 'legs.3.nope' (known keys of legs.3: "
+         "bar_length, bar_mass, coulomb_friction, encoder_offset, platform_joint, rail_direction, "
+         "rail_point, slider_mass, viscous_friction))"},
+        {"legs.3", "'legs.3' is not a robot-file key (legs.3 holds a leg's keys, not a value)"},
+        {"legs.2.rail_point",
+         "'legs.2.rail_point' is not a robot-file key (legs.2.rail_point is not a value: vary a "
+         "component, legs.2.rail_point.x or .y (across the rail))"},
+        {"legs.2.bar_length.x",
+         "'legs.2.bar_length.x' is not a robot-file key (legs.2.bar_length holds a value, not "
+         "keys)"}}) {
+    dir.write("bad.json", std::string(R"({"vary": {")") + key + R"(": [1000]}, "figures": {"workspace": {}}})");
+    const Outcome r = run(dir, "sweep bad.json -o out --no-images");
+    EXPECT_EQ(r.status, 2) << key;
+    EXPECT_EQ(r.err.rfind(std::string("error: bad.json: vary: ") + why, 0), 0u) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
 }
 
 TEST(SweepE2e, ALatinHypercubeIsStratifiedAndTheSameForItsSeed) {

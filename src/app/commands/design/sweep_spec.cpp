@@ -14,6 +14,7 @@
 #include "commands/workspace/singularities.hpp"
 #include "commands/workspace/workspace.hpp"
 #include "exit_status.hpp"
+#include "hexaglide/calibration/geometry_parameters.hpp"
 #include "input/robot_file.hpp"
 #include "output/report_format.hpp"
 
@@ -81,9 +82,51 @@ fs::path relative_to(const fs::path& spec, const ordered_json& v, const std::str
   return p.is_absolute() ? p : spec.parent_path() / p;
 }
 
+/// Sets `legs.N.FIELD` (docs/interface.md "Design studies": a leg's own value) in `root`, giving
+/// it a `legs` array of six empty objects if it has none. A point's or a direction's component is
+/// named as calibrate names it (`legs.2.rail_point.x`, `legs.6.rail_direction.y` a slope,
+/// `legs.1.platform_joint.z`) and set by set_parameter, the field's other components keeping the
+/// robot's values so far (this design's keys before it set on the base); every other field is a
+/// number written as given, and the robot file's reader names one it does not know.
+void set_leg_key(nlohmann::json& root, const std::string& key, double value) {
+  const std::string rest = key.substr(std::strlen("legs."));
+  const std::size_t dot = rest.find('.');
+  const std::string number = rest.substr(0, dot);
+  if (number.size() != 1 || number[0] < '1' || number[0] > '6')
+    throw RobotKeyError("robot: legs." + number + ": a leg is named by its number, 1 to 6");
+  if (dot == std::string::npos) throw RobotKeyError("robot: " + key + " holds a leg's keys, not a value");
+  const std::size_t leg = static_cast<std::size_t>(number[0] - '1');
+  const std::string field = rest.substr(dot + 1, rest.find('.', dot + 1) - dot - 1);
+  const std::string path = rest.substr(dot + 1);
+  if (!root.contains("legs")) root["legs"] = nlohmann::json::array();
+  while (root["legs"].size() < static_cast<std::size_t>(kLegs)) root["legs"].push_back(nlohmann::json::object());
+  nlohmann::json& object = root["legs"].at(leg);  // the base is a robot: six objects
+  const std::optional<GeometryParameter> component = parameter_named(key);
+  if (component && group_size(component->group) > 1) {
+    RobotParameters p = robot_parameters_from_json(root, "robot");
+    set_parameter(p, Robot(p), *component, value);
+    const LegOverrides& o = p.leg_overrides[leg];
+    const Vector3& v = component->group == GeometryGroup::rail_point       ? *o.rail_point
+                       : component->group == GeometryGroup::rail_direction ? *o.rail_direction
+                                                                           : *o.platform_joint;
+    object[field] = {v.x(), v.y(), v.z()};
+    return;
+  }
+  if (field == "rail_point" || field == "rail_direction" || field == "platform_joint")
+    throw RobotKeyError("robot: " + key + " is not a value: vary a component, legs." + number + "." + field +
+                        (field == "platform_joint" ? ".x, .y or .z" : ".x or .y") +
+                        (field == "rail_point"       ? " (across the rail)"
+                         : field == "rail_direction" ? " (a slope)"
+                                                     : ""));
+  if (path != field) throw RobotKeyError("robot: legs." + number + "." + field + " holds a value, not keys");
+  object[field] = value;
+}
+
 /// Sets the dotted key of a robot file's JSON to `value`, or throws RobotKeyError when a part
 /// of it holds a value, not a group of keys.
 void set_dotted(nlohmann::json& root, const std::string& key, double value) {
+  if (key == "legs") throw RobotKeyError("robot: legs holds the six legs' keys, not a value");
+  if (key.rfind("legs.", 0) == 0) return set_leg_key(root, key, value);
   nlohmann::json* node = &root;
   std::size_t start = 0;
   for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.', start)) {
