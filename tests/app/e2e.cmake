@@ -15,6 +15,7 @@ add_executable(app_e2e_tests
   e2e/pictures_e2e_test.cpp
   e2e/startup_e2e_test.cpp
   e2e/sweep_e2e_test.cpp
+  e2e/symmetric_legs_e2e_test.cpp
   e2e/terminal_e2e_test.cpp
   e2e/workspace_e2e_test.cpp)
 # The core computes, in the test, what the binary's files must hold (batch ik, fk's errors);
