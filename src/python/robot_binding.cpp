@@ -71,7 +71,12 @@ void bind_robot(py::module_& m) {
       .def_readonly("short_bar_position", &PlatformParameters::short_bar_position)
       .def_readonly("short_bar_length", &PlatformParameters::short_bar_length)
       .def_readonly("mass", &PlatformParameters::mass)
-      .def_readonly("thickness", &PlatformParameters::thickness);
+      .def_readonly("thickness", &PlatformParameters::thickness)
+      .def_readonly("centre_of_mass", &PlatformParameters::centre_of_mass,
+                    "c', the platform's centre of mass (platform frame, mm; platform.centre_of_mass), or None: C.")
+      .def_readonly("inertia", &PlatformParameters::inertia,
+                    "(3, 3): the inertia tensor about C (platform frame, kg m^2; platform.inertia), or None: "
+                    "the thesis' thin plate of mass.");
   py::class_<BallParameters>(m, "BallParameters", "The ball (mm, kg): robot-file keys ball.*.")
       .def_readonly("radius", &BallParameters::radius)
       .def_readonly("mass", &BallParameters::mass)
@@ -118,6 +123,40 @@ void bind_robot(py::module_& m) {
       .def_readonly("drives", &RobotParameters::drives)
       .def_readonly("limits", &RobotParameters::limits);
 
+  py::class_<Leg>(m, "Leg", R"(One leg of the machine as built (docs/model.md "The machine as built"), read-only:
+the robot file's legs where they give a value, the symmetric robot's where not.)")
+      .def_readonly("rail_point", &Leg::rail_point_W, "P_i, the rail axis' lower end (world frame, mm).")
+      .def_readonly("rail_direction", &Leg::rail_direction_W, "a_i, the rail's upward unit direction.")
+      .def_readonly("bar_length", &Leg::bar_length, "l_i, the bar's length (mm).")
+      .def_readonly("platform_joint", &Leg::joint_P, "B'_i, the platform joint (platform frame, mm).")
+      .def_readonly("encoder_offset", &Leg::encoder_offset, "o_i, the slider's reading minus its true position (mm).")
+      .def_property_readonly(
+          "slider_mass", [](const Leg& l) { return l.dynamics.slider_mass; }, "The slider's mass (kg).")
+      .def_property_readonly(
+          "bar_mass", [](const Leg& l) { return l.dynamics.bar_mass; }, "The bar's mass, a uniform thin rod (kg).")
+      .def_property_readonly(
+          "viscous_friction", [](const Leg& l) { return l.dynamics.viscous_friction; },
+          "The slider's viscous friction on its rail (N s/m).")
+      .def_property_readonly(
+          "coulomb_friction", [](const Leg& l) { return l.dynamics.coulomb_friction; },
+          "The slider's Coulomb friction on its rail (N).")
+      .def_readonly("lowest_reading", &Leg::lowest_reading,
+                    "The slider's reading at the rail's lower end, P_i,z + o_i (mm).")
+      .def_readonly("highest_reading", &Leg::highest_reading,
+                    "The slider's reading at the rail's upper end, P_i,z + o_i + rail_length (mm).")
+      .def("__repr__", [](const Leg& l) {
+        const auto vector = [](const Vector3& v) {
+          return "[" + app::shortest(v.x()) + ", " + app::shortest(v.y()) + ", " + app::shortest(v.z()) + "]";
+        };
+        return "hexaglide.Leg(rail_point=" + vector(l.rail_point_W) + ", rail_direction=" + vector(l.rail_direction_W) +
+               ", bar_length=" + app::shortest(l.bar_length) + ", platform_joint=" + vector(l.joint_P) +
+               ", encoder_offset=" + app::shortest(l.encoder_offset) +
+               ", slider_mass=" + app::shortest(l.dynamics.slider_mass) +
+               ", bar_mass=" + app::shortest(l.dynamics.bar_mass) +
+               ", viscous_friction=" + app::shortest(l.dynamics.viscous_friction) +
+               ", coulomb_friction=" + app::shortest(l.dynamics.coulomb_friction) + ")";
+      });
+
   py::class_<Robot>(m, "Robot", R"(The Hexaglide: its parameters, one immutable value, and the points derived from them.
 
 Robot() is the thesis' robot. Robot.from_file(path) reads a robot file, Robot.from_dict(d)
@@ -131,24 +170,35 @@ defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
           "from_dict",
           [](const py::dict& d) { return robot_from(app::robot_parameters_from_json(json_of(d, ""), "robot dict")); },
           py::arg("parameters"),
-          "The robot of a dict with the robot file's keys, e.g. {'bar_length': 1100, 'platform': {'mass': 4}}.\n"
+          "The robot of a dict with the robot file's keys, e.g. {'bar_length': 1100, 'platform': {'mass': 4}}\n"
+          "or {'legs': [{}, {}, {'bar_length': 1000.2}, {}, {}, {}]} (each leg's own values).\n"
           "ValueError names the key that is wrong (unknown, not a number, or making no robot).")
       .def_property_readonly("parameters", &Robot::parameters, "The parameters (read-only).")
       .def_property_readonly(
+          "legs", [](const Robot& r) { return r.legs(); },
+          "The six legs as built (Leg: each one's rail, bar, platform joint, encoder offset, masses and "
+          "friction), leg 1 first.")
+      .def_property_readonly(
           "bar_length", [](const Robot& r) { return r.parameters().bar_length; },
-          "l, mm: the symmetric robot's bar (the key bar_length; a leg's own is in legs).")
-      .def_property_readonly("rail_bottom", &Robot::rail_bottom, "Height of the rails' lower end, mm.")
-      .def_property_readonly("rail_top", &Robot::rail_top, "Height of the rails' upper end, mm.")
+          "l, mm: the symmetric robot's bar, the robot file's key bar_length. A leg with its own "
+          "(legs[i].bar_length) does not change it: read robot.legs[i].bar_length for the bar as built.")
+      .def_property_readonly("rail_bottom", &Robot::rail_bottom,
+                             "Height of the symmetric rails' lower end, the key rail_bottom (mm); a leg's own "
+                             "rail starts at robot.legs[i].rail_point.")
+      .def_property_readonly("rail_top", &Robot::rail_top,
+                             "Height of the symmetric rails' upper end, rail_bottom + rail_length (mm).")
       .def_property_readonly(
           "joint_radius", &Robot::joint_radius,
           "s_2, the platform joints' radius about C (mm): the length that makes rotations unit-free.")
       .def_property_readonly("platform_side", &Robot::platform_side, "Side of the triangular plate, mm.")
       .def_property_readonly(
           "rail_feet", [](const Robot& r) { return points(r.rail_feet_W()); },
-          "(6, 3): the foot of each rail at z = rail_bottom, world frame (mm).")
+          "(6, 3): each leg's rail point P_i, the rail axis' lower end (world frame, mm): the symmetric "
+          "feet at z = rail_bottom unless the robot's legs give their own (robot.legs[i].rail_point).")
       .def_property_readonly(
           "joints", [](const Robot& r) { return points(r.joints_P()); },
-          "(6, 3): the platform joints B'_i, platform frame (mm).")
+          "(6, 3): each leg's platform joint B'_i, platform frame (mm): the symmetric ones unless the "
+          "robot's legs give their own (robot.legs[i].platform_joint).")
       .def_property_readonly(
           "base_vertices", [](const Robot& r) { return points(r.base_vertices_W()); },
           "(6, 3): the base hexagon's vertices at floor level (mm).")
