@@ -1,5 +1,6 @@
 // The 1 kHz hot paths: IK of one pose, Jac of one pose, one FK solve of the thesis' example;
-// and, offline, every assembly mode of the thesis' example heights (fk --all).
+// and, offline, every assembly mode of the thesis' example heights (fk --all), on the thesis'
+// robot and on one as built.
 // See README.md beside this file for what the figures mean.
 #include <benchmark/benchmark.h>
 
@@ -107,17 +108,36 @@ BENCHMARK(BM_ForwardKinematicsSeed);
 
 /// Every assembly mode, proven complete (target: 10 s). Argument 0: the thesis' example
 /// heights; 1: the reference pose's (all equal: symmetric modes).
+/// A robot as built (docs/model.md "The machine as built"), at the scales of a real machine:
+/// each rail 0.1 to 0.4 mm off its foot and 1 to 5 mrad off vertical, bars 0.03 to 0.09 mm off
+/// 1000, joints 0.1 to 0.4 mm off, encoder offsets of 0.8 to 2.4 mm (fixed values, so that
+/// every run times the same search).
+Robot robot_as_built() {
+  RobotParameters p;
+  const Robot thesis;
+  for (int i = 0; i < kLegs; ++i) {
+    const double s = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + 0.4 * i);  // 1, -1.4, 1.8, -2.2, 2.6, -3
+    LegOverrides& o = p.leg_overrides[static_cast<std::size_t>(i)];
+    o.rail_point = thesis.rail_feet_W()[i] + Vector3(0.1 * s, -0.07 * s, 0.05 * s);
+    o.rail_direction = Vector3(1.3e-3 * s, 0.8e-3 * (3.5 - i), 1.0);
+    o.bar_length = 1000.0 + 0.03 * s;
+    o.platform_joint = thesis.joints_P()[i] + Vector3(-0.08 * s, 0.1 * s, 0.05 * (2.5 - i));
+    o.encoder_offset = 0.8 * s;
+  }
+  return Robot(p);
+}
+
 void BM_AllAssemblyModes(benchmark::State& state) {
-  const Robot robot;
+  const Robot robot = state.range(0) == 2 ? robot_as_built() : Robot();
   const SliderHeights z =
-      state.range(0) == 0 ? thesis_example_heights() : inverse_kinematics(robot, reference_pose()).z;
+      state.range(0) != 1 ? thesis_example_heights() : inverse_kinematics(robot, reference_pose()).z;
   AssemblyModes r;
   for (auto _ : state) benchmark::DoNotOptimize(r = all_assembly_modes(robot, z));
   state.counters["modes"] = static_cast<double>(r.solutions.size());
   state.counters["boxes"] = static_cast<double>(r.boxes);
   state.counters["complete"] = r.complete ? 1 : 0;
 }
-BENCHMARK(BM_AllAssemblyModes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_AllAssemblyModes)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace hexaglide

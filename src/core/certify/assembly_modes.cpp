@@ -40,20 +40,38 @@ struct Box {
   int chart = 0;
 };
 
-/// The equations' constants: joints B'_i (platform frame), sliders S_i (world), l^2.
+using Point3 = std::array<Interval, 3>;
+
+/// The equations' constants, each leg its own (docs/model.md "The machine as built"): joints
+/// B'_i (platform frame), sliders S_i = P_i + (z_i - o_i - P_i,z) a_i (world) and l_i^2, the
+/// last two enclosed (set inside a RoundingUpward: a reading puts the slider at one point, but
+/// that point is rounded on a tilted rail), and the rails' directions a_i.
 struct Problem {
   const Robot* robot = nullptr;
   SliderHeights z;
   std::array<Vector3, kLegs> b;
-  std::array<Vector3, kLegs> s;
-  double l = 0.0;
-  Interval l2;                      ///< l^2, enclosed (set inside the search's RoundingUpward)
+  std::array<Point3, kLegs> s;
+  std::array<Point3, kLegs> a;
+  std::array<Interval, kLegs> l2;
+  /// Every a_i = (0, 0, 1): the side of a slider along its rail is d_z's sign, as the thesis'
+  /// robot had it (and as fast).
+  bool vertical = true;
   std::array<double, kDims> scale;  ///< mm of joint motion per unit of each coordinate
 };
 
-/// f_i = |C + D_k R(g) B'_i - S_i|^2 - l^2 over the box and its derivatives' enclosures;
-/// `excluded` when some f_i surely is not 0, or some slider surely lies below its joint (the
-/// other root: inverse kinematics puts each slider above its joint). Requires a RoundingUpward.
+/// a_i . d, d = B_i - S_i: how far the joint lies above its slider along the rail (<= 0 for a
+/// pose of the readings: the upper root of inverse kinematics puts the slider above its joint
+/// along its rail). Requires a RoundingUpward.
+Interval along_rail(const Problem& p, int i, const Point3& d) {
+  if (p.vertical) return d[2];
+  const Point3& a = p.a[i];
+  return a[0] * d[0] + a[1] * d[1] + a[2] * d[2];
+}
+
+/// f_i = |C + D_k R(g) B'_i - S_i|^2 - l_i^2 over the box and its derivatives' enclosures;
+/// `excluded` when some f_i surely is not 0, or some slider surely lies below its joint along
+/// its rail (the other root: inverse kinematics puts each slider above its joint). Requires a
+/// RoundingUpward.
 struct Evaluation {
   std::array<Interval, kLegs> f;
   std::array<std::array<Interval, kDims>, kLegs> jacobian;
@@ -67,14 +85,14 @@ Evaluation evaluate(const Problem& p, const Vec& x, int chart) {
   Evaluation e;
   for (int i = 0; i < kLegs; ++i) {
     std::array<Dual, 3> r;
-    std::array<Interval, 3> d;
-    Interval f = -p.l2;
+    Point3 d;
+    Interval f = -p.l2[i];
     for (int c = 0; c < 3; ++c) {
       r[c] = detail::rotate_component(R, c, p.b[i]) * Interval(sign[c]);
-      d[c] = x[c] + r[c].v - Interval(p.s[i][c]);
+      d[c] = x[c] + r[c].v - p.s[i][c];
       f += detail::square(d[c]);
     }
-    if (d[2].lower() > 0.0 || f.lower() > 0.0 || f.upper() < 0.0) e.excluded = true;
+    if (along_rail(p, i, d).lower() > 0.0 || f.lower() > 0.0 || f.upper() < 0.0) e.excluded = true;
     e.f[i] = f;
     for (int c = 0; c < 3; ++c) e.jacobian[i][c] = Interval(2.0) * d[c];
     for (int k = 0; k < 3; ++k) {
@@ -107,42 +125,49 @@ Arms arms_of(const Problem& p, const Box& box) {
 Evaluation values_over(const Problem& p, const Box& box, const Arms& arms) {
   Evaluation e;
   for (int i = 0; i < kLegs; ++i) {
-    std::array<Interval, 3> d;
-    Interval f = -p.l2;
+    Point3 d;
+    Interval f = -p.l2[i];
     for (int c = 0; c < 3; ++c) {
-      d[c] = Interval(box.lower[c], box.upper[c]) + arms[i][c] - Interval(p.s[i][c]);
+      d[c] = Interval(box.lower[c], box.upper[c]) + arms[i][c] - p.s[i][c];
       f += detail::square(d[c]);
     }
-    if (d[2].lower() > 0.0 || f.lower() > 0.0 || f.upper() < 0.0) e.excluded = true;
+    if (along_rail(p, i, d).lower() > 0.0 || f.lower() > 0.0 || f.upper() < 0.0) e.excluded = true;
     e.f[i] = f;
   }
   return e;
 }
 
 /// The box shrunk to the poses that may satisfy every bar equation: for leg i and axis c,
-/// d_c^2 = l^2 - (the other two components squared), so |d_c| is at most the square root of
-/// l^2 less their smallest squares, and d_z <= 0 (the slider above its joint); C's coordinate
-/// c moves with d_c (d = C + r_i - S_i, r_i = arms[i], the box's). False when that leaves
-/// nothing. Requires a RoundingUpward.
+/// d_c^2 = l_i^2 - (the other two components squared), so |d_c| is at most the square root of
+/// l_i^2 less their smallest squares, and a_i . d <= 0 (the slider above its joint along its
+/// rail: d_z <= 0 on a vertical one, d_z <= -(a_x d_x + a_y d_y) / a_z on a tilted one); C's
+/// coordinate c moves with d_c (d = C + r_i - S_i, r_i = arms[i], the box's). False when that
+/// leaves nothing. Requires a RoundingUpward.
 bool contracted(const Problem& p, Box& box, const Arms& arms) {
   for (int i = 0; i < kLegs; ++i) {
-    const std::array<Interval, 3>& r = arms[i];
-    std::array<Interval, 3> d;
-    for (int c = 0; c < 3; ++c) d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - Interval(p.s[i][c]);
+    const Point3& r = arms[i];
+    Point3 d;
+    for (int c = 0; c < 3; ++c) d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - p.s[i][c];
     for (int c = 0; c < 3; ++c) {
-      Interval rest = p.l2;
+      Interval rest = p.l2[i];
       for (int o = 0; o < 3; ++o) {
         if (o == c) continue;
         rest -= detail::square(Interval(detail::mig(d[o])));
       }
       if (rest.upper() < 0.0) return false;
       const double reach = detail::sqrt_upward(rest.upper());
-      // C_c = d_c - r_c + S_ic with d_c in [-reach, reach] (at most 0 for z).
-      const Interval allowed = Interval(-reach, c == 2 ? 0.0 : reach) - r[c] + Interval(p.s[i][c]);
+      // C_c = d_c - r_c + S_ic with d_c in [-reach, reach] (and below the joint's side for z).
+      double top = reach;
+      if (c == 2) {
+        const Point3& a = p.a[i];
+        top = p.vertical ? 0.0 : std::min(reach, (-(a[0] * d[0] + a[1] * d[1]) / a[2]).upper());
+        if (top < -reach) return false;
+      }
+      const Interval allowed = Interval(-reach, top) - r[c] + p.s[i][c];
       box.lower[c] = std::max(box.lower[c], allowed.lower());
       box.upper[c] = std::min(box.upper[c], allowed.upper());
       if (!(box.lower[c] <= box.upper[c])) return false;
-      d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - Interval(p.s[i][c]);
+      d[c] = Interval(box.lower[c], box.upper[c]) + r[c] - p.s[i][c];
     }
   }
   return true;
@@ -218,30 +243,30 @@ Box contracted_to_zero(const Problem& p, Box box) {
   return box;
 }
 
-/// What a zero of the bar equations is. The equations |B_i - S_i|^2 = l^2 do not say on which
+/// What a zero of the bar equations is. The equations |B_i - S_i|^2 = l_i^2 do not say on which
 /// side of its joint a slider is; inverse kinematics puts each slider above (or level with) its
-/// joint (docs/model.md "Inverse kinematics"), so a zero is a pose of the heights exactly when
-/// d_z = B_i,z - S_i,z <= 0 for every leg.
+/// joint along its rail (docs/model.md "Inverse kinematics", "The machine as built": the upper
+/// root u_i), so a zero is a pose of the readings exactly when a_i . (B_i - S_i) <= 0 for every
+/// leg (d_z = B_i,z - S_i,z <= 0 on vertical rails).
 enum class Root : std::uint8_t {
-  mode,       ///< d_z <= 0 for every leg over the zero's box: a pose of these heights
-  other,      ///< d_z > 0 for some leg over the box: a slider below its joint
-  undecided,  ///< some d_z's enclosure holds 0 (a bar horizontal to within rounding)
+  mode,       ///< a_i . d_i <= 0 for every leg over the zero's box: a pose of these readings
+  other,      ///< a_i . d_i > 0 for some leg over the box: a slider below its joint
+  undecided,  ///< some a_i . d_i's enclosure holds 0 (a bar perpendicular to its rail to within rounding)
 };
 
 /// The root of the one zero in `box` (a box that holds it), by the interval signs of the six
-/// d_z over the box: never by a round trip through angles and inverse kinematics, which loses
-/// up to the square root of the rounding where a bar is nearly horizontal or the pitch is near
-/// +-pi/2. Requires a RoundingUpward.
+/// a_i . d_i over the box: never by a round trip through angles and inverse kinematics, which
+/// loses up to the square root of the rounding where a bar is nearly horizontal or the pitch is
+/// near +-pi/2. Requires a RoundingUpward.
 Root root_in(const Problem& p, const Box& box) {
-  const Interval g1(box.lower[3], box.upper[3]), g2(box.lower[4], box.upper[4]), g3(box.lower[5], box.upper[5]);
-  const detail::Rotation<Interval> R = detail::rotation_from_gibbs(g1, g2, g3);
-  const double sign = kChartSigns[static_cast<std::size_t>(box.chart)][2];
+  const Arms arms = arms_of(p, box);
   bool all_below = true;
   for (int i = 0; i < kLegs; ++i) {
-    const Interval d_z = Interval(box.lower[2], box.upper[2]) +
-                         detail::rotate_component(R, 2, p.b[i]) * Interval(sign) - Interval(p.s[i][2]);
-    if (d_z.lower() > 0.0) return Root::other;
-    all_below = all_below && d_z.upper() <= 0.0;
+    Point3 d;
+    for (int c = 0; c < 3; ++c) d[c] = Interval(box.lower[c], box.upper[c]) + arms[i][c] - p.s[i][c];
+    const Interval along = along_rail(p, i, d);
+    if (along.lower() > 0.0) return Root::other;
+    all_below = all_below && along.upper() <= 0.0;
   }
   return all_below ? Root::mode : Root::undecided;
 }
@@ -263,13 +288,13 @@ Matrix3 rotation_of(const std::array<double, kDims>& x, int chart) {
   return Eigen::DiagonalMatrix<double, 3>(s[0], s[1], s[2]) * rotation_from_gibbs(Vector3(x[3], x[4], x[5]));
 }
 
-/// The largest | |B_i - S_i| - l | at the pose (c, R) (mm).
+/// The largest | |B_i - S_i| - l_i | at the pose (c, R) (mm).
 double bar_residual(const Robot& robot, const SliderHeights& z, const Vector3& c, const Matrix3& R) {
   double worst = 0.0;
   for (int i = 0; i < kLegs; ++i) {
-    const Vector3 s(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
-    const Vector3 b = c + R * robot.joints_P()[i];
-    worst = std::max(worst, std::abs((b - s).norm() - robot.parameters().bar_length));
+    const Leg& leg = robot.leg(i);
+    const Vector3 b = c + R * leg.joint_P;
+    worst = std::max(worst, std::abs((b - leg.slider_point_W(z[i])).norm() - leg.bar_length));
   }
   return worst;
 }
@@ -441,26 +466,40 @@ std::pair<Problem, std::vector<Box>> problem_of(const Robot& robot, const Slider
   Problem p;
   p.robot = &robot;
   p.z = z;
-  p.l = robot.parameters().bar_length;
-  // The domain of C: within l + |B'_i| of every slider (|C - S_i| <= |B_i - S_i| + |B_i - C|),
-  // and no higher than |B'_i| above it (the slider is above its joint); 1 mm wider for the
-  // rounding of these bounds.
+  p.vertical = robot.has_vertical_rails();
+  {
+    const RoundingUpward guard;
+    for (int i = 0; i < kLegs; ++i) {
+      const Leg& leg = robot.leg(i);
+      p.b[i] = leg.joint_P;
+      p.l2[i] = detail::square(Interval(leg.bar_length));
+      // S_i as Leg::slider_point_W writes it, enclosed: (P_x, P_y, z_i - o_i) exactly on a
+      // vertical rail.
+      const Vector3& P = leg.rail_point_W;
+      const Vector3& a = leg.rail_direction_W;
+      const Interval along = Interval(z[i]) - Interval(leg.encoder_offset);
+      const Interval travel = along - Interval(P.z());
+      p.s[i] = {Interval(P.x()) + travel * Interval(a.x()), Interval(P.y()) + travel * Interval(a.y()),
+                along + travel * (Interval(a.z()) - Interval(1.0))};
+      p.a[i] = {Interval(a.x()), Interval(a.y()), Interval(a.z())};
+    }
+  }
+  // The domain of C: within l_i + |B'_i| of every slider (|C - S_i| <= |B_i - S_i| + |B_i - C|),
+  // and no higher than |B'_i| above it along a vertical rail (the slider is above its joint:
+  // a_i . (C - S_i) <= |B'_i|, which on a rail tilted by theta_i allows at most
+  // |B'_i| + sin(theta_i) (l_i + |B'_i|) above it); 1 mm wider for the rounding of these bounds.
   std::array<double, 3> lo{-1e300, -1e300, -1e300}, hi{1e300, 1e300, 1e300};
   for (int i = 0; i < kLegs; ++i) {
-    p.b[i] = robot.joints_P()[i];
-    p.s[i] = Vector3(robot.rail_feet_W()[i].x(), robot.rail_feet_W()[i].y(), z[i]);
-    const double reach = p.l + p.b[i].norm() + 1.0;
+    const Leg& leg = robot.leg(i);
+    const double reach = leg.bar_length + p.b[i].norm() + 1.0;
+    const double tilt = std::hypot(leg.rail_direction_W.x(), leg.rail_direction_W.y());
     for (int c = 0; c < 3; ++c) {
-      lo[c] = std::max(lo[c], p.s[i][c] - reach);
-      hi[c] = std::min(hi[c], p.s[i][c] + (c == 2 ? p.b[i].norm() + 1.0 : reach));
+      lo[c] = std::max(lo[c], p.s[i][c].lower() - reach);
+      hi[c] = std::min(hi[c], p.s[i][c].upper() + (c == 2 ? p.b[i].norm() + tilt * reach + 1.0 : reach));
     }
   }
   const double s2 = 2.0 * robot.joint_radius();
   p.scale = {1.0, 1.0, 1.0, s2, s2, s2};
-  {
-    const RoundingUpward guard;
-    p.l2 = detail::square(Interval(p.l));
-  }
   std::vector<Box> roots;
   if (lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2]) {
     for (int chart = 3; chart >= 0; --chart) {
