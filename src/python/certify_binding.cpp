@@ -25,6 +25,7 @@ CertifyResult certify(const Robot& robot, double max_angle, double min_bar_angle
   o.threads = threads;
   o.record_tiles = false;
   if (const std::optional<std::string> error = find_certify_option_error(o)) throw py::value_error(*error);
+  if (const std::optional<std::string> error = find_certify_robot_error(robot)) throw py::value_error(*error);
   py::gil_scoped_release release;
   return certify_no_direct_singularity(robot, o);
 }

@@ -43,7 +43,7 @@ struct AssemblyMode {
   /// ill-conditioned: R_WP is the orientation, and poses are compared by it.
   Pose pose;
   Matrix3 R_WP;  ///< its orientation
-  /// The largest | |B_i - S_i| - l | of the six bars at (C, R_WP) (mm), S_i the slider.
+  /// The largest | |B_i - S_i| - l_i | of the six bars at (C, R_WP) (mm), S_i the slider.
   double residual = 0.0;
   /// The side (mm of joint motion) of the box proven by the Krawczyk test to hold this
   /// solution and no other.
@@ -57,8 +57,9 @@ struct AssemblyMode {
 struct AssemblyModes {
   std::vector<AssemblyMode> solutions;
   /// Zeros of the bar equations, each proven unique in its box, with a bar horizontal to within
-  /// rounding: the enclosure of some B_i,z - S_i,z over the box holds 0, so whether the slider
-  /// is above its joint (a mode) or below it (the other root) is not proven. Each makes the
+  /// rounding: the enclosure of some a_i . (B_i - S_i) over the box (B_i,z - S_i,z on a
+  /// vertical rail) holds 0, so whether the slider is above its joint along its rail (a mode)
+  /// or below it (the other root) is not proven. Each makes the
   /// answer not complete; none is dropped silently.
   std::vector<AssemblyMode> undecided_zeros;
   /// Every box of the domain was either excluded or holds one zero of the bar equations,
@@ -86,15 +87,14 @@ inline constexpr double kMaxAssemblyModeHeight = 1e6;
 /// `options`, or nothing.
 std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, const AssemblyModeOptions& options);
 
-/// Every pose q with inverse_kinematics(robot, q).z = z (each bar of length l from its joint up
-/// to its slider at height z_i), over the domain: C within l + |B'_i| of every slider S_i (so
-/// within the bars' reach), any orientation (four charts of the Gibbs vector, R = D_k R(g)
-/// with D_k the identity or a half turn about x, y or z and g in a cube of half side 17/16:
-/// every rotation has a quaternion whose largest component is the k-th, and then its Gibbs
-/// vector in that chart lies in [-1, 1]^3). A zero of the bar equations proven in a box is a
-/// mode when every B_i,z - S_i,z is proven <= 0 over that box, the other root when one is
-/// proven > 0, else undecided (AssemblyModes::undecided_zeros). Solutions in two charts are
-/// told apart by their positions and rotation matrices (1e-7 mm, 1e-7 in each entry), never by
+/// Every pose q with inverse_kinematics(robot, q).z = z (each bar of its own length l_i from its
+/// joint up its rail to its slider S_i at reading z_i: docs/model.md "The machine as built"),
+/// over the domain: C within l_i + |B'_i| of every slider S_i (so within the bars' reach), any orientation (four charts
+/// of the Gibbs vector, R = D_k R(g) with D_k the identity or a half turn about x, y or z and g in a cube of half side
+/// 17/16: every rotation has a quaternion whose largest component is the k-th, and then its Gibbs vector in that chart
+/// lies in [-1, 1]^3). A zero of the bar equations proven in a box is a mode when every a_i . (B_i - S_i) is proven <=
+/// 0 over that box, the other root when one is proven > 0, else undecided (AssemblyModes::undecided_zeros). Solutions
+/// in two charts are told apart by their positions and rotation matrices (1e-7 mm, 1e-7 in each entry), never by
 /// angles. Refuses (nothing searched, not complete, a note) when the floating-point unit fails
 /// the rounding probe. Throws std::invalid_argument with find_assembly_mode_error's message.
 AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {});

@@ -11,7 +11,8 @@ namespace hexaglide {
 /// horizontal: the interval form of docs/model.md "Workspace for a fixed orientation"'s conditions, each test pruning
 /// only what is surely outside (every bar reaches its rail; the fifteen platform points
 /// horizontally inside the base hexagon; a non-empty range of heights for the conditions
-/// linear in z). True means "may hold one". Thread-safe.
+/// linear in z). True means "may hold one". Thread-safe. Throws std::invalid_argument with
+/// find_certify_robot_error's message for a robot whose rails are not all vertical.
 bool box_may_hold_workspace_pose(const Robot& robot, const PoseBox& box, double max_angle, double min_bar_angle = 0.0);
 
 }  // namespace hexaglide

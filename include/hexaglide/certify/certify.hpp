@@ -70,6 +70,14 @@ struct CertifyOptions {
 /// zero budget, ...), or nothing when they can.
 std::optional<std::string> find_certify_option_error(const CertifyOptions& options);
 
+/// Why the certifier cannot treat `robot`, or nothing when it can. Its boxes are of (x, y, g)
+/// alone: with every rail vertical, moving C up or down moves every slider by as much and leaves
+/// Phi_q unchanged (docs/model.md "Singularities"), so the height is not a coordinate of the
+/// search. A tilted rail (docs/model.md "The machine as built") makes Phi_q depend on the
+/// height, and such a robot is refused rather than certified as if its rails were vertical.
+/// Each leg's own rail point, bar length, platform joint and encoder offset are used.
+std::optional<std::string> find_certify_robot_error(const Robot& robot);
+
 /// What the boxes projected on (x, y) were found to be; a tile shows the worst of the boxes
 /// over it, in this order from best to worst.
 enum class TileVerdict : std::uint8_t {
@@ -160,7 +168,8 @@ struct CertifyResult {
 /// SINGULAR proves that it does (a witness of the other sign, and a segment of the set across
 /// the sign change: singular_segment); UNKNOWN says which boxes stayed open, or that a
 /// witness was found but no segment to it could be proven inside the workspace. Throws
-/// std::invalid_argument with find_certify_option_error's message for bad options.
+/// std::invalid_argument with find_certify_option_error's message for bad options, and with
+/// find_certify_robot_error's for a robot it cannot treat.
 CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOptions& options);
 
 }  // namespace hexaglide

@@ -10,7 +10,8 @@ namespace hexaglide {
 /// det_phi_q) at every pose of `box` (at any height), computed in interval arithmetic rounded
 /// outward: the smaller of the natural enclosure and the mean-value form
 /// det(mid) + grad det(box) . (box - mid). Where a bar cannot reach its rail the radicand is
-/// taken as 0 (such poses are outside the workspace). Thread-safe.
+/// taken as 0 (such poses are outside the workspace). Thread-safe. Throws std::invalid_argument
+/// with find_certify_robot_error's message for a robot whose rails are not all vertical.
 Range det_phi_q_enclosure(const Robot& robot, const PoseBox& box);
 
 }  // namespace hexaglide

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "certify/box_model_detail.hpp"
+#include "hexaglide/certify/certify.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
 namespace hexaglide {
@@ -45,26 +47,40 @@ BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
   const double t_up = nudged(t, inf, 4), t_lo = nudged(t, 0.0, 4);
   const double s_lo = min_bar_angle > 0.0 ? std::max(0.0, nudged(std::sin(min_bar_angle), 0.0, 4)) : 0.0;
   const double s_up = min_bar_angle > 0.0 ? nudged(std::sin(min_bar_angle), inf, 4) : 0.0;
+  if (std::optional<std::string> e = find_certify_robot_error(r)) throw std::invalid_argument(*e);
   RoundingUpward guard;
-  for (int i = 0; i < kLegs; ++i) {
-    b_P[i] = r.joints_P()[i];
-    gx[i] = r.rail_feet_W()[i].x();
-    gy[i] = r.rail_feet_W()[i].y();
-  }
-  p_P = platform_points_P(r);
-  const Interval l(r.parameters().bar_length);
-  l2_i = square(l);
-  l2 = l2_i.upper();
-  min_bar_rise2 = Interval(square(Interval(s_lo) * l).lower());
-  min_bar_rise2_upper = square(Interval(s_up) * l).upper();
-  gibbs_max2 = square(Interval(t_up)).upper();
-  gibbs_inner2 = square(Interval(t_lo)).lower();
-  sqrt3_2 = sqrt(Interval(3.0)) / Interval(2.0);
-  apothem = Interval(r.parameters().base_radius) * sqrt3_2;
   rail_bottom = r.rail_bottom();
   rail_length = r.parameters().rail_length;
   rail_top_i = Interval(rail_bottom) + Interval(rail_length);
   rail_top = rail_top_i.upper();
+  bool equal_bars = true;
+  bar_length_product = Interval(1.0);
+  double largest_offset = 0.0, lowest_slider_top = inf;
+  for (int i = 0; i < kLegs; ++i) {
+    const Leg& leg = r.leg(i);
+    b_P[i] = leg.joint_P;
+    gx[i] = leg.rail_point_W.x();
+    gy[i] = leg.rail_point_W.y();
+    const Interval l(leg.bar_length);
+    l2[i] = square(l);
+    min_bar_rise2[i] = Interval(square(Interval(s_lo) * l).lower());
+    min_bar_rise2_upper[i] = square(Interval(s_up) * l).upper();
+    bar_length_product *= l;
+    equal_bars = equal_bars && leg.bar_length == r.bar_length(0);
+    slider_bottom[i] = Interval(leg.rail_point_W.z());
+    slider_top_i[i] = slider_bottom[i] + Interval(rail_length);
+    slider_top[i] = slider_top_i[i].upper();
+    bottom_offset[i] = slider_bottom[i] - Interval(rail_bottom);
+    largest_offset = std::max(largest_offset, mag(bottom_offset[i]));
+    lowest_slider_top = std::min(lowest_slider_top, slider_top[i]);
+  }
+  // Equal bars: l^6 as the thesis' robot has always had it (its figures to the last bit).
+  if (equal_bars) bar_length_product = boost::numeric::pow(Interval(r.bar_length(0)), 6);
+  p_P = platform_points_P(r);
+  gibbs_max2 = square(Interval(t_up)).upper();
+  gibbs_inner2 = square(Interval(t_lo)).lower();
+  sqrt3_2 = sqrt(Interval(3.0)) / Interval(2.0);
+  apothem = Interval(r.parameters().base_radius) * sqrt3_2;
   double bb = 0.0, pb = 0.0, pp = 0.0;
   for (int j = 0; j < kLegs; ++j)
     for (int i = 0; i < kLegs; ++i) {
@@ -81,10 +97,10 @@ BoxModel::BoxModel(const Robot& r, double max_angle_, double min_bar_angle_)
       pp = std::max(pp, largest_norm(p_minus_p[k][k2]));
     }
   }
-  // |(R v)_z| <= |v| and 0 <= w <= l: a pair whose terms can never conflict is skipped.
+  // |(R v)_z| <= |v| and 0 <= w <= l_i: a pair whose terms can never conflict is skipped.
   const double z_top = rail_bottom + rail_length;
-  slider_vs_top = pb > 0.999 * rail_length;
-  floor_vs_slider = pb + r.parameters().bar_length > 0.999 * z_top;
+  slider_vs_top = pb + largest_offset > 0.999 * rail_length;
+  floor_vs_slider = pb + r.longest_bar_length() > 0.999 * lowest_slider_top;
   floor_vs_top = pp > 0.999 * z_top;
 }
 
@@ -100,7 +116,7 @@ bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Int
   // Condition 1: every bar reaches its rail (radicand >= 0); and the bar-angle limit.
   for (int i = 0; i < kLegs; ++i) {
     if (legs.rad[i].upper() < 0.0) return true;
-    if (m.min_bar_angle > 0.0 && legs.rad[i].upper() < m.min_bar_rise2.lower()) return true;
+    if (m.min_bar_angle > 0.0 && legs.rad[i].upper() < m.min_bar_rise2[i].lower()) return true;
   }
   // Condition 3, horizontally: every platform point inside the base hexagon.
   const std::array<std::array<Interval, 2>, 6> normals = hexagon_normals(m);
@@ -111,23 +127,28 @@ bool surely_outside(const BoxModel& m, const BoxIntervals& b, const Rotation<Int
       if ((px * n[0] + py * n[1]).lower() > m.apothem.upper()) return true;
   }
   // The conditions linear in the height z of C leave no z: some lower bound on z (a slider
-  // at the bottom of its rail, z_i = z + r_iz + w_i >= z_g; a platform point above the floor,
-  // z + (R p)_z > 0) exceeds some upper bound (a slider at the top, z_i <= z_g + h_g; a point
-  // below the prism's top, z + (R p)_z <= z_g + h_g) at every point of the box. Each pair is
-  // one expression, so that the rotation enters once.
+  // at the bottom of its rail, z + r_iz + w_i >= P_i,z; a platform point above the floor,
+  // z + (R p)_z > 0) exceeds some upper bound (a slider at the top, z + r_jz + w_j <= P_j,z +
+  // h_g; a point below the prism's top, z + (R p)_z <= z_g + h_g) at every point of the box.
+  // Each pair is one expression, so that the rotation enters once; the rails' own bottoms enter
+  // as their offsets from z_g (0 on the thesis' robot).
   const Interval h_g(m.rail_length), top(m.rail_top);
   for (int i = 0; i < kLegs; ++i)
     for (int j = 0; j < kLegs; ++j)
-      if (i != j && (rotate_component(R, 2, m.b_minus_b[j][i]) + legs.w[j] - legs.w[i] - h_g).lower() > 0.0)
+      if (i != j && (rotate_component(R, 2, m.b_minus_b[j][i]) + legs.w[j] - legs.w[i] - h_g +
+                     (m.bottom_offset[i] - m.bottom_offset[j]))
+                            .lower() > 0.0)
         return true;
   if (m.slider_vs_top)
     for (int i = 0; i < kLegs; ++i)
       for (int k = 0; k < 15; ++k)
-        if ((rotate_component(R, 2, m.p_minus_b[k][i]) - legs.w[i] - h_g).lower() > 0.0) return true;
+        if ((rotate_component(R, 2, m.p_minus_b[k][i]) - legs.w[i] - h_g + m.bottom_offset[i]).lower() > 0.0)
+          return true;
   if (m.floor_vs_slider)
     for (int k = 0; k < 15; ++k)
       for (int j = 0; j < kLegs; ++j)
-        if ((legs.w[j] - rotate_component(R, 2, m.p_minus_b[k][j]) - top).lower() > 0.0) return true;
+        if ((legs.w[j] - rotate_component(R, 2, m.p_minus_b[k][j]) - Interval(m.slider_top[j])).lower() > 0.0)
+          return true;
   if (m.floor_vs_top)
     for (int k = 0; k < 15; ++k)
       for (int k2 = 0; k2 < 15; ++k2)
@@ -139,7 +160,7 @@ bool surely_inside(const BoxModel& m, const BoxIntervals& b, const Rotation<Inte
   // Condition 1 with room: the radicand above 0 (above the bar-angle limit's) everywhere.
   for (int i = 0; i < kLegs; ++i) {
     if (!(legs.rad[i].lower() > 0.0)) return false;
-    if (m.min_bar_angle > 0.0 && !(legs.rad[i].lower() > m.min_bar_rise2_upper)) return false;
+    if (m.min_bar_angle > 0.0 && !(legs.rad[i].lower() > m.min_bar_rise2_upper[i])) return false;
   }
   const std::array<std::array<Interval, 2>, 6> normals = hexagon_normals(m);
   for (int k = 0; k < 15; ++k) {
@@ -173,7 +194,7 @@ bool contracted_to_workspace(const BoxModel& m, PoseBox& box) {
       const Range& other = c == 0 ? box.y : box.x;
       const Interval d_other =
           Interval(other.lower, other.upper) + (c == 0 ? ry : rx) - Interval(c == 0 ? m.gy[i] : m.gx[i]);
-      const Interval rest = m.l2_i - m.min_bar_rise2 - square(Interval(mig(d_other)));
+      const Interval rest = m.l2[i] - m.min_bar_rise2[i] - square(Interval(mig(d_other)));
       if (rest.upper() < 0.0) return false;
       const double reach = sqrt_upward(rest.upper());
       const Interval allowed = Interval(-reach, reach) - (c == 0 ? rx : ry) + Interval(c == 0 ? m.gx[i] : m.gy[i]);
@@ -188,11 +209,11 @@ bool contracted_to_workspace(const BoxModel& m, PoseBox& box) {
 HeightRange height_range(const BoxModel& m, const Rotation<Interval>& R, const Legs<Interval>& legs) {
   // The tightest bounds, each taken on its inner side.
   double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
-  const Interval bottom(m.rail_bottom), top = m.rail_top_i;
+  const Interval top = m.rail_top_i;
   for (int i = 0; i < kLegs; ++i) {
     const Interval rise = legs.r[i][2] + legs.w[i];
-    lower = std::max(lower, (bottom - rise).upper());
-    upper = std::min(upper, (top - rise).lower());
+    lower = std::max(lower, (m.slider_bottom[i] - rise).upper());
+    upper = std::min(upper, (m.slider_top_i[i] - rise).lower());
   }
   for (int k = 0; k < 15; ++k) {
     const Interval pz = rotate_component(R, 2, m.p_P[k]);

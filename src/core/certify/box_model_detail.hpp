@@ -15,27 +15,42 @@ namespace hexaglide::detail {
 using Row = std::array<Interval, 6>;
 using IntervalMatrix = std::array<Row, 6>;
 
-/// The robot's constants as the box computations use them (computed once per robot).
+/// The robot's constants as the box computations use them (computed once per robot), each leg
+/// its own (docs/model.md "The machine as built"). The boxes leave C's height out, which only
+/// vertical rails allow (Phi_q then does not depend on it): the robot must have them
+/// (find_certify_robot_error).
 struct BoxModel {
   /// `max_angle`: the rotation-angle limit (rad, in (0, pi)); `min_bar_angle` (rad, >= 0).
+  /// Throws std::invalid_argument with find_certify_robot_error's message for a robot whose
+  /// rails are not all vertical.
   BoxModel(const Robot& robot, double max_angle, double min_bar_angle);
 
   const Robot* robot;
   double max_angle;
   double min_bar_angle;
-  std::array<Vector3, kLegs> b_P;             ///< joints B'_i, platform frame
-  std::array<double, kLegs> gx, gy;           ///< rail feet G_i (x, y)
-  std::array<Vector3, 15> p_P;                ///< the fifteen platform points (platform_points_P)
-  double l2;                                  ///< bar length squared (rounded up and down: see l2_lo)
-  Interval l2_i;                              ///< bar length squared, enclosed
-  Interval min_bar_rise2;                     ///< (l sin(min_bar_angle))^2 enclosed from below: 0 when no limit
-  double min_bar_rise2_upper;                 ///< an upper bound on it (the inside test's side)
-  double gibbs_max2;                          ///< an upper bound on tan(max_angle / 2)^2
-  double gibbs_inner2;                        ///< a lower bound on tan(max_angle / 2)^2 (witnesses stay inside)
-  Interval apothem;                           ///< r_b sqrt(3) / 2, enclosed
-  Interval sqrt3_2;                           ///< sqrt(3) / 2, enclosed
-  double rail_bottom, rail_top, rail_length;  ///< rail_top rounded up (pruning's side)
-  Interval rail_top_i;                        ///< rail_bottom + rail_length, enclosed
+  std::array<Vector3, kLegs> b_P;    ///< joints B'_i, platform frame
+  std::array<double, kLegs> gx, gy;  ///< the rails' axes (x, y): P_i's
+  std::array<Vector3, 15> p_P;       ///< the fifteen platform points (platform_points_P)
+  std::array<Interval, kLegs> l2;    ///< l_i^2, enclosed
+  /// (l_i sin(min_bar_angle))^2 enclosed from below (0 when no limit), and an upper bound on it
+  /// (the inside test's side).
+  std::array<Interval, kLegs> min_bar_rise2;
+  std::array<double, kLegs> min_bar_rise2_upper;
+  /// l_1 l_2 ... l_6, enclosed: det(Phi_q) is the determinant of the rows [d_i, r_i x d_i]
+  /// (d_i = l_i n_i) divided by it.
+  Interval bar_length_product;
+  double gibbs_max2;    ///< an upper bound on tan(max_angle / 2)^2
+  double gibbs_inner2;  ///< a lower bound on tan(max_angle / 2)^2 (witnesses stay inside)
+  Interval apothem;     ///< r_b sqrt(3) / 2, enclosed
+  Interval sqrt3_2;     ///< sqrt(3) / 2, enclosed
+  /// The base's floor height z_g, the prism's top (z_g + h_g, rounded up: pruning's side) and h_g.
+  double rail_bottom, rail_top, rail_length;
+  Interval rail_top_i;  ///< z_g + h_g, enclosed
+  /// Each rail's ends: P_i,z and P_i,z + h_g (enclosed, and the latter rounded up), and
+  /// P_i,z - z_g (enclosed: exactly 0 on the thesis' robot) for the pairs of the height
+  /// conditions.
+  std::array<Interval, kLegs> slider_bottom, slider_top_i, bottom_offset;
+  std::array<double, kLegs> slider_top;
   /// Differences of platform points, enclosed: joint j minus joint i, point k minus joint i,
   /// point k' minus point k (for the height conditions' pairs).
   using Vec = std::array<Interval, 3>;
@@ -88,8 +103,8 @@ S rotate_component(const Rotation<S>& R, int row, const std::array<Interval, 3>&
 }
 
 /// Per leg: r = R B'_i (joint about C), the horizontal offset (dx, dy) of the joint from its
-/// rail, the radicand l^2 - dx^2 - dy^2, its square root w (the bar's rise), and row i of
-/// Phi_q times l: [dx, dy, -w, (r x d)^T] with d = (dx, dy, -w) = l n_i (docs/model.md).
+/// rail, the radicand l_i^2 - dx^2 - dy^2, its square root w (the bar's rise), and row i of
+/// Phi_q times l_i: [dx, dy, -w, (r x d)^T] with d = (dx, dy, -w) = l_i n_i (docs/model.md).
 template <class S>
 struct Legs {
   std::array<std::array<S, 3>, kLegs> r;
@@ -112,7 +127,7 @@ Legs<S> evaluate_legs(const BoxModel& m, const S& x, const S& y, const Rotation<
     const S ey = y - Interval(m.gy[i]);
     const S dx = ex + r[0];
     const S dy = ey + r[1];
-    out.rad[i] = m.l2_i - square(dx) - square(dy);  // thesis eq. 4.4
+    out.rad[i] = m.l2[i] - square(dx) - square(dy);  // thesis eq. 4.4
     out.w[i] = sqrt(out.rad[i]);
     if constexpr (std::is_same_v<S, Dual>) {
       if (!out.w[i].bounded) {

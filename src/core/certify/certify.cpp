@@ -84,6 +84,18 @@ std::optional<std::string> find_certify_option_error(const CertifyOptions& o) {
   return std::nullopt;
 }
 
+std::optional<std::string> find_certify_robot_error(const Robot& robot) {
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3& a = robot.leg(i).rail_direction_W;
+    if (a.x() == 0.0 && a.y() == 0.0) continue;
+    return "certify needs vertical rails: rail " + std::to_string(i + 1) + " is tilted by " +
+           number(std::atan2(std::hypot(a.x(), a.y()), a.z())) +
+           " rad, which makes Phi_q depend on the platform's height, and the certifier's boxes leave the height out "
+           "(docs/model.md \"Singularities\"); it does not certify such a robot as if its rails were vertical";
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -402,8 +414,7 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
   {
     const detail::RoundingUpward guard;
     const PoseBox reference{{0, 0}, {0, 0}, {{{0, 0}, {0, 0}, {0, 0}}}};
-    const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.parameters().bar_length), 6);
-    const detail::Interval det = detail::scaled_determinant_enclosure(model, reference) / l6;
+    const detail::Interval det = detail::scaled_determinant_enclosure(model, reference) / model.bar_length_product;
     r.reference_det = {det.lower(), det.upper()};
     r.reference_sign = detail::sign_at(model, {0, 0, 0, 0, 0});
   }

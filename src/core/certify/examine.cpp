@@ -22,7 +22,7 @@ std::array<double, kBoxDims> middle_of(const PoseBox& box) {
   return p;
 }
 
-/// Phi_q's rows (times l) over the thin box at point p.
+/// Phi_q's rows (row i times l_i) over the thin box at point p.
 Matrix6Of<Interval> rows_at(const BoxModel& m, const std::array<double, kBoxDims>& p) {
   const Rotation<Interval> R = rotation_from_gibbs(point(p[2]), point(p[3]), point(p[4]));
   return evaluate_legs(m, point(p[0]), point(p[1]), R, true).rows;
@@ -240,8 +240,7 @@ namespace hexaglide {
 Range det_phi_q_enclosure(const Robot& robot, const PoseBox& box) {
   const detail::BoxModel model(robot, std::numbers::pi / 2.0, 0.0);
   const detail::RoundingUpward guard;
-  const detail::Interval l6 = boost::numeric::pow(detail::Interval(robot.parameters().bar_length), 6);
-  const detail::Interval det = detail::scaled_determinant_enclosure(model, box) / l6;
+  const detail::Interval det = detail::scaled_determinant_enclosure(model, box) / model.bar_length_product;
   return {det.lower(), det.upper()};
 }
 

@@ -45,7 +45,7 @@ inline Range& coordinate(PoseBox& b, int k) { return k == 0 ? b.x : k == 1 ? b.y
 /// of the determinant itself. Requires a RoundingUpward in scope.
 Examination examine_box(const BoxModel& m, const PoseBox& box, bool mean_value);
 
-/// An enclosure of det(Phi_q) * l^6 at the point (x, y, g), by elimination on the thin rows;
+/// An enclosure of det(Phi_q) * l_1 ... l_6 at the point (x, y, g), by elimination on the thin rows;
 /// nothing when a pivot cannot be told from 0. Requires a RoundingUpward in scope.
 std::optional<Interval> determinant_at(const BoxModel& m, const std::array<double, kBoxDims>& p);
 
@@ -53,7 +53,7 @@ std::optional<Interval> determinant_at(const BoxModel& m, const std::array<doubl
 /// of determinant_at. Requires a RoundingUpward in scope.
 int sign_at(const BoxModel& m, const std::array<double, kBoxDims>& p);
 
-/// det(Phi_q) * l^6 and the six radicands l^2 - dx^2 - dy^2 at the point p, with their
+/// det(Phi_q) * l_1 ... l_6 and the six radicands l_i^2 - dx^2 - dy^2 at the point p, with their
 /// gradients in (x, y, g1, g2, g3): duals over the thin box at p. For the searches that move
 /// a point (approximations: the proofs come after). Requires a RoundingUpward.
 struct PointDerivatives {
@@ -62,7 +62,7 @@ struct PointDerivatives {
 };
 PointDerivatives derivatives_at(const BoxModel& m, const std::array<double, kBoxDims>& p);
 
-/// An enclosure of det(Phi_q) * l^6 (the determinant of the rows [d, r x d]) over the box:
+/// An enclosure of det(Phi_q) * l_1 ... l_6 (the determinant of the rows [d, r x d]) over the box:
 /// the natural enclosure intersected with the mean-value form. Requires a RoundingUpward.
 Interval scaled_determinant_enclosure(const BoxModel& m, const PoseBox& box);
 

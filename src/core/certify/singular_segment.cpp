@@ -90,7 +90,7 @@ std::optional<double> common_height(const BoxModel& m, const Point& a, const Poi
 /// det(Phi_q) (raw, mm^3) at p, enclosed as its sign was proven. Precondition: it was.
 Range det_at(const BoxModel& m, const Point& p) {
   const RoundingUpward guard;
-  const Interval det = *determinant_at(m, p) / boost::numeric::pow(Interval(m.robot->parameters().bar_length), 6);
+  const Interval det = *determinant_at(m, p) / m.bar_length_product;
   return {det.lower(), det.upper()};
 }
 

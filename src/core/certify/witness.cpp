@@ -59,8 +59,7 @@ std::optional<CertifyWitness> confirm_witness(const BoxModel& m, const Point& p,
     if (!((square(b.g1) + square(b.g2) + square(b.g3)).upper() <= m.gibbs_inner2)) return std::nullopt;
     const Examination e = examine_box(m, box, true);
     if (e.finding != Finding::sign_known || e.sign != sign) return std::nullopt;
-    const Interval l6 = boost::numeric::pow(Interval(m.robot->parameters().bar_length), 6);
-    const Interval det = scaled_determinant_enclosure(m, box) / l6;
+    const Interval det = scaled_determinant_enclosure(m, box) / m.bar_length_product;
     if (certain_sign(det) != sign) return std::nullopt;
     w.det_phi_q = {det.lower(), det.upper()};
   }

@@ -226,5 +226,22 @@ TEST(CertifyE2e, BadInputIsTwoNamesTheFlagAndWritesNothing) {
   }
 }
 
+TEST(CertifyE2e, ARobotWithATiltedRailIsTwoNamesTheRailAndWritesNothing) {
+  TempDir dir;
+  // Rail 3 tilted by 5 mrad, the others vertical (their own rail points and bars).
+  dir.write("tilted.json", R"({"legs": [{"bar_length": 1000.05}, {"rail_point": [523.4, 656.8, 300.2]},
+                                        {"rail_direction": [0.005, 0, 1]}, {}, {}, {}]})");
+  const Outcome r = run(dir, "certify --max-angle 0.1 --region 0,10,0,10 --robot tilted.json");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("certify needs vertical rails: rail 3 is tilted by 0.0049999"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "hexaglide_output/certify.png"));
+  // The same legs with rail 3 vertical are certified, with their own geometry.
+  dir.write("vertical.json", R"({"legs": [{"bar_length": 1000.05}, {"rail_point": [523.4, 656.8, 300.2]},
+                                          {"encoder_offset": 2}, {}, {}, {}]})");
+  const Outcome v = run(dir, "certify --json --no-images --max-angle 0.1 --region 0,10,0,10 --robot vertical.json");
+  ASSERT_EQ(v.status, 0) << v.err;
+  EXPECT_EQ(json::parse(v.out)["answer"], "certified");
+}
+
 }  // namespace
 }  // namespace hexaglide::app::testing

@@ -50,7 +50,9 @@ void singularity_cells(const Robot& robot, const SingularityScanOptions& options
 }
 
 void certify_cells(const Robot& robot, const LimitOptions& options, DesignRow& row) {
-  if (const auto why = find_certify_option_error(options.certify)) {
+  std::optional<std::string> why = find_certify_option_error(options.certify);
+  if (!why) why = find_certify_robot_error(robot);
+  if (why) {
     row.cells.emplace_back();
     add_error(row, "certify: " + *why);
     return;

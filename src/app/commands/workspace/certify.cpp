@@ -318,6 +318,7 @@ ExitStatus run_certify(const CertifyCommandOptions& options, Context& ctx) {
   throw_if_invalid(find_certify_command_error(options));
   // The rest of the core's options (their defaults, for the command line).
   if (std::optional<std::string> e = find_certify_option_error(options.limit.certify)) throw InputError(*e);
+  if (std::optional<std::string> e = find_certify_robot_error(ctx.robot)) throw InputError(*e);
   return options.find_limit ? run_search(options, ctx) : run_once(options, ctx);
 }
 
