@@ -12,6 +12,7 @@
 #include "hexaglide/ball/platform_motion.hpp"
 #include "hexaglide/ball/reference_blend.hpp"
 #include "hexaglide/ball/simulation.hpp"
+#include "hexaglide/calibration/accuracy.hpp"
 #include "hexaglide/calibration/geometry_parameters.hpp"
 #include "hexaglide/certify/assembly_modes.hpp"
 #include "hexaglide/certify/box_model.hpp"

@@ -3,6 +3,7 @@
 add_library(hexaglide_core STATIC
   model/robot.cpp
   calibration/geometry_parameters.cpp
+  calibration/accuracy.cpp
   kinematics/pose.cpp
   kinematics/inverse_kinematics.cpp
   kinematics/jacobian.cpp

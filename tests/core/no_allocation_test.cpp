@@ -9,6 +9,7 @@
 #include "ball_rig.hpp"
 #include "core/feasibility/limited_robot.hpp"
 #include "hexaglide/ball/controller.hpp"
+#include "hexaglide/calibration/accuracy.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/dynamics/mechanism_dynamics.hpp"
@@ -68,6 +69,21 @@ TEST(NoAllocation, WorkspaceColumnAndConditioning) {
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(c.reachable());
   EXPECT_GT(k.condition, 1.0);
+}
+
+TEST(NoAllocation, PoseErrorAtAPose) {
+  // accuracy's per-pose step (docs/accuracy.md): the map allocates its points only.
+  const Robot robot;
+  Tolerances t;
+  t.parameters = parameters_of(kGeometryGroups);
+  t.sd.assign(t.parameters.size(), 0.05);
+  PoseErrorModel model(robot, t);
+  const AllocationCounter counter;
+  const std::optional<PoseError> a = model.evaluate(thesis::fig_5_2_pose());
+  const std::optional<PoseError> b = model.evaluate(Pose(60, -40, 450, 0.1, -0.05, 0.2));
+  EXPECT_EQ(counter.count(), 0u);
+  ASSERT_TRUE(a && b);
+  EXPECT_GT(a->position_rms, 0.0);
 }
 
 TEST(NoAllocation, JacobianAndItsAnalysis) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/pose.hpp"
 #include "hexaglide/model/robot.hpp"
 
@@ -64,5 +65,10 @@ void set_parameter(RobotParameters& p, const Robot& robot, const GeometryParamet
 /// a positive radicand (inverse_kinematics(robot, q).intersects() and no horizontal bar).
 Eigen::Matrix<double, 6, Eigen::Dynamic> reading_sensitivity(const Robot& robot, const Pose& q,
                                                              std::span<const GeometryParameter> parameters);
+
+/// The same at the pose of `ik` (inverse_kinematics at q, under the same precondition), into
+/// `out` (6 x parameters.size(), sized by the caller): no allocation, for a loop over poses.
+void reading_sensitivity(const Robot& robot, const IkResult& ik, std::span<const GeometryParameter> parameters,
+                         Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> out);
 
 }  // namespace hexaglide

@@ -120,8 +120,14 @@ void set_parameter(RobotParameters& p, const Robot& robot, const GeometryParamet
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> reading_sensitivity(const Robot& robot, const Pose& q,
                                                              std::span<const GeometryParameter> parameters) {
-  const IkResult ik = inverse_kinematics(robot, q);
-  Eigen::Matrix<double, 6, Eigen::Dynamic> out = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, parameters.size());
+  Eigen::Matrix<double, 6, Eigen::Dynamic> out(6, parameters.size());
+  reading_sensitivity(robot, inverse_kinematics(robot, q), parameters, out);
+  return out;
+}
+
+void reading_sensitivity(const Robot& robot, const IkResult& ik, std::span<const GeometryParameter> parameters,
+                         Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> out) {
+  out.setZero();
   for (std::size_t k = 0; k < parameters.size(); ++k) {
     const GeometryParameter& parameter = parameters[k];
     const int i = parameter.leg;
@@ -150,7 +156,6 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> reading_sensitivity(const Robot& robot,
     }
     out(i, static_cast<Eigen::Index>(k)) = derivative;
   }
-  return out;
 }
 
 }  // namespace hexaglide
