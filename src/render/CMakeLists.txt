@@ -34,9 +34,11 @@ add_library(hexaglide_render STATIC
   gl/pixel_box.cpp
   gl/renderer.cpp
   gl/scene.cpp
+  pictures/accuracy_map.cpp
   pictures/annotate.cpp
   pictures/ball_pictures.cpp
   pictures/certify_map.cpp
+  pictures/map_parts.cpp
   pictures/path_picture.cpp
   pictures/plot.cpp
   pictures/plot_panels.cpp

@@ -7,6 +7,7 @@
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/pose.hpp"
 #include "hexaglide/model/robot.hpp"
+#include "hexaglide/render/accuracy_map.hpp"
 #include "hexaglide/render/ball_pictures.hpp"
 #include "hexaglide/render/certify_map.hpp"
 #include "hexaglide/render/image.hpp"
@@ -71,6 +72,9 @@ class Renderer {
   /// The certification picture: `map`'s boxes projected on (x, y), coloured by verdict, over
   /// the base hexagon and rails of `robot`, with a legend and axes in mm (same scale in x and y).
   Image draw_certify_map(const Robot& robot, const CertifyMap& map);
+  /// The pose error over x-y sections of the workspace (accuracy_map.hpp), the base hexagon and
+  /// the rails of `robot` under each. Throws RenderError when the driver fails.
+  Image draw_accuracy_map(const Robot& robot, const AccuracyPicture& picture);
   /// The path of a platform point (path.png): on the left the robot at pose q (preconditions
   /// as draw_robot) in the perspective view with the path over it, coloured by time, its start
   /// and end marked, above a colour bar of time; on the right its three projections (x-y, x-z,

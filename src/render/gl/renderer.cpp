@@ -9,6 +9,7 @@
 #include "gl/osmesa_context.hpp"
 #include "gl/pixel_box.hpp"
 #include "gl/scene_detail.hpp"
+#include "pictures/accuracy_map_detail.hpp"
 #include "pictures/ball_pictures_detail.hpp"
 #include "pictures/certify_map_detail.hpp"
 #include "pictures/path_picture_detail.hpp"
@@ -635,6 +636,17 @@ Image Renderer::draw_certify_map(const Robot& robot, const CertifyMap& map) {
   Image image = r.render_flat();
   detail::annotate_plot(image, r.text, layout.plot, layout.frame);
   detail::annotate_certify_map(image, r.text, robot, map, layout.frame);
+  return image;
+}
+
+Image Renderer::draw_accuracy_map(const Robot& robot, const AccuracyPicture& picture) {
+  Impl& r = *impl_;
+  const detail::AccuracyLayout layout = detail::accuracy_layout(robot, picture, r.width, r.height);
+  r.mesh.clear();
+  r.mesh2.clear();
+  detail::build_accuracy_mesh(robot, picture, layout, r.mesh);
+  Image image = r.render_flat();
+  detail::annotate_accuracy(image, r.text, robot, picture, layout);
   return image;
 }
 

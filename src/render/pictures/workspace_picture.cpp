@@ -10,6 +10,7 @@
 
 #include "gl/scene_detail.hpp"
 #include "pictures/chart_colours.hpp"
+#include "pictures/map_parts_detail.hpp"
 #include "pictures/workspace_picture_detail.hpp"
 
 namespace hexaglide::render::detail {
@@ -40,13 +41,6 @@ void solid_box(const WorkspaceBoundary& b, Vector3d& lo, Vector3d& hi) {
 constexpr int kU[3] = {0, 1, 0};
 constexpr int kV[3] = {2, 2, 1};
 const char* const kAxisName[3] = {"x", "y", "z"};
-
-/// A tick spacing (mm) that leaves at least `min_pixels` between ticks.
-double tick_spacing(double mm_per_pixel, double min_pixels) {
-  for (double t : {25.0, 50.0, 100.0, 200.0, 250.0, 500.0, 1000.0, 2000.0, 5000.0})
-    if (t / mm_per_pixel >= min_pixels) return t;
-  return 10000.0;
-}
 
 }  // namespace
 
@@ -174,62 +168,14 @@ void build_section_panels(const WorkspacePicture& picture, const WorkspaceLayout
     const double u_plane = plane_of[kU[k]], v_plane = plane_of[kV[k]];
     dashed(p.to_pixel(u_plane, p.v0), p.to_pixel(u_plane, p.v1()));
     dashed(p.to_pixel(p.u0, v_plane), p.to_pixel(p.u1(), v_plane));
-    // The box.
-    const double w = 1.4 * s, h = w / 2;
-    mesh.flat_line(Vector3d(p.left - h, p.top, 0), Vector3d(p.right + h, p.top, 0), w, n, kAxis);
-    mesh.flat_line(Vector3d(p.left - h, p.bottom, 0), Vector3d(p.right + h, p.bottom, 0), w, n, kAxis);
-    mesh.flat_line(Vector3d(p.left, p.top, 0), Vector3d(p.left, p.bottom, 0), w, n, kAxis);
-    mesh.flat_line(Vector3d(p.right, p.top, 0), Vector3d(p.right, p.bottom, 0), w, n, kAxis);
+    build_panel_box(p, s, mesh);
   }
 }
-
-namespace {
-
-/// Labels of a logarithmic colour bar: the powers of ten inside the scale times 1 to 9, or
-/// times 1, 2, 5, or 1 alone, whichever gives at most eight.
-std::vector<double> bar_ticks(const ColourScale& scale) {
-  std::vector<double> ticks;
-  for (const std::vector<double>& mantissas :
-       {std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}, std::vector<double>{1, 2, 5}, std::vector<double>{1}}) {
-    ticks.clear();
-    for (int e = static_cast<int>(std::floor(std::log10(scale.low))); e <= std::ceil(std::log10(scale.high)); ++e)
-      for (double m : mantissas) {
-        const double v = m * std::pow(10.0, e);
-        if (v > scale.low && v < scale.high) ticks.push_back(v);
-      }
-    if (ticks.size() <= 8) break;
-  }
-  return ticks;
-}
-
-/// A condition number for a label: "2.6", "35", "1200", "2.7e+05".
-std::string short_number(double v) {
-  char text[32];
-  if (!std::isfinite(v)) return "\u221e";
-  if (v >= 1e5)
-    std::snprintf(text, sizeof text, "%.1e", v);
-  else if (v >= 100)
-    std::snprintf(text, sizeof text, "%.0f", v);
-  else if (v >= 10)
-    std::snprintf(text, sizeof text, "%.1f", v);
-  else
-    std::snprintf(text, sizeof text, "%.2f", v);
-  std::string s = text;
-  // Trim "2.00" to "2", "35.0" to "35".
-  if (s.find('.') != std::string::npos && s.find('e') == std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  return s;
-}
-
-}  // namespace
 
 void annotate_workspace(Image& image, TextPainter& text, const Robot& robot, const Camera& camera,
                         const WorkspacePicture& picture, const WorkspaceLayout& layout) {
   const double s = layout.scale;
   const auto px = [s](double v) { return static_cast<int>(std::lround(v * s)); };
-  const auto ix = [](double v) { return static_cast<int>(std::lround(v)); };
 
   // The world axes' names beyond their arrows, as in the robot pictures; not z, whose arrow
   // stands inside the solid (the workspace is above the base's centre).
@@ -249,49 +195,12 @@ void annotate_workspace(Image& image, TextPainter& text, const Robot& robot, con
   text.draw(image, 16 * s, layout.title_height * 0.70, picture.title, title);
 
   // Colour bar: low at the bottom, high at the top, labelled to its left.
-  const ColourScale& scale = picture.scale;
-  for (int y = ix(layout.bar_top); y < ix(layout.bar_bottom); ++y) {
-    const double t = (layout.bar_bottom - (y + 0.5)) / (layout.bar_bottom - layout.bar_top);
-    fill_rect(image, ix(layout.bar_left), y, ix(layout.bar_right), y + 1, ColourScale::at(t));
-  }
-  const Rgb frame{120, 124, 132};
-  fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_top) - 1, ix(layout.bar_right) + 1, ix(layout.bar_top),
-            frame);
-  fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_bottom), ix(layout.bar_right) + 1, ix(layout.bar_bottom) + 1,
-            frame);
-  fill_rect(image, ix(layout.bar_left) - 1, ix(layout.bar_top), ix(layout.bar_left), ix(layout.bar_bottom), frame);
-  fill_rect(image, ix(layout.bar_right), ix(layout.bar_top), ix(layout.bar_right) + 1, ix(layout.bar_bottom), frame);
-  const TextStyle tick{px(13), Weight::regular, Rgb{50, 54, 62}, 2};
-  const double cap = text.cap_height(tick.size, tick.weight);
-  const auto bar_y = [&](double v) {
-    return layout.bar_bottom - scale.position(v) * (layout.bar_bottom - layout.bar_top);
-  };
-  double widest = 0;
-  for (double v : bar_ticks(scale)) {
-    const double y = bar_y(v);
-    fill_rect(image, ix(layout.bar_left - 5 * s), ix(y - 0.6 * s), ix(layout.bar_left), ix(y + 0.6 * s), kAxis);
-    // Clear of the bold end labels above and below the bar.
-    if (y - layout.bar_top < 16 * s || layout.bar_bottom - y < 16 * s) continue;
-    const std::string label = short_number(v);
-    text.draw(image, layout.bar_left - 8 * s, y + cap / 2, label, tick, Align::right);
-    widest = std::max(widest, text.width(label, tick));
-  }
-  // The ends: the lowest value, and the highest (with a "at least" when values above it were
-  // clamped to its colour).
-  const TextStyle end{px(13), Weight::bold, kInk, 2};
-  text.draw(image, layout.bar_right, layout.bar_bottom + 16 * s, short_number(scale.low), end, Align::right);
-  text.draw(image, layout.bar_right, layout.bar_top - 7 * s,
-            (picture.scale_clamped ? "≥ " : "") + short_number(scale.high), end, Align::right);
-  if (picture.scale_mark > scale.low && picture.scale_mark < scale.high) {
-    const double y = bar_y(picture.scale_mark);
-    fill_rect(image, ix(layout.bar_left - 3 * s), ix(y - 1.0 * s), ix(layout.bar_right + 3 * s), ix(y + 1.0 * s), kInk);
-  }
-  text.draw_vertical_centred(image, layout.bar_left - 24 * s - widest, 0.5 * (layout.bar_top + layout.bar_bottom),
-                             picture.scale_label, TextStyle{px(14), Weight::regular, kInk, 2});
+  draw_colour_bar(image, text, s,
+                  {layout.bar_left, layout.bar_top, layout.bar_right, layout.bar_bottom, picture.scale,
+                   picture.scale_label, picture.scale_clamped, picture.scale_mark});
 
   // Panels: title, tick labels, axis names.
   const TextStyle panel_title{px(14), Weight::bold, kInk};
-  const TextStyle name{px(13), Weight::regular, kInk};
   const char* const plane_name[3] = {"y", "x", "z"};
   const char* const section_name[3] = {"x\u2013z section", "y\u2013z section", "x\u2013y section"};
   for (int k = 0; k < 3; ++k) {
@@ -301,29 +210,11 @@ void annotate_workspace(Image& image, TextPainter& text, const Robot& robot, con
               std::string(section_name[k]) + " at " + plane_name[k] + " = " + format_fixed(section.at, 0) + " mm" +
                   (section.empty() ? " (empty)" : ""),
               panel_title, Align::centre);
-    for (double u = std::ceil(p.u0 / p.tick) * p.tick; u <= p.u1(); u += p.tick)
-      text.draw(image, p.to_pixel(u, 0).x(), p.bottom + 8 * s + cap, format_fixed(u, 0), tick, Align::centre);
-    double widest_v = 0;
-    for (double v = std::ceil(p.v0 / p.tick) * p.tick; v <= p.v1(); v += p.tick) {
-      const std::string label = format_fixed(v, 0);
-      text.draw(image, p.left - 8 * s, p.to_pixel(0, v).y() + cap / 2, label, tick, Align::right);
-      widest_v = std::max(widest_v, text.width(label, tick));
-    }
-    text.draw(image, 0.5 * (p.left + p.right), p.bottom + 30 * s, std::string(kAxisName[kU[k]]) + " (mm)", name,
-              Align::centre);
-    text.draw_vertical_centred(image, p.left - 12 * s - widest_v, 0.5 * (p.top + p.bottom),
-                               std::string(kAxisName[kV[k]]) + " (mm)", name);
+    annotate_panel_axes(image, text, p, s, std::string(kAxisName[kU[k]]) + " (mm)",
+                        std::string(kAxisName[kV[k]]) + " (mm)");
   }
 
-  // Caption band.
-  const int y0 = image.height - layout.caption_height;
-  fill_rect(image, 0, y0, image.width, image.height, Rgb{246, 247, 249});
-  fill_rect(image, 0, y0, image.width, y0 + std::max(1, px(1)), Rgb{210, 213, 220});
-  TextStyle line{px(15), Weight::regular, kInk};
-  for (const std::string& c : picture.caption)
-    while (line.size > px(10) && text.width(c, line) > image.width - 32 * s) --line.size;
-  text.draw(image, 16 * s, y0 + 25 * s, picture.caption[0], line);
-  text.draw(image, 16 * s, y0 + 53 * s, picture.caption[1], line);
+  draw_caption_band(image, text, s, layout.caption_height, picture.caption);
 }
 
 }  // namespace hexaglide::render::detail

@@ -6,24 +6,10 @@
 #include "gl/mesh.hpp"
 #include "hexaglide/render/scene.hpp"
 #include "hexaglide/render/workspace_picture.hpp"
+#include "pictures/map_parts_detail.hpp"
 #include "raster/canvas.hpp"
 
 namespace hexaglide::render::detail {
-
-/// One section's panel: its box and the data (u, v, mm) to pixel mapping, equal in both axes.
-struct SectionPanel {
-  double left = 0, top = 0, right = 0, bottom = 0;  ///< the plot box, pixels
-  double u0 = 0, v0 = 0;                            ///< data at the box's bottom-left corner
-  double mm_per_pixel = 1;
-  double tick = 100;     ///< tick spacing, mm
-  double panel_top = 0;  ///< where the panel's title goes
-
-  Eigen::Vector2d to_pixel(double u, double v) const {
-    return {left + (u - u0) / mm_per_pixel, bottom - (v - v0) / mm_per_pixel};
-  }
-  double u1() const { return u0 + (right - left) * mm_per_pixel; }
-  double v1() const { return v0 + (bottom - top) * mm_per_pixel; }
-};
 
 /// Where everything goes in a width x height workspace picture.
 struct WorkspaceLayout {
