@@ -12,7 +12,9 @@ pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 add_library(hexaglide_app_shared STATIC
   input/csv.cpp
   input/force_table.cpp
+  input/json_file.cpp
   input/robot_file.cpp
+  input/tolerances_file.cpp
   output/report_format.cpp)
 target_include_directories(hexaglide_app_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexaglide_app_shared PUBLIC hexaglide::core nlohmann_json::nlohmann_json PRIVATE hexaglide_warnings)
@@ -31,6 +33,9 @@ add_library(hexaglide_app STATIC
   commands/ball/ball.cpp
   commands/ball/ball_cli.cpp
   commands/ball/ball_output.cpp
+  commands/calibration/accuracy.cpp
+  commands/calibration/accuracy_cli.cpp
+  commands/calibration/accuracy_picture.cpp
   commands/design/sweep.cpp
   commands/design/sweep_cli.cpp
   commands/design/sweep_csv.cpp

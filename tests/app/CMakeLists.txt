@@ -11,6 +11,7 @@ add_executable(app_tests
   prompt_test.cpp
   report_format_test.cpp
   robot_file_test.cpp
+  tolerances_file_test.cpp
   values_test.cpp)
 target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
 hexaglide_precompile(app_tests <Eigen/Dense> <filesystem> <gtest/gtest.h> <string>)

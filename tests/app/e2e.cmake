@@ -2,6 +2,7 @@
 # check what it prints, the files it writes and its exit status (docs/interface.md).
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(app_e2e_tests
+  e2e/accuracy_e2e_test.cpp
   e2e/ball_e2e_test.cpp
   e2e/batch_e2e_test.cpp
   e2e/certify_e2e_test.cpp

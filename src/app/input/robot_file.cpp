@@ -1,9 +1,6 @@
 #include "input/robot_file.hpp"
 
 #include <array>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <string>
@@ -11,13 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_status.hpp"
+#include "input/json_file.hpp"
 
 namespace hexaglide::app {
 namespace {
 
 using nlohmann::json;
-
-constexpr std::size_t kMaxRobotFileSize = std::size_t{1} << 20;
 
 /// Reads the number at `key` into `target`, or throws naming the dotted key.
 void read_number(const json& value, const std::string& key, std::string_view source, double& target) {
@@ -66,17 +62,7 @@ void read_object(const json& object, const std::string& prefix, std::string_view
 }  // namespace
 
 RobotParameters parse_robot_parameters(std::string_view json_text, std::string_view source) {
-  json root;
-  try {
-    root = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::exception& e) {
-    // A parse_error reads "[json.exception.parse_error.101] parse error at line 2, column 5: ...";
-    // a number too large for a double ("1e400") is an out_of_range error while parsing.
-    std::string message = e.what();
-    const std::size_t at = message.find("] ");
-    if (at != std::string::npos) message.erase(0, at + 2);
-    throw InputError(std::string(source) + ": not valid JSON: " + message);
-  }
+  const json root = parse_json_text(json_text, source);
   return robot_parameters_from_json(root, source);
 }
 
@@ -205,20 +191,7 @@ RobotParameters robot_parameters_from_json(const nlohmann::json& root, std::stri
 }
 
 RobotParameters load_robot_parameters(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError("cannot read robot file '" + file.string() + "': it is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot read robot file '" + file.string() + "': " + std::strerror(errno));
-  // A parameter file is a few hundred bytes; the cap keeps /dev/zero or a wrong file from
-  // filling the memory.
-  std::string text(kMaxRobotFileSize + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw InputError("cannot read robot file '" + file.string() + "': read error");
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxRobotFileSize)
-    throw InputError("robot file '" + file.string() + "' is larger than 1 MiB: not a parameter file");
-  return parse_robot_parameters(text, file.string());
+  return parse_robot_parameters(read_parameter_file(file, "robot file"), file.string());
 }
 
 Robot load_robot(const std::filesystem::path& file) {
