@@ -4,7 +4,8 @@
 # OSMesa only when a picture is drawn), so that the part of each figure that is start-up can be
 # told apart.
 # Medians of 9 runs (3 for the scan). Targets: workspace at 10 mm without images <= 50 ms,
-# at 2 mm <= 0.5 s; the scan at its defaults <= 10 s.
+# at 2 mm <= 0.5 s; the scan at its defaults <= 10 s; accuracy at 10 mm with its picture and
+# Monte Carlo check <= 2 s.
 # Usage: scripts/bench_workspace.sh [BUILD_DIR]   (default: builds Release in build/bench)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -36,3 +37,6 @@ echo "  the same at (pi/6, pi/6, 0):              $(median_ms 9 "$hx" workspace 
 echo "workspace --no-images, step 2 mm:           $(median_ms 5 "$hx" workspace --no-images --step 2 -o "$out") ms (target <= 500 ms)"
 echo "workspace with workspace.png, step 10 mm:   $(median_ms 5 "$hx" workspace -o "$out") ms"
 echo "singularities (defaults):                   $(median_ms 3 "$hx" singularities) ms (target <= 10000 ms)"
+printf '{"bar_length": 0.05, "rail_point": 0.1, "platform_joint": 0.05, "rail_direction": 0.0005, "encoder_offset": 0.01}' > "$out/tolerances.json"
+echo "accuracy --no-images, step 10 mm:           $(median_ms 5 "$hx" accuracy --tolerances "$out/tolerances.json" --no-images -o "$out") ms"
+echo "accuracy with accuracy.png, step 10 mm:     $(median_ms 5 "$hx" accuracy --tolerances "$out/tolerances.json" -o "$out") ms (target <= 2000 ms)"

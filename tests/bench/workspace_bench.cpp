@@ -1,10 +1,12 @@
 // The workspace for a fixed orientation (closed form per column, against the thesis'
-// point-by-point way), its boundary mesh, and the singularity scan at its defaults.
+// point-by-point way), its boundary mesh, the singularity scan at its defaults, and the accuracy
+// map over it (docs/accuracy.md).
 // See README.md beside this file for what the figures mean.
 #include <numbers>
 
 #include <benchmark/benchmark.h>
 
+#include "hexaglide/calibration/accuracy.hpp"
 #include "hexaglide/workspace/singularity_scan.hpp"
 #include "hexaglide/workspace/workspace.hpp"
 #include "hexaglide/workspace/workspace_boundary.hpp"
@@ -25,6 +27,33 @@ void BM_Workspace10mm(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compute_workspace(robot, rpy, 10.0).volume);
 }
 BENCHMARK(BM_Workspace10mm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// docs/interface.md's example tolerances: all 54 parameters.
+Tolerances example_tolerances() {
+  Tolerances t;
+  t.parameters = parameters_of(kGeometryGroups);
+  for (const GeometryParameter& p : t.parameters)
+    t.sd.push_back(p.group == GeometryGroup::rail_direction ? 0.0005
+                   : p.group == GeometryGroup::rail_point   ? 0.1
+                                                            : 0.05);
+  return t;
+}
+
+void BM_AccuracyMap10mm(benchmark::State& state) {
+  const Robot robot;
+  const Vector3 rpy = orientation(state);
+  const Tolerances t = example_tolerances();
+  for (auto _ : state) benchmark::DoNotOptimize(map_accuracy(robot, t, rpy, 10.0).position_rms);
+}
+BENCHMARK(BM_AccuracyMap10mm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_AccuracyMonteCarlo200(benchmark::State& state) {
+  const Robot robot;
+  const Tolerances t = example_tolerances();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(monte_carlo_pose_error(robot, t, Pose(0, 0, 450, 0, 0, 0), 200, 1).position_rms);
+}
+BENCHMARK(BM_AccuracyMonteCarlo200)->Unit(benchmark::kMillisecond);
 
 void BM_Workspace2mm(benchmark::State& state) {
   const Robot robot;
