@@ -1,5 +1,7 @@
 // The tolerances file of `accuracy` (docs/interface.md "Robot parameters"): groups, a leg's group
 // and names, the more specific winning whatever the keys' order, and every way to be wrong.
+// Breakage tried: the later key winning instead of the more specific (the precedence check
+// dropped): the first test fails (leg 1's rail point takes the group's 0.1).
 #include "input/tolerances_file.hpp"
 
 #include <string>
