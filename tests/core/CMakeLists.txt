@@ -11,10 +11,12 @@ add_executable(core_tests
   certify/certify_test.cpp
   certify/examine_box_test.cpp
   dynamics/actuator_sizing_test.cpp
+  dynamics/as_built_dynamics_test.cpp
   dynamics/forward_dynamics_test.cpp
   dynamics/inverse_dynamics_test.cpp
   dynamics/mechanism_dynamics_test.cpp
   dynamics/platform_dynamics_test.cpp
+  feasibility/retime_per_leg_friction_test.cpp
   feasibility/retime_test.cpp
   feasibility/trajectory_check_test.cpp
   kinematics/direct_singularity_test.cpp

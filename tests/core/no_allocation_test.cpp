@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
+#include "as_built_robot.hpp"
 #include "ball_rig.hpp"
 #include "core/feasibility/limited_robot.hpp"
 #include "hexaglide/ball/controller.hpp"
@@ -121,47 +122,56 @@ TEST(NoAllocation, NonFiniteInputs) {
 
 TEST(NoAllocation, DynamicsStepWrenchAndInverseDynamics) {
   // What a 1 kHz controller calls: one RK4 step (four wrench evaluations), the wrench and its
-  // inverse, Newton-Euler both ways, and the loads of one instant.
-  const Robot robot;
-  ConstantForces holding(Vector6::Constant(-3.0 * 9.81 / 6.0));
-  PlatformState state = PlatformState::at_rest(thesis::fig_5_2_pose());
-  state.w_W = Vector3(0.1, -0.2, 0.3);
-  const IkResult ik = inverse_kinematics(robot, thesis::fig_5_2_pose());
-  const AllocationCounter counter;
-  const StepStatus status = rk4_step(robot, holding, 0.0, 1e-3, state);
-  const std::optional<Vector6> sigma = actuator_wrench(robot, ik, Vector6::Constant(-5.0));
-  const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, ik, *sigma);
-  const Vector6 a = platform_acceleration(robot, state.R_WP(), state.w_W, *sigma);
-  const Vector6 back = wrench_for_acceleration(robot, state.R_WP(), state.w_W, a);
-  const std::optional<ActuatorLoads> loads = actuator_loads(robot, state.pose(), state.twist(), a);
-  EXPECT_EQ(counter.count(), 0u);
-  EXPECT_EQ(status, StepStatus::ok);
-  ASSERT_TRUE(tau && loads);
-  EXPECT_LE((back - *sigma).norm(), 1e-9);
+  // inverse, Newton-Euler both ways, and the loads of one instant; for the thesis' plate and
+  // for a full inertia tensor (solved by Cholesky).
+  RobotParameters tensor;
+  tensor.platform.inertia = test::as_built_parameters(32).platform.inertia;
+  for (const Robot& robot : {Robot(), Robot(tensor)}) {
+    ConstantForces holding(Vector6::Constant(-3.0 * 9.81 / 6.0));
+    PlatformState state = PlatformState::at_rest(thesis::fig_5_2_pose());
+    state.w_W = Vector3(0.1, -0.2, 0.3);
+    const IkResult ik = inverse_kinematics(robot, thesis::fig_5_2_pose());
+    const AllocationCounter counter;
+    const StepStatus status = rk4_step(robot, holding, 0.0, 1e-3, state);
+    const std::optional<Vector6> sigma = actuator_wrench(robot, ik, Vector6::Constant(-5.0));
+    const std::optional<Vector6> tau = actuator_forces_for_wrench(robot, ik, *sigma);
+    const Vector6 a = platform_acceleration(robot, state.R_WP(), state.w_W, *sigma);
+    const Vector6 back = wrench_for_acceleration(robot, state.R_WP(), state.w_W, a);
+    const std::optional<ActuatorLoads> loads = actuator_loads(robot, state.pose(), state.twist(), a);
+    EXPECT_EQ(counter.count(), 0u);
+    EXPECT_EQ(status, StepStatus::ok);
+    ASSERT_TRUE(tau && loads);
+    EXPECT_LE((back - *sigma).norm(), 1e-9);
+  }
 }
 
 TEST(NoAllocation, DynamicsWithSliderAndBarMasses) {
-  // The same calls with the whole mechanism's mass matrix, friction and a payload.
+  // The same calls with the whole mechanism's mass matrix, friction and a payload: lab.json's
+  // masses, and a machine as built (each leg's geometry, masses and friction its own, the
+  // platform's centre of mass off C and a full inertia tensor).
   RobotParameters p;
   p.legs = LegParameters{.slider_mass = 1.2, .bar_mass = 0.35, .viscous_friction = 20.0, .coulomb_friction = 2.0};
   p.payload = PayloadParameters{.mass = 0.4, .position_P = Vector3(30.0, -20.0, 25.0)};
-  const Robot robot(p);
-  ConstantForces holding(Vector6::Constant(-20.0));
-  PlatformState state = PlatformState::at_rest(thesis::fig_5_2_pose());
-  state.w_W = Vector3(0.1, -0.2, 0.3);
-  const Vector6 a = Vector6::Constant(100.0);
-  const AllocationCounter counter;
-  const StepStatus status = rk4_step(robot, holding, 0.0, 1e-3, state);
-  const std::optional<ActuatorLoads> loads = actuator_loads(robot, state.pose(), state.twist(), a);
-  const std::optional<ForceBreakdown> parts = actuator_force_breakdown(robot, state.pose(), state.twist(), a);
-  const std::optional<MechanismInstant> at = mechanism_instant(robot, state.p_WC, state.R_WP(), state.twist());
-  const Matrix6 m = mass_matrix(robot, *at);
-  const Vector6 back = mechanism_acceleration(robot, *at, loads->forces);
-  EXPECT_EQ(counter.count(), 0u);
-  EXPECT_EQ(status, StepStatus::ok);
-  ASSERT_TRUE(loads && parts);
-  EXPECT_GT(m.trace(), 0.0);
-  EXPECT_LE((back - a).norm(), 1e-6);
+  for (const Robot& robot : {Robot(p), Robot(test::as_built_parameters(31))}) {
+    ConstantForces holding(Vector6::Constant(-20.0));
+    PlatformState state = PlatformState::at_rest(thesis::fig_5_2_pose());
+    state.w_W = Vector3(0.1, -0.2, 0.3);
+    const Vector6 a = Vector6::Constant(100.0);
+    const AllocationCounter counter;
+    const StepStatus status = rk4_step(robot, holding, 0.0, 1e-3, state);
+    const std::optional<ActuatorLoads> loads = actuator_loads(robot, state.pose(), state.twist(), a);
+    const std::optional<ForceBreakdown> parts = actuator_force_breakdown(robot, state.pose(), state.twist(), a);
+    const std::optional<MechanismInstant> at = mechanism_instant(robot, state.p_WC, state.R_WP(), state.twist());
+    const Matrix6 m = mass_matrix(robot, *at);
+    const Vector6 back = mechanism_acceleration(robot, *at, loads->forces);
+    const double energy = mechanism_kinetic_energy(robot, *at) + mechanism_potential_energy(robot, *at);
+    EXPECT_EQ(counter.count(), 0u);
+    EXPECT_EQ(status, StepStatus::ok);
+    ASSERT_TRUE(loads && parts);
+    EXPECT_GT(m.trace(), 0.0);
+    EXPECT_GT(energy, 0.0);
+    EXPECT_LE((back - a).norm(), 1e-6);
+  }
 }
 
 TEST(NoAllocation, JointAnglesAndClearances) {

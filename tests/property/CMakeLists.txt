@@ -7,6 +7,7 @@ find_package(rapidcheck REQUIRED)
 add_executable(property_tests
   certify_property_test.cpp
   check_property_test.cpp
+  dynamics_property_test.cpp
   fk_all_property_test.cpp
   property_main.cpp
   retime_property_test.cpp)

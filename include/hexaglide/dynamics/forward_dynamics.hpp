@@ -50,9 +50,10 @@ std::string_view describe(StepStatus status);
 /// The time derivative of the state at time t: (v_WC, a_WC) and the rates of the quaternion
 /// (1/2 (0, w_W) Q_WP, docs/model.md; the thesis' eq. 8.27 drops the 1/2) and of w_W, with the
 /// wrench Jinv^T (tau(t) + rail friction) at the state's pose: through the platform's
-/// Newton-Euler when only the platform has mass, through the whole mechanism's mass matrix
-/// (mechanism_dynamics.hpp) when the sliders, bars or a payload have mass. Components of `rate` in the order of
-/// PlatformState: p, v, then Q's coefficients (x, y, z, w), then w.
+/// Newton-Euler when only the platform has mass and its centre of mass is C, through the whole
+/// mechanism's mass matrix (mechanism_dynamics.hpp's uses_mechanism_dynamics) when the sliders,
+/// bars or a payload have mass or the centre of mass is off C. Components of `rate` in the
+/// order of PlatformState: p, v, then Q's coefficients (x, y, z, w), then w.
 using StateRate = Eigen::Matrix<double, 13, 1>;
 StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile, double t, const PlatformState& s,
                                StateRate& rate);

@@ -49,9 +49,10 @@ void differentiate_trajectory(std::span<const double> t, std::span<const Pose> q
 
 /// What the actuators do at one instant of a motion.
 struct ActuatorLoads {
-  Vector6 forces;               ///< tau (N), positive pushes the slider down
-  Vector6 slider_velocity;      ///< lambda_dot = Jinv twist (mm/s, positive down: -z_i dot)
-  Vector6 slider_acceleration;  ///< lambda_ddot (mm/s^2, positive down: -z_i ddot)
+  Vector6 forces;  ///< tau (N), positive pushes the slider down
+  /// lambda_dot = Jinv twist (mm/s, along the rail, positive down: -z_i dot)
+  Vector6 slider_velocity;
+  Vector6 slider_acceleration;  ///< lambda_ddot (mm/s^2, along the rail, positive down: -z_i ddot)
   /// Mechanical power tau_i lambda_dot_i of each actuator (W): positive when it drives.
   Vector6 power() const { return forces.cwiseProduct(slider_velocity) * kWattsPerNewtonMmPerS; }
 };
@@ -66,10 +67,11 @@ enum class InverseDynamicsFault {
 std::string_view describe(InverseDynamicsFault fault);
 
 /// The actuator forces for the platform at pose q with `twist` and `acceleration`, and the
-/// sliders' velocities and accelerations, or the fault. When only the platform has mass: thesis
-/// eqs. 8.34-8.39 (wrench_for_acceleration, then Jinv^T tau = sigma); when the sliders, bars or
-/// a payload have mass, sigma is the whole mechanism's (mechanism_dynamics.hpp's
-/// motion_forces). Rail friction f is then taken off: tau = Jinv^-T sigma - f. No allocation.
+/// sliders' velocities and accelerations, or the fault. When only the platform has mass, at C:
+/// thesis eqs. 8.34-8.39 (wrench_for_acceleration, then Jinv^T tau = sigma); when the sliders,
+/// bars or a payload have mass or the platform's centre of mass is off C, sigma is the whole
+/// mechanism's (mechanism_dynamics.hpp's motion_forces). Rail friction f is then taken off:
+/// tau = Jinv^-T sigma - f. No allocation.
 std::optional<ActuatorLoads> actuator_loads(const Robot& robot, const Pose& q, const Vector6& twist,
                                             const Vector6& acceleration, InverseDynamicsFault* fault = nullptr);
 

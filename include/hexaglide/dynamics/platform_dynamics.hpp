@@ -10,8 +10,9 @@
 /// - acceleration (a_WC, alpha_W): their time derivatives in the world frame (mm/s^2, rad/s^2);
 /// - wrench sigma = (F_C, M_C): the resultant force (N) and moment about C (N mm) of the six
 ///   bars on the platform, world frame;
-/// - actuator forces tau (N) along a_i = (0, 0, -1): a positive tau_i pushes slider i down,
-///   and the platform is held up by negative forces (tau_i = -m g / 6 at the reference pose).
+/// - actuator forces tau (N) along -a_i, a_i the rail's upward direction ((0, 0, 1) for the
+///   thesis' vertical rails): a positive tau_i pushes slider i down its rail, and the platform
+///   is held up by negative forces (tau_i = -m g / 6 at the reference pose).
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -44,10 +45,19 @@ struct PlatformState {
   Vector3 w_P() const { return R_WP().transpose() * w_W; }
 };
 
-/// The platform's central inertia in the platform frame, the principal moments of a thin
-/// equilateral plate of side b and mass m: (m b^2/24, m b^2/24, m b^2/12) (kg mm^2;
-/// docs/model.md corrects the thesis' eq. 8.3).
-Vector3 platform_inertia_P(const Robot& robot);
+/// The platform's inertia tensor about C in the platform frame (kg mm^2): the robot file's
+/// `platform.inertia` (given in kg m^2), or by default the thin equilateral plate of side b and
+/// mass m, diag(m b^2/24, m b^2/24, m b^2/12) (docs/model.md corrects the thesis' eq. 8.3).
+Matrix3 platform_inertia_P(const Robot& robot);
+
+/// c', the platform's centre of mass in the platform frame (mm): `platform.centre_of_mass`, or C
+/// (zero) by default (docs/model.md "The machine as built").
+Vector3 platform_centre_of_mass_P(const Robot& robot);
+
+/// True when the platform's centre of mass is off C: its weight then has a moment about C and
+/// its translation and rotation are coupled, which the closed-form Newton-Euler below does not
+/// take (mechanism_dynamics.hpp does).
+bool has_platform_centre_offset(const Robot& robot);
 
 /// Gravity's acceleration g_W = (0, 0, -g) in mm/s^2.
 Vector3 gravity_W(const Robot& robot);
@@ -76,28 +86,31 @@ std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkRe
 /// (a_WC, alpha_W) (mm/s^2, rad/s^2) of the platform with orientation R_WP and angular velocity
 /// w_W (rad/s) under the wrench sigma (N, N mm) and gravity:
 ///   m a = F_C + m g,   I w_P_dot = M_P - w_P x (I w_P),   alpha_W = R_WP w_P_dot,
-/// with w_P = R_WP^T w_W, M_P = R_WP^T M_C, I = platform_inertia_P.
+/// with w_P = R_WP^T w_W, M_P = R_WP^T M_C, I = platform_inertia_P (the plate's diagonal divided
+/// out, a full tensor solved by Cholesky). Precondition: the centre of mass at C
+/// (!has_platform_centre_offset).
 Vector6 platform_acceleration(const Robot& robot, const Matrix3& R_WP, const Vector3& w_W, const Vector6& sigma);
 
 /// Newton-Euler inverse (thesis eqs. 8.34, 8.35): the wrench sigma (N, N mm) the bars must apply
 /// for the platform to have acceleration (a_WC, alpha_W) at orientation R_WP and angular
 /// velocity w_W: F_C = m (a - g), M_C = I_W alpha_W + w_W x (I_W w_W), I_W = R I R^T.
-/// The inverse of platform_acceleration.
+/// The inverse of platform_acceleration. Precondition: the centre of mass at C.
 Vector6 wrench_for_acceleration(const Robot& robot, const Matrix3& R_WP, const Vector3& w_W,
                                 const Vector6& acceleration);
 
-/// Kinetic energy 1/2 m v^2 + 1/2 w_P . I w_P of the platform (J).
+/// Kinetic energy of the platform (J): 1/2 m v_C^2 + m v_C . (w x r) + 1/2 w_P . I w_P with
+/// r = R_WP c' and I about C.
 double kinetic_energy(const Robot& robot, const PlatformState& s);
 
-/// Potential energy m g z_C of the platform above the floor (J).
+/// Potential energy m g z_G of the platform above the floor (J), z_G the height of C + R_WP c'.
 double potential_energy(const Robot& robot, const PlatformState& s);
 
-/// Angular momentum about C, R_WP I w_P, world frame (kg mm^2/s).
+/// Angular momentum about C, R_WP I w_P + m r x v_C (r = R_WP c'), world frame (kg mm^2/s).
 Vector3 angular_momentum_W(const Robot& robot, const PlatformState& s);
 
-/// The forces (N) that hold the platform still at pose q against gravity: Jinv^T tau =
-/// (0, 0, m g, 0, 0, 0) (N). -m g / 6 each at the reference pose. Nothing where they are
-/// undefined (actuator_forces_for_wrench).
+/// The forces (N) that hold the platform alone still at pose q against gravity: Jinv^T tau =
+/// (-m g, -r x m g) (N, N mm; r = R c', zero by default). -m g / 6 each at the reference pose.
+/// Nothing where they are undefined (actuator_forces_for_wrench).
 std::optional<Vector6> holding_forces(const Robot& robot, const Pose& q);
 
 }  // namespace hexaglide

@@ -55,8 +55,9 @@ StepStatus platform_state_rate(const Robot& robot, ActuatorForceProfile& profile
                                StateRate& rate) {
   const Matrix3 R_WP = s.R_WP();
   Vector6 a;
-  if (robot.has_leg_or_payload_mass()) {
-    // The whole mechanism's mass matrix (docs/model.md "Dynamics with slider and bar masses").
+  if (uses_mechanism_dynamics(robot)) {
+    // The whole mechanism's mass matrix (docs/model.md "Dynamics with slider and bar masses",
+    // "The machine as built").
     const std::optional<MechanismInstant> at = mechanism_instant(robot, s.p_WC, R_WP, s.twist());
     if (!at) return StepStatus::wrench_undefined;
     const Vector6 tau = profile.forces(t);

@@ -113,9 +113,10 @@ std::optional<ActuatorLoads> loads_for(const Robot& robot, const Vector3& p_WC, 
   };
   const std::optional<MechanismInstant> at = mechanism_instant(robot, p_WC, R_WP, twist);
   if (!at) return fail(InverseDynamicsFault::jacobian_undefined);
-  // The platform alone: the thesis' Newton-Euler in closed form (eqs. 8.34-8.35), so that its
-  // figures stay what they were; with leg or payload masses, the whole mechanism.
-  Vector6 sigma = robot.has_leg_or_payload_mass()
+  // The platform alone with its centre of mass at C: the thesis' Newton-Euler in closed form
+  // (eqs. 8.34-8.35), so that its figures stay what they were; with leg or payload masses or
+  // the centre of mass off C, the whole mechanism.
+  Vector6 sigma = uses_mechanism_dynamics(robot)
                       ? motion_forces(robot, *at, acceleration).total()
                       : wrench_for_acceleration(robot, at->R_WP, twist.tail<3>(), acceleration);
   if (carried != nullptr) sigma += *carried;

@@ -175,6 +175,7 @@ std::optional<Limit> broken_pose_limit(const CheckedLimits& checked, const Limit
 Robot without_friction(const Robot& robot) {
   RobotParameters p = robot.parameters();
   p.legs.viscous_friction = p.legs.coulomb_friction = 0.0;
+  for (LegOverrides& leg : p.leg_overrides) leg.viscous_friction = leg.coulomb_friction = 0.0;
   return Robot(p);
 }
 

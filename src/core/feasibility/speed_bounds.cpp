@@ -90,7 +90,7 @@ SpeedLimits::SpeedLimits(const Robot& r) : robot(r) {
   max_force = l.max_force.value_or(kInf) * kInside;
   max_torque = l.max_motor_torque.value_or(kInf) * kInside;
   friction = r.has_rail_friction();
-  coulomb = r.parameters().legs.coulomb_friction;
+  for (int i = 0; i < kLegs; ++i) coulomb[i] = r.leg(i).dynamics.coulomb_friction;
   set = (l.max_slider_speed ? kSpeedBit : 0) | (l.max_slider_acceleration ? kAccelerationBit : 0) |
         (l.max_force ? kForceBit : 0) | (l.max_motor_torque ? kTorqueBit : 0);
   const DriveParameters& d = r.parameters().drives;
@@ -176,11 +176,11 @@ void clip_limits(const SpeedLimits& limits, const PathPoint& p, const PathSide& 
         if (keeps_sense(down)) below = down;
       }
     }
-    if (limits.coulomb > 0.0 && std::abs(l1) * std::sqrt(std::max(near ? w0 : w_lo, 0.0)) < kCoulombBandSpeed) {
+    if (limits.coulomb[i] > 0.0 && std::abs(l1) * std::sqrt(std::max(near ? w0 : w_lo, 0.0)) < kCoulombBandSpeed) {
       const double top = near ? above.p : std::max(above.p + above.s * w_lo, above.p + above.s * w_hi);
       const double bottom = near ? below.p : std::min(below.p + below.s * w_lo, below.p + below.s * w_hi);
-      above = {std::max(top, limits.coulomb), 0.0};
-      below = {std::min(bottom, -limits.coulomb), 0.0};
+      above = {std::max(top, limits.coulomb[i]), 0.0};
+      below = {std::min(bottom, -limits.coulomb[i]), 0.0};
     }
     const double up0 = base0 + above.p + above.s * w0, up1 = base1 + above.s * w1;
     const double lo0 = base0 + below.p + below.s * w0, lo1 = base1 + below.s * w1;

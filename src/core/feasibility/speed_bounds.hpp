@@ -28,9 +28,9 @@ struct SpeedLimits {
   const Robot& robot;  ///< with its rail friction
   double max_speed, max_acceleration, max_force, max_torque;
   bool friction;
-  /// F_c (N), the rails' Coulomb friction: where a slider moves slower than
-  /// kCoulombBandSpeed, its friction is taken anywhere within +-F_c (see clip_limits).
-  double coulomb = 0.0;
+  /// F_c,i (N), each rail's own Coulomb friction: where slider i moves slower than
+  /// kCoulombBandSpeed, its friction is taken anywhere within +-F_c,i (see clip_limits).
+  Vector6 coulomb = Vector6::Zero();
   /// Motor torque = inertia * lambda_ddot + load * kappa * tau (drive.hpp's motor_load), kappa
   /// 1 / eta when the motor drives the slider (tau lambda_dot >= 0), eta when it is driven.
   double inertia = 0.0, load = 0.0, efficiency = 1.0;

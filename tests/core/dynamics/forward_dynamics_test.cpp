@@ -97,21 +97,29 @@ TEST(ForwardDynamics, MinusMgOverSixHoldsTheReferencePoseStillForTenSeconds) {
 }
 
 TEST(ForwardDynamics, WithoutGravityOrForcesASpinningPlateKeepsItsAngularMomentumAndEnergy) {
-  RobotParameters p;
-  p.gravity = 0.0;
-  const Robot robot(p);
-  ConstantForces zero(Vector6::Zero());
-  PlatformState s = PlatformState::at_rest(Pose(0, 0, 450, 0.05, -0.03, 0.0));
-  s.w_W = s.R_WP() * Vector3(0.35, -0.25, 0.6);  // not about a principal axis: it precesses
-  const Vector3 L0 = angular_momentum_W(robot, s);
-  const double E0 = kinetic_energy(robot, s);
-  const Vector3 w0_P = s.w_P();
-  for (int k = 0; k < 1000; ++k) ASSERT_EQ(rk4_step(robot, zero, k * 5e-4, 5e-4, s), StepStatus::ok);
-  EXPECT_LE((angular_momentum_W(robot, s) - L0).norm(), 1e-9 * L0.norm());
-  EXPECT_LE(std::abs(kinetic_energy(robot, s) - E0), 1e-9 * E0);
-  EXPECT_GT((s.w_P() - w0_P).norm(), 0.05) << "the body-frame rate turned: the test is not trivial";
-  EXPECT_LE((s.p_WC - Vector3(0, 0, 450)).norm(), 1e-12) << "C stays put";
-  EXPECT_NEAR(s.Q_WP.norm(), 1.0, 1e-15);
+  // The thesis' plate, and a full inertia tensor about C (platform.inertia, kg m^2).
+  RobotParameters p, tensor;
+  p.gravity = tensor.gravity = 0.0;
+  tensor.platform.inertia =
+      (Matrix3() << 0.031, 0.0015, -0.001, 0.0015, 0.028, 0.0008, -0.001, 0.0008, 0.052).finished();
+  for (const Robot& robot : {Robot(p), Robot(tensor)}) {
+    ConstantForces zero(Vector6::Zero());
+    PlatformState s = PlatformState::at_rest(Pose(0, 0, 450, 0.05, -0.03, 0.0));
+    s.w_W = s.R_WP() * Vector3(0.35, -0.25, 0.6);  // not about a principal axis: it precesses
+    const Vector3 L0 = angular_momentum_W(robot, s);
+    const double E0 = kinetic_energy(robot, s);
+    const Vector3 w0_P = s.w_P();
+    for (int k = 0; k < 1000; ++k) ASSERT_EQ(rk4_step(robot, zero, k * 5e-4, 5e-4, s), StepStatus::ok);
+    EXPECT_LE((angular_momentum_W(robot, s) - L0).norm(), 1e-9 * L0.norm());
+    EXPECT_LE(std::abs(kinetic_energy(robot, s) - E0), 1e-9 * E0);
+    EXPECT_GT((s.w_P() - w0_P).norm(), 0.05) << "the body-frame rate turned: the test is not trivial";
+    EXPECT_LE((s.p_WC - Vector3(0, 0, 450)).norm(), 1e-12) << "C stays put";
+    EXPECT_NEAR(s.Q_WP.norm(), 1.0, 1e-15);
+    // The momentum the tensor gives, computed here: R I R^T w (I in kg mm^2).
+    const Matrix3 I = robot.parameters().platform.inertia ? Matrix3(*robot.parameters().platform.inertia * 1e6)
+                                                          : Matrix3(platform_inertia_P(robot));
+    EXPECT_LE((s.R_WP() * I * s.w_P() - L0).norm(), 1e-9 * L0.norm());
+  }
 }
 
 TEST(ForwardDynamics, SpinAboutThePlateNormalIsARotationAtHalfTheQuaternionRate) {

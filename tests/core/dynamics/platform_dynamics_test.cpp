@@ -25,10 +25,12 @@ TEST(PlatformDynamics, InertiaIsThatOfTheThinTriangularPlate) {
     y2 += p.y() * p.y() / 3;
   }
   const double m = robot.parameters().platform.mass;
-  const Vector3 I = platform_inertia_P(robot);
+  const Matrix3 tensor = platform_inertia_P(robot);
+  const Vector3 I = tensor.diagonal();
   EXPECT_NEAR(I.x(), m * y2, 1e-9 * I.x());
   EXPECT_NEAR(I.y(), m * x2, 1e-9 * I.y());
   EXPECT_NEAR(I.z(), m * (x2 + y2), 1e-9 * I.z());
+  EXPECT_EQ(Matrix3(tensor - Matrix3(I.asDiagonal())), Matrix3::Zero()) << "the plate's axes are principal";
   // b = 477.1515 mm, m = 3 kg: m b^2 / 24 = 28459.3 kg mm^2.
   EXPECT_NEAR(I.x(), 3.0 * 477.1515 * 477.1515 / 24.0, 0.1);
 }
@@ -111,7 +113,7 @@ TEST(PlatformDynamics, UnitsOfAMomentAndOfEnergy) {
   Vector6 sigma = Vector6::Zero();
   sigma[5] = 1.0;
   const Vector6 a = platform_acceleration(robot, Matrix3::Identity(), Vector3::Zero(), sigma);
-  EXPECT_NEAR(a[5], 1000.0 / platform_inertia_P(robot).z(), 1e-15);
+  EXPECT_NEAR(a[5], 1000.0 / platform_inertia_P(robot)(2, 2), 1e-15);
   PlatformState s = PlatformState::at_rest(reference_pose());
   s.v_WC = Vector3(1000.0, 0, 0);  // 1 m/s
   EXPECT_NEAR(kinetic_energy(robot, s), 0.5 * 3.0 * 1.0, 1e-12) << "J";
