@@ -6,6 +6,7 @@ add_executable(workspace_bench workspace_bench.cpp)
 target_link_libraries(workspace_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)
 add_executable(dynamics_bench dynamics_bench.cpp)
 target_link_libraries(dynamics_bench PRIVATE hexaglide::app benchmark::benchmark hexaglide_warnings)
+target_include_directories(dynamics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_executable(ball_bench ball_bench.cpp)
 target_link_libraries(ball_bench PRIVATE hexaglide::core benchmark::benchmark hexaglide_warnings)
 # Whole-process start-up (scripts/bench_startup.sh): the baseline program and the timer.

@@ -10,10 +10,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include "as_built_robot.hpp"
 #include "commands/dynamics/fd.hpp"
 #include "commands/dynamics/id.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
+#include "hexaglide/dynamics/mechanism_dynamics.hpp"
 
 namespace hexaglide {
 namespace {
@@ -60,6 +62,45 @@ BENCHMARK(BM_Rk4Step);
 // The mass matrix, its velocity-product terms and a Cholesky solve in each of the four stages.
 void BM_Rk4StepWithMasses(benchmark::State& state) { rk4_steps(state, lab_robot()); }
 BENCHMARK(BM_Rk4StepWithMasses);
+
+// The machine as built (tests/as_built_robot.hpp): each leg's geometry, masses and friction its
+// own, the platform's centre of mass off C and a full inertia tensor.
+void BM_Rk4StepAsBuilt(benchmark::State& state) { rk4_steps(state, Robot(test::as_built_parameters(41))); }
+BENCHMARK(BM_Rk4StepAsBuilt);
+
+/// One evaluation of forward dynamics' right-hand side (platform_state_rate: IK, Jac, the mass
+/// matrix, the velocity terms, friction and a Cholesky solve) at a moving state.
+void state_rate(benchmark::State& state, const Robot& robot) {
+  ConstantForces forces(actuator_loads(robot, reference_pose(), Vector6::Zero(), Vector6::Zero())->forces);
+  PlatformState s = PlatformState::at_rest(Pose(20, -10, 420, 0.05, -0.03, 0.1));
+  s.v_WC = Vector3(120.0, -80.0, 60.0);
+  s.w_W = Vector3(0.4, -0.3, 0.5);
+  StateRate rate;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(platform_state_rate(robot, forces, 0.0, s, rate));
+    benchmark::DoNotOptimize(rate);
+  }
+}
+
+void BM_StateRateWithMasses(benchmark::State& state) { state_rate(state, lab_robot()); }
+BENCHMARK(BM_StateRateWithMasses);
+void BM_StateRateAsBuilt(benchmark::State& state) { state_rate(state, Robot(test::as_built_parameters(41))); }
+BENCHMARK(BM_StateRateAsBuilt);
+
+/// The inverse dynamics of one sample: actuator_loads at a moving pose.
+void one_sample(benchmark::State& state, const Robot& robot) {
+  const Pose q(20, -10, 420, 0.05, -0.03, 0.1);
+  const Vector6 twist = (Vector6() << 120.0, -80.0, 60.0, 0.4, -0.3, 0.5).finished();
+  const Vector6 acceleration = (Vector6() << 900.0, -600.0, 400.0, 3.0, -2.0, 4.0).finished();
+  for (auto _ : state) benchmark::DoNotOptimize(actuator_loads(robot, q, twist, acceleration));
+}
+
+void BM_InverseDynamicsSampleWithMasses(benchmark::State& state) { one_sample(state, lab_robot()); }
+BENCHMARK(BM_InverseDynamicsSampleWithMasses);
+void BM_InverseDynamicsSampleAsBuilt(benchmark::State& state) {
+  one_sample(state, Robot(test::as_built_parameters(41)));
+}
+BENCHMARK(BM_InverseDynamicsSampleAsBuilt);
 
 void BM_ForwardDynamics10s(benchmark::State& state) {
   // 10,000 steps of 1 ms, each with the pose check (reject_singular), as fd runs them.
