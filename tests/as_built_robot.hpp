@@ -10,38 +10,24 @@
 #include <random>
 
 #include "hexaglide/model/robot.hpp"
+#include "perturbed_robot.hpp"
 
 namespace hexaglide::test {
 
-/// The half-widths of each perturbation (mm, rad).
-struct AsBuiltScales {
-  double rail_point = 0.5;
-  double rail_tilt = 3e-3;  ///< each of a_i's x and y over its z: a few mrad from vertical
-  double bar_length = 0.1;
-  double platform_joint = 0.3;
-  double encoder_offset = 2.0;
-};
+/// The half-widths of each perturbation (mm, rad): perturbed_robot.hpp's.
+using AsBuiltScales = PerturbationScales;
 
-/// The symmetric robot's geometry perturbed by `seed` within +-`s`, and lab.json's masses and
+/// perturbed_robot_parameters' geometry by `seed` within +-`s`, and lab.json's masses and
 /// friction (assets/robots/lab.json: 1.2 kg sliders, 0.35 kg bars, 20 N s/m, 2 N) each varied
 /// per leg by up to a third, a 0.4 kg payload off the centre, the plate's centre of mass a few
 /// millimetres off C and a full inertia tensor near the plate's. `friction` false: none.
 inline RobotParameters as_built_parameters(std::uint32_t seed, const AsBuiltScales& s = {}, bool friction = true) {
-  const Robot nominal;
-  std::mt19937 rng(seed);
+  RobotParameters p = perturbed_robot_parameters(seed, {}, 1.0, s);
+  std::mt19937 rng(seed + 1000);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const auto within = [&](double half_width) { return half_width * unit(rng); };
   const auto around = [&](double value) { return value * (1.0 + within(1.0 / 3.0)); };
-  RobotParameters p;
-  for (int i = 0; i < kLegs; ++i) {
-    const Leg& leg = nominal.leg(i);
-    LegOverrides& o = p.leg_overrides[static_cast<std::size_t>(i)];
-    o.rail_point = leg.rail_point_W + Vector3(within(s.rail_point), within(s.rail_point), within(s.rail_point));
-    o.rail_direction = Vector3(within(s.rail_tilt), within(s.rail_tilt), 1.0);
-    o.bar_length = leg.bar_length + within(s.bar_length);
-    o.platform_joint =
-        leg.joint_P + Vector3(within(s.platform_joint), within(s.platform_joint), within(s.platform_joint));
-    o.encoder_offset = within(s.encoder_offset);
+  for (LegOverrides& o : p.leg_overrides) {
     o.slider_mass = around(1.2);
     o.bar_mass = around(0.35);
     o.viscous_friction = friction ? around(20.0) : 0.0;
