@@ -51,7 +51,7 @@ WorkspaceResult workspace(const Robot& robot, const py::object& orientation, dou
       *p++ = column.i * w.grid.step;
       *p++ = column.j * w.grid.step;
       *p++ = k * w.grid.step;
-      *c++ = column.conditioning.condition;
+      *c++ = grid_point_conditioning(robot, w, column, k).condition;
     }
   }
   return r;

@@ -26,6 +26,7 @@ add_executable(core_tests
   kinematics/robot_parameters_test.cpp
   workspace/joints_and_clearances_test.cpp
   workspace/singularity_scan_test.cpp
+  workspace/workspace_as_built_test.cpp
   workspace/workspace_test.cpp)
 target_link_libraries(core_tests PRIVATE hexaglide::core GTest::gtest_main hexaglide_warnings)
 hexaglide_precompile(core_tests <Eigen/Dense> <gtest/gtest.h>)

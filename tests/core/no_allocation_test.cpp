@@ -70,6 +70,22 @@ TEST(NoAllocation, WorkspaceColumnAndConditioning) {
   EXPECT_GT(k.condition, 1.0);
 }
 
+TEST(NoAllocation, WorkspaceColumnAndConditioningWithATiltedRail) {
+  // The same with rail 3 tilted (docs/model.md "The machine as built"): its pieces along the
+  // line and the conditioning at a height, where Phi_q depends on it.
+  RobotParameters p;
+  p.leg_overrides[2].rail_direction = Vector3(0.1, -0.05, 1.0);
+  const Robot robot(p);
+  const FixedOrientation o(robot, Vector3(0.2, -0.1, 0.3));
+  const AllocationCounter counter;
+  const ColumnInterval c = column_interval(o, 50.0, -30.0);
+  const PhiQConditioning k = conditioning_at(o, 50.0, -30.0, 0.5 * (c.z_low + c.z_high));
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(c.reachable());
+  EXPECT_FALSE(c.split);
+  EXPECT_GT(k.condition, 1.0);
+}
+
 TEST(NoAllocation, JacobianAndItsAnalysis) {
   const Robot robot;
   const Pose q = thesis::fig_5_2_pose();

@@ -18,7 +18,7 @@ struct ClosestPair {
 };
 
 /// The closest pair of bars (each from its slider S_i to its platform joint B_i) and the
-/// closest bar and rail other than its own (the rail from z = rail_bottom to its top), over all
+/// closest bar and rail other than its own (the rail as built: from P_i along a_i for h_g), over all
 /// pairs: the pairs of one platform corner (1-2, 3-4, 5-6) as well.
 struct Clearances {
   ClosestPair bar_bar;

@@ -7,9 +7,11 @@
 /// radius s_2 so that every column is unit-free. The figures reported are the 2-norm condition
 /// number of that scaled Phi_q (JacobianAnalysis::phi_q_condition_number) and the absolute
 /// value of its determinant, |det(Phi_q)| / s_2^3 (JacobianAnalysis::scaled_det_phi_q), both
-/// unit-free. Phi_q does not change along a vertical line (the rails are vertical: moving the
-/// platform up moves every slider by the same amount), so each column has one value.
+/// unit-free. With vertical rails Phi_q does not change along a vertical line (moving the
+/// platform up moves every slider by the same amount), so each column has one value; with a
+/// tilted rail it does (its slider moves along a_i, the bar turns), and it is taken per point.
 #include <array>
+#include <string>
 
 #include "hexaglide/workspace/pose_check.hpp"
 
@@ -47,27 +49,39 @@ class FixedOrientation {
 /// The positions of C on the vertical line (x, y), at a fixed orientation, that are in the
 /// workspace: every z with z_low < z <= z_high (low_open, when the floor sets the lower end:
 /// docs/model.md's condition 4 is strict) or z_low <= z <= z_high (the rails set it), provided
-/// xy_margin >= 0.
+/// xy_margin >= 0 and not split.
+///
+/// With a tilted rail (docs/model.md "Workspace for a fixed orientation", the machine as built)
+/// that leg's reach and travel depend on z along the line: its positions there are one or two
+/// intervals (column_interval.cpp), and its reach's ends are z bounds like its rail's ends.
 struct ColumnInterval {
   /// Conditions 1 and the horizontal part of 3 (which depend on (x, y) only) as a margin, mm:
-  /// the smaller of min_i radicand_i / (2 l) (close to how far each joint is inside the reach
-  /// of its bar) and of how far the platform points are inside the base hexagon. >= 0 exactly
-  /// when they hold (both bounds are inclusive).
+  /// the smaller of min_i radicand_i / (2 l_i) (close to how far each joint is inside the reach
+  /// of its bar; for a tilted rail the largest radicand on the line) and of how far the
+  /// platform points are inside the base hexagon. >= 0 exactly when they hold (both bounds are
+  /// inclusive; for a tilted rail: when its bar reaches the rail's line somewhere on this one).
   double xy_margin = -1.0;
   /// The ends of the interval (mm): the largest lower bound and the smallest upper bound of
   /// conditions 2 (each slider on its rail), 3 (the points below the top of the prism) and 4
-  /// (above the floor). Only meaningful when xy_margin >= 0.
+  /// (above the floor), and for a tilted rail of condition 1. Only meaningful when xy_margin
+  /// >= 0; when split, the hull of the pieces.
   double z_low = 0.0;
   double z_high = -1.0;
   /// The lower end comes from the floor, so z_low itself is outside.
   bool low_open = false;
   /// Which bound sets each end: leg 0..5's rail (its slider at the rail's bottom for z_low,
-  /// at its top for z_high), or kPlatformBound: the floor (z_low) or the top of the base
+  /// at its top for z_high; or, for a tilted rail, its slider at either end or its bar just
+  /// reaching the rail), or kPlatformBound: the floor (z_low) or the top of the base
   /// prism (z_high) under the platform's lowest or highest point. Where it changes, the
   /// boundary surface has a crease.
   static constexpr int kPlatformBound = kLegs;
   int low_bound = kPlatformBound;
   int high_bound = kPlatformBound;
+  /// The positions inside on this line are two or more separate intervals: only possible with
+  /// a tilted rail, whose slider can leave the top of its rail and come back onto it as the
+  /// platform rises (its bar turning through perpendicular to the rail). Not an interval: what
+  /// works with intervals refuses it (compute_workspace, workspace_boundary).
+  bool split = false;
 
   /// Some z of this line is in the workspace.
   bool reachable() const { return xy_margin >= 0.0 && (low_open ? z_high > z_low : z_high >= z_low); }
@@ -84,6 +98,10 @@ struct ColumnInterval {
 /// The interval of the vertical line (x, y) (mm) at orientation `o`, in closed form
 /// (docs/model.md "Workspace for a fixed orientation", conditions 1 to 4). No allocation.
 ColumnInterval column_interval(const FixedOrientation& o, double x, double y);
+
+/// Why what works with intervals refuses the line (x, y) when column_interval(o, x, y).split:
+/// where, and that a slider on a tilted rail leaves its rail and comes back onto it there.
+std::string split_column_message(const FixedOrientation& o, double x, double y);
 
 /// How close to a direct singularity a pose is, on the scaled Phi_q (see the top of this file).
 struct PhiQConditioning {
@@ -103,8 +121,14 @@ inline constexpr double kGramConditionLimit = 1e3;
 /// 1e-10 relative (see kGramConditionLimit). Precondition: ik.intersects(). No allocation.
 PhiQConditioning phi_q_conditioning(const Robot& robot, const IkResult& ik);
 
-/// The conditioning on the vertical line (x, y) (any height: Phi_q does not depend on z).
-/// Precondition: column_interval(o, x, y).xy_margin >= 0 (every bar reaches its rail's line).
+/// The conditioning on the vertical line (x, y) for vertical rails (any height: Phi_q does not
+/// depend on z; taken at the rails' middle height). Precondition: column_interval(o, x,
+/// y).xy_margin >= 0 (every bar reaches its rail's line).
 PhiQConditioning column_conditioning(const FixedOrientation& o, double x, double y);
+
+/// The conditioning at the centre (x, y, z): column_conditioning(o, x, y) when every rail is
+/// vertical (to the last bit, whatever z), else at that pose, where Phi_q depends on z.
+/// Precondition: every bar reaches its rail's line at (x, y, z). No allocation.
+PhiQConditioning conditioning_at(const FixedOrientation& o, double x, double y, double z);
 
 }  // namespace hexaglide

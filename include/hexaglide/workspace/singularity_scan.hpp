@@ -28,7 +28,7 @@ struct SingularityScanOptions {
   /// The region: rotation angles (rad) up to this, about any axis; in (0, pi].
   double max_angle = std::numbers::pi / 6.0;
   /// Positions: the workspace's columns (x, y) at this step (mm), one height each (Phi_q does
-  /// not change along a column).
+  /// not change along a column: the rails are vertical, or the scan refuses the robot).
   double step = 20.0;
   /// Rotation axes, spread evenly over the sphere (a Fibonacci lattice), 1 to 100000.
   int axes = 200;
@@ -44,7 +44,8 @@ struct SingularityScanOptions {
 };
 
 /// The first reason why `options` are unusable (a max_angle outside (0, pi], a step that is
-/// not positive or gives more than kMaxWorkspaceColumns columns, ...), or nothing.
+/// not positive or gives more than kMaxWorkspaceColumns columns, ...) or the scan cannot treat
+/// `robot` (a tilted rail: the scan's columns have one height each, see Phi_q above), or nothing.
 std::optional<std::string> find_scan_option_error(const Robot& robot, const SingularityScanOptions& options);
 
 /// A figure and the pose where it was found.

@@ -43,11 +43,14 @@ WorkspaceGrid workspace_grid(const Robot& robot, double step);
 
 /// One column of the grid that the workspace meets.
 struct WorkspaceColumn {
-  int i = 0, j = 0;               ///< x = i step, y = j step
-  ColumnInterval interval;        ///< the exact interval (reachable)
-  int k_first = 0;                ///< the grid points inside: z = k step for k_first <= k <= k_last
-  int k_last = -1;                ///< (none when k_last < k_first)
-  PhiQConditioning conditioning;  ///< of the scaled Phi_q on this column
+  int i = 0, j = 0;         ///< x = i step, y = j step
+  ColumnInterval interval;  ///< the exact interval (reachable)
+  int k_first = 0;          ///< the grid points inside: z = k step for k_first <= k <= k_last
+  int k_last = -1;          ///< (none when k_last < k_first)
+  /// Of the scaled Phi_q on this column: with vertical rails its one value there; with a
+  /// tilted rail (it changes along the column) the largest condition number and the smallest
+  /// |det| over the column's grid points (the middle of its interval when it has none).
+  PhiQConditioning conditioning;
 
   int points() const { return k_last >= k_first ? k_last - k_first + 1 : 0; }
 };
@@ -83,8 +86,14 @@ struct Workspace {
 /// column in closed form; the grid points it counts inside are exactly those check_pose
 /// accepts (a point within 1e-7 mm of a bound, where rounding could decide, is decided by
 /// check_pose itself). Throws std::invalid_argument as workspace_grid does, and for a
-/// non-finite orientation.
+/// non-finite orientation; std::domain_error, saying where and why, when a column's positions
+/// are not one interval (ColumnInterval::split: a tilted rail's slider leaving and re-entering
+/// its rail), which this column-by-column form cannot hold.
 Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step);
+
+/// The conditioning of the scaled Phi_q at grid point k of column c of `w` (c.k_first <= k <=
+/// c.k_last): c.conditioning with vertical rails, computed at that point with a tilted one.
+PhiQConditioning grid_point_conditioning(const Robot& robot, const Workspace& w, const WorkspaceColumn& c, int k);
 
 /// The thesis' way (its Workspace.m): check_pose at every point of the grid's bounding box.
 struct PointByPointWorkspace {

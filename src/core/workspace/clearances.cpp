@@ -52,10 +52,11 @@ double box_distance(const Vector3& p0, const Vector3& p1, const Vector3& q0, con
 Clearances clearances(const Robot& robot, const IkResult& ik) {
   std::array<Vector3, kLegs> slider, rail_bottom, rail_top;
   for (std::size_t i = 0; i < kLegs; ++i) {
-    const Vector3& g = robot.rail_feet_W()[i];
+    // Each rail as built: from P_i along a_i for h_g (docs/model.md "The machine as built").
+    const Leg& leg = robot.leg(static_cast<int>(i));
     slider[i] = slider_point_W(robot, ik, static_cast<int>(i));
-    rail_bottom[i] = Vector3(g.x(), g.y(), robot.rail_bottom());
-    rail_top[i] = Vector3(g.x(), g.y(), robot.rail_top());
+    rail_bottom[i] = leg.rail_point_W;
+    rail_top[i] = leg.rail_point_W + robot.parameters().rail_length * leg.rail_direction_W;
   }
   Clearances c;
   c.bar_bar.distance = c.bar_rail.distance = std::numeric_limits<double>::infinity();

@@ -45,6 +45,18 @@ std::optional<std::string> find_scan_option_error(const Robot& robot, const Sing
     return "the angle spacing must be in [1e-4, pi] rad";
   if (!(o.search_limit >= 0.0 && o.search_limit <= std::numbers::pi)) return "the search limit must be in [0, pi] rad";
   if (!(o.refine >= 0 && o.refine <= 1000)) return "the number of refined samples must be 0 to 1000";
+  // The scan's search space has no height: with vertical rails Phi_q is the same all along a
+  // column (docs/model.md "Singularities"). A tilted rail's slider moves sideways as the
+  // platform rises, Phi_q changes with the height, and a singular pose could lie between the
+  // one height sampled and the column's ends: the scan would miss it and say the claim holds.
+  for (int i = 0; i < kLegs; ++i) {
+    const Vector3& a = robot.leg(i).rail_direction_W;
+    if (a.x() != 0.0 || a.y() != 0.0)
+      return "leg " + std::to_string(i + 1) + "'s rail is tilted (direction " + std::to_string(a.x()) + ", " +
+             std::to_string(a.y()) + ", " + std::to_string(a.z()) +
+             "): the singularity scan samples each column of positions at one height, which holds only for "
+             "vertical rails (Phi_q then does not change along it); it cannot scan this robot";
+  }
   return std::nullopt;
 }
 

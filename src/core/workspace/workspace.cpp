@@ -30,6 +30,10 @@ void hexagon_box(const Robot& robot, double& x_min, double& x_max, double& y_min
 /// check_pose itself: the closed form rearranges the conditions' arithmetic (z_g - offset <= z
 /// instead of z + offset >= z_g), which can round differently by a few units in the last place.
 constexpr double kTieTolerance = 1e-7;
+/// The same with a tilted rail, whose reach ends in z are roots of a quadratic: near a column
+/// where the bar only just reaches the rail's line (a radicand whose largest value is small)
+/// they round by more (docs/model.md "Workspace for a fixed orientation", the machine as built).
+constexpr double kTiltedTieTolerance = 1e-4;
 
 /// Grid points of the bounding box the point-by-point way will visit at the most.
 constexpr double kMaxPointByPoint = 2.0e8;
@@ -70,17 +74,20 @@ WorkspaceGrid workspace_grid(const Robot& robot, double step) {
 namespace {
 
 /// The grid points z = k step of a column that are inside: the closed form decides every
-/// point farther than kTieTolerance from the interval's ends, check_pose the others (and every
-/// point of a column whose (x, y) conditions are themselves a near tie). The points check_pose
-/// accepts on a vertical line form one interval even in floating point (each of its tests is
-/// monotonic in z), so trimming the ends is enough.
+/// point farther than kTieTolerance (kTiltedTieTolerance) from the interval's ends, check_pose
+/// the others (and every point of a column whose (x, y) conditions are themselves a near tie).
+/// The points check_pose accepts on a vertical line form one interval even in floating point
+/// (with vertical rails each of its tests is monotonic in z; a tilted rail's are concave, one
+/// interval too where the column is not split, which compute_workspace refuses), so trimming
+/// the ends is enough.
 void grid_points(const FixedOrientation& o, const WorkspaceGrid& grid, double x, double y, const ColumnInterval& c,
                  int& k_first, int& k_last) {
   const double step = grid.step;
+  const double tie = o.robot().has_vertical_rails() ? kTieTolerance : kTiltedTieTolerance;
   const auto inside = [&](int k) { return check_pose(o.robot(), o.pose(x, y, k * step)).inside(); };
-  k_first = std::max(grid.k_min, static_cast<int>(std::ceil((c.z_low - kTieTolerance) / step)));
-  k_last = std::min(grid.k_max, static_cast<int>(std::floor((c.z_high + kTieTolerance) / step)));
-  if (std::abs(c.xy_margin) <= kTieTolerance) {
+  k_first = std::max(grid.k_min, static_cast<int>(std::ceil((c.z_low - tie) / step)));
+  k_last = std::min(grid.k_max, static_cast<int>(std::floor((c.z_high + tie) / step)));
+  if (std::abs(c.xy_margin) <= tie) {
     while (k_first <= k_last && !inside(k_first)) ++k_first;
     while (k_last >= k_first && !inside(k_last)) --k_last;
     return;
@@ -89,8 +96,30 @@ void grid_points(const FixedOrientation& o, const WorkspaceGrid& grid, double x,
     k_last = k_first - 1;
     return;
   }
-  while (k_first <= k_last && k_first * step - c.z_low <= kTieTolerance && !inside(k_first)) ++k_first;
-  while (k_last >= k_first && c.z_high - k_last * step <= kTieTolerance && !inside(k_last)) --k_last;
+  while (k_first <= k_last && k_first * step - c.z_low <= tie && !inside(k_first)) ++k_first;
+  while (k_last >= k_first && c.z_high - k_last * step <= tie && !inside(k_last)) --k_last;
+}
+
+/// The worst conditioning over the grid points of a column (tilted rails, where it changes
+/// along it): the largest condition number and the smallest |det| (col.conditioning holds
+/// both), each with its k. A column without grid points takes the middle of its interval.
+void worst_on_column(const FixedOrientation& o, double step, double x, double y, WorkspaceColumn& col, int& k_condition,
+                     int& k_det) {
+  if (col.points() == 0) {
+    col.conditioning = conditioning_at(o, x, y, 0.5 * (col.interval.z_low + col.interval.z_high));
+    return;
+  }
+  for (int k = col.k_first; k <= col.k_last; ++k) {
+    const PhiQConditioning at = conditioning_at(o, x, y, k * step);
+    if (k == col.k_first || at.condition > col.conditioning.condition) {
+      col.conditioning.condition = at.condition;
+      k_condition = k;
+    }
+    if (k == col.k_first || std::abs(at.det) < std::abs(col.conditioning.det)) {
+      col.conditioning.det = at.det;
+      k_det = k;
+    }
+  }
 }
 
 }  // namespace
@@ -106,6 +135,8 @@ Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step)
   // a column whose centre is clearly outside it cannot be reached, and is skipped unexamined.
   constexpr double kClearlyOutside = 1e-6;
   std::size_t worst_condition = 0, worst_det = 0;
+  int k_worst_condition = 0, k_worst_det = 0;
+  const bool vertical = robot.has_vertical_rails();
   for (int j = grid.j_min; j <= grid.j_max; ++j) {
     const double y = j * step;
     for (int i = grid.i_min; i <= grid.i_max; ++i) {
@@ -115,11 +146,18 @@ Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step)
       col.i = i;
       col.j = j;
       col.interval = column_interval(o, x, y);
-      if (col.interval.xy_margin < -kTieTolerance) continue;
+      if (col.interval.xy_margin < -(vertical ? kTieTolerance : kTiltedTieTolerance)) continue;
+      if (col.interval.split) throw std::domain_error(split_column_message(o, x, y));
       grid_points(o, grid, x, y, col.interval, col.k_first, col.k_last);
       if (!col.interval.reachable() && col.points() == 0) continue;
       w.volume += col.interval.length() * step * step;
-      col.conditioning = column_conditioning(o, x, y);
+      int k_condition = (col.k_first + col.k_last) / 2, k_det = k_condition;
+      if (vertical) {
+        col.conditioning = column_conditioning(o, x, y);
+      } else {
+        // Phi_q changes along the column: its worst over the column's grid points, and where.
+        worst_on_column(o, step, x, y, col, k_condition, k_det);
+      }
       if (col.points() > 0) {
         const Vector3 low(x, y, col.k_first * step), high(x, y, col.k_last * step);
         const bool first = w.points == 0;
@@ -128,10 +166,12 @@ Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step)
         w.points += col.points();
         if (first || col.conditioning.condition > w.max_condition.value) {
           worst_condition = w.columns.size();
+          k_worst_condition = k_condition;
           w.max_condition.value = col.conditioning.condition;
         }
         if (first || std::abs(col.conditioning.det) < w.min_abs_det.value) {
           worst_det = w.columns.size();
+          k_worst_det = k_det;
           w.min_abs_det.value = std::abs(col.conditioning.det);
         }
       }
@@ -139,20 +179,25 @@ Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step)
     }
   }
   if (w.points > 0) {
-    // Where each worst value is: the middle grid point of its column.
-    const auto where = [&](const WorkspaceColumn& c) {
-      return Vector3(c.i * step, c.j * step, ((c.k_first + c.k_last) / 2) * step);
-    };
-    const WorkspaceColumn& wc = w.columns[worst_condition];
-    w.max_condition.position = where(wc);
+    // Where each worst value is: the middle grid point of its column (vertical rails: any point
+    // of it has the value), or the grid point where it was found.
+    const auto where = [&](const WorkspaceColumn& c, int k) { return Vector3(c.i * step, c.j * step, k * step); };
+    w.max_condition.position = where(w.columns[worst_condition], k_worst_condition);
     // The reported figure by the SVD, as option 4 computes it.
     const std::optional<JacobianAnalysis> a = analyse_jacobian(
         robot, inverse_kinematics(robot, o.pose(w.max_condition.position.x(), w.max_condition.position.y(),
                                                 w.max_condition.position.z())));
     if (a) w.max_condition.value = a->phi_q_condition_number;
-    w.min_abs_det.position = where(w.columns[worst_det]);
+    w.min_abs_det.position = where(w.columns[worst_det], k_worst_det);
   }
   return w;
+}
+
+PhiQConditioning grid_point_conditioning(const Robot& robot, const Workspace& w, const WorkspaceColumn& c, int k) {
+  if (robot.has_vertical_rails()) return c.conditioning;
+  const double step = w.grid.step;
+  const Vector3& r = w.orientation;
+  return phi_q_conditioning(robot, inverse_kinematics(robot, Pose(c.i * step, c.j * step, k * step, r[0], r[1], r[2])));
 }
 
 PointByPointWorkspace workspace_by_point_check(const Robot& robot, const Vector3& rpy, double step) {

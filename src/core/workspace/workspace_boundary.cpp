@@ -77,18 +77,19 @@ WorkspaceBoundary workspace_boundary(const Robot& robot, const Vector3& rpy, dou
   for (std::size_t k = 0; k < n; ++k) {
     const Vector2& p = footprint.vertices[k];
     const ColumnInterval c = column_interval(o, p.x(), p.y());
-    const double condition = column_conditioning(o, p.x(), p.y()).condition;
+    if (c.split) throw std::domain_error(split_column_message(o, p.x(), p.y()));
     top[k] = static_cast<int>(mesh.vertices_W.size());
     if (footprint.on_boundary[k] && c.z_high - c.z_low < kMergeLength) {
-      mesh.vertices_W.emplace_back(p.x(), p.y(), 0.5 * (c.z_low + c.z_high));
-      mesh.condition.push_back(condition);
+      const double z = 0.5 * (c.z_low + c.z_high);
+      mesh.vertices_W.emplace_back(p.x(), p.y(), z);
+      mesh.condition.push_back(conditioning_at(o, p.x(), p.y(), z).condition);
       bottom[k] = top[k];
       continue;
     }
     mesh.vertices_W.emplace_back(p.x(), p.y(), c.z_high);
     mesh.vertices_W.emplace_back(p.x(), p.y(), c.z_low);
-    mesh.condition.push_back(condition);
-    mesh.condition.push_back(condition);
+    mesh.condition.push_back(conditioning_at(o, p.x(), p.y(), c.z_high).condition);
+    mesh.condition.push_back(conditioning_at(o, p.x(), p.y(), c.z_low).condition);
     bottom[k] = top[k] + 1;
   }
   const auto add = [&mesh](int a, int b, int c) {
@@ -120,8 +121,9 @@ WorkspaceBoundary workspace_boundary(const Robot& robot, const Vector3& rpy, dou
       const Vector2 p = 0.5 * (same + other);
       const ColumnInterval c = column_interval(o, p.x(), p.y());
       const int id = static_cast<int>(mesh.vertices_W.size());
-      mesh.vertices_W.emplace_back(p.x(), p.y(), upper ? c.z_high : c.z_low);
-      mesh.condition.push_back(column_conditioning(o, p.x(), p.y()).condition);
+      const double z = upper ? c.z_high : c.z_low;
+      mesh.vertices_W.emplace_back(p.x(), p.y(), z);
+      mesh.condition.push_back(conditioning_at(o, p.x(), p.y(), z).condition);
       creases.emplace(key, id);
       return id;
     };
@@ -205,7 +207,9 @@ WorkspaceSection workspace_section(const Robot& robot, const Vector3& rpy, Secti
   detail::PlanarRegion region =
       detail::cut_planar_region(au.origin, av.origin, cell, au.cells, av.cells, [&](double u, double v) {
         const Vector3 p = world(u, v);
-        return column_interval(o, p.x(), p.y()).margin(p.z());
+        const ColumnInterval c = column_interval(o, p.x(), p.y());
+        if (c.split) throw std::domain_error(split_column_message(o, p.x(), p.y()));
+        return c.margin(p.z());
       });
   WorkspaceSection s;
   s.plane = plane;
@@ -213,7 +217,7 @@ WorkspaceSection workspace_section(const Robot& robot, const Vector3& rpy, Secti
   s.condition.reserve(region.vertices.size());
   for (const Vector2& p : region.vertices) {
     const Vector3 w = world(p.x(), p.y());
-    s.condition.push_back(column_conditioning(o, w.x(), w.y()).condition);
+    s.condition.push_back(conditioning_at(o, w.x(), w.y(), w.z()).condition);
   }
   s.vertices = std::move(region.vertices);
   s.triangles = std::move(region.triangles);

@@ -233,9 +233,11 @@ void build_robot_backdrop(const Robot& robot, const SceneOptions& options, Mesh&
   }
   // The rails, drawn before every moving part: one before the sliders and bars of other legs,
   // which it never touches, gives the samples it gave drawn between them.
-  for (int i = 0; i < kLegs; ++i) {
-    const Vector3d& g = robot.rail_feet_W()[i];
-    mesh.cylinder(Vector3d(g.x(), g.y(), robot.rail_bottom()), Vector3d(g.x(), g.y(), top), 13 * unit, pal.rail, 16);
+  // Each rail as built: from its foot P_i along its own direction a_i for h_g (docs/model.md
+  // "The machine as built").
+  for (const Leg& leg : robot.legs()) {
+    mesh.cylinder(leg.rail_point_W, leg.rail_point_W + robot.parameters().rail_length * leg.rail_direction_W, 13 * unit,
+                  pal.rail, 16);
   }
 }
 
@@ -247,12 +249,15 @@ void build_robot_moving_parts(const Robot& robot, const Pose& q, const IkResult&
   const auto& v = robot.base_vertices_W();
   for (int i = 0; i < kLegs; ++i) {
     const Vector3d& g = robot.rail_feet_W()[i];
-    // Slider: a box on the rail, its long side along the hexagon side.
-    const Vector3d along = (g - v[i]).normalized();
-    Vector3d out = along.cross(z);
+    // Slider: a box on the rail, its long side along the hexagon side; on a tilted rail its
+    // height along the rail and its sides square to it.
+    const Vector3d& a = robot.leg(i).rail_direction_W;
+    Vector3d along = (g - v[i]).normalized();
+    if (a != z) along = (along - along.dot(a) * a).normalized();
+    Vector3d out = along.cross(a);
     if (out.dot(Vector3d(g.x(), g.y(), 0)) < 0) out = -out;
     const Vector3d s = slider_point_W(robot, ik, i);
-    mesh.box(s, along, out, z, Vector3d(50, 40, 66) * unit, pal.slider);
+    mesh.box(s, along, out, a, Vector3d(50, 40, 66) * unit, pal.slider);
     // Long bar from the slider to the platform joint B_i.
     mesh.cylinder(s, ik.p_WB[i], 14 * unit, leg_colour(i, options), 18);
   }

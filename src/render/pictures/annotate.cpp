@@ -59,13 +59,15 @@ void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const
   // Leg badges beside the sliders (perspective) or outside the rails (plan view).
   if (options.leg_labels) {
     for (int i = 0; i < kLegs; ++i) {
-      const Vector3d& g = robot.rail_feet_W()[i];
+      // Beside the rail's top (plan) or the slider (perspective), on the rail as built.
+      const Leg& leg = robot.leg(i);
+      const Vector3d& g = leg.rail_point_W;
       const Vector3d out = Vector3d(g.x(), g.y(), 0).normalized();
       Vector3d anchor;
       if (camera.view == View::plan)
-        anchor = Vector3d(g.x(), g.y(), robot.rail_top()) + out * 115.0;
+        anchor = leg.rail_point_W + robot.parameters().rail_length * leg.rail_direction_W + out * 115.0;
       else
-        anchor = Vector3d(g.x(), g.y(), ik.z[i]) + out * 105.0;
+        anchor = leg.slider_point_W(ik.z[i]) + out * 105.0;
       const Vector2d p = camera.project(anchor);
       leg_badge(image, text, p.x(), p.y(), 11.5 * s, i, options);
     }

@@ -125,6 +125,13 @@ void build_certify_mesh(const Robot& robot, const CertifyMap& map, const PlotFra
     mesh.flat_disc(at(f, g.x(), g.y()), 6.5 * s, n, Rgb{255, 255, 255}, 24);
     mesh.flat_disc(at(f, g.x(), g.y()), 5.0 * s, n, kRail, 24);
   }
+  // A tilted rail (docs/model.md "The machine as built") seen from above: its foot's disc and a
+  // line to where its top stands.
+  for (const Leg& leg : robot.legs()) {
+    const Vector3 top = leg.rail_point_W + robot.parameters().rail_length * leg.rail_direction_W;
+    if (top.x() == leg.rail_point_W.x() && top.y() == leg.rail_point_W.y()) continue;
+    mesh.flat_line(at(f, leg.rail_point_W.x(), leg.rail_point_W.y()), at(f, top.x(), top.y()), 2.4 * s, n, kRail);
+  }
   // The witness: a red ring with a cross.
   if (map.witness_xy) {
     const V3 c = at(f, map.witness_xy->x(), map.witness_xy->y());

@@ -315,5 +315,50 @@ TEST(SingularitiesE2e, BadMaxAnglesAndStepsAreTwo) {
   EXPECT_NE(run(dir, "singularities --max-angle 4").err.find("--max-angle"), std::string::npos);
 }
 
+/// A robot file whose rail 2 leans 0.15 rad outwards (docs/interface.md "Robot parameters": legs),
+/// and the same robot in C++.
+constexpr const char* kTiltedRobot =
+    R"({"legs": [{}, {"rail_direction": [0.09313, 0.11684, 0.98877]}, {}, {}, {}, {}]})";
+Robot tilted_robot() {
+  RobotParameters p;
+  p.leg_overrides[1].rail_direction = Vector3(0.09313, 0.11684, 0.98877);
+  return Robot(p);
+}
+
+TEST(WorkspaceE2e, ATiltedRailsWorkspaceIsItsOwn) {
+  TempDir dir;
+  dir.write("tilted.json", kTiltedRobot);
+  const Outcome r = run(dir, "--robot tilted.json workspace --step 40 --json --no-images --points");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  // The count against check_pose at every grid point of the tilted robot, and not the symmetric
+  // robot's count.
+  const PointByPoint p = level_workspace_point_by_point(tilted_robot(), 40.0);
+  EXPECT_EQ(j["points"].get<std::int64_t>(), p.inside);
+  EXPECT_NE(p.inside, level_workspace_point_by_point(Robot(), 40.0).inside);
+  EXPECT_EQ(j["bounds"]["min"][2].get<double>(), p.lo[2]);
+  EXPECT_EQ(j["bounds"]["max"][0].get<double>(), p.hi[0]);
+  // Each point's condition number is that pose's own (Phi_q changes along a column).
+  std::ifstream csv(dir / "hexaglide_output/workspace_points.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::set<double> conditions;
+  while (std::getline(csv, line)) {
+    double x, y, z, condition;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &x, &y, &z, &condition), 4) << line;
+    if (x == 0.0 && y == 0.0) conditions.insert(condition);
+  }
+  EXPECT_GT(conditions.size(), 5u);
+}
+
+TEST(SingularitiesE2e, ATiltedRailIsTwoNamingTheLeg) {
+  TempDir dir;
+  dir.write("tilted.json", kTiltedRobot);
+  const Outcome r = run(dir, "--robot tilted.json singularities --step 60");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("leg 2's rail is tilted"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 }  // namespace
 }  // namespace hexaglide::app::testing

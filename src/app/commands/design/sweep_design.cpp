@@ -32,9 +32,15 @@ void workspace_cells(const Robot& robot, const WorkspaceFigures& w, DesignRow& r
     return;
   }
   for (const Vector3& rpy : w.orientations) {
-    const Workspace ws = compute_workspace(robot, rpy, w.step);
-    row.cells.push_back(cell(ws.volume));
-    row.cells.push_back(std::to_string(ws.points));
+    try {
+      const Workspace ws = compute_workspace(robot, rpy, w.step);
+      row.cells.push_back(cell(ws.volume));
+      row.cells.push_back(std::to_string(ws.points));
+    } catch (const std::domain_error& e) {
+      // A robot the workspace cannot treat at this orientation (workspace.hpp): said, not computed.
+      row.cells.resize(row.cells.size() + 2);
+      add_error(row, std::string("workspace: ") + e.what());
+    }
   }
 }
 

@@ -45,6 +45,7 @@ std::optional<OptionError> find_singularities_option_error(const SingularitiesOp
 ExitStatus run_singularities(const SingularitiesOptions& options, Context& ctx) {
   throw_if_invalid(find_singularities_option_error(options));
   check_grid_step(ctx.robot, options.scan.step);
+  if (const std::optional<std::string> why = find_scan_option_error(ctx.robot, options.scan)) throw InputError(*why);
   const SingularityScan s = scan_singularities(ctx.robot, options.scan);
   if (s.empty) {
     ctx.err << "No position is in the workspace at the level orientation: nothing to scan\n";

@@ -25,6 +25,18 @@ namespace {
 /// would squeeze every other value into one colour.
 constexpr double kScaleCeiling = 1e4;
 
+/// What compute_workspace and the cuts throw when they cannot treat the robot (a column that
+/// is not one interval, std::domain_error) is the robot's fault: bad input (docs/interface.md,
+/// status 2), with their message.
+template <class F>
+auto refused_as_input(F&& compute) {
+  try {
+    return compute();
+  } catch (const std::domain_error& e) {
+    throw InputError(std::string("workspace: ") + e.what());
+  }
+}
+
 std::string litres(double mm3) { return fixed(mm3 / 1e6, 3); }
 
 std::string position_text(const Vector3& p) {
@@ -50,7 +62,7 @@ void write_points(Context& ctx, const Workspace& w) {
       out.put(',');
       out.put(k * step);
       out.put(',');
-      out.put(c.conditioning.condition);
+      out.put(grid_point_conditioning(ctx.robot, w, c, k).condition);
       out.put('\n');
     }
   }
@@ -85,9 +97,11 @@ void write_picture(Context& ctx, const Workspace& w, const WorkspaceBoundary& bo
   const Vector3 middle = 0.5 * (w.bounds_min + w.bounds_max);
   // Sections on a finer grid than the mesh: three hundred cells across the base.
   const double cell = 2.0 * ctx.robot.parameters().base_radius / 300.0;
-  picture.sections = {workspace_section(ctx.robot, w.orientation, SectionPlane::xz, middle.y(), cell),
+  picture.sections = refused_as_input([&] {
+    return std::array{workspace_section(ctx.robot, w.orientation, SectionPlane::xz, middle.y(), cell),
                       workspace_section(ctx.robot, w.orientation, SectionPlane::yz, middle.x(), cell),
                       workspace_section(ctx.robot, w.orientation, SectionPlane::xy, middle.z(), cell)};
+  });
   picture.pose = platform_pose(w);
   picture.ik = inverse_kinematics(ctx.robot, picture.pose);
   picture.title = "workspace: orientation (" + fixed(w.orientation[0], 4) + ", " + fixed(w.orientation[1], 4) + ", " +
@@ -129,7 +143,7 @@ void check_grid_step(const Robot& robot, double step) {
 ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
   throw_if_invalid(find_workspace_option_error(options));
   check_grid_step(ctx.robot, options.step);
-  const Workspace w = compute_workspace(ctx.robot, options.orientation, options.step);
+  const Workspace w = refused_as_input([&] { return compute_workspace(ctx.robot, options.orientation, options.step); });
   if (w.empty()) {
     ctx.err << "No position is in the workspace at orientation " << format_vector(options.orientation, 4)
             << " rad: no grid point of step " << shortest(options.step) << " mm passes the pose check\n";
@@ -153,8 +167,9 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
 
   // The boundary on its own grid: never finer than the step, never coarser than a hundredth
   // of the base (so the file stays small at any step).
-  const WorkspaceBoundary boundary =
-      workspace_boundary(ctx.robot, options.orientation, std::max(options.step, default_boundary_cell(ctx.robot)));
+  const WorkspaceBoundary boundary = refused_as_input([&] {
+    return workspace_boundary(ctx.robot, options.orientation, std::max(options.step, default_boundary_cell(ctx.robot)));
+  });
   std::vector<double> figures = boundary.condition;
   figures.push_back(w.max_condition.value);
   render::ColourScale scale = render::ColourScale::spanning(figures);
@@ -189,8 +204,15 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
     return ExitStatus::ok;
   }
   std::int64_t near_singular = 0;
-  for (const WorkspaceColumn& c : w.columns)
-    if (c.conditioning.condition > ctx.robot.parameters().limits.max_condition_number) near_singular += c.points();
+  const double limit = ctx.robot.parameters().limits.max_condition_number;
+  for (const WorkspaceColumn& c : w.columns) {
+    if (ctx.robot.has_vertical_rails()) {
+      if (c.conditioning.condition > limit) near_singular += c.points();
+      continue;
+    }
+    for (int k = c.k_first; k <= c.k_last; ++k)
+      near_singular += grid_point_conditioning(ctx.robot, w, c, k).condition > limit;
+  }
   ctx.out << "Workspace for a fixed orientation\n"
           << "  orientation (rx, ry, rz) = " << format_vector(options.orientation, 4) << " rad\n"
           << "  grid step = " << shortest(options.step) << " mm\n"
@@ -200,7 +222,10 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
           << fixed(w.bounds_min.y(), 1) << " to " << fixed(w.bounds_max.y(), 1) << ", z " << fixed(w.bounds_min.z(), 1)
           << " to " << fixed(w.bounds_max.z(), 1) << "\n"
           << "Worst conditioning (Phi_q with its rotational columns divided by s_2 = "
-          << fixed(ctx.robot.joint_radius(), 4) << " mm: unit-free; constant along each vertical line):\n"
+          << fixed(ctx.robot.joint_radius(), 4) << " mm: unit-free; "
+          << (ctx.robot.has_vertical_rails() ? "constant along each vertical line"
+                                             : "a tilted rail: over every grid point inside")
+          << "):\n"
           << "  largest condition number = "
           << (std::isfinite(w.max_condition.value) ? fixed(w.max_condition.value, 4)
                                                    : std::string("infinite (singular)"))
@@ -209,8 +234,7 @@ ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
           << position_text(w.min_abs_det.position) << "\n";
   if (near_singular > 0)
     ctx.out << "  " << near_singular << " of the points (" << fixed(100.0 * near_singular / w.points, 1)
-            << "%) are close to a direct singularity (condition number above "
-            << shortest(ctx.robot.parameters().limits.max_condition_number) << ")\n";
+            << "%) are close to a direct singularity (condition number above " << shortest(limit) << ")\n";
   return ExitStatus::ok;
 }
 
