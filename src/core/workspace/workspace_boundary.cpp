@@ -88,8 +88,11 @@ WorkspaceBoundary workspace_boundary(const Robot& robot, const Vector3& rpy, dou
     }
     mesh.vertices_W.emplace_back(p.x(), p.y(), c.z_high);
     mesh.vertices_W.emplace_back(p.x(), p.y(), c.z_low);
-    mesh.condition.push_back(conditioning_at(o, p.x(), p.y(), c.z_high).condition);
-    mesh.condition.push_back(conditioning_at(o, p.x(), p.y(), c.z_low).condition);
+    // With vertical rails one value for the whole column (column_interval.hpp), computed once.
+    const double top_condition = conditioning_at(o, p.x(), p.y(), c.z_high).condition;
+    mesh.condition.push_back(top_condition);
+    mesh.condition.push_back(robot.has_vertical_rails() ? top_condition
+                                                        : conditioning_at(o, p.x(), p.y(), c.z_low).condition);
     bottom[k] = top[k] + 1;
   }
   const auto add = [&mesh](int a, int b, int c) {
