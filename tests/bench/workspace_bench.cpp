@@ -28,6 +28,17 @@ void BM_Workspace10mm(benchmark::State& state) {
 }
 BENCHMARK(BM_Workspace10mm)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+/// The same with rail 2 tilted by 0.15 rad (docs/model.md "Workspace for a fixed orientation",
+/// the machine as built): that leg's pieces per column, and Phi_q at every grid point inside.
+void BM_Workspace10mmTiltedRail(benchmark::State& state) {
+  RobotParameters p;
+  p.leg_overrides[1].rail_direction = Vector3(0.09313, 0.11684, 0.98877);
+  const Robot robot(p);
+  const Vector3 rpy = orientation(state);
+  for (auto _ : state) benchmark::DoNotOptimize(compute_workspace(robot, rpy, 10.0).volume);
+}
+BENCHMARK(BM_Workspace10mmTiltedRail)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 /// docs/interface.md's example tolerances: all 54 parameters.
 Tolerances example_tolerances() {
   Tolerances t;
@@ -54,17 +65,6 @@ void BM_AccuracyMonteCarlo200(benchmark::State& state) {
     benchmark::DoNotOptimize(monte_carlo_pose_error(robot, t, Pose(0, 0, 450, 0, 0, 0), 200, 1).position_rms);
 }
 BENCHMARK(BM_AccuracyMonteCarlo200)->Unit(benchmark::kMillisecond);
-
-/// The same with rail 2 tilted by 0.15 rad (docs/model.md "Workspace for a fixed orientation",
-/// the machine as built): that leg's pieces per column, and Phi_q at every grid point inside.
-void BM_Workspace10mmTiltedRail(benchmark::State& state) {
-  RobotParameters p;
-  p.leg_overrides[1].rail_direction = Vector3(0.09313, 0.11684, 0.98877);
-  const Robot robot(p);
-  const Vector3 rpy = orientation(state);
-  for (auto _ : state) benchmark::DoNotOptimize(compute_workspace(robot, rpy, 10.0).volume);
-}
-BENCHMARK(BM_Workspace10mmTiltedRail)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Workspace2mm(benchmark::State& state) {
   const Robot robot;

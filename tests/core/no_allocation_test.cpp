@@ -85,6 +85,7 @@ TEST(NoAllocation, PoseErrorAtAPose) {
   EXPECT_EQ(counter.count(), 0u);
   ASSERT_TRUE(a && b);
   EXPECT_GT(a->position_rms, 0.0);
+}
 
 TEST(NoAllocation, WorkspaceColumnAndConditioningWithATiltedRail) {
   // The same with rail 3 tilted (docs/model.md "The machine as built"): its pieces along the

@@ -95,8 +95,8 @@ struct AccuracyMap {
 };
 
 /// The map at orientation `rpy` (rad) on the workspace grid of `step` (mm). Throws
-/// std::invalid_argument as compute_workspace does. Precondition: robot.has_vertical_rails()
-/// (the workspace's column intervals assume them) and valid tolerances.
+/// std::invalid_argument as compute_workspace does (a tilted rail's column split in two, too).
+/// Precondition: valid tolerances.
 AccuracyMap map_accuracy(const Robot& robot, const Tolerances& tolerances, const Vector3& rpy, double step);
 
 /// The linearisation checked: the RMS pose error over machines drawn at random.

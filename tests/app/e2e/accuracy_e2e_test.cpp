@@ -107,11 +107,22 @@ TEST(AccuracyE2e, BadTolerancesFilesAndRobotsAreTwoAndWriteNothing) {
   EXPECT_NE(missing.err.find("cannot read tolerances file 'nowhere.json'"), std::string::npos) << missing.err;
   EXPECT_EQ(run(dir, "accuracy").status, 2);  // --tolerances is required
   EXPECT_EQ(run(dir, "accuracy --tolerances tol.json --step 0").status, 2);
-  dir.write("tilted.json", R"({"legs": [{"rail_direction": [0.01, 0, 1]}, {}, {}, {}, {}, {}]})");
-  const Outcome tilted = run(dir, "accuracy --tolerances tol.json --robot tilted.json --step 50");
-  EXPECT_EQ(tilted.status, 2);
-  EXPECT_NE(tilted.err.find("vertical rails"), std::string::npos) << tilted.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "hexaglide_output"));
+}
+
+// A machine as built, rail 1 tilted 0.1 rad (a calibrated robot): mapped as built, and its map
+// is not the symmetric robot's.
+TEST(AccuracyE2e, ARobotWithATiltedRailIsMappedAsBuilt) {
+  TempDir dir;
+  dir.write("tol.json", kExample);
+  dir.write("tilted.json", R"({"legs": [{"rail_direction": [0.1, 0, 1]}, {}, {}, {}, {}, {}]})");
+  const Outcome tilted = run(dir, "accuracy --tolerances tol.json --robot tilted.json --step 50 --no-images --json");
+  const Outcome nominal = run(dir, "accuracy --tolerances tol.json --step 50 --no-images --json");
+  ASSERT_EQ(tilted.status, 0) << tilted.err;
+  ASSERT_EQ(nominal.status, 0) << nominal.err;
+  const auto rms = [](const Outcome& o) { return nlohmann::json::parse(o.out).at("position_rms").get<double>(); };
+  EXPECT_GT(rms(tilted), 0.0);
+  EXPECT_NE(rms(tilted), rms(nominal));
 }
 
 TEST(AccuracyE2e, AnOrientationWithNothingReachableIsOne) {

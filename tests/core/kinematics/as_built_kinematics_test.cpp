@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "central_difference.hpp"
+#include "moved_pose.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "perturbed_robot.hpp"
@@ -96,13 +97,6 @@ TEST(AsBuiltKinematics, ForwardKinematicsOfTheReadingsReturnsThePoseTo1e9Mm) {
       EXPECT_LE((fk.pose.tail<3>() - q.tail<3>()).norm() * robot.joint_radius(), 1e-9) << q.transpose();
     }
   }
-}
-
-/// The pose reached from q by the twist (v_C, omega_W) applied for time h.
-Pose moved(const Pose& q, const Vector6& twist, double h) {
-  const Vector3 w = twist.tail<3>();
-  const Matrix3 dR = Eigen::AngleAxisd(h * w.norm(), w.normalized()).toRotationMatrix();
-  return pose_from(q.head<3>() + h * twist.head<3>(), dR * platform_rotation(q));
 }
 
 TEST(AsBuiltKinematics, JacobianMatchesCentralDifferencesOfTheReadings) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "central_difference.hpp"
+#include "moved_pose.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "random_poses.hpp"
 
@@ -18,14 +19,6 @@ using testing::central_difference;
 using testing::matches_central_difference;
 using testing::matches_derivative;
 using testing::PerEntry;
-
-/// The pose reached from q by the twist (v_C, omega_W) applied for time h (rotation about
-/// the world axis omega through C).
-Pose moved(const Pose& q, const Vector6& twist, double h) {
-  const Vector3 w = twist.tail<3>();
-  const Matrix3 dR = Eigen::AngleAxisd(h * w.norm(), w.normalized()).toRotationMatrix();
-  return pose_from(q.head<3>() + h * twist.head<3>(), dR * platform_rotation(q));
-}
 
 // lambda_dot = Jac (v_C, omega_W) with lambda_i = -z_i (docs/model.md): each column of Jac
 // against a central difference of -z along that twist direction, at 1,000 random poses.

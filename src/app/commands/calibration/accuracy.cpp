@@ -109,10 +109,6 @@ std::optional<OptionError> find_accuracy_option_error(const AccuracyOptions& opt
 ExitStatus run_accuracy(const AccuracyOptions& options, Context& ctx) {
   throw_if_invalid(find_accuracy_option_error(options));
   const Tolerances tolerances = load_tolerances(options.tolerances);
-  if (!ctx.robot.has_vertical_rails())
-    throw InputError(
-        "accuracy maps the workspace for a fixed orientation, whose exact columns assume vertical rails (docs/model.md "
-        "\"The machine as built\"); this robot's rails are tilted: give the nominal robot the tolerances are about");
   check_grid_step(ctx.robot, options.step);
   const AccuracyMap map = map_accuracy(ctx.robot, tolerances, options.orientation, options.step);
   if (map.empty()) {

@@ -29,9 +29,8 @@ std::optional<OptionError> find_accuracy_option_error(const AccuracyOptions& opt
 /// Reads the tolerances, maps the pose error (map_accuracy), prints the RMS and worst figures,
 /// the parameters that dominate and the Monte Carlo check of the linearisation (or the JSON
 /// object of docs/interface.md), and writes accuracy.csv and accuracy.png (unless --no-images).
-/// A bad tolerances file, step or robot (tilted rails: the workspace's columns assume vertical
-/// ones) is status 2 before anything is written; an orientation at which nothing is reachable
-/// is status 1.
+/// A bad tolerances file or step is status 2 before anything is written; an orientation at which
+/// nothing is reachable is status 1. A robot of its own legs, tilted rails too, is mapped as built.
 ExitStatus run_accuracy(const AccuracyOptions& options, Context& ctx);
 
 /// The picture: position RMS over x-y sections at a few heights (commands/calibration/accuracy_picture.cpp).
