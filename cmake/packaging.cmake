@@ -43,7 +43,7 @@ set(CPACK_COMPONENT_RUNTIME_DESCRIPTION
 scripts and JSON output, batch inverse and forward kinematics of long logs, and pictures\n\
 and videos of the robot drawn off-screen with OSMesa.")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME hexaglide-dev)
-set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4)")
+set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS "libeigen3-dev (>= 3.4), libceres-dev")  # the static core links Ceres
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "The core of hexaglide as a static library with its headers and CMake package\n\

@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev libcli11-dev libmuparser-dev nlohmann-json3-dev libedit-dev
   libosmesa6-dev libpng-dev libfreetype-dev libstb-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev librapidcheck-dev clang-format-14
-  libboost-dev
+  libboost-dev libceres-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   ffmpeg
 )

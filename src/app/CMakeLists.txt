@@ -31,6 +31,10 @@ add_library(hexaglide_app STATIC
   commands/ball/ball.cpp
   commands/ball/ball_cli.cpp
   commands/ball/ball_output.cpp
+  commands/calibration/calibrate.cpp
+  commands/calibration/calibrate_cli.cpp
+  commands/calibration/calibration_output.cpp
+  commands/calibration/measurement_file.cpp
   commands/design/sweep.cpp
   commands/design/sweep_cli.cpp
   commands/design/sweep_csv.cpp

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands/ball/ball.hpp"
+#include "commands/calibration/calibrate.hpp"
 #include "commands/command.hpp"
 #include "commands/design/sweep.hpp"
 #include "commands/dynamics/fd.hpp"
@@ -95,7 +96,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   std::vector<Command> commands{{add_subcommand("menu", "The interactive menu (the default)"), menu}};
   for (const auto setup :
        {&setup_draw, &setup_fk, &setup_video, &setup_jacobian, &setup_workspace, &setup_singularities, &setup_fd,
-        &setup_path, &setup_id, &setup_ik, &setup_certify, &setup_ball, &setup_check, &setup_sweep})
+        &setup_path, &setup_id, &setup_ik, &setup_certify, &setup_ball, &setup_check, &setup_sweep, &setup_calibrate})
     commands.push_back(setup(add_subcommand));
 
   try {

@@ -3,6 +3,10 @@
 add_library(hexaglide_core STATIC
   model/robot.cpp
   calibration/geometry_parameters.cpp
+  calibration/identification_model.cpp
+  calibration/identifiability.cpp
+  calibration/calibration.cpp
+  calibration/calibration_plan.cpp
   kinematics/pose.cpp
   kinematics/inverse_kinematics.cpp
   kinematics/jacobian.cpp
@@ -62,6 +66,12 @@ set_source_files_properties(${HEXAGLIDE_CERTIFY_SOURCES} PROPERTIES SKIP_PRECOMP
 hexaglide_precompile(hexaglide_core <Eigen/Dense> <vector>)
 target_include_directories(hexaglide_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hexaglide_core PRIVATE $<BUILD_INTERFACE:Boost::headers> PUBLIC Threads::Threads)
+# Calibration's Levenberg-Marquardt (calibration/calibration.cpp alone includes it; it is in no
+# public header). Ceres (Debian libceres-dev) pulls SuiteSparse, glog and gflags in.
+find_package(Ceres REQUIRED)
+target_link_libraries(hexaglide_core PRIVATE Ceres::ceres)
+# (and outside the unity batches: glog's CHECK and LOG macros stay out of the other files)
+set_source_files_properties(calibration/calibration.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(hexaglide_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -78,7 +88,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hexaglide DESTINATION ${CMAKE_IN
 install(EXPORT hexaglideTargets NAMESPACE hexaglide:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide
   COMPONENT development)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfig.cmake
-  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3 3.4 NO_MODULE)\nfind_dependency(Threads)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hexaglideTargets.cmake)\n")
+  "include(CMakeFindDependencyMacro)\nfind_dependency(Eigen3 3.4 NO_MODULE)\nfind_dependency(Threads)\nfind_dependency(Ceres)\ninclude(\${CMAKE_CURRENT_LIST_DIR}/hexaglideTargets.cmake)\n")
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hexaglideConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexaglide COMPONENT development)

@@ -3,6 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(app_e2e_tests
   e2e/ball_e2e_test.cpp
+  e2e/calibrate_e2e_test.cpp
   e2e/batch_e2e_test.cpp
   e2e/certify_e2e_test.cpp
   e2e/check_e2e_test.cpp

@@ -5,6 +5,7 @@ add_executable(core_tests
   ball/ball_controller_test.cpp
   ball/ball_simulation_test.cpp
   ball/ball_test.cpp
+  calibration/calibration_test.cpp
   calibration/geometry_parameters_test.cpp
   certify/assembly_modes_test.cpp
   certify/certify_against_scan_test.cpp
