@@ -73,6 +73,7 @@ class FitCost final : public ceres::CostFunction {
 Eigen::VectorXd solve(const IdentificationModel& model, const Eigen::VectorXd& x0, const std::vector<int>& free,
                       const Eigen::VectorXd& prior_weight, int max_iterations, std::vector<Pose>& warm,
                       int& iterations) {
+  if (free.empty()) return x0;  // nothing the measurements determine: all stays nominal
   std::vector<double> beta(free.size());
   for (std::size_t c = 0; c < free.size(); ++c) beta[c] = x0[free[c]];
   ceres::Problem::Options problem_options;

@@ -30,6 +30,7 @@ Identifiability analyse_identifiability(const Eigen::MatrixXd& J, const Eigen::V
   const Eigen::MatrixXd Js = J * out.column_scale.cwiseInverse().asDiagonal();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd = svd_of(Js);
   const Eigen::VectorXd& sigma = svd.singularValues();
+  if (n == 0) return out;
   const double largest = sigma.size() > 0 ? sigma[0] : 0.0;
   const Eigen::VectorXd scaled_prior = prior_weight.cwiseQuotient(out.column_scale);
   double smallest_kept = largest;
@@ -60,6 +61,7 @@ Eigen::MatrixXd free_covariance(const Eigen::MatrixXd& J, const Eigen::VectorXd&
                                 const Identifiability& analysis, double s2) {
   const Eigen::Index n = J.cols();
   const Eigen::Index f = static_cast<Eigen::Index>(analysis.free.size());
+  if (f == 0) return Eigen::MatrixXd::Zero(n, n);  // nothing fitted, nothing uncertain
   Eigen::MatrixXd A(J.rows() + f, f);
   A.bottomRows(f).setZero();
   for (Eigen::Index c = 0; c < f; ++c) {

@@ -255,6 +255,29 @@ TEST(Calibration, TargetsLeaveThePlatformFrameUndetermined) {
   EXPECT_TRUE(calibrate(nominal, whole.measurements, options).unidentifiable.empty());
 }
 
+TEST(Calibration, AWidePriorChangesNothingAndAnyPriorStaysSolvable) {
+  // A prior of 1 m on one bar: the same fit as without. A prior of 1e-9 mm: whatever the
+  // combinations it holds, the fit returns (no combination left to fit is no solve at all).
+  const Robot nominal;
+  const SimulatedMeasurements sim =
+      simulate_measurements(Robot(true_robot(81)), random_poses(nominal, 20, 13), kNoise, 10);
+  CalibrationOptions options;
+  options.noise = kNoise;
+  options.parameters = parameters_of(std::array{GeometryGroup::bar_length, GeometryGroup::encoder_offset});
+  const CalibrationResult plain = calibrate(nominal, sim.measurements, options);
+  options.prior_sd.assign(options.parameters.size(), INFINITY);
+  options.prior_sd[0] = 1e3;  // legs.1.bar_length
+  const CalibrationResult wide = calibrate(nominal, sim.measurements, options);
+  ASSERT_TRUE(plain.solved() && wide.solved());
+  EXPECT_TRUE(wide.unidentifiable.empty());
+  for (std::size_t j = 0; j < plain.parameters.size(); ++j)
+    EXPECT_NEAR(wide.parameters[j].identified, plain.parameters[j].identified, 1e-3 * *plain.parameters[j].sd);
+  options.prior_sd[0] = 1e-9;
+  const CalibrationResult tight = calibrate(nominal, sim.measurements, options);
+  ASSERT_TRUE(tight.solved());
+  EXPECT_EQ(tight.parameters[0].identified, tight.parameters[0].nominal);
+}
+
 TEST(Calibration, RefusesWhatItCannotFit) {
   const Robot nominal;
   const Robot truth(true_robot(61));
