@@ -36,6 +36,10 @@ add_library(hexaglide_app STATIC
   commands/calibration/accuracy.cpp
   commands/calibration/accuracy_cli.cpp
   commands/calibration/accuracy_picture.cpp
+  commands/calibration/calibrate.cpp
+  commands/calibration/calibrate_cli.cpp
+  commands/calibration/calibration_output.cpp
+  commands/calibration/measurement_file.cpp
   commands/design/sweep.cpp
   commands/design/sweep_cli.cpp
   commands/design/sweep_csv.cpp
