@@ -95,10 +95,9 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     return run_menu(ctx, prompter);
   };
   std::vector<Command> commands{{add_subcommand("menu", "The interactive menu (the default)"), menu}};
-  for (const auto setup :
-       {&setup_draw, &setup_fk, &setup_video, &setup_jacobian, &setup_workspace, &setup_singularities, &setup_fd,
-        &setup_path, &setup_id, &setup_ik, &setup_certify, &setup_ball, &setup_check, &setup_sweep, &setup_calibrate,
-        &setup_accuracy})
+  for (const auto setup : {&setup_draw, &setup_fk, &setup_video, &setup_jacobian, &setup_workspace,
+                           &setup_singularities, &setup_fd, &setup_path, &setup_id, &setup_ik, &setup_certify,
+                           &setup_ball, &setup_check, &setup_sweep, &setup_calibrate, &setup_accuracy})
     commands.push_back(setup(add_subcommand));
 
   try {

@@ -134,7 +134,9 @@ TEST(MechanismDynamics, ASliderMassAddsExactlyItsWeightAndInertia) {
       const Vector6 z_ddot = (z(t + h) - 2.0 * z(t) + z(t - h)) / (h * h);
       for (int i = 0; i < kLegs; ++i) {
         const double a_z = heavy.leg(i).rail_direction_W.z();
-        if (masses != uniform) EXPECT_LT(a_z, std::cos(0.05) + 1e-12) << "the rail is tilted";
+        if (masses != uniform) {
+          EXPECT_LT(a_z, std::cos(0.05) + 1e-12) << "the rail is tilted";
+        }
         const double added_up = -(b->forces[i] - a->forces[i]);
         EXPECT_NEAR(added_up, masses[i] * (z_ddot[i] / 1000.0 + 9.81 * a_z), 1e-4) << "t " << t << " leg " << i + 1;
         EXPECT_NEAR(-b->slider_acceleration[i], z_ddot[i], 1e-3 * (1.0 + std::abs(z_ddot[i])));
@@ -256,7 +258,7 @@ TEST(MechanismDynamics, ActuatorWorkIsTheChangeOfEnergyWithoutFriction) {
   for (const auto& [name, robot] : lab_and_as_built(false)) {
     SCOPED_TRACE(name);
     const Vector6 hold = actuator_loads(robot, reference_pose(), Vector6::Zero(), Vector6::Zero())->forces;
-    ConstantForces forces(hold + (Vector6() << 3.0, -2.0, 1.5, -1.0, 2.5, -3.5).finished());
+    ConstantForces forces(hold + 3.0 * (Vector6() << 3.0, -2.0, 1.5, -1.0, 2.5, -3.5).finished());
     const std::vector<DynamicsSample> s = simulate(robot, forces, 0.3, 1e-4);
     ASSERT_EQ(s.size(), 3001u);
     const double work = -forces.forces(0.0).dot(s.back().z - s.front().z) * 1e-3;  // N mm to J

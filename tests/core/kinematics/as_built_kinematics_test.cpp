@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "central_difference.hpp"
-#include "moved_pose.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "moved_pose.hpp"
 #include "perturbed_robot.hpp"
 #include "random_poses.hpp"
 

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "central_difference.hpp"
-#include "moved_pose.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "moved_pose.hpp"
 #include "random_poses.hpp"
 
 namespace hexaglide {
