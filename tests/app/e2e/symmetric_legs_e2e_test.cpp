@@ -27,7 +27,8 @@ json point(const Vector3& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 /// `base` (a robot file's JSON) with `legs`: each leg's rail point, a vertical rail direction,
 /// bar length, platform joint, a zero encoder offset, and the group keys' masses and frictions
-/// (those of `base`, 0 where it gives none), from the symmetric robot's resolved legs.
+/// (those of `base`, 0 where it gives none), from the symmetric robot's resolved legs; the group
+/// keys' masses and frictions then taken out of `base`.
 json with_symmetric_legs(json base) {
   const Robot robot;
   const auto group = [&base](const char* object, const char* key) {
@@ -46,6 +47,10 @@ json with_symmetric_legs(json base) {
                     {"coulomb_friction", group("rails", "coulomb_friction")}});
   }
   base["legs"] = std::move(legs);
+  // The masses and friction live in the legs only, so that every command must read each leg's.
+  for (const auto& [object, key] :
+       {std::pair{"sliders", "mass"}, {"bars", "mass"}, {"rails", "viscous_friction"}, {"rails", "coulomb_friction"}})
+    if (base.contains(object)) base[object].erase(key);
   return base;
 }
 
