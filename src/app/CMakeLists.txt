@@ -13,6 +13,7 @@ add_library(hexaglide_app_shared STATIC
   input/csv.cpp
   input/force_table.cpp
   input/json_file.cpp
+  input/parameter_list.cpp
   input/robot_file.cpp
   input/tolerances_file.cpp
   output/report_format.cpp)

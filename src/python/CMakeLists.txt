@@ -24,6 +24,7 @@ set(HEXAGLIDE_PYTHON_NEXT_VERSION ${Python3_VERSION_MAJOR}.${next_minor} PARENT_
 pybind11_add_module(hexaglide_python MODULE NO_EXTRAS
   arrays.cpp
   ball_binding.cpp
+  calibration_binding.cpp
   certify_binding.cpp
   dynamics_binding.cpp
   kinematics_binding.cpp

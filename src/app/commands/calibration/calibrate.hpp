@@ -31,10 +31,6 @@ struct CalibrateOptions {
 /// --poses; a noise not above 0. Nothing when they are fine.
 std::optional<std::string> find_calibrate_error(const CalibrateOptions& options);
 
-/// The parameters of a `--parameters` list: group names and single names, comma-separated,
-/// in the catalogue's order. InputError naming what is unknown.
-std::vector<GeometryParameter> parse_parameter_list(std::string_view list);
-
 /// Runs the mode chosen. Calibration writes calibrated_robot.json, calibration.csv and
 /// calibration.png; --plan calibration_poses.csv; --simulate measurements.csv. Bad input is
 /// InputError (status 2, nothing written); a pose in --poses the true robot cannot reach, or

@@ -1,0 +1,36 @@
+#include "input/parameter_list.hpp"
+
+#include <optional>
+#include <string>
+
+#include "exit_status.hpp"
+
+namespace hexaglide::app {
+
+std::vector<GeometryParameter> parse_parameter_list(std::string_view list) {
+  const std::vector<GeometryParameter> all = parameters_of(kGeometryGroups);
+  std::vector<bool> chosen(all.size(), false);
+  while (!list.empty()) {
+    const std::size_t comma = list.find(',');
+    std::string_view item = list.substr(0, comma);
+    list = comma == std::string_view::npos ? std::string_view() : list.substr(comma + 1);
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    if (item.empty()) continue;
+    const std::optional<GeometryGroup> group = group_named(item);
+    const std::optional<GeometryParameter> single = parameter_named(item);
+    if (!group && !single)
+      throw InputError("--parameters: '" + std::string(item) +
+                       "' is not a group (rail_point, rail_direction, bar_length, platform_joint, encoder_offset) "
+                       "nor a parameter's name (legs.3.bar_length, legs.1.rail_point.x)");
+    for (std::size_t j = 0; j < all.size(); ++j)
+      if ((group && all[j].group == *group) || (single && all[j] == *single)) chosen[j] = true;
+  }
+  std::vector<GeometryParameter> out;
+  for (std::size_t j = 0; j < all.size(); ++j)
+    if (chosen[j]) out.push_back(all[j]);
+  if (out.empty()) throw InputError("--parameters: no parameter given");
+  return out;
+}
+
+}  // namespace hexaglide::app

@@ -1,0 +1,14 @@
+#pragma once
+/// `calibrate --parameters LIST` (docs/interface.md), and the Python module's `parameters`.
+#include <string_view>
+#include <vector>
+
+#include "hexaglide/calibration/geometry_parameters.hpp"
+
+namespace hexaglide::app {
+
+/// The parameters of a list of group names and single names (docs/model.md "The machine as
+/// built"), comma-separated, in the catalogue's order. InputError naming what is unknown.
+std::vector<GeometryParameter> parse_parameter_list(std::string_view list);
+
+}  // namespace hexaglide::app
