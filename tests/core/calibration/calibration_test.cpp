@@ -27,13 +27,8 @@
 namespace hexaglide {
 namespace {
 
-#ifdef HEXAGLIDE_TESTS_SANITIZED
-constexpr int kMonteCarloDraws = 20;  // ten times slower there: fewer draws, a wider tolerance
-constexpr double kMonteCarloTolerance = 0.6;
-#else
 constexpr int kMonteCarloDraws = 200;
 constexpr double kMonteCarloTolerance = 0.25;
-#endif
 
 constexpr MeasurementNoise kNoise{0.01, 5e-5};
 
@@ -125,6 +120,12 @@ TEST(Calibration, IdentifiesAPerturbedRobotWithinThreeStandardDeviations) {
 }
 
 TEST(Calibration, StandardDeviationsMatchAMonteCarloOverNoiseDraws) {
+#ifdef HEXAGLIDE_TESTS_SANITIZED
+  // 200 calibrations take minutes under the sanitizers, and fewer draws cannot hold 48 sample
+  // deviations to a tolerance (20 draws failed one by 62%, at 2.4 of their own sigma): the
+  // Release pass runs it, the other tests here run the same code under the sanitizers.
+  GTEST_SKIP() << "the Release pass runs the 200 draws";
+#endif
   const Robot nominal;
   const Robot truth(true_robot(21));
   const std::vector<Pose> poses = random_poses(nominal, 50, 8);
