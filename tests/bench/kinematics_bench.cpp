@@ -15,10 +15,9 @@ namespace hexaglide {
 namespace {
 
 /// Times `f(robot, q)` at the Fig. 5.2 pose (q passed through DoNotOptimize so that it is
-/// not folded away).
+/// not folded away), on the thesis' robot unless told otherwise.
 template <class F>
-void at_fig_5_2_pose(benchmark::State& state, F f) {
-  const Robot robot;
+void at_fig_5_2_pose(benchmark::State& state, F f, const Robot& robot = Robot()) {
   Pose q = thesis::fig_5_2_pose();
   for (auto _ : state) {
     benchmark::DoNotOptimize(q);
@@ -32,21 +31,13 @@ void BM_InverseKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_InverseKinematics);
 
-/// The same on a machine as built: every leg's geometry its own, every rail a few mrad off
-/// vertical (docs/model.md "The machine as built"): the general formulas.
-template <class F>
-void at_fig_5_2_pose_as_built(benchmark::State& state, F f) {
-  const Robot robot(test::perturbed_robot_parameters(1));
-  Pose q = thesis::fig_5_2_pose();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(q);
-    auto result = f(robot, q);
-    benchmark::DoNotOptimize(result);
-  }
-}
+/// A machine as built: every leg's geometry its own, every rail a few mrad off vertical
+/// (docs/model.md "The machine as built"): the general formulas.
+Robot as_built_robot() { return Robot(test::perturbed_robot_parameters(1)); }
 
 void BM_InverseKinematicsAsBuilt(benchmark::State& state) {
-  at_fig_5_2_pose_as_built(state, [](const Robot& r, const Pose& q) { return inverse_kinematics(r, q); });
+  at_fig_5_2_pose(
+      state, [](const Robot& r, const Pose& q) { return inverse_kinematics(r, q); }, as_built_robot());
 }
 BENCHMARK(BM_InverseKinematicsAsBuilt);
 
@@ -62,7 +53,8 @@ void BM_InverseJacobian(benchmark::State& state) {
 BENCHMARK(BM_InverseJacobian);
 
 void BM_InverseJacobianAsBuilt(benchmark::State& state) {
-  at_fig_5_2_pose_as_built(state, [](const Robot& r, const Pose& q) { return inverse_jacobian(r, q); });
+  at_fig_5_2_pose(
+      state, [](const Robot& r, const Pose& q) { return inverse_jacobian(r, q); }, as_built_robot());
 }
 BENCHMARK(BM_InverseJacobianAsBuilt);
 
