@@ -51,7 +51,13 @@ add_library(hexaglide_core STATIC
   ball/path.cpp
   ball/platform_motion.cpp
   ball/reference_blend.cpp
-  ball/simulation.cpp)
+  ball/simulation.cpp
+  identification/dynamic_parameters.cpp
+  identification/regressor.cpp
+  identification/log_motion.cpp
+  identification/identification.cpp
+  identification/excitation.cpp
+  identification/log_simulation.cpp)
 add_library(hexaglide::core ALIAS hexaglide_core)
 # The certifier: Boost.Interval (headers only, not in the public headers) rounds
 # outward; -frounding-math keeps the compiler from folding or moving floating-point operations

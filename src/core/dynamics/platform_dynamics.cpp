@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "dynamics/actuator_wrench_solver.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "kinematics/lu_bounds.hpp"
 
@@ -61,23 +62,23 @@ std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkRe
 
 std::optional<Vector6> actuator_forces_for_wrench(const Robot& robot, const IkResult& ik, const Matrix6& jinv,
                                                   const Vector6& sigma) {
-  // Jinv = D Phi_q with D = diag(1 / a_i^T n_i), and Phi_q = Phi_s C with Phi_s the scaled
-  // Phi_q (rotational columns / s_2, docs/model.md) and C = diag(1, 1, 1, s_2, s_2, s_2). So
-  // Jinv^T tau = sigma is Phi_s^T (D tau) = C^-1 sigma: one LU of Phi_s judges the singularity
-  // as check_pose does (its reciprocal condition) and solves.
-  const double s2 = robot.joint_radius();
-  Vector6 a_n;  // a_i^T n_i = sqrt(radicand) / l_i (jacobian.cpp), minus the rail's direction's
-  for (int i = 0; i < kLegs; ++i) a_n[i] = std::sqrt(std::max(ik.radicand[i], 0.0)) / robot.bar_length(i);
-  Matrix6 phi_s = a_n.asDiagonal() * jinv;
-  phi_s.rightCols<3>() /= s2;
-  const Eigen::PartialPivLU<Matrix6> lu(phi_s);
-  // Judged as at_direct_singularity judges it.
-  if (detail::lu_says_direct_singularity(phi_s, lu)) return std::nullopt;
-  Vector6 rhs = sigma;
-  rhs.tail<3>() /= s2;
-  const Vector6 d_tau = lu.transpose().solve(rhs);
-  return Vector6(d_tau.cwiseProduct(a_n));
+  detail::ActuatorWrenchSolver solver;
+  if (!solver.factor(robot, ik, jinv)) return std::nullopt;
+  return Vector6(solver.forces<1>(sigma));
 }
+
+namespace detail {
+
+bool ActuatorWrenchSolver::factor(const Robot& robot, const IkResult& ik, const Matrix6& jinv) {
+  s2_ = robot.joint_radius();
+  for (int i = 0; i < kLegs; ++i) a_n_[i] = std::sqrt(std::max(ik.radicand[i], 0.0)) / robot.bar_length(i);
+  Matrix6 phi_s = a_n_.asDiagonal() * jinv;
+  phi_s.rightCols<3>() /= s2_;
+  lu_.compute(phi_s);
+  return !lu_says_direct_singularity(phi_s, lu_);
+}
+
+}  // namespace detail
 
 Vector6 platform_acceleration(const Robot& robot, const Matrix3& R_WP, const Vector3& w_W, const Vector6& sigma) {
   const double m = robot.parameters().platform.mass;

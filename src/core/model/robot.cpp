@@ -10,7 +10,20 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "model/message_text.hpp"
+
 namespace hexaglide {
+
+namespace detail {
+
+std::string short_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+}  // namespace detail
+
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -23,13 +36,7 @@ std::optional<ParameterError> require_positive(const char* key, double value) {
   return std::nullopt;
 }
 
-/// A value in a message: four significant digits ("0.5236", "1e-05"), not std::to_string's six
-/// decimals, which print a small moment as 0.000000.
-std::string short_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
+using detail::short_text;
 
 Vector3 planar(double radius, double angle) { return Vector3(radius * std::cos(angle), radius * std::sin(angle), 0.0); }
 

@@ -1,0 +1,11 @@
+#pragma once
+/// How the core writes a number into a message.
+#include <string>
+
+namespace hexaglide::detail {
+
+/// A value in a message: four significant digits ("0.5236", "1e-05"), not std::to_string's six
+/// decimals, which print a small moment as 0.000000.
+std::string short_text(double value);
+
+}  // namespace hexaglide::detail
