@@ -20,6 +20,7 @@ add_executable(core_tests
   dynamics/mechanism_dynamics_test.cpp
   dynamics/platform_dynamics_test.cpp
   feasibility/retime_per_leg_friction_test.cpp
+  identification/regressor_test.cpp
   feasibility/retime_test.cpp
   feasibility/trajectory_check_test.cpp
   kinematics/as_built_kinematics_test.cpp
