@@ -20,6 +20,8 @@ add_executable(core_tests
   dynamics/mechanism_dynamics_test.cpp
   dynamics/platform_dynamics_test.cpp
   feasibility/retime_per_leg_friction_test.cpp
+  identification/excitation_test.cpp
+  identification/identification_test.cpp
   identification/regressor_test.cpp
   feasibility/retime_test.cpp
   feasibility/trajectory_check_test.cpp

@@ -15,6 +15,7 @@
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/dynamics/mechanism_dynamics.hpp"
 #include "hexaglide/feasibility/limits.hpp"
+#include "hexaglide/identification/regressor.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/clearances.hpp"
@@ -197,7 +198,10 @@ TEST(NoAllocation, DynamicsWithSliderAndBarMasses) {
     const Matrix6 m = mass_matrix(robot, *at);
     const Vector6 back = mechanism_acceleration(robot, *at, loads->forces);
     const double energy = mechanism_kinetic_energy(robot, *at) + mechanism_potential_energy(robot, *at);
+    // The identification's regressor, for a controller that adapts its model on line.
+    const std::optional<DynamicsRegressor> Y = dynamics_regressor(robot, state.pose(), state.twist(), a);
     EXPECT_EQ(counter.count(), 0u);
+    ASSERT_TRUE(Y);
     EXPECT_EQ(status, StepStatus::ok);
     ASSERT_TRUE(loads && parts);
     EXPECT_GT(m.trace(), 0.0);

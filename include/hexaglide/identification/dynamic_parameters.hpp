@@ -62,6 +62,13 @@ std::optional<int> dynamic_parameter_named(std::string_view name);
 /// "friction" (both), "legs.3" (the leg's 4).
 std::optional<std::vector<int>> dynamic_parameters_selected_by(std::string_view entry);
 
+/// The size of parameter `index` that matters on `robot`, against which its standard deviation
+/// is judged (docs/model.md "Identification"): its value on the robot, but at least a tenth of
+/// the platform's (and payload's) mass for a slider's or bar's mass, that mass times 10 mm for
+/// a first moment, a third of the trace of the inertia about C for an inertia entry,
+/// 1 N s/m for viscous and 0.1 N for Coulomb friction.
+double dynamic_parameter_scale(const Robot& robot, int index);
+
 /// theta of `robot`: the platform's mass, m c' and inertia about C (platform_inertia_P's, with
 /// a payload's point mass added to all three), each leg's own masses and friction.
 DynamicParameterVector dynamic_parameters(const Robot& robot);

@@ -54,6 +54,10 @@ struct IdentificationResult {
   /// at all or is a combination of base columns; held at the robot's value (and so folded
   /// into the base parameters that absorb it).
   std::vector<int> not_separable;
+  /// Identified parameters the motion excites too little to determine: a base parameter whose
+  /// standard deviation would be more than half its scale (dynamic_parameter_scale); held at
+  /// the robot's value, and not folded into any combination.
+  std::vector<int> not_determined;
   /// The robot's theta with the base parameters solved for their first parameter, the rest
   /// at the robot's values: it predicts the log's forces as the base parameters do.
   DynamicParameterVector theta = DynamicParameterVector::Zero();

@@ -1,5 +1,6 @@
 #include "hexaglide/identification/dynamic_parameters.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -131,6 +132,20 @@ DynamicParameterVector dynamic_parameters(const Robot& robot) {
         d.viscous_friction, d.coulomb_friction;
   }
   return theta;
+}
+
+double dynamic_parameter_scale(const Robot& robot, int index) {
+  const DynamicParameterVector theta = dynamic_parameters(robot);
+  const double m = theta[kPlatformMassIndex], value = std::abs(theta[index]);
+  switch (dynamic_parameter(index).group) {
+    case DynamicGroup::platform_mass: return m;
+    case DynamicGroup::platform_first_moment: return std::max(value, m * 10.0);
+    case DynamicGroup::platform_inertia:
+      return std::max(value, (theta[kInertiaIndex] + theta[kInertiaIndex + 1] + theta[kInertiaIndex + 2]) / 3.0);
+    case DynamicGroup::viscous_friction: return std::max(value, 1.0);
+    case DynamicGroup::coulomb_friction: return std::max(value, 0.1);
+    default: return std::max(value, 0.1 * m);
+  }
 }
 
 std::optional<RobotParameters> with_dynamic_parameters(const RobotParameters& p, const DynamicParameterVector& theta,

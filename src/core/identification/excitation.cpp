@@ -66,7 +66,7 @@ Vector6 FourierExcitation::acceleration_of_coordinates(double t) const {
 namespace {
 
 /// Samples of one period at which a candidate is judged.
-constexpr int kPlanSamples = 200;
+constexpr int kPlanSamples = 100;
 /// The coefficients' scale per pose coordinate: mm for the position, rad for the angles
 /// (a unit direction moves each about as much as the workspace allows).
 constexpr double kCoordinateScale[6] = {100.0, 100.0, 100.0, 0.2, 0.2, 0.2};
@@ -140,7 +140,8 @@ ExcitationPlan plan_excitation(const Robot& robot, const ExcitationOptions& opti
       return largest_use(evaluator, period_motion(series));
     };
     while (use_at(hi) <= options.max_use && hi < 64.0) lo = hi, hi *= 2.0;
-    for (int step = 0; step < 12; ++step) {
+    // To 1/128 of the factor: a finer scale moves the condition number by less than that.
+    for (int step = 0; step < 7; ++step) {
       const double mid = 0.5 * (lo + hi);
       (use_at(mid) <= options.max_use ? lo : hi) = mid;
     }

@@ -69,12 +69,14 @@ std::pair<MatrixXd, VectorXd> stacked(const ReducedRegressor& r, const Vector6& 
 /// step, as the first column in catalogue order that has more than `threshold` of its length
 /// outside the span of those before it (docs/model.md "Identification": so that a combination
 /// is named after its platform or slider parameter, as derived by hand, rather than after
-/// whichever column rounding makes longest). Returns the base columns in order.
-std::vector<int> base_columns(const MatrixXd& A_scaled, double threshold) {
+/// whichever column rounding makes longest). Returns the base columns in order, none of the
+/// excluded ones.
+std::vector<int> base_columns(const MatrixXd& A_scaled, double threshold, const std::vector<bool>& excluded) {
   const int p = static_cast<int>(A_scaled.cols());
   std::vector<int> base;
   MatrixXd basis(A_scaled.rows(), 0);
   for (int c = 0; c < p; ++c) {
+    if (excluded[static_cast<std::size_t>(c)]) continue;
     const double length = A_scaled.col(c).norm();
     if (length == 0.0) continue;
     VectorXd rest = A_scaled.col(c);
@@ -102,7 +104,8 @@ MatrixXd columns_of(const MatrixXd& A, const std::vector<int>& cols) {
 }
 
 /// The base of the ordinary (unit-weight) stacked regressor with its columns scaled to unit
-/// length (a column that moves nothing keeps scale 1 and is never a base column).
+/// length (a column that moves nothing keeps scale 1 and is never a base column), leaving the
+/// excluded columns out of both the base and the dependent ones.
 struct ScaledBase {
   VectorXd scale;
   MatrixXd A_scaled;
@@ -110,17 +113,17 @@ struct ScaledBase {
   double condition_number = 0.0;  ///< of the scaled base columns
 };
 
-ScaledBase scaled_base(const ReducedRegressor& r, double threshold) {
+ScaledBase scaled_base(const ReducedRegressor& r, double threshold, const std::vector<bool>& excluded) {
   ScaledBase out;
   const int p = static_cast<int>(r.column_norm.size());
   out.scale = r.column_norm;
   for (int c = 0; c < p; ++c) out.scale[c] = out.scale[c] > 0.0 ? out.scale[c] : 1.0;
   out.A_scaled = stacked(r, Vector6::Ones()).first * out.scale.cwiseInverse().asDiagonal();
-  out.base = base_columns(out.A_scaled, threshold);
+  out.base = base_columns(out.A_scaled, threshold, excluded);
   for (int c = 0, k = 0; c < p; ++c) {
     if (k < static_cast<int>(out.base.size()) && out.base[static_cast<std::size_t>(k)] == c)
       ++k;
-    else
+    else if (!excluded[static_cast<std::size_t>(c)])
       out.dependent.push_back(c);
   }
   if (out.base.empty()) return out;
@@ -138,6 +141,115 @@ std::string combination_name(const std::vector<std::pair<int, double>>& terms) {
     name += dynamic_parameter_name(terms[k].first);
   }
   return name;
+}
+
+/// A base parameter whose standard deviation is above this share of its scale
+/// (dynamic_parameter_scale) is not determined by the motion (docs/model.md "Identification").
+constexpr double kDeterminedShare = 0.5;
+constexpr double kNegligibleTerm = 1e-4;
+
+/// The weighted least-squares solution on one choice of base columns.
+struct Solution {
+  std::vector<int> base, dependent, held;  ///< columns; held: dependent and undetermined ones
+  MatrixXd beta;                           ///< the dependent columns on the base ones (scaled)
+  VectorXd scale;                          ///< every column's
+  VectorXd x, var;                         ///< the base columns' values and variances
+  Vector6 force_sd = Vector6::Zero();
+  double residual_rms = 0.0, condition_number = 0.0;
+};
+
+/// The base columns of the columns not undetermined, and their weighted least-squares values
+/// with the held columns at the robot's values: ordinary least squares first, then each leg's
+/// rows over its noise as estimated from the ordinary residuals.
+Solution solve_base(const ReducedRegressor& r, const DynamicParameterVector& nominal, const std::vector<int>& chosen,
+                    double threshold, const std::vector<bool>& undetermined) {
+  Solution out;
+  const int n = r.samples, p = static_cast<int>(chosen.size());
+  const ScaledBase sb = scaled_base(r, threshold, undetermined);
+  out.base = sb.base;
+  out.dependent = sb.dependent;
+  out.scale = sb.scale;
+  out.condition_number = sb.condition_number;
+  const int nb = static_cast<int>(out.base.size());
+  if (nb == 0) return out;
+  out.held = out.dependent;
+  for (int c = 0; c < p; ++c)
+    if (undetermined[static_cast<std::size_t>(c)]) out.held.push_back(c);
+  // Each dependent column as a combination of the base ones (scaled): W_D = W_B beta.
+  out.beta = Eigen::ColPivHouseholderQR<MatrixXd>(columns_of(sb.A_scaled, out.base))
+                 .solve(columns_of(sb.A_scaled, out.dependent));
+  VectorXd held_values(static_cast<int>(out.held.size()));
+  for (std::size_t d = 0; d < out.held.size(); ++d)
+    held_values[static_cast<int>(d)] = nominal[chosen[static_cast<std::size_t>(out.held[d])]];
+  const VectorXd base_scale = out.scale(out.base);
+  // On the base columns scaled to unit length, each leg's rows over sigma_i: the unscaled base
+  // values and the scaled R (for the covariance).
+  const auto solve = [&](const Vector6& sigma, Vector6& rss) {
+    auto [A, b] = stacked(r, sigma);
+    b -= columns_of(A, out.held) * held_values;
+    const MatrixXd AB = columns_of(A, out.base) * base_scale.cwiseInverse().asDiagonal();
+    const Eigen::HouseholderQR<MatrixXd> qr(AB);
+    const VectorXd x_scaled = qr.solve(b);
+    // Each leg's residual sum of squares: the part of y_i outside range(W_i) (which the held
+    // share does not leave), plus the reduced residual.
+    const VectorXd reduced_residual = b - AB * x_scaled;
+    for (int i = 0; i < kLegs; ++i) {
+      const double outside = std::max(r.y_norm2[i] - r.Qty[i].squaredNorm(), 0.0);
+      rss[i] = sigma[i] * sigma[i] * reduced_residual.segment(i * p, p).squaredNorm() + outside;
+    }
+    return std::pair{VectorXd(x_scaled.cwiseQuotient(base_scale)),
+                     MatrixXd(qr.matrixQR().topRows(nb).triangularView<Eigen::Upper>())};
+  };
+  Vector6 rss;
+  solve(Vector6::Ones(), rss);
+  const double dof_share = static_cast<double>(kLegs * n - nb) / (kLegs * n);
+  for (int i = 0; i < kLegs; ++i) out.force_sd[i] = std::sqrt(rss[i] / (n * dof_share));
+  Vector6 sigma = out.force_sd;
+  const double floor = std::max(sigma.maxCoeff() * 1e-6, 1e-300);
+  for (int i = 0; i < kLegs; ++i) sigma[i] = std::max(sigma[i], floor);
+  const auto [x, R] = solve(sigma, rss);
+  out.x = x;
+  // The covariance s^2 (A^T A)^-1 of the weighted solve (s^2 its residual per degree of
+  // freedom), from the scaled R: var(x_c) = s^2 |row c of R^-1|^2 / scale_c^2.
+  double weighted_rss = 0.0;
+  for (int i = 0; i < kLegs; ++i) weighted_rss += rss[i] / (sigma[i] * sigma[i]);
+  const double s2 = weighted_rss / (kLegs * n - nb);
+  const MatrixXd R_inv = R.triangularView<Eigen::Upper>().solve(MatrixXd::Identity(nb, nb));
+  out.var = s2 * R_inv.rowwise().squaredNorm().cwiseQuotient(base_scale.cwiseAbs2());
+  out.residual_rms = std::sqrt(rss.sum() / (kLegs * n));
+  return out;
+}
+
+/// The solution as base parameters named as their combinations, theta and the figures.
+void write_solution(const Robot& robot, const Solution& s, const std::vector<int>& chosen,
+                    const DynamicParameterVector& nominal, IdentificationResult& out) {
+  out.condition_number = s.condition_number;
+  out.force_sd = s.force_sd;
+  out.residual_rms = s.residual_rms;
+  out.theta = nominal;
+  for (const int c : s.dependent) out.not_separable.push_back(chosen[static_cast<std::size_t>(c)]);
+  for (std::size_t k = 0; k < s.base.size(); ++k) {
+    const int c = s.base[k];
+    const int j = chosen[static_cast<std::size_t>(c)];
+    BaseParameter bp;
+    bp.terms.emplace_back(j, 1.0);
+    out.theta[j] = s.x[static_cast<int>(k)];
+    bp.identified = s.x[static_cast<int>(k)];
+    for (std::size_t d = 0; d < s.dependent.size(); ++d) {
+      // theta_d's weight in the base parameter, unscaled: beta s_d / s_c; a term worth less
+      // than kNegligibleTerm of the base parameter's scale (the rounding of an exact
+      // dependency, or a near one's) is left out of its name and value.
+      const int jd = chosen[static_cast<std::size_t>(s.dependent[d])];
+      const double w = s.beta(static_cast<int>(k), static_cast<int>(d)) * s.scale[s.dependent[d]] / s.scale[c];
+      if (std::abs(w) * dynamic_parameter_scale(robot, jd) < kNegligibleTerm * dynamic_parameter_scale(robot, j))
+        continue;
+      bp.terms.emplace_back(jd, w);
+      bp.identified += w * nominal[jd];
+    }
+    bp.sd = std::sqrt(s.var[static_cast<int>(k)]);
+    bp.name = combination_name(bp.terms);
+    out.base.push_back(bp);
+  }
 }
 
 }  // namespace
@@ -237,75 +349,29 @@ IdentificationResult identify_dynamics(const Robot& robot, const FactoredRegress
   const DynamicParameterVector nominal = dynamic_parameters(robot);
   const ReducedRegressor r = reduced(factored, forces);
   out.samples = n;
-  const ScaledBase sb = scaled_base(r, separability_threshold);
-  const VectorXd& scale = sb.scale;
-  const std::vector<int>&base = sb.base, &dependent = sb.dependent;
-  const int nb = static_cast<int>(base.size());
-  for (const int c : dependent) out.not_separable.push_back(chosen[static_cast<std::size_t>(c)]);
-  if (nb == 0) return fail(IdentificationStatus::too_few_samples, "the motion moves no force by any parameter");
-  out.condition_number = sb.condition_number;
-  // Each dependent column as a combination of the base ones (scaled): W_D = W_B beta.
-  const MatrixXd beta =
-      Eigen::ColPivHouseholderQR<MatrixXd>(columns_of(sb.A_scaled, base)).solve(columns_of(sb.A_scaled, dependent));
-  // The dependent parameters are held at the robot's values: their share leaves the forces.
-  VectorXd held_dependent(static_cast<int>(dependent.size()));
-  for (std::size_t d = 0; d < dependent.size(); ++d)
-    held_dependent[static_cast<int>(d)] = nominal[chosen[static_cast<std::size_t>(dependent[d])]];
-  const VectorXd base_scale = scale(base);
-  // The least-squares solve on the base columns (scaled to unit length) with each leg's rows
-  // over sigma_i; returns the unscaled base values and the scaled R (for the covariance).
-  const auto solve = [&](const Vector6& sigma, Vector6& rss) {
-    auto [A, b] = stacked(r, sigma);
-    b -= columns_of(A, dependent) * held_dependent;
-    const MatrixXd AB = columns_of(A, base) * base_scale.cwiseInverse().asDiagonal();
-    const Eigen::HouseholderQR<MatrixXd> qr(AB);
-    const VectorXd x_scaled = qr.solve(b);
-    // Each leg's residual sum of squares: the part of y_i outside range(W_i) (which the held
-    // dependent share does not leave), plus the reduced residual.
-    const VectorXd reduced_residual = b - AB * x_scaled;
-    for (int i = 0; i < kLegs; ++i) {
-      const double outside = std::max(r.y_norm2[i] - r.Qty[i].squaredNorm(), 0.0);
-      rss[i] = sigma[i] * sigma[i] * reduced_residual.segment(i * p, p).squaredNorm() + outside;
+  // Columns the motion excites too little to determine (their standard deviation would be
+  // more than kDeterminedShare of their scale) are held at the robot's values and left out,
+  // the worst first, until every base parameter is determined.
+  std::vector<bool> undetermined(static_cast<std::size_t>(p), false);
+  for (;;) {
+    Solution s = solve_base(r, nominal, chosen, separability_threshold, undetermined);
+    if (s.base.empty())
+      return fail(IdentificationStatus::too_few_samples, "the motion moves no force by any parameter");
+    int worst = -1;
+    double worst_share = kDeterminedShare;
+    for (std::size_t k = 0; k < s.base.size(); ++k) {
+      const int j = chosen[static_cast<std::size_t>(s.base[k])];
+      const double share = std::sqrt(s.var[static_cast<int>(k)]) / dynamic_parameter_scale(robot, j);
+      if (share > worst_share) worst = s.base[k], worst_share = share;
     }
-    return std::pair{VectorXd(x_scaled.cwiseQuotient(base_scale)),
-                     MatrixXd(qr.matrixQR().topRows(nb).triangularView<Eigen::Upper>())};
-  };
-  // Ordinary least squares, then weighted by each leg's noise estimated from its residuals.
-  Vector6 rss;
-  solve(Vector6::Ones(), rss);
-  const double dof_share = static_cast<double>(kLegs * n - nb) / (kLegs * n);
-  for (int i = 0; i < kLegs; ++i) out.force_sd[i] = std::sqrt(rss[i] / (n * dof_share));
-  Vector6 sigma = out.force_sd;
-  const double floor = std::max(sigma.maxCoeff() * 1e-6, 1e-300);
-  for (int i = 0; i < kLegs; ++i) sigma[i] = std::max(sigma[i], floor);
-  const auto [x, R] = solve(sigma, rss);
-  // The covariance s^2 (A^T A)^-1 of the weighted solve (s^2 its residual per degree of
-  // freedom), from the scaled R: var(x_c) = s^2 |row c of R^-1|^2 / scale_c^2.
-  double weighted_rss = 0.0;
-  for (int i = 0; i < kLegs; ++i) weighted_rss += rss[i] / (sigma[i] * sigma[i]);
-  const double s2 = weighted_rss / (kLegs * n - nb);
-  const MatrixXd R_inv = R.triangularView<Eigen::Upper>().solve(MatrixXd::Identity(nb, nb));
-  const VectorXd var = s2 * R_inv.rowwise().squaredNorm().cwiseQuotient(base_scale.cwiseAbs2());
-  out.residual_rms = std::sqrt(rss.sum() / (kLegs * n));
-
-  out.theta = nominal;
-  for (int k = 0; k < nb; ++k) {
-    const int c = base[static_cast<std::size_t>(k)];
-    const int j = chosen[static_cast<std::size_t>(c)];
-    BaseParameter bp;
-    bp.terms.emplace_back(j, 1.0);
-    out.theta[j] = x[k];
-    bp.identified = x[k];
-    for (std::size_t d = 0; d < dependent.size(); ++d) {
-      // theta_d's weight in the base parameter, unscaled: beta s_d / s_c.
-      if (std::abs(beta(k, static_cast<int>(d))) < 1e-9) continue;
-      const double w = beta(k, static_cast<int>(d)) * scale[dependent[d]] / scale[c];
-      bp.terms.emplace_back(chosen[static_cast<std::size_t>(dependent[d])], w);
-      bp.identified += w * held_dependent[static_cast<int>(d)];
+    if (worst >= 0) {
+      undetermined[static_cast<std::size_t>(worst)] = true;
+      continue;
     }
-    bp.sd = std::sqrt(var[k]);
-    bp.name = combination_name(bp.terms);
-    out.base.push_back(bp);
+    write_solution(robot, s, chosen, nominal, out);
+    for (int c = 0; c < p; ++c)
+      if (undetermined[static_cast<std::size_t>(c)]) out.not_determined.push_back(chosen[static_cast<std::size_t>(c)]);
+    break;
   }
   std::string why;
   const std::optional<RobotParameters> identified = with_dynamic_parameters(robot.parameters(), out.theta, &why);
@@ -336,7 +402,8 @@ double base_condition_number(const Robot& robot, const LoggedMotion& motion, std
   const FactoredRegressor factored = factor_regressor(robot, motion, chosen);
   if (factored.singular_sample >= 0) return std::numeric_limits<double>::infinity();
   const std::vector<Vector6> no_forces(motion.t.size(), Vector6::Zero());
-  return scaled_base(reduced(factored, no_forces), separability_threshold).condition_number;
+  return scaled_base(reduced(factored, no_forces), separability_threshold, std::vector<bool>(chosen.size(), false))
+      .condition_number;
 }
 
 double force_rms(std::span<const Vector6> measured, std::span<const Vector6> predicted) {

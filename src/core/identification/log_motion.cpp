@@ -43,9 +43,10 @@ void run(const Biquad& f, std::vector<double>& x) {
 
 std::vector<double> zero_phase_lowpass(std::span<const double> x, double cutoff, double rate) {
   const std::size_t n = x.size();
-  // Odd reflection about each end, long enough for the filter's transient (about three time
-  // constants, rate / cutoff samples) to die out before the data.
-  const std::size_t pad = std::min(n - 1, static_cast<std::size_t>(std::ceil(3.0 * rate / cutoff)));
+  // Odd reflection about each end, long enough for the filter's transient (it decays as
+  // exp(-2 pi cutoff t / sqrt 2): to 1e-11 in six rate / cutoff samples) to die out before the
+  // data: a ramp then passes unchanged.
+  const std::size_t pad = std::min(n - 1, static_cast<std::size_t>(std::ceil(6.0 * rate / cutoff)));
   std::vector<double> y(n + 2 * pad);
   for (std::size_t k = 0; k < pad; ++k) {
     y[k] = 2.0 * x.front() - x[pad - k];
