@@ -6,7 +6,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
-bash "$root/scripts/build.sh" "$root/build/bench" -- hexaglide kinematics_bench workspace_bench
+bash "$root/scripts/build.sh" "$root/build/bench" -- hexaglide kinematics_bench workspace_bench calibration_bench \
+  identification_bench
 bin="$root/build/bench"
 
 echo "== hot paths (medians of 5 repetitions) =="
@@ -34,3 +35,8 @@ echo "== feasibility check (scripts/bench_check.sh) =="
 bash "$root/scripts/bench_check.sh" | grep -E "_median|peak memory"
 echo "== design studies (scripts/bench_sweep.sh) =="
 bash "$root/scripts/bench_sweep.sh" 5 "$bin/hexaglide"
+echo "== calibration and identification =="
+for b in calibration_bench identification_bench; do
+  "$bin/tests/bench/$b" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_display_aggregates_only=true 2>/dev/null | grep -E "^BM_.*_median"
+done

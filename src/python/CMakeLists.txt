@@ -25,6 +25,7 @@ pybind11_add_module(hexaglide_python MODULE NO_EXTRAS
   arrays.cpp
   ball_binding.cpp
   calibration_binding.cpp
+  identification_binding.cpp
   certify_binding.cpp
   dynamics_binding.cpp
   kinematics_binding.cpp

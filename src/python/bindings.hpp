@@ -11,5 +11,6 @@ void bind_certify(pybind11::module_& m);
 void bind_dynamics(pybind11::module_& m);
 void bind_ball(pybind11::module_& m);
 void bind_calibration(pybind11::module_& m);
+void bind_identification(pybind11::module_& m);
 
 }  // namespace hexaglide::python

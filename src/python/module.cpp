@@ -26,4 +26,5 @@ message; a pose outside the workspace raises hexaglide.Unreachable, a ValueError
   hexaglide::python::bind_dynamics(m);
   hexaglide::python::bind_ball(m);
   hexaglide::python::bind_calibration(m);
+  hexaglide::python::bind_identification(m);
 }
