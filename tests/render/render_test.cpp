@@ -276,6 +276,46 @@ TEST(Plot, CurvePassesThroughItsDataPoints) {
   EXPECT_DOUBLE_EQ(frame.y_max, 3);
 }
 
+TEST(Plot, TheClearestCornerTakesTheLegendAwayFromTheCurveAndAMarkIsDrawnWhereItIs) {
+  // A diagonal from the bottom left to the top right, and a mark whose label stands at the top
+  // left: the bottom right is the one clear corner.
+  hr::Plot plot;
+  plot.title = "diagonal";
+  plot.legend = hr::Plot::Corner::clearest;
+  const hr::Rgb colour{30, 30, 200};
+  hr::Series diagonal{"a rather long series name", {}, {}, colour, false};
+  for (int k = 0; k <= 100; ++k) diagonal.x.push_back(k), diagonal.y.push_back(k);
+  plot.series.push_back(diagonal);
+  plot.x_marks.push_back({25.0, "kick"});
+  const hr::Image image = renderer().draw_plot(plot);
+  const hr::PlotFrame frame = hr::make_plot_frame(plot, image.width, image.height);
+  // The legend's frame colour (plot.cpp: {200, 204, 212}) in each quarter of the box.
+  const auto frame_pixels = [&](double x0, double x1, double y0, double y1) {
+    int n = 0;
+    for (int y = static_cast<int>(y0); y < static_cast<int>(y1); ++y)
+      for (int x = static_cast<int>(x0); x < static_cast<int>(x1); ++x)
+        if (image.at(x, y) == hr::Rgb{200, 204, 212}) ++n;
+    return n;
+  };
+  const double mx = 0.5 * (frame.left + frame.right), my = 0.5 * (frame.top + frame.bottom);
+  EXPECT_GT(frame_pixels(mx, frame.right, my, frame.bottom), 50);
+  EXPECT_EQ(frame_pixels(frame.left, mx, frame.top, my), 0);
+  EXPECT_EQ(frame_pixels(mx, frame.right, frame.top, my), 0);
+  EXPECT_EQ(frame_pixels(frame.left, mx, my, frame.bottom), 0);
+  // The mark: a dashed grey line at x = 25 (the diagonal is far below there at the top), about
+  // half of the column covered.
+  int grey = 0;
+  const int column = static_cast<int>(std::lround(frame.x_pixel(25.0)));
+  for (int y = static_cast<int>(frame.top) + 30; y < static_cast<int>(my); ++y) {
+    hr::Rgb darkest{255, 255, 255};
+    for (int dx = -1; dx <= 1; ++dx)
+      darkest = image.at(column + dx, y).r < darkest.r ? image.at(column + dx, y) : darkest;
+    if (darkest.r < 200 && std::abs(darkest.r - darkest.b) < 30) ++grey;
+  }
+  EXPECT_GT(grey, 0.3 * (my - frame.top - 30));
+  EXPECT_LT(grey, 0.8 * (my - frame.top - 30));
+}
+
 TEST(BallPictures, TheBallSitsOnThePlateWhereItIs) {
   const Pose q = pose(0, 0, 450, 0.05, -0.04, 0.2);
   const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);

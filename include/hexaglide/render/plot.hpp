@@ -36,11 +36,21 @@ struct Plot {
   bool log_y = false;
   std::vector<Series> series;
   /// The corner of the box the legend goes in (where it hides no data that matters), or beside
-  /// the box on its right, which then leaves room for it (where the data fill the box).
-  enum class Corner { top_right, top_left, bottom_left, bottom_right, outside_right };
+  /// the box on its right, which then leaves room for it (where the data fill the box), or
+  /// `clearest`: the inside corner where the legend covers the least of the curves.
+  enum class Corner { top_right, top_left, bottom_left, bottom_right, outside_right, clearest };
   Corner legend = Corner::top_right;
   /// Bands drawn under the curves (e.g. the region past a limit), clipped to the box.
   std::vector<Band> bands;
+  /// Instants marked across the box by a dashed line, their label at its top (e.g. a kick).
+  struct Mark {
+    double x = 0.0;
+    std::string label;
+  };
+  std::vector<Mark> x_marks;
+  /// The named series' names after the title, each in its series' colour, instead of a legend
+  /// box: a compact key for many short names (the legs 1 to 6).
+  bool key_in_title = false;
 };
 
 /// A figure of several plots: `main` on the left half, with equal scales on both axes when

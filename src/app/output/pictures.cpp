@@ -18,14 +18,14 @@ std::string short_pose(const Pose& q) {
   std::string s = "(";
   for (int k = 0; k < 6; ++k) {
     s += rounded(q[k], k < 3 ? 2 : 4);
-    s += k < 5 ? ", " : ")";
+    s += k == 2 ? " mm; " : k < 5 ? ", " : " rad)";
   }
   return s;
 }
 
 std::string short_heights(const Vector6& z) {
   std::string s = "(";
-  for (int k = 0; k < 6; ++k) (s += rounded(z[k], 2)) += k < 5 ? ", " : ")";
+  for (int k = 0; k < 6; ++k) (s += rounded(z[k], 2)) += k < 5 ? ", " : " mm)";
   return s;
 }
 

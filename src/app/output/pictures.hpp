@@ -18,10 +18,10 @@ render::Renderer& renderer(Context& ctx);
 inline constexpr int kMinImageSide = 16;
 inline constexpr int kMaxImageSide = render::Renderer::kMaxSize;
 
-/// A pose as a short title fragment, "(200, 100, 400, 0.5236, 0, 0)": mm without decimals
+/// A pose as a short title fragment, "(200, 100, 400 mm; 0.5236, 0, 0 rad)": mm without decimals
 /// where they are whole, angles to 4 decimals, trailing zeros dropped.
 std::string short_pose(const Pose& q);
-/// Six slider heights the same way, to 2 decimals: "(1410, 1540.9, 1510.3, 1019.1, 931, 1297.9)".
+/// Six slider heights the same way, to 2 decimals: "(1410, 1540.9, 1510.3, 1019.1, 931, 1297.9 mm)".
 std::string short_heights(const Vector6& z);
 
 /// Writes `name` (a PNG) of the robot at pose q (ik == inverse_kinematics(robot, q), reachable)

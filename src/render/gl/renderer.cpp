@@ -570,9 +570,18 @@ Image Renderer::draw_robot_panels(const Robot& robot, const RobotPanels& figure)
     for (int y = 0; y < view.height; ++y)
       for (int x = 0; x < view.width; ++x) view.set(x, y, full.at(cam.viewport_x + x, cam.viewport_y + y));
     const int column = static_cast<int>(k) % layout.columns, row = static_cast<int>(k) / layout.columns;
-    detail::paste_scaled(out, view, column * layout.cell_width,
-                         layout.header + row * layout.cell_height + layout.label_height, layout.cell_width,
-                         layout.cell_height - layout.label_height);
+    const detail::PastedAt at = detail::paste_scaled(out, view, column * layout.cell_width,
+                                                     layout.header + row * layout.cell_height + layout.label_height,
+                                                     layout.cell_width, layout.cell_height - layout.label_height);
+    // Each leg numbered beside its slider, as in the single robot pictures (there at
+    // 11.5 px radius), at the panel's scale but never too small to read.
+    for (int i = 0; i < kLegs; ++i) {
+      const Leg& leg = robot.leg(i);
+      const Eigen::Vector3d out_W = Eigen::Vector3d(leg.rail_point_W.x(), leg.rail_point_W.y(), 0.0).normalized();
+      const Eigen::Vector2d p = cam.project(leg.slider_point_W(panel.ik.z[i]) + out_W * 105.0);
+      detail::leg_badge(out, r.text, at.x0 + at.f * (p.x() - cam.viewport_x), at.y0 + at.f * (p.y() - cam.viewport_y),
+                        std::max(7.0, 11.5 * layout.scale * at.f), i, scene);
+    }
   }
   detail::annotate_robot_panels(out, r.text, figure, layout);
   return out;
@@ -612,10 +621,14 @@ Image Renderer::draw_workspace(const Robot& robot, const WorkspacePicture& pictu
   r.mesh.clear();
   r.mesh2.clear();
   detail::build_robot_mesh(robot, picture.pose, picture.ik, scene, r.mesh);
-  detail::build_workspace_solid(picture, r.mesh);
   detail::build_section_panels(picture, layout, r.mesh2);
   r.begin(palette().background);
   r.draw(r.mesh, cam.projection_matrix * cam.view_matrix, detail::lighting_for(cam), false, cam.eye_W,
+         cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height, true);
+  // The solid in the same depth buffer, under its own softer lights.
+  r.mesh.clear();
+  detail::build_workspace_solid(picture, r.mesh);
+  r.draw(r.mesh, cam.projection_matrix * cam.view_matrix, detail::solid_lighting(cam), false, cam.eye_W,
          cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height, true);
   const detail::Lighting none;
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();

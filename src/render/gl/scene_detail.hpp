@@ -48,6 +48,10 @@ void build_robot_moving_parts(const Robot& robot, const Pose& q, const IkResult&
 void build_robot_mesh(const Robot& robot, const Pose& q, const IkResult& ik, const SceneOptions& options, Mesh& mesh);
 
 /// Title, leg badges, axis labels, legend and caption, drawn over the read-back picture.
+/// A numbered disc at (cx, cy): leg `leg` (0-based) in its colour, the number in white.
+void leg_badge(Image& image, TextPainter& text, double cx, double cy, double radius, int leg,
+               const SceneOptions& options);
+
 void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const Robot& robot, const Pose& q,
                     const IkResult& ik, const SceneOptions& options);
 

@@ -17,7 +17,8 @@ std::string number(double value, int decimals) { return format_fixed(value, deci
 
 const Rgb kWhite{255, 255, 255};
 
-/// A numbered disc: leg `leg` (0-based) in its colour, the number in white.
+}  // namespace
+
 void leg_badge(Image& image, TextPainter& text, double cx, double cy, double radius, int leg,
                const SceneOptions& options) {
   const Rgb base = options.leg_colours ? palette().legs[leg] : Rgb{90, 90, 98};
@@ -30,8 +31,6 @@ void leg_badge(Image& image, TextPainter& text, double cx, double cy, double rad
   const double cap = text.cap_height(style.size, style.weight);
   text.draw(image, cx, cy + cap / 2.0, std::to_string(leg + 1), style, Align::centre);
 }
-
-}  // namespace
 
 void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const Robot& robot, const Pose& q,
                     const IkResult& ik, const SceneOptions& options) {
@@ -55,6 +54,13 @@ void annotate_robot(Image& image, TextPainter& text, const Camera& camera, const
       text.draw(image, p.x(), p.y() + cap / 2.0, names[a], style, Align::centre);
     }
   }
+
+  // The plan view's floor grid, in mm: said in the corner above the caption (numbers on the
+  // lines would cross the bars and the frame).
+  if (options.grid && camera.view == View::plan)
+    text.draw(image, 16 * s, image.height - layout.caption_height - 12 * s,
+              "grid: 100 mm squares, bold lines every 500 mm through the base centre",
+              TextStyle{px(12), Weight::regular, kMuted, 2});
 
   // Leg badges beside the sliders (perspective) or outside the rails (plan view).
   if (options.leg_labels) {

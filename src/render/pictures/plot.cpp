@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -159,6 +160,12 @@ void build_plot_mesh(const Plot& plot, const PlotFrame& f, Mesh& frame_mesh, Mes
     frame_mesh.flat_line(pixel_vertex(px, f.top), pixel_vertex(px, f.bottom), 1.2 * s, n, kGrid);
     frame_mesh.flat_line(pixel_vertex(px, f.bottom), pixel_vertex(px, f.bottom + 6 * s), 1.5 * s, n, kAxis);
   }
+  for (const Plot::Mark& mark : plot.x_marks) {
+    if (!(mark.x >= f.x_min && mark.x <= f.x_max)) continue;
+    const double px = f.x_pixel(mark.x), dash = 5 * s;
+    for (double y = f.top; y < f.bottom; y += 2 * dash)
+      frame_mesh.flat_line(pixel_vertex(px, y), pixel_vertex(px, std::min(f.bottom, y + dash)), 1.5 * s, n, kMuted);
+  }
   // The box, its corners closed.
   const double w = 1.5 * s, h = w / 2;
   frame_mesh.flat_line(pixel_vertex(f.left - h, f.top), pixel_vertex(f.right + h, f.top), w, n, kAxis);
@@ -210,6 +217,54 @@ std::string decade_label(int d) {
 
 }  // namespace
 
+namespace {
+
+/// The inside corner whose legend box (w x h pixels, 12 px in from the box) covers the fewest
+/// samples of the curves (their points and the lines between them, every 3 px) and of the
+/// marks (their lines, their labels beside them). Ties go to the
+/// first of top right, top left, bottom left, bottom right.
+Plot::Corner clearest_corner(const Plot& plot, const PlotFrame& f, double w, double h, double s) {
+  const Plot::Corner corners[4] = {Plot::Corner::top_right, Plot::Corner::top_left, Plot::Corner::bottom_left,
+                                   Plot::Corner::bottom_right};
+  int covered[4] = {0, 0, 0, 0};
+  const auto count = [&](const Eigen::Vector2d& p) {
+    for (int c = 0; c < 4; ++c) {
+      const bool left = c == 1 || c == 2, bottom = c == 2 || c == 3;
+      const double x0 = left ? f.left + 12 * s : f.right - 12 * s - w,
+                   y0 = bottom ? f.bottom - 12 * s - h : f.top + 12 * s;
+      if (p.x() >= x0 && p.x() <= x0 + w && p.y() >= y0 && p.y() <= y0 + h) ++covered[c];
+    }
+  };
+  // The marks' lines and labels too.
+  for (const Plot::Mark& mark : plot.x_marks) {
+    if (!(mark.x >= f.x_min && mark.x <= f.x_max)) continue;
+    const double x = f.x_pixel(mark.x);
+    for (double y = f.top; y <= f.bottom; y += 3.0 * s) count(Eigen::Vector2d(x, y));
+    // The label (text the legend must not hide): its whole area.
+    for (double y = f.top; y <= f.top + 18 * s; y += 3.0 * s)
+      for (double dx = 0; dx <= 34 * s; dx += 3.0 * s) count(Eigen::Vector2d(x + 4 * s + dx, y));
+  }
+  for (const Series& series : plot.series) {
+    std::optional<Eigen::Vector2d> previous;
+    for (std::size_t k = 0; k < series.x.size(); ++k) {
+      if (!usable(plot, series.x[k], series.y[k])) {
+        previous.reset();
+        continue;
+      }
+      const Eigen::Vector2d p = f.to_pixel(series.x[k], series.y[k]);
+      if (previous && series.line) {
+        const int steps = std::max(1, static_cast<int>(((p - *previous).norm()) / (3.0 * s)));
+        for (int j = 1; j < steps; ++j) count(*previous + (p - *previous) * (static_cast<double>(j) / steps));
+      }
+      count(p);
+      previous = p;
+    }
+  }
+  return corners[std::min_element(covered, covered + 4) - covered];
+}
+
+}  // namespace
+
 void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const PlotFrame& f) {
   const double s = picture_layout(f.width, f.height).scale;
   const auto px = [s](double v) { return static_cast<int>(std::lround(v * s)); };
@@ -235,14 +290,32 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
   if (!plot.y_label.empty())
     text.draw_vertical_centred(image, std::max(20 * s, f.left - 10 * s - widest - 12 * s), 0.5 * (f.top + f.bottom),
                                plot.y_label, label);
-  if (!plot.title.empty())
-    text.draw(image, 0.5 * (f.left + f.right), f.top - 20 * s, plot.title, TextStyle{px(19), Weight::bold, ink},
-              Align::centre);
-
-  // The legend in its corner of the box, or beside it.
+  for (const Plot::Mark& mark : plot.x_marks)
+    if (mark.x >= f.x_min && mark.x <= f.x_max)
+      text.draw(image, f.x_pixel(mark.x) + 4 * s, f.top + 14 * s, mark.label,
+                TextStyle{px(12), Weight::bold, kMuted, 2});
+  // The title, and after it the key when the names go there.
   std::vector<std::size_t> named;
   for (std::size_t k = 0; k < plot.series.size(); ++k)
     if (!plot.series[k].name.empty()) named.push_back(k);
+  const TextStyle title_style{px(19), Weight::bold, ink};
+  if (plot.key_in_title && !named.empty()) {
+    double width = text.width(plot.title, title_style);
+    for (const std::size_t k : named) width += text.width(" " + plot.series[k].name, title_style);
+    double x = 0.5 * (f.left + f.right) - 0.5 * width;
+    text.draw(image, x, f.top - 20 * s, plot.title, title_style);
+    x += text.width(plot.title, title_style);
+    for (const std::size_t k : named) {
+      const std::string name = " " + plot.series[k].name;
+      text.draw(image, x, f.top - 20 * s, name, TextStyle{title_style.size, Weight::bold, series_colour(plot, k)});
+      x += text.width(name, title_style);
+    }
+    return;
+  }
+  if (!plot.title.empty())
+    text.draw(image, 0.5 * (f.left + f.right), f.top - 20 * s, plot.title, title_style, Align::centre);
+
+  // The legend in its corner of the box, or beside it.
   if (named.empty()) return;
   const TextStyle entry{px(14), Weight::regular, ink};
   double widest_name = 0;
@@ -250,9 +323,10 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
   const double row = 22 * s, sample = 30 * s, pad = 10 * s;
   const double w = pad + sample + 8 * s + widest_name + pad;
   const double h = pad * 0.8 + row * named.size() + pad * 0.4;
-  const bool left = plot.legend == Plot::Corner::top_left || plot.legend == Plot::Corner::bottom_left;
-  const bool bottom = plot.legend == Plot::Corner::bottom_left || plot.legend == Plot::Corner::bottom_right;
-  const bool outside = plot.legend == Plot::Corner::outside_right;
+  const Plot::Corner corner = plot.legend == Plot::Corner::clearest ? clearest_corner(plot, f, w, h, s) : plot.legend;
+  const bool left = corner == Plot::Corner::top_left || corner == Plot::Corner::bottom_left;
+  const bool bottom = corner == Plot::Corner::bottom_left || corner == Plot::Corner::bottom_right;
+  const bool outside = corner == Plot::Corner::outside_right;
   const double x0 = outside ? f.right + 14 * s : left ? f.left + 12 * s : f.right - 12 * s - w, x1 = x0 + w;
   const double y0 = bottom ? f.bottom - 12 * s - h : f.top + (outside ? 0.0 : 12 * s);
   const auto ix = [](double v) { return static_cast<int>(std::lround(v)); };

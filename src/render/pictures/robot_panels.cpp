@@ -33,8 +33,8 @@ PanelsLayout panels_layout(const RobotPanels& figure, int width, int height) {
   return l;
 }
 
-void paste_scaled(Image& target, const Image& source, int x, int y, int w, int h) {
-  if (source.width <= 0 || source.height <= 0 || w <= 0 || h <= 0) return;
+PastedAt paste_scaled(Image& target, const Image& source, int x, int y, int w, int h) {
+  if (source.width <= 0 || source.height <= 0 || w <= 0 || h <= 0) return {};
   const double f = std::min(static_cast<double>(w) / source.width, static_cast<double>(h) / source.height);
   const int tw = std::max(1, static_cast<int>(source.width * f)), th = std::max(1, static_cast<int>(source.height * f));
   const int x0 = x + (w - tw) / 2, y0 = y + (h - th) / 2;
@@ -59,6 +59,7 @@ void paste_scaled(Image& target, const Image& source, int x, int y, int w, int h
                        static_cast<std::uint8_t>(b / count)});
     }
   }
+  return {static_cast<double>(x0), static_cast<double>(y0), f};
 }
 
 void annotate_robot_panels(Image& image, TextPainter& text, const RobotPanels& figure, const PanelsLayout& l) {

@@ -21,7 +21,12 @@ PanelsLayout panels_layout(const RobotPanels& figure, int width, int height);
 
 /// `source` averaged down (or up) into the rectangle (x, y, w, h) of `target`, keeping its
 /// aspect ratio and centred in it.
-void paste_scaled(Image& target, const Image& source, int x, int y, int w, int h);
+/// Where paste_scaled put the source: target = (x0, y0) + f * source.
+struct PastedAt {
+  double x0 = 0, y0 = 0, f = 1;
+};
+
+PastedAt paste_scaled(Image& target, const Image& source, int x, int y, int w, int h);
 
 /// The title, subtitle, each panel's number and caption, and the notes.
 void annotate_robot_panels(Image& image, TextPainter& text, const RobotPanels& figure, const PanelsLayout& layout);

@@ -1,5 +1,6 @@
 // The workspace picture (Renderer::draw_workspace): the 3-D view of the solid in the base
-// frame on the left, the colour bar at its right edge, the three sections stacked on the right.
+// frame on the left, the colour bar in a strip at its right edge, the three sections stacked on
+// the right.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -53,7 +54,9 @@ WorkspaceLayout workspace_layout(const WorkspacePicture& picture, int width, int
   const double s = l.scale;
   l.view_width = static_cast<int>(std::lround(0.6 * width));
   const double body_top = l.title_height, body_bottom = height - l.caption_height;
-  // The colour bar at the right edge of the 3-D view, its labels to its left.
+  // The colour bar in a strip of its own at the right edge of the 3-D view, its labels to its
+  // left: clear of the scene, whose camera is fitted to the rest.
+  l.scene_width = static_cast<int>(std::lround(l.view_width - 104 * s));
   l.bar_right = l.view_width - 14 * s;
   l.bar_left = l.bar_right - 16 * s;
   l.bar_top = body_top + 0.18 * (body_bottom - body_top);
@@ -91,7 +94,16 @@ WorkspaceLayout workspace_layout(const WorkspacePicture& picture, int width, int
 Camera workspace_camera(const Robot& robot, const WorkspaceLayout& layout, int height) {
   // The robot's own perspective camera, made for a picture as wide as the view: its viewport
   // leaves the same title and caption bands.
-  return make_camera(robot, View::perspective, layout.view_width, height);
+  return make_camera(robot, View::perspective, layout.scene_width, height);
+}
+
+Lighting solid_lighting(const Camera& camera) {
+  Lighting l = lighting_for(camera);
+  l.ambient = 0.80;
+  l.key_strength = 0.20;
+  l.fill_strength = 0.0;
+  l.specular = 0.0;
+  return l;
 }
 
 void build_workspace_solid(const WorkspacePicture& picture, Mesh& mesh) {

@@ -16,6 +16,7 @@ struct WorkspaceLayout {
   double scale = 1;  ///< as picture_layout
   int title_height = 0, caption_height = 0;
   int view_width = 0;                  ///< the 3-D view: [0, view_width) x [title, height - caption)
+  int scene_width = 0;                 ///< the robot and the solid: [0, scene_width), the colour bar right of it
   std::array<SectionPanel, 3> panels;  ///< x-z, y-z, x-y, stacked on the right
   double bar_left = 0, bar_top = 0, bar_right = 0, bar_bottom = 0;  ///< the colour bar
 };
@@ -24,6 +25,10 @@ WorkspaceLayout workspace_layout(const WorkspacePicture& picture, int width, int
 
 /// The camera of the 3-D view (the robot's perspective camera fitted to the view's width).
 Camera workspace_camera(const Robot& robot, const WorkspaceLayout& layout, int height);
+
+/// The solid's lights: mostly ambient, so that its shading keeps the colours the scale gives
+/// the condition numbers (a fully lit wall would read as a darker, higher value).
+Lighting solid_lighting(const Camera& camera);
 
 /// The solid: every boundary triangle, flat-shaded, its corners coloured by condition number.
 void build_workspace_solid(const WorkspacePicture& picture, Mesh& mesh);

@@ -21,6 +21,7 @@ const render::Rgb kTargetGreen{24, 160, 60};
 const render::Rgb kBallBlue{31, 119, 180};
 const render::Rgb kStartOrange{255, 127, 14};
 const render::Rgb kStopRed{214, 39, 40};
+const render::Rgb kKickPurple{148, 103, 189};
 
 render::Series series(std::string name, render::Rgb colour, bool markers) {
   render::Series s;
@@ -47,7 +48,7 @@ void sampled(const BallRun& run, render::Series& s, Value&& value) {
 /// Slider k's speed (mm/s) per bucket of ticks, the largest in magnitude of each bucket (so
 /// that no peak is lost to the thinning).
 render::Series slider_speeds(const BallRun& run, int leg, double dt) {
-  render::Series s = series("", render::palette().legs[static_cast<std::size_t>(leg)], false);
+  render::Series s = series(std::to_string(leg + 1), render::palette().legs[static_cast<std::size_t>(leg)], false);
   const std::size_t n = run.samples.size(), stride = std::max<std::size_t>(1, n / kMaxPlotPoints);
   for (std::size_t k = 1; k < n; k += stride) {
     double peak = 0.0;
@@ -96,6 +97,18 @@ render::Plot plan_plot(const BallRun& run, const BallScenario& scenario, const R
   start.x.push_back(run.samples.front().ball.p_PQ.x());
   start.y.push_back(run.samples.front().ball.p_PQ.y());
   plan.series.push_back(start);
+  // Where the ball was when the kick came.
+  if (scenario.kick) {
+    const auto at = std::find_if(run.samples.begin(), run.samples.end(),
+                                 [&](const BallSample& s) { return s.t >= scenario.kick->time; });
+    if (at != run.samples.end()) {
+      render::Series kick = series("kick", kKickPurple, true);
+      kick.line = false;
+      kick.x.push_back(at->ball.p_PQ.x());
+      kick.y.push_back(at->ball.p_PQ.y());
+      plan.series.push_back(kick);
+    }
+  }
   if (run.stop != BallEvent::none) {
     render::Series stop = series(std::string(describe(run.stop)), kStopRed, true);
     stop.x.push_back(run.samples.back().ball.p_PQ.x());
@@ -147,6 +160,7 @@ void write_ball_figure(Context& ctx, const BallRun& run, const BallScenario& sce
     sampled(run, x, [](const BallSample& s) { return s.ball.p_PQ.x(); });
     sampled(run, y, [](const BallSample& s) { return s.ball.p_PQ.y(); });
     first.series = {x, y};
+    first.key_in_title = true;
   }
   figure.panels.push_back(first);
 
@@ -158,14 +172,19 @@ void write_ball_figure(Context& ctx, const BallRun& run, const BallScenario& sce
   sampled(run, rx, [](const BallSample& s) { return s.pose[3]; });
   sampled(run, ry, [](const BallSample& s) { return s.pose[4]; });
   tilt.series = {rx, ry};
+  tilt.key_in_title = true;  // a legend box would hide the curves, which fill the panel
   figure.panels.push_back(tilt);
 
   render::Plot speeds;
-  speeds.title = "slider speeds (legs 1-6)";
+  // Each leg's number in its colour after the title: which curve is which slider.
+  speeds.title = "slider speeds of legs";
+  speeds.key_in_title = true;
   speeds.y_label = "speed (mm/s)";
   speeds.x_label = "time (s)";
   for (int leg = 0; leg < kLegs; ++leg) speeds.series.push_back(slider_speeds(run, leg, dt));
   figure.panels.push_back(speeds);
+  if (scenario.kick)
+    for (render::Plot& panel : figure.panels) panel.x_marks.push_back({scenario.kick->time, "kick"});
 
   write_png(ctx, "ball.png", renderer(ctx).draw_ball_figure(figure));
 }

@@ -101,6 +101,7 @@ void write_fk_pictures(const FkCommandOptions& options, const FkResult& result, 
   plot.x_label = "iteration";
   plot.y_label = "error ||z(q) - zb|| (mm)";
   plot.log_y = true;
+  plot.legend = render::Plot::Corner::clearest;  // the curves fall from either corner
   for (const auto& [method, r] : runs) plot.series.push_back(error_series(r, method, floor));
   if (options.solver.tolerance > 0) {
     std::size_t longest = 0;
