@@ -48,6 +48,9 @@ struct Plot {
     std::string label;
   };
   std::vector<Mark> x_marks;
+  /// A margin of 4% of the range beyond the data where they reach its end, so that points
+  /// there are not drawn on the box (a scatter of designs, some at 0).
+  bool margin = false;
   /// The named series' names after the title, each in its series' colour, instead of a legend
   /// box: a compact key for many short names (the legs 1 to 6).
   bool key_in_title = false;

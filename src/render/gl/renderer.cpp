@@ -679,12 +679,14 @@ Image Renderer::draw_path(const Robot& robot, const Pose& q, const IkResult& ik,
   const int viewport[4] = {cam.viewport_x, cam.viewport_y, cam.viewport_width, cam.viewport_height};
   r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width,
          cam.viewport_height, true, viewport);
-  // The path over the robot: hidden by nothing but itself.
-  r.gl.Clear(GL_DEPTH_BUFFER_BIT);
-  r.mesh.clear();
-  detail::build_path_tube(path, layout, r.mesh);
-  r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y, cam.viewport_width,
-         cam.viewport_height, true, viewport);
+  // The path over the robot: hidden by nothing but itself, its dark outline first.
+  for (const bool outline : {true, false}) {
+    r.gl.Clear(GL_DEPTH_BUFFER_BIT);
+    r.mesh.clear();
+    detail::build_path_tube(path, layout, r.mesh, outline);
+    r.draw(r.mesh, mvp, light, false, cam.eye_W, cam.view_direction_W, cam.viewport_x, cam.viewport_y,
+           cam.viewport_width, cam.viewport_height, true, viewport);
+  }
   // The projections, in pixels (x right, y down) as draw_plot's.
   r.mesh.clear();
   detail::build_path_panels(path, layout, r.mesh);

@@ -154,7 +154,7 @@ PathLayout make_path_layout(const Robot& robot, const PointPath& path, int width
   return l;
 }
 
-void build_path_tube(const PointPath& path, const PathLayout& layout, Mesh& mesh) {
+void build_path_tube(const PointPath& path, const PathLayout& layout, Mesh& mesh, bool outline) {
   if (path.p_W.empty()) return;
   // Sizes in pixels of the picture, whatever the path's size: mm per pixel where the path is.
   const Vector3d centre = 0.5 * (path.p_W.front() + path.p_W.back());
@@ -163,13 +163,17 @@ void build_path_tube(const PointPath& path, const PathLayout& layout, Mesh& mesh
           .norm();
   const double unit = layout.scale * 1000.0 / std::max(pixels_per_m, 1e-9);  // mm a pixel
   const std::vector<std::size_t> shown = shown_samples(path.p_W.size(), 1500);
+  // The outline: a dark tube a little wider, drawn first, so that the path shows against the
+  // light floor, the platform's blue and its own colours' yellow alike.
+  const double radius = outline ? 3.6 * unit : 2.4 * unit;
   for (std::size_t i = 0; i + 1 < shown.size(); ++i) {
     const Vector3d& a = path.p_W[shown[i]];
     const Vector3d& b = path.p_W[shown[i + 1]];
-    const Rgb c = time_colour(time_fraction(layout, path.t[shown[i]]));
-    mesh.cylinder(a, b, 1.8 * unit, c, 8);
-    mesh.sphere(b, 1.8 * unit, c, 8, 4);  // round joins
+    const Rgb c = outline ? Rgb{30, 32, 38} : time_colour(time_fraction(layout, path.t[shown[i]]));
+    mesh.cylinder(a, b, radius, c, 8);
+    mesh.sphere(b, radius, c, 8, 4);  // round joins
   }
+  if (outline) return;
   // The start a ring, so that the end's dot shows inside it when the path ends where it began.
   mesh.flat_ring(path.p_W.front(), 5.0 * unit, 8.0 * unit, layout.camera.view_direction_W, kStart);
   mesh.sphere(path.p_W.back(), 4.5 * unit, kEnd, 20, 12);

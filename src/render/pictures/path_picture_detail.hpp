@@ -38,7 +38,8 @@ PathLayout make_path_layout(const Robot& robot, const PointPath& path, int width
 
 /// The path as a tube coloured by time with spheres at its start and end (world, mm), sized in
 /// pixels of the 3-D view so that a short path stays visible.
-void build_path_tube(const PointPath& path, const PathLayout& layout, Mesh& mesh);
+/// `outline`: only the dark tube drawn under the coloured one (no start and end marks).
+void build_path_tube(const PointPath& path, const PathLayout& layout, Mesh& mesh, bool outline = false);
 
 /// The projections' grids, boxes and coloured curves with the start and end marks (pixels).
 void build_path_panels(const PointPath& path, const PathLayout& layout, Mesh& mesh);

@@ -86,6 +86,7 @@ PlotFrame make_plot_frame(const Plot& plot, int width, int height) {
     y0 = 0;
     y1 = 1;
   }
+  const double data_x_low = x0, data_x_high = x1;
   f.x_ticks = detail::nice_ticks(x0, x1, 8);
   f.x_min = x0;
   f.x_max = x1;
@@ -105,9 +106,20 @@ PlotFrame make_plot_frame(const Plot& plot, int width, int height) {
       for (int d = static_cast<int>(lo); d < static_cast<int>(hi); ++d)
         for (int m = 2; m <= 9; ++m) f.y_minor_ticks.push_back(d + std::log10(m));
   } else {
+    const double data_low = y0, data_high = y1;
     f.y_ticks = detail::nice_ticks(y0, y1, 6);
     f.y_min = y0;
     f.y_max = y1;
+    if (plot.margin) {
+      const double pad = 0.04 * (f.y_max - f.y_min);
+      if (data_low - f.y_min < pad) f.y_min -= pad;
+      if (f.y_max - data_high < pad) f.y_max += pad;
+    }
+  }
+  if (plot.margin) {
+    const double pad = 0.04 * (f.x_max - f.x_min);
+    if (data_x_low - f.x_min < pad) f.x_min -= pad;
+    if (f.x_max - data_x_high < pad) f.x_max += pad;
   }
   return f;
 }
@@ -298,10 +310,18 @@ void annotate_plot(Image& image, TextPainter& text, const Plot& plot, const Plot
   std::vector<std::size_t> named;
   for (std::size_t k = 0; k < plot.series.size(); ++k)
     if (!plot.series[k].name.empty()) named.push_back(k);
-  const TextStyle title_style{px(19), Weight::bold, ink};
-  if (plot.key_in_title && !named.empty()) {
+  // The title (and its key) no wider than the box: a smaller type for a long one, down to 12 px.
+  TextStyle title_style{px(19), Weight::bold, ink};
+  const bool keyed = plot.key_in_title && !named.empty();
+  const auto title_width = [&] {
     double width = text.width(plot.title, title_style);
-    for (const std::size_t k : named) width += text.width(" " + plot.series[k].name, title_style);
+    if (keyed)
+      for (const std::size_t k : named) width += text.width(" " + plot.series[k].name, title_style);
+    return width;
+  };
+  while (title_style.size > px(12) && title_width() > f.right - f.left + 16 * s) --title_style.size;
+  if (keyed) {
+    const double width = title_width();
     double x = 0.5 * (f.left + f.right) - 0.5 * width;
     text.draw(image, x, f.top - 20 * s, plot.title, title_style);
     x += text.width(plot.title, title_style);

@@ -35,18 +35,24 @@ std::vector<double> column_values(const std::vector<std::string>& columns, const
 }
 
 /// Large figures (a volume in mm^3) read better in thousands, millions...: the power of 1000
-/// the axis divides by (1 below 10^4), and the label's note "(x 10^6)".
+/// the axis divides by (1 below 10^4), and the label's note with the unit, "(x 10^6 mm^3)".
 struct AxisScale {
   double factor = 1.0;
   std::string note;
 };
-AxisScale axis_scale(const std::vector<double>& values) {
+AxisScale axis_scale(const std::vector<double>& values, const std::string& unit) {
   double largest = 0;
   for (double v : values)
     if (std::isfinite(v)) largest = std::max(largest, std::abs(v));
-  if (largest < 1e4) return {};
+  if (largest < 1e4) return {1.0, unit.empty() ? "" : " (" + unit + ")"};
   const int exponent = 3 * static_cast<int>(std::floor(std::log10(largest) / 3));
-  return {std::pow(10.0, -exponent), " (x 10^" + std::to_string(exponent) + ")"};
+  return {std::pow(10.0, -exponent), " (x 10^" + std::to_string(exponent) + (unit.empty() ? "" : " " + unit) + ")"};
+}
+
+/// The unit of a column: a figure's, or a varied key's.
+std::string unit_of(const std::string& column) {
+  const std::optional<FigureColumn> figure = figure_column(column);
+  return figure ? figure->unit : parameter_unit(column);
 }
 std::vector<double> scaled(std::vector<double> values, const AxisScale& s) {
   for (double& v : values) v *= s.factor;
@@ -66,11 +72,14 @@ render::Series dots(const std::string& name, render::Rgb colour) {
 render::Plot effect_panel(const std::string& key, const std::vector<double>& parameter, const std::string& figure,
                           const std::vector<double>& unscaled) {
   render::Plot p;
-  const AxisScale scale = axis_scale(unscaled);
+  const AxisScale scale = axis_scale(unscaled, unit_of(figure));
   const std::vector<double> values = scaled(unscaled, scale);
-  // The panels are short: the figure in the title, the axis' scale alone as the y label.
-  p.title = figure + " by " + key;
+  // The panels are short: the figure and the key with its unit in the title, the axis' scale
+  // and unit alone as the y label.
+  const std::string key_unit = unit_of(key);
+  p.title = figure + " by " + key + (key_unit.empty() ? "" : " (" + key_unit + ")");
   p.y_label = scale.note.empty() ? "" : scale.note.substr(2, scale.note.size() - 3);
+  p.margin = true;
   render::Series all = dots("", kDesigns);
   std::map<double, std::pair<double, int>> by_value;
   for (std::size_t r = 0; r < values.size(); ++r) {
@@ -139,7 +148,9 @@ render::PlotWithPanels sweep_figure(const std::vector<std::string>& columns, con
   const std::vector<std::size_t> best = pareto_best(xs, ys, x_larger, y_larger);
 
   render::Plot& main = figure.main;
-  const AxisScale x_scale = axis_scale(xs), y_scale = axis_scale(ys);
+  const AxisScale x_scale = axis_scale(xs, unit_of(plot_x)),
+                  y_scale = axis_scale(ys, plot_y.empty() ? "" : unit_of(plot_y));
+  main.margin = true;
   main.x_label = plot_x + x_scale.note;
   main.y_label = y_name + y_scale.note;
   render::Series all = dots("designs", kDesigns);
@@ -157,9 +168,8 @@ render::PlotWithPanels sweep_figure(const std::vector<std::string>& columns, con
     front.y.push_back(ys[i] * y_scale.factor);
   }
   main.series = {std::move(all), std::move(front)};
-  // The legend in the corner away from the best designs.
-  main.legend = x_larger ? (y_larger ? render::Plot::Corner::bottom_left : render::Plot::Corner::top_left)
-                         : (y_larger ? render::Plot::Corner::bottom_right : render::Plot::Corner::top_right);
+  // The legend where it hides the fewest designs (a design at 0 included).
+  main.legend = render::Plot::Corner::clearest;
 
   // The varied parameters: the columns between `design` and the first figure.
   std::vector<std::string> keys;

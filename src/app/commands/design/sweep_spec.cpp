@@ -332,11 +332,35 @@ std::optional<FigureColumn> figure_column(const std::string& name) {
   for (const char* prefix : {"workspace_volume_", "workspace_points_"})
     if (name.rfind(prefix, 0) == 0 && name.size() > std::strlen(prefix) &&
         name.find_first_not_of("0123456789", std::strlen(prefix)) == std::string::npos)
-      return FigureColumn{name, true};
-  if (name == "first_singular_angle" || name == "certified_angle") return FigureColumn{name, true};
+      return FigureColumn{name, true, name.rfind("workspace_volume_", 0) == 0 ? "mm^3" : ""};
+  if (name == "first_singular_angle" || name == "certified_angle") return FigureColumn{name, true, "rad"};
   for (const auto* names : {&kIdFigureColumns, &kBallFigureColumns})
-    if (std::find(names->begin(), names->end(), name) != names->end()) return FigureColumn{name, false};
+    if (std::find(names->begin(), names->end(), name) != names->end()) {
+      const auto ends = [&](std::string_view tail) { return name.ends_with(tail); };
+      const std::string unit = ends("_force")   ? "N"
+                               : ends("_speed") ? "mm/s"
+                               : ends("_time")  ? "s"
+                               : ends("_tilt")  ? "rad"
+                                                : "mm";  // the ball's errors
+      return FigureColumn{name, false, unit};
+    }
   return std::nullopt;
+}
+
+std::string parameter_unit(const std::string& key) {
+  const auto ends = [&](std::string_view tail) { return key.ends_with(tail); };
+  if (ends("mass")) return "kg";
+  if (ends("viscous_friction")) return "N s/m";
+  if (ends("coulomb_friction") || ends("max_force")) return "N";
+  if (ends("max_speed")) return "mm/s";
+  if (ends("max_acceleration")) return "mm/s^2";
+  if (ends("_angle")) return "rad";
+  if (ends("gravity")) return "m/s^2";
+  for (const char* length :
+       {"length", "radius", "offset", "bottom", "position", "thickness", "diameter", "rail_point.x", "rail_point.y",
+        "rail_point.z", "platform_joint.x", "platform_joint.y", "platform_joint.z", "encoder_offset", "screw_lead"})
+    if (ends(length)) return "mm";
+  return "";
 }
 
 std::vector<FigureColumn> figure_columns(const SweepSpec& spec) {

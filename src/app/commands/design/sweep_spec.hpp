@@ -36,11 +36,17 @@ struct IdFigures {
 struct FigureColumn {
   std::string name;
   bool larger_is_better = true;
+  std::string unit;  ///< docs/interface.md "Design studies": "mm^3", "rad", "N", "mm/s", "s", "mm", or none
 };
 
 /// The figure column named `name` (its direction), or nothing when it is not a figure's name
 /// (a varied key, `design`, `error`).
 std::optional<FigureColumn> figure_column(const std::string& name);
+
+/// The unit of a varied robot-file key (docs/interface.md "Robot parameters": lengths mm,
+/// masses kg, ...), e.g. "mm" for `bar_length` and `legs.3.rail_point.x`; empty for a ratio
+/// or a key whose unit is not known.
+std::string parameter_unit(const std::string& key);
 
 struct SweepSpec {
   std::filesystem::path file;
