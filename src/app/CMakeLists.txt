@@ -89,6 +89,7 @@ add_library(hexaglide_app STATIC
   output/output_files.cpp
   output/pictures.cpp
   output/ply_file.cpp
+  output/robot_file_output.cpp
   output/subprocess.cpp)
 add_library(hexaglide::app ALIAS hexaglide_app)
 hexaglide_precompile(hexaglide_app <Eigen/Dense> <filesystem> <ostream> <string> <vector>)

@@ -71,6 +71,13 @@ int int_flag(const TextFlag& flag, int fallback) {
   return flag.given() ? parsed(flag, [](std::string_view t) { return parse_int(t); }) : fallback;
 }
 
+std::uint32_t seed_flag(const TextFlag& flag, std::uint32_t fallback) {
+  const long long seed = whole_flag(flag, fallback);
+  if (seed < 0 || seed > 4294967295LL)
+    throw InputError(flag.name + ": expected a whole number 0 to 4294967295, got " + flag.text);
+  return static_cast<std::uint32_t>(seed);
+}
+
 std::string flag_value(std::span<const double> values) {
   std::string s;
   for (std::size_t i = 0; i < values.size(); ++i) (s += i == 0 ? "" : ",") += typed_number(values[i]);

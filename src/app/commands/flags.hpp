@@ -7,6 +7,7 @@
 /// The few CLI11 calls the set-ups make are here too, so that CLI11 (header-only, and 15 s of
 /// compiling for each file that adds an option) is compiled once, in flags.cpp, instead of in
 /// every set-up.
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
@@ -70,6 +71,8 @@ double number_flag(const TextFlag& flag, double fallback);
 long long whole_flag(const TextFlag& flag, long long fallback);
 /// A whole number as an int (parse_int).
 int int_flag(const TextFlag& flag, int fallback);
+/// A random seed: a whole number 0 to 4294967295 (InputError naming the flag otherwise).
+std::uint32_t seed_flag(const TextFlag& flag, std::uint32_t fallback);
 
 /// Values as a flag takes them, for a help text's default: "0,0,400,0,0,0" (typed_number).
 std::string flag_value(std::span<const double> values);

@@ -47,9 +47,7 @@ Command setup_calibrate(const AddSubcommand& add_subcommand) {
             if (flags->plan.given()) o.plan = int_flag(flags->plan, 0);
             const Vector2 noise = vector2_flag(flags->noise, Vector2(o.noise.position, o.noise.angle));
             o.noise = {noise.x(), noise.y()};
-            const long long seed = whole_flag(flags->seed, 1);
-            if (seed < 0 || seed > 4294967295LL) throw InputError("--seed: expected a whole number 0 to 4294967295");
-            o.seed = static_cast<std::uint32_t>(seed);
+            o.seed = seed_flag(flags->seed, o.seed);
             if (const auto error = find_calibrate_error(o)) throw InputError(*error);
             return run_calibrate(o, ctx);
           }};

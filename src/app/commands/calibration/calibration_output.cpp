@@ -1,49 +1,33 @@
 #include "commands/calibration/calibration_output.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include "exit_status.hpp"
 #include "output/report_format.hpp"
+#include "output/robot_file_output.hpp"
 
 namespace hexaglide::app {
 namespace {
-
-nlohmann::json vector_json(const Vector3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 std::string csv_number(double v) { return shortest(v); }
 
 }  // namespace
 
 std::string calibrated_robot_json(const std::filesystem::path& robot_file, const RobotParameters& identified) {
-  nlohmann::json root = nlohmann::json::object();
-  if (!robot_file.empty()) {
-    // Already read and judged by load_robot: it is a JSON object.
-    std::ifstream in(robot_file, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    root = nlohmann::json::parse(text.str());
-  }
   const Robot robot(identified);
-  nlohmann::json legs = root.contains("legs") ? root["legs"] : nlohmann::json::array();
-  legs.get_ref<nlohmann::json::array_t&>().resize(kLegs, nlohmann::json::object());
-  for (int i = 0; i < kLegs; ++i) {
-    const Leg& leg = robot.leg(i);
-    const LegOverrides& o = identified.leg_overrides[static_cast<std::size_t>(i)];
-    nlohmann::json& j = legs[static_cast<std::size_t>(i)];
-    // The values as given where given (a rail direction's slopes over a unit z, unnormalised:
-    // the robot normalises it the same way again), the resolved ones elsewhere.
-    j["rail_point"] = vector_json(o.rail_point.value_or(leg.rail_point_W));
-    j["rail_direction"] = vector_json(o.rail_direction.value_or(leg.rail_direction_W));
-    j["bar_length"] = o.bar_length.value_or(leg.bar_length);
-    j["platform_joint"] = vector_json(o.platform_joint.value_or(leg.joint_P));
-    j["encoder_offset"] = o.encoder_offset.value_or(leg.encoder_offset);
-  }
-  root["legs"] = legs;
-  // nlohmann's dump writes each double as the shortest text that reads back to it (up to 17
-  // significant digits): the file loads back to the same values, bit for bit.
-  return root.dump(2) + "\n";
+  return robot_file_with(robot_file, [&](nlohmann::json& root) {
+    for (int i = 0; i < kLegs; ++i) {
+      const Leg& leg = robot.leg(i);
+      const LegOverrides& o = identified.leg_overrides[static_cast<std::size_t>(i)];
+      nlohmann::json& j = root["legs"][static_cast<std::size_t>(i)];
+      // The values as given where given (a rail direction's slopes over a unit z, unnormalised:
+      // the robot normalises it the same way again), the resolved ones elsewhere.
+      j["rail_point"] = json_vector(o.rail_point.value_or(leg.rail_point_W));
+      j["rail_direction"] = json_vector(o.rail_direction.value_or(leg.rail_direction_W));
+      j["bar_length"] = o.bar_length.value_or(leg.bar_length);
+      j["platform_joint"] = json_vector(o.platform_joint.value_or(leg.joint_P));
+      j["encoder_offset"] = o.encoder_offset.value_or(leg.encoder_offset);
+    }
+  });
 }
 
 std::string calibration_csv(const CalibrationResult& result) {
