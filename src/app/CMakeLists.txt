@@ -58,6 +58,10 @@ add_library(hexaglide_app STATIC
   commands/feasibility/check_output.cpp
   commands/feasibility/retime_output.cpp
   commands/flags.cpp
+  commands/identification/identification_output.cpp
+  commands/identification/identify.cpp
+  commands/identification/identify_cli.cpp
+  commands/identification/log_file.cpp
   commands/kinematics/batch_fk.cpp
   commands/kinematics/batch_ik.cpp
   commands/kinematics/draw.cpp

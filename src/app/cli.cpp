@@ -18,6 +18,7 @@
 #include "commands/dynamics/path.hpp"
 #include "commands/feasibility/check.hpp"
 #include "commands/flags.hpp"
+#include "commands/identification/identify.hpp"
 #include "commands/kinematics/batch_ik.hpp"
 #include "commands/kinematics/draw.hpp"
 #include "commands/kinematics/fk.hpp"
@@ -97,7 +98,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
   std::vector<Command> commands{{add_subcommand("menu", "The interactive menu (the default)"), menu}};
   for (const auto setup : {&setup_draw, &setup_fk, &setup_video, &setup_jacobian, &setup_workspace,
                            &setup_singularities, &setup_fd, &setup_path, &setup_id, &setup_ik, &setup_certify,
-                           &setup_ball, &setup_check, &setup_sweep, &setup_calibrate, &setup_accuracy})
+                           &setup_ball, &setup_check, &setup_sweep, &setup_calibrate, &setup_accuracy, &setup_identify})
     commands.push_back(setup(add_subcommand));
 
   try {
