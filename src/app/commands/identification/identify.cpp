@@ -99,7 +99,10 @@ ExitStatus run_plan(const IdentifyOptions& options, Context& ctx) {
   }
   AtomicFile file = ctx.output.open("excitation.csv");
   BufferedWriter csv(file);
-  csv.put("t,x,y,z,rx,ry,rz\n");
+  for (std::size_t c = 0; c < kPoseColumns.size(); ++c) {
+    csv.put(kPoseColumns[c]);
+    csv.put(c + 1 < kPoseColumns.size() ? ',' : '\n');
+  }
   for (std::size_t k = 0; k < plan.t.size(); ++k) {
     csv.put(plan.t[k]);
     for (int c = 0; c < 6; ++c) {
