@@ -29,12 +29,14 @@ render::Plot::Corner emptiest_corner(const render::Plot& plot) {
       x0 = std::min(x0, s.x[k]), x1 = std::max(x1, s.x[k]);
       y0 = std::min(y0, s.y[k]), y1 = std::max(y1, s.y[k]);
     }
+  // A range of zero (constant forces: a still platform without noise) is taken as 1.
+  const double width = x1 > x0 ? x1 - x0 : 1.0, height = y1 > y0 ? y1 - y0 : 1.0;
   using Corner = render::Plot::Corner;
   const Corner corners[4] = {Corner::top_right, Corner::top_left, Corner::bottom_left, Corner::bottom_right};
   int count[4] = {0, 0, 0, 0};
   for (const render::Series& s : plot.series)
     for (std::size_t k = 0; k < s.x.size(); ++k) {
-      const double u = (s.x[k] - x0) / (x1 - x0), v = (s.y[k] - y0) / (y1 - y0);
+      const double u = (s.x[k] - x0) / width, v = (s.y[k] - y0) / height;
       const bool right = u > 0.5, top = v > 0.5;
       if (std::abs(u - 0.5) < 0.25 || std::abs(v - 0.5) < 0.25) continue;
       ++count[top ? (right ? 0 : 1) : (right ? 3 : 2)];
