@@ -58,6 +58,10 @@ add_library(hexaglide_app STATIC
   commands/feasibility/check_output.cpp
   commands/feasibility/retime_output.cpp
   commands/flags.cpp
+  commands/identification/identification_output.cpp
+  commands/identification/identify.cpp
+  commands/identification/identify_cli.cpp
+  commands/identification/log_file.cpp
   commands/kinematics/batch_fk.cpp
   commands/kinematics/batch_ik.cpp
   commands/kinematics/draw.cpp
@@ -89,6 +93,7 @@ add_library(hexaglide_app STATIC
   output/output_files.cpp
   output/pictures.cpp
   output/ply_file.cpp
+  output/robot_file_output.cpp
   output/subprocess.cpp)
 add_library(hexaglide::app ALIAS hexaglide_app)
 hexaglide_precompile(hexaglide_app <Eigen/Dense> <filesystem> <ostream> <string> <vector>)
