@@ -129,8 +129,8 @@ TEST(IdentifyE2e, PlanSimulateIdentifyAndLoadTheRobotBack) {
   r = run(dir, kLab + "identify --log sim/log.csv --validate val/log.csv --json --no-images");
   ASSERT_EQ(r.status, 0) << r.err;
   j = json::parse(r.out);
-  EXPECT_EQ(keys(j), (std::set<std::string>{"samples", "parameters", "not_separable", "force_rms", "condition_number",
-                                            "seconds", "files"}));
+  EXPECT_EQ(keys(j), (std::set<std::string>{"samples", "parameters", "not_separable", "not_determined", "force_rms",
+                                            "condition_number", "seconds", "files"}));
   EXPECT_EQ(j["samples"], 4001);
   // The forces' noise is 0.2 N: the model explains them to it, on the log and on another.
   EXPECT_NEAR(j["force_rms"]["residual"].get<double>(), 0.2, 0.02);
@@ -211,6 +211,24 @@ TEST(IdentifyE2e, AMotionThatExcitesTooLittleSaysWhatItCannotDetermine) {
   EXPECT_EQ(j["files"],
             json::array({"again/identified_robot.json", "again/identification.csv", "again/identification.png"}));
   EXPECT_TRUE(std::filesystem::exists(dir / "again/identification.png"));
+  // Every parameter from the same still log: what does not move (the inertia, the friction)
+  // is named as not determined, never printed as a number with a standard deviation larger
+  // than itself.
+  r = run(dir, "--robot true.json identify --log sim/log.csv --no-images --json -o all");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json every = json::parse(r.out);
+  std::set<std::string> undetermined;
+  for (const json& name : every["not_determined"]) undetermined.insert(name.get<std::string>());
+  for (const char* name :
+       {"platform.inertia.xx", "platform.inertia.yz", "legs.1.viscous_friction", "legs.6.coulomb_friction"})
+    EXPECT_TRUE(undetermined.count(name)) << name << "\n" << r.out;
+  for (const json& p : every["parameters"]) {
+    const std::string name = p["name"];
+    EXPECT_EQ(name.find("inertia"), std::string::npos) << name;
+    EXPECT_EQ(name.find("friction"), std::string::npos) << name;
+    EXPECT_LE(std::abs(p["identified"].get<double>() - combination_value(name, truth)), 4 * p["sd"].get<double>())
+        << name;
+  }
 }
 
 /// Status `status`, a message naming what is wrong, nothing written.

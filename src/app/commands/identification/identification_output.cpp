@@ -69,7 +69,8 @@ std::string identified_robot_json(const std::filesystem::path& robot_file, const
 std::string identification_csv(const IdentificationResult& result) {
   std::string out = "parameter,identified,sd\n";
   for (const BaseParameter& b : result.base) out += b.name + "," + shortest(b.identified) + "," + shortest(b.sd) + "\n";
-  for (const int j : result.not_separable) out += dynamic_parameter_name(j) + ",,\n";
+  for (const std::vector<int>* held : {&result.not_separable, &result.not_determined})
+    for (const int j : *held) out += dynamic_parameter_name(j) + ",,\n";
   return out;
 }
 

@@ -72,13 +72,20 @@ void print_parameters(std::ostream& out, const LogFile& log, double cutoff, cons
   for (const BaseParameter& b : result.base)
     out << padded(b.name, width) << padded(significant(b.identified, 6), 16) << padded(significant(b.sd, 3), 12)
         << unit_of(b) << '\n';
-  if (result.not_separable.empty()) {
+  const auto names = [&out](const std::vector<int>& indices) {
+    for (std::size_t k = 0; k < indices.size(); ++k) out << (k == 0 ? "" : ", ") << dynamic_parameter_name(indices[k]);
+  };
+  if (result.not_separable.empty() && result.not_determined.empty())
     out << "This motion determines every parameter identified separately.\n";
-  } else {
+  if (!result.not_separable.empty()) {
     out << "This motion cannot determine separately: ";
-    for (std::size_t k = 0; k < result.not_separable.size(); ++k)
-      out << (k == 0 ? "" : ", ") << dynamic_parameter_name(result.not_separable[k]);
+    names(result.not_separable);
     out << "; they are held at the robot file's values and folded into the combinations above.\n";
+  }
+  if (!result.not_determined.empty()) {
+    out << "This motion excites too little to determine: ";
+    names(result.not_determined);
+    out << "; they are held at the robot file's values (docs/identification.md).\n";
   }
   if (static_cast<int>(parameters.size()) < kDynamicParameters)
     out << "The other " << kDynamicParameters - static_cast<int>(parameters.size())
@@ -222,12 +229,14 @@ ExitStatus run_fit(const IdentifyOptions& options, Context& ctx) {
     nlohmann::json base = nlohmann::json::array();
     for (const BaseParameter& b : result.base)
       base.push_back({{"name", b.name}, {"identified", b.identified}, {"sd", b.sd}});
-    nlohmann::json not_separable = nlohmann::json::array();
+    nlohmann::json not_separable = nlohmann::json::array(), not_determined = nlohmann::json::array();
     for (const int j : result.not_separable) not_separable.push_back(dynamic_parameter_name(j));
+    for (const int j : result.not_determined) not_determined.push_back(dynamic_parameter_name(j));
     const nlohmann::json validation_json = validation_rms ? nlohmann::json(*validation_rms) : nlohmann::json(nullptr);
     ctx.out << nlohmann::json{{"samples", result.samples},
                               {"parameters", base},
                               {"not_separable", not_separable},
+                              {"not_determined", not_determined},
                               {"force_rms", {{"residual", result.residual_rms}, {"validation", validation_json}}},
                               {"condition_number", finite_or_null(result.condition_number)},
                               {"seconds", seconds},
