@@ -91,6 +91,16 @@ TEST(ReportFormat, SignificantIsPercentG) {
   EXPECT_EQ(significant(2.5, 3), "2.5");
 }
 
+// A report's "[0.0000, -0.0000, ...]" read as two different values: zero has no sign.
+TEST(ReportFormat, FixedWritesNoMinusZero) {
+  EXPECT_EQ(fixed(-0.00001, 4), "0.0000");
+  EXPECT_EQ(fixed(-0.0, 2), "0.00");
+  EXPECT_EQ(fixed(-0.4, 0), "0");
+  EXPECT_EQ(fixed(-0.00006, 4), "-0.0001") << "a value that rounds away from zero keeps its sign";
+  EXPECT_EQ(fixed(-10.00001, 4), "-10.0000");
+  EXPECT_EQ(format_vector(Vector3(0.0, -1e-9, -2.5), 4), "[0.0000, 0.0000, -2.5000]");
+}
+
 TEST(ReportFormat, RoundedDropsTrailingZerosAndMinusZero) {
   EXPECT_EQ(rounded(1540.9, 2), "1540.9");
   EXPECT_EQ(rounded(200.0, 2), "200");
@@ -160,7 +170,7 @@ TEST(ReportFormat, ProvenBoundsAreRoundedToTheirSide) {
     };
     ASSERT_EQ(units(up) - units(lo), 1) << v << ": " << lo << ", " << up;  // no random double is a decimal
     const std::string nearest = fixed(v, decimals);
-    ASSERT_TRUE(nearest == lo || nearest == up || nearest == "-" + up) << nearest;  // "-0.0000" is 0
+    ASSERT_TRUE(nearest == lo || nearest == up) << nearest;  // never "-0.0000"
   }
 }
 

@@ -105,7 +105,13 @@ std::string fixed_bound(double value, int decimals, BoundSide side) {
 std::string fixed(double value, int decimals) {
   char buffer[64];
   const int n = std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  if (n >= 0 && static_cast<std::size_t>(n) < sizeof buffer) return buffer;
+  if (n >= 0 && static_cast<std::size_t>(n) < sizeof buffer) {
+    // A small negative value rounds to zero: "0.0000", not "-0.0000" (nor -0 itself).
+    const std::string_view text(buffer, static_cast<std::size_t>(n));
+    if (text.starts_with('-') && text.find_first_not_of("-0.") == std::string_view::npos)
+      return std::string(text.substr(1));
+    return buffer;
+  }
   // Only astronomically large values get here; %g keeps them short.
   std::snprintf(buffer, sizeof buffer, "%g", value);
   return buffer;
@@ -134,9 +140,8 @@ std::string format_matrix(const Matrix6& m) {
   std::size_t width = 10;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {
-      // A value that rounds to -0.0000 prints as 0.0000, as MATLAB does.
-      const double v = std::abs(m(i, j)) < 5e-5 ? 0.0 : m(i, j);
-      cells.push_back(fixed(v, 4));
+      // A value that rounds to -0.0000 prints as 0.0000 (fixed), as MATLAB does.
+      cells.push_back(fixed(m(i, j), 4));
       width = std::max(width, cells.back().size() + 1);
     }
   std::string s;

@@ -16,7 +16,8 @@
 
 namespace hexaglide::app {
 
-/// `value` with `decimals` digits after the point ("%.*f").
+/// `value` with `decimals` digits after the point ("%.*f"); a value that rounds to zero is
+/// "0.0000", never "-0.0000".
 std::string fixed(double value, int decimals);
 
 /// Which side of the quantity a proven bound lies on (fixed_bound).

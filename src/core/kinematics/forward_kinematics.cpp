@@ -25,7 +25,8 @@ std::string_view describe(FkStatus status) {
       return "the iterate reached ry = +-pi/2, where the roll-pitch-yaw angles are singular";
     case FkStatus::no_descent: return "no step lowers the error inside the reachable region";
     case FkStatus::stagnated:
-      return "the error stopped falling at the precision of double arithmetic, above the tolerance";
+      return "the iteration stagnated: the error stopped falling at the precision of double arithmetic, above the "
+             "tolerance";
     case FkStatus::diverged:
       return "the error is beyond the range of double arithmetic (heights beyond about 1e154 mm)";
     case FkStatus::non_finite_input: return "the slider heights or the initial pose are not finite";

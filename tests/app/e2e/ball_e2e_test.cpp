@@ -1,9 +1,11 @@
 // `hexaglide ball` (docs/interface.md "Subcommands", "Files", "JSON keys"): the figures of
 // controlled runs, uncontrolled runs, ball.csv, the pictures, and every kind of bad input.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -218,6 +220,19 @@ void expect_bad_input(const std::string& args, const std::string& message, const
   EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
   EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "hexaglide_output")) << args;
+}
+
+// The plate's corners in the message are computed points: to 0.1 mm, as the reports give
+// lengths, not the 17 digits that read back exactly. The thesis' face: corners at the
+// circumradius, 0, 120 and 240 degrees.
+TEST(BallE2e, TheCornersOfThePlateAreGivenToATenthOfAMillimetre) {
+  const double r = thesis::kCircumradius, half = r * std::sqrt(3.0) / 2;
+  char corners[128];
+  std::snprintf(corners, sizeof corners, "corners at (%.1f, 0.0), (%.1f, %.1f), (%.1f, %.1f))", r, -r / 2, half, -r / 2,
+                -half);
+  expect_bad_input("--target 300,0", std::string("--target (300, 0) mm is off the plate: the contact point must lie "
+                                                 "on the triangular face (platform coordinates, ") +
+                                         corners);
 }
 
 TEST(BallE2e, BadInputIsNamedAndWritesNothing) {

@@ -161,6 +161,23 @@ TEST(FkE2e, ATooSmallToleranceStagnatesAndSaysWhatCanBeMet) {
   EXPECT_NE(r.err.find("a tolerance of at least "), std::string::npos) << r.err;
 }
 
+// Heights off every rail prove no pose away: the same heights converge at the default
+// tolerance, so a tolerance below the precision floor is said to stagnate, not to have no pose.
+TEST(FkE2e, StagnationOffTheRailsIsSaidAsSuch) {
+  TempDir dir;
+  const std::string heights = "fk --no-images --actuators 1,2,3,4,5,6";
+  const Outcome found = run(dir, heights);
+  ASSERT_EQ(found.status, 0) << found.err;
+  EXPECT_NE(found.out.find("Converged in "), std::string::npos) << found.out;
+  const Outcome r = run(dir, heights + " --tolerance 1e-14");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.find("No pose has these heights"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Forward kinematics failed: the iteration stagnated: the error stopped falling"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("; a tolerance of at least "), std::string::npos) << r.err;
+}
+
 TEST(FkE2e, JsonOfTheThesisExample) {
   TempDir dir;
   const Outcome r = run(dir, "fk --json --no-images " + kThesisActuators);

@@ -242,6 +242,20 @@ TEST(SweepE2e, BadSpecsAndShardsAreRefusedByName) {
           "--shard: must be K/N with 1 <= K <= N, got 5/4");
   refused(R"({"vary": {"rail_offset": [300]}, )" + figures + "}", "--shard 0/4", "--shard: must be K/N");
   refused(R"({"vary": {"rail_offset": [300]}, )" + figures + "}", "--shard 2", "--shard: expected K/N");
+  // The root is named as the robot file names it, and a file the spec names under its key.
+  refused("[1]", "", "error: bad.json: the top level: expected an object, got array\n");
+  refused(R"({"vary": {"rail_offset": [300]}, "figures": {"id": {"trajectory": "nowhere.csv"}}})", "",
+          "error: bad.json: figures.id.trajectory: cannot read '");
+}
+
+// "N threads" counts the threads that ran: no more than the designs, and one is "1 thread".
+TEST(SweepE2e, TheReportCountsTheThreadsThatRan) {
+  TempDir dir;
+  dir.write("one.json", R"({"vary": {"rail_offset": [300]}, "figures": {"workspace": {"step": 200}}})");
+  const Outcome r = run(dir, "sweep one.json --jobs 4 -o out --no-images");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(" s on 1 thread)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("threads"), std::string::npos) << r.out;
 }
 
 // docs/interface.md "Design studies": a leg's own value is varied by its dotted key, a point's

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <vector>
@@ -22,12 +23,15 @@ namespace {
 /// Most rows of a `--path` or `--trajectory` file: an hour at 1 kHz.
 constexpr std::size_t kMaxRows = 3600000;
 
-std::string point_text(const Vector2& p) {
+/// "(x, y)": as typed (the shortest text that reads back), or with `decimals` decimals for a
+/// point the program computed (the plate's corners to 0.1 mm, not 17 digits).
+std::string point_text(const Vector2& p, std::optional<int> decimals = std::nullopt) {
+  const auto text = [&](double v) { return decimals ? fixed(v, *decimals) : shortest(v); };
   // Appended piece by piece: GCC 12 warns falsely about "(" + std::string (PR 105329).
   std::string s(1, '(');
-  s += shortest(p.x());
+  s += text(p.x());
   s += ", ";
-  s += shortest(p.y());
+  s += text(p.y());
   s += ')';
   return s;
 }
@@ -38,8 +42,8 @@ void require_on_face(const BallModel& model, const Vector2& p, const std::string
     throw InputError(what + " " + point_text(p) +
                      " mm is off the plate: the contact point must lie on the triangular "
                      "face (platform coordinates, corners at " +
-                     point_text(model.face()[0]) + ", " + point_text(model.face()[1]) + ", " +
-                     point_text(model.face()[2]) + ")");
+                     point_text(model.face()[0], 1) + ", " + point_text(model.face()[1], 1) + ", " +
+                     point_text(model.face()[2], 1) + ")");
 }
 
 BallPath path_from_file(const fs::path& file, const BallModel& model) {

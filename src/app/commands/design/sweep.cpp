@@ -209,9 +209,9 @@ ExitStatus run_sweep(const SweepOptions& options, Context& ctx) {
   if (shard)
     what += ", shard " + std::to_string(options.shard) + "/" + std::to_string(options.shards) + " of " +
             std::to_string(spec.designs.size()) + " designs";
-  what += " (" + fixed(seconds, 2) + " s on " +
-          std::to_string(std::min<std::size_t>(jobs, std::max<std::size_t>(designs.size(), 1))) +
-          (jobs == 1 ? " thread)" : " threads)");
+  // The threads that ran (no more than the designs), and the plural for that number.
+  const std::size_t threads = std::min<std::size_t>(jobs, std::max<std::size_t>(designs.size(), 1));
+  what += " (" + fixed(seconds, 2) + " s on " + std::to_string(threads) + (threads == 1 ? " thread)" : " threads)");
   double figure_seconds = 0;
   for (const DesignRow& r : computed) figure_seconds += r.figure_seconds;
   report_study(ctx, study, what, std::pair{seconds, figure_seconds});

@@ -26,11 +26,12 @@ using nlohmann::ordered_json;
 
 constexpr std::size_t kMaxSpecSize = std::size_t{1} << 24;
 
-/// Messages name the SPEC file and the dotted key: "study.json: vary.bar_length: ...".
+/// Messages name the SPEC file and the dotted key: "study.json: vary.bar_length: ...", the
+/// root as the robot file's messages name it: "study.json: the top level: ...".
 struct Where {
   std::string file;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(file + ": " + key + ": " + what);
+    throw InputError(file + ": " + (key.empty() ? std::string("the top level") : key) + ": " + what);
   }
 };
 
@@ -411,9 +412,15 @@ SweepSpec read_sweep_spec(const fs::path& file, const fs::path& robot_file) {
     if (name == "id") {
       check_keys(value, "figures.id", {"trajectory"}, at);
       IdFigures id;
-      id.file = value.contains("trajectory") ? relative_to(file, value["trajectory"], "figures.id.trajectory", at)
-                                             : fs::path(sample_trajectory());
-      id.trajectory = read_id_trajectory(id.file);
+      const bool given = value.contains("trajectory");
+      id.file =
+          given ? relative_to(file, value["trajectory"], "figures.id.trajectory", at) : fs::path(sample_trajectory());
+      try {
+        id.trajectory = read_id_trajectory(id.file);
+      } catch (const InputError& e) {
+        // The file's own message ("cannot read 'x.csv': ...", "x.csv:3: ..."), under its key.
+        at.fail(given ? "figures.id.trajectory" : "figures.id (the sample trajectory)", e.what());
+      }
       spec.id = std::move(id);
     }
   }

@@ -131,16 +131,14 @@ void write_fk_pictures(const FkCommandOptions& options, const FkResult& result, 
                           std::to_string(result.iterations) + (result.iterations == 1 ? " step" : " steps"));
 }
 
-/// "No pose has these heights" with the reason, when that is known: two sliders too far apart
-/// for any pose, or every slider off its rail; empty otherwise.
+/// "No pose has these heights" with its proof, when there is one: two sliders too far apart
+/// for any pose; empty otherwise. Sliders off their rails prove nothing (a pose with them may
+/// exist: the same heights converge at the default tolerance), so the solver's status is said.
 std::string no_pose_reason(const Robot& robot, const SliderHeights& z) {
   if (const std::optional<SliderConflict> c = find_slider_conflict(robot, z))
     return "sliders " + std::to_string(c->leg_a + 1) + " and " + std::to_string(c->leg_b + 1) + " are " +
            fixed(c->distance, 1) + " mm apart, more than the " + fixed(c->span, 1) +
            " mm two bars and the platform between their joints can span";
-  bool none_on_rail = true;
-  for (int i = 0; i < kLegs; ++i) none_on_rail = none_on_rail && !robot.leg(i).on_rail(z[i]);
-  if (none_on_rail) return "every slider is outside its rail (" + rail_range_text(robot) + ")";
   return {};
 }
 
