@@ -40,7 +40,13 @@ grep -qF "Enter the trajectory file [$sample]" <<<"$menu" || fail "option 8 does
 "$program" ik --trajectory "$sample" >/dev/null || fail "ik of the shipped sample failed"
 "$program" draw --width 64 --height 48 -o pictures >/dev/null || fail "draw failed (libOSMesa is loaded at the first picture)"
 [ -s pictures/draw_3d.png ] || fail "draw wrote no draw_3d.png"
-gzip -dc "$scratch/root/usr/share/man/man1/hexaglide.1.gz" | grep -q '^\.TH HEXAGLIDE 1' || fail "no manual page"
+man="$(gzip -dc "$scratch/root/usr/share/man/man1/hexaglide.1.gz")"
+grep -q '^\.TH HEXAGLIDE 1' <<<"$man" || fail "no manual page"
+# The page names the installed sample, not the build tree's (troff writes '-' as '\-').
+grep -qF 'default the sample /usr/share/hexaglide/assets/trajectories/circle.csv' <<<"$man" ||
+  fail "the manual page does not name the installed sample"
+! grep -qF -e "$build" -e "${build//-/\\-}" -e "$root" -e "${root//-/\\-}" <<<"$man" ||
+  fail "the manual page names the build or source tree"
 [ -f "$scratch/root/usr/share/doc/hexaglide/copyright" ] || fail "no copyright file"
 echo "package.sh: $deb unpacked in a temporary folder and run from there: Fig. 5.2, a picture, the sample trajectory and the manual page are right" >&2
 

@@ -78,6 +78,7 @@ add_library(hexaglide_app STATIC
   commands/workspace/workspace.cpp
   commands/workspace/workspace_cli.cpp
   input/assets.cpp
+  input/closest_name.cpp
   input/line_editor.cpp
   input/prompt.cpp
   input/timed_rows.cpp

@@ -82,7 +82,8 @@ void put_footer(std::string& page, std::string_view footer) {
 
 }  // namespace
 
-std::string man_page(const CLI::App& app, const std::string& version) {
+std::string man_page(const CLI::App& app, const std::string& version, const std::string& assets_here,
+                     const std::string& assets_installed) {
   const std::string name = app.get_name();
   const std::string description_text = app.get_description();
   const std::string_view description = description_text;
@@ -113,6 +114,9 @@ std::string man_page(const CLI::App& app, const std::string& version) {
   }
   const std::string footer = app.get_footer();
   put_footer(page, footer);
+  const std::string here = escaped(assets_here), installed = escaped(assets_installed);
+  for (std::size_t at = page.find(here); !here.empty() && at != std::string::npos; at = page.find(here, at))
+    page.replace(at, here.size(), installed), at += installed.size();
   return page;
 }
 

@@ -15,7 +15,10 @@ namespace hexaglide::app {
 /// NAME and DESCRIPTION from its description ("name: summary" on the first line), OPTIONS
 /// (the root's), SUBCOMMANDS (each with its description and the options the root does not
 /// have), then one section per paragraph of the footer that starts with "Heading: ".
-/// `version` goes in the page's header.
-std::string man_page(const CLI::App& app, const std::string& version);
+/// `version` goes in the page's header. The page is the installed program's: the running
+/// program's assets folder (`assets_here`, the build tree's when the build makes the page) is
+/// written as `assets_installed` wherever a text names it (a default sample file).
+std::string man_page(const CLI::App& app, const std::string& version, const std::string& assets_here,
+                     const std::string& assets_installed);
 
 }  // namespace hexaglide::app

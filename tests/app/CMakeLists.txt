@@ -1,5 +1,6 @@
 # Listed one by one: a missing test file stops the configuration instead of leaving it out.
 add_executable(app_tests
+  closest_name_test.cpp
   csv_rows_test.cpp
   csv_test.cpp
   exit_status_test.cpp

@@ -11,6 +11,7 @@ add_executable(app_e2e_tests
   e2e/commands_e2e_test.cpp
   e2e/dynamics_e2e_test.cpp
   e2e/fk_all_e2e_test.cpp
+  e2e/help_e2e_test.cpp
   e2e/interrupt_e2e_test.cpp
   e2e/man_page_e2e_test.cpp
   e2e/menu_e2e_test.cpp

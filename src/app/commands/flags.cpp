@@ -1,5 +1,6 @@
 #include "commands/flags.hpp"
 
+#include <cctype>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -11,13 +12,17 @@ namespace hexaglide::app {
 
 bool TextFlag::given() const { return option != nullptr && option->count() > 0; }
 
-void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help) {
+void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help,
+                   const std::string& value) {
   flag.name = name;
-  flag.option = sub->add_option(name, flag.text, help);
+  flag.option = add_text_option(sub, name, flag.text, help, value);
 }
 
-CLI::Option* add_text_option(CLI::App* sub, const std::string& name, std::string& text, const std::string& help) {
-  return sub->add_option(name, text, help);
+CLI::Option* add_text_option(CLI::App* sub, const std::string& name, std::string& text, const std::string& help,
+                             const std::string& value) {
+  CLI::Option* o = sub->add_option(name, text, help);
+  if (!value.empty()) o->type_name(value);
+  return o;
 }
 
 CLI::Option* add_switch(CLI::App* sub, const std::string& name, bool& on, const std::string& help) {
@@ -26,7 +31,24 @@ CLI::Option* add_switch(CLI::App* sub, const std::string& name, bool& on, const 
 
 CLI::Option* add_choice(CLI::App* sub, const std::string& name, std::string& word, const std::string& help,
                         const std::vector<std::string>& choices) {
-  return sub->add_option(name, word, help)->check(CLI::IsMember(choices))->capture_default_str();
+  std::string value;
+  for (const std::string& c : choices) (value += value.empty() ? "" : "|") += c;
+  // The choices are the value's name: "--method newton|seed", not "TEXT:{newton,seed}".
+  return sub->add_option(name, word, help)
+      ->check(CLI::IsMember(choices).description(""))
+      ->type_name(value)
+      ->capture_default_str();
+}
+
+void name_values(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    if (o->get_type_name().rfind("TEXT", 0) != 0) continue;
+    // The long name, else the positional's: "--kick-time" -> "KICK_TIME".
+    std::string name = o->get_lnames().empty() ? o->get_name() : o->get_lnames().front();
+    for (char& c : name) c = c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    o->type_name(name);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) name_values(*sub);
 }
 
 void excludes(CLI::Option* option, CLI::Option* other) { option->excludes(other); }

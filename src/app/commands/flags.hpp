@@ -31,15 +31,25 @@ struct TextFlag {
   bool given() const;
 };
 
-/// Adds `flag` to `sub` as the option `name` ("--pose").
-void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help);
-/// Adds the option `name` whose text is used as it is (a file, a word).
-CLI::Option* add_text_option(CLI::App* sub, const std::string& name, std::string& text, const std::string& help);
+/// Adds `flag` to `sub` as the option `name` ("--pose"), its help naming the value it takes
+/// `value` ("POSE", "MM", "RAD": docs/interface.md "Subcommands"); none given, the flag's own
+/// name (name_values).
+void add_text_flag(CLI::App* sub, const std::string& name, TextFlag& flag, const std::string& help,
+                   const std::string& value = {});
+/// Adds the option `name` whose text is used as it is (a file, a word), taking `value` ("FILE").
+CLI::Option* add_text_option(CLI::App* sub, const std::string& name, std::string& text, const std::string& help,
+                             const std::string& value = {});
 /// Adds the flag `name`, without a value.
 CLI::Option* add_switch(CLI::App* sub, const std::string& name, bool& on, const std::string& help);
-/// Adds the option `name`, one of `choices` (the help shows them, and the default `word`).
+/// Adds the option `name`, one of `choices` (the help shows them as its value, "newton|seed",
+/// and the default `word`).
 CLI::Option* add_choice(CLI::App* sub, const std::string& name, std::string& word, const std::string& help,
                         const std::vector<std::string>& choices);
+/// Every option of `app` and of its subcommands that CLI11 would show as taking `TEXT` (no
+/// value name given) takes its own name instead: `--kick-time KICK_TIME`. cli.cpp calls it
+/// once all subcommands are set up, so that a new one never shows `TEXT`.
+void name_values(CLI::App& app);
+
 /// `option` cannot be given with `other`: CLI11 refuses the pair (bad input).
 void excludes(CLI::Option* option, CLI::Option* other);
 /// `option` is only taken with `other`.

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "help_text.hpp"
 #include "run.hpp"
 
 namespace hexaglide::app::testing {
@@ -18,19 +19,6 @@ std::string troff(std::string text) {
   std::string out;
   for (const char c : text) out += c == '-' ? std::string("\\-") : std::string(1, c);
   return out;
-}
-
-/// The words at the start of the lines of --help's section `heading` ("Subcommands:", "Options:").
-std::vector<std::string> listed(const std::string& help, const std::string& heading) {
-  std::vector<std::string> names;
-  std::istringstream lines(help.substr(help.find(heading) + heading.size()));
-  std::string line;
-  std::getline(lines, line);
-  while (std::getline(lines, line) && !line.empty()) {
-    if (line.rfind("  ", 0) != 0 || line[2] == ' ') continue;  // a wrapped description
-    names.push_back(line.substr(2, line.find_first_of(" =", 2) - 2));
-  }
-  return names;
 }
 
 TEST(ManPageE2e, HasEverySubcommandAndOptionOfTheHelp) {
@@ -49,11 +37,12 @@ TEST(ManPageE2e, HasEverySubcommandAndOptionOfTheHelp) {
     // The description --help prints first is the one under the subcommand's heading.
     const std::string description = sub_help.out.substr(0, sub_help.out.find('\n'));
     EXPECT_NE(man.out.find(".SS \"hexaglide " + sub + "\"\n" + troff(description) + "\n"), std::string::npos) << sub;
-    for (const std::string& option : listed(sub_help.out, "Options:")) {
-      // "-o,--output-dir" is written "\fB\-o\fR, \fB\-\-output\-dir\fR".
-      const std::string last = option.substr(option.rfind(',') + 1);
-      EXPECT_NE(man.out.find("\\fB" + troff(last) + "\\fR"), std::string::npos) << sub << " " << option;
-    }
+    for (const char* heading : {"Options:", "Options for every subcommand:"})
+      for (const std::string& option : listed(sub_help.out, heading)) {
+        // "-o,--output-dir" is written "\fB\-o\fR, \fB\-\-output\-dir\fR".
+        const std::string last = option.substr(option.rfind(',') + 1);
+        EXPECT_NE(man.out.find("\\fB" + troff(last) + "\\fR"), std::string::npos) << sub << " " << option;
+      }
   }
   for (const char* section : {".SH EXIT STATUS\n", ".SH ENVIRONMENT\n", ".SH FILES\n", ".SH LICENSE\n"})
     EXPECT_NE(man.out.find(section), std::string::npos) << section;

@@ -21,58 +21,66 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
                                  "and the robot's kinematics at 1 kHz), or on a platform that follows a trajectory or "
                                  "stays still: writes ball.csv, ball.png, ball_frames/ (and ball.mp4) and prints the "
                                  "figures");
-  add_text_flag(
-      sub, "--start", f->start,
-      "XY: the ball's contact point at t = 0 (mm, platform coordinates); default " + flag_value(defaults.start));
+  add_text_flag(sub, "--start", f->start,
+                "The ball's contact point at t = 0 (mm, platform coordinates); default " + flag_value(defaults.start),
+                "XY");
   add_text_flag(sub, "--start-velocity", f->start_velocity,
-                "VXY: its velocity over the plate at t = 0 (mm/s); default " + flag_value(defaults.start_velocity));
-  add_text_flag(
-      sub, "--target", f->target,
-      "XY: the point to hold the ball at (mm, platform coordinates); default " + flag_value(kDefaultBallTarget));
+                "Its velocity over the plate at t = 0 (mm/s); default " + flag_value(defaults.start_velocity), "VXY");
+  add_text_flag(sub, "--target", f->target,
+                "The point to hold the ball at (mm, platform coordinates); default " + flag_value(kDefaultBallTarget),
+                "XY");
   CLI::Option* path =
       add_text_option(sub, "--path", f->path,
-                      "circle, figure8 (about the face's centre) or FILE (CSV t,x,y: s, mm) for the ball to follow");
+                      "circle, figure8 (about the face's centre) or FILE (CSV t,x,y: s, mm) for the ball to follow",
+                      "circle|figure8|FILE");
   excludes(path, f->target.option);
   add_text_flag(
       sub, "--path-radius", f->path_radius,
-      "Radius of the circle or half width of the figure eight (mm); default " + typed_number(defaults.path_radius));
+      "Radius of the circle or half width of the figure eight (mm); default " + typed_number(defaults.path_radius),
+      "MM");
   add_text_flag(sub, "--path-period", f->path_period,
-                "Time of one round of the circle or figure eight (s); default " + typed_number(defaults.path_period));
-  add_text_flag(sub, "--kick", f->kick, "VXY: a kick that changes the ball's velocity by this (mm/s) at --kick-time");
-  add_text_flag(sub, "--kick-time", f->kick_time, "When the kick comes (s)");
+                "Time of one round of the circle or figure eight (s); default " + typed_number(defaults.path_period),
+                "S");
+  add_text_flag(sub, "--kick", f->kick, "A kick that changes the ball's velocity by this (mm/s) at --kick-time", "VXY");
+  add_text_flag(sub, "--kick-time", f->kick_time, "When the kick comes (s)", "S");
   needs(f->kick.option, f->kick_time.option);
   needs(f->kick_time.option, f->kick.option);
   add_choice(sub, "--controller", f->controller, "lqi (the reference controller) or off (no control)", {"lqi", "off"});
   add_text_option(sub, "--trajectory", f->trajectory,
                   "With --controller off: a pose trajectory CSV (t,x,y,z,rx,ry,rz first) the platform follows; "
-                  "default: the platform stays at the reference pose");
+                  "default: the platform stays at the reference pose",
+                  "FILE");
   add_text_flag(
       sub, "--time", f->time,
-      "Simulated time (s), at most " + typed_number(kMaxBallTime) + "; default " + typed_number(defaults.time));
+      "Simulated time (s), at most " + typed_number(kMaxBallTime) + "; default " + typed_number(defaults.time), "T");
   add_text_flag(
       sub, "--fps", f->fps,
-      "Frames per second of simulated time in ball_frames/ and ball.mp4; default " + typed_number(defaults.fps));
+      "Frames per second of simulated time in ball_frames/ and ball.mp4; default " + typed_number(defaults.fps), "F");
   add_mp4_switches(sub, f->mp4, f->no_png, "ball.mp4");
   add_text_flag(sub, "--camera-fps", f->camera_fps,
-                "The camera's frame rate (frames/s); default " + typed_number(defaults.camera.frame_rate));
+                "The camera's frame rate (frames/s); default " + typed_number(defaults.camera.frame_rate), "F");
   add_text_flag(sub, "--latency", f->latency,
-                "The camera's latency, in frames; default " + typed_number(defaults.camera.latency_frames));
+                "The camera's latency, in frames; default " + typed_number(defaults.camera.latency_frames), "FRAMES");
   add_text_flag(
       sub, "--noise", f->noise,
-      "The camera's noise, standard deviation per coordinate (mm); default " + typed_number(defaults.camera.noise));
+      "The camera's noise, standard deviation per coordinate (mm); default " + typed_number(defaults.camera.noise),
+      "MM");
   add_text_flag(
       sub, "--max-tilt", f->max_tilt,
-      "The controller's largest tilt of the plate (rad); default " + typed_number(defaults.controller.max_tilt));
+      "The controller's largest tilt of the plate (rad); default " + typed_number(defaults.controller.max_tilt), "RAD");
   add_text_flag(
       sub, "--max-slider-speed", f->max_slider_speed,
-      "The controller's largest slider speed (mm/s); default " + typed_number(defaults.controller.max_slider_speed));
+      "The controller's largest slider speed (mm/s); default " + typed_number(defaults.controller.max_slider_speed),
+      "MM/S");
   add_text_flag(sub, "--max-slider-acceleration", f->max_slider_acceleration,
                 "The controller's largest slider acceleration (mm/s^2); default " +
-                    typed_number(defaults.controller.max_slider_acceleration));
+                    typed_number(defaults.controller.max_slider_acceleration),
+                "MM/S2");
   add_text_flag(sub, "--level-error", f->level_error,
-                "RX,RY: the platform's real orientation is off the commanded one by Rx(RX) Ry(RY) (rad), unknown to "
+                "The platform's real orientation is off the commanded one by Rx(RX) Ry(RY) (rad), unknown to "
                 "the controller; default " +
-                    flag_value(defaults.level_error));
+                    flag_value(defaults.level_error),
+                "RX,RY");
   return {sub, [f](Context& ctx) {
             BallOptions o;
             o.start = vector2_flag(f->start, o.start);

@@ -19,13 +19,14 @@ Command setup_accuracy(const AddSubcommand& add_subcommand) {
       "over the workspace for a fixed orientation, the parameters that dominate it and a Monte Carlo check of the "
       "linear model; writes accuracy.csv and accuracy.png");
   require(add_text_option(sub, "--tolerances", f->tolerances,
-                          "JSON: standard deviations by group or by name, e.g. {\"bar_length\": 0.05, "
-                          "\"rail_point\": 0.1, \"legs.3.bar_length\": 0.2} (mm; rad for rail_direction)"));
-  add_text_flag(sub, "--orientation", f->orientation,
-                "R3: rx, ry, rz (rad); default " + flag_value(defaults.orientation));
-  add_text_flag(
-      sub, "--step", f->step,
-      "Grid step (mm), up to " + typed_number(kMaxWorkspaceStep) + "; default " + typed_number(defaults.step));
+                          "Standard deviations (JSON) by group or by name, e.g. {\"bar_length\": 0.05, "
+                          "\"rail_point\": 0.1, \"legs.3.bar_length\": 0.2} (mm; rad for rail_direction)",
+                          "FILE"));
+  add_text_flag(sub, "--orientation", f->orientation, "rx, ry, rz (rad); default " + flag_value(defaults.orientation),
+                "R3");
+  add_text_flag(sub, "--step", f->step,
+                "Grid step (mm), up to " + typed_number(kMaxWorkspaceStep) + "; default " + typed_number(defaults.step),
+                "MM");
   return {sub, [f](Context& ctx) {
             AccuracyOptions o;
             o.tolerances = f->tolerances;

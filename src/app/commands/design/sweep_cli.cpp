@@ -35,16 +35,19 @@ Command setup_sweep(const AddSubcommand& add_subcommand) {
   CLI::App* sub = add_subcommand("sweep",
                                  "A design study: the figures of every design SPEC (JSON) describes, robot-file keys "
                                  "varied over lists, ranges or a Latin hypercube; writes sweep.csv and sweep.png");
-  CLI::Option* spec = sub->add_option("SPEC", f->spec, "The study's JSON file (docs/interface.md \"Design studies\")");
+  CLI::Option* spec = sub->add_option("SPEC", f->spec, "The study's JSON file (docs/interface.md \"Design studies\")")
+                          ->type_name("FILE");
   add_text_flag(sub, "--jobs", f->jobs,
-                "Worker threads, 1 to " + std::to_string(kMaxSweepJobs) + "; default one per core");
+                "Worker threads, 1 to " + std::to_string(kMaxSweepJobs) + "; default one per core", "N");
   CLI::Option* shard =
       add_text_option(sub, "--shard", f->shard,
-                      "K/N: only the K-th of N disjoint parts of the designs (design d is part "
+                      "Only the K-th of N disjoint parts of the designs (design d is part "
                       "d mod N + 1); its sweep.csv starts with '# shard K/N', and it draws no sweep.png (the "
-                      "merge does)");
-  CLI::Option* merge = sub->add_option("--merge", f->merge,
-                                       "CSV...: join the sweep.csv of every shard into the sweep.csv one run writes");
+                      "merge does)",
+                      "K/N");
+  CLI::Option* merge =
+      sub->add_option("--merge", f->merge, "Join the sweep.csv of every shard into the sweep.csv one run writes")
+          ->type_name("CSV");
   excludes(merge, spec);
   excludes(merge, shard);
   excludes(merge, f->jobs.option);

@@ -8,14 +8,15 @@ namespace hexaglide::app {
 
 void add_fd_flags(CLI::App* sub, FdFlags& f) {
   const FdOptions defaults;
-  add_text_flag(sub, "--forces", f.forces, "F6: six force expressions in t (N)");
-  excludes(add_text_option(sub, "--forces-file", f.forces_file, "CSV t,f1,...,f6 (s, N), linearly interpolated"),
-           f.forces.option);
-  add_text_flag(
-      sub, "--time", f.time,
-      "Simulation time (s); default " + typed_number(kDefaultSimulationTime) + ", or the whole --forces-file");
-  add_text_flag(sub, "--dt", f.dt, "Time step (s); default " + typed_number(defaults.dt));
-  add_text_flag(sub, "--initial-pose", f.initial_pose, "POSE to start at rest at; default the reference pose");
+  add_text_flag(sub, "--forces", f.forces, "Six force expressions in t (N)", "F6");
+  excludes(
+      add_text_option(sub, "--forces-file", f.forces_file, "CSV t,f1,...,f6 (s, N), linearly interpolated", "FILE"),
+      f.forces.option);
+  add_text_flag(sub, "--time", f.time,
+                "Simulation time (s); default " + typed_number(kDefaultSimulationTime) + ", or the whole --forces-file",
+                "T");
+  add_text_flag(sub, "--dt", f.dt, "Time step (s); default " + typed_number(defaults.dt), "DT");
+  add_text_flag(sub, "--initial-pose", f.initial_pose, "Where it starts at rest; default the reference pose", "POSE");
 }
 
 FdOptions fd_options(const FdFlags& f) {
@@ -41,7 +42,7 @@ Command setup_fd(const AddSubcommand& add_subcommand) {
                                  "fd_frames/frame_0001.png ... (--fps per second of simulated time)");
   add_fd_flags(sub, f->fd);
   add_text_flag(sub, "--fps", f->fps,
-                "Frames per second of simulated time (and of fd.mp4); default " + typed_number(FdOptions{}.fps));
+                "Frames per second of simulated time (and of fd.mp4); default " + typed_number(FdOptions{}.fps), "F");
   add_mp4_switches(sub, f->mp4, f->no_png, "fd.mp4");
   return {sub, [f](Context& ctx) {
             FdOptions o = fd_options(f->fd);

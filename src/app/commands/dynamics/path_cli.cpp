@@ -14,7 +14,7 @@ Command setup_path(const AddSubcommand& add_subcommand) {
       "path", "Option 7: the path of a platform point under forward dynamics: writes path.csv and path.png");
   add_fd_flags(sub, f->fd);
   add_text_flag(sub, "--point", f->point,
-                "P3: the point in platform coordinates (mm); default " + flag_value(PathOptions{}.point));
+                "The point in platform coordinates (mm); default " + flag_value(PathOptions{}.point), "P3");
   return {sub, [f](Context& ctx) {
             PathOptions o;
             o.fd = fd_options(f->fd);

@@ -14,7 +14,7 @@ Command setup_check(const AddSubcommand& add_subcommand) {
                      "A pose trajectory against the robot's limits (workspace, conditioning, slider "
                      "speed, acceleration and force, joint angles, collisions) at every row and every "
                      "1 ms between: writes check.csv and check.png. A verdict, feasible or not, is status 0");
-  require(add_text_option(sub, "--trajectory", *trajectory, "Pose trajectory CSV (t,x,y,z,rx,ry,rz first)"));
+  require(add_text_option(sub, "--trajectory", *trajectory, "Pose trajectory CSV (t,x,y,z,rx,ry,rz first)", "FILE"));
   sub->add_flag("--retime", options->retime,
                 "Also the fastest motion along the same path within the speed, acceleration and force limits, "
                 "from rest to rest: writes retimed.csv and check_retime.png");

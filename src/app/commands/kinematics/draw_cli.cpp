@@ -10,7 +10,7 @@ Command setup_draw(const AddSubcommand& add_subcommand) {
                                  "Option 1: the slider heights at a pose, and draw_3d.png (perspective view) and "
                                  "draw_top.png (plan view) of the robot there");
   add_text_flag(sub, "--pose", *pose,
-                "POSE x,y,z,rx,ry,rz (mm, rad); default the reference pose " + flag_value(DrawOptions{}.pose));
+                "x,y,z,rx,ry,rz (mm, rad); default the reference pose " + flag_value(DrawOptions{}.pose), "POSE");
   return {sub, [pose](Context& ctx) {
             DrawOptions o;
             o.pose = pose_flag(*pose, o.pose);

@@ -42,18 +42,18 @@ Command setup_fk(const AddSubcommand& add_subcommand) {
                                  "fk_error.png (error against iteration; also when it does not converge) and "
                                  "fk_3d.png (the robot at the solution, when it converged); or poses for a log "
                                  "of them (--actuators-file, no pictures)");
-  add_text_flag(sub, "--actuators", f->actuators, "Z6: the six slider heights zb1..zb6 (mm)");
+  add_text_flag(sub, "--actuators", f->actuators, "The six slider heights zb1..zb6 (mm)", "Z6");
   CLI::Option* file =
-      add_text_option(sub, "--actuators-file", f->actuators_file, "CSV t,z1,...,z6: writes fk_poses.csv");
+      add_text_option(sub, "--actuators-file", f->actuators_file, "CSV t,z1,...,z6: writes fk_poses.csv", "FILE");
   excludes(file, f->actuators.option);
   add_choice(sub, "--method", f->solver.method, "newton (analytic derivative) or seed (the thesis' damped iteration)",
              {"newton", "seed"});
   add_text_flag(sub, "--tolerance", f->solver.tolerance,
-                "Stop when the residual norm is at most this (mm); default " + typed_number(defaults.tolerance));
+                "Stop when the residual norm is at most this (mm); default " + typed_number(defaults.tolerance), "MM");
   add_text_flag(sub, "--max-iterations", f->solver.max_iterations,
-                "Steps allowed at the most; default " + std::to_string(defaults.max_iterations));
-  add_text_flag(sub, "--initial-pose", f->solver.initial_pose,
-                "POSE where the iteration starts; default the reference pose");
+                "Steps allowed at the most; default " + std::to_string(defaults.max_iterations), "N");
+  add_text_flag(sub, "--initial-pose", f->solver.initial_pose, "Where the iteration starts; default the reference pose",
+                "POSE");
   CLI::Option* compare =
       add_switch(sub, "--compare", f->compare,
                  "Also run the other method and draw both error curves in fk_error.png (the report is --method's)");

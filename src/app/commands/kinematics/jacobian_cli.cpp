@@ -8,7 +8,7 @@ Command setup_jacobian(const AddSubcommand& add_subcommand) {
   auto pose = std::make_shared<TextFlag>();
   CLI::App* sub = add_subcommand("jacobian", "Option 4: the Jacobian matrix Jac at a pose");
   add_text_flag(sub, "--pose", *pose,
-                "POSE x,y,z,rx,ry,rz (mm, rad); default the reference pose " + flag_value(JacobianOptions{}.pose));
+                "x,y,z,rx,ry,rz (mm, rad); default the reference pose " + flag_value(JacobianOptions{}.pose), "POSE");
   return {sub, [pose](Context& ctx) {
             JacobianOptions o;
             o.pose = pose_flag(*pose, o.pose);

@@ -19,16 +19,17 @@ Command setup_video(const AddSubcommand& add_subcommand) {
                                  "Option 3: frames video/frame_0001.png ... of the robot moving from the reference "
                                  "pose to --to and back (or along --trajectory); the frames of an earlier video in "
                                  "the output directory are removed first");
-  add_text_flag(sub, "--to", f->to, "POSE: the final pose; default the reference pose");
+  add_text_flag(sub, "--to", f->to, "The final pose; default the reference pose", "POSE");
   add_text_flag(sub, "--frames", f->frames,
                 "Number of frames, " + std::to_string(kMinFrames) + " to " + std::to_string(kMaxFrames) + "; default " +
-                    std::to_string(defaults.frames));
+                    std::to_string(defaults.frames),
+                "N");
   CLI::Option* trajectory =
       add_text_option(sub, "--trajectory", f->trajectory,
-                      "A pose trajectory CSV (t,x,y,z,rx,ry,rz first) to animate instead: one frame per row");
+                      "A pose trajectory CSV (t,x,y,z,rx,ry,rz first) to animate instead: one frame per row", "FILE");
   excludes(trajectory, f->to.option);
   excludes(trajectory, f->frames.option);
-  add_text_flag(sub, "--fps", f->fps, "Frames per second of video.mp4; default " + typed_number(defaults.fps));
+  add_text_flag(sub, "--fps", f->fps, "Frames per second of video.mp4; default " + typed_number(defaults.fps), "F");
   add_mp4_switches(sub, f->mp4, f->no_png, "video.mp4");
   return {sub, [f](Context& ctx) {
             VideoOptions o;

@@ -21,25 +21,30 @@ Command setup_certify(const AddSubcommand& add_subcommand) {
                                  "branch and bound); --find-limit bisects on the angle. Writes certify.png");
   add_text_flag(
       sub, "--max-angle", f->max_angle,
-      "RAD: the rotation-angle limit (about any axis), in (0, pi); default " + typed_angle(defaults.certify.max_angle));
+      "The rotation-angle limit (about any axis), in (0, pi); default " + typed_angle(defaults.certify.max_angle),
+      "RAD");
   CLI::Option* find = add_switch(sub, "--find-limit", f->find_limit,
                                  "Bisect on the limit: the largest angle certified and the smallest witness angle");
   excludes(find, f->max_angle.option);
   add_text_flag(sub, "--tolerance", f->tolerance,
-                "RAD: with --find-limit, the width of the interval wanted; default " + typed_angle(defaults.tolerance));
+                "With --find-limit, the width of the interval wanted; default " + typed_angle(defaults.tolerance),
+                "RAD");
   needs(f->tolerance.option, find);
   add_text_flag(sub, "--region", f->region,
-                "XMIN,XMAX,YMIN,YMAX: the positions of the platform centre examined (mm); default the base hexagon's "
-                "box");
+                "The positions of the platform centre examined (mm); default the base hexagon's box",
+                "XMIN,XMAX,YMIN,YMAX");
   add_text_flag(sub, "--min-bar-angle", f->min_bar_angle,
-                "RAD: only poses where every bar is at least this far from horizontal, in [0, pi/2); default " +
-                    typed_angle(defaults.certify.min_bar_angle));
-  add_text_flag(sub, "--max-boxes", f->max_boxes, "Budget: boxes examined at most (over all steps of --find-limit)");
+                "Only poses where every bar is at least this far from horizontal, in [0, pi/2); default " +
+                    typed_angle(defaults.certify.min_bar_angle),
+                "RAD");
+  add_text_flag(sub, "--max-boxes", f->max_boxes, "Budget: boxes examined at most (over all steps of --find-limit)",
+                "N");
   add_text_flag(
       sub, "--time-limit", f->time_limit,
-      "Budget: seconds at most (over all steps of --find-limit); default " + typed_number(defaults.certify.time_limit));
+      "Budget: seconds at most (over all steps of --find-limit); default " + typed_number(defaults.certify.time_limit),
+      "S");
   add_text_flag(sub, "--threads", f->threads,
-                "Worker threads, 0 for one per core; default " + std::to_string(defaults.certify.threads));
+                "Worker threads, 0 for one per core; default " + std::to_string(defaults.certify.threads), "N");
   return {sub, [f](Context& ctx) {
             CertifyCommandOptions o;
             CertifyOptions& c = o.limit.certify;

@@ -17,11 +17,13 @@ Command setup_singularities(const AddSubcommand& add_subcommand) {
       "The pose nearest to a direct singularity over the workspace and every orientation with a rotation up to "
       "--max-angle about any axis (sampled, then refined): checks the thesis' claim that none is met within pi/6");
   add_text_flag(sub, "--max-angle", f->max_angle,
-                "RAD: the largest rotation angle, in (0, " + typed_angle(kMaxScanAngle) + "]; default " +
-                    typed_angle(defaults.max_angle));
+                "The largest rotation angle, in (0, " + typed_angle(kMaxScanAngle) + "]; default " +
+                    typed_angle(defaults.max_angle),
+                "RAD");
   add_text_flag(sub, "--step", f->step,
                 "Grid step of the positions (mm), up to " + typed_number(kMaxWorkspaceStep) + "; default " +
-                    typed_number(defaults.step));
+                    typed_number(defaults.step),
+                "MM");
   return {sub, [f](Context& ctx) {
             SingularitiesOptions o;
             o.scan.max_angle = number_flag(f->max_angle, o.scan.max_angle);

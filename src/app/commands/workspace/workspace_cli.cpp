@@ -15,11 +15,11 @@ Command setup_workspace(const AddSubcommand& add_subcommand) {
   CLI::App* sub = add_subcommand("workspace",
                                  "Option 5: the workspace for a fixed orientation: points, volume, bounds and worst "
                                  "conditioning; writes workspace.ply (its boundary) and workspace.png");
-  add_text_flag(sub, "--orientation", f->orientation,
-                "R3: rx, ry, rz (rad); default " + flag_value(defaults.orientation));
-  add_text_flag(
-      sub, "--step", f->step,
-      "Grid step (mm), up to " + typed_number(kMaxWorkspaceStep) + "; default " + typed_number(defaults.step));
+  add_text_flag(sub, "--orientation", f->orientation, "rx, ry, rz (rad); default " + flag_value(defaults.orientation),
+                "R3");
+  add_text_flag(sub, "--step", f->step,
+                "Grid step (mm), up to " + typed_number(kMaxWorkspaceStep) + "; default " + typed_number(defaults.step),
+                "MM");
   add_switch(sub, "--points", f->points,
              "Also write workspace_points.csv (x,y,z,condition of every grid point inside)");
   return {sub, [f](Context& ctx) {
