@@ -35,6 +35,7 @@
 #include "input/value_checks.hpp"
 #include "man_page.hpp"
 #include "menu.hpp"
+#include "output/output_files.hpp"
 #include "output/pictures.hpp"
 
 namespace hexaglide::app {
@@ -205,7 +206,7 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     Context ctx(load_robot(common.robot_file), common, out, err);
     ctx.err_is_terminal = stderr_is_terminal;
     try {
-      return chosen->run(ctx);
+      return announcing_written(ctx.output, [&] { return chosen->run(ctx); });
     } catch (const OptionInputError& e) {
       // An angle refused is quoted as it was typed ("got pi", not "got 3.14159").
       throw InputError(describe(e.error, typed_text(*chosen->app, e.error.option)));

@@ -16,6 +16,7 @@
 #include "input/text.hpp"
 #include "input/value_checks.hpp"
 #include "input/values.hpp"
+#include "output/output_files.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -176,7 +177,7 @@ ExitStatus run_menu(Context& ctx, Prompter& prompter) {
     bool end_of_input = false, interrupted = false;
     const ExitStatus status = run_guarded(ctx.err, [&] {
       try {
-        return run_entry(choice, ctx, prompter);
+        return announcing_written(ctx.output, [&] { return run_entry(choice, ctx, prompter); });
       } catch (const EndOfInput&) {
         end_of_input = true;
         throw;

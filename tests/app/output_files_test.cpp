@@ -27,9 +27,32 @@ TEST(OutputFiles, CommittedFileIsWholeAnnouncedAndListed) {
   out.write_file("a.csv", "t,x\n0,1\n");
   const auto path = dir / "new/sub/a.csv";
   EXPECT_EQ(read_file(path), "t,x\n0,1\n");
+  EXPECT_EQ(announce.str(), "") << "announced once the command is done, after its report";
+  out.announce_written();
   EXPECT_EQ(announce.str(), "Wrote " + path.string() + "\n");
   EXPECT_EQ(out.written(), (std::vector<std::string>{path.string()}));
   EXPECT_EQ(entries(dir / "new/sub"), 1);  // no temporary file left
+}
+
+// The report first, the files last: whatever a command prints after writing a file comes
+// before its `Wrote` line, also when the command fails (docs/interface.md "Files").
+TEST(OutputFiles, TheWroteLinesComeAfterTheReportInTheOrderWritten) {
+  TempDir dir;
+  std::ostringstream out_stream;
+  OutputDir out(dir.path(), &out_stream);
+  EXPECT_THROW(announcing_written(out,
+                                  [&]() -> int {
+                                    out.write_file("b.csv", "1\n");
+                                    out_stream << "report\n";
+                                    out.write_file("a.csv", "2\n");
+                                    throw std::runtime_error("failed after writing");
+                                  }),
+               std::runtime_error);
+  EXPECT_EQ(out_stream.str(),
+            "report\nWrote " + (dir / "b.csv").string() + "\nWrote " + (dir / "a.csv").string() + "\n");
+  const std::string once = out_stream.str();
+  out.announce_written();
+  EXPECT_EQ(out_stream.str(), once) << "each file announced once";
 }
 
 TEST(OutputFiles, NothingIsLeftWhenTheWriterFailsHalfway) {
@@ -115,6 +138,7 @@ TEST(OutputFolder, ANewFolderAppearsWholeAndIsAnnouncedInOneLine) {
   folder.write_file("frame_2.png", "two");
   EXPECT_FALSE(std::filesystem::exists(dir / "out/video")) << "nothing in place before commit";
   EXPECT_EQ(folder.commit(is_frame, "the frames"), 0);
+  out.announce_written();
   EXPECT_EQ(announce.str(), "Wrote the frames\n");
   EXPECT_EQ(out.written(), (std::vector<std::string>{(dir / "out/video/frame_1.png").string(),
                                                      (dir / "out/video/frame_2.png").string()}));

@@ -303,12 +303,18 @@ void OutputDir::write_file(const fs::path& name, std::string_view bytes) {
 
 void OutputDir::committed(const fs::path& path) {
   written_.push_back(path.string());
-  if (announce_ != nullptr) *announce_ << "Wrote " << path.string() << '\n';
+  unannounced_.push_back(path.string());
 }
 
 void OutputDir::committed_together(const std::vector<fs::path>& paths, std::string_view summary) {
   for (const fs::path& p : paths) written_.push_back(p.string());
-  if (announce_ != nullptr) *announce_ << "Wrote " << summary << '\n';
+  unannounced_.emplace_back(summary);
+}
+
+void OutputDir::announce_written() {
+  if (announce_ != nullptr)
+    for (const std::string& line : unannounced_) *announce_ << "Wrote " << line << '\n';
+  unannounced_.clear();
 }
 
 // At least room for one number, so that put(double) and put(int) always fit after a flush.

@@ -2,8 +2,9 @@
 /// Output files written whole or not at all (docs/interface.md "Files"): each file is written to a
 /// temporary file in the same directory and renamed over its name when complete, so a failed
 /// run leaves no truncated file behind; a folder of files (an animation's frames) is written
-/// to a temporary folder that replaces it when complete. Every committed file is announced as
-/// `Wrote PATH` (a folder's files in one line) and listed.
+/// to a temporary folder that replaces it when complete. Every committed file is listed, and
+/// announced as `Wrote PATH` (a folder's files in one line) once its command is done, after the
+/// report (announcing_written).
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -114,6 +115,10 @@ class OutputDir {
   /// Throws OutputError naming the path when its temporary folder cannot be created.
   AtomicFolder open_folder(const std::filesystem::path& name);
 
+  /// Writes the `Wrote PATH` lines of the files committed since the last call, in the order
+  /// they were committed (nothing with --json). announcing_written calls it.
+  void announce_written();
+
   const std::filesystem::path& dir() const { return dir_; }
   /// Paths written so far (as announced: the output directory joined with the name).
   const std::vector<std::string>& written() const { return written_; }
@@ -129,8 +134,21 @@ class OutputDir {
   std::filesystem::path dir_;
   std::ostream* announce_;
   std::vector<std::string> written_;
-  unsigned serial_ = 0;  // makes temporary names unique within the run
+  std::vector<std::string> unannounced_;  // what the next announce_written() names
+  unsigned serial_ = 0;                   // makes temporary names unique within the run
 };
+
+/// Runs `body` (a command, a menu option) and then announces the files it wrote, also when it
+/// throws: the one place that puts the `Wrote` lines after the report, for every command and
+/// menu option alike (docs/interface.md "Files").
+template <class Body>
+auto announcing_written(OutputDir& dir, Body&& body) {
+  struct AtEnd {
+    OutputDir& dir;
+    ~AtEnd() { dir.announce_written(); }
+  } at_end{dir};
+  return body();
+}
 
 /// Writes through a large buffer into an AtomicFile, for the streaming CSV writers: one write
 /// system call per `capacity` bytes. Call flush() before committing the file.

@@ -90,6 +90,24 @@ TEST(MenuE2e, EmptyAnswerTakesTheDefault) {
             std::string::npos);
 }
 
+// Every option ends its report with its `Wrote` lines, as the subcommands do (docs/interface.md
+// "Files"): options 5 and 8 wrote theirs first, before the report.
+TEST(MenuE2e, EachOptionsWroteLinesComeLastBeforeTheMenu) {
+  TempDir dir;
+  const Outcome r = run(dir, "--no-images", "5\n\n\n\n200\n8\n\n0\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::size_t report5 = r.out.find("  smallest |det| = "),
+                    wrote5 = r.out.find("Wrote hexaglide_output/workspace.ply");
+  const std::size_t report8 = r.out.find("Inverse dynamics of 401 poses of "),
+                    wrote8 = r.out.find("Wrote hexaglide_output/id_forces.csv");
+  ASSERT_NE(report5, std::string::npos) << r.out;
+  ASSERT_NE(report8, std::string::npos) << r.out;
+  EXPECT_LT(report5, wrote5) << r.out;
+  EXPECT_LT(report8, wrote8) << r.out;
+  EXPECT_NE(r.out.find("Wrote hexaglide_output/workspace.ply\n\n" + kMenu), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Wrote hexaglide_output/id_forces.csv\n\n" + kMenu), std::string::npos) << r.out;
+}
+
 TEST(MenuE2e, UnreachablePoseGoesOnAndExitsOne) {
   TempDir dir;
   const Outcome r = run(dir, "", "4\n2000,0,400\n\n\n\n4\n\n\n\n\n0\n");

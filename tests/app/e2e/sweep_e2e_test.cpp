@@ -256,6 +256,9 @@ TEST(SweepE2e, TheReportCountsTheThreadsThatRan) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find(" s on 1 thread)"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("threads"), std::string::npos) << r.out;
+  // The report first, the file it wrote last (docs/interface.md "Files").
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n') + 1).rfind("Sweep of one.json (", 0), 0u) << r.out;
+  EXPECT_TRUE(r.out.ends_with("\nWrote out/sweep.csv\n")) << r.out;
 }
 
 // docs/interface.md "Design studies": a leg's own value is varied by its dotted key, a point's
