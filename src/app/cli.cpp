@@ -89,8 +89,8 @@ class HelpFormatter : public CLI::Formatter {
   }
 };
 
-/// The names `app` knows in place of a mistyped `typed`: its flags' ("--pose", "-o"), or its
-/// subcommands'.
+/// The names a typo on `app` is compared with: its shown flags' ("--pose", "-o"), or its
+/// shown subcommands'.
 std::vector<std::string> known_names(const CLI::App& app, bool flags) {
   std::vector<std::string> names;
   if (!flags) {
@@ -106,9 +106,10 @@ std::vector<std::string> known_names(const CLI::App& app, bool flags) {
   return names;
 }
 
-/// What CLI11 refused, in the program's words (docs/interface.md "Exit status"): an unknown
-/// flag or subcommand names the closest known one, "unknown flag --pos for draw; did you mean
-/// --pose?"; any other refusal is CLI11's sentence. Both end with where the help is.
+/// What CLI11 refused, in the program's words (docs/interface.md "Subcommands"): an unknown
+/// flag or subcommand names the closest known one and where the help is, "unknown flag --pos
+/// for draw; did you mean --pose? (hexaglide draw --help lists them)"; any other refusal is
+/// CLI11's sentence ("--trajectory is required").
 std::string parse_error_message(const CLI::App& app, const CLI::ParseError& e) {
   const CLI::App* chosen = &app;
   for (const CLI::App* sub : app.get_subcommands({}))
