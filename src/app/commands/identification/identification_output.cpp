@@ -13,36 +13,11 @@
 namespace hexaglide::app {
 namespace {
 
-/// The half-width (%) past which identification.png clips a relative interval: a value near
-/// zero (a centred platform's first moment) has an interval wider than itself.
+/// The half-width (%) past which identification.png clips an interval: the determined ones
+/// are within 50% of their scale (docs/model.md "Identification").
 constexpr double kClippedPercent = 100.0;
 /// The most samples of each force drawn.
 constexpr std::size_t kPictureSamples = 1500;
-
-/// The corner of the plot's box with the fewest points near it (the legend's place): each
-/// corner's quarter of the data ranges counted.
-render::Plot::Corner emptiest_corner(const render::Plot& plot) {
-  const double inf = std::numeric_limits<double>::infinity();
-  double x0 = inf, x1 = -inf, y0 = inf, y1 = -inf;
-  for (const render::Series& s : plot.series)
-    for (std::size_t k = 0; k < s.x.size(); ++k) {
-      x0 = std::min(x0, s.x[k]), x1 = std::max(x1, s.x[k]);
-      y0 = std::min(y0, s.y[k]), y1 = std::max(y1, s.y[k]);
-    }
-  // A range of zero (constant forces: a still platform without noise) is taken as 1.
-  const double width = x1 > x0 ? x1 - x0 : 1.0, height = y1 > y0 ? y1 - y0 : 1.0;
-  using Corner = render::Plot::Corner;
-  const Corner corners[4] = {Corner::top_right, Corner::top_left, Corner::bottom_left, Corner::bottom_right};
-  int count[4] = {0, 0, 0, 0};
-  for (const render::Series& s : plot.series)
-    for (std::size_t k = 0; k < s.x.size(); ++k) {
-      const double u = (s.x[k] - x0) / width, v = (s.y[k] - y0) / height;
-      const bool right = u > 0.5, top = v > 0.5;
-      if (std::abs(u - 0.5) < 0.25 || std::abs(v - 0.5) < 0.25) continue;
-      ++count[top ? (right ? 0 : 1) : (right ? 3 : 2)];
-    }
-  return corners[std::min_element(count, count + 4) - count];
-}
 
 }  // namespace
 
@@ -74,11 +49,13 @@ std::string identification_csv(const IdentificationResult& result) {
   return out;
 }
 
-render::PlotWithPanels identification_figure(const IdentificationResult& result, const LogFile& log,
+render::PlotWithPanels identification_figure(const Robot& robot, const IdentificationResult& result, const LogFile& log,
                                              const std::vector<Vector6>& predicted) {
   render::PlotWithPanels figure;
   render::Plot& main = figure.main;
-  main.title = "forces of " + log.file.filename().string() + ": measured, predicted (black)";
+  // The key in the title: a legend box would hide the forces, which fill the plot.
+  main.title = "forces of " + log.file.filename().string() + ", legs";
+  main.key_in_title = true;
   main.x_label = "t (s)";
   main.y_label = "actuator force (N, positive pushes the slider down)";
   // Every stride-th sample: the box is a few hundred pixels wide.
@@ -93,28 +70,29 @@ render::PlotWithPanels identification_figure(const IdentificationResult& result,
   };
   for (int i = 0; i < kLegs; ++i) {
     render::Series measured = series_of(log.forces, i);
-    measured.name = "leg " + std::to_string(i + 1);
+    measured.name = std::to_string(i + 1);
     measured.colour = render::palette().legs[static_cast<std::size_t>(i)];
     measured.line = false;
     main.series.push_back(std::move(measured));
   }
   for (int i = 0; i < kLegs; ++i) {
     render::Series model = series_of(predicted, i);
-    if (i == 0) model.name = "predicted";
+    if (i == 0) model.name = "and predicted";
     model.colour = render::Rgb{0, 0, 0};
     model.markers = false;
     main.series.push_back(std::move(model));
   }
-  main.legend = emptiest_corner(main);
 
   render::Plot panel;
-  panel.title = "95% intervals / value (black: platform)";
+  // Relative to each parameter's scale, not its value: a value near zero (a centred plate's
+  // first moment, its products of inertia) would have an interval wider than itself.
+  panel.title = "95% intervals / scale (black: platform)";
   panel.x_label = "base parameter (row of identification.csv)";
-  panel.y_label = "1.96 sd / |value| (%, at most " + rounded(kClippedPercent, 0) + ")";
+  panel.y_label = "1.96 sd / the parameter's scale (%, at most " + rounded(kClippedPercent, 0) + ")";
   for (std::size_t k = 0; k < result.base.size(); ++k) {
     const BaseParameter& b = result.base[k];
-    double half = 100.0 * 1.96 * b.sd / std::abs(b.identified);
-    if (!(half < kClippedPercent)) half = kClippedPercent;  // a value near 0, or 0
+    double half = 100.0 * 1.96 * b.sd / dynamic_parameter_scale(robot, b.terms.front().first);
+    if (!(half < kClippedPercent)) half = kClippedPercent;
     const int leg = dynamic_parameter(b.terms.front().first).leg;
     render::Series interval;
     interval.markers = false;

@@ -23,8 +23,8 @@ std::string identification_csv(const IdentificationResult& result);
 
 /// identification.png's figure: the forces of `log` (dots, each leg its colour) and those
 /// `predicted` by the identified robot (black) over time; each base parameter's 95% interval
-/// relative to its value (%).
-render::PlotWithPanels identification_figure(const IdentificationResult& result, const LogFile& log,
+/// relative to its scale on `robot` (%, dynamic_parameter_scale).
+render::PlotWithPanels identification_figure(const Robot& robot, const IdentificationResult& result, const LogFile& log,
                                              const std::vector<Vector6>& predicted);
 
 }  // namespace hexaglide::app

@@ -219,7 +219,7 @@ ExitStatus run_fit(const IdentifyOptions& options, Context& ctx) {
   // The picture first: a renderer that cannot be made (status 3) leaves no other file written.
   std::optional<render::Image> picture;
   if (!ctx.common.no_images)
-    picture = renderer(ctx).draw_plot_with_panels(identification_figure(result, log, predicted));
+    picture = renderer(ctx).draw_plot_with_panels(identification_figure(ctx.robot, result, log, predicted));
   ctx.output.write_file("identified_robot.json", identified_robot_json(ctx.common.robot_file, result.identified_robot));
   ctx.output.write_file("identification.csv", identification_csv(result));
   if (picture) write_png(ctx, "identification.png", *picture);
