@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <variant>
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
