@@ -34,6 +34,11 @@ target_compile_definitions(app_e2e_tests PRIVATE
   HEXAGLIDE_MAN_PAGE="${PROJECT_BINARY_DIR}/hexaglide.1.gz"
   HEXAGLIDE_OSMESA_SONAME="${HEXAGLIDE_OSMESA_SONAME}")
 add_dependencies(app_e2e_tests hexaglide hexaglide_man_page)
+# Under the sanitizers the tests that only repeat other tests' runs skip themselves
+# (symmetric_legs_e2e_test.cpp says why).
+if(HEXAGLIDE_SANITIZE)
+  target_compile_definitions(app_e2e_tests PRIVATE HEXAGLIDE_TESTS_SANITIZED)
+endif()
 # The binary renders (draw, fk, video): under HEXAGLIDE_SANITIZE LeakSanitizer ignores Mesa's
 # own leaks as in the renderer's tests (tests/render/lsan.supp), nothing else.
 gtest_discover_tests(app_e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e

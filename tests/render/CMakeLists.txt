@@ -8,8 +8,12 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 
-add_executable(render_demo render_demo.cpp)
-target_link_libraries(render_demo PRIVATE hexaglide::render hexaglide_warnings)
+# Not under the sanitizers: no test runs them, and scripts/test.sh's sanitizer pass builds only
+# what it runs (the Release pass still compiles them).
+if(NOT HEXAGLIDE_SANITIZE)
+  add_executable(render_demo render_demo.cpp)
+  target_link_libraries(render_demo PRIVATE hexaglide::render hexaglide_warnings)
 
-add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE hexaglide::render hexaglide_warnings)
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE hexaglide::render hexaglide_warnings)
+endif()

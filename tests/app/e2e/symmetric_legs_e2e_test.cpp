@@ -154,6 +154,14 @@ TEST(SymmetricLegsE2e, TheFileIsExactlyTheSymmetricRobot) {
 class SymmetricLegsRunE2e : public ::testing::TestWithParam<CommandLine> {};
 
 TEST_P(SymmetricLegsRunE2e, GivesTheSameBytesAsTheDefault) {
+#ifdef HEXAGLIDE_TESTS_SANITIZED
+  // The sanitizers would add nothing here, at 40 s of the sanitizer pass: the spelled-out robot
+  // resolves to the default's legs, so both runs take the code the other e2e tests run there
+  // for every one of these subcommands (on the default robot and lab.json), and the legs key
+  // is read there key by key (RobotFile in app_tests). What this test asserts is byte identity,
+  // which the Release pass checks on the program as shipped.
+  GTEST_SKIP() << "the Release pass compares the bytes";
+#endif
   const CommandLine& r = GetParam();
   TempDir nominal, spelled;
   json base = json::object();
