@@ -174,9 +174,12 @@ Solution solve_base(const ReducedRegressor& r, const DynamicParameterVector& nom
   out.held = out.dependent;
   for (int c = 0; c < p; ++c)
     if (undetermined[static_cast<std::size_t>(c)]) out.held.push_back(c);
-  // Each dependent column as a combination of the base ones (scaled): W_D = W_B beta.
-  out.beta = Eigen::ColPivHouseholderQR<MatrixXd>(columns_of(sb.A_scaled, out.base))
-                 .solve(columns_of(sb.A_scaled, out.dependent));
+  // Each dependent column as a combination of the base ones (scaled): W_D = W_B beta (none:
+  // Eigen's solve of an empty right-hand side binds a reference to its null data).
+  out.beta = MatrixXd::Zero(nb, static_cast<int>(out.dependent.size()));
+  if (!out.dependent.empty())
+    out.beta = Eigen::ColPivHouseholderQR<MatrixXd>(columns_of(sb.A_scaled, out.base))
+                   .solve(columns_of(sb.A_scaled, out.dependent));
   VectorXd held_values(static_cast<int>(out.held.size()));
   for (std::size_t d = 0; d < out.held.size(); ++d)
     held_values[static_cast<int>(d)] = nominal[chosen[static_cast<std::size_t>(out.held[d])]];
