@@ -11,6 +11,7 @@
 #include "hexaglide/identification/excitation.hpp"
 #include "hexaglide/identification/identification.hpp"
 #include "hexaglide/identification/log_simulation.hpp"
+#include "input/parameter_list.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::python {
@@ -22,21 +23,13 @@ struct Identification {
   Robot robot;
 };
 
+/// The indices a list of names and groups selects, as `identify --parameters` reads them
+/// (app::InputError, a ValueError in Python, for an unknown one).
 std::vector<int> parameter_indices(const py::object& parameters) {
   if (parameters.is_none()) return all_dynamic_parameters();
-  std::vector<int> out;
-  for (const py::handle entry : parameters) {
-    const std::string name = py::str(entry);
-    const std::optional<std::vector<int>> chosen = dynamic_parameters_selected_by(name);
-    if (!chosen)
-      throw py::value_error("parameters: '" + name +
-                            "' is neither a parameter (platform.mass, legs.3.bar_mass, ...) nor a group (platform, "
-                            "platform.first_moment, platform.inertia, slider_mass, bar_mass, viscous_friction, "
-                            "coulomb_friction, friction, legs.3)");
-    for (const int j : *chosen)
-      if (std::find(out.begin(), out.end(), j) == out.end()) out.push_back(j);
-  }
-  return out;
+  std::string list;
+  for (const py::handle name : parameters) list += (list.empty() ? "" : ",") + py::str(name).cast<std::string>();
+  return app::parse_dynamic_parameter_list(list);
 }
 
 Identification identify(const Robot& robot, const py::object& times, const py::object& readings,

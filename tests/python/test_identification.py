@@ -59,7 +59,7 @@ def test_identify_refuses_a_log_with_uneven_times(excitation):
     uneven[20] += 0.3 * (t[1] - t[0])
     with pytest.raises(ValueError, match="1%"):
         hexaglide.identify(nominal, uneven, readings, forces)
-    with pytest.raises(ValueError, match="neither a parameter"):
+    with pytest.raises(ValueError, match="is not a group"):
         hexaglide.identify(nominal, t[:50], readings, forces, parameters=["legs.7"])
     with pytest.raises(ValueError, match="rows"):
         hexaglide.identify(nominal, t[:50], readings[:40], forces)

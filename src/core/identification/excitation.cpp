@@ -5,7 +5,6 @@
 #include <numbers>
 #include <random>
 
-#include "hexaglide/ball/platform_motion.hpp"
 #include "hexaglide/feasibility/limits.hpp"
 #include "hexaglide/feasibility/trajectory_check.hpp"
 #include "hexaglide/identification/identification.hpp"
@@ -75,15 +74,16 @@ constexpr double kCoordinateScale[6] = {100.0, 100.0, 100.0, 0.2, 0.2, 0.2};
 LoggedMotion motion_at(const FourierExcitation& series, const std::vector<double>& times) {
   LoggedMotion m;
   for (const double t : times) {
-    const PlatformMotion pm =
-        platform_motion(series.pose(t), series.velocity(t), series.acceleration_of_coordinates(t));
-    Vector6 twist, acceleration;
-    twist << pm.v_WC, pm.w_W;
-    acceleration << pm.a_WC, pm.alpha_W;
+    TrajectorySampler::Sample sample;
+    sample.t = t;
+    sample.q = series.pose(t);
+    sample.q_dot = series.velocity(t);
+    sample.q_ddot = series.acceleration_of_coordinates(t);
+    const SampleMotion motion = sample_motion(sample);
     m.t.push_back(t);
-    m.q.push_back(series.pose(t));
-    m.twist.push_back(twist);
-    m.acceleration.push_back(acceleration);
+    m.q.push_back(sample.q);
+    m.twist.push_back(motion.twist);
+    m.acceleration.push_back(motion.acceleration);
   }
   return m;
 }
