@@ -50,7 +50,7 @@ endfunction()
 
 # Unity builds: each target's sources compiled in batches of 8, so that the headers they share
 # (Eigen, CLI11, nlohmann-json, GoogleTest) are parsed and instantiated once per batch: a third
-# less time for a whole build, which scripts/test.sh makes twice (README "Tests"). Sources with
+# less time for a whole build, which scripts/test.sh makes twice (docs/tests.md). Sources with
 # options of their own (the certifier's -frounding-math) stay on their own. For a developer's
 # incremental builds, -DCMAKE_UNITY_BUILD=OFF recompiles one file instead of its batch.
 if(NOT DEFINED CMAKE_UNITY_BUILD)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The controller's figures for the record (README "Measured"), from the command
+# The controller's figures for the record (docs/ball.md "Measured"), from the command
 # line as a user would get them: the default steel ball and a ping-pong ball (k = 2/3, 20 mm,
 # 2.7 g) on a 100 mm step, the 100 mm circle and figure eight in 4 s, a kick and a 0.5 deg level error; then the
 # largest camera latency (in frames at 60 frames/s) the controller stays stable with.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The ball's speed targets (README "Speed"): Google Benchmark medians of one ball step (<= 0.5 us),
+# The ball's speed targets (docs/benchmarks.md): Google Benchmark medians of one ball step (<= 0.5 us),
 # one controller step (<= 5 us) and a 10 s scenario in the core; then the whole
 # `hexaglide ball --no-images` process for a 10 s controlled run, best of 5 (<= 0.1 s).
 # Usage: scripts/bench_ball.sh   (builds Release in build/bench)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Frames per second end to end, whole processes (README "Speed"): `video --frames 120`,
+# Frames per second end to end, whole processes (docs/benchmarks.md): `video --frames 120`,
 # `fd --time 4 --fps 30` (121 frames) and `ball --time 4 --fps 30` (121 frames) at 1024 x 768
 # with 4x anti-aliasing, each the median of RUNS runs (default 5), taking turns. Each run starts
 # the program, computes, renders, encodes and writes every PNG (and, for ball, ball.csv and

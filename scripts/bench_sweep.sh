@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A design study's speed (README "Speed"): `hexaglide sweep` of 40 designs (bar_length over 40
+# A design study's speed (docs/benchmarks.md): `hexaglide sweep` of 40 designs (bar_length over 40
 # values; the workspace at two orientations, 10 mm step, per design), without pictures, as whole
 # processes, the median of RUNS runs (default 5) with --jobs 1 and with --jobs 2, taking turns.
 # Targets: --jobs 2 at least 1.8 times as fast as --jobs 1; per design, at most 5 ms beyond the

@@ -1,5 +1,5 @@
 // The one place where exceptions become exit statuses (exit_status.cpp, docs/interface.md "Exit
-// status", the README's table): each kind of failure, its status and how it is said.
+// status", docs/usage.md's table): each kind of failure, its status and how it is said.
 #include "exit_status.hpp"
 
 #include <new>

@@ -1,4 +1,4 @@
-// The ball's hot paths (README "Speed"): one RK4 step of the ball, one controller step
+// The ball's hot paths (docs/benchmarks.md): one RK4 step of the ball, one controller step
 // (estimate, LQI, limits, IK, pose check), and a whole 10 s controlled scenario in the core.
 // See README.md beside this file for what the figures mean.
 #include <benchmark/benchmark.h>

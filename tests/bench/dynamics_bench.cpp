@@ -1,4 +1,4 @@
-// The dynamics' speed targets (README "Speed"): one RK4 step, 10 s of forward dynamics at 1 ms, the
+// The dynamics' speed targets (docs/benchmarks.md): one RK4 step, 10 s of forward dynamics at 1 ms, the
 // inverse dynamics of 10,000 samples, in the core; and the fd and id commands run in-process
 // without images (CSV reading and writing included). See README.md beside this file.
 #include <cmath>

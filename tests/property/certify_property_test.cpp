@@ -150,7 +150,7 @@ TEST(CertifyProperty, ARegionAroundAKnownSingularityJustAboveTheLimitIsNeverCert
     const int twin = property::pick(6);
     const GibbsPose from = twin_of(kFrom, twin), to = twin_of(kTo, twin);
     // A square of side 2w, w from 0.005 to 0.05 mm, with the segment 20 to 80 % of the way
-    // across; the limit 0.8 to 1.4e-3 rad above the certified angle of the README (0.33199 rad),
+    // across; the limit 0.8 to 1.4e-3 rad above the certified angle of docs/commands.md "certify" (0.33199 rad),
     // so above the segment's 0.33277.
     const double w = 0.005 * std::pow(10.0, unit());
     const double fx = 0.2 + 0.6 * unit(), fy = 0.2 + 0.6 * unit();

@@ -1,5 +1,5 @@
 #pragma once
-/// The reference controller that balances the ball (README "The reference controller: what it is and why"): every
+/// The reference controller that balances the ball (docs/ball.md "The reference controller: what it is and why"): every
 /// control tick it estimates the ball (BallEstimator), chooses the platform's tilt by LQI state feedback on the linear
 /// model B10 (docs/ball_model.md) with feed-forward along the target's path, keeps the tilt, the slider speeds and
 /// accelerations within their limits, maps the pose through IK to slider set-points and checks it (check_pose). One
@@ -28,7 +28,7 @@ struct LqiWeights {
   double tilt_acceleration = 1.0 / (2.0 * 2.0);  ///< rad/s^2 (the input)
 };
 
-/// The controller's parameters (the defaults are the README's).
+/// The controller's parameters (the defaults are docs/ball.md's).
 struct BallControllerOptions {
   double tick = 0.001;  ///< control period, s (1 kHz)
   /// The pose the platform is held at: its centre's position and its yaw stay; only the tilt

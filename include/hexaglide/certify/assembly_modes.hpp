@@ -2,7 +2,7 @@
 /// Every assembly mode: all poses whose inverse kinematics gives six slider heights, by an
 /// interval branch and prune over every pose the bars allow (upside-down platforms included),
 /// each solution proven by the Krawczyk test and the search proven complete, in the
-/// certifier's outward-rounded interval arithmetic (README "fk --all"). Offline analysis:
+/// certifier's outward-rounded interval arithmetic (docs/commands.md "fk --all"). Offline analysis:
 /// allocates, runs up to seconds; no I/O.
 #include <array>
 #include <cstdint>

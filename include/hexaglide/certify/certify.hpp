@@ -2,7 +2,7 @@
 /// Proven, not sampled: whether a direct singularity (det(Phi_q) = 0, docs/model.md
 /// "Singularities") exists anywhere in the workspace with the platform's rotation angle within
 /// a limit, by branch and bound over boxes of positions and orientations in interval
-/// arithmetic rounded outward (Boost.Interval; README "certify"). Offline analysis:
+/// arithmetic rounded outward (Boost.Interval; docs/commands.md "certify"). Offline analysis:
 /// allocates, runs seconds to minutes on worker threads; no I/O.
 #include <cstdint>
 #include <numbers>

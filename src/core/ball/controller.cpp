@@ -179,7 +179,7 @@ ReferenceBlend BallController::plan_blend(double t, const BallReference& from, c
   // between the ball and a moving path is not in the bound: sized by it, a hand-over to a path
   // that starts at 222 mm/s (the figure eight) lasts 2.2 s, and the path runs 90 mm away from
   // the ball meanwhile; a short hand-over lets the tilt limits (limited_rate) shape that
-  // acceleration instead, which is as fast as the ball can follow (README "The reference controller").
+  // acceleration instead, which is as fast as the ball can follow (docs/ball.md "The reference controller").
   const std::array<double, 5>& S = smooth_step_peaks();
   const double e = (from.p - target.p).norm(), v = from.v.norm(), share = options_.blend_share;
   const double limits[3] = {share * b_ * max_axis_tilt_, share * b_ * max_tilt_rate_,

@@ -1,7 +1,7 @@
 #pragma once
 /// Proofs of a direct singularity (internal to the certifier): a segment of poses, straight in
 /// (x, y, z, g) at one height, inside the workspace, whose ends have det(Phi_q) of opposite
-/// proven signs (README "certify"). These functions switch the rounding mode themselves: call
+/// proven signs (docs/commands.md "certify"). These functions switch the rounding mode themselves: call
 /// them without a RoundingUpward in scope.
 #include <cstdint>
 #include <optional>

@@ -7,7 +7,7 @@ namespace hexaglide::render::detail {
 /// what is freed: the buffers of a picture (the multisampled colour and depth, 12.6 MB each at
 /// 1024 x 768 with 4 samples, the kept backdrop, pictures, meshes, Mesa's vertex copies) then
 /// cost a page fault per 2 MB instead of per 4 KB, and a video's frames reuse the same memory.
-/// Measured on the 2-core VM of README "Speed": `video --frames 120` 40,217 -> 4,418 page
+/// Measured on the 2-core VM of docs/benchmarks.md: `video --frames 120` 40,217 -> 4,418 page
 /// faults, 1.9 -> 1.6 s; `ball --time 4` 3.6 -> 2.9 s.
 ///
 /// glibc does this by itself only when started with GLIBC_TUNABLES=glibc.malloc.hugetlb=1, so

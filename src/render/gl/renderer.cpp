@@ -109,7 +109,7 @@ struct Renderer::Impl {
   /// and its resolved picture), and what was drawn with which cameras. The frames of a video
   /// restore the samples by a copy instead of drawing the floor, its grid and the base prism
   /// again, and resolve and read back only the boxes the moving parts cover, the rest being the
-  /// kept picture's: the same pixels for less than half the work (README, "Speed").
+  /// kept picture's: the same pixels for less than half the work (docs/benchmarks.md).
   struct KeptBackdrop {
     GLuint fbo = 0, colour = 0, depth = 0;
     std::vector<detail::Vertex> vertices;

@@ -71,7 +71,7 @@ std::vector<unsigned char> encode_png(const Image& image) {
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // Pictures are mostly flat background, which zlib's matches compress best unfiltered: no
   // filter at level 2 takes 6.1 ms for a 1024 x 768 video frame of 152 kB, against 7.8 ms and
-  // 179 kB with the Sub filter (render_bench; README "Speed" has the table of settings).
+  // 179 kB with the Sub filter (render_bench; docs/benchmarks.md has the table of settings).
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_compression_level(png, 2);
   png_set_rows(png, info, rows.data());

@@ -42,7 +42,7 @@ constexpr std::string_view kStepPrompt = "Enter the grid step in mm [10]: ";
 
 /// hexaglide in a pseudo-terminal of 120 x 40, in `dir`, with the state folder `dir/state`.
 /// Keys are typed the moment they are asked for, or ahead: the program keeps the terminal
-/// prepared for the whole session, so that no key depends on when it is typed (README, "Tests").
+/// prepared for the whole session, so that no key depends on when it is typed (docs/tests.md).
 /// `before`: shell commands run first in the terminal, the program not yet started ("sleep 0.5;
 /// ": keys typed meanwhile are typed ahead, into the terminal's cooked mode).
 class Terminal {

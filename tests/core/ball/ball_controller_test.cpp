@@ -1,6 +1,6 @@
-// The reference ball controller (README "The reference controller: what it is and why", "Measured"): its design pieces
-// (Riccati, discretisation, blend, camera, filter), the figures, and closed-loop runs on the
-// thesis' robot with the default steel ball and camera.
+// The reference ball controller (docs/ball.md "The reference controller: what it is and why", "Measured"): its design
+// pieces (Riccati, discretisation, blend, camera, filter), the figures, and closed-loop runs on the thesis' robot with
+// the default steel ball and camera.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -316,7 +316,7 @@ TEST(BallFigures, StepHoldAndPathFiguresOfSyntheticRuns) {
   EXPECT_FALSE(f.settling_time);
 }
 
-// The controller on the thesis' robot with the default steel ball and camera (README
+// The controller on the thesis' robot with the default steel ball and camera (docs/ball.md
 // "Measured"). Each run is 10 s of simulated time at 1 kHz.
 
 /// No limit of the controller is exceeded in `run` (tilt, slider speed and acceleration), and
@@ -369,7 +369,7 @@ double peak_error_from(const BallRun& run, double from) {
   return peak;
 }
 
-// The hand-over from the ball at rest to a path that moves off (issue targets, README
+// The hand-over from the ball at rest to a path that moves off (issue targets, docs/ball.md
 // "Measured"): the distance never grows much beyond where it started, and the ball is on the
 // path within 5 mm from 2.5 s on.
 TEST(BallController, AFigureEightStartingAtTheBallStaysWithin50mmOfItsTarget) {

@@ -1,6 +1,6 @@
 #pragma once
 /// `hexaglide sweep SPEC [--jobs N] [--shard K/N] | --merge CSV...`: a design study over robot
-/// parameters (docs/interface.md "Design studies"; README "sweep").
+/// parameters (docs/interface.md "Design studies"; docs/commands.md "sweep").
 #include <filesystem>
 #include <optional>
 #include <vector>

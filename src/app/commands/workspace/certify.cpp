@@ -129,7 +129,7 @@ void print_answer(std::ostream& out, const CertifyResult& r, const std::string& 
       out << "CERTIFIED: no direct singularity. det(Phi_q) is " << sign_word(r.reference_det.lower)
           << ", as at the reference pose, at every pose of the workspace with C in the region and a rotation angle "
              "of at most "
-          << limit << " (proof, README \"certify\")\n";
+          << limit << " (proof, docs/commands.md \"certify\")\n";
       break;
     case CertifyAnswer::singular:
       out << "SINGULAR: "

@@ -1,7 +1,7 @@
 #pragma once
 /// `hexaglide certify [--max-angle RAD | --find-limit] [--region ...] [--min-bar-angle RAD]`:
 /// proves, or disproves with a witness, that no direct singularity exists in the workspace
-/// within a rotation-angle limit (README "certify").
+/// within a rotation-angle limit (docs/commands.md "certify").
 #include <cstdint>
 #include <limits>
 #include <optional>
