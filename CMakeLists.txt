@@ -62,6 +62,7 @@ endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/render)
+add_subdirectory(src/io)
 add_subdirectory(src/app)
 # Not under the sanitizers: the interpreter that loads the module is not instrumented.
 if(HEXAGLIDE_PYTHON AND NOT HEXAGLIDE_SANITIZE AND NOT HEXAGLIDE_FUZZ)

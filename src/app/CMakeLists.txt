@@ -6,26 +6,11 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 # Line editing of the menu at a terminal: libedit (BSD licence; never GNU readline, GPL).
 pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
-# What the program's boundary shares with the Python module (src/python), so that both read
-# robot files and force tables alike and word their messages alike: the robot file, CSV
-# tables, the force table, the report's wording (numbers, unreachable poses).
-add_library(hexaglide_app_shared STATIC
-  input/csv.cpp
-  input/force_table.cpp
-  input/json_file.cpp
-  input/parameter_list.cpp
-  input/robot_file.cpp
-  input/tolerances_file.cpp
-  output/report_format.cpp)
-target_include_directories(hexaglide_app_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hexaglide_app_shared PUBLIC hexaglide::core nlohmann_json::nlohmann_json PRIVATE hexaglide_warnings)
-set_target_properties(hexaglide_app_shared PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
-hexaglide_precompile(hexaglide_app_shared <Eigen/Dense> <string> <vector>)
-
 # Listed one by one: a missing file stops the configuration instead of leaving it out.
 # Rooms: commands/ (the subcommands by subject: kinematics/, workspace/, dynamics/, feasibility/, ball/; each
 # <name>.cpp its run, <name>_cli.cpp its flags), input/ (what users type and the files they
-# give), output/ (files, pictures, reports); the menu and the command line at the top.
+# give), output/ (files, pictures, reports); the file formats it shares with the Python module
+# are in src/io; the menu and the command line at the top.
 add_library(hexaglide_app STATIC
   cli.cpp
   exit_status.cpp
@@ -101,7 +86,7 @@ hexaglide_precompile(hexaglide_app <Eigen/Dense> <filesystem> <ostream> <string>
 target_include_directories(hexaglide_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(hexaglide_app
-  PUBLIC hexaglide::core hexaglide_app_shared CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::MUPARSER
+  PUBLIC hexaglide::core hexaglide::io CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::MUPARSER
   PRIVATE PkgConfig::LIBEDIT Threads::Threads hexaglide_warnings)
 # The pictures of draw, fk and video.
 target_link_libraries(hexaglide_app PUBLIC hexaglide::render)

@@ -13,11 +13,11 @@
 #include "commands/kinematics/jacobian.hpp"
 #include "commands/kinematics/video.hpp"
 #include "commands/workspace/workspace.hpp"
-#include "input/text.hpp"
 #include "input/value_checks.hpp"
 #include "input/values.hpp"
+#include "io/report_format.hpp"
+#include "io/text.hpp"
 #include "output/output_files.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

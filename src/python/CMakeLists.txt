@@ -33,7 +33,7 @@ pybind11_add_module(hexaglide_python MODULE NO_EXTRAS
   robot_binding.cpp
   workspace_binding.cpp)
 set_target_properties(hexaglide_python PROPERTIES OUTPUT_NAME hexaglide LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/module)
-target_link_libraries(hexaglide_python PRIVATE hexaglide::core hexaglide_app_shared Python3::NumPy hexaglide_warnings)
+target_link_libraries(hexaglide_python PRIVATE hexaglide::core hexaglide::io Python3::NumPy hexaglide_warnings)
 target_compile_definitions(hexaglide_python PRIVATE HEXAGLIDE_VERSION="${PROJECT_VERSION}")
 hexaglide_precompile(hexaglide_python <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h> <Eigen/Dense>)
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <thread>
 
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -56,7 +56,7 @@ Rows rows_argument(const py::handle& value, std::size_t width, const char* name,
     const std::string where = rows.single || width == 1 ? std::string(name) + "[" + std::to_string(at) + "]"
                                                         : std::string(name) + "[" + std::to_string(at / width) + ", " +
                                                               std::to_string(at % width) + "]";
-    throw py::value_error(where + " is " + app::shortest(*bad) + ": every " + what + " must be a finite number");
+    throw py::value_error(where + " is " + io::shortest(*bad) + ": every " + what + " must be a finite number");
   }
   return rows;
 }
@@ -80,8 +80,8 @@ std::vector<double> times_argument(const py::handle& value, std::size_t min_coun
                           std::to_string(min_count) + " are needed");
   for (std::size_t k = 1; k < t.size(); ++k)
     if (!(t[k] > t[k - 1]))
-      throw py::value_error(std::string(name) + "[" + std::to_string(k) + "] = " + app::shortest(t[k]) +
-                            " s is not after " + name + "[" + std::to_string(k - 1) + "] = " + app::shortest(t[k - 1]) +
+      throw py::value_error(std::string(name) + "[" + std::to_string(k) + "] = " + io::shortest(t[k]) +
+                            " s is not after " + name + "[" + std::to_string(k - 1) + "] = " + io::shortest(t[k - 1]) +
                             " s: times must increase strictly");
   return t;
 }
@@ -109,7 +109,7 @@ void for_each_row(std::size_t count, const std::function<void(std::size_t, std::
 
 void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
                        const char* name) {
-  raise_unreachable(row, pose, check, name, app::unreachable_reason(check));
+  raise_unreachable(row, pose, check, name, io::unreachable_reason(check));
 }
 
 void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
@@ -122,7 +122,7 @@ void raise_unreachable(const std::optional<std::size_t>& row, const double* pose
   } else if (check.leg >= 0) {
     legs.append(check.leg + 1);
   }
-  py::object error = py::handle(unreachable_type)(row_name(name, row) + ": pose " + app::format_vector(q, 4) +
+  py::object error = py::handle(unreachable_type)(row_name(name, row) + ": pose " + io::format_vector(q, 4) +
                                                   " unreachable: " + reason);
   error.attr("row") = row ? py::object(py::int_(*row)) : py::object(py::none());
   error.attr("legs") = legs;

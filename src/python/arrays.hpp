@@ -54,7 +54,7 @@ void for_each_row(std::size_t count, const std::function<void(std::size_t begin,
 [[noreturn]] void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
                                     const char* name);
 /// The same with the reason given: the program's words for a pose that passes `check` and is
-/// still refused (app::PoseJacobian::unreachable: a bar horizontal, where Jac is undefined).
+/// still refused (io::PoseJacobian::unreachable: a bar horizontal, where Jac is undefined).
 [[noreturn]] void raise_unreachable(const std::optional<std::size_t>& row, const double* pose, const PoseCheck& check,
                                     const char* name, const std::string& reason);
 

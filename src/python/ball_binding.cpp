@@ -11,8 +11,8 @@
 #include "bindings.hpp"
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/simulation.hpp"
-#include "output/ball_columns.hpp"
-#include "output/report_format.hpp"
+#include "io/ball_columns.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -21,15 +21,15 @@ namespace {
 constexpr double kMaxBallTime = 600.0;
 
 void require(bool ok, const std::string& name, double value, const char* rule) {
-  if (!ok) throw py::value_error(name + ": " + app::shortest(value) + " is not " + rule);
+  if (!ok) throw py::value_error(name + ": " + io::shortest(value) + " is not " + rule);
 }
 void require_positive(const std::string& name, double value, double most) {
   require(std::isfinite(value) && value > 0.0 && value <= most, name, value,
-          ("a positive number up to " + app::shortest(most)).c_str());
+          ("a positive number up to " + io::shortest(most)).c_str());
 }
 void require_nonnegative(const std::string& name, double value, double most) {
   require(std::isfinite(value) && value >= 0.0 && value <= most, name, value,
-          ("a number from 0 to " + app::shortest(most)).c_str());
+          ("a number from 0 to " + io::shortest(most)).c_str());
 }
 
 Vector2 vector2(const py::object& value, const char* name) {
@@ -69,7 +69,7 @@ BallScenario scenario_of(const Robot& robot, const py::object& start, const py::
   }
   const BallModel model(robot);
   if (!model.on_face(s.start_position))
-    throw py::value_error("start: " + app::format_vector(std::span<const double>(s.start_position.data(), 2), 4) +
+    throw py::value_error("start: " + io::format_vector(std::span<const double>(s.start_position.data(), 2), 4) +
                           " mm is not on the plate's face");
   return s;
 }
@@ -81,13 +81,13 @@ class PythonBallSimulation {
       : robot_(robot), centre_(scenario.controller.centre), plant_(robot, scenario) {}
   bool step(const Vector2& tilt_acceleration) {
     if (!event().empty() && event() != "rolling")
-      throw py::value_error("the run has ended: " + event() + " at t = " + app::shortest(last_.t) + " s");
+      throw py::value_error("the run has ended: " + event() + " at t = " + io::shortest(last_.t) + " s");
     if (!tilt_acceleration.allFinite()) throw py::value_error("tilt_acceleration: every value must be a finite number");
     last_ = plant_.advance(tilt_acceleration);
     // The plant moves the plate as asked; where the robot cannot follow (the reference
     // controller holds its pose there), the run ends and says why.
     if (const PoseCheck c = check_pose(robot_, pose(), {.reject_singular = true, .min_bar_angle = 0.0}); !c.inside())
-      left_ = "platform left the workspace (" + app::unreachable_reason(c) + ")";
+      left_ = "platform left the workspace (" + io::unreachable_reason(c) + ")";
     return event() == "rolling";
   }
   /// "rolling", what ended the ball's rolling, or why the platform cannot be where it was asked.
@@ -135,11 +135,11 @@ py::dict simulate_ball(const Robot& robot, double duration, const py::object& st
   }
   if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(robot, s.controller)) {
     throw py::value_error(
-        "The controller cannot tilt the platform by up to " + app::shortest(max_tilt) + " rad about " +
-        app::format_vector(s.controller.centre, 4) + ": at " + app::format_vector(fault->pose, 4) + " " +
-        (fault->check.inside() ? "the scaled Phi_q has condition number " + app::fixed(fault->condition, 1) +
+        "The controller cannot tilt the platform by up to " + io::shortest(max_tilt) + " rad about " +
+        io::format_vector(s.controller.centre, 4) + ": at " + io::format_vector(fault->pose, 4) + " " +
+        (fault->check.inside() ? "the scaled Phi_q has condition number " + io::fixed(fault->condition, 1) +
                                      " (too close to a direct singularity)"
-                               : "the pose is unreachable: " + app::unreachable_reason(fault->check)));
+                               : "the pose is unreachable: " + io::unreachable_reason(fault->check)));
   }
   BallRun run;
   {
@@ -148,14 +148,14 @@ py::dict simulate_ball(const Robot& robot, double duration, const py::object& st
   }
   // The columns of ball.csv (docs/interface.md "Files").
   const std::size_t n = run.samples.size();
-  std::array<py::array_t<double>, app::kBallColumns.size()> columns;
+  std::array<py::array_t<double>, io::kBallColumns.size()> columns;
   for (auto& c : columns) c = py::array_t<double>(static_cast<py::ssize_t>(n));
   for (std::size_t k = 0; k < n; ++k) {
-    const auto row = app::ball_csv_row(run.samples[k]);
+    const auto row = io::ball_csv_row(run.samples[k]);
     for (std::size_t c = 0; c < row.size(); ++c) columns[c].mutable_data()[k] = row[c];
   }
   py::dict d;
-  for (std::size_t c = 0; c < columns.size(); ++c) d[py::str(std::string(app::kBallColumns[c]))] = columns[c];
+  for (std::size_t c = 0; c < columns.size(); ++c) d[py::str(std::string(io::kBallColumns[c]))] = columns[c];
   d["stopped"] = run.stop == BallEvent::none ? py::object(py::none()) : py::object(py::str(describe(run.stop)));
   const BallFigures f = ball_figures(run, s);
   py::dict figures;

@@ -9,9 +9,9 @@
 #include "bindings.hpp"
 #include "hexaglide/calibration/accuracy.hpp"
 #include "hexaglide/calibration/calibration.hpp"
-#include "input/parameter_list.hpp"
-#include "input/tolerances_file.hpp"
-#include "output/report_format.hpp"
+#include "io/parameter_list.hpp"
+#include "io/report_format.hpp"
+#include "io/tolerances_file.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -40,7 +40,7 @@ Calibration calibrate(const Robot& robot, const py::object& readings, const py::
   if (!parameters.is_none()) {
     std::string list;
     for (const py::handle name : parameters) list += (list.empty() ? "" : ",") + name.cast<std::string>();
-    options.parameters = app::parse_parameter_list(list);
+    options.parameters = io::parse_parameter_list(list);
   }
   CalibrationResult result;
   {
@@ -81,7 +81,7 @@ py::list unidentifiable_rows(const CalibrationResult& r) {
 
 AccuracyMap accuracy(const Robot& robot, const py::dict& tolerances, const py::object& orientation, double step) {
   const std::string text = py::module_::import("json").attr("dumps")(tolerances).cast<std::string>();
-  const Tolerances t = app::parse_tolerances(text, "tolerances dict");
+  const Tolerances t = io::parse_tolerances(text, "tolerances dict");
   const std::vector<double> rpy = vector_argument(orientation, 3, "orientation", "angle");
   py::gil_scoped_release release;
   return map_accuracy(robot, t, Vector3(rpy[0], rpy[1], rpy[2]), step);
@@ -122,8 +122,8 @@ void bind_calibration(py::module_& m) {
       .def("__repr__", [](const Calibration& c) {
         return "hexaglide.Calibration(parameters=" + std::to_string(c.result.parameters.size()) +
                ", unidentifiable=" + std::to_string(c.result.unidentifiable.size()) +
-               ", residual_rms_after=" + app::shortest(c.result.rms_after.position) +
-               " mm, chi_square_per_dof=" + app::shortest(c.result.chi_square_per_dof) +
+               ", residual_rms_after=" + io::shortest(c.result.rms_after.position) +
+               " mm, chi_square_per_dof=" + io::shortest(c.result.chi_square_per_dof) +
                ", model_explains=" + (c.result.model_explains ? "True" : "False") + ")";
       });
 
@@ -155,7 +155,7 @@ Raises ValueError for measurements that cannot be calibrated (too few, an unreac
           "points", [](const AccuracyMap& a) { return a.points.size(); }, "Grid points mapped.")
       .def("__repr__", [](const AccuracyMap& a) {
         return "hexaglide.Accuracy(points=" + std::to_string(a.points.size()) +
-               ", position_rms=" + app::shortest(a.position_rms) + " mm, angle_rms=" + app::shortest(a.angle_rms) +
+               ", position_rms=" + io::shortest(a.position_rms) + " mm, angle_rms=" + io::shortest(a.angle_rms) +
                " rad)";
       });
 

@@ -8,7 +8,7 @@
 #include "bindings.hpp"
 #include "hexaglide/certify/assembly_modes.hpp"
 #include "hexaglide/certify/certify.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -89,7 +89,7 @@ leaves out poses with a bar flatter than that. Stops at time_limit s or max_boxe
       .def_property_readonly("reachable", [](const AssemblyMode& a) { return a.check.inside(); })
       .def_property_readonly("unreachable_reason", [](const AssemblyMode& a) -> py::object {
         if (a.check.inside()) return py::none();
-        return py::str(app::unreachable_reason(a.check));
+        return py::str(io::unreachable_reason(a.check));
       });
   py::class_<AssemblyModes>(m, "AssemblyModes", R"(Every pose with the given heights (fk_all).
 

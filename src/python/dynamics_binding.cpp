@@ -12,8 +12,8 @@
 #include "hexaglide/dynamics/actuator_sizing.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
-#include "input/force_table.hpp"
-#include "output/report_format.hpp"
+#include "io/force_table.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -32,7 +32,7 @@ class CallableForces final : public ActuatorForceProfile {
     } catch (py::error_already_set& e) {
       error_ = std::make_unique<py::error_already_set>(std::move(e));
     } catch (const std::exception& e) {
-      error_message_ = "forces(" + app::shortest(t) + "): " + e.what();
+      error_message_ = "forces(" + io::shortest(t) + "): " + e.what();
     }
     if (!error_ && error_message_.empty()) error_message_ = "forces(t) failed";
     return Vector6::Constant(std::nan(""));
@@ -63,11 +63,11 @@ ForwardRun forward_dynamics(const Robot& robot, const py::object& forces, double
   options.workspace.reject_singular = reject_singular;
   const long long steps = step_count(options);
   if (steps == 0)
-    throw py::value_error("t_end " + app::shortest(t_end) + " s and dt " + app::shortest(dt) +
+    throw py::value_error("t_end " + io::shortest(t_end) + " s and dt " + io::shortest(dt) +
                           " s: both must be positive and finite, dt at most t_end");
   // As `fd`: a million steps at the most (each kept, about 200 bytes).
   if (steps > 1'000'000)
-    throw py::value_error("t_end " + app::shortest(t_end) + " s at dt " + app::shortest(dt) + " s is " +
+    throw py::value_error("t_end " + io::shortest(t_end) + " s at dt " + io::shortest(dt) + " s is " +
                           std::to_string(steps) + " steps, more than the 1000000 a run may take");
   Pose q0 = reference_pose();
   if (!initial.is_none()) {
@@ -96,15 +96,15 @@ ForwardRun forward_dynamics(const Robot& robot, const py::object& forces, double
       t[k] = table.row(k)[0];
       f[k] = Eigen::Map<const Vector6>(table.row(k) + 1);
       if (k > 0 && !(t[k] > t[k - 1]))
-        throw py::value_error("forces[" + std::to_string(k) + ", 0]: t = " + app::shortest(t[k]) +
+        throw py::value_error("forces[" + std::to_string(k) + ", 0]: t = " + io::shortest(t[k]) +
                               " s is not after the row before: times must increase strictly");
     }
     if (table.count < 2) throw py::value_error("forces: a table needs at least 2 rows");
     // Interpolation only, as `fd --forces-file`: the table must cover [0, t_end].
     if (t.front() > 0.0 || t.back() < t_end)
-      throw py::value_error("forces: the table covers t = " + app::shortest(t.front()) + " to " +
-                            app::shortest(t.back()) + " s, not the simulation's 0 to " + app::shortest(t_end) + " s");
-    profile = std::make_unique<app::ForceTable>(std::move(t), std::move(f));
+      throw py::value_error("forces: the table covers t = " + io::shortest(t.front()) + " to " +
+                            io::shortest(t.back()) + " s, not the simulation's 0 to " + io::shortest(t_end) + " s");
+    profile = std::make_unique<io::ForceTable>(std::move(t), std::move(f));
   }
   ForwardRun run;
   std::vector<DynamicsSample> samples;
@@ -214,7 +214,7 @@ peak_angular_speed (rad/s).)")
       .def_property_readonly("reason",
                              [](const ForwardRun& r) {
                                if (r.summary.stop == DynamicsStop::left_workspace)
-                                 return app::unreachable_reason(r.summary.exit_check);
+                                 return io::unreachable_reason(r.summary.exit_check);
                                return r.summary.stop == DynamicsStop::completed ? std::string()
                                                                                 : std::string(describe(r.summary.stop));
                              })

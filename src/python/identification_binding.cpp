@@ -11,8 +11,8 @@
 #include "hexaglide/identification/excitation.hpp"
 #include "hexaglide/identification/identification.hpp"
 #include "hexaglide/identification/log_simulation.hpp"
-#include "input/parameter_list.hpp"
-#include "output/report_format.hpp"
+#include "io/parameter_list.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -24,12 +24,12 @@ struct Identification {
 };
 
 /// The indices a list of names and groups selects, as `identify --parameters` reads them
-/// (app::InputError, a ValueError in Python, for an unknown one).
+/// (io::InputError, a ValueError in Python, for an unknown one).
 std::vector<int> parameter_indices(const py::object& parameters) {
   if (parameters.is_none()) return all_dynamic_parameters();
   std::string list;
   for (const py::handle name : parameters) list += (list.empty() ? "" : ",") + py::str(name).cast<std::string>();
-  return app::parse_dynamic_parameter_list(list);
+  return io::parse_dynamic_parameter_list(list);
 }
 
 Identification identify(const Robot& robot, const py::object& times, const py::object& readings,
@@ -167,8 +167,8 @@ void bind_identification(py::module_& m) {
                ", parameters=" + std::to_string(i.result.base.size()) +
                ", not_separable=" + std::to_string(i.result.not_separable.size()) +
                ", not_determined=" + std::to_string(i.result.not_determined.size()) +
-               ", residual_rms=" + app::shortest(i.result.residual_rms) +
-               " N, condition_number=" + app::shortest(i.result.condition_number) + ")";
+               ", residual_rms=" + io::shortest(i.result.residual_rms) +
+               " N, condition_number=" + io::shortest(i.result.condition_number) + ")";
       });
 
   m.def("identify", &identify, py::arg("robot"), py::arg("t"), py::arg("readings"), py::arg("forces"),

@@ -12,7 +12,7 @@
 #include "bindings.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -60,7 +60,7 @@ FkSolutions fk(const Robot& robot, const py::object& heights, const py::object& 
     throw py::value_error("method: '" + method + "' is not a method (newton, seed)");
   }
   if (!(std::isfinite(tolerance) && tolerance >= 0.0))
-    throw py::value_error("tolerance: " + app::shortest(tolerance) + " mm is not a finite number >= 0");
+    throw py::value_error("tolerance: " + io::shortest(tolerance) + " mm is not a finite number >= 0");
   // The residual history is reserved for every step: a bound keeps a typo from asking gigabytes.
   if (max_iterations < 0 || max_iterations > 100'000)
     throw py::value_error("max_iterations: " + std::to_string(max_iterations) + " is not from 0 to 100000");
@@ -121,11 +121,11 @@ FkSolutions fk(const Robot& robot, const py::object& heights, const py::object& 
   return s;
 }
 
-/// `hexaglide jacobian`'s rule (app::jacobian_at_pose): a pose outside the workspace, or one
+/// `hexaglide jacobian`'s rule (io::jacobian_at_pose): a pose outside the workspace, or one
 /// where a bar is horizontal, raises Unreachable with the command's reason.
 JacobianAnalysis jacobian(const Robot& robot, const py::object& pose) {
   const std::vector<double> v = vector_argument(pose, 6, "pose", "coordinate");
-  app::PoseJacobian j = app::jacobian_at_pose(robot, Pose(Eigen::Map<const Vector6>(v.data())));
+  io::PoseJacobian j = io::jacobian_at_pose(robot, Pose(Eigen::Map<const Vector6>(v.data())));
   if (!j.analysis) raise_unreachable(std::nullopt, v.data(), j.check, "pose", j.unreachable);
   return *j.analysis;
 }
@@ -133,7 +133,7 @@ JacobianAnalysis jacobian(const Robot& robot, const py::object& pose) {
 PoseCheck check(const Robot& robot, const py::object& pose, bool reject_singular, double min_bar_angle) {
   const std::vector<double> v = vector_argument(pose, 6, "pose", "coordinate");
   if (!(std::isfinite(min_bar_angle) && min_bar_angle >= 0.0 && min_bar_angle < std::numbers::pi / 2))
-    throw py::value_error("min_bar_angle: " + app::shortest(min_bar_angle) + " rad is not in [0, pi/2)");
+    throw py::value_error("min_bar_angle: " + io::shortest(min_bar_angle) + " rad is not in [0, pi/2)");
   return check_pose(robot, Pose(Eigen::Map<const Vector6>(v.data())),
                     {.reject_singular = reject_singular, .min_bar_angle = min_bar_angle});
 }
@@ -245,7 +245,7 @@ below the floor) or where Jac is undefined (a bar horizontal).
       .def_property_readonly("inside", &PoseCheck::inside)
       .def_readonly("fault", &PoseCheck::fault)
       .def_property_readonly(
-          "reason", [](const PoseCheck& c) { return c.inside() ? std::string() : app::unreachable_reason(c); },
+          "reason", [](const PoseCheck& c) { return c.inside() ? std::string() : io::unreachable_reason(c); },
           "The program's wording of the fault ('' inside).")
       .def_property_readonly(
           "leg",
@@ -261,7 +261,7 @@ below the floor) or where Jac is undefined (a bar horizontal).
           "heights", [](const PoseCheck& c) { return six_array(c.ik.z); }, "The pose's slider heights (mm).")
       .def("__bool__", &PoseCheck::inside)
       .def("__repr__", [](const PoseCheck& c) {
-        return c.inside() ? std::string("PoseCheck(inside)") : "PoseCheck(" + app::unreachable_reason(c) + ")";
+        return c.inside() ? std::string("PoseCheck(inside)") : "PoseCheck(" + io::unreachable_reason(c) + ")";
       });
   m.def("check_pose", &check, py::arg("robot"), py::arg("pose"), py::arg("reject_singular") = false,
         py::arg("min_bar_angle") = 0.0,

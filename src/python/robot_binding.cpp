@@ -7,9 +7,9 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "exit_status.hpp"
-#include "input/robot_file.hpp"
-#include "output/report_format.hpp"
+#include "io/errors.hpp"
+#include "io/report_format.hpp"
+#include "io/robot_file.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -61,7 +61,7 @@ void bind_robot(py::module_& m) {
   py::register_exception_translator([](std::exception_ptr e) {
     try {
       if (e) std::rethrow_exception(e);
-    } catch (const app::InputError& error) {
+    } catch (const io::InputError& error) {
       PyErr_SetString(PyExc_ValueError, error.what());
     }
   });
@@ -146,15 +146,15 @@ the robot file's legs where they give a value, the symmetric robot's where not.)
                     "The slider's reading at the rail's upper end, P_i,z + o_i + rail_length (mm).")
       .def("__repr__", [](const Leg& l) {
         const auto vector = [](const Vector3& v) {
-          return "[" + app::shortest(v.x()) + ", " + app::shortest(v.y()) + ", " + app::shortest(v.z()) + "]";
+          return "[" + io::shortest(v.x()) + ", " + io::shortest(v.y()) + ", " + io::shortest(v.z()) + "]";
         };
         return "hexaglide.Leg(rail_point=" + vector(l.rail_point_W) + ", rail_direction=" + vector(l.rail_direction_W) +
-               ", bar_length=" + app::shortest(l.bar_length) + ", platform_joint=" + vector(l.joint_P) +
-               ", encoder_offset=" + app::shortest(l.encoder_offset) +
-               ", slider_mass=" + app::shortest(l.dynamics.slider_mass) +
-               ", bar_mass=" + app::shortest(l.dynamics.bar_mass) +
-               ", viscous_friction=" + app::shortest(l.dynamics.viscous_friction) +
-               ", coulomb_friction=" + app::shortest(l.dynamics.coulomb_friction) + ")";
+               ", bar_length=" + io::shortest(l.bar_length) + ", platform_joint=" + vector(l.joint_P) +
+               ", encoder_offset=" + io::shortest(l.encoder_offset) +
+               ", slider_mass=" + io::shortest(l.dynamics.slider_mass) +
+               ", bar_mass=" + io::shortest(l.dynamics.bar_mass) +
+               ", viscous_friction=" + io::shortest(l.dynamics.viscous_friction) +
+               ", coulomb_friction=" + io::shortest(l.dynamics.coulomb_friction) + ")";
       });
 
   py::class_<Robot>(m, "Robot", R"(The Hexaglide: its parameters, one immutable value, and the points derived from them.
@@ -164,11 +164,11 @@ takes the same keys as a dict (docs/interface.md "Robot parameters"); every key 
 defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
       .def(py::init<>(), "The thesis' robot.")
       .def_static(
-          "from_file", [](const std::string& path) { return Robot(app::load_robot_parameters(path)); }, py::arg("path"),
+          "from_file", [](const std::string& path) { return Robot(io::load_robot_parameters(path)); }, py::arg("path"),
           "The robot of a robot file (JSON). ValueError names the file and the key that is wrong.")
       .def_static(
           "from_dict",
-          [](const py::dict& d) { return robot_from(app::robot_parameters_from_json(json_of(d, ""), "robot dict")); },
+          [](const py::dict& d) { return robot_from(io::robot_parameters_from_json(json_of(d, ""), "robot dict")); },
           py::arg("parameters"),
           "The robot of a dict with the robot file's keys, e.g. {'bar_length': 1100, 'platform': {'mass': 4}}\n"
           "or {'legs': [{}, {}, {'bar_length': 1000.2}, {}, {}, {}]} (each leg's own values).\n"
@@ -203,8 +203,8 @@ defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
           "base_vertices", [](const Robot& r) { return points(r.base_vertices_W()); },
           "(6, 3): the base hexagon's vertices at floor level (mm).")
       .def("__repr__", [](const Robot& r) {
-        return "hexaglide.Robot(bar_length=" + app::shortest(r.parameters().bar_length) +
-               ", base_radius=" + app::shortest(r.parameters().base_radius) + ", ...)";
+        return "hexaglide.Robot(bar_length=" + io::shortest(r.parameters().bar_length) +
+               ", base_radius=" + io::shortest(r.parameters().base_radius) + ", ...)";
       });
 }
 

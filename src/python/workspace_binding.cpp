@@ -9,7 +9,7 @@
 #include "bindings.hpp"
 #include "hexaglide/workspace/singularity_scan.hpp"
 #include "hexaglide/workspace/workspace.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
@@ -39,7 +39,7 @@ WorkspaceResult workspace(const Robot& robot, const py::object& orientation, dou
     return r;
   }
   if (w.points > kMaxWorkspacePoints)
-    throw py::value_error("step " + app::shortest(step) + " mm: " + std::to_string(w.points) +
+    throw py::value_error("step " + io::shortest(step) + " mm: " + std::to_string(w.points) +
                           " points inside, more than the " + std::to_string(kMaxWorkspacePoints) +
                           " returned as arrays; a larger step, or keep_points=False for the figures alone");
   r.points = py::array_t<double>({static_cast<py::ssize_t>(w.points), py::ssize_t{3}});

@@ -2,17 +2,12 @@
 add_executable(app_tests
   closest_name_test.cpp
   csv_rows_test.cpp
-  csv_test.cpp
   exit_status_test.cpp
   interrupt_cleanup_test.cpp
   motion_test.cpp
   option_checks_test.cpp
-  force_table_test.cpp
   output_files_test.cpp
   prompt_test.cpp
-  report_format_test.cpp
-  robot_file_test.cpp
-  tolerances_file_test.cpp
   values_test.cpp)
 target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
 hexaglide_precompile(app_tests <Eigen/Dense> <filesystem> <gtest/gtest.h> <string>)
@@ -28,5 +23,6 @@ if(NOT HEXAGLIDE_SANITIZE)
   add_executable(app_allocation_tests batch_allocation_check.cpp force_profile_allocation_check.cpp
     ${PROJECT_SOURCE_DIR}/tests/core/allocation_counter.cpp)
   target_link_libraries(app_allocation_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)
+  target_include_directories(app_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(app_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()

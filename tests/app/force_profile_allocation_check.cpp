@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "../core/allocation_counter.hpp"
-#include "input/force_table.hpp"
 #include "input/values.hpp"
+#include "io/force_table.hpp"
 
 namespace hexaglide::app {
 namespace {

@@ -8,12 +8,12 @@
 
 #include "hexaglide/feasibility/retime.hpp"
 #include "hexaglide/feasibility/trajectory_check.hpp"
-#include "input/robot_file.hpp"
+#include "io/robot_file.hpp"
 
 namespace hexaglide {
 namespace {
 
-Robot lab() { return app::load_robot(HEXAGLIDE_ASSETS_DIR "/robots/lab.json"); }
+Robot lab() { return io::load_robot(HEXAGLIDE_ASSETS_DIR "/robots/lab.json"); }
 
 /// `rows` poses of a smooth motion over `duration` s, at rest at both ends: a 100 mm circle
 /// with a tilt and a yaw.

@@ -25,7 +25,7 @@ hexaglide_fuzzer(values values_fuzz.cpp)
 hexaglide_fuzzer(robot_json robot_json_fuzz.cpp)
 hexaglide_fuzzer(menu_lines menu_lines_fuzz.cpp)
 # CSV formats read with CsvReader, one line each: the harness' name and the columns constant of
-# src/app/input/csv.hpp (a new format: one more line and a seed folder tests/fuzz/<name>/).
+# src/io/csv.hpp (a new format: one more line and a seed folder tests/fuzz/<name>/).
 hexaglide_fuzzer(csv_pose_trajectory csv_fuzz.cpp HEXAGLIDE_CSV_COLUMNS=kPoseColumns)
 hexaglide_fuzzer(csv_slider_log csv_fuzz.cpp HEXAGLIDE_CSV_COLUMNS=kActuatorColumns)
 hexaglide_fuzzer(csv_ball_path csv_fuzz.cpp HEXAGLIDE_CSV_COLUMNS=kBallPathColumns)

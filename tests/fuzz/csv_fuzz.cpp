@@ -1,4 +1,4 @@
-// A CSV format read with CsvReader (src/app/input/csv.hpp) on arbitrary bytes: the columns are
+// A CSV format read with CsvReader (src/io/csv.hpp) on arbitrary bytes: the columns are
 // HEXAGLIDE_CSV_COLUMNS, one harness per format (tests/fuzz/CMakeLists.txt). Every file is
 // either read to its end or rejected with an InputError "FILE:LINE: ..." at a line the file
 // has; rows are finite numbers. The line reader under it is checked against a plain split of
@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "exit_status.hpp"
 #include "fuzz_check.hpp"
-#include "input/csv.hpp"
 #include "input/timed_rows.hpp"
+#include "io/csv.hpp"
+#include "io/errors.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using hexaglide::app::InputError;
+using hexaglide::io::InputError;
 
 const fs::path& scratch_file() {
   static const fs::path path = hexaglide::fuzz::scratch_file_path("csv");
@@ -54,7 +54,7 @@ void check_line_reader(std::string_view bytes, std::size_t buffer_size) {
   const std::vector<std::string_view> expected = reference_lines(bytes, longest);
   std::size_t read = 0;
   try {
-    hexaglide::app::LineReader reader(scratch_file(), buffer_size);
+    hexaglide::io::LineReader reader(scratch_file(), buffer_size);
     std::string_view line;
     while (reader.next(line)) {
       HEXAGLIDE_FUZZ_CHECK(read < expected.size());
@@ -74,13 +74,13 @@ void check_line_reader(std::string_view bytes, std::size_t buffer_size) {
 }
 
 void check_csv_reader(std::string_view bytes, std::size_t buffer_size) {
-  constexpr auto& columns = hexaglide::app::HEXAGLIDE_CSV_COLUMNS;
+  constexpr auto& columns = hexaglide::io::HEXAGLIDE_CSV_COLUMNS;
   std::size_t longest = 0;
   const std::size_t line_count = reference_lines(bytes, longest).size();
   std::array<double, columns.size()> row{};
   std::size_t rows = 0;
   try {
-    hexaglide::app::CsvReader reader(scratch_file(), columns, buffer_size);
+    hexaglide::io::CsvReader reader(scratch_file(), columns, buffer_size);
     while (reader.next(row)) {
       ++rows;
       for (const double v : row) HEXAGLIDE_FUZZ_CHECK(std::isfinite(v));
@@ -105,7 +105,7 @@ void check_csv_reader(std::string_view bytes, std::size_t buffer_size) {
 /// t): what it accepts has finite values and strictly increasing times; what it refuses is an
 /// InputError naming the file, and a file CsvReader reads whole is refused only for its times.
 void check_timed_reader(std::string_view bytes, std::size_t buffer_size) {
-  constexpr auto& columns = hexaglide::app::HEXAGLIDE_CSV_COLUMNS;
+  constexpr auto& columns = hexaglide::io::HEXAGLIDE_CSV_COLUMNS;
   static_assert(columns[0] == "t");
   std::array<double, columns.size()> row{};
   std::size_t rows = 0;

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "exit_status.hpp"
 #include "fuzz_check.hpp"
-#include "input/csv.hpp"
-#include "input/force_table.hpp"
+#include "io/csv.hpp"
+#include "io/errors.hpp"
+#include "io/force_table.hpp"
 
 namespace {
 
@@ -37,11 +37,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using hexaglide::Vector6;
   hexaglide::fuzz::write_file(scratch_file(), hexaglide::fuzz::as_text(data, size));
   try {
-    hexaglide::app::ForceTable table = hexaglide::app::ForceTable::read(scratch_file());
+    hexaglide::io::ForceTable table = hexaglide::io::ForceTable::read(scratch_file());
     // The rows themselves, read again with the plain CSV reader: the oracle.
     std::vector<double> t;
     std::vector<Vector6> f;
-    hexaglide::app::CsvReader in(scratch_file(), hexaglide::app::kForceColumns);
+    hexaglide::io::CsvReader in(scratch_file(), hexaglide::io::kForceColumns);
     std::array<double, 7> row{};
     while (in.next(row)) {
       t.push_back(row[0]);
@@ -63,7 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
     HEXAGLIDE_FUZZ_CHECK(table.forces(t.back()) == f.back());
-  } catch (const hexaglide::app::InputError& e) {
+  } catch (const hexaglide::io::InputError& e) {
     const std::string message = e.what();
     HEXAGLIDE_FUZZ_CHECK(message.compare(0, scratch_file().string().size(), scratch_file().string()) == 0);
     HEXAGLIDE_FUZZ_CHECK(message.size() <= 600);

@@ -7,20 +7,20 @@
 #include <cmath>
 #include <string>
 
-#include "exit_status.hpp"
 #include "fuzz_check.hpp"
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
-#include "input/robot_file.hpp"
+#include "io/errors.hpp"
+#include "io/robot_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   hexaglide::RobotParameters p;
   try {
-    p = hexaglide::app::parse_robot_parameters(hexaglide::fuzz::as_text(data, size), "fuzz.json");
-  } catch (const hexaglide::app::InputError& e) {
+    p = hexaglide::io::parse_robot_parameters(hexaglide::fuzz::as_text(data, size), "fuzz.json");
+  } catch (const hexaglide::io::InputError& e) {
     const std::string message = e.what();
     HEXAGLIDE_FUZZ_CHECK(message.compare(0, 11, "fuzz.json: ") == 0);
     return 0;

@@ -8,6 +8,8 @@ add_test(NAME python_module
 add_test(NAME python_module_installed
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPYTHON=${HEXAGLIDE_PYTHON_EXECUTABLE}
           -DPYTHON_DIR=${HEXAGLIDE_PYTHON_INSTALL_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/installed_module.cmake)
+add_test(NAME python_module_links_no_part_of_the_program
+  COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:hexaglide_python> -P ${CMAKE_CURRENT_SOURCE_DIR}/module_symbols.cmake)
 # Started among the first by `ctest -j` (its cost, in seconds, before CTestCostData.txt has
 # any): defined last, it ran last, 13 s with one of the two cores idle.
 set_tests_properties(python_module PROPERTIES COST 15)

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "input/value_checks.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "exit_status.hpp"
-#include "input/text.hpp"
 #include "input/values.hpp"
+#include "io/text.hpp"
 
 namespace hexaglide::app {
 

@@ -4,7 +4,7 @@
 #include <array>
 
 #include "exit_status.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

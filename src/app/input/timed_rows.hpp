@@ -16,7 +16,7 @@
 
 #include "hexaglide/model/robot.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
-#include "input/csv.hpp"
+#include "io/csv.hpp"
 
 namespace hexaglide::app {
 
@@ -35,7 +35,7 @@ class TimedRowReader {
   /// Opens `file` and checks its header; `columns` must outlive the reader. `buffer_size`: as
   /// CsvReader's.
   TimedRowReader(const std::filesystem::path& file, std::span<const std::string_view> columns, RowBounds bounds,
-                 std::size_t buffer_size = kLineBufferSize);
+                 std::size_t buffer_size = io::kLineBufferSize);
   /// Reads the next row into `values` (size columns.size()); false at the end of the file, after
   /// checking that it had enough rows. Throws InputError for a malformed row, a time that does
   /// not come after the previous one, or one row too many.
@@ -49,7 +49,7 @@ class TimedRowReader {
   const std::filesystem::path& file() const { return in_.file(); }
 
  private:
-  CsvReader in_;
+  io::CsvReader in_;
   RowBounds bounds_;
   std::size_t rows_ = 0;
   double previous_ = -std::numeric_limits<double>::infinity();

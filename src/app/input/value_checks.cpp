@@ -6,7 +6,7 @@
 #include <string>
 
 #include "input/values.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

@@ -11,9 +11,9 @@
 
 #include "exit_status.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
+#include "io/report_format.hpp"
 #include "output/interrupt_cleanup.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 #include "output/subprocess.hpp"
 
 namespace hexaglide::app {

@@ -15,7 +15,7 @@
 #include <sys/stat.h>
 
 #include "exit_status.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 namespace fs = std::filesystem;

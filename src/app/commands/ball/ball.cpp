@@ -13,7 +13,7 @@
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/ball/simulation.hpp"
 #include "input/timed_rows.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 namespace fs = std::filesystem;

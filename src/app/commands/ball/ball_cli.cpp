@@ -3,7 +3,7 @@
 
 #include "commands/ball/ball.hpp"
 #include "commands/flags.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -6,7 +6,7 @@
 
 #include "commands/ball/ball.hpp"
 #include "hexaglide/render/renderer.hpp"
-#include "output/ball_columns.hpp"
+#include "io/ball_columns.hpp"
 #include "output/output_files.hpp"
 #include "output/pictures.hpp"
 

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "commands/workspace/workspace.hpp"
-#include "input/tolerances_file.hpp"
+#include "io/report_format.hpp"
+#include "io/tolerances_file.hpp"
 #include "output/output_files.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

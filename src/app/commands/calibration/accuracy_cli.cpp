@@ -2,7 +2,7 @@
 #include "commands/calibration/accuracy.hpp"
 #include "commands/flags.hpp"
 #include "commands/workspace/workspace.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "commands/calibration/accuracy.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

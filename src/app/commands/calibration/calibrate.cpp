@@ -10,10 +10,10 @@
 #include "commands/calibration/calibration_output.hpp"
 #include "commands/calibration/measurement_file.hpp"
 #include "hexaglide/calibration/calibration_plan.hpp"
-#include "input/parameter_list.hpp"
-#include "input/robot_file.hpp"
+#include "io/parameter_list.hpp"
+#include "io/report_format.hpp"
+#include "io/robot_file.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 #include "output/robot_file_output.hpp"
 
 namespace hexaglide::app {

@@ -8,7 +8,7 @@
 #include <string_view>
 
 #include "exit_status.hpp"
-#include "input/csv.hpp"
+#include "io/csv.hpp"
 
 namespace hexaglide::app {
 namespace {

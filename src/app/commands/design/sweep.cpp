@@ -15,8 +15,8 @@
 #include "commands/design/sweep_design.hpp"
 #include "commands/design/sweep_picture.hpp"
 #include "commands/design/sweep_spec.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

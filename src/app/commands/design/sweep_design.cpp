@@ -11,8 +11,8 @@
 #include "hexaglide/ball/figures.hpp"
 #include "hexaglide/dynamics/actuator_sizing.hpp"
 #include "hexaglide/workspace/workspace.hpp"
-#include "input/robot_file.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
+#include "io/robot_file.hpp"
 
 namespace hexaglide::app {
 namespace {

@@ -15,8 +15,8 @@
 #include "commands/workspace/workspace.hpp"
 #include "exit_status.hpp"
 #include "hexaglide/calibration/geometry_parameters.hpp"
-#include "input/robot_file.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
+#include "io/robot_file.hpp"
 
 namespace hexaglide::app {
 namespace {

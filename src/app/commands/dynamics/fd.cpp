@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "commands/kinematics/video.hpp"
-#include "input/force_table.hpp"
 #include "input/values.hpp"
+#include "io/force_table.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

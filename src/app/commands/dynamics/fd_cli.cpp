@@ -2,7 +2,7 @@
 // [--fps F] [--mp4]` (option 6).
 #include "commands/dynamics/fd_cli.hpp"
 
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -12,10 +12,10 @@
 #include "hexaglide/dynamics/inverse_dynamics.hpp"
 #include "hexaglide/render/renderer.hpp"
 #include "input/assets.hpp"
-#include "input/force_table.hpp"
 #include "input/timed_rows.hpp"
+#include "io/force_table.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace fs = std::filesystem;

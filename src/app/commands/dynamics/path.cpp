@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "hexaglide/render/renderer.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

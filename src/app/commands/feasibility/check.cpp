@@ -10,9 +10,9 @@
 #include "hexaglide/feasibility/retime.hpp"
 #include "hexaglide/feasibility/trajectory_check.hpp"
 #include "input/timed_rows.hpp"
+#include "io/report_format.hpp"
 #include "output/csv_rows.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

@@ -9,9 +9,9 @@
 #include "commands/feasibility/check_output.hpp"
 #include "hexaglide/feasibility/retime.hpp"
 #include "input/timed_rows.hpp"
+#include "io/report_format.hpp"
 #include "output/csv_rows.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

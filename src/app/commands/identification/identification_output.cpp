@@ -7,7 +7,7 @@
 #include "hexaglide/dynamics/platform_dynamics.hpp"
 #include "hexaglide/model/units.hpp"
 #include "hexaglide/render/scene.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 #include "output/robot_file_output.hpp"
 
 namespace hexaglide::app {

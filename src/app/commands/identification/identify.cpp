@@ -11,11 +11,11 @@
 #include "commands/identification/log_file.hpp"
 #include "hexaglide/identification/identification.hpp"
 #include "hexaglide/identification/log_simulation.hpp"
-#include "input/parameter_list.hpp"
-#include "input/robot_file.hpp"
 #include "input/timed_rows.hpp"
+#include "io/parameter_list.hpp"
+#include "io/report_format.hpp"
+#include "io/robot_file.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

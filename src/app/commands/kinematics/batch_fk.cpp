@@ -8,9 +8,9 @@
 
 #include "commands/kinematics/fk.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
-#include "input/csv.hpp"
+#include "io/csv.hpp"
+#include "io/report_format.hpp"
 #include "output/csv_rows.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -6,8 +6,8 @@
 
 #include "hexaglide/workspace/pose_check.hpp"
 #include "input/timed_rows.hpp"
+#include "io/report_format.hpp"
 #include "output/csv_rows.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -6,8 +6,8 @@
 
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

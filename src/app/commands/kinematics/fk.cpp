@@ -11,8 +11,8 @@
 
 #include "hexaglide/render/renderer.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

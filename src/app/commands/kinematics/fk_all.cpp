@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 
 #include "hexaglide/kinematics/forward_kinematics.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -5,7 +5,7 @@
 #include "commands/kinematics/batch_fk.hpp"
 #include "commands/kinematics/fk.hpp"
 #include "commands/kinematics/fk_all.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

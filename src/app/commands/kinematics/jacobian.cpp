@@ -5,12 +5,12 @@
 
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 
 ExitStatus run_jacobian(const JacobianOptions& options, Context& ctx) {
-  // The rule Python's jacobian shares (output/report_format.hpp).
+  // The rule Python's jacobian shares (io/report_format.hpp).
   const PoseJacobian j = jacobian_at_pose(ctx.robot, options.pose);
   if (!j.analysis) {
     ctx.err << "Pose unreachable: " << j.unreachable << '\n';

@@ -8,8 +8,8 @@
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 #include "input/timed_rows.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 
 #include "commands/flags.hpp"
 #include "commands/kinematics/video.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "hexaglide/render/certify_map.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

@@ -4,7 +4,7 @@
 
 #include "commands/flags.hpp"
 #include "commands/workspace/certify.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

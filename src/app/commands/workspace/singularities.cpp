@@ -8,7 +8,7 @@
 #include "commands/workspace/workspace.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/singularity_scan.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

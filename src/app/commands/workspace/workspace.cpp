@@ -11,10 +11,10 @@
 #include "hexaglide/render/renderer.hpp"
 #include "hexaglide/workspace/workspace.hpp"
 #include "hexaglide/workspace/workspace_boundary.hpp"
+#include "io/report_format.hpp"
 #include "output/output_files.hpp"
 #include "output/pictures.hpp"
 #include "output/ply_file.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

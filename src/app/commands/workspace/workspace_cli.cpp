@@ -1,7 +1,7 @@
 // `hexaglide workspace [--orientation R3] [--step MM] [--points]` (option 5).
 #include "commands/flags.hpp"
 #include "commands/workspace/workspace.hpp"
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 namespace hexaglide::app {
 

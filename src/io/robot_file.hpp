@@ -5,10 +5,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "exit_status.hpp"
 #include "hexaglide/model/robot.hpp"
+#include "io/errors.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// Robot parameters with a key that is not one of the robot file's (unknown, or a value where
 /// a group of keys belongs): the InputError a design study's `vary` tells its keys apart by.
@@ -33,4 +33,4 @@ RobotParameters load_robot_parameters(const std::filesystem::path& file);
 /// The robot of `--robot FILE`, or the thesis' robot when `file` is empty.
 Robot load_robot(const std::filesystem::path& file);
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace hexaglide::app::testing {
+namespace hexaglide::testing {
 
 class TempDir {
  public:
@@ -60,4 +60,9 @@ inline int entries(const std::filesystem::path& dir) {
   return n;
 }
 
+}  // namespace hexaglide::testing
+
+// The program's tests name these from their own namespace.
+namespace hexaglide::app::testing {
+using namespace hexaglide::testing;
 }  // namespace hexaglide::app::testing

@@ -1,4 +1,4 @@
-#include "input/robot_file.hpp"
+#include "io/robot_file.hpp"
 
 #include <array>
 #include <functional>
@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "exit_status.hpp"
-#include "input/json_file.hpp"
+#include "io/errors.hpp"
+#include "io/json_file.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 using nlohmann::json;
@@ -200,4 +200,4 @@ Robot load_robot(const std::filesystem::path& file) {
   return Robot(load_robot_parameters(file));
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

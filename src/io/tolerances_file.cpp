@@ -1,4 +1,4 @@
-#include "input/tolerances_file.hpp"
+#include "io/tolerances_file.hpp"
 
 #include <cmath>
 #include <optional>
@@ -6,11 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "exit_status.hpp"
-#include "input/json_file.hpp"
-#include "output/report_format.hpp"
+#include "io/errors.hpp"
+#include "io/json_file.hpp"
+#include "io/report_format.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 /// What a key of the file stands for: a group (every leg's), a leg's group or one parameter,
@@ -88,4 +88,4 @@ Tolerances load_tolerances(const std::filesystem::path& file) {
   return parse_tolerances(read_parameter_file(file, "tolerances file"), file.string());
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

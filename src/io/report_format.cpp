@@ -1,4 +1,4 @@
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,7 +9,7 @@
 #include <system_error>
 #include <vector>
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 char* write_shortest(char* out, double value) { return std::to_chars(out, out + kShortestChars, value).ptr; }
 
@@ -226,4 +226,4 @@ nlohmann::json to_json(const Matrix6& m) {
   return rows;
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

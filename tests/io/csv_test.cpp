@@ -1,5 +1,5 @@
 // The streaming CSV reader: lines, fields, numbers and every malformed-file message.
-#include "input/csv.hpp"
+#include "io/csv.hpp"
 
 #include <array>
 #include <string>
@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "exit_status.hpp"
+#include "io/errors.hpp"
 #include "temp_dir.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 using testing::TempDir;
@@ -112,4 +112,4 @@ TEST(CsvReader, MalformedFilesNameFileLineAndProblem) {
 }
 
 }  // namespace
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

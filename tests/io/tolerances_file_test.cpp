@@ -2,15 +2,15 @@
 // and names, the more specific winning whatever the keys' order, and every way to be wrong.
 // Breakage tried: the later key winning instead of the more specific (the precedence check
 // dropped): the first test fails (leg 1's rail point takes the group's 0.1).
-#include "input/tolerances_file.hpp"
+#include "io/tolerances_file.hpp"
 
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "exit_status.hpp"
+#include "io/errors.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 /// The standard deviation the file gives parameter `name`, 0 where it left it out.
@@ -82,4 +82,4 @@ TEST(TolerancesFile, EveryWayToBeWrongNamesTheFileAndTheKey) {
 }
 
 }  // namespace
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -2,7 +2,7 @@
 /// The one trimming of what users type and files hold (menu answers, prompts, CSV fields).
 #include <string_view>
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// True for the blanks around a value: space, tab, and the carriage return of a CRLF line.
 constexpr bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
@@ -14,4 +14,4 @@ constexpr std::string_view trim_blanks(std::string_view s) {
   return s;
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// Bytes of the line buffer of LineReader and CsvReader unless told otherwise: the longest line read.
 inline constexpr std::size_t kLineBufferSize = std::size_t{1} << 20;
@@ -83,4 +83,4 @@ class CsvReader {
   std::vector<std::string_view> fields_;
 };
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -9,7 +9,7 @@
 
 #include "hexaglide/dynamics/forward_dynamics.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// The columns of a force file.
 inline constexpr std::array<std::string_view, 7> kForceColumns{"t", "f1", "f2", "f3", "f4", "f5", "f6"};
@@ -45,4 +45,4 @@ class ForceTable final : public ActuatorForceProfile {
   std::size_t segment_ = 0;  // the last segment [t_k, t_k+1] used: the search starts there
 };
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -1,4 +1,4 @@
-#include "input/json_file.hpp"
+#include "io/json_file.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "exit_status.hpp"
+#include "io/errors.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 std::string read_parameter_file(const std::filesystem::path& file, std::string_view what) {
   const std::string named = std::string(what) + " '" + file.string() + "'";
@@ -37,4 +37,4 @@ nlohmann::json parse_json_text(std::string_view text, std::string_view source) {
   }
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

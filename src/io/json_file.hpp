@@ -8,7 +8,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// A parameter file is a few hundred bytes; the cap keeps /dev/zero or a wrong file from
 /// filling the memory.
@@ -21,4 +21,4 @@ std::string read_parameter_file(const std::filesystem::path& file, std::string_v
 /// `text` parsed, or InputError "SOURCE: not valid JSON: parse error at line 2, column 5: ...".
 nlohmann::json parse_json_text(std::string_view text, std::string_view source);
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

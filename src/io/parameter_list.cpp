@@ -1,12 +1,12 @@
-#include "input/parameter_list.hpp"
+#include "io/parameter_list.hpp"
 
 #include <optional>
 #include <string>
 
-#include "exit_status.hpp"
 #include "hexaglide/identification/dynamic_parameters.hpp"
+#include "io/errors.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 /// The entries of a comma-separated list, each trimmed of spaces, the empty ones left out.
@@ -63,4 +63,4 @@ std::vector<int> parse_dynamic_parameter_list(std::string_view list) {
   return out;
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -1,5 +1,5 @@
 // Robot parameter files (docs/interface.md "Robot parameters"): defaults, and every way to be wrong.
-#include "input/robot_file.hpp"
+#include "io/robot_file.hpp"
 
 #include <cmath>
 #include <limits>
@@ -8,15 +8,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "exit_status.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "io/errors.hpp"
 #include "thesis_geometry_check.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 /// The message of the InputError that parsing `json` throws, or "" when it does not throw.
-std::string error_of(const std::string& json) {
+std::string robot_file_error_of(const std::string& json) {
   try {
     parse_robot_parameters(json, "robot.json");
   } catch (const InputError& e) {
@@ -73,14 +73,18 @@ TEST(RobotFile, BallAndThicknessKeysAreRead) {
 }
 
 TEST(RobotFile, BadBallKeysAreNamed) {
-  EXPECT_EQ(error_of(R"({"ball": {"radius": 0}})"), "robot.json: ball.radius: must be positive");
-  EXPECT_EQ(error_of(R"({"ball": {"mass": -1}})"), "robot.json: ball.mass: must be positive");
-  EXPECT_EQ(error_of(R"({"ball": {"mass": "heavy"}})"), "robot.json: ball.mass: expected a number, got string");
-  EXPECT_EQ(error_of(R"({"ball": 3})"), "robot.json: ball: expected an object, got number");
-  EXPECT_NE(error_of(R"({"ball": {"radius": 200}})").find("robot.json: ball.radius: the ball is larger than the plate"),
+  EXPECT_EQ(robot_file_error_of(R"({"ball": {"radius": 0}})"), "robot.json: ball.radius: must be positive");
+  EXPECT_EQ(robot_file_error_of(R"({"ball": {"mass": -1}})"), "robot.json: ball.mass: must be positive");
+  EXPECT_EQ(robot_file_error_of(R"({"ball": {"mass": "heavy"}})"),
+            "robot.json: ball.mass: expected a number, got string");
+  EXPECT_EQ(robot_file_error_of(R"({"ball": 3})"), "robot.json: ball: expected an object, got number");
+  EXPECT_NE(robot_file_error_of(R"({"ball": {"radius": 200}})")
+                .find("robot.json: ball.radius: the ball is larger than the plate"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"ball": {"diameter": 40}})").find("unknown key 'ball.diameter'"), std::string::npos);
-  EXPECT_EQ(error_of(R"({"platform": {"thickness": -5}})"), "robot.json: platform.thickness: must not be negative");
+  EXPECT_NE(robot_file_error_of(R"({"ball": {"diameter": 40}})").find("unknown key 'ball.diameter'"),
+            std::string::npos);
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"thickness": -5}})"),
+            "robot.json: platform.thickness: must not be negative");
 }
 
 TEST(RobotFile, LegPayloadAndDriveKeysAreRead) {
@@ -113,39 +117,42 @@ TEST(RobotFile, LegPayloadAndDriveKeysAreRead) {
 }
 
 TEST(RobotFile, BadLegPayloadAndDriveKeysAreNamed) {
-  EXPECT_EQ(error_of(R"({"sliders": {"mass": -1}})"), "robot.json: sliders.mass: must not be negative");
-  EXPECT_EQ(error_of(R"({"bars": {"mass": -0.1}})"), "robot.json: bars.mass: must not be negative");
-  EXPECT_EQ(error_of(R"({"rails": {"viscous_friction": -2}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"sliders": {"mass": -1}})"), "robot.json: sliders.mass: must not be negative");
+  EXPECT_EQ(robot_file_error_of(R"({"bars": {"mass": -0.1}})"), "robot.json: bars.mass: must not be negative");
+  EXPECT_EQ(robot_file_error_of(R"({"rails": {"viscous_friction": -2}})"),
             "robot.json: rails.viscous_friction: must not be negative");
-  EXPECT_EQ(error_of(R"({"rails": {"coulomb_friction": -2}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"rails": {"coulomb_friction": -2}})"),
             "robot.json: rails.coulomb_friction: must not be negative");
-  EXPECT_EQ(error_of(R"({"payload": {"mass": -3}})"), "robot.json: payload.mass: must not be negative");
-  EXPECT_EQ(error_of(R"({"payload": {"position": [400, 0, 0]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"payload": {"mass": -3}})"), "robot.json: payload.mass: must not be negative");
+  EXPECT_EQ(robot_file_error_of(R"({"payload": {"position": [400, 0, 0]}})"),
             "robot.json: payload.position: (x, y) must lie on the platform's triangle (platform frame, mm)");
   // Just outside the side facing 180 deg (x = -h_1 / 2 = -137.74 mm), and just inside it.
-  EXPECT_NE(error_of(R"({"payload": {"position": [-138, 0, 0]}})"), "");
-  EXPECT_EQ(error_of(R"({"payload": {"position": [-137, 0, 0]}})"), "");
-  EXPECT_EQ(error_of(R"({"payload": {"position": [0, 0]}})"),
+  EXPECT_NE(robot_file_error_of(R"({"payload": {"position": [-138, 0, 0]}})"), "");
+  EXPECT_EQ(robot_file_error_of(R"({"payload": {"position": [-137, 0, 0]}})"), "");
+  EXPECT_EQ(robot_file_error_of(R"({"payload": {"position": [0, 0]}})"),
             "robot.json: payload.position: expected an array of three numbers (mm)");
-  EXPECT_EQ(error_of(R"({"payload": {"position": [0, "a", 0]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"payload": {"position": [0, "a", 0]}})"),
             "robot.json: payload.position: expected a number, got string");
-  EXPECT_EQ(error_of(R"({"drives": {"screw_lead": 0}})"), "robot.json: drives.screw_lead: must be positive");
-  EXPECT_EQ(error_of(R"({"drives": {"screw_lead": -10}})"), "robot.json: drives.screw_lead: must be positive");
-  EXPECT_EQ(error_of(R"({"drives": {"efficiency": 0}})"), "robot.json: drives.efficiency: must lie in (0, 1]");
-  EXPECT_EQ(error_of(R"({"drives": {"efficiency": 1.01}})"), "robot.json: drives.efficiency: must lie in (0, 1]");
-  EXPECT_EQ(error_of(R"({"drives": {"rotor_inertia": -1e-5}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"screw_lead": 0}})"), "robot.json: drives.screw_lead: must be positive");
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"screw_lead": -10}})"),
+            "robot.json: drives.screw_lead: must be positive");
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"efficiency": 0}})"),
+            "robot.json: drives.efficiency: must lie in (0, 1]");
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"efficiency": 1.01}})"),
+            "robot.json: drives.efficiency: must lie in (0, 1]");
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"rotor_inertia": -1e-5}})"),
             "robot.json: drives.rotor_inertia: must not be negative");
-  EXPECT_EQ(error_of(R"({"drives": {"gear_ratio": 0}})"), "robot.json: drives.gear_ratio: must be positive");
-  EXPECT_NE(error_of(R"({"drives": {"lead": 10}})").find("unknown key 'drives.lead'"), std::string::npos);
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"gear_ratio": 0}})"), "robot.json: drives.gear_ratio: must be positive");
+  EXPECT_NE(robot_file_error_of(R"({"drives": {"lead": 10}})").find("unknown key 'drives.lead'"), std::string::npos);
   // Bounds far beyond any Hexaglide keep the dynamics inside double's range.
-  EXPECT_EQ(error_of(R"({"sliders": {"mass": 1e308}})"), "robot.json: sliders.mass: must be at most 1e4");
-  EXPECT_EQ(error_of(R"({"drives": {"screw_lead": 1e300}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"sliders": {"mass": 1e308}})"), "robot.json: sliders.mass: must be at most 1e4");
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"screw_lead": 1e300}})"),
             "robot.json: drives.screw_lead: must be at most 1e4 (mm)");
-  EXPECT_EQ(error_of(R"({"drives": {"rotor_inertia": 1e300}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"drives": {"rotor_inertia": 1e300}})"),
             "robot.json: drives.rotor_inertia: must be at most 1e4");
-  EXPECT_EQ(error_of(R"({"payload": {"position": [0, 0, 1e308]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"payload": {"position": [0, 0, 1e308]}})"),
             "robot.json: payload.position: z must lie within bar_length of the joints' plane (platform frame, mm)");
-  EXPECT_EQ(error_of(R"({"sliders": {"mass": 1e4}, "payload": {"position": [0, 0, -1000]}})"), "");
+  EXPECT_EQ(robot_file_error_of(R"({"sliders": {"mass": 1e4}, "payload": {"position": [0, 0, -1000]}})"), "");
 }
 
 // docs/interface.md "Robot parameters": `legs`, six objects, each key optional.
@@ -195,38 +202,39 @@ TEST(RobotFile, EachLegsKeysAreReadAndAnAbsentKeyKeepsTheSymmetricValue) {
 }
 
 TEST(RobotFile, BadLegsAreNamedWithTheKeyAndTheFile) {
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {}, {}, {}]})"),
             "robot.json: legs: expected an array of six objects, one per leg, leg 1 first; got an array of 5");
-  EXPECT_EQ(error_of(R"({"legs": {"3": {"bar_length": 1000}}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": {"3": {"bar_length": 1000}}})"),
             "robot.json: legs: expected an array of six objects, one per leg, leg 1 first; got object");
-  EXPECT_EQ(error_of(R"({"legs": [{}, 1000, {}, {}, {}, {}]})"), "robot.json: legs.2: expected an object, got number");
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {"bar_lenght": 1000}, {}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, 1000, {}, {}, {}, {}]})"),
+            "robot.json: legs.2: expected an object, got number");
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {"bar_lenght": 1000}, {}, {}, {}]})"),
             "robot.json: unknown key 'legs.3.bar_lenght' (known keys of legs.3: bar_length, bar_mass, "
             "coulomb_friction, encoder_offset, platform_joint, rail_direction, rail_point, slider_mass, "
             "viscous_friction)");
   // 30 degrees off vertical: tan 30 deg = 0.57735 over a unit z.
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {"rail_direction": [0.5773502691896257, 0, 1]}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {}, {}, {"rail_direction": [0.5773502691896257, 0, 1]}, {}]})"),
             "robot.json: legs.5.rail_direction: is 0.5236 rad (30 deg) from vertical: a rail leans at most 0.2 rad "
             "(11.46 deg)");
   // Just within the limit: tan 0.2 = 0.20271.
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {"rail_direction": [0, 0.2027, 1]}, {}]})"), "");
-  EXPECT_EQ(error_of(R"({"legs": [{"rail_direction": [0, 0, -1]}, {}, {}, {}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {}, {}, {"rail_direction": [0, 0.2027, 1]}, {}]})"), "");
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{"rail_direction": [0, 0, -1]}, {}, {}, {}, {}, {}]})"),
             "robot.json: legs.1.rail_direction: must point up (a positive z, got -1): it is the rail's upward "
             "direction");
-  EXPECT_EQ(error_of(R"({"legs": [{"rail_direction": [0.1, 0, 0]}, {}, {}, {}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{"rail_direction": [0.1, 0, 0]}, {}, {}, {}, {}, {}]})"),
             "robot.json: legs.1.rail_direction: must point up (a positive z, got 0): it is the rail's upward "
             "direction");
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {}, {"bar_length": -1}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {}, {}, {}, {"bar_length": -1}]})"),
             "robot.json: legs.6.bar_length: must be positive");
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {"slider_mass": -0.5}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {}, {"slider_mass": -0.5}, {}, {}]})"),
             "robot.json: legs.4.slider_mass: must not be negative");
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {"coulomb_friction": 1e9}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {}, {"coulomb_friction": 1e9}, {}, {}]})"),
             "robot.json: legs.4.coulomb_friction: must be at most 1e8");
-  EXPECT_EQ(error_of(R"({"legs": [{}, {"encoder_offset": "zero"}, {}, {}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {"encoder_offset": "zero"}, {}, {}, {}, {}]})"),
             "robot.json: legs.2.encoder_offset: expected a number, got string");
-  EXPECT_EQ(error_of(R"({"legs": [{}, {"rail_point": [1, 2]}, {}, {}, {}, {}]})"),
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {"rail_point": [1, 2]}, {}, {}, {}, {}]})"),
             "robot.json: legs.2.rail_point: expected an array of three numbers (mm)");
-  EXPECT_EQ(error_of(R"({"legs": [{}, {}, {}, {}, {}, {"bar_length": 100}]})")
+  EXPECT_EQ(robot_file_error_of(R"({"legs": [{}, {}, {}, {}, {}, {"bar_length": 100}]})")
                 .rfind("robot.json: legs.6.bar_length: is too short to reach the rails from the centred platform", 0),
             0u);
 }
@@ -260,22 +268,22 @@ TEST(RobotFile, NonFiniteLegValuesAreNamed) {
 
 TEST(RobotFile, BadPlatformMassKeysAreNamed) {
   // [[0.01, 0.02, 0], [0.02, 0.01, 0], [0, 0, 0.06]]: the 2 x 2 block's eigenvalues are 0.01 -+ 0.02.
-  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.01, 0.06, 0.02, 0, 0]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"inertia": [0.01, 0.01, 0.06, 0.02, 0, 0]}})"),
             "robot.json: platform.inertia: is not positive definite (its smallest principal moment is -0.01 kg m^2)");
-  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0, 0, 0, 0, 0, 0]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"inertia": [0, 0, 0, 0, 0, 0]}})"),
             "robot.json: platform.inertia: is not positive definite (its smallest principal moment is 0 kg m^2)");
   // 0.01 + 0.02 < 0.04: no mass distribution has it (a thin plate has Izz = Ixx + Iyy exactly).
-  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.04, 0, 0, 0]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.04, 0, 0, 0]}})"),
             "robot.json: platform.inertia: has a principal moment (0.04 kg m^2) larger than the sum of the other "
             "two (0.01 + 0.02): no body has it");
-  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.03, 0, 0, 0]}})"), "");
-  EXPECT_EQ(error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.03]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.03, 0, 0, 0]}})"), "");
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"inertia": [0.01, 0.02, 0.03]}})"),
             "robot.json: platform.inertia: expected an array of six numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)");
-  EXPECT_EQ(error_of(R"({"platform": {"centre_of_mass": [0, 0]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"centre_of_mass": [0, 0]}})"),
             "robot.json: platform.centre_of_mass: expected an array of three numbers (mm)");
-  EXPECT_EQ(error_of(R"({"platform": {"centre_of_mass": [0, 0, "up"]}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"centre_of_mass": [0, 0, "up"]}})"),
             "robot.json: platform.centre_of_mass: expected a number, got string");
-  EXPECT_EQ(error_of(R"({"platform": {"centre_of_mass": 5}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"centre_of_mass": 5}})"),
             "robot.json: platform.centre_of_mass: expected an array of three numbers (mm)");
 }
 
@@ -300,55 +308,61 @@ TEST(RobotFile, LimitsAreReadAndNullIsNotChecked) {
 }
 
 TEST(RobotFile, BadLimitsAreNamed) {
-  EXPECT_EQ(error_of(R"({"actuators": {"max_speed": 0}})"), "robot.json: actuators.max_speed: must be positive");
-  EXPECT_EQ(error_of(R"({"actuators": {"max_acceleration": -1}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"actuators": {"max_speed": 0}})"),
+            "robot.json: actuators.max_speed: must be positive");
+  EXPECT_EQ(robot_file_error_of(R"({"actuators": {"max_acceleration": -1}})"),
             "robot.json: actuators.max_acceleration: must be positive");
-  EXPECT_EQ(error_of(R"({"actuators": {"max_force": "a lot"}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"actuators": {"max_force": "a lot"}})"),
             "robot.json: actuators.max_force: expected a number, got string");
-  EXPECT_EQ(error_of(R"({"joints": {"slider_max_angle": 4}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"joints": {"slider_max_angle": 4}})"),
             "robot.json: joints.slider_max_angle: must be at most pi (rad)");
-  EXPECT_EQ(error_of(R"({"joints": {"platform_max_angle": -0.1}})"),
+  EXPECT_EQ(robot_file_error_of(R"({"joints": {"platform_max_angle": -0.1}})"),
             "robot.json: joints.platform_max_angle: must be positive");
-  EXPECT_EQ(error_of(R"({"bars": {"diameter": -20}})"), "robot.json: bars.diameter: must not be negative");
-  EXPECT_EQ(error_of(R"({"rails": {"diameter": -1}})"), "robot.json: rails.diameter: must not be negative");
-  EXPECT_EQ(error_of(R"({"max_condition_number": 1})"),
+  EXPECT_EQ(robot_file_error_of(R"({"bars": {"diameter": -20}})"), "robot.json: bars.diameter: must not be negative");
+  EXPECT_EQ(robot_file_error_of(R"({"rails": {"diameter": -1}})"), "robot.json: rails.diameter: must not be negative");
+  EXPECT_EQ(robot_file_error_of(R"({"max_condition_number": 1})"),
             "robot.json: max_condition_number: must be a finite number above 1 (a condition number is at least 1)");
-  EXPECT_EQ(error_of(R"({"max_condition_number": null})"),
+  EXPECT_EQ(robot_file_error_of(R"({"max_condition_number": null})"),
             "robot.json: max_condition_number: expected a number, got null");
-  EXPECT_NE(error_of(R"({"joints": {"max_angle": 1}})").find("unknown key 'joints.max_angle'"), std::string::npos);
+  EXPECT_NE(robot_file_error_of(R"({"joints": {"max_angle": 1}})").find("unknown key 'joints.max_angle'"),
+            std::string::npos);
 }
 
 TEST(RobotFile, UnknownKeysAreNamed) {
-  EXPECT_NE(error_of(R"({"bar_lenght": 1000})").find("unknown key 'bar_lenght'"), std::string::npos);
-  EXPECT_NE(error_of(R"({"platform": {"weight": 3}})").find("unknown key 'platform.weight'"), std::string::npos);
+  EXPECT_NE(robot_file_error_of(R"({"bar_lenght": 1000})").find("unknown key 'bar_lenght'"), std::string::npos);
+  EXPECT_NE(robot_file_error_of(R"({"platform": {"weight": 3}})").find("unknown key 'platform.weight'"),
+            std::string::npos);
 }
 
 TEST(RobotFile, WrongTypesAreNamed) {
-  EXPECT_EQ(error_of(R"({"bar_length": "1000"})"), "robot.json: bar_length: expected a number, got string");
-  EXPECT_EQ(error_of(R"({"gravity": true})"), "robot.json: gravity: expected a number, got boolean");
-  EXPECT_EQ(error_of(R"({"gravity": null})"), "robot.json: gravity: expected a number, got null");
-  EXPECT_EQ(error_of(R"({"base_radius": [959]})"), "robot.json: base_radius: expected a number, got array");
-  EXPECT_EQ(error_of(R"({"platform": {"mass": {}}})"), "robot.json: platform.mass: expected a number, got object");
-  EXPECT_EQ(error_of(R"({"platform": 3})"), "robot.json: platform: expected an object, got number");
-  EXPECT_EQ(error_of("[1, 2]"), "robot.json: the top level: expected an object, got array");
+  EXPECT_EQ(robot_file_error_of(R"({"bar_length": "1000"})"), "robot.json: bar_length: expected a number, got string");
+  EXPECT_EQ(robot_file_error_of(R"({"gravity": true})"), "robot.json: gravity: expected a number, got boolean");
+  EXPECT_EQ(robot_file_error_of(R"({"gravity": null})"), "robot.json: gravity: expected a number, got null");
+  EXPECT_EQ(robot_file_error_of(R"({"base_radius": [959]})"), "robot.json: base_radius: expected a number, got array");
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"mass": {}}})"),
+            "robot.json: platform.mass: expected a number, got object");
+  EXPECT_EQ(robot_file_error_of(R"({"platform": 3})"), "robot.json: platform: expected an object, got number");
+  EXPECT_EQ(robot_file_error_of("[1, 2]"), "robot.json: the top level: expected an object, got array");
 }
 
 TEST(RobotFile, ValuesThatMakeNoRobotAreNamed) {
-  EXPECT_EQ(error_of(R"({"bar_length": -1})"), "robot.json: bar_length: must be positive");
-  EXPECT_EQ(error_of(R"({"platform": {"mass": 0}})"), "robot.json: platform.mass: must be positive");
-  EXPECT_NE(error_of(R"({"platform": {"circumradius": 900}})").find("platform.circumradius: the platform is wider"),
+  EXPECT_EQ(robot_file_error_of(R"({"bar_length": -1})"), "robot.json: bar_length: must be positive");
+  EXPECT_EQ(robot_file_error_of(R"({"platform": {"mass": 0}})"), "robot.json: platform.mass: must be positive");
+  EXPECT_NE(robot_file_error_of(R"({"platform": {"circumradius": 900}})")
+                .find("platform.circumradius: the platform is wider"),
             std::string::npos);
   // nlohmann refuses the number while parsing, before any key is looked at; the value is named.
-  EXPECT_NE(error_of(R"({"bar_length": 1e400})").find("robot.json: not valid JSON: number overflow parsing '1e400'"),
+  EXPECT_NE(robot_file_error_of(R"({"bar_length": 1e400})")
+                .find("robot.json: not valid JSON: number overflow parsing '1e400'"),
             std::string::npos);
 }
 
 TEST(RobotFile, TextThatIsNotJsonGivesThePosition) {
-  const std::string e = error_of("{\n  \"bar_length\": 10x0\n}");
+  const std::string e = robot_file_error_of("{\n  \"bar_length\": 10x0\n}");
   EXPECT_NE(e.find("robot.json: not valid JSON"), std::string::npos) << e;
   EXPECT_NE(e.find("line 2"), std::string::npos) << e;
   EXPECT_NE(e.find("column"), std::string::npos) << e;
-  EXPECT_NE(error_of("").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(robot_file_error_of("").find("not valid JSON"), std::string::npos);
 }
 
 TEST(RobotFile, MissingFileOrDirectoryIsBadInput) {
@@ -364,4 +378,4 @@ TEST(RobotFile, MissingFileOrDirectoryIsBadInput) {
 TEST(RobotFile, EmptyPathIsTheThesisRobot) { EXPECT_EQ(load_robot("").parameters().bar_length, 1000.0); }
 
 }  // namespace
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

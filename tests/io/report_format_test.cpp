@@ -1,6 +1,6 @@
-// The one way each kind of number and message is written (output/report_format.hpp,
+// The one way each kind of number and message is written (io/report_format.hpp,
 // input/text.hpp): shortest round-trip text, %g figures, rounded titles, trimming.
-#include "output/report_format.hpp"
+#include "io/report_format.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -15,9 +15,9 @@
 #include <gtest/gtest.h>
 
 #include "hexaglide/workspace/pose_check.hpp"
-#include "input/text.hpp"
+#include "io/text.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 TEST(ReportFormat, TypedNumbersReadBackExactlyWithAnUnpaddedExponent) {
@@ -189,4 +189,4 @@ TEST(Text, TrimBlanks) {
 }
 
 }  // namespace
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -14,7 +14,7 @@
 #include "hexaglide/model/types.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// `value` with `decimals` digits after the point ("%.*f"); a value that rounds to zero is
 /// "0.0000", never "-0.0000".
@@ -110,4 +110,4 @@ nlohmann::json finite_or_null(double value);
 nlohmann::json to_json(const Vector6& v);
 nlohmann::json to_json(const Matrix6& m);
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

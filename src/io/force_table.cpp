@@ -1,15 +1,15 @@
-#include "input/force_table.hpp"
+#include "io/force_table.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "exit_status.hpp"
-#include "input/csv.hpp"
-#include "output/report_format.hpp"
+#include "io/csv.hpp"
+#include "io/errors.hpp"
+#include "io/report_format.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 ForceTable ForceTable::read(const std::filesystem::path& file) {
   CsvReader in(file, kForceColumns);
@@ -59,4 +59,4 @@ Vector6 ForceTable::forces(double t) {
   return f;
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

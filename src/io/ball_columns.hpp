@@ -6,7 +6,7 @@
 
 #include "hexaglide/ball/simulation.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 inline constexpr std::array<std::string_view, 22> kBallColumns{
     "t",  "xp", "yp", "xw", "yw", "zw", "xe", "ye",           "x",           "y", "z", "rx", "ry",
@@ -38,4 +38,4 @@ inline std::array<double, kBallColumns.size()> ball_csv_row(const BallSample& s)
           s.contact.friction_use};
 }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -1,14 +1,14 @@
-#include "input/csv.hpp"
+#include "io/csv.hpp"
 
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 
-#include "exit_status.hpp"
-#include "input/text.hpp"
+#include "io/errors.hpp"
+#include "io/text.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 /// A field quoted for a message, shortened so a 1 MB field does not flood the terminal.
@@ -144,4 +144,4 @@ std::string CsvReader::where() const { return file().string() + ":" + std::to_st
 
 void CsvReader::fail(const std::string& message) const { throw InputError(where() + message); }
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

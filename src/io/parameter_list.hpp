@@ -6,7 +6,7 @@
 
 #include "hexaglide/calibration/geometry_parameters.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// The parameters of a list of group names and single names (docs/model.md "The machine as
 /// built"), comma-separated, in the catalogue's order. InputError naming what is unknown.
@@ -18,4 +18,4 @@ std::vector<GeometryParameter> parse_parameter_list(std::string_view list);
 /// InputError naming what is unknown.
 std::vector<int> parse_dynamic_parameter_list(std::string_view list);
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

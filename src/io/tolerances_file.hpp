@@ -6,7 +6,7 @@
 
 #include "hexaglide/calibration/accuracy.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 
 /// Tolerances from JSON text: an object whose keys are a group ("bar_length": every leg's), a
 /// leg's group ("legs.3.rail_point": both of its components) or a parameter's name
@@ -20,4 +20,4 @@ Tolerances parse_tolerances(std::string_view json_text, std::string_view source)
 /// The same from a file; a missing or unreadable file is an InputError too.
 Tolerances load_tolerances(const std::filesystem::path& file);
 
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io

@@ -1,15 +1,15 @@
 // The CSV force profile of fd --forces-file: linear interpolation, its ends, and its checks.
-#include "input/force_table.hpp"
+#include "io/force_table.hpp"
 
 #include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "exit_status.hpp"
+#include "io/errors.hpp"
 #include "temp_dir.hpp"
 
-namespace hexaglide::app {
+namespace hexaglide::io {
 namespace {
 
 using testing::TempDir;
@@ -92,4 +92,4 @@ TEST(ForceTable, BadFilesAreNamedWithTheirLine) {
 }
 
 }  // namespace
-}  // namespace hexaglide::app
+}  // namespace hexaglide::io
