@@ -341,6 +341,29 @@ TEST(BallPictures, TheBallSitsOnThePlateWhereItIs) {
   EXPECT_NE(pixel_at(with, Eigen::Vector2d(60, 330)), pixel_at(without, Eigen::Vector2d(60, 330)));
 }
 
+// Every picture size the program takes (16 to 8192 a side) gives a ball frame of that size:
+// below about 512 x 384 the close-up shrinks to fit, and where it cannot show anything it is
+// left out (drawn outside the picture, it wrote outside the framebuffer: `ball --fps 10
+// --width 160 --height 120` crashed).
+TEST(BallPictures, AFrameOfAnySizeFitsTheCloseUpOrLeavesItOut) {
+  const Pose q = pose(0, 0, 450, 0.05, -0.04, 0.2);
+  const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
+  hr::BallScene ball;
+  ball.ball_P = Eigen::Vector2d(60, -40);
+  ball.radius = 20;
+  for (const auto& [w, h] : {std::pair{16, 16}, {32, 24}, {100, 80}, {160, 120}, {320, 240}, {511, 383}, {2000, 60}}) {
+    hr::Renderer r(w, h);
+    const hr::Image with = r.draw_robot_with_ball(thesis_robot(), q, ik, ball, hr::View::perspective, {});
+    ASSERT_EQ(with.width, w);
+    ASSERT_EQ(with.height, h);
+    // The close-up's background shows in its lower left corner when there is one: at 320 x 240
+    // it is 153 x 86 pixels from (7, 114).
+    const hr::Image without = r.draw_robot(thesis_robot(), q, ik, hr::View::perspective, {});
+    if (w == 320) EXPECT_NE(with.at(20, 150), without.at(20, 150)) << w << " x " << h;
+    if (w <= 100) EXPECT_EQ(with.at(w / 4, h / 2), without.at(w / 4, h / 2)) << w << " x " << h << ": no close-up";
+  }
+}
+
 TEST(BallPictures, TheFigurePutsThePlanOnTheLeftAndThePanelsOnTheRight) {
   hr::BallFigure figure;
   const hr::Rgb red{220, 20, 20}, green{20, 170, 40};

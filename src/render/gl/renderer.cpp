@@ -464,7 +464,9 @@ struct Renderer::Impl {
     std::vector<ScenePass> passes{{make_camera(robot, view, width, height), view == View::plan, false}};
     // With the ball, the same scene again, close up, in a corner: the ball is small in the
     // whole robot.
-    if (ball != nullptr) passes.push_back({detail::ball_inset_camera(robot, q, width, height), false, true});
+    if (ball != nullptr)
+      if (const std::optional<Camera> inset = detail::ball_inset_camera(robot, q, width, height))
+        passes.push_back({*inset, false, true});
     backdrop.clear();
     detail::build_robot_backdrop(robot, options, backdrop);
     mesh.clear();

@@ -41,17 +41,23 @@ void add_ball_mesh(const Robot& robot, const Pose& q, const BallScene& ball, Mes
   mesh.sphere(on_plate(ball.ball_P, ball.radius), ball.radius, kSteel, 32, 18);
 }
 
-Camera ball_inset_camera(const Robot& robot, const Pose& q, int width, int height) {
+std::optional<Camera> ball_inset_camera(const Robot& robot, const Pose& q, int width, int height) {
   const PictureLayout layout = picture_layout(width, height);
   const double s = layout.scale;
+  const int margin = static_cast<int>(std::lround(14 * s));
+  // The layout's scale stops at 0.5 so that text stays legible: below 512 x 384 the close-up
+  // of 320 x 260 at that scale would not fit, and drawn outside the picture it would write
+  // outside the framebuffer.
+  const int room_below_title = height - layout.caption_height - layout.title_height - 2 * margin;
   Camera c;
   c.view = View::perspective;
   c.width = width;
   c.height = height;
-  c.viewport_width = static_cast<int>(std::lround(320 * s));
-  c.viewport_height = static_cast<int>(std::lround(260 * s));
-  c.viewport_x = static_cast<int>(std::lround(14 * s));
-  c.viewport_y = height - layout.caption_height - c.viewport_height - static_cast<int>(std::lround(14 * s));
+  c.viewport_width = std::min(static_cast<int>(std::lround(320 * s)), width / 2 - margin);
+  c.viewport_height = std::min(static_cast<int>(std::lround(260 * s)), room_below_title / 2);
+  if (c.viewport_width < 64 || c.viewport_height < 48) return std::nullopt;
+  c.viewport_x = margin;
+  c.viewport_y = height - layout.caption_height - c.viewport_height - margin;
   // From the side of the main view (azimuth -37.5 deg), 55 deg up, the plate filling the frame.
   const double deg = std::numbers::pi / 180.0, azimuth = -37.5 * deg, elevation = 55.0 * deg, fovy = 30.0 * deg;
   const Vector3d to_eye(std::cos(elevation) * std::sin(azimuth), -std::cos(elevation) * std::cos(azimuth),
