@@ -125,7 +125,11 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
                                   checked(options, &WorkspaceOptions::step, parse_scalar, find_workspace_option_error));
       return run_workspace(options, ctx);
     }
-    case 6: return run_fd(ask_fd(ctx, prompter), ctx);
+    case 6: {
+      FdOptions options = ask_fd(ctx, prompter);
+      options.frames = true;  // the option's animation, as the thesis' option 6 shows it
+      return run_fd(options, ctx);
+    }
     case 7: {
       PathOptions options;
       options.fd = ask_fd(ctx, prompter);

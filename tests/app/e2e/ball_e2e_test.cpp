@@ -197,6 +197,21 @@ TEST(BallE2e, UncontrolledOnATiltingTrajectory) {
   EXPECT_FALSE(std::filesystem::exists(dir / "low"));
 }
 
+TEST(BallE2e, WritesTheFigureAndTheCsvAndTheFramesOnlyWhenAsked) {
+  TempDir dir;
+  const Outcome plain = run(dir, "ball --target 50,50 --time 0.2 --width 320 --height 240 -o plain");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(names_in(dir / "plain"), (std::set<std::string>{"ball.csv", "ball.png"}));
+  EXPECT_EQ(count(plain.out, "Wrote "), 2) << plain.out;
+  // --mp4 alone asks for the frames too, at the default 30 per second (7 over 0.2 s); with no
+  // ffmpeg on PATH they stay, and the status says the mp4 is missing.
+  const Outcome mp4 = run(dir, "ball --target 50,50 --time 0.2 --width 32 --height 24 --mp4 -o mp4", "",
+                          "PATH=" + (dir / "no-ffmpeg").string());
+  EXPECT_EQ(mp4.status, 3) << mp4.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "mp4/ball_frames/frame_0007.png")) << mp4.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "mp4/ball_frames/frame_0008.png")) << mp4.out;
+}
+
 TEST(BallE2e, WritesTheFigureAndTheFrames) {
   TempDir dir;
   const Outcome r = run(dir, "ball --target 50,50 --time 0.2 --fps 10 --width 320 --height 240");

@@ -140,6 +140,19 @@ TEST(FdE2e, APushOutOfTheWorkspaceStopsCleanlyAndVideoPlaysWhatWasWritten) {
   EXPECT_TRUE(fs::exists(dir / "hexaglide_output/video/frame_0021.png"));
 }
 
+TEST(FdE2e, WritesTheTrajectoryAndTheFramesOnlyWhenAskedButOptionSixAnimates) {
+  TempDir dir;
+  const Outcome plain = run(dir, std::string("fd --time 0.2 --width 32 --height 24 -o plain ") + kHold);
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(names_in(dir / "plain"), std::set<std::string>{"fd_trajectory.csv"});
+  EXPECT_EQ(plain.out.find("Frames:"), std::string::npos) << plain.out;
+  // The menu's option 6 shows the motion, as the thesis' does: 30 frames per second, 7 over 0.2 s.
+  const Outcome menu = run(dir, "--width 32 --height 24 -o menu", "6\n\n0.2\n\n0\n");
+  ASSERT_EQ(menu.status, 0) << menu.err;
+  EXPECT_NE(menu.out.find("Frames: 7 at 30 per second of simulated time"), std::string::npos) << menu.out;
+  EXPECT_TRUE(fs::exists(dir / "menu/fd_frames/frame_0007.png"));
+}
+
 TEST(FdE2e, FramesComeAtFpsOfSimulatedTimeWithTheLastState) {
   TempDir dir;
   const Outcome r = run(dir, std::string("fd --time 0.5 --fps 10 --width 320 --height 240 ") + kHold);

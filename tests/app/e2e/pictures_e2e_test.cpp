@@ -253,7 +253,7 @@ TEST(VideoE2e, AnFfmpegThatStopsReadingLeavesTheFramesAndSaysWhy) {
 
 TEST(VideoE2e, AMotionThatDoesNotMoveIsNoted) {
   TempDir dir;
-  const Outcome r = run(dir, "video --frames 2 --width 160 --height 120 -o out");
+  const Outcome r = run(dir, "video --to 0,0,400,0,0,0 --frames 2 --width 160 --height 120 -o out");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "note: the final pose is the reference pose, so every frame is the same picture\n");
   EXPECT_EQ(read_file(dir / "out/video/frame_0001.png"), read_file(dir / "out/video/frame_0002.png"));
@@ -263,13 +263,19 @@ TEST(VideoE2e, MenuOptionThreeAsksThePoseThenTheFrames) {
   TempDir dir;
   const Outcome r = run(dir, "--width 160 --height 120 -o out", "3\n[0 0 450]\n\n\n\n4\n0\n");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("Enter the platform z rotation in radians [0]: \nEnter the number of frames [60]: 4\n"),
+  EXPECT_NE(r.out.find("Enter the platform z rotation in radians [0.2]: \nEnter the number of frames [60]: 4\n"),
             std::string::npos)
       << r.out;
   // The frames in one line (the JSON `files` lists each, see above).
   EXPECT_EQ(count(r.out, "Wrote "), 1) << r.out;
   EXPECT_NE(r.out.find("Wrote out/video/frame_0001.png ... frame_0004.png (4 frames)\n"), std::string::npos) << r.out;
   const Outcome bad = run(dir, "-o out", "3\n\n\n\n\n1\n");
+  // Every default: a motion that moves (the first frame, the reference pose, is not the turn).
+  const Outcome defaults = run(dir, "--width 160 --height 120 -o moves", "3\n\n\n\n\n3\n0\n");
+  ASSERT_EQ(defaults.status, 0) << defaults.err;
+  EXPECT_NE(defaults.out.find("[[100, 50, 450]]"), std::string::npos) << defaults.out;
+  EXPECT_EQ(defaults.err.find("every frame is the same picture"), std::string::npos) << defaults.err;
+  EXPECT_NE(read_file(dir / "moves/video/frame_0001.png"), read_file(dir / "moves/video/frame_0002.png"));
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("must be from 2 to 100000, got 1"), std::string::npos) << bad.err;
 }

@@ -37,6 +37,10 @@ constexpr std::string_view kDisplacementPrompt =
 constexpr std::string_view kRotationXPrompt = "Enter the platform x rotation in radians [0]: ";
 constexpr std::string_view kRotationYPrompt = "Enter the platform y rotation in radians [0]: ";
 constexpr std::string_view kRotationZPrompt = "Enter the platform z rotation in radians [0]: ";
+constexpr std::string_view kVideoDisplacementPrompt =
+    "Enter the platform displacement in mm as follows [dispx, dispy, dispz] [[100, 50, 450]]: ";
+constexpr std::string_view kVideoRotationXPrompt = "Enter the platform x rotation in radians [0.1]: ";
+constexpr std::string_view kVideoRotationZPrompt = "Enter the platform z rotation in radians [0.2]: ";
 constexpr std::string_view kFramesPrompt = "Enter the number of frames [60]: ";
 constexpr std::string_view kStepPrompt = "Enter the grid step in mm [10]: ";
 
@@ -314,7 +318,9 @@ TEST(TerminalE2e, CtrlCOutsideAPromptStillEndsTheRunAndCleansUp) {
   TempDir dir;
   Terminal t(dir, "-o out --width 64 --height 48");
   ASSERT_TRUE(t.answer(kMenuPrompt, "3\r")) << t.screen();
-  for (const std::string_view prompt : {kDisplacementPrompt, kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
+  // Option 3's defaults: the motion to (100, 50, 450, 0.1, 0, 0.2) and back.
+  for (const std::string_view prompt :
+       {kVideoDisplacementPrompt, kVideoRotationXPrompt, kRotationYPrompt, kVideoRotationZPrompt})
     ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
   ASSERT_TRUE(t.answer(kFramesPrompt, "2000\r")) << t.screen();  // long enough to be interrupted
   // Interrupt once frames are being written (counted on disk, whatever the report says): into

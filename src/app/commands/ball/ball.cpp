@@ -129,7 +129,7 @@ void check_combinations(const BallOptions& o, Context& ctx) {
   if (o.kick && o.kick_time > o.time)
     throw InputError("--kick-time " + shortest(o.kick_time) + " s is after the end of the run (--time " +
                      shortest(o.time) + " s)");
-  if (!ctx.common.no_images && ball_frame_count(o.time, o.fps) > kMaxFrames)
+  if (!ctx.common.no_images && (o.frames || o.mp4) && ball_frame_count(o.time, o.fps) > kMaxFrames)
     throw InputError("--time " + shortest(o.time) + " s at --fps " + shortest(o.fps) + " makes more than " +
                      std::to_string(kMaxFrames) + " frames: lower --fps or use --no-images");
 }
@@ -343,7 +343,8 @@ ExitStatus run_ball(const BallOptions& o, Context& ctx) {
   if (!ctx.common.no_images) {
     std::string title = o.controlled ? "ball: " + target_text(o) : std::string("ball: no controller");
     write_ball_figure(ctx, run, scenario, title);
-    mp4_ok = write_ball_frames(ctx, run, scenario, {.png = !o.no_png, .mp4 = o.mp4, .fps = o.fps});
+    if (o.frames || o.mp4)
+      mp4_ok = write_ball_frames(ctx, run, scenario, {.png = !o.no_png, .mp4 = o.mp4, .fps = o.fps});
   }
   if (ctx.common.json)
     ctx.out << report_json(scenario, run, f, peak, ctx).dump(2) << '\n';

@@ -50,10 +50,13 @@ struct BallOptions {
   std::filesystem::path trajectory;          ///< `--trajectory FILE` (with `--controller off`)
   double time = 10.0;                        ///< `--time` (s)
   double fps = 30.0;                         ///< `--fps`: frames per second of simulated time, and of ball.mp4
-  bool mp4 = false;                          ///< `--mp4`
-  bool no_png = false;                       ///< `--no-png` (with `mp4`): ball.mp4 only, no frames
-  CameraOptions camera;                      ///< `--camera-fps`, `--latency` (frames), `--noise` (mm)
-  Vector2 level_error = Vector2::Zero();     ///< `--level-error RX,RY` (rad): the plate's unknown tilt
+  /// Render the frames ball_frames/: set by `--fps` or `--mp4` (docs/interface.md "ball"); by
+  /// default a run writes ball.csv and ball.png only (the frames of 10 s are 301 PNGs).
+  bool frames = false;
+  bool mp4 = false;                       ///< `--mp4`
+  bool no_png = false;                    ///< `--no-png` (with `mp4`): ball.mp4 only, no frames
+  CameraOptions camera;                   ///< `--camera-fps`, `--latency` (frames), `--noise` (mm)
+  Vector2 level_error = Vector2::Zero();  ///< `--level-error RX,RY` (rad): the plate's unknown tilt
   /// `--max-tilt` (rad), `--max-slider-speed` (mm/s), `--max-slider-acceleration` (mm/s^2);
   /// the rest as the core's defaults.
   BallControllerOptions controller;

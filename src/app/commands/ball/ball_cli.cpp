@@ -16,11 +16,12 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
   };
   auto f = std::make_shared<Flags>();
   const BallOptions defaults;
-  CLI::App* sub = add_subcommand("ball",
-                                 "A ball on the platform balanced by the reference controller (LQI, through the camera "
-                                 "and the robot's kinematics at 1 kHz), or on a platform that follows a trajectory or "
-                                 "stays still: writes ball.csv, ball.png, ball_frames/ (and ball.mp4) and prints the "
-                                 "figures");
+  CLI::App* sub =
+      add_subcommand("ball",
+                     "A ball on the platform balanced by the reference controller (LQI, through the camera "
+                     "and the robot's kinematics at 1 kHz), or on a platform that follows a trajectory or "
+                     "stays still: writes ball.csv and ball.png, with --fps or --mp4 the frames ball_frames/ (and "
+                     "ball.mp4), and prints the figures");
   add_text_flag(sub, "--start", f->start,
                 "The ball's contact point at t = 0 (mm, platform coordinates); default " + flag_value(defaults.start),
                 "XY");
@@ -53,9 +54,11 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
   add_text_flag(
       sub, "--time", f->time,
       "Simulated time (s), at most " + typed_number(kMaxBallTime) + "; default " + typed_number(defaults.time), "T");
-  add_text_flag(
-      sub, "--fps", f->fps,
-      "Frames per second of simulated time in ball_frames/ and ball.mp4; default " + typed_number(defaults.fps), "F");
+  add_text_flag(sub, "--fps", f->fps,
+                "Writes the frames ball_frames/, this many per second of simulated time (and of ball.mp4); "
+                "with --mp4 alone " +
+                    typed_number(defaults.fps),
+                "F");
   add_mp4_switches(sub, f->mp4, f->no_png, "ball.mp4");
   add_text_flag(sub, "--camera-fps", f->camera_fps,
                 "The camera's frame rate (frames/s); default " + typed_number(defaults.camera.frame_rate), "F");
@@ -102,6 +105,7 @@ Command setup_ball(const AddSubcommand& add_subcommand) {
             o.trajectory = f->trajectory;
             o.time = number_flag(f->time, o.time);
             o.fps = number_flag(f->fps, o.fps);
+            o.frames = f->fps.given();
             o.mp4 = f->mp4;
             o.no_png = f->no_png;
             o.camera.frame_rate = number_flag(f->camera_fps, o.camera.frame_rate);

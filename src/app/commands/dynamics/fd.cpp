@@ -201,7 +201,7 @@ ExitStatus run_fd(const FdOptions& options, Context& ctx) {
   throw_if_invalid(find_fd_option_error(options));
   if (options.mp4 && ctx.common.no_images) throw InputError("--mp4 needs the frames: it cannot go with --no-images");
   Simulation sim = set_up_simulation(options);
-  const bool images = !ctx.common.no_images;
+  const bool images = !ctx.common.no_images && (options.frames || options.mp4);
   // One frame per 1 / fps of simulated time, plus the last state.
   if (images && sim.options.duration * options.fps + 2.0 > kMaxFrames)
     throw InputError("--fps " + shortest(options.fps) + " over " + shortest(sim.options.duration) +

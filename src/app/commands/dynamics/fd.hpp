@@ -40,6 +40,9 @@ struct FdOptions {
   double fps = 30.0;                     ///< `--fps`: frames per second of simulated time, at most kMaxFramesPerSecond
   bool mp4 = false;                      ///< `--mp4`: encode fd.mp4 with ffmpeg from PATH
   bool no_png = false;                   ///< `--no-png` (with `mp4`): fd.mp4 only, no frames
+  /// Render the frames fd_frames/: set by `--fps` or `--mp4`, and by option 6 of the menu, whose
+  /// animation they are (docs/interface.md "fd (option 6)"); else fd_trajectory.csv only.
+  bool frames = false;
 };
 
 /// What is wrong with `options`: no forces, expressions that do not parse, a time, time step

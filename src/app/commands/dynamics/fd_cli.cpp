@@ -37,16 +37,21 @@ Command setup_fd(const AddSubcommand& add_subcommand) {
     bool mp4 = false, no_png = false;
   };
   auto f = std::make_shared<Flags>();
-  CLI::App* sub = add_subcommand("fd",
-                                 "Option 6: forward dynamics from actuator forces: writes fd_trajectory.csv and "
-                                 "fd_frames/frame_0001.png ... (--fps per second of simulated time)");
+  CLI::App* sub =
+      add_subcommand("fd",
+                     "Option 6: forward dynamics from actuator forces: writes fd_trajectory.csv, and with --fps or "
+                     "--mp4 the frames fd_frames/frame_0001.png ... (--fps per second of simulated time)");
   add_fd_flags(sub, f->fd);
   add_text_flag(sub, "--fps", f->fps,
-                "Frames per second of simulated time (and of fd.mp4); default " + typed_number(FdOptions{}.fps), "F");
+                "Writes the frames fd_frames/, this many per second of simulated time (and of fd.mp4); "
+                "with --mp4 alone " +
+                    typed_number(FdOptions{}.fps),
+                "F");
   add_mp4_switches(sub, f->mp4, f->no_png, "fd.mp4");
   return {sub, [f](Context& ctx) {
             FdOptions o = fd_options(f->fd);
             o.fps = number_flag(f->fps, o.fps);
+            o.frames = f->fps.given();
             o.mp4 = f->mp4;
             o.no_png = f->no_png;
             return run_fd(o, ctx);

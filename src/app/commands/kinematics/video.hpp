@@ -18,7 +18,10 @@ namespace hexaglide::app {
 inline constexpr int kMinFrames = 2;
 
 struct VideoOptions {
-  Pose to = reference_pose();        ///< `--to`: the final pose of the default motion
+  /// `--to`: the final pose of the default motion. By default one that moves every coordinate a
+  /// user sees (100 mm over, 50 up, a tilt and a turn), reachable on the thesis' robot and
+  /// assets/robots/lab.json, so that option 3 with every default shows the robot moving.
+  Pose to{100.0, 50.0, 450.0, 0.1, 0.0, 0.2};
   int frames = 60;                   ///< `--frames`, kMinFrames to kMaxFrames (default motion only)
   std::filesystem::path trajectory;  ///< `--trajectory`; empty: the default motion to `to` and back
   double fps = 30.0;                 ///< `--fps`, for video.mp4, at most kMaxFramesPerSecond

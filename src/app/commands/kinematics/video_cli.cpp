@@ -19,7 +19,8 @@ Command setup_video(const AddSubcommand& add_subcommand) {
                                  "Option 3: frames video/frame_0001.png ... of the robot moving from the reference "
                                  "pose to --to and back (or along --trajectory); the frames of an earlier video in "
                                  "the output directory are removed first");
-  add_text_flag(sub, "--to", f->to, "The final pose; default the reference pose", "POSE");
+  add_text_flag(sub, "--to", f->to, "The final pose, x,y,z,rx,ry,rz (mm, rad); default " + flag_value(defaults.to),
+                "POSE");
   add_text_flag(sub, "--frames", f->frames,
                 "Number of frames, " + std::to_string(kMinFrames) + " to " + std::to_string(kMaxFrames) + "; default " +
                     std::to_string(defaults.frames),
