@@ -8,4 +8,8 @@ namespace hexaglide::detail {
 /// decimals, which print a small moment as 0.000000.
 std::string short_text(double value);
 
+/// A count held in a double (grid columns) in a message: every digit up to 1e15 ("318615591",
+/// not "318615591.000000" nor "3.186e+08"), short_text beyond.
+std::string count_text(double value);
+
 }  // namespace hexaglide::detail

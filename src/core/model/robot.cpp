@@ -22,6 +22,13 @@ std::string short_text(double value) {
   return text;
 }
 
+std::string count_text(double value) {
+  if (!(std::abs(value) < 1e15)) return short_text(value);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f", value);
+  return text;
+}
+
 }  // namespace detail
 
 namespace {
@@ -92,7 +99,7 @@ std::optional<ParameterError> find_ball_error(const RobotParameters& p) {
     return ParameterError{"ball.radius",
                           "the ball is larger than the plate: its radius must be less than the "
                           "face's inradius (" +
-                              std::to_string(inradius) + " mm)"};
+                              detail::short_text(inradius) + " mm)"};
   return std::nullopt;
 }
 

@@ -15,6 +15,7 @@
 
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/workspace/workspace.hpp"
+#include "model/message_text.hpp"
 #include "planar_region.hpp"
 
 namespace hexaglide {
@@ -34,12 +35,12 @@ bool is_singular_pose(const Robot& robot, const Pose& q) {
 
 std::optional<std::string> find_scan_option_error(const Robot& robot, const SingularityScanOptions& o) {
   if (!(o.max_angle > 0.0 && o.max_angle <= std::numbers::pi))
-    return "the maximum rotation angle must be in (0, pi] rad, not " + std::to_string(o.max_angle);
+    return "the maximum rotation angle must be in (0, pi] rad, not " + detail::short_text(o.max_angle);
   if (!(std::isfinite(o.step) && o.step > 0.0))
-    return "the step must be a positive finite number of mm, not " + std::to_string(o.step);
+    return "the step must be a positive finite number of mm, not " + detail::short_text(o.step);
   if (!(workspace_column_count(robot, o.step) <= kMaxWorkspaceColumns))
-    return "a step of " + std::to_string(o.step) + " mm gives more than " + std::to_string(kMaxWorkspaceColumns) +
-           " columns";
+    return "a step of " + detail::short_text(o.step) + " mm gives more than " +
+           detail::count_text(kMaxWorkspaceColumns) + " columns";
   if (!(o.axes >= 1 && o.axes <= 100000)) return "the number of axes must be 1 to 100000";
   if (!(o.angle_spacing >= 1e-4 && o.angle_spacing <= std::numbers::pi))
     return "the angle spacing must be in [1e-4, pi] rad";
@@ -52,8 +53,8 @@ std::optional<std::string> find_scan_option_error(const Robot& robot, const Sing
   for (int i = 0; i < kLegs; ++i) {
     const Vector3& a = robot.leg(i).rail_direction_W;
     if (a.x() != 0.0 || a.y() != 0.0)
-      return "leg " + std::to_string(i + 1) + "'s rail is tilted (direction " + std::to_string(a.x()) + ", " +
-             std::to_string(a.y()) + ", " + std::to_string(a.z()) +
+      return "leg " + std::to_string(i + 1) + "'s rail is tilted (direction " + detail::short_text(a.x()) + ", " +
+             detail::short_text(a.y()) + ", " + detail::short_text(a.z()) +
              "): the singularity scan samples each column of positions at one height, which holds only for "
              "vertical rails (Phi_q then does not change along it); it cannot scan this robot";
   }

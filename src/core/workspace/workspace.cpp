@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hexaglide/kinematics/jacobian.hpp"
+#include "model/message_text.hpp"
 
 namespace hexaglide {
 
@@ -50,14 +51,16 @@ double workspace_column_count(const Robot& robot, double step) {
 
 WorkspaceGrid workspace_grid(const Robot& robot, double step) {
   if (!(std::isfinite(step) && step > 0.0))
-    throw std::invalid_argument("the grid step must be a positive finite number of mm, not " + std::to_string(step));
+    throw std::invalid_argument("the grid step must be a positive finite number of mm, not " +
+                                detail::short_text(step));
   const double columns = workspace_column_count(robot, step);
   if (!(columns <= kMaxWorkspaceColumns))
-    throw std::invalid_argument("a grid step of " + std::to_string(step) + " mm gives " + std::to_string(columns) +
-                                " columns, more than the " + std::to_string(kMaxWorkspaceColumns) + " allowed");
+    throw std::invalid_argument("a grid step of " + detail::short_text(step) + " mm gives " +
+                                detail::count_text(columns) + " columns, more than the " +
+                                detail::count_text(kMaxWorkspaceColumns) + " allowed");
   const double layers = std::floor(robot.rail_top() / step);
   if (!(layers <= 1e9))
-    throw std::invalid_argument("a grid step of " + std::to_string(step) + " mm gives too many layers");
+    throw std::invalid_argument("a grid step of " + detail::short_text(step) + " mm gives too many layers");
   double x0, x1, y0, y1;
   hexagon_box(robot, x0, x1, y0, y1);
   WorkspaceGrid g;
@@ -205,7 +208,7 @@ PointByPointWorkspace workspace_by_point_check(const Robot& robot, const Vector3
   PointByPointWorkspace w;
   w.grid = workspace_grid(robot, step);
   if (!(static_cast<double>(w.grid.points()) <= kMaxPointByPoint))
-    throw std::invalid_argument("a grid step of " + std::to_string(step) +
+    throw std::invalid_argument("a grid step of " + detail::short_text(step) +
                                 " mm gives too many points to test one by one");
   w.inside.assign(static_cast<std::size_t>(w.grid.points()), 0);
   const WorkspaceGrid& g = w.grid;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "model/message_text.hpp"
 #include "planar_region.hpp"
 
 namespace hexaglide {
@@ -26,9 +27,9 @@ constexpr double kMergeLength = 1e-6;
 void check_cut(const Vector3& rpy, double cell, double width, double height) {
   if (!rpy.allFinite()) throw std::invalid_argument("the orientation must be finite");
   if (!(std::isfinite(cell) && cell > 0.0))
-    throw std::invalid_argument("the cell must be a positive finite number of mm, not " + std::to_string(cell));
+    throw std::invalid_argument("the cell must be a positive finite number of mm, not " + detail::short_text(cell));
   if (!((width / cell + 3.0) * (height / cell + 3.0) <= kMaxCells))
-    throw std::invalid_argument("a cell of " + std::to_string(cell) + " mm gives too many cells");
+    throw std::invalid_argument("a cell of " + detail::short_text(cell) + " mm gives too many cells");
 }
 
 /// A grid of `cell` over [lo, hi] with one cell to spare on each side (so that its outer
