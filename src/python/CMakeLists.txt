@@ -30,6 +30,7 @@ pybind11_add_module(hexaglide_python MODULE NO_EXTRAS
   dynamics_binding.cpp
   kinematics_binding.cpp
   module.cpp
+  property_repr.cpp
   robot_binding.cpp
   workspace_binding.cpp)
 set_target_properties(hexaglide_python PROPERTIES OUTPUT_NAME hexaglide LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/module)

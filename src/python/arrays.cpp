@@ -143,4 +143,14 @@ void define_exceptions(py::module_& m) {
   m.attr("Unreachable") = py::reinterpret_steal<py::object>(unreachable_type);
 }
 
+py::object read_only(const py::object& value) {
+  if (py::isinstance<py::array>(value)) {
+    value.attr("setflags")(py::arg("write") = false);
+  } else if (py::isinstance<py::dict>(value)) {
+    for (const auto& item : value.cast<py::dict>()) read_only(py::reinterpret_borrow<py::object>(item.second));
+    return py::module_::import("types").attr("MappingProxyType")(value);
+  }
+  return value;
+}
+
 }  // namespace hexaglide::python

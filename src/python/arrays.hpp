@@ -41,6 +41,12 @@ std::vector<double> times_argument(const py::handle& value, std::size_t min_coun
 /// An (N, width) array of doubles, or (width,) for a single row, to be filled.
 py::array_t<double> new_rows(std::size_t count, std::size_t width, bool single);
 
+/// `value` as a result's property gives it: an array made read-only (its flags, not a copy), so
+/// that writing into a read-only property is an error rather than a change of the result; a
+/// dict as a read-only view of it (types.MappingProxyType), its arrays read-only; anything
+/// else as it is.
+py::object read_only(const py::object& value);
+
 /// A pose, heights or forces as a (6,) array (a copy).
 inline py::array_t<double> six_array(const Vector6& v) { return py::array_t<double>(6, v.data()); }
 

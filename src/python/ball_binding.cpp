@@ -125,13 +125,17 @@ py::dict simulate_ball(const Robot& robot, double duration, const py::object& st
   s.controller.max_slider_acceleration = max_slider_acceleration;
   if (path == "point") {
     s.target = BallPath::point(vector2(target, "target"));
-  } else if (path == "circle" || path == "eight") {
+  } else if (path == "circle" || path == "figure8" || path == "eight") {
+    // "eight" was this module's name before it took the program's (`ball --path figure8`).
+    if (path == "eight" &&
+        PyErr_WarnEx(PyExc_DeprecationWarning, "path 'eight' is now 'figure8', as in `hexaglide ball --path`", 1) < 0)
+      throw py::error_already_set();
     require_positive("path_radius", path_radius, 1e4);
     require_positive("path_period", path_period, 1e6);
     s.target = path == "circle" ? BallPath::circle(path_radius, path_period)
                                 : BallPath::figure_eight(path_radius, path_period);
   } else {
-    throw py::value_error("path: '" + path + "' is not a path (point, circle, eight)");
+    throw py::value_error("path: '" + path + "' is not a path (point, circle, figure8)");
   }
   if (const std::optional<TiltBoxFault> fault = find_tilt_box_fault(robot, s.controller)) {
     throw py::value_error(
@@ -210,7 +214,8 @@ model B1-B9). The camera sees the ball `latency` frames late at camera_fps with 
       .def_property_readonly(
           "t", [](const PythonBallSimulation& s) { return s.plant().time(); }, "Time (s).")
       .def_property_readonly(
-          "tick", [](const PythonBallSimulation& s) { return s.plant().tick(); }, "Tick number.")
+          "tick", [](const PythonBallSimulation& s) { return s.plant().tick(); },
+          "Tick number (a count of the controller's 1 ms ticks).")
       .def_property_readonly(
           "position", [](const PythonBallSimulation& s) { return s.plant().ball().p_PQ; },
           "The ball's contact point (x, y) on the plate, platform frame (mm).")
@@ -253,7 +258,7 @@ model B1-B9). The camera sees the ball `latency` frames late at camera_fps with 
         py::arg("latency") = 2.0, py::arg("noise") = 0.5, py::arg("seed") = 1, py::arg("max_tilt") = 0.15,
         py::arg("max_slider_speed") = 400.0, py::arg("max_slider_acceleration") = 5000.0,
         R"(A whole run of the reference controller (`hexaglide ball`): the ball from `start` (mm,
-platform frame) held at `target` (path "point") or led along a "circle" or "eight" of
+platform frame) held at `target` (path "point") or led along a "circle" or "figure8" of
 path_radius mm and path_period s, with an optional kick (mm/s) at kick_time (s).
 Returns a dict: the columns of ball.csv as arrays (t, xp, yp, xw, yw, zw, xe, ye, x, y, z, rx,
 ry, rz, z1..z6, normal_force, friction_use), "stopped" (None, or why the run ended) and

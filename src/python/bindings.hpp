@@ -12,5 +12,7 @@ void bind_dynamics(pybind11::module_& m);
 void bind_ball(pybind11::module_& m);
 void bind_calibration(pybind11::module_& m);
 void bind_identification(pybind11::module_& m);
+/// A repr for every type of `m` that words none of its own (property_repr.cpp): called last.
+void add_property_reprs(pybind11::module_& m);
 
 }  // namespace hexaglide::python

@@ -100,7 +100,7 @@ void bind_calibration(py::module_& m) {
           "rail_direction), 'sd' (None when left at nominal)}.")
       .def_property_readonly(
           "unidentifiable", [](const Calibration& c) { return unidentifiable_rows(c.result); },
-          "The combinations the measurements cannot determine: {'combination': [(name, weight)], "
+          "The combinations the measurements cannot determine, a list of dicts: {'combination': [(name, weight)], "
           "'singular_value' (relative to the largest)}; left at nominal.")
       .def_property_readonly(
           "residual_rms_before",
@@ -112,13 +112,14 @@ void bind_calibration(py::module_& m) {
           "RMS residual of the identified robot, (position mm, angle rad).")
       .def_property_readonly(
           "chi_square_per_dof", [](const Calibration& c) { return c.result.chi_square_per_dof; },
-          "Chi-square per degree of freedom: about 1 when the model and the stated noise explain the residuals.")
+          "Chi-square per degree of freedom, unitless: about 1 when the model and the stated noise explain the "
+          "residuals.")
       .def_property_readonly(
           "model_explains", [](const Calibration& c) { return c.result.model_explains; },
-          "Chi-square per degree of freedom at most 4: the residuals within twice the noise.")
+          "True when the chi-square per degree of freedom is at most 4: the residuals within twice the noise.")
       .def_property_readonly(
           "condition_number", [](const Calibration& c) { return c.result.condition_number; },
-          "Of the column-scaled identification Jacobian on the identifiable subspace.")
+          "Of the column-scaled identification Jacobian on the identifiable subspace, unitless.")
       .def("__repr__", [](const Calibration& c) {
         return "hexaglide.Calibration(parameters=" + std::to_string(c.result.parameters.size()) +
                ", unidentifiable=" + std::to_string(c.result.unidentifiable.size()) +
@@ -152,7 +153,7 @@ Raises ValueError for measurements that cannot be calibrated (too few, an unreac
           "angle_worst", [](const AccuracyMap& a) { return a.angle_worst.value; },
           "The largest 3-sigma rotation angle, rad.")
       .def_property_readonly(
-          "points", [](const AccuracyMap& a) { return a.points.size(); }, "Grid points mapped.")
+          "points", [](const AccuracyMap& a) { return a.points.size(); }, "Grid points mapped (a count).")
       .def("__repr__", [](const AccuracyMap& a) {
         return "hexaglide.Accuracy(points=" + std::to_string(a.points.size()) +
                ", position_rms=" + io::shortest(a.position_rms) + " mm, angle_rms=" + io::shortest(a.angle_rms) +

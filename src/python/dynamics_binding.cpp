@@ -206,21 +206,34 @@ t: (K,) s; poses, heights, twists: (K, 6), the platform's pose (mm, rad), the sl
 (mm) and (v_C mm/s, omega rad/s) at each step kept; stop: a DynamicsStop; reason: why it left
 the workspace ('' otherwise); exit_time: the end of the step that failed (s); peak_speed (mm/s),
 peak_angular_speed (rad/s).)")
-      .def_readonly("t", &ForwardRun::t)
-      .def_readonly("poses", &ForwardRun::poses)
-      .def_readonly("heights", &ForwardRun::heights)
-      .def_readonly("twists", &ForwardRun::twists)
-      .def_property_readonly("stop", [](const ForwardRun& r) { return r.summary.stop; })
-      .def_property_readonly("reason",
-                             [](const ForwardRun& r) {
-                               if (r.summary.stop == DynamicsStop::left_workspace)
-                                 return io::unreachable_reason(r.summary.exit_check);
-                               return r.summary.stop == DynamicsStop::completed ? std::string()
-                                                                                : std::string(describe(r.summary.stop));
-                             })
-      .def_property_readonly("exit_time", [](const ForwardRun& r) { return r.summary.exit_time; })
-      .def_property_readonly("peak_speed", [](const ForwardRun& r) { return r.summary.peak_speed; })
-      .def_property_readonly("peak_angular_speed", [](const ForwardRun& r) { return r.summary.peak_angular_speed; });
+      .def_property_readonly(
+          "t", [](const ForwardRun& r) { return read_only(r.t); }, "(K,): the time of each step kept (s).")
+      .def_property_readonly(
+          "poses", [](const ForwardRun& r) { return read_only(r.poses); },
+          "(K, 6): the platform's pose at each (mm, rad).")
+      .def_property_readonly(
+          "heights", [](const ForwardRun& r) { return read_only(r.heights); },
+          "(K, 6): the slider heights at each (mm).")
+      .def_property_readonly(
+          "twists", [](const ForwardRun& r) { return read_only(r.twists); },
+          "(K, 6): (v_C mm/s, omega rad/s) at each, world frame.")
+      .def_property_readonly(
+          "stop", [](const ForwardRun& r) { return r.summary.stop; }, "A DynamicsStop: why the run ended.")
+      .def_property_readonly(
+          "reason",
+          [](const ForwardRun& r) {
+            if (r.summary.stop == DynamicsStop::left_workspace) return io::unreachable_reason(r.summary.exit_check);
+            return r.summary.stop == DynamicsStop::completed ? std::string() : std::string(describe(r.summary.stop));
+          },
+          "Why it left the workspace, as the program words it ('' when completed).")
+      .def_property_readonly(
+          "exit_time", [](const ForwardRun& r) { return r.summary.exit_time; },
+          "The end of the step that failed (s); 0 when completed.")
+      .def_property_readonly(
+          "peak_speed", [](const ForwardRun& r) { return r.summary.peak_speed; }, "The largest |v_C| (mm/s).")
+      .def_property_readonly(
+          "peak_angular_speed", [](const ForwardRun& r) { return r.summary.peak_angular_speed; },
+          "The largest |omega| (rad/s).");
   m.def("forward_dynamics", &forward_dynamics, py::arg("robot"), py::arg("forces"), py::arg("t_end") = 1.0,
         py::arg("dt") = 1e-3, py::arg("initial") = py::none(), py::arg("reject_singular") = true,
         R"(Forward dynamics (thesis section 8.1, option 6): the platform's motion under actuator
@@ -238,10 +251,20 @@ forces: (N, 6) N; slider_velocity, slider_acceleration: (N, 6), mm/s and mm/s^2 
 down the rail); sizing: a dict with the keys of `id --json`: max_abs_force, max_abs_force_time,
 rms_force, max_abs_slider_speed, max_abs_power (each (6,): N, s, N, mm/s, W), and with a drive
 max_abs_motor_torque, rms_motor_torque (N m) and max_abs_motor_speed (rpm).)")
-      .def_readonly("forces", &InverseRun::forces)
-      .def_readonly("slider_velocity", &InverseRun::slider_velocity)
-      .def_readonly("slider_acceleration", &InverseRun::slider_acceleration)
-      .def_readonly("sizing", &InverseRun::sizing);
+      .def_property_readonly(
+          "forces", [](const InverseRun& r) { return read_only(r.forces); },
+          "(N, 6): the actuator forces (N, positive pushes the slider down).")
+      .def_property_readonly(
+          "slider_velocity", [](const InverseRun& r) { return read_only(r.slider_velocity); },
+          "(N, 6): the sliders' velocities (mm/s, positive down the rail).")
+      .def_property_readonly(
+          "slider_acceleration", [](const InverseRun& r) { return read_only(r.slider_acceleration); },
+          "(N, 6): their accelerations (mm/s^2, positive down the rail).")
+      .def_property_readonly(
+          "sizing", [](const InverseRun& r) { return read_only(r.sizing); },
+          "A dict with the keys of `id --json`: max_abs_force, max_abs_force_time, rms_force, max_abs_slider_speed, "
+          "max_abs_power (each (6,): N, s, N, mm/s, W), and with a drive max_abs_motor_torque, rms_motor_torque (N m) "
+          "and max_abs_motor_speed (rpm).");
   m.def("inverse_dynamics", &inverse_dynamics, py::arg("robot"), py::arg("t"), py::arg("poses"),
         R"(Inverse dynamics (thesis section 8.2, option 8): the forces that make the platform follow
 poses (N, 6; mm, rad) at times t (N,; s, strictly increasing, any spacing, N >= 3), the

@@ -159,9 +159,9 @@ void bind_identification(py::module_& m) {
           "Each leg's force noise estimated from its residuals, N.")
       .def_property_readonly(
           "condition_number", [](const Identification& i) { return i.result.condition_number; },
-          "Of the stacked base regressor, each column scaled to unit length.")
+          "Of the stacked base regressor, each column scaled to unit length, unitless.")
       .def_property_readonly(
-          "samples", [](const Identification& i) { return i.result.samples; }, "Rows of the log.")
+          "samples", [](const Identification& i) { return i.result.samples; }, "Rows of the log (a count).")
       .def("__repr__", [](const Identification& i) {
         return "hexaglide.Identification(samples=" + std::to_string(i.result.samples) +
                ", parameters=" + std::to_string(i.result.base.size()) +

@@ -186,13 +186,27 @@ iterations, errors: steps taken and the final residual |z(q) - z| (mm) of each r
 status: an int8 array of FkStatus values (or one FkStatus); converged: a boolean mask;
 reachable: converged and inside the workspace; history: for one set of heights, the residual
 at the start and after each step (mm), else None.)")
-      .def_readonly("poses", &FkSolutions::poses)
-      .def_readonly("iterations", &FkSolutions::iterations)
-      .def_readonly("errors", &FkSolutions::errors)
-      .def_readonly("status", &FkSolutions::status)
-      .def_readonly("converged", &FkSolutions::converged)
-      .def_readonly("reachable", &FkSolutions::reachable)
-      .def_readonly("history", &FkSolutions::history);
+      .def_property_readonly(
+          "poses", [](const FkSolutions& r) { return read_only(r.poses); },
+          "(N, 6) or (6,): the poses, mm and rad (the last iterate where a solve failed).")
+      .def_property_readonly(
+          "iterations", [](const FkSolutions& r) { return read_only(r.iterations); },
+          "Steps taken for each row (a count).")
+      .def_property_readonly(
+          "errors", [](const FkSolutions& r) { return read_only(r.errors); },
+          "The final residual |z(q) - z| of each row (mm).")
+      .def_property_readonly(
+          "status", [](const FkSolutions& r) { return read_only(r.status); },
+          "An int8 array of FkStatus values (or one FkStatus).")
+      .def_property_readonly(
+          "converged", [](const FkSolutions& r) { return read_only(r.converged); },
+          "A boolean mask (or one bool): the row's solve converged.")
+      .def_property_readonly(
+          "reachable", [](const FkSolutions& r) { return read_only(r.reachable); },
+          "A boolean mask (or one bool): True where converged and inside the workspace.")
+      .def_property_readonly(
+          "history", [](const FkSolutions& r) { return read_only(r.history); },
+          "For one set of heights, the residual at the start and after each step (mm); else None.");
 
   m.def("fk", &fk, py::arg("robot"), py::arg("heights"), py::arg("initial") = py::none(), py::arg("method") = "newton",
         py::arg("tolerance") = 1e-9, py::arg("max_iterations") = 100,
@@ -216,13 +230,25 @@ phi_q: Phi_q (6, 6); phi_lambda: the diagonal of Phi_Lambda (6,);
 det_phi_q: det(Phi_q) (mm^3); scaled_det_phi_q: unit-free (rotational columns / s_2);
 condition_number: of Jac scaled (option 4's figure); phi_q_condition_number: closeness to a
 direct singularity (infinite at one).)")
-      .def_readonly("jac", &JacobianAnalysis::jinv)
-      .def_readonly("phi_q", &JacobianAnalysis::phi_q)
-      .def_readonly("phi_lambda", &JacobianAnalysis::phi_lambda)
-      .def_readonly("det_phi_q", &JacobianAnalysis::det_phi_q)
-      .def_readonly("scaled_det_phi_q", &JacobianAnalysis::scaled_det_phi_q)
-      .def_readonly("condition_number", &JacobianAnalysis::condition_number)
-      .def_readonly("phi_q_condition_number", &JacobianAnalysis::phi_q_condition_number);
+      .def_readonly("jac", &JacobianAnalysis::jinv,
+                    "Jinv (6, 6): lambda_dot (mm/s) = Jac (v_C mm/s, omega rad/s); rows [n_i^T, (n_i x B_iC)^T] / "
+                    "(a_i^T n_i): option 4's Jac.")
+      .def_readonly(
+          "phi_q", &JacobianAnalysis::phi_q,
+          "Phi_q (6, 6), rows [n_i^T, (n_i x B_iC)^T] (n_i unitless, B_iC in mm); singular at direct singularities.")
+      .def_readonly(
+          "phi_lambda", &JacobianAnalysis::phi_lambda,
+          "The diagonal of Phi_Lambda = -diag(a_i^T n_i) (6,), unitless; 0 where a bar is perpendicular to its rail.")
+      .def_readonly("det_phi_q", &JacobianAnalysis::det_phi_q, "det(Phi_q), raw (mm^3): what option 4 prints.")
+      .def_readonly("scaled_det_phi_q", &JacobianAnalysis::scaled_det_phi_q,
+                    "det(Phi_q) with its rotational columns divided by the joint radius s_2: unitless (-2.204756 at "
+                    "the Fig. 5.2 pose).")
+      .def_readonly("condition_number", &JacobianAnalysis::condition_number,
+                    "The 2-norm condition number of Jac with its rotational columns divided by s_2, unitless (option "
+                    "4's figure; inf where singular).")
+      .def_readonly(
+          "phi_q_condition_number", &JacobianAnalysis::phi_q_condition_number,
+          "The scaled Phi_q's condition number, unitless: closeness to a direct singularity (infinite at one).");
   m.def("jacobian", &jacobian, py::arg("robot"), py::arg("pose"),
         R"(The Jacobian analysis at one pose (mm, rad): a Jacobian. As `hexaglide jacobian`, raises
 hexaglide.Unreachable with its reason for a pose outside the workspace (docs/model.md: a bar
@@ -242,8 +268,9 @@ below the floor) or where Jac is undefined (a bar horizontal).
       .value("bar_too_flat", PoseFault::bar_too_flat)
       .value("direct_singularity", PoseFault::direct_singularity);
   py::class_<PoseCheck>(m, "PoseCheck", "Whether a pose is in the workspace, and if not why and where.")
-      .def_property_readonly("inside", &PoseCheck::inside)
-      .def_readonly("fault", &PoseCheck::fault)
+      .def_property_readonly("inside", &PoseCheck::inside, "True when the pose is in the workspace.")
+      .def_readonly("fault", &PoseCheck::fault,
+                    "A PoseFault: the first condition the pose fails (PoseFault.none inside).")
       .def_property_readonly(
           "reason", [](const PoseCheck& c) { return c.inside() ? std::string() : io::unreachable_reason(c); },
           "The program's wording of the fault ('' inside).")
@@ -261,7 +288,8 @@ below the floor) or where Jac is undefined (a bar horizontal).
           "heights", [](const PoseCheck& c) { return six_array(c.ik.z); }, "The pose's slider heights (mm).")
       .def("__bool__", &PoseCheck::inside)
       .def("__repr__", [](const PoseCheck& c) {
-        return c.inside() ? std::string("PoseCheck(inside)") : "PoseCheck(" + io::unreachable_reason(c) + ")";
+        return c.inside() ? std::string("hexaglide.PoseCheck(inside)")
+                          : "hexaglide.PoseCheck(" + io::unreachable_reason(c) + ")";
       });
   m.def("check_pose", &check, py::arg("robot"), py::arg("pose"), py::arg("reject_singular") = false,
         py::arg("min_bar_angle") = 0.0,

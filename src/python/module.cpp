@@ -27,4 +27,5 @@ message; a pose outside the workspace raises hexaglide.Unreachable, a ValueError
   hexaglide::python::bind_ball(m);
   hexaglide::python::bind_calibration(m);
   hexaglide::python::bind_identification(m);
+  hexaglide::python::add_property_reprs(m);
 }

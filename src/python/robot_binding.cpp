@@ -67,61 +67,88 @@ void bind_robot(py::module_& m) {
   });
 
   py::class_<PlatformParameters>(m, "PlatformParameters", "The platform (mm, kg): robot-file keys platform.*.")
-      .def_readonly("circumradius", &PlatformParameters::circumradius)
-      .def_readonly("short_bar_position", &PlatformParameters::short_bar_position)
-      .def_readonly("short_bar_length", &PlatformParameters::short_bar_length)
-      .def_readonly("mass", &PlatformParameters::mass)
-      .def_readonly("thickness", &PlatformParameters::thickness)
+      .def_readonly("circumradius", &PlatformParameters::circumradius,
+                    "R_p, the platform triangle's circumradius (mm; platform.circumradius).")
+      .def_readonly("short_bar_position", &PlatformParameters::short_bar_position,
+                    "Where each short bar sits along its side, from the vertex (mm; platform.short_bar_position).")
+      .def_readonly("short_bar_length", &PlatformParameters::short_bar_length,
+                    "The short bars' length (mm; platform.short_bar_length).")
+      .def_readonly("mass", &PlatformParameters::mass, "The platform's mass (kg; platform.mass).")
+      .def_readonly("thickness", &PlatformParameters::thickness,
+                    "The plate's thickness as drawn, and the ball's face height (mm; platform.thickness).")
       .def_readonly("centre_of_mass", &PlatformParameters::centre_of_mass,
                     "c', the platform's centre of mass (platform frame, mm; platform.centre_of_mass), or None: C.")
       .def_readonly("inertia", &PlatformParameters::inertia,
                     "(3, 3): the inertia tensor about C (platform frame, kg m^2; platform.inertia), or None: "
                     "the thesis' thin plate of mass.");
   py::class_<BallParameters>(m, "BallParameters", "The ball (mm, kg): robot-file keys ball.*.")
-      .def_readonly("radius", &BallParameters::radius)
-      .def_readonly("mass", &BallParameters::mass)
-      .def_readonly("inertia_ratio", &BallParameters::inertia_ratio)
-      .def_readonly("friction", &BallParameters::friction)
-      .def_readonly("rolling_resistance", &BallParameters::rolling_resistance);
+      .def_readonly("radius", &BallParameters::radius, "The ball's radius (mm; ball.radius).")
+      .def_readonly("mass", &BallParameters::mass, "The ball's mass (kg; ball.mass).")
+      .def_readonly("inertia_ratio", &BallParameters::inertia_ratio,
+                    "I / (m r^2), unitless: 2/5 a solid ball, 2/3 a thin shell (ball.inertia_ratio).")
+      .def_readonly("friction", &BallParameters::friction,
+                    "mu, the coefficient of friction on the plate, unitless (ball.friction).")
+      .def_readonly("rolling_resistance", &BallParameters::rolling_resistance,
+                    "The rolling-resistance coefficient, unitless (ball.rolling_resistance).");
   py::class_<LegParameters>(m, "LegParameters",
                             "Slider and bar masses (kg), rail friction (N s/m, N): sliders.mass, bars.mass, "
                             "rails.viscous_friction, rails.coulomb_friction.")
-      .def_readonly("slider_mass", &LegParameters::slider_mass)
-      .def_readonly("bar_mass", &LegParameters::bar_mass)
-      .def_readonly("viscous_friction", &LegParameters::viscous_friction)
-      .def_readonly("coulomb_friction", &LegParameters::coulomb_friction);
+      .def_readonly("slider_mass", &LegParameters::slider_mass, "The slider's mass (kg; sliders.mass).")
+      .def_readonly("bar_mass", &LegParameters::bar_mass, "The bar's mass, a uniform thin rod (kg; bars.mass).")
+      .def_readonly("viscous_friction", &LegParameters::viscous_friction,
+                    "The slider's viscous friction on its rail (N s/m; rails.viscous_friction).")
+      .def_readonly("coulomb_friction", &LegParameters::coulomb_friction,
+                    "The slider's Coulomb friction on its rail (N; rails.coulomb_friction).");
   py::class_<PayloadParameters>(m, "PayloadParameters", "A point mass on the platform (kg; mm, platform frame).")
-      .def_readonly("mass", &PayloadParameters::mass)
-      .def_readonly("position", &PayloadParameters::position_P);
+      .def_readonly("mass", &PayloadParameters::mass, "The payload's mass (kg; payload.mass).")
+      .def_readonly("position", &PayloadParameters::position_P,
+                    "Where it is on the platform (platform frame, mm; payload.position).");
   py::class_<DriveParameters>(m, "DriveParameters", "The motors' drives: drives.* (screw_lead None: no drive).")
-      .def_readonly("screw_lead", &DriveParameters::screw_lead)
-      .def_readonly("efficiency", &DriveParameters::efficiency)
-      .def_readonly("rotor_inertia", &DriveParameters::rotor_inertia)
-      .def_readonly("gear_ratio", &DriveParameters::gear_ratio);
+      .def_readonly("screw_lead", &DriveParameters::screw_lead,
+                    "The ball screw's lead (mm per turn; drives.screw_lead), or None: no drive.")
+      .def_readonly("efficiency", &DriveParameters::efficiency,
+                    "The screw's efficiency, unitless in (0, 1] (drives.efficiency).")
+      .def_readonly("rotor_inertia", &DriveParameters::rotor_inertia,
+                    "The motor rotor's inertia (kg m^2; drives.rotor_inertia).")
+      .def_readonly("gear_ratio", &DriveParameters::gear_ratio,
+                    "Motor turns per screw turn, unitless (drives.gear_ratio).");
   py::class_<LimitParameters>(m, "LimitParameters",
                               "What the machine allows (None: not checked): actuators.*, joints.*, bars.diameter, "
                               "rails.diameter, max_condition_number.")
-      .def_readonly("max_slider_speed", &LimitParameters::max_slider_speed)
-      .def_readonly("max_slider_acceleration", &LimitParameters::max_slider_acceleration)
-      .def_readonly("max_force", &LimitParameters::max_force)
-      .def_readonly("slider_max_angle", &LimitParameters::slider_max_angle)
-      .def_readonly("platform_max_angle", &LimitParameters::platform_max_angle)
-      .def_readonly("bar_diameter", &LimitParameters::bar_diameter)
-      .def_readonly("rail_diameter", &LimitParameters::rail_diameter)
-      .def_readonly("max_condition_number", &LimitParameters::max_condition_number);
+      .def_readonly("max_slider_speed", &LimitParameters::max_slider_speed,
+                    "The sliders' top speed (mm/s; actuators.max_speed), or None.")
+      .def_readonly("max_slider_acceleration", &LimitParameters::max_slider_acceleration,
+                    "The sliders' top acceleration (mm/s^2; actuators.max_acceleration), or None.")
+      .def_readonly("max_force", &LimitParameters::max_force,
+                    "The largest actuator force (N; actuators.max_force), or None.")
+      .def_readonly("slider_max_angle", &LimitParameters::slider_max_angle,
+                    "The slider joints' largest bar angle (rad; joints.slider_max_angle), or None.")
+      .def_readonly("platform_max_angle", &LimitParameters::platform_max_angle,
+                    "The platform joints' largest bar angle (rad; joints.platform_max_angle), or None.")
+      .def_readonly("bar_diameter", &LimitParameters::bar_diameter,
+                    "The bars' diameter for collisions (mm; bars.diameter), or None.")
+      .def_readonly("rail_diameter", &LimitParameters::rail_diameter,
+                    "The rails' diameter for collisions (mm; rails.diameter), or None.")
+      .def_readonly("max_condition_number", &LimitParameters::max_condition_number,
+                    "The largest scaled condition number allowed, unitless (max_condition_number), or None.");
   py::class_<RobotParameters>(m, "RobotParameters", "The robot's parameters (mm, kg, m/s^2), read-only.")
-      .def_readonly("base_radius", &RobotParameters::base_radius)
-      .def_readonly("rail_offset", &RobotParameters::rail_offset)
-      .def_readonly("rail_bottom", &RobotParameters::rail_bottom)
-      .def_readonly("rail_length", &RobotParameters::rail_length)
-      .def_readonly("bar_length", &RobotParameters::bar_length)
-      .def_readonly("gravity", &RobotParameters::gravity)
-      .def_readonly("platform", &RobotParameters::platform)
-      .def_readonly("ball", &RobotParameters::ball)
-      .def_readonly("legs", &RobotParameters::legs)
-      .def_readonly("payload", &RobotParameters::payload)
-      .def_readonly("drives", &RobotParameters::drives)
-      .def_readonly("limits", &RobotParameters::limits);
+      .def_readonly("base_radius", &RobotParameters::base_radius,
+                    "R_b, the base hexagon's circumradius (mm; base_radius).")
+      .def_readonly("rail_offset", &RobotParameters::rail_offset,
+                    "d, each rail's offset from its hexagon vertex (mm; rail_offset).")
+      .def_readonly("rail_bottom", &RobotParameters::rail_bottom,
+                    "The rails' lower end above the floor (mm; rail_bottom).")
+      .def_readonly("rail_length", &RobotParameters::rail_length, "The rails' length (mm; rail_length).")
+      .def_readonly("bar_length", &RobotParameters::bar_length, "l, the bars' length (mm; bar_length).")
+      .def_readonly("gravity", &RobotParameters::gravity, "g (m/s^2; gravity).")
+      .def_readonly("platform", &RobotParameters::platform, "The platform: a PlatformParameters (mm, kg).")
+      .def_readonly("ball", &RobotParameters::ball, "The ball: a BallParameters (mm, kg).")
+      .def_readonly("legs", &RobotParameters::legs,
+                    "The six legs' masses and friction: LegParameters (kg, N s/m, N), leg 1 first.")
+      .def_readonly("payload", &RobotParameters::payload, "A PayloadParameters (kg, mm), or None: no payload.")
+      .def_readonly("drives", &RobotParameters::drives, "The motors' drives: a DriveParameters (mm, kg m^2).")
+      .def_readonly("limits", &RobotParameters::limits,
+                    "What the machine allows: a LimitParameters (mm/s, mm/s^2, N, rad, mm).");
 
   py::class_<Leg>(m, "Leg", R"(One leg of the machine as built (docs/model.md "The machine as built"), read-only:
 the robot file's legs where they give a value, the symmetric robot's where not.)")
@@ -159,10 +186,15 @@ the robot file's legs where they give a value, the symmetric robot's where not.)
 
   py::class_<Robot>(m, "Robot", R"(The Hexaglide: its parameters, one immutable value, and the points derived from them.
 
-Robot() is the thesis' robot. Robot.from_file(path) reads a robot file, Robot.from_dict(d)
-takes the same keys as a dict (docs/interface.md "Robot parameters"); every key is optional and
-defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
-      .def(py::init<>(), "The thesis' robot.")
+Robot() is the thesis' robot; Robot(bar_length=1100, platform={'mass': 4}) the thesis' robot
+with the robot file's keys given (docs/interface.md "Robot parameters"), as Robot.from_dict
+takes them; Robot.from_file(path) reads a robot file. Every key is optional and defaults to the
+thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
+      .def(py::init([](const py::kwargs& keys) {
+             return keys.empty() ? Robot() : robot_from(io::robot_parameters_from_json(json_of(keys, ""), "Robot()"));
+           }),
+           "The thesis' robot, with any robot-file key given as a keyword: Robot(bar_length=1100).\n"
+           "ValueError names the key that is wrong (unknown, not a number, or making no robot).")
       .def_static(
           "from_file", [](const std::string& path) { return Robot(io::load_robot_parameters(path)); }, py::arg("path"),
           "The robot of a robot file (JSON). ValueError names the file and the key that is wrong.")
@@ -173,7 +205,8 @@ defaults to the thesis' value. Lengths are mm, masses kg, gravity m/s^2.)")
           "The robot of a dict with the robot file's keys, e.g. {'bar_length': 1100, 'platform': {'mass': 4}}\n"
           "or {'legs': [{}, {}, {'bar_length': 1000.2}, {}, {}, {}]} (each leg's own values).\n"
           "ValueError names the key that is wrong (unknown, not a number, or making no robot).")
-      .def_property_readonly("parameters", &Robot::parameters, "The parameters (read-only).")
+      .def_property_readonly("parameters", &Robot::parameters,
+                             "The parameters, read-only: a RobotParameters (mm, kg, m/s^2).")
       .def_property_readonly(
           "legs", [](const Robot& r) { return r.legs(); },
           "The six legs as built (Leg: each one's rail, bar, platform joint, encoder offset, masses and "

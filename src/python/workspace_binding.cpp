@@ -80,17 +80,33 @@ volume: mm^3 (the exact interval lengths of every column times step^2); count: g
 inside; bounds_min, bounds_max: the box of those points (mm); points: (M, 3) the points (mm);
 condition: (M,) the scaled Phi_q's condition number at each; max_condition,
 max_condition_position: the worst of it and where.)")
-      .def_property_readonly("volume", [](const WorkspaceResult& r) { return r.workspace.volume; })
-      .def_property_readonly("count", [](const WorkspaceResult& r) { return r.workspace.points; })
-      .def_property_readonly("step", [](const WorkspaceResult& r) { return r.workspace.grid.step; })
-      .def_property_readonly("orientation", [](const WorkspaceResult& r) { return r.workspace.orientation; })
-      .def_property_readonly("bounds_min", [](const WorkspaceResult& r) { return r.workspace.bounds_min; })
-      .def_property_readonly("bounds_max", [](const WorkspaceResult& r) { return r.workspace.bounds_max; })
-      .def_readonly("points", &WorkspaceResult::points)
-      .def_readonly("condition", &WorkspaceResult::condition)
-      .def_property_readonly("max_condition", [](const WorkspaceResult& r) { return r.workspace.max_condition.value; })
-      .def_property_readonly("max_condition_position",
-                             [](const WorkspaceResult& r) { return r.workspace.max_condition.position; });
+      .def_property_readonly(
+          "volume", [](const WorkspaceResult& r) { return r.workspace.volume; },
+          "The workspace's volume (mm^3): the exact interval lengths of every column times step^2.")
+      .def_property_readonly(
+          "count", [](const WorkspaceResult& r) { return r.workspace.points; }, "Grid points inside (a count).")
+      .def_property_readonly(
+          "step", [](const WorkspaceResult& r) { return r.workspace.grid.step; }, "The grid step (mm).")
+      .def_property_readonly(
+          "orientation", [](const WorkspaceResult& r) { return r.workspace.orientation; },
+          "The fixed orientation (rx, ry, rz) (rad).")
+      .def_property_readonly(
+          "bounds_min", [](const WorkspaceResult& r) { return r.workspace.bounds_min; },
+          "The box of the points inside: its lower corner (mm).")
+      .def_property_readonly(
+          "bounds_max", [](const WorkspaceResult& r) { return r.workspace.bounds_max; }, "Its upper corner (mm).")
+      .def_property_readonly(
+          "points", [](const WorkspaceResult& r) { return read_only(r.points); },
+          "(M, 3): the grid points inside (mm); empty with keep_points=False.")
+      .def_property_readonly(
+          "condition", [](const WorkspaceResult& r) { return read_only(r.condition); },
+          "(M,): the scaled Phi_q's condition number at each point, unitless.")
+      .def_property_readonly(
+          "max_condition", [](const WorkspaceResult& r) { return r.workspace.max_condition.value; },
+          "The largest of it, unitless.")
+      .def_property_readonly(
+          "max_condition_position", [](const WorkspaceResult& r) { return r.workspace.max_condition.position; },
+          "Where it is (mm).");
   m.def("workspace", &workspace, py::arg("robot"), py::arg("orientation") = py::make_tuple(0.0, 0.0, 0.0),
         py::arg("step") = 10.0, py::arg("keep_points") = true,
         R"(The workspace for a fixed orientation (thesis chapter 6, option 5), column by column in
@@ -107,21 +123,31 @@ claim_holds: no singular pose with a rotation angle up to max_angle; first_singu
 (rad, or None) and first_singular_pose: the smallest one found, searching up to
 searched_angle; worst_condition, worst_condition_pose, min_abs_det, min_abs_det_pose: over the
 region; samples: poses evaluated.)")
-      .def_readonly("claim_holds", &SingularityScan::claim_holds)
-      .def_readonly("first_singular_angle", &SingularityScan::first_singular_angle)
-      .def_property_readonly("first_singular_pose",
-                             [](const SingularityScan& s) {
-                               return s.first_singular_angle ? py::object(six_array(s.first_singular_pose))
-                                                             : py::object(py::none());
-                             })
-      .def_readonly("searched_angle", &SingularityScan::searched_angle)
-      .def_property_readonly("worst_condition", [](const SingularityScan& s) { return s.worst_condition.value; })
-      .def_property_readonly("worst_condition_pose",
-                             [](const SingularityScan& s) { return six_array(s.worst_condition.pose); })
-      .def_property_readonly("min_abs_det", [](const SingularityScan& s) { return s.min_abs_det.value; })
-      .def_property_readonly("min_abs_det_pose", [](const SingularityScan& s) { return six_array(s.min_abs_det.pose); })
-      .def_readonly("samples", &SingularityScan::samples)
-      .def_readonly("orientations", &SingularityScan::orientations);
+      .def_readonly("claim_holds", &SingularityScan::claim_holds,
+                    "True when no singular pose was found with a rotation angle up to max_angle.")
+      .def_readonly("first_singular_angle", &SingularityScan::first_singular_angle,
+                    "The smallest rotation angle of a singular pose found (rad), or None.")
+      .def_property_readonly(
+          "first_singular_pose",
+          [](const SingularityScan& s) {
+            return s.first_singular_angle ? py::object(six_array(s.first_singular_pose)) : py::object(py::none());
+          },
+          "That pose (mm, rad), or None.")
+      .def_readonly("searched_angle", &SingularityScan::searched_angle, "The angle searched up to (rad).")
+      .def_property_readonly(
+          "worst_condition", [](const SingularityScan& s) { return s.worst_condition.value; },
+          "The largest scaled condition number over the region, unitless.")
+      .def_property_readonly(
+          "worst_condition_pose", [](const SingularityScan& s) { return six_array(s.worst_condition.pose); },
+          "Where it is (mm, rad).")
+      .def_property_readonly(
+          "min_abs_det", [](const SingularityScan& s) { return s.min_abs_det.value; },
+          "The smallest |det| of the scaled Phi_q over the region, unitless.")
+      .def_property_readonly(
+          "min_abs_det_pose", [](const SingularityScan& s) { return six_array(s.min_abs_det.pose); },
+          "Where it is (mm, rad).")
+      .def_readonly("samples", &SingularityScan::samples, "Poses evaluated (a count).")
+      .def_readonly("orientations", &SingularityScan::orientations, "Orientations sampled (a count).");
   const SingularityScanOptions d;
   m.def("singularity_scan", &singularity_scan, py::arg("robot"), py::arg("max_angle") = d.max_angle,
         py::arg("step") = d.step, py::arg("axes") = d.axes, py::arg("angle_spacing") = d.angle_spacing,

@@ -5,6 +5,7 @@
 /// certifier's outward-rounded interval arithmetic (README "fk --all"). Offline analysis:
 /// allocates, runs up to seconds; no I/O.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -98,6 +99,11 @@ std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, cons
 /// angles. Refuses (nothing searched, not complete, a note) when the floating-point unit fails
 /// the rounding probe. Throws std::invalid_argument with find_assembly_mode_error's message.
 AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {});
+
+/// The index in modes.solutions of the mode at `pose` (C within 1e-6 mm of it, the same
+/// rotation within 1e-6 rad): the one a local solver's answer is, e.g. Newton's forward
+/// kinematics from the reference pose ("Newton's" in `fk --all`); nothing when none is.
+std::optional<std::size_t> solution_at(const AssemblyModes& modes, const Pose& pose);
 
 /// The completeness proof checked again from the record of a search run with record_leaves:
 /// the search replayed from the domain's boxes, each box met either split as recorded, or a

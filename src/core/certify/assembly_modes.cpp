@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include "certify/box_model_detail.hpp"
@@ -686,6 +687,16 @@ std::optional<std::string> find_completeness_gap(const Robot& robot, const Slide
   }
   if (modes.undecided_boxes > 0) return std::to_string(modes.undecided_boxes) + " boxes are undecided";
   if (!modes.undecided_zeros.empty()) return std::to_string(modes.undecided_zeros.size()) + " zeros are undecided";
+  return std::nullopt;
+}
+
+std::optional<std::size_t> solution_at(const AssemblyModes& modes, const Pose& pose) {
+  const Matrix3 R = platform_rotation(pose);
+  for (std::size_t k = 0; k < modes.solutions.size(); ++k) {
+    const AssemblyMode& m = modes.solutions[k];
+    if ((m.pose.position() - pose.position()).norm() < 1e-6 && Eigen::AngleAxisd(m.R_WP.transpose() * R).angle() < 1e-6)
+      return k;
+  }
   return std::nullopt;
 }
 

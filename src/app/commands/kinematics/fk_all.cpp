@@ -32,8 +32,9 @@ Distance distance_between(const AssemblyMode& m, const Pose& newton) {
 struct Row {
   AssemblyMode mode;
   std::optional<Distance> from_newton;
-  /// The pose Newton's method reaches (within rounding of the proven one).
-  bool is_newtons() const { return from_newton && from_newton->position < 1e-6; }
+  /// The pose Newton's method reaches (within rounding of the proven one: solution_at).
+  bool newtons = false;
+  bool is_newtons() const { return newtons; }
 };
 
 std::string condition_text(double c) { return std::isfinite(c) ? significant(c, 4) : std::string("inf"); }
@@ -75,9 +76,13 @@ ExitStatus run_fk_all(const FkAllOptions& options, Context& ctx) {
     throw InputError("--actuators: " + *e);
   const FkResult newton = forward_kinematics(ctx.robot, options.actuators, FkOptions{});
   const AssemblyModes modes = all_assembly_modes(ctx.robot, options.actuators, options.search);
+  const std::optional<std::size_t> newtons = newton.converged() ? solution_at(modes, newton.pose) : std::nullopt;
   std::vector<Row> rows;
-  for (const AssemblyMode& m : modes.solutions)
-    rows.push_back({m, newton.converged() ? std::optional<Distance>(distance_between(m, newton.pose)) : std::nullopt});
+  for (std::size_t k = 0; k < modes.solutions.size(); ++k) {
+    const AssemblyMode& m = modes.solutions[k];
+    rows.push_back({m, newton.converged() ? std::optional<Distance>(distance_between(m, newton.pose)) : std::nullopt,
+                    newtons == k});
+  }
   // Reachable first, then nearest to the Newton pose.
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
     if (a.mode.check.inside() != b.mode.check.inside()) return a.mode.check.inside();
