@@ -60,7 +60,12 @@ std::string Prompter::read_answer(const std::string& prompt, std::string_view qu
     bool too_long = false;
     std::optional<std::string> line =
         read_line(prompt, &too_long, editor_ != nullptr ? history_kind(question) : std::string());
-    if (!line) throw EndOfInput("end of input in the middle of an option, at: " + std::string(question));
+    if (!line) {
+      // Ctrl-D in the editor goes back to the menu as Ctrl-C does (docs/interface.md "The
+      // menu"); the menu's own read then sees a terminal that went away as the end.
+      if (editor_ != nullptr) throw PromptInterrupted();
+      throw EndOfInput("end of input in the middle of an option, at: " + std::string(question));
+    }
     if (!too_long) return *std::move(line);
     bad_value("the line is longer than " + std::to_string(kMaxLine) + " characters");
   }

@@ -16,8 +16,9 @@ namespace hexaglide::app {
 
 class LineEditor;
 
-/// Ctrl-C at a prompt (at a terminal, with line editing): the menu abandons the option and
-/// shows itself again; at the menu's own prompt it leaves. Not an error: no status of its own.
+/// Ctrl-C at a prompt, or Ctrl-D at an option's prompt (at a terminal, with line editing):
+/// the menu abandons the option and shows itself again; Ctrl-C at the menu's own prompt
+/// leaves. Not an error: no status of its own.
 class PromptInterrupted : public std::exception {
  public:
   const char* what() const noexcept override { return "interrupted at a prompt"; }
@@ -45,8 +46,8 @@ class Prompter {
   /// Asks "`question` [`default_text`]: " until `parse` (text -> T, throwing ValueError)
   /// accepts the answer; an empty answer is `default_text`. At a terminal a bad value is
   /// reported and the question asked again; when piped it throws InputError (status 2). End
-  /// of input throws EndOfInput, Ctrl-C in the editor PromptInterrupted. Each question has the
-  /// history of its kind (history_kind(question)).
+  /// of input throws EndOfInput; Ctrl-C or Ctrl-D in the editor PromptInterrupted. Each
+  /// question has the history of its kind (history_kind(question)).
   template <class Parse>
   auto ask(std::string_view question, std::string_view default_text, Parse&& parse)
       -> decltype(parse(std::string_view{})) {
@@ -61,11 +62,14 @@ class Prompter {
     }
   }
 
- private:
-  /// A line for `ask`: throws EndOfInput at the end of input; a too long line is a bad value.
-  std::string read_answer(const std::string& prompt, std::string_view question);
-  /// Reports a bad value: at a terminal on `err` (the caller asks again), else throws InputError.
+  /// Reports a bad value: at a terminal "bad value: MESSAGE; try again" on `err` (the caller
+  /// asks again), else throws InputError("bad value: MESSAGE").
   void bad_value(const std::string& message);
+
+ private:
+  /// A line for `ask`: throws EndOfInput at the end of input (PromptInterrupted for the
+  /// editor's Ctrl-D); a too long line is a bad value.
+  std::string read_answer(const std::string& prompt, std::string_view question);
 
   std::istream& in_;
   std::ostream& out_;
