@@ -210,7 +210,9 @@ int run_cli(int argc, const char* const* argv, std::istream& in, std::ostream& o
     try {
       return announcing_written(ctx.output, [&] { return chosen->run(ctx); });
     } catch (const OptionInputError& e) {
-      // An angle refused is quoted as it was typed ("got pi", not "got 3.14159").
+      // An angle refused is quoted as it was typed ("got pi", not "got 3.14159"); any other
+      // message stands as the command wrote it.
+      if (!e.error.quote_typed) throw;
       throw InputError(describe(e.error, typed_text(*chosen->app, e.error.option)));
     }
   });

@@ -1,6 +1,9 @@
 #include "menu.hpp"
 
+#include <algorithm>
 #include <array>
+#include <functional>
+#include <initializer_list>
 #include <ostream>
 #include <span>
 #include <string>
@@ -70,24 +73,60 @@ Pose ask_pose(Prompter& prompter, const Pose& defaults) {
 
 namespace {
 
-/// Options 6 and 7's prompts (docs/interface.md): forces, simulation time, time step. The
-/// default forces hold the platform still at the reference pose: tau_i = -m g / 6
-/// (docs/model.md "Rigid-body dynamics of the platform").
-FdOptions ask_fd(const Context& ctx, Prompter& prompter) {
+/// One question of an option: the option it answers, as OptionError names it ("step"), and
+/// how to ask it (the answer goes into the option's options).
+struct Question {
+  std::string_view option;
+  std::function<void()> ask;
+};
+
+/// Asks `questions` in order, then returns `run()`. At a terminal, when the run refuses an
+/// answer as bad input (an OptionInputError naming one of the questions: a grid step too fine,
+/// a file that is no trajectory, a force not finite), it is said as a bad value is, that
+/// question is asked again, the other answers kept, and the option runs again
+/// (docs/interface.md "The menu"). Piped, the refusal propagates (status 2, as before).
+ExitStatus ask_then_run(Prompter& prompter, std::initializer_list<Question> questions,
+                        const std::function<ExitStatus()>& run) {
+  for (const Question& q : questions) q.ask();
+  for (;;) {
+    try {
+      return run();
+    } catch (const OptionInputError& e) {
+      const auto refused = std::find_if(questions.begin(), questions.end(),
+                                        [&](const Question& q) { return q.option == e.error.option; });
+      if (!prompter.interactive() || refused == questions.end()) throw;
+      prompter.bad_value(describe_value(e.error));
+      refused->ask();
+    }
+  }
+}
+
+/// Options 6 and 7's questions (docs/interface.md), answered into `o`: forces, simulation
+/// time, time step. The default forces hold the platform still at the reference pose:
+/// tau_i = -m g / 6 (docs/model.md "Rigid-body dynamics of the platform").
+std::array<Question, 3> fd_questions(const Context& ctx, Prompter& prompter, FdOptions& o) {
   const RobotParameters& p = ctx.robot.parameters();
   std::array<double, kLegs> hold;
   hold.fill(-p.platform.mass * p.gravity / 6.0);
-  FdOptions o;
   // Kept as typed: find_fd_option_error parses them, run_fd compiles them.
   const auto as_typed = [](std::string_view text) { return std::string(text); };
-  o.forces =
-      prompter.ask("Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]",
-                   typed(hold), checked(o, &FdOptions::forces, as_typed, find_fd_option_error));
-  o.time = prompter.ask("Enter the simulation time in s", shortest(kDefaultSimulationTime),
-                        checked(o, &FdOptions::time, parse_scalar, find_fd_option_error));
-  o.dt = prompter.ask("Enter the time step in s", shortest(o.dt),
-                      checked(o, &FdOptions::dt, parse_scalar, find_fd_option_error));
-  return o;
+  // Each checked against the answers given so far (a time step at most the time).
+  return {
+      Question{"forces",
+               [&prompter, &o, hold, as_typed] {
+                 o.forces = prompter.ask(
+                     "Enter the actuator forces in N as functions of time t in s as follows [f1, f2, f3, f4, f5, f6]",
+                     typed(hold), checked(o, &FdOptions::forces, as_typed, find_fd_option_error));
+               }},
+      Question{"time",
+               [&prompter, &o] {
+                 o.time = prompter.ask("Enter the simulation time in s", shortest(kDefaultSimulationTime),
+                                       checked(o, &FdOptions::time, parse_scalar, find_fd_option_error));
+               }},
+      Question{"dt", [&prompter, &o] {
+                 o.dt = prompter.ask("Enter the time step in s", shortest(FdOptions().dt),
+                                     checked(o, &FdOptions::dt, parse_scalar, find_fd_option_error));
+               }}};
 }
 
 /// Runs menu entry `choice` (1..8) and returns its status; exceptions propagate to the guard.
@@ -121,24 +160,39 @@ ExitStatus run_entry(int choice, Context& ctx, Prompter& prompter) {
     case 5: {
       WorkspaceOptions options;
       options.orientation = ask_rotation(prompter, options.orientation);
-      options.step = prompter.ask("Enter the grid step in mm", shortest(options.step),
-                                  checked(options, &WorkspaceOptions::step, parse_scalar, find_workspace_option_error));
-      return run_workspace(options, ctx);
+      const std::string default_step = shortest(options.step);
+      const Question step{"step", [&] {
+                            options.step = prompter.ask(
+                                "Enter the grid step in mm", default_step,
+                                checked(options, &WorkspaceOptions::step, parse_scalar, find_workspace_option_error));
+                          }};
+      return ask_then_run(prompter, {step}, [&] { return run_workspace(options, ctx); });
     }
-    case 6: return run_fd(ask_fd(ctx, prompter), ctx);
+    case 6: {
+      FdOptions options;
+      const std::array<Question, 3> fd = fd_questions(ctx, prompter, options);
+      return ask_then_run(prompter, {fd[0], fd[1], fd[2]}, [&] { return run_fd(options, ctx); });
+    }
     case 7: {
       PathOptions options;
-      options.fd = ask_fd(ctx, prompter);
-      options.point = prompter.ask(
-          "Enter the point of the platform in mm, in platform coordinates, as follows [px, py, pz]",
-          typed(std::span(options.point.data(), 3)), [](std::string_view text) { return parse_vector3(text); });
-      return run_path(options, ctx);
+      const std::array<Question, 3> fd = fd_questions(ctx, prompter, options.fd);
+      const std::string origin = typed(std::span(options.point.data(), 3));
+      const Question point{
+          "point", [&] {
+            options.point =
+                prompter.ask("Enter the point of the platform in mm, in platform coordinates, as follows [px, py, pz]",
+                             origin, [](std::string_view text) { return parse_vector3(text); });
+          }};
+      return ask_then_run(prompter, {fd[0], fd[1], fd[2], point}, [&] { return run_path(options, ctx); });
     }
     case 8: {
       IdOptions options;
-      options.trajectory = prompter.ask("Enter the trajectory file", sample_trajectory(),
-                                        [](std::string_view text) { return std::string(text); });
-      return run_id(options, ctx);
+      const Question trajectory{"trajectory", [&] {
+                                  options.trajectory =
+                                      prompter.ask("Enter the trajectory file", sample_trajectory(),
+                                                   [](std::string_view text) { return std::string(text); });
+                                }};
+      return ask_then_run(prompter, {trajectory}, [&] { return run_id(options, ctx); });
     }
   }
   return ExitStatus::internal;
@@ -182,8 +236,12 @@ ExitStatus run_menu(Context& ctx, Prompter& prompter) {
         end_of_input = true;
         throw;
       } catch (const PromptInterrupted&) {
-        interrupted = true;  // Ctrl-C at one of the option's prompts: back to the menu
+        interrupted = true;  // Ctrl-C or Ctrl-D at one of the option's prompts: back to the menu
         return ExitStatus::ok;
+      } catch (const OptionInputError& e) {
+        // The menu user typed answers, not flags: the message names none (docs/interface.md
+        // "The menu").
+        throw InputError(describe_value(e.error));
       }
     });
     met = worst(met, status);

@@ -22,7 +22,9 @@ Pose ask_pose(Prompter& prompter, const Pose& defaults);
 /// and shows the menu again, until `0`, `q`, `exit` or the end of input. Returns 0 at a
 /// terminal; piped, the highest status met (a status-1 result goes on; bad input or an
 /// unwritable output stops the run with its status; an unknown choice throws InputError).
-/// End of input inside an option stops with status 2 in both cases.
+/// At a terminal an answer an option refuses once it computes is asked again, the others
+/// kept. End of input inside an option stops with status 2 (Ctrl-D in the line editor goes
+/// back to the menu, as Ctrl-C does).
 ExitStatus run_menu(Context& ctx, Prompter& prompter);
 
 }  // namespace hexaglide::app

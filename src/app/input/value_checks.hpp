@@ -31,12 +31,19 @@ std::string describe_value(const OptionError& e, std::string_view typed = {});
 /// "--step: must be at most 1000, got 2000" (without an option: describe_value).
 std::string describe(const OptionError& e, std::string_view typed = {});
 
-/// What a command's run function throws for what its options' find_..._error found: bad
-/// input (status 2) that still knows the option, so that the command line can quote the flag
-/// as it was typed.
+/// What a command's run function throws for what its options' find_..._error found, or for
+/// a value it can refuse only once it computes (a grid too fine for memory, a file that is no
+/// trajectory, a force not finite at some t): bad input (status 2) that still knows the
+/// option, so that the command line can quote the flag as it was typed and the menu can say it
+/// without a flag and ask that option's question again (docs/interface.md "The menu").
 class OptionInputError : public InputError {
  public:
+  /// what() is describe(e).
   explicit OptionInputError(OptionError e) : InputError(describe(e)), error(std::move(e)) {}
+  /// what() is `command_line_message`, the command line's own wording (it may name several
+  /// flags); e.problem says the same without flags, for the menu.
+  OptionInputError(OptionError e, const std::string& command_line_message)
+      : InputError(command_line_message), error(std::move(e)) {}
   OptionError error;
 };
 

@@ -170,6 +170,53 @@ TEST(MenuE2e, ForcePromptChecksItsValues) {
   EXPECT_NE(r.err.find("expected 6 values, got 5"), std::string::npos) << r.err;
 }
 
+// docs/interface.md "The menu": piped, an answer an option refuses once it computes stops the
+// run with status 2, as before, and the message names no flag (the menu user typed none).
+TEST(MenuE2e, AnAnswerRefusedOnceComputedStopsWithTwoNamingNoFlag) {
+  TempDir dir;
+  struct Case {
+    const char* input;
+    const char* message;
+  };
+  for (const Case& c : {
+           Case{"5\n\n\n\n0.1\n0\n",
+                "error: grid step 0.1 mm: the grid would have 3.19e+08 columns, more than the 10000000 that fit in "
+                "memory; use a step of at least 0.57 mm\n"},
+           Case{"8\nnowhere.csv\n0\n", "error: cannot read 'nowhere.csv': No such file or directory\n"},
+           Case{"8\n.\n0\n", "error: cannot read '.': it is a directory\n"},
+           Case{"6\n[log(t), 0, 0, 0, 0, 0]\n\n\n0\n",
+                "error: force 1 is not finite at t = 0: 'log(t)' (the run stopped there; nothing written)\n"},
+           Case{"7\n[log(t), 0, 0, 0, 0, 0]\n\n\n\n0\n",
+                "error: force 1 is not finite at t = 0: 'log(t)' (the run stopped there; nothing written)\n"},
+           Case{"6\n\n1e6\n0.001\n0\n",
+                "error: a simulation time of 1e+06 s at a time step of 0.001 s is 1000000000 steps, more than the "
+                "1000000 a run may take: a longer time step or a shorter simulation time\n"},
+           Case{"6\n\n1e6\n1\n0\n",
+                "error: a simulation time of 1e+06 s makes more than 100000 frames at 30 per second of simulated "
+                "time: a shorter time\n"},
+       }) {
+    const Outcome r = run(dir, "-o out", c.input);
+    EXPECT_EQ(r.status, 2) << c.input;
+    EXPECT_EQ(r.err, c.message) << c.input;
+    EXPECT_EQ(count(r.out, "INDEX\n"), 1) << "stops, no menu again: " << c.input;
+  }
+}
+
+// The command line keeps its own words for the same refusals: they name its flags.
+TEST(MenuE2e, TheCommandLineStillNamesItsFlags) {
+  TempDir dir;
+  EXPECT_EQ(run(dir, "fd --forces 'log(t),0,0,0,0,0' -o out").err,
+            "error: --forces: force 1 is not finite at t = 0: 'log(t)' (the run stopped there; nothing written)\n");
+  EXPECT_EQ(run(dir, "fd --forces 0,0,0,0,0,0 --time 1e6 -o out").err,
+            "error: --time 1e+06 s at --dt 0.001 s is 1000000000 steps, more than the 1000000 a run may take: a "
+            "longer --dt or a shorter --time\n");
+  EXPECT_EQ(run(dir, "workspace --step 0.1 -o out").err,
+            "error: grid step 0.1 mm: the grid would have 3.19e+08 columns, more than the 10000000 that fit in "
+            "memory; use a step of at least 0.57 mm\n");
+  EXPECT_EQ(run(dir, "id --trajectory nowhere.csv -o out").err,
+            "error: cannot read 'nowhere.csv': No such file or directory\n");
+}
+
 TEST(MenuE2e, EmptyLinesAtTheMenuAskAgain) {
   TempDir dir;
   const Outcome r = run(dir, "", "\n\n0\n");

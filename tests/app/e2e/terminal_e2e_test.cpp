@@ -17,6 +17,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include "run.hpp"
@@ -292,6 +293,14 @@ TEST(TerminalE2e, AnswersTypedWhileAnOptionComputesAreTaken) {
   EXPECT_EQ(t.screen().find("bad value"), std::string::npos) << t.screen();
 }
 
+/// Option 4 at the menu's prompt, every default taken, until its report: the menu still works.
+void run_option_4_with_the_defaults(Terminal& t) {
+  ASSERT_TRUE(t.answer(kMenuPrompt, "4\r")) << t.screen();
+  for (const std::string_view prompt : {kDisplacementPrompt, kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
+    ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
+  ASSERT_TRUE(t.wait_for("condition number = ")) << t.screen();
+}
+
 TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
   TempDir dir;
   Terminal t(dir, "-o out");
@@ -301,10 +310,7 @@ TEST(TerminalE2e, CtrlCAtAPromptReturnsToTheMenuAndAtTheMenuLeaves) {
   ASSERT_TRUE(t.wait_for("^C")) << t.screen();
   ASSERT_TRUE(t.wait_for("INDEX")) << "the menu again:\n" << t.screen();
   // The menu still works after it: option 4 with the defaults.
-  ASSERT_TRUE(t.answer(kMenuPrompt, "4\r")) << t.screen();
-  for (const std::string_view prompt : {kDisplacementPrompt, kRotationXPrompt, kRotationYPrompt, kRotationZPrompt})
-    ASSERT_TRUE(t.answer(prompt, "\r")) << t.screen();
-  ASSERT_TRUE(t.wait_for("condition number = ")) << t.screen();
+  ASSERT_NO_FATAL_FAILURE(run_option_4_with_the_defaults(t));
   ASSERT_TRUE(t.answer(kMenuPrompt, kCtrlC)) << t.screen();
   EXPECT_EQ(t.exit_status(), 0) << "Ctrl-C at the menu leaves:\n" << t.screen();
   EXPECT_EQ(t.screen().find("error"), std::string::npos) << t.screen();
@@ -341,6 +347,121 @@ TEST(TerminalE2e, CtrlCOutsideAPromptStillEndsTheRunAndCleansUp) {
   for (fs::directory_iterator it(dir / "out", ec), end; !ec && it != end; it.increment(ec))
     EXPECT_NE(it->path().filename().string().front(), '.') << "a temporary file was left: " << it->path();
   EXPECT_FALSE(fs::exists(dir / "out/video")) << "no half-written video";
+}
+
+/// The line of `report` that starts with `label`, without its end of line ("" when none).
+std::string report_line(const std::string& report, std::string_view label) {
+  const std::size_t at = report.find(label);
+  if (at == std::string::npos) return "";
+  std::string line = report.substr(at, report.find('\n', at) - at);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return line;
+}
+
+// docs/interface.md "The menu": an answer the option refuses only once it computes is
+// explained and asked again, the answers before it kept.
+TEST(TerminalE2e, AGridStepTooFineIsAskedAgainWithTheRotationsKept) {
+  TempDir dir;
+  Terminal t(dir, "-o out --no-images");
+  ASSERT_TRUE(t.answer(kMenuPrompt, "5\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kRotationXPrompt, "0.1\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kRotationYPrompt, "\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kRotationZPrompt, "\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kStepPrompt, "0.1\r")) << t.screen();
+  ASSERT_TRUE(
+      t.wait_for("bad value: grid step 0.1 mm: the grid would have 3.19e+08 columns, more than the "
+                 "10000000 that fit in memory; use a step of at least 0.57 mm; try again"))
+      << t.screen();
+  ASSERT_TRUE(t.answer(kStepPrompt, "50\r")) << "the step asked again, its default shown:\n" << t.screen();
+  ASSERT_TRUE(t.wait_for("Wrote out/workspace.ply")) << t.screen();
+  ASSERT_TRUE(t.answer(kMenuPrompt, kCtrlD)) << t.screen();
+  EXPECT_EQ(t.exit_status(), 0) << t.screen();
+  EXPECT_EQ(count(t.screen(), std::string(kRotationXPrompt)), 1) << "the rotations are not asked again";
+  // The rotation kept is the one computed: the subcommand's figures at (0.1, 0, 0) and 50 mm.
+  const Outcome reference = run(dir, "workspace --orientation 0.1,0,0 --step 50 --no-images -o ref");
+  ASSERT_EQ(reference.status, 0) << reference.err;
+  for (const std::string_view label : {"  orientation (rx, ry, rz) = ", "  points inside = ", "  volume = "}) {
+    ASSERT_NE(report_line(reference.out, label), "") << reference.out;
+    EXPECT_EQ(report_line(t.screen(), label), report_line(reference.out, label));
+  }
+  EXPECT_EQ(t.screen().find("--step"), std::string::npos) << t.screen();
+}
+
+constexpr std::string_view kTrajectoryPrompt = "Enter the trajectory file [";
+
+/// Option 8 at a terminal: `file` is refused with `message` (its start) and asked again; the default
+/// (the sample circle) is then computed as `id` computes it.
+void expect_trajectory_asked_again(const std::string& file, const std::string& message) {
+  TempDir dir;
+  ::mkdir((dir / "folder").c_str(), 0700);
+  Terminal t(dir, "-o out --no-images");
+  ASSERT_TRUE(t.answer(kMenuPrompt, "8\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kTrajectoryPrompt, file + "\r")) << t.screen();
+  ASSERT_TRUE(t.wait_for("bad value: " + message)) << t.screen();
+  ASSERT_TRUE(t.wait_for("; try again")) << t.screen();
+  ASSERT_TRUE(t.answer(kTrajectoryPrompt, "\r")) << "the file asked again:\n" << t.screen();
+  ASSERT_TRUE(t.wait_for("Wrote out/id_forces.csv")) << t.screen();
+  ASSERT_TRUE(t.answer(kMenuPrompt, "0\r")) << t.screen();
+  EXPECT_EQ(t.exit_status(), 0) << t.screen();
+  const Outcome reference = run(dir, "id --no-images -o ref");
+  ASSERT_EQ(reference.status, 0) << reference.err;
+  EXPECT_EQ(read_file(dir / "out/id_forces.csv"), read_file(dir / "ref/id_forces.csv"));
+  EXPECT_EQ(t.screen().find("--trajectory"), std::string::npos) << t.screen();
+}
+
+TEST(TerminalE2e, AMissingTrajectoryFileIsAskedAgain) {
+  expect_trajectory_asked_again("nowhere.csv", "cannot read 'nowhere.csv': No such file or directory");
+}
+
+TEST(TerminalE2e, ADirectoryForATrajectoryFileIsAskedAgain) {
+  expect_trajectory_asked_again("folder", "cannot read 'folder': it is a directory");
+}
+
+TEST(TerminalE2e, AFileThatIsNoTrajectoryIsAskedAgain) {
+  // What the first column says is the machine's own first account.
+  expect_trajectory_asked_again("/etc/passwd",
+                                "/etc/passwd:1: the header must start with t,x,y,z,rx,ry,rz (column 1 is '");
+}
+
+TEST(TerminalE2e, ForcesNotFiniteAreAskedAgainWithTheTimesKept) {
+  TempDir dir;
+  Terminal t(dir, "-o out --no-images");
+  ASSERT_TRUE(t.answer(kMenuPrompt, "6\r")) << t.screen();
+  constexpr std::string_view kForces = "Enter the actuator forces in N as functions of time t in s as follows";
+  ASSERT_TRUE(t.answer(kForces, "[log(t), 0, 0, 0, 0, 0]\r")) << t.screen();
+  ASSERT_TRUE(t.answer("Enter the simulation time in s [1]: ", "0.2\r")) << t.screen();
+  ASSERT_TRUE(t.answer("Enter the time step in s [0.001]: ", "0.01\r")) << t.screen();
+  ASSERT_TRUE(
+      t.wait_for("bad value: force 1 is not finite at t = 0: 'log(t)' (the run stopped there; nothing "
+                 "written); try again"))
+      << t.screen();
+  ASSERT_TRUE(t.answer(kForces, "\r")) << "the forces asked again:\n" << t.screen();  // the holding forces
+  ASSERT_TRUE(t.wait_for("t = 0 to 0.2 s in steps of 0.01 s.")) << "the times kept:\n" << t.screen();
+  ASSERT_TRUE(t.answer(kMenuPrompt, "0\r")) << t.screen();
+  EXPECT_EQ(t.exit_status(), 0) << t.screen();
+  EXPECT_EQ(count(t.screen(), "Enter the simulation time in s"), 1) << t.screen();
+  EXPECT_EQ(t.screen().find("--forces"), std::string::npos) << t.screen();
+  const Outcome reference = run(dir,
+                                "fd --forces -4.905,-4.905,-4.905,-4.905,-4.905,-4.905 --time 0.2 --dt 0.01 "
+                                "--no-images -o ref");
+  ASSERT_EQ(reference.status, 0) << reference.err;
+  EXPECT_EQ(read_file(dir / "out/fd_trajectory.csv"), read_file(dir / "ref/fd_trajectory.csv"));
+}
+
+TEST(TerminalE2e, CtrlDAtAnOptionsPromptReturnsToTheMenu) {
+  TempDir dir;
+  Terminal t(dir, "-o out");
+  ASSERT_TRUE(t.answer(kMenuPrompt, "4\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kDisplacementPrompt, "[200 100 400]\r")) << t.screen();
+  ASSERT_TRUE(t.answer(kRotationXPrompt, kCtrlD)) << t.screen();
+  ASSERT_TRUE(t.wait_for("INDEX")) << "the menu again:\n" << t.screen();
+  // The menu still works after it: option 4 with the defaults, then Ctrl-D at the menu leaves.
+  ASSERT_NO_FATAL_FAILURE(run_option_4_with_the_defaults(t));
+  ASSERT_TRUE(t.answer(kMenuPrompt, kCtrlD)) << t.screen();
+  EXPECT_EQ(t.exit_status(), 0) << t.screen();
+  EXPECT_EQ(t.screen().find("error"), std::string::npos) << t.screen();
+  EXPECT_EQ(count(t.screen(), "Jac ="), 1) << "the abandoned option computed nothing:\n" << t.screen();
+  expect_settings_restored(t);
 }
 
 TEST(TerminalE2e, PipedInputWritesNoHistory) {

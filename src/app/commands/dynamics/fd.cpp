@@ -128,10 +128,18 @@ Simulation set_up_simulation(const FdOptions& options) {
   sim.options.duration = duration;
   sim.options.dt = options.dt;
   const long long steps = step_count(sim.options);
-  if (steps > kMaxSteps)
-    throw InputError("--time " + shortest(duration) + " s at --dt " + shortest(options.dt) + " s is " +
-                     std::to_string(steps) + " steps, more than the " + std::to_string(kMaxSteps) +
-                     " a run may take: a longer --dt or a shorter --time");
+  if (steps > kMaxSteps) {
+    // The time step's, which the menu asks for again, in its words (docs/interface.md "The menu").
+    const std::string count =
+        std::to_string(steps) + " steps, more than the " + std::to_string(kMaxSteps) + " a run may take: ";
+    throw OptionInputError(
+        OptionError{"dt",
+                    "a simulation time of " + shortest(duration) + " s at a time step of " + shortest(options.dt) +
+                        " s is " + count + "a longer time step or a shorter simulation time",
+                    ""},
+        "--time " + shortest(duration) + " s at --dt " + shortest(options.dt) + " s is " + count +
+            "a longer --dt or a shorter --time");
+  }
   return sim;
 }
 
@@ -150,8 +158,8 @@ ForwardDynamicsSummary run_simulation(Simulation& sim, const FdOptions& options,
   // One path for a force that is not finite, from expressions or a table: the core's status.
   if (summary.stop == DynamicsStop::non_finite_forces) {
     if (sim.expressions && sim.expressions->non_finite_message())
-      throw InputError("--forces: " + *sim.expressions->non_finite_message() +
-                       " (the run stopped there; nothing written)");
+      throw OptionInputError(OptionError{
+          "forces", *sim.expressions->non_finite_message() + " (the run stopped there; nothing written)", ""});
     throw InputError("a force is not finite at t = " + shortest(summary.exit_time) +
                      " s (the run stopped there; nothing written)");
   }
@@ -203,9 +211,16 @@ ExitStatus run_fd(const FdOptions& options, Context& ctx) {
   Simulation sim = set_up_simulation(options);
   const bool images = !ctx.common.no_images;
   // One frame per 1 / fps of simulated time, plus the last state.
-  if (images && sim.options.duration * options.fps + 2.0 > kMaxFrames)
-    throw InputError("--fps " + shortest(options.fps) + " over " + shortest(sim.options.duration) +
-                     " s makes more than " + std::to_string(kMaxFrames) + " frames: a lower --fps, or --no-images");
+  if (images && sim.options.duration * options.fps + 2.0 > kMaxFrames) {
+    // The menu, which has no frame rate to ask, asks for the simulation time again.
+    const std::string frames = " s makes more than " + std::to_string(kMaxFrames) + " frames";
+    throw OptionInputError(OptionError{"time",
+                                       "a simulation time of " + shortest(sim.options.duration) + frames + " at " +
+                                           shortest(options.fps) + " per second of simulated time: a shorter time",
+                                       ""},
+                           "--fps " + shortest(options.fps) + " over " + shortest(sim.options.duration) + frames +
+                               ": a lower --fps, or --no-images");
+  }
 
   if (!initial_pose_inside(sim, options, ctx)) return ExitStatus::no_solution;
 

@@ -14,6 +14,7 @@
 #include "input/assets.hpp"
 #include "input/force_table.hpp"
 #include "input/timed_rows.hpp"
+#include "input/value_checks.hpp"
 #include "output/pictures.hpp"
 #include "output/report_format.hpp"
 
@@ -94,6 +95,18 @@ void write_plot(Context& ctx, const fs::path& file, const std::vector<double>& t
   write_png(ctx, "id_forces.png", image);
 }
 
+/// Bad input in the trajectory file (it cannot be read, is no trajectory, or its motion has
+/// no finite forces) is the --trajectory option's, with the same message: the menu asks for
+/// the file again (docs/interface.md "The menu").
+template <class F>
+auto refused_as_trajectory(F&& compute) {
+  try {
+    return compute();
+  } catch (const InputError& e) {
+    throw OptionInputError(OptionError{"trajectory", e.what(), ""}, e.what());
+  }
+}
+
 }  // namespace
 
 std::string sample_trajectory() { return (assets_directory() / "trajectories" / "circle.csv").string(); }
@@ -136,11 +149,11 @@ IdLoads id_loads(const Robot& robot, const PoseTrajectory& tr, const fs::path& f
 
 ExitStatus run_id(const IdOptions& options, Context& ctx) {
   const fs::path file = options.trajectory.empty() ? fs::path(sample_trajectory()) : options.trajectory;
-  const PoseTrajectory tr = read_id_trajectory(file);
+  const PoseTrajectory tr = refused_as_trajectory([&] { return read_id_trajectory(file); });
   const std::size_t n = tr.t.size();
   // An unreachable pose is "no solution" (status 1), as in every command that reads a
   // trajectory (docs/interface.md "Exit status"), and nothing is written.
-  const IdLoads motion = id_loads(ctx.robot, tr, file);
+  const IdLoads motion = refused_as_trajectory([&] { return id_loads(ctx.robot, tr, file); });
   if (!motion.failure.empty()) {
     ctx.err << motion.failure << (motion.unreachable ? "" : "; nothing written") << '\n';
     return ExitStatus::no_solution;

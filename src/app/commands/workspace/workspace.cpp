@@ -136,7 +136,8 @@ void check_grid_step(const Robot& robot, double step) {
                   "grid step %s mm: the grid would have %.3g columns, more than the %.0f that fit in memory; "
                   "use a step of at least %.2f mm",
                   shortest(step).c_str(), columns, kMaxWorkspaceColumns, std::ceil(smallest * 100.0) / 100.0);
-    throw InputError(text);
+    // The step's: the menu asks for it again (docs/interface.md "The menu").
+    throw OptionInputError(OptionError{"step", text, ""}, text);
   }
 }
 
