@@ -33,6 +33,7 @@
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/jacobian.hpp"
 #include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/progress.hpp"
 #include "hexaglide/model/robot.hpp"
 #include "hexaglide/model/types.hpp"
 #include "hexaglide/model/units.hpp"

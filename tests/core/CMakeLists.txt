@@ -33,6 +33,7 @@ add_executable(core_tests
   kinematics/pose_check_test.cpp
   kinematics/reference_values_test.cpp
   kinematics/robot_parameters_test.cpp
+  progress_test.cpp
   workspace/joints_and_clearances_test.cpp
   workspace/singularity_scan_test.cpp
   workspace/workspace_as_built_test.cpp

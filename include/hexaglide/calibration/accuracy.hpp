@@ -9,6 +9,7 @@
 
 #include "hexaglide/calibration/geometry_parameters.hpp"
 #include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/progress.hpp"
 #include "hexaglide/model/robot.hpp"
 
 namespace hexaglide {
@@ -96,8 +97,10 @@ struct AccuracyMap {
 
 /// The map at orientation `rpy` (rad) on the workspace grid of `step` (mm). Throws
 /// std::invalid_argument as compute_workspace does (a tilted rail's column split in two, too).
-/// Precondition: valid tolerances.
-AccuracyMap map_accuracy(const Robot& robot, const Tolerances& tolerances, const Vector3& rpy, double step);
+/// Precondition: valid tolerances. `progress`: told compute_workspace's rows, then the grid
+/// points done of the workspace's ("accuracy: grid points"), once per column.
+AccuracyMap map_accuracy(const Robot& robot, const Tolerances& tolerances, const Vector3& rpy, double step,
+                         const ProgressSink& progress = {});
 
 /// The linearisation checked: the RMS pose error over machines drawn at random.
 struct MonteCarloPoseError {

@@ -12,6 +12,7 @@
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/progress.hpp"
 #include "hexaglide/model/robot.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
@@ -97,7 +98,10 @@ std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, cons
 /// in two charts are told apart by their positions and rotation matrices (1e-7 mm, 1e-7 in each entry), never by
 /// angles. Refuses (nothing searched, not complete, a note) when the floating-point unit fails
 /// the rounding probe. Throws std::invalid_argument with find_assembly_mode_error's message.
-AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {});
+/// `progress`: told the boxes examined so far ("assembly modes: boxes", no total: the search ends
+/// when every box is decided), every 1024 boxes.
+AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {},
+                                 const ProgressSink& progress = {});
 
 /// The completeness proof checked again from the record of a search run with record_leaves:
 /// the search replayed from the domain's boxes, each box met either split as recorded, or a

@@ -13,6 +13,7 @@
 
 #include "hexaglide/certify/pose_box.hpp"
 #include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/progress.hpp"
 #include "hexaglide/model/robot.hpp"
 
 namespace hexaglide {
@@ -169,7 +170,10 @@ struct CertifyResult {
 /// the sign change: singular_segment); UNKNOWN says which boxes stayed open, or that a
 /// witness was found but no segment to it could be proven inside the workspace. Throws
 /// std::invalid_argument with find_certify_option_error's message for bad options, and with
-/// find_certify_robot_error's for a robot it cannot treat.
-CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOptions& options);
+/// find_certify_robot_error's for a robot it cannot treat. `progress`: told the boxes examined so
+/// far ("certify, angle 0.5236 rad: boxes", no total: the search ends when it has proven), every
+/// 256 boxes the calling thread examines (the other workers report nothing).
+CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOptions& options,
+                                            const ProgressSink& progress = {});
 
 }  // namespace hexaglide

@@ -47,6 +47,7 @@ struct LimitResult {
 /// Bisects on the rotation-angle limit (each step a certify_no_direct_singularity) until the
 /// interval [certified_angle, singular angle] is at most `tolerance` wide or the budget runs
 /// out. Throws std::invalid_argument for bad options.
-LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options);
+/// `progress`: each certification's (certify_no_direct_singularity), the angle it tries in its text.
+LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options, const ProgressSink& progress = {});
 
 }  // namespace hexaglide

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/progress.hpp"
 #include "hexaglide/model/robot.hpp"
 
 namespace hexaglide {
@@ -70,6 +71,8 @@ struct ExcitationPlan {
 };
 
 /// The excitation of `robot` for options (docs/model.md "Identification").
-ExcitationPlan plan_excitation(const Robot& robot, const ExcitationOptions& options = {});
+/// `progress`: told the candidates judged so far of max_evaluations ("excitation: candidates").
+ExcitationPlan plan_excitation(const Robot& robot, const ExcitationOptions& options = {},
+                               const ProgressSink& progress = {});
 
 }  // namespace hexaglide

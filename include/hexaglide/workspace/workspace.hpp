@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hexaglide/model/progress.hpp"
 #include "hexaglide/workspace/column_interval.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
@@ -88,8 +89,9 @@ struct Workspace {
 /// check_pose itself). Throws std::invalid_argument as workspace_grid does, and for a
 /// non-finite orientation; std::domain_error, saying where and why, when a column's positions
 /// are not one interval (ColumnInterval::split: a tilted rail's slider leaving and re-entering
-/// its rail), which this column-by-column form cannot hold.
-Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step);
+/// its rail), which this column-by-column form cannot hold. `progress`: told the rows of the
+/// grid done ("workspace: grid rows"), once per row.
+Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step, const ProgressSink& progress = {});
 
 /// The conditioning of the scaled Phi_q at grid point k of column c of `w` (c.k_first <= k <=
 /// c.k_last): c.conditioning with vertical rails, computed at that point with a tilted one.

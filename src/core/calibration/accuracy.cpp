@@ -51,8 +51,9 @@ std::optional<PoseError> PoseErrorModel::evaluate(const Pose& q) {
   return e;
 }
 
-AccuracyMap map_accuracy(const Robot& robot, const Tolerances& tolerances, const Vector3& rpy, double step) {
-  const Workspace w = compute_workspace(robot, rpy, step);
+AccuracyMap map_accuracy(const Robot& robot, const Tolerances& tolerances, const Vector3& rpy, double step,
+                         const ProgressSink& progress) {
+  const Workspace w = compute_workspace(robot, rpy, step, progress);
   AccuracyMap map;
   map.orientation = rpy;
   map.step = step;
@@ -60,7 +61,10 @@ AccuracyMap map_accuracy(const Robot& robot, const Tolerances& tolerances, const
   Eigen::VectorXd contribution = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(tolerances.parameters.size()));
   PoseErrorModel model(robot, tolerances);
   double position_sum = 0.0, angle_sum = 0.0;
+  std::int64_t done = 0;
   for (const WorkspaceColumn& c : w.columns) {
+    if (progress) progress({"accuracy: grid points", done, w.points});
+    done += c.points();
     for (int k = c.k_first; k <= c.k_last; ++k) {
       const Pose q(c.i * step, c.j * step, k * step, rpy[0], rpy[1], rpy[2]);
       const std::optional<PoseError> e = model.evaluate(q);

@@ -418,7 +418,7 @@ AssemblyLeaf leaf_of(const Box& b, AssemblyLeaf::Kind kind) { return {b.lower, b
 
 /// The branch and prune (depth first, so that memory stays small) from the boxes on `stack`.
 std::vector<Found> search(const Problem& p, std::vector<Box> stack, const AssemblyModeOptions& options,
-                          Clock::time_point start, AssemblyModes& out) {
+                          const ProgressSink& progress, Clock::time_point start, AssemblyModes& out) {
   std::vector<Found> found;
   const RoundingUpward guard;
   // No proof from a floating-point unit that does not compute as the intervals assume (a
@@ -435,6 +435,7 @@ std::vector<Found> search(const Problem& p, std::vector<Box> stack, const Assemb
       out.out_of_budget = true;
       break;
     }
+    if (progress && out.boxes % 1024 == 0) progress({"assembly modes: boxes", out.boxes, 0});
     const Box box = stack.back();
     stack.pop_back();
     ++out.boxes;
@@ -601,12 +602,13 @@ std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, cons
   return std::nullopt;
 }
 
-AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options) {
+AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options,
+                                 const ProgressSink& progress) {
   if (std::optional<std::string> e = find_assembly_mode_error(z, options)) throw std::invalid_argument(*e);
   const Clock::time_point start = Clock::now();
   AssemblyModes out;
   auto [p, roots] = problem_of(robot, z);
-  const std::vector<Found> found = search(p, std::move(roots), options, start, out);
+  const std::vector<Found> found = search(p, std::move(roots), options, progress, start, out);
   // In round-to-nearest again: the zeros, merged across charts (the same zero found in two
   // charts, or from two neighbouring boxes, is one), their checks and figures. The modes and
   // the other roots first: a zero whose root one box leaves undecided and another proves is

@@ -19,6 +19,7 @@
 #include "certify/singular_segment.hpp"
 #include "certify/witness.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
+#include "model/message_text.hpp"
 
 namespace hexaglide {
 
@@ -142,9 +143,15 @@ struct Local {
 
 class Search {
  public:
-  Search(const detail::BoxModel& model, const CertifyOptions& options, const CertifyRegion& region, int reference_sign,
-         Clock::time_point deadline)
-      : m_(model), o_(options), region_(region), sign_(reference_sign), deadline_(deadline) {}
+  Search(const detail::BoxModel& model, const CertifyOptions& options, const ProgressSink& progress,
+         const CertifyRegion& region, int reference_sign, Clock::time_point deadline)
+      : m_(model),
+        o_(options),
+        progress_(progress),
+        region_(region),
+        sign_(reference_sign),
+        deadline_(deadline),
+        progress_what_("certify, angle " + detail::short_text(options.max_angle) + " rad: boxes") {}
 
   void run(const PoseBox& root, int threads) {
     stack_.push_back({root, 0});
@@ -188,7 +195,10 @@ class Search {
  private:
   void worker(Local& local) {
     std::vector<Item> children;
-    for (;;) {
+    // The calling thread's worker reports (a sink is called from the calling thread only).
+    const bool reports = progress_ && &local == &locals_.front();
+    for (std::int64_t examined = 0;; ++examined) {
+      if (reports && examined % 256 == 0) progress_({progress_what_, boxes_.load(), 0});
       Item item;
       {
         std::unique_lock lock(mu_);
@@ -346,9 +356,11 @@ class Search {
 
   const detail::BoxModel& m_;
   const CertifyOptions& o_;
+  const ProgressSink& progress_;
   const CertifyRegion region_;
   const int sign_;
   const Clock::time_point deadline_;
+  const std::string progress_what_;
 
   std::mutex mu_;
   std::condition_variable cv_;
@@ -387,7 +399,8 @@ std::optional<CertifyWitness> reference_witness(const detail::BoxModel& m, const
 
 }  // namespace
 
-CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOptions& options) {
+CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOptions& options,
+                                            const ProgressSink& progress) {
   if (std::optional<std::string> e = find_certify_option_error(options)) throw std::invalid_argument(*e);
   const Clock::time_point start = Clock::now();
   const Clock::time_point deadline =
@@ -441,7 +454,7 @@ CertifyResult certify_no_direct_singularity(const Robot& robot, const CertifyOpt
     const PoseBox root{r.region.x, r.region.y, {{{-t, t}, {-t, t}, {-t, t}}}};
     int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
     threads = std::clamp(threads, 1, 256);
-    Search search(model, options, r.region, r.reference_sign, deadline);
+    Search search(model, options, progress, r.region, r.reference_sign, deadline);
     search.run(root, threads);
     search.report(r);
     if (r.witness) found.push_back(*r.witness);

@@ -16,7 +16,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 }  // namespace
 
-LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options) {
+LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options, const ProgressSink& progress) {
   if (!(options.tolerance > 0.0 && options.tolerance < std::numbers::pi))
     throw std::invalid_argument("the tolerance must be in (0, pi) rad, got " + std::to_string(options.tolerance));
   CertifyOptions base = options.certify;
@@ -43,7 +43,7 @@ LimitResult find_certified_limit(const Robot& robot, const LimitOptions& options
     c.time_limit = left;
     c.max_boxes = boxes_left;
     c.seed = base.seed + static_cast<std::uint64_t>(step);
-    CertifyResult r = certify_no_direct_singularity(robot, c);
+    CertifyResult r = certify_no_direct_singularity(robot, c, progress);
     out.boxes += r.stats.boxes;
     LimitStep s{angle, r.answer, r.stats.boxes, r.seconds, r.singular_segment ? r.singular_segment->angle : 0.0};
     out.steps.push_back(s);

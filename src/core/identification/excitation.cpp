@@ -118,7 +118,7 @@ struct Candidate {
 
 }  // namespace
 
-ExcitationPlan plan_excitation(const Robot& robot, const ExcitationOptions& options) {
+ExcitationPlan plan_excitation(const Robot& robot, const ExcitationOptions& options, const ProgressSink& progress) {
   ExcitationPlan plan;
   const int periods = std::max(1, static_cast<int>(std::lround(options.duration / kExcitationPeriod)));
   plan.period = options.duration / periods;
@@ -150,6 +150,7 @@ ExcitationPlan plan_excitation(const Robot& robot, const ExcitationOptions& opti
     series.set_free(c.free);
     c.condition = base_condition_number(robot, period_motion(series), parameters);
     ++plan.evaluations;
+    if (progress) progress({"excitation: candidates", plan.evaluations, options.max_evaluations});
     return c;
   };
 

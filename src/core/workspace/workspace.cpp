@@ -124,7 +124,7 @@ void worst_on_column(const FixedOrientation& o, double step, double x, double y,
 
 }  // namespace
 
-Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step) {
+Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step, const ProgressSink& progress) {
   if (!rpy.allFinite()) throw std::invalid_argument("the orientation must be finite");
   Workspace w;
   w.orientation = rpy;
@@ -137,7 +137,9 @@ Workspace compute_workspace(const Robot& robot, const Vector3& rpy, double step)
   std::size_t worst_condition = 0, worst_det = 0;
   int k_worst_condition = 0, k_worst_det = 0;
   const bool vertical = robot.has_vertical_rails();
+  const std::int64_t rows = grid.j_max - grid.j_min + 1;
   for (int j = grid.j_min; j <= grid.j_max; ++j) {
+    if (progress) progress({"workspace: grid rows", j - grid.j_min, rows});
     const double y = j * step;
     for (int i = grid.i_min; i <= grid.i_max; ++i) {
       const double x = i * step;
