@@ -93,6 +93,7 @@ add_library(hexaglide_app STATIC
   output/interrupt_cleanup.cpp
   output/output_files.cpp
   output/pictures.cpp
+  output/progress_line.cpp
   output/ply_file.cpp
   output/robot_file_output.cpp
   output/subprocess.cpp)

@@ -9,6 +9,7 @@ add_executable(app_tests
   option_checks_test.cpp
   force_table_test.cpp
   output_files_test.cpp
+  progress_line_test.cpp
   prompt_test.cpp
   report_format_test.cpp
   robot_file_test.cpp

@@ -13,6 +13,7 @@
 #include "hexaglide/render/frame_pipeline.hpp"
 #include "output/interrupt_cleanup.hpp"
 #include "output/pictures.hpp"
+#include "output/progress_line.hpp"
 #include "output/report_format.hpp"
 #include "output/subprocess.hpp"
 
@@ -177,7 +178,10 @@ bool write_frames(Context& ctx, const FrameSequenceNames& names, int n, const st
   if (ffmpeg) mp4.emplace(ctx, names, *ffmpeg, r.width(), r.height(), outputs.fps);
   // Whether ffmpeg still reads: once it stops, the frames go on (as PNGs) without it.
   std::atomic<bool> feeding = mp4.has_value() && mp4->ffmpeg.started();
-  const bool progress = ctx.err_is_terminal;
+  // Drawn from the pipeline's thread as each frame is written; declared before the pipeline,
+  // so that it is erased only once that thread has stopped.
+  ProgressLine progress(ctx);
+  const std::string progress_what = names.folder + ": frames";
   render::FramePipeline pipeline(
       r,
       [&](int frame, const render::Image& image, std::vector<unsigned char>&& png) {
@@ -187,7 +191,7 @@ bool write_frames(Context& ctx, const FrameSequenceNames& names, int n, const st
           folder->write_file(fs::path(frame_name(names, frame + 1, n)).filename().string(),
                              std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
         if (feeding && !mp4->ffmpeg.write(image.pixels.data(), image.pixels.size())) feeding = false;
-        if (progress) ctx.err << "\rframe " << frame + 1 << '/' << n << std::flush;
+        progress.update({progress_what, frame + 1, n});
       },
       2, outputs.png ? render::FramePipeline::Encoding::png : render::FramePipeline::Encoding::none);
   try {
@@ -199,10 +203,9 @@ bool write_frames(Context& ctx, const FrameSequenceNames& names, int n, const st
       pipeline.finish();
     } catch (...) {
     }
-    if (progress) ctx.err << '\n';
     throw;
   }
-  if (progress) ctx.err << "\r\033[K" << std::flush;
+  progress.clear();
   if (folder) {
     remove_earlier_mp4(ctx.output.dir(), names, ctx.err);
     const int replaced = folder->commit(is_frame_file, frames_summary(*folder, names, n));

@@ -43,7 +43,7 @@ struct FrameOutputs {
 /// earlier frames (frame_<digits>.png) and mp4 are gone (said on ctx.err), other files the
 /// user put in FOLDER stay, and the frames are announced in one line,
 /// `Wrote DIR/FOLDER/frame_0001.png ... frame_0060.png (60 frames)` (the JSON `files` lists
-/// each). A progress line goes to ctx.err when it is a terminal.
+/// each). A progress line (progress_line.hpp) goes to ctx.err when it is a terminal.
 ///
 /// With outputs.mp4, ffmpeg from PATH reads the frames' pixels through a pipe as they are
 /// rendered (no PNG is read back) into a temporary file renamed to names.mp4 once it has

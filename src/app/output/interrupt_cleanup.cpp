@@ -54,6 +54,9 @@ constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 termios terminal_settings{};
 std::atomic<int> terminal_fd{-1};
 
+// mark_progress_line's: a progress line stands on standard error.
+std::atomic<bool> progress_line_shown{false};
+
 void publish(CleanupNode* node) {
   const std::lock_guard lock(registry_mutex);
   node->next.store(registry_head.load());
@@ -74,9 +77,16 @@ void retire(CleanupNode* node) noexcept {
   if (!cleaning.load()) delete node;
 }
 
-// ---- In the signal handler: async-signal-safe calls only (tcsetattr, kill, waitpid, nanosleep,
+// ---- In the signal handler: async-signal-safe calls only (tcsetattr, write, kill, waitpid, nanosleep,
 // open, openat, unlinkat, close, sigaction, raise, and getdents64, a bare Linux system call), no
 // allocation, no lock.
+
+/// Carriage return and erase to the end of the line: the progress line goes (its stream,
+/// std::cerr, is unbuffered: nothing of it is left to come after).
+void erase_progress_line() {
+  constexpr char kErase[] = "\r\033[K";
+  if (progress_line_shown.load()) (void)!::write(STDERR_FILENO, kErase, sizeof kErase - 1);
+}
 
 /// TCSANOW: after a hang-up, output that cannot drain must not hold the handler.
 void restore_terminal() {
@@ -202,8 +212,11 @@ extern "C" void clean_up_and_end(int sig) {
   }
   const int saved_errno = errno;
   restore_terminal();
+  erase_progress_line();
   stop_children();
   remove_temporaries();
+  // Again: a thread still running meanwhile (the frames') may have drawn it anew.
+  erase_progress_line();
   struct sigaction default_action {};
   default_action.sa_handler = SIG_DFL;
   sigemptyset(&default_action.sa_mask);
@@ -289,6 +302,8 @@ ScopedChildProcess::~ScopedChildProcess() {
   if (signals_blocked_) started(-1);
   release();
 }
+
+void mark_progress_line(bool shown) noexcept { progress_line_shown.store(shown); }
 
 ScopedTerminalSettings::ScopedTerminalSettings(int fd, const termios& settings) noexcept {
   terminal_settings = settings;

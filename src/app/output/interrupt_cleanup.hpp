@@ -79,6 +79,10 @@ class ScopedChildProcess {
   sigset_t previous_mask_{};
 };
 
+/// Whether a progress line (progress_line.hpp) stands on standard error, a terminal: an
+/// interruption then erases it first, so that the shell's next prompt starts on a clean line.
+void mark_progress_line(bool shown) noexcept;
+
 /// Terminal settings to put back on interruption, first of all, while this object lives: the
 /// menu's line editor keeps the terminal prepared for the whole session (input/line_editor.cpp),
 /// and the shell must not be left with it. One at a time (the line editor is one per process).

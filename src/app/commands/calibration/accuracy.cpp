@@ -10,6 +10,7 @@
 #include "commands/workspace/workspace.hpp"
 #include "input/tolerances_file.hpp"
 #include "output/output_files.hpp"
+#include "output/progress_line.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -110,7 +111,10 @@ ExitStatus run_accuracy(const AccuracyOptions& options, Context& ctx) {
   throw_if_invalid(find_accuracy_option_error(options));
   const Tolerances tolerances = load_tolerances(options.tolerances);
   check_grid_step(ctx.robot, options.step);
-  const AccuracyMap map = map_accuracy(ctx.robot, tolerances, options.orientation, options.step);
+  const AccuracyMap map = [&] {
+    ProgressLine line(ctx);  // erased before the report
+    return map_accuracy(ctx.robot, tolerances, options.orientation, options.step, line.sink());
+  }();
   if (map.empty()) {
     ctx.err << "No position is in the workspace at orientation " << format_vector(options.orientation, 4)
             << " rad: no grid point of step " << shortest(options.step) << " mm passes the pose check"

@@ -16,6 +16,7 @@
 #include "commands/design/sweep_picture.hpp"
 #include "commands/design/sweep_spec.hpp"
 #include "output/pictures.hpp"
+#include "output/progress_line.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -70,12 +71,15 @@ ExitStatus write_study(Context& ctx, const Study& study, const std::optional<Sha
 
 /// The designs of the shard, computed on `jobs` threads taking the next design in turn; a
 /// worker's exception (a bug) stops the others at their next design and is rethrown here.
-std::vector<DesignRow> compute_designs(const SweepSpec& spec, const std::vector<std::size_t>& designs, int jobs) {
+/// `progress` is told the designs done, from this thread (after each design it computes).
+std::vector<DesignRow> compute_designs(const SweepSpec& spec, const std::vector<std::size_t>& designs, int jobs,
+                                       const ProgressSink& progress) {
   std::vector<DesignRow> rows(designs.size());
-  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> next{0}, done{0};
   std::exception_ptr error;
   std::mutex error_mutex;
-  const auto work = [&] {
+  const auto total = static_cast<std::int64_t>(designs.size());
+  const auto work = [&](bool reports) {
     for (std::size_t i; (i = next++) < designs.size();) {
       try {
         rows[i] = compute_design(spec, designs[i]);
@@ -84,12 +88,15 @@ std::vector<DesignRow> compute_designs(const SweepSpec& spec, const std::vector<
         if (!error) error = std::current_exception();
         next = designs.size();
       }
+      ++done;
+      if (reports && progress) progress({"sweep: designs", static_cast<std::int64_t>(done.load()), total});
     }
   };
   std::vector<std::thread> pool;
   const auto threads = static_cast<std::size_t>(std::max(1, jobs));
-  for (std::size_t t = 1; t < std::min(threads, designs.size()); ++t) pool.emplace_back(work);
-  work();
+  for (std::size_t t = 1; t < std::min(threads, designs.size()); ++t) pool.emplace_back(work, false);
+  if (progress) progress({"sweep: designs", 0, total});
+  work(true);
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   return rows;
@@ -183,7 +190,10 @@ ExitStatus run_sweep(const SweepOptions& options, Context& ctx) {
     designs.push_back(d);
   const int jobs =
       options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::vector<DesignRow> computed = compute_designs(spec, designs, jobs);
+  const std::vector<DesignRow> computed = [&] {
+    ProgressLine line(ctx);  // erased before the files are announced
+    return compute_designs(spec, designs, jobs, line.sink());
+  }();
 
   Study study;
   study.columns.emplace_back("design");

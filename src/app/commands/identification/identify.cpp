@@ -15,6 +15,7 @@
 #include "input/robot_file.hpp"
 #include "input/timed_rows.hpp"
 #include "output/pictures.hpp"
+#include "output/progress_line.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -99,7 +100,10 @@ ExitStatus run_plan(const IdentifyOptions& options, Context& ctx) {
   eo.harmonics = options.harmonics;
   eo.seed = options.seed;
   eo.max_evaluations = options.evaluations;
-  const ExcitationPlan plan = plan_excitation(ctx.robot, eo);
+  const ExcitationPlan plan = [&] {
+    ProgressLine line(ctx);  // erased before the report
+    return plan_excitation(ctx.robot, eo, line.sink());
+  }();
   if (!plan.found) {
     ctx.err << "identify --plan " << shortest(eo.duration) << ": " << plan.message << "; nothing written\n";
     return ExitStatus::no_solution;

@@ -12,6 +12,7 @@
 
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "output/pictures.hpp"
+#include "output/progress_line.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -74,7 +75,10 @@ ExitStatus run_fk_all(const FkAllOptions& options, Context& ctx) {
   if (std::optional<std::string> e = find_assembly_mode_error(options.actuators, options.search))
     throw InputError("--actuators: " + *e);
   const FkResult newton = forward_kinematics(ctx.robot, options.actuators, FkOptions{});
-  const AssemblyModes modes = all_assembly_modes(ctx.robot, options.actuators, options.search);
+  const AssemblyModes modes = [&] {
+    ProgressLine line(ctx);  // erased before the report
+    return all_assembly_modes(ctx.robot, options.actuators, options.search, line.sink());
+  }();
   std::vector<Row> rows;
   for (const AssemblyMode& m : modes.solutions)
     rows.push_back({m, newton.converged() ? std::optional<Distance>(distance_between(m, newton.pose)) : std::nullopt});

@@ -10,6 +10,7 @@
 
 #include "hexaglide/render/certify_map.hpp"
 #include "output/pictures.hpp"
+#include "output/progress_line.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -200,7 +201,10 @@ nlohmann::json region_json(const CertifyRegion& r) {
 }
 
 ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
-  const CertifyResult r = certify_no_direct_singularity(ctx.robot, options.limit.certify);
+  const CertifyResult r = [&] {
+    ProgressLine line(ctx);  // erased before the report
+    return certify_no_direct_singularity(ctx.robot, options.limit.certify, line.sink());
+  }();
   const std::string limit = given_text(r.max_angle);
   if (!ctx.common.json) {
     ctx.out << "Certifying that det(Phi_q) does not vanish in the workspace with the rotation angle at most " << limit
@@ -232,7 +236,10 @@ ExitStatus run_once(const CertifyCommandOptions& options, Context& ctx) {
 }
 
 ExitStatus run_search(const CertifyCommandOptions& options, Context& ctx) {
-  const LimitResult r = find_certified_limit(ctx.robot, options.limit);
+  const LimitResult r = [&] {
+    ProgressLine line(ctx);  // each angle tried, its boxes; erased before the report
+    return find_certified_limit(ctx.robot, options.limit, line.sink());
+  }();
   const CertifyResult& last = r.last;
   if (!ctx.common.json) {
     ctx.out << "Searching the largest rotation angle free of direct singularities, C in " << region_text(last.region);

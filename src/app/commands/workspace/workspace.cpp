@@ -14,6 +14,7 @@
 #include "output/output_files.hpp"
 #include "output/pictures.hpp"
 #include "output/ply_file.hpp"
+#include "output/progress_line.hpp"
 #include "output/report_format.hpp"
 
 namespace hexaglide::app {
@@ -143,7 +144,10 @@ void check_grid_step(const Robot& robot, double step) {
 ExitStatus run_workspace(const WorkspaceOptions& options, Context& ctx) {
   throw_if_invalid(find_workspace_option_error(options));
   check_grid_step(ctx.robot, options.step);
-  const Workspace w = refused_as_input([&] { return compute_workspace(ctx.robot, options.orientation, options.step); });
+  const Workspace w = refused_as_input([&] {
+    ProgressLine line(ctx);  // erased before anything is reported
+    return compute_workspace(ctx.robot, options.orientation, options.step, line.sink());
+  });
   if (w.empty()) {
     ctx.err << "No position is in the workspace at orientation " << format_vector(options.orientation, 4)
             << " rad: no grid point of step " << shortest(options.step) << " mm passes the pose check\n";
