@@ -17,6 +17,7 @@ add_executable(app_e2e_tests
   e2e/man_page_e2e_test.cpp
   e2e/menu_e2e_test.cpp
   e2e/pictures_e2e_test.cpp
+  e2e/progress_e2e_test.cpp
   e2e/startup_e2e_test.cpp
   e2e/sweep_e2e_test.cpp
   e2e/symmetric_legs_e2e_test.cpp
