@@ -11,10 +11,10 @@
 
 #include "exit_status.hpp"
 #include "hexaglide/render/frame_pipeline.hpp"
+#include "io/report_format.hpp"
 #include "output/interrupt_cleanup.hpp"
 #include "output/pictures.hpp"
 #include "output/progress_line.hpp"
-#include "output/report_format.hpp"
 #include "output/subprocess.hpp"
 
 namespace hexaglide::app {

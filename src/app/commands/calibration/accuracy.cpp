@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "commands/workspace/workspace.hpp"
-#include "input/tolerances_file.hpp"
+#include "io/report_format.hpp"
+#include "io/tolerances_file.hpp"
 #include "output/output_files.hpp"
 #include "output/progress_line.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 

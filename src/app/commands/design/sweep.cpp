@@ -15,9 +15,9 @@
 #include "commands/design/sweep_design.hpp"
 #include "commands/design/sweep_picture.hpp"
 #include "commands/design/sweep_spec.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
 #include "output/progress_line.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 namespace {

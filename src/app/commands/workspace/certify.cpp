@@ -9,9 +9,9 @@
 #include <string_view>
 
 #include "hexaglide/render/certify_map.hpp"
+#include "io/report_format.hpp"
 #include "output/pictures.hpp"
 #include "output/progress_line.hpp"
-#include "output/report_format.hpp"
 
 namespace hexaglide::app {
 
