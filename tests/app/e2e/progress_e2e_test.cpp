@@ -16,12 +16,13 @@ namespace hexaglide::app::testing {
 namespace {
 
 constexpr std::string_view kErase = "\r\x1b[K";
-/// A workspace grid step whose grid takes a second or more to compute, well past the half
-/// second before the line is first drawn (the sanitizers make each grid point slower).
+/// A workspace grid step whose grid takes well over the half second before the line is first
+/// drawn: about 1.8 s here at 1 mm (0.8 s at 1.5 mm, too close), and under the sanitizers,
+/// which make each grid point several times slower, at 2 mm.
 #ifdef HEXAGLIDE_TESTS_SANITIZED
-constexpr std::string_view kFineStep = "3";
+constexpr std::string_view kFineStep = "2";
 #else
-constexpr std::string_view kFineStep = "1.5";
+constexpr std::string_view kFineStep = "1";
 #endif
 constexpr std::string_view kMenuPrompt = "Choose an option: ";
 constexpr std::string_view kStepPrompt = "Enter the grid step in mm [10]: ";
