@@ -7,6 +7,7 @@ add_executable(app_tests
   motion_test.cpp
   option_checks_test.cpp
   output_files_test.cpp
+  progress_line_test.cpp
   prompt_test.cpp
   values_test.cpp)
 target_link_libraries(app_tests PRIVATE hexaglide::app GTest::gtest_main hexaglide_warnings)

@@ -13,6 +13,7 @@
 
 #include "hexaglide/kinematics/inverse_kinematics.hpp"
 #include "hexaglide/kinematics/pose.hpp"
+#include "hexaglide/model/progress.hpp"
 #include "hexaglide/model/robot.hpp"
 #include "hexaglide/workspace/pose_check.hpp"
 
@@ -98,7 +99,10 @@ std::optional<std::string> find_assembly_mode_error(const SliderHeights& z, cons
 /// in two charts are told apart by their positions and rotation matrices (1e-7 mm, 1e-7 in each entry), never by
 /// angles. Refuses (nothing searched, not complete, a note) when the floating-point unit fails
 /// the rounding probe. Throws std::invalid_argument with find_assembly_mode_error's message.
-AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {});
+/// `progress`: told the boxes examined so far ("assembly modes: boxes", no total: the search ends
+/// when every box is decided), every 1024 boxes.
+AssemblyModes all_assembly_modes(const Robot& robot, const SliderHeights& z, const AssemblyModeOptions& options = {},
+                                 const ProgressSink& progress = {});
 
 /// The index in modes.solutions of the mode at `pose` (C within 1e-6 mm of it, the same
 /// rotation within 1e-6 rad): the one a local solver's answer is, e.g. Newton's forward

@@ -13,6 +13,7 @@
 #include "hexaglide/kinematics/forward_kinematics.hpp"
 #include "io/report_format.hpp"
 #include "output/pictures.hpp"
+#include "output/progress_line.hpp"
 
 namespace hexaglide::app {
 
@@ -75,7 +76,10 @@ ExitStatus run_fk_all(const FkAllOptions& options, Context& ctx) {
   if (std::optional<std::string> e = find_assembly_mode_error(options.actuators, options.search))
     throw InputError("--actuators: " + *e);
   const FkResult newton = forward_kinematics(ctx.robot, options.actuators, FkOptions{});
-  const AssemblyModes modes = all_assembly_modes(ctx.robot, options.actuators, options.search);
+  const AssemblyModes modes = [&] {
+    ProgressLine line(ctx);  // erased before the report
+    return all_assembly_modes(ctx.robot, options.actuators, options.search, line.sink());
+  }();
   const std::optional<std::size_t> newtons = newton.converged() ? solution_at(modes, newton.pose) : std::nullopt;
   std::vector<Row> rows;
   for (std::size_t k = 0; k < modes.solutions.size(); ++k) {
