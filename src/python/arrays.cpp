@@ -18,13 +18,13 @@ constexpr std::size_t kRowsPerThread = 20000;
 /// after the interpreter is gone).
 PyObject* unreachable_type = nullptr;
 
+}  // namespace
+
 std::string shape_text(const py::array& a) {
   std::string s = "(";
   for (py::ssize_t d = 0; d < a.ndim(); ++d) s += (d ? ", " : "") + std::to_string(a.shape(d));
   return s + (a.ndim() == 1 ? ",)" : ")");
 }
-
-}  // namespace
 
 std::string row_name(const char* name, const std::optional<std::size_t>& row) {
   return row ? std::string(name) + "[" + std::to_string(*row) + "]" : std::string(name);

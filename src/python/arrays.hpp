@@ -67,6 +67,9 @@ void for_each_row(std::size_t count, const std::function<void(std::size_t begin,
 /// Creates hexaglide.Unreachable in `m`.
 void define_exceptions(py::module_& m);
 
+/// An array's shape as Python writes it: "(1000, 6)", "(6,)".
+std::string shape_text(const py::array& a);
+
 /// "poses[3]" or "poses" (a single row).
 std::string row_name(const char* name, const std::optional<std::size_t>& row);
 

@@ -1,15 +1,14 @@
 // The repr of every result and parameter type that does not word its own: the type's name and
-// its properties in the order they are defined, numbers as the program writes them
-// (docs/python.md "Results"), so that a result typed at the prompt says what it holds.
+// its properties in the order they are defined, numbers as the program writes them (the
+// shortest text that reads back; docs/python.md "Results"), so that a result typed at the prompt says what it holds.
 #include <string>
 
+#include "arrays.hpp"
 #include "bindings.hpp"
 #include "io/report_format.hpp"
 
 namespace hexaglide::python {
 namespace {
-
-namespace py = pybind11;
 
 /// The longest repr of a nested hexaglide object shown whole; a longer one is its type's name.
 constexpr std::size_t kNestedReprLength = 120;
@@ -26,12 +25,7 @@ std::string sequence_text(const py::sequence& items, const char* open, const cha
 
 /// A small array as the nested list it holds, every entry; a larger one by its shape.
 std::string array_text(const py::array& a) {
-  if (a.size() > kShownEntries || a.ndim() > 2 || a.size() == 0) {
-    std::string shape;
-    for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d ? ", " : "") + std::to_string(a.shape(d));
-    if (a.ndim() == 1) shape += ",";
-    return "array(shape=(" + shape + "))";
-  }
+  if (a.size() > kShownEntries || a.ndim() > 2 || a.size() == 0) return "array(shape=" + shape_text(a) + ")";
   if (a.ndim() == 0) return value_text(a.attr("item")());
   const py::list rows = a.attr("tolist")();
   if (a.ndim() == 1) return sequence_text(rows, "[", "]");

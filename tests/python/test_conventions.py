@@ -59,7 +59,8 @@ def test_every_type_prints_its_name_and_what_it_holds(robot):
         text = repr(made[name])
         assert text.startswith(f"hexaglide.{name}("), text
         assert "object at 0x" not in text, text
-    # Numbers as Python writes them (the shortest that reads back), small arrays whole, large by shape.
+    # Numbers as the program writes them (the shortest text that reads back), small arrays whole,
+    # large ones by their shape.
     jacobian = repr(made["Jacobian"])
     assert "jac=array(shape=(6, 6))" in jacobian
     assert f"det_phi_q={made['Jacobian'].det_phi_q!r}" in jacobian
