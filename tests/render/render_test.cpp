@@ -316,12 +316,18 @@ TEST(Plot, TheClearestCornerTakesTheLegendAwayFromTheCurveAndAMarkIsDrawnWhereIt
   EXPECT_LT(grey, 0.8 * (my - frame.top - 30));
 }
 
-TEST(BallPictures, TheBallSitsOnThePlateWhereItIs) {
-  const Pose q = pose(0, 0, 450, 0.05, -0.04, 0.2);
-  const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
+/// The ball of the frame tests: 20 mm, off the face's centre at (60, -40) mm.
+hr::BallScene ball_off_centre() {
   hr::BallScene ball;
   ball.ball_P = Eigen::Vector2d(60, -40);
   ball.radius = 20;
+  return ball;
+}
+
+TEST(BallPictures, TheBallSitsOnThePlateWhereItIs) {
+  const Pose q = pose(0, 0, 450, 0.05, -0.04, 0.2);
+  const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
+  const hr::BallScene ball = ball_off_centre();
   hr::SceneOptions plain;  // the robot alone, as bare() but keeping the default title
   plain.caption = plain.leg_labels = plain.leg_colours = plain.axes = plain.grid = plain.legend = false;
   const hr::Image with = renderer().draw_robot_with_ball(thesis_robot(), q, ik, ball, hr::View::plan, plain);
@@ -348,9 +354,7 @@ TEST(BallPictures, TheBallSitsOnThePlateWhereItIs) {
 TEST(BallPictures, AFrameOfAnySizeFitsTheCloseUpOrLeavesItOut) {
   const Pose q = pose(0, 0, 450, 0.05, -0.04, 0.2);
   const IkResult ik = hexaglide::inverse_kinematics(thesis_robot(), q);
-  hr::BallScene ball;
-  ball.ball_P = Eigen::Vector2d(60, -40);
-  ball.radius = 20;
+  const hr::BallScene ball = ball_off_centre();
   for (const auto& [w, h] : {std::pair{16, 16}, {32, 24}, {100, 80}, {160, 120}, {320, 240}, {511, 383}, {2000, 60}}) {
     hr::Renderer r(w, h);
     const hr::Image with = r.draw_robot_with_ball(thesis_robot(), q, ik, ball, hr::View::perspective, {});

@@ -35,7 +35,6 @@ struct Row {
   std::optional<Distance> from_newton;
   /// The pose Newton's method reaches (within rounding of the proven one: solution_at).
   bool newtons = false;
-  bool is_newtons() const { return newtons; }
 };
 
 std::string condition_text(double c) { return std::isfinite(c) ? significant(c, 4) : std::string("inf"); }
@@ -55,7 +54,7 @@ void write_picture(Context& ctx, const FkAllOptions& options, const std::vector<
     const AssemblyMode& m = rows[k].mode;
     if (m.check.inside()) {
       std::string caption = short_pose(m.pose);
-      if (rows[k].is_newtons()) caption += ": Newton's";
+      if (rows[k].newtons) caption += ": Newton's";
       figure.panels.push_back({m.pose, m.check.ik, caption});
     } else {
       figure.notes.push_back("mode " + std::to_string(k + 1) + " " + short_pose(m.pose) +
@@ -115,7 +114,7 @@ ExitStatus run_fk_all(const FkAllOptions& options, Context& ctx) {
       }
     }
     if (newton.converged()) {
-      const auto it = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.is_newtons(); });
+      const auto it = std::find_if(rows.begin(), rows.end(), [](const Row& r) { return r.newtons; });
       if (it != rows.end())
         ctx.out << "Newton's solution (fk from the reference pose) is mode " << (it - rows.begin() + 1) << "\n";
     } else {
